@@ -1,0 +1,253 @@
+"""Evaluation metrics against hand computations; FGSM on a tiny model."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import torch
+from scipy import stats
+
+from perception import evaluation as ev
+
+
+# ------------------------------------------------------------------------------------------------ mixture
+def test_mixture_matches_eq7_by_hand() -> None:
+    mu_p = np.array([[1.0, 3.0, 5.0], [10.0, 10.0, 10.0]])
+    var_p = np.array([[1.0, 2.0, 3.0], [4.0, 4.0, 4.0]])
+    mu, var = ev.mixture(mu_p, var_p)
+    # Row 0: mean 3; eq. 7: (1+1 + 2+9 + 3+25)/3 - 9 = 41/3 - 9 = 14/3.
+    np.testing.assert_allclose(mu, [3.0, 10.0])
+    np.testing.assert_allclose(var, [14.0 / 3.0, 4.0])
+    mt, vt = ev.mixture_torch(torch.tensor(mu_p), torch.tensor(var_p))
+    np.testing.assert_allclose(mt.numpy(), mu)
+    np.testing.assert_allclose(vt.numpy(), var)
+
+
+def test_mixture_rejects_mismatched_shapes() -> None:
+    with pytest.raises(ValueError, match=r"mu_paths and var_paths must both be \(B, m\)"):
+        ev.mixture(np.zeros((3, 2)), np.ones((3, 3)))
+
+
+# ------------------------------------------------------------------------------------------------------ MAE
+def test_mae_by_bin_hand_computed() -> None:
+    d = np.array([2.0, 9.9, 10.0, 19.0, 25.0, 60.0, 70.0])
+    mu = np.array([3.0, 9.9, 12.0, 18.0, 20.0, 57.0, 40.0])
+    bins = ev.mae_by_bin(mu, d)
+    assert [b.label for b in bins] == ["0-10 m", "10-20 m", "20-40 m", "40-60 m"]
+    assert [b.n for b in bins] == [2, 2, 1, 1]  # 70 m (free road) is in no bin; 60 m is in the top bin
+    np.testing.assert_allclose([b.mae_m for b in bins], [0.5, 1.5, 5.0, 3.0])
+    assert ev.mae(mu, d) == pytest.approx((1 + 0 + 2 + 1 + 5 + 3 + 30) / 7)
+
+
+def test_mae_by_bin_empty_bin_is_nan_and_target_bins() -> None:
+    d = np.array([1.0, 2.0, 21.0])
+    mu = np.array([0.0, 2.5, 21.0])
+    bins = ev.mae_by_bin(mu, d, ev.TARGET_BINS_M)
+    assert [b.n for b in bins] == [1, 1, 0]  # 1 m is below the 2-20 m target bin
+    assert bins[0].mae_m == pytest.approx(0.5)
+    assert bins[1].mae_m == 0.0
+    assert math.isnan(bins[2].mae_m)
+
+
+def test_mae_validation_names_the_argument() -> None:
+    with pytest.raises(ValueError, match="same length"):
+        ev.mae(np.zeros(3), np.zeros(4))
+    with pytest.raises(ValueError, match="mu must be one-dimensional"):
+        ev.mae(np.zeros((2, 2)), np.zeros(4))
+    with pytest.raises(ValueError, match=r"bin \(10.0, 5.0\) must have hi > lo"):
+        ev.mae_by_bin(np.zeros(2), np.zeros(2), ((10.0, 5.0),))
+
+
+# ------------------------------------------------------------------------------------------------ intervals
+def test_interval_stats_hand_computed() -> None:
+    scores = np.arange(1.0, 10.0)  # 1..9, n = 9
+    # level 0.8: k = ceil(10 * 0.8) = 8 -> q = 8; level 0.9: k = 9 -> q = 9; level 0.95: k = 10 > 9 -> inf.
+    mu = np.array([10.0, 10.0, 10.0, 10.0])
+    sigma = np.array([1.0, 1.0, 0.5, 2.0])
+    d = np.array([17.0, 18.5, 14.0, 30.0])  # scores 7, 8.5, 8, 10
+    out = ev.interval_stats(mu, sigma, d, scores[::-1], levels=(0.8, 0.9, 0.95))  # unsorted on purpose
+    assert [s.q for s in out] == [8.0, 9.0, math.inf]
+    assert [s.n_covered for s in out] == [2, 3, 4]
+    assert [s.coverage for s in out] == [0.5, 0.75, 1.0]
+    assert out[0].mean_width_m == pytest.approx(2 * 8 * np.mean(sigma))
+    assert out[1].median_width_m == pytest.approx(2 * 9 * 1.0)
+
+
+def test_interval_stats_validation() -> None:
+    with pytest.raises(ValueError, match="sigma must be finite and > 0"):
+        ev.interval_stats([1.0], [0.0], [1.0], [1.0, 2.0])
+    with pytest.raises(ValueError, match="coverage level must be in"):
+        ev.interval_stats([1.0], [1.0], [1.0], [1.0, 2.0], levels=(1.2,))
+    with pytest.raises(ValueError, match="calibration_scores must not be empty"):
+        ev.interval_stats([1.0], [1.0], [1.0], [])
+
+
+def test_required_interval_hand_computed() -> None:
+    mu = np.zeros(10)
+    sigma = np.full(10, 2.0)
+    d = np.arange(1.0, 11.0)  # |err| = 1..10, scores 0.5..5
+    out = ev.required_interval(mu, sigma, d, levels=(0.8, 0.95))
+    # 80 % of 10 points: the 8th smallest; 95 %: ceil(9.5) = 10th.
+    assert out[0].q_needed == pytest.approx(4.0)
+    assert out[0].halfwidth_abs_m == pytest.approx(8.0)
+    assert out[0].mean_width_m == pytest.approx(16.0)
+    assert out[1].q_needed == pytest.approx(5.0)
+    # The interval it returns really reaches the coverage, and a smaller one does not.
+    cover = np.mean(np.abs(d - mu) <= out[0].q_needed * sigma)
+    assert cover >= 0.8 > np.mean(np.abs(d - mu) < out[0].q_needed * sigma)
+
+
+def test_evaluate_predictions_structure_and_values() -> None:
+    rng = np.random.default_rng(0)
+    d = rng.uniform(2, 60, 200)
+    mu_p = d[:, None] + rng.normal(0, 1, (200, 3))
+    var_p = np.ones((200, 3))
+    res = ev.evaluate_predictions(mu_p, var_p, d, rng.normal(0, 1, 500) ** 2, ["a", "b", "c"])
+    assert set(res["paths"]) == {"a", "b", "c"}
+    assert res["paths"]["b"]["mae_m"] == pytest.approx(np.mean(np.abs(mu_p[:, 1] - d)))
+    mu, _ = ev.mixture(mu_p, var_p)
+    assert res["ensemble"]["mae_m"] == pytest.approx(np.mean(np.abs(mu - d)))
+    assert [i["level"] for i in res["ensemble"]["intervals"]] == list(ev.COVERAGE_LEVELS)
+    with pytest.raises(ValueError, match="path_names has 2 names for 3 paths"):
+        ev.evaluate_predictions(mu_p, var_p, d, [1.0], ["a", "b"])
+
+
+# ---------------------------------------------------------------------------------------------- coverage test
+@pytest.mark.parametrize(
+    ("n_covered", "n_test", "n_cal", "level"), [(80, 100, 50, 0.8), (430, 500, 300, 0.9)]
+)
+def test_coverage_test_matches_scipy_betabinom(n_covered: int, n_test: int, n_cal: int, level: float) -> None:
+    k = math.ceil((n_cal + 1) * level)
+    law = stats.betabinom(n_test, k, n_cal + 1 - k)
+    t = ev.coverage_test(n_covered, n_test, n_cal, level)
+    assert t.p_low == pytest.approx(law.cdf(n_covered), rel=1e-9)
+    assert t.p_high == pytest.approx(law.sf(n_covered - 1), rel=1e-9)
+
+
+def test_coverage_test_rejects_low_coverage_and_bad_inputs() -> None:
+    assert ev.coverage_test(800, 1000, 1000, 0.9).p_low < 1e-6
+    assert ev.coverage_test(900, 1000, 1000, 0.9).p_low > 0.3
+    with pytest.raises(ValueError, match="too small for level"):
+        ev.coverage_test(5, 10, 5, 0.95)
+    with pytest.raises(ValueError, match=r"n_covered must be in \[0, n_test=10\]"):
+        ev.coverage_test(11, 10, 100, 0.9)
+
+
+def test_coverage_test_has_its_nominal_size() -> None:
+    # Exchangeable Gaussian scores: a 5 % test must reject about 5 % of repeated splits, not 0 % or 30 %.
+    rng = np.random.default_rng(1)
+    n_cal, n_test, level = 200, 200, 0.9
+    rejects = 0
+    for _ in range(400):
+        cal = np.abs(rng.normal(size=n_cal))
+        test = np.abs(rng.normal(size=n_test))
+        q = np.sort(cal)[math.ceil((n_cal + 1) * level) - 1]
+        rejects += ev.coverage_test(int(np.sum(test <= q)), n_test, n_cal, level).p_low < 0.05
+    assert 0.02 < rejects / 400 < 0.09
+
+
+# ------------------------------------------------------------------------------------------------------ FGSM
+class TinyStereo(torch.nn.Module):
+    """Two-path toy model in the DeepEnsemble's forward_tensors form: (mu (B, 2), var (B, 2))."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        torch.manual_seed(0)
+        self.conv = torch.nn.Conv2d(6, 4, 3, padding=1)
+        self.lin = torch.nn.Linear(4, 4)
+
+    def forward(self, left: torch.Tensor, right: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        z = torch.relu(self.conv(torch.cat([left, right], dim=1))).mean(dim=(2, 3))
+        out = self.lin(z)
+        return 20.0 + 10.0 * out[:, :2], 1e-3 + torch.nn.functional.softplus(out[:, 2:])
+
+
+def _tiny_batch(n: int = 8) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    g = torch.Generator().manual_seed(3)
+    return torch.rand(n, 3, 8, 16, generator=g), torch.rand(n, 3, 8, 16, generator=g), torch.full((n,), 25.0)
+
+
+@pytest.mark.parametrize("objective", ["mixture", "paths"])
+def test_fgsm_increases_the_loss_within_the_epsilon_box(objective: str) -> None:
+    model = TinyStereo()
+    left, right, d = _tiny_batch()
+
+    def loss(lt: torch.Tensor, rt: torch.Tensor) -> float:
+        with torch.no_grad():
+            mu_p, var_p = model(lt, rt)
+            if objective == "mixture":
+                mu, var = ev.mixture_torch(mu_p, var_p)
+                return float(ev.gaussian_nll(d, mu, var).sum())
+            return float(ev.gaussian_nll(d[:, None], mu_p, var_p).sum())
+
+    base = loss(left, right)
+    for eps in (1 / 255, 4 / 255):
+        al, ar = ev.fgsm_perturb(model, left, right, d, eps, objective)  # type: ignore[arg-type]
+        assert loss(al, ar) > base
+        for adv, x in ((al, left), (ar, right)):
+            assert float((adv - x).abs().max()) <= eps + 1e-6
+            assert float(adv.min()) >= 0.0 and float(adv.max()) <= 1.0
+            assert float((adv - x).abs().mean()) > 0.5 * eps  # both images are attacked
+    assert all(p.grad is None for p in model.parameters())
+
+
+def test_fgsm_attacking_only_one_image_is_weaker_than_both() -> None:
+    # Sanity of "both images": the loss gain from the attack on both exceeds that from either alone.
+    model = TinyStereo()
+    left, right, d = _tiny_batch(16)
+    eps = 2 / 255
+    al, ar = ev.fgsm_perturb(model, left, right, d, eps)
+
+    def nll(lt: torch.Tensor, rt: torch.Tensor) -> float:
+        with torch.no_grad():
+            return float(ev.gaussian_nll(d, *ev.mixture_torch(*model(lt, rt))).sum())
+
+    both = nll(al, ar)
+    assert both > nll(al, right) and both > nll(left, ar)
+
+
+def test_fgsm_epsilon_zero_is_identity_and_validation() -> None:
+    model = TinyStereo()
+    left, right, d = _tiny_batch()
+    al, ar = ev.fgsm_perturb(model, left, right, d, 0.0)
+    assert torch.equal(al, left) and torch.equal(ar, right)
+    with pytest.raises(ValueError, match="images must be scaled to"):
+        ev.fgsm_perturb(model, left * 255, right, d, 0.01)
+    with pytest.raises(ValueError, match="objective must be"):
+        ev.fgsm_perturb(model, left, right, d, 0.01, "sum")  # type: ignore[arg-type]
+    with pytest.raises(ValueError, match="epsilon must be finite and >= 0"):
+        ev.fgsm_perturb(model, left, right, d, -0.1)
+
+
+def test_unit_forward_undoes_the_model_normalisation() -> None:
+    model = TinyStereo()
+    left, right, _ = _tiny_batch()
+    mean, std = 0.45, 0.25
+    wrapped = ev.unit_forward(model, mean, std)
+    a = wrapped(left, right)
+    b = model((left - mean) / std, (right - mean) / std)
+    torch.testing.assert_close(a, b)
+    u8 = np.zeros((2, 8, 16, 3), dtype=np.uint8)
+    u8[1] = 255
+    t = ev.to_unit_tensor(u8)
+    assert t.shape == (2, 3, 8, 16) and float(t[0].max()) == 0.0 and float(t[1].min()) == 1.0
+    with pytest.raises(ValueError, match="pixel_std must be > 0"):
+        ev.unit_forward(model, 0.5, 0.0)
+
+
+def test_fgsm_sweep_degrades_and_counts_progress() -> None:
+    model = TinyStereo()
+    left, right, d = _tiny_batch(12)
+    with torch.no_grad():
+        mu0, var0 = ev.mixture(*(t.double().numpy() for t in model(left, right)))
+    cal = np.abs(d.numpy() - mu0) / np.sqrt(var0)  # calibrated on the clean set itself
+    done: list[int] = []
+    recs = ev.fgsm_sweep(
+        model, left, right, d.numpy(), cal, (0.0, 8 / 255), batch_size=5, progress=done.append
+    )
+    assert done == [5, 5, 2, 5, 5, 2]
+    assert recs[0].mae_m == pytest.approx(float(np.mean(np.abs(mu0 - d.numpy()))), rel=1e-6)
+    assert recs[0].intervals[-1].coverage >= 0.95  # clean set = calibration set
+    assert recs[1].mean_nll > recs[0].mean_nll
