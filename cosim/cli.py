@@ -1,0 +1,50 @@
+"""The `cosim` console script: one entry point, one subcommand per module in `cosim/commands/`.
+
+Each subcommand module exposes `register(subparsers)`, which adds its parser and sets `func(args) -> int`.
+`main(argv)` returns the exit code, so tests call it with an argument list.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+from collections.abc import Sequence
+
+COMMANDS = ("run", "scenarios", "kinematic", "train", "evaluate")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="cosim",
+        description="Camera-based ACC under perception uncertainty: SUMO co-simulation, deep-ensemble perception "
+        "with conformal calibration, conformal tube MPC.",
+    )
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for name in COMMANDS:
+        modname = f"cosim.commands.{name}"
+        try:
+            mod = importlib.import_module(modname)
+        except ModuleNotFoundError as exc:
+            # a subcommand whose module is not written yet is skipped (integration leniency)
+            if exc.name == modname:
+                continue
+            raise
+        mod.register(sub)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as exc:  # --help (0) and usage errors (2) return their code instead of exiting
+        return exc.code if isinstance(exc.code, int) else 2
+    if getattr(args, "func", None) is None:
+        parser.print_help(sys.stderr)
+        return 2
+    return int(args.func(args))
+
+
+if __name__ == "__main__":
+    sys.exit(main())

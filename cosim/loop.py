@@ -1,0 +1,276 @@
+"""The co-simulation step loop: SUMO state -> render -> perception (batched over egos) -> state box -> controller
+-> apply_acceleration -> SUMO step, one synchronised 0.1 s step at a time, for N equipped egos.
+
+Two rates stay apart: the SUMO step (`Scenario.step_s`, 0.1 s) is the control period; the MPC's internal prediction
+step (`MPCSettings`, dt = 1 s in the paper) belongs to the controller. The MPC is re-solved every SUMO step (the
+paper's asynchronous updating scheme). `CoSimLoop.step` returns one typed `StepRecord` per ego; the episode ends at
+the first collision involving an ego (recorded in the last records and in `CoSimLoop.collision`).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from cosim.controllers import EgoController, make_controllers
+from cosim.providers import Odometry, Perception, PerceptionProvider, TruthView, make_provider
+
+REPORT_ALPHA = 0.1
+"""Miscoverage of the reported conformal interval and box (trace, metrics, figure, video): the 90 % interval."""
+
+
+@dataclass(frozen=True)
+class LoopSettings:
+    """How the loop runs (the scenario says what runs)."""
+
+    render: bool = True
+    """Render the stereo pair of every ego every step (False: faster, only for providers that need no frames)."""
+    report_alpha: float = REPORT_ALPHA
+    """Miscoverage level of the reported interval `mu -+ q(alpha) sigma` and box (not the controller's)."""
+    scene_range_m: float = 150.0
+    """Vehicles within this distance of an ego are handed to its renderer (m)."""
+    stop_on_collision: bool = True
+    """End the episode at the first collision involving an ego."""
+
+
+@dataclass(frozen=True)
+class StepTimings:
+    """Wall time of the stages of one step. Perception and SUMO are per step (batched); render, control per ego."""
+
+    render_ms: float
+    perception_ms: float
+    control_us: float
+    sumo_ms: float
+    step_ms: float
+
+
+@dataclass(frozen=True)
+class StepRecord:
+    """What happened to one ego over one SUMO step starting at `time_s`."""
+
+    step: int
+    time_s: float
+    ego_id: str
+    truth: Any
+    """`cosim.session.EgoTruth` at `time_s` (before the step)."""
+    lead_in_range: bool
+    """A lead exists within the provider's range (interval and box coverage count only these steps)."""
+    estimate: Perception
+    interval: tuple[float, float]
+    """Conformal interval of the headway at `report_alpha` (m)."""
+    box_half: NDArray[np.float64]
+    """Box half-widths at `report_alpha`: q(alpha) * r."""
+    plan: Any
+    """`control.Plan`, or None for a controller SUMO runs itself."""
+    command_mps2: float
+    """Acceleration commanded to SUMO (for sumo_acc: what SUMO chose)."""
+    applied_mps2: float
+    """Acceleration SUMO actually applied over the step (speed change / step_s)."""
+    status: str
+    min_ttc_s: float
+    """Smallest time-to-collision of this ego so far (s; inf when never closing)."""
+    collided: bool
+    timings: StepTimings
+
+
+def _finite_or_none(x: Any) -> float | None:
+    if x is None:
+        return None
+    x = float(x)
+    return x if math.isfinite(x) else None
+
+
+class CoSimLoop:
+    """Closed loop over an open `cosim.session.SumoSession` for all its egos."""
+
+    def __init__(
+        self,
+        session: Any,
+        provider: PerceptionProvider,
+        controllers: dict[str, EgoController],
+        *,
+        step_s: float,
+        duration_s: float,
+        seed: int,
+        renderer: Any | None = None,
+        settings: LoopSettings | None = None,
+    ) -> None:
+        self.session = session
+        self.provider = provider
+        self.controllers = controllers
+        self.renderer = renderer
+        self.settings = settings or LoopSettings()
+        self.step_s = float(step_s)
+        self.n_steps = round(duration_s / step_s)
+        self.seed = int(seed)
+        self.ego_ids: list[str] = list(session.ego_ids)
+        missing = [e for e in self.ego_ids if e not in controllers]
+        if missing:
+            raise ValueError(f"no controller for egos {missing}")
+        if provider.uses_frames and renderer is None:
+            raise ValueError(f"perception {provider.name!r} needs rendered frames: rendering is off")
+        from perception.conformal import conformal_quantile
+
+        self.q_report = float(conformal_quantile(provider.calibration_scores, self.settings.report_alpha))
+        self.k = 0
+        self.collision: dict[str, Any] | None = None
+        """Set at the first collision involving an ego: {'time_s', 'egos'}."""
+        self._truths = [session.ground_truth(e) for e in self.ego_ids]
+        self._a_prev = [0.0] * len(self.ego_ids)
+        self._min_ttc = [math.inf] * len(self.ego_ids)
+        self.last_frames: tuple[NDArray[np.uint8], NDArray[np.uint8]] | None = None
+        """The batch of stereo frames of the last step, (B, H, W, 3) each (None when not rendering)."""
+
+    @property
+    def done(self) -> bool:
+        return self.k >= self.n_steps or (self.collision is not None and self.settings.stop_on_collision)
+
+    def _render(self) -> tuple[NDArray[np.uint8] | None, NDArray[np.uint8] | None, list[float]]:
+        if self.renderer is None:
+            return None, None, [0.0] * len(self.ego_ids)
+        lefts, rights, ms = [], [], []
+        for i, e in enumerate(self.ego_ids):
+            t0 = time.perf_counter()
+            ego, others = self.session.scene(e, self.settings.scene_range_m)
+            # per-ego seed so weather noise differs between egos but stays reproducible
+            left_i, right_i = self.renderer.render(ego, others, self.seed * 64 + i, self.k)
+            ms.append((time.perf_counter() - t0) * 1e3)
+            lefts.append(left_i)
+            rights.append(right_i)
+        left, right = np.stack(lefts), np.stack(rights)
+        self.last_frames = (left, right)
+        return left, right, ms
+
+    def step(self) -> list[StepRecord]:
+        """Advance one SUMO step for all egos; returns their records (same order as `ego_ids`)."""
+        if self.done:
+            raise RuntimeError("episode is over: no step left")
+        t_step = time.perf_counter()
+        truths = self._truths
+        time_s = float(self.session.time_s)
+        left, right, render_ms = self._render()
+
+        odo = [Odometry(float(t.ego_speed_mps), float(t.ego_accel_mps2)) for t in truths]
+        views = [
+            TruthView(_finite_or_none(t.headway_m), _finite_or_none(t.relative_speed_mps)) for t in truths
+        ]
+        t0 = time.perf_counter()
+        estimates = self.provider.perceive(left, right, odo, views)
+        perception_ms = (time.perf_counter() - t0) * 1e3
+
+        plans, commands, control_us = [], [], []
+        for i, e in enumerate(self.ego_ids):
+            ctrl = self.controllers[e]
+            if ctrl.external:
+                plans.append(None)
+                commands.append(math.nan)
+                control_us.append(0.0)
+                continue
+            est = estimates[i]
+            t0 = time.perf_counter()
+            plan = ctrl.mpc.solve(est.xbar, est.r, self._a_prev[i])
+            control_us.append((time.perf_counter() - t0) * 1e6)
+            a = float(plan.command)
+            self.session.apply_acceleration(e, a)
+            plans.append(plan)
+            commands.append(a)
+
+        t0 = time.perf_counter()
+        self.session.step()
+        collided = set(self.session.collided_egos())
+        sumo_ms = (time.perf_counter() - t0) * 1e3
+        new_truths = [self.session.ground_truth(e) for e in self.ego_ids]
+        step_ms = (time.perf_counter() - t_step) * 1e3
+
+        records = []
+        q = self.q_report
+        range_m = self.provider.range_m
+        for i, e in enumerate(self.ego_ids):
+            t, est, plan = truths[i], estimates[i], plans[i]
+            applied = float(new_truths[i].ego_accel_mps2)
+            command = applied if plan is None else commands[i]
+            self._a_prev[i] = command
+            d = _finite_or_none(t.headway_m)
+            closing = float(t.ego_speed_mps) - float(t.lead_speed_mps) if d is not None else 0.0
+            if d is not None and closing > 0:
+                self._min_ttc[i] = min(self._min_ttc[i], d / closing)
+            records.append(
+                StepRecord(
+                    step=self.k,
+                    time_s=time_s,
+                    ego_id=e,
+                    truth=t,
+                    lead_in_range=d is not None and d <= range_m,
+                    estimate=est,
+                    interval=(est.mu_m - q * est.sigma_m, est.mu_m + q * est.sigma_m),
+                    box_half=q * est.r,
+                    plan=plan,
+                    command_mps2=command,
+                    applied_mps2=applied,
+                    status="external" if plan is None else str(getattr(plan.status, "value", plan.status)),
+                    min_ttc_s=self._min_ttc[i],
+                    collided=e in collided,
+                    timings=StepTimings(render_ms[i], perception_ms, control_us[i], sumo_ms, step_ms),
+                )
+            )
+        self._truths = new_truths
+        if collided and self.collision is None:
+            self.collision = {"time_s": float(self.session.time_s), "egos": sorted(collided)}
+        self.k += 1
+        return records
+
+    def run(self, on_step: Callable[[list[StepRecord]], None] | None = None) -> list[StepRecord]:
+        """Step to the end of the episode (or the first collision); `on_step` sees each step's records."""
+        out: list[StepRecord] = []
+        while not self.done:
+            recs = self.step()
+            out.extend(recs)
+            if on_step is not None:
+                on_step(recs)
+        return out
+
+
+def build_loop(
+    scenario: Any,
+    session: Any,
+    *,
+    settings: LoopSettings | None = None,
+    provider: PerceptionProvider | None = None,
+) -> CoSimLoop:
+    """Provider, one controller per ego and the renderer for a resolved `cosim.scenario.Scenario` and its session."""
+    settings = settings or LoopSettings()
+    p = scenario.perception
+    ego_ids: Sequence[str] = list(session.ego_ids)
+    if provider is None:
+        provider = make_provider(
+            p.provider,
+            n_egos=len(ego_ids),
+            step_s=scenario.step_s,
+            seed=scenario.seed,
+            lag_s=p.lag_s,
+            model=p.model,
+            noisy=p.noisy,
+        )
+    c = scenario.controller
+    controllers = make_controllers(c.name, ego_ids, provider.calibration_scores, c.settings, c.alpha)
+    renderer = None
+    if settings.render:
+        from cosim.render import StereoRenderer
+
+        renderer = StereoRenderer(scenario.camera, session.road, scenario.weather)
+    return CoSimLoop(
+        session,
+        provider,
+        controllers,
+        step_s=scenario.step_s,
+        duration_s=scenario.duration_s,
+        seed=scenario.seed,
+        renderer=renderer,
+        settings=settings,
+    )

@@ -1,0 +1,301 @@
+"""Perception providers: stereo frames of all egos (batched) -> headway estimate and Prop. 2 state box per ego.
+
+Three providers sit behind one small protocol, chosen by name (`make_provider`):
+
+- ``ensemble`` (default): the deep ensemble (`perception.ensemble.load_ensemble`) on the rendered frames. It sees
+  only the images and the ego's odometry (own speed, accelerations applied), never the ground truth.
+- ``oracle``: the ground-truth headway *and* relative speed, lag-free: the perfect-perception upper bound. It reports
+  a small nominal sigma (`OracleSettings.sigma_m`) and half-normal calibration scores, so the conformal tube of
+  Prop. 3 keeps a non-zero width and the tube MPC behaves as it would with a calibrated Gaussian estimator.
+- ``noisy``: ground truth plus `perception.synthetic.HeteroscedasticErrorModel`, with that model's own calibration
+  scores, seeded from the scenario seed. Like the ensemble it uses only (mu, sigma) and odometry for the box.
+
+The ensemble and noisy providers build the state box with `perception.conformal.state_box` from two estimates
+`lag_s` apart (Prop. 2, M = 2) and the accelerations the ego actually applied in between. Before `lag_s` of history
+exists the oldest estimate available stands in for the lagged one (a shorter lag, hence a wider sigma'); at the very
+first step there is no earlier estimate, so the current one stands in for an estimate one SUMO step earlier, which
+gives mu' = 0 and a wide sigma' = 2 sigma / step_s -- an honest "relative speed unknown" box.
+
+"Free road": when no lead is within perception range, the oracle and noisy providers report the range as the
+headway and a zero relative speed (what a camera would see: nothing closer than its range); the ensemble reports
+whatever its images say, which by its training convention is its `range_m`.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from statistics import NormalDist
+from typing import Any, Protocol
+
+import numpy as np
+from numpy.typing import NDArray
+
+PROVIDER_NAMES = ("ensemble", "oracle", "noisy")
+
+DEFAULT_RANGE_M = 80.0
+"""Free-road headway of the oracle and noisy providers when no estimator says otherwise (m)."""
+
+
+@dataclass(frozen=True)
+class Odometry:
+    """What an ego legitimately knows about itself at a step."""
+
+    speed_mps: float
+    """Own speed now (m/s)."""
+    accel_mps2: float
+    """Acceleration actually applied over the SUMO step that just ended (m/s^2)."""
+
+
+@dataclass(frozen=True)
+class TruthView:
+    """The ground truth a provider may be handed (oracle, noisy); `headway_m` is None when there is no lead."""
+
+    headway_m: float | None
+    relative_speed_mps: float | None
+
+
+@dataclass(frozen=True)
+class Perception:
+    """One ego's perception at one step: the headway estimate and the Prop. 2 state box ``xbar -+ q r``."""
+
+    mu_m: float
+    """Headway estimate (m)."""
+    sigma_m: float
+    """Its standard deviation (m); the conformal interval is ``mu -+ q(alpha) sigma``."""
+    xbar: NDArray[np.float64]
+    """Box centre ``[d, dv, v]`` (m, m/s, m/s)."""
+    r: NDArray[np.float64]
+    """Box half-widths per unit quantile ``[sigma, sigma', 0]``."""
+
+
+class PerceptionProvider(Protocol):
+    """Frames of all egos at once -> one `Perception` per ego (same order)."""
+
+    name: str
+    calibration_scores: NDArray[np.float64]
+    """Sorted nonconformity scores |mu - d| / sigma of this provider's calibration set."""
+    range_m: float
+    """Headway reported on a free road (m)."""
+    uses_frames: bool
+    """Whether `perceive` reads the images (the loop still renders them for timing and video)."""
+
+    def perceive(
+        self,
+        left: NDArray[np.uint8] | None,
+        right: NDArray[np.uint8] | None,
+        odometry: Sequence[Odometry],
+        truths: Sequence[TruthView],
+    ) -> list[Perception]:
+        """`left`/`right`: (B, H, W, 3) uint8 stereo frames of the B egos, or None when rendering is off."""
+        ...
+
+
+def half_normal_scores(n: int) -> NDArray[np.float64]:
+    """Deterministic calibration scores of a perfectly calibrated Gaussian estimator: the n mid-quantiles of |Z|,
+    Z ~ N(0, 1), sorted ascending. q(0.1) is then about 1.645, as for a Gaussian 90 % interval."""
+    if n < 1:
+        raise ValueError(f"n must be >= 1 (got {n})")
+    inv = NormalDist().inv_cdf
+    return np.array([inv(0.5 + 0.5 * (i + 0.5) / n) for i in range(n)], dtype=np.float64)
+
+
+class _LaggedBox:
+    """Per-ego history of (mu, sigma) and applied accelerations, giving the Prop. 2 box from estimates lag_s apart."""
+
+    def __init__(self, lag_steps: int, step_s: float, integration: str) -> None:
+        self.lag_steps = lag_steps
+        self.step_s = step_s
+        self.integration = integration
+        self.estimates: deque[tuple[float, float]] = deque(maxlen=lag_steps + 1)
+        # accels[j] was applied between estimates[j] and estimates[j + 1]
+        self.accels: deque[float] = deque(maxlen=lag_steps)
+
+    def box(self, mu: float, sigma: float, odo: Odometry) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        from perception.conformal import state_box
+
+        if self.estimates:
+            self.accels.append(odo.accel_mps2)
+        self.estimates.append((mu, sigma))
+        if len(self.estimates) == 1:
+            # first step: the current estimate stands in for one a SUMO step earlier (see module docstring)
+            mu_prev, sigma_prev, accels = mu, sigma, [0.0]
+        else:
+            mu_prev, sigma_prev = self.estimates[0]
+            accels = list(self.accels)
+        xbar, r = state_box(
+            mu, sigma, mu_prev, sigma_prev, odo.speed_mps, accels, self.step_s, integration=self.integration
+        )
+        return np.asarray(xbar, dtype=np.float64), np.asarray(r, dtype=np.float64)
+
+
+def _lag_steps(lag_s: float, step_s: float) -> int:
+    if not lag_s > 0:
+        raise ValueError(f"perception.lag_s must be > 0 (got {lag_s})")
+    return max(1, round(lag_s / step_s))
+
+
+@dataclass(frozen=True)
+class OracleSettings:
+    """The oracle's nominal uncertainty (it knows the truth; these only keep the tube non-degenerate)."""
+
+    sigma_m: float = 0.05
+    """Reported headway standard deviation (m)."""
+    sigma_dv_mps: float = 0.1
+    """Relative-speed half-width per unit quantile (m/s): Prop. 2's (sigma_k + sigma_{k-1}) / 1 s."""
+    n_calibration: int = 10_000
+    """Number of half-normal calibration scores (the paper's calibration set size)."""
+    range_m: float = DEFAULT_RANGE_M
+    """Free-road headway (m)."""
+
+
+class OracleProvider:
+    """Ground-truth headway and relative speed, lag-free (the perfect-perception upper bound)."""
+
+    name = "oracle"
+    uses_frames = False
+
+    def __init__(self, settings: OracleSettings | None = None) -> None:
+        self.settings = settings or OracleSettings()
+        if not self.settings.sigma_m > 0:
+            raise ValueError(f"oracle sigma_m must be > 0 (got {self.settings.sigma_m})")
+        self.calibration_scores = half_normal_scores(self.settings.n_calibration)
+        self.range_m = self.settings.range_m
+        self._r = np.array([self.settings.sigma_m, self.settings.sigma_dv_mps, 0.0])
+
+    def perceive(
+        self,
+        left: NDArray[np.uint8] | None,
+        right: NDArray[np.uint8] | None,
+        odometry: Sequence[Odometry],
+        truths: Sequence[TruthView],
+    ) -> list[Perception]:
+        out = []
+        for odo, t in zip(odometry, truths):
+            if t.headway_m is None or t.headway_m > self.range_m:
+                d, dv = self.range_m, 0.0
+            else:
+                d, dv = t.headway_m, t.relative_speed_mps or 0.0
+            out.append(Perception(d, self.settings.sigma_m, np.array([d, dv, odo.speed_mps]), self._r))
+        return out
+
+
+class NoisyProvider:
+    """Ground truth through `perception.synthetic.HeteroscedasticErrorModel`; box from estimates lag_s apart."""
+
+    name = "noisy"
+    uses_frames = False
+
+    def __init__(
+        self,
+        n_egos: int,
+        step_s: float,
+        seed: int,
+        lag_s: float = 1.0,
+        overrides: Mapping[str, Any] | None = None,
+        n_calibration: int = 10_000,
+        integration: str = "euler",
+    ) -> None:
+        from perception.synthetic import HeteroscedasticErrorModel
+
+        try:
+            self.model = HeteroscedasticErrorModel(**dict(overrides or {}))
+        except TypeError as exc:
+            raise ValueError(f"perception.noisy: {exc}") from exc
+        # separate streams: the calibration scores must not depend on the number of egos or steps
+        cal_seq, run_seq = np.random.SeedSequence(seed).spawn(2)
+        self.calibration_scores = np.sort(
+            np.asarray(
+                self.model.calibration_scores(n_calibration, np.random.default_rng(cal_seq)), np.float64
+            )
+        )
+        self._rng = np.random.default_rng(run_seq)
+        # the error model is calibrated up to this headway: beyond it the camera reports free road
+        self.range_m = float(self.model.calibration_range_m[1])
+        lag = _lag_steps(lag_s, step_s)
+        self._boxes = [_LaggedBox(lag, step_s, integration) for _ in range(n_egos)]
+
+    def perceive(
+        self,
+        left: NDArray[np.uint8] | None,
+        right: NDArray[np.uint8] | None,
+        odometry: Sequence[Odometry],
+        truths: Sequence[TruthView],
+    ) -> list[Perception]:
+        d_true = np.array(
+            [self.range_m if t.headway_m is None else min(t.headway_m, self.range_m) for t in truths]
+        )
+        mu, sigma = self.model.measure(d_true, self._rng)
+        out = []
+        for i, odo in enumerate(odometry):
+            m, s = float(mu[i]), float(sigma[i])
+            xbar, r = self._boxes[i].box(m, s, odo)
+            out.append(Perception(m, s, xbar, r))
+        return out
+
+
+class EnsembleProvider:
+    """The deep ensemble on the batch of stereo frames; box from estimates lag_s apart plus odometry."""
+
+    name = "ensemble"
+    uses_frames = True
+
+    def __init__(
+        self,
+        n_egos: int,
+        step_s: float,
+        lag_s: float = 1.0,
+        model: Path | None = None,
+        integration: str = "euler",
+    ) -> None:
+        from perception.ensemble import load_ensemble
+
+        self.estimator = load_ensemble(model)
+        self.calibration_scores = np.sort(np.asarray(self.estimator.calibration_scores, dtype=np.float64))
+        self.range_m = float(self.estimator.range_m)
+        lag = _lag_steps(lag_s, step_s)
+        self._boxes = [_LaggedBox(lag, step_s, integration) for _ in range(n_egos)]
+
+    def perceive(
+        self,
+        left: NDArray[np.uint8] | None,
+        right: NDArray[np.uint8] | None,
+        odometry: Sequence[Odometry],
+        truths: Sequence[TruthView],
+    ) -> list[Perception]:
+        if left is None or right is None:
+            raise ValueError("perception 'ensemble' needs rendered frames: run without --no-render")
+        mu, var = self.estimator.estimate(left, right)
+        out = []
+        for i, odo in enumerate(odometry):
+            m, s = float(mu[i]), math.sqrt(float(var[i]))
+            xbar, r = self._boxes[i].box(m, s, odo)
+            out.append(Perception(m, s, xbar, r))
+        return out
+
+
+def make_provider(
+    name: str,
+    *,
+    n_egos: int,
+    step_s: float,
+    seed: int,
+    lag_s: float = 1.0,
+    model: Path | None = None,
+    noisy: Mapping[str, Any] | None = None,
+    integration: str = "euler",
+) -> PerceptionProvider:
+    """Build a provider by name (``ensemble`` | ``oracle`` | ``noisy``); an unknown name lists the valid ones.
+
+    `integration` is how SUMO advances positions ("euler", its default, or "ballistic"): the odometry of the box
+    must use the same rule to reconstruct the ego's travel exactly."""
+    if name == "oracle":
+        return OracleProvider()
+    if name == "noisy":
+        return NoisyProvider(n_egos, step_s, seed, lag_s=lag_s, overrides=noisy, integration=integration)
+    if name == "ensemble":
+        return EnsembleProvider(n_egos, step_s, lag_s=lag_s, model=model, integration=integration)
+    raise ValueError(f"unknown perception provider {name!r} (valid: {', '.join(PROVIDER_NAMES)})")

@@ -1,0 +1,387 @@
+"""Run outputs: trace.csv, metrics.json, fig8.png (the paper's Fig. 8 panels) and the MP4 of the stereo view.
+
+Everything is computed from the loop's `StepRecord`s, buffered in memory and written at the end (or when a run fails
+midway: `write_run` is called from a `finally`). Trace floats are written with repr() so that every column except the
+timing ones (names ending in _ms or _us) is bit-identical for the same seed.
+
+Conventions:
+- The reported interval and box use miscoverage alpha = 0.1 (`cosim.loop.REPORT_ALPHA`): interval
+  ``mu -+ q(0.1) sigma`` (guarantee >= 0.9), box ``xbar -+ q(0.1) r`` (Prop. 2 guarantee >= 0.8).
+- `interval_coverage` / `box_coverage` count only steps with a lead within the provider's range.
+- `speed_tracking_rmse` is the RMS of (ego speed - v_set) over all steps (following a slower lead counts as error).
+- `rms_jerk` is the RMS of the change of applied acceleration per SUMO step, divided by step_s (m/s^3).
+- `min_ttc_s` is the smallest time-to-collision d / (v_ego - v_lead) over closing steps (null when never closing);
+  SUMO's SSM device values, where the session has them, sit beside it as `ssm_min_ttc_s`, `ssm_max_drac_mps2`.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+from collections.abc import Iterable, Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from cosim.loop import StepRecord
+
+METRIC_KEYS = (
+    "collision",
+    "min_gap_m",
+    "min_ttc_s",
+    "steps",
+    "sim_time_s",
+    "wall_s",
+    "realtime_factor",
+    "interval_coverage",
+    "box_coverage",
+    "min_safety_lower_bound",
+    "contingency_steps",
+    "rms_jerk",
+    "speed_tracking_rmse",
+    "perception_ms_median",
+    "control_us_median",
+    "render_ms_median",
+)
+"""Keys that metrics.json always holds (pooled over egos; `egos` holds the same per ego)."""
+
+PLAN_COLUMNS = 3
+"""Planned accelerations written per row (the paper's horizon N = 3; longer plans are cut, shorter padded empty)."""
+
+TRACE_COLUMNS = (
+    "time_s",
+    "step",
+    "ego_id",
+    "lead_id",
+    "headway_true_m",
+    "rel_speed_true_mps",
+    "ego_speed_mps",
+    "lead_speed_mps",
+    "lead_in_range",
+    "mu_m",
+    "sigma_m",
+    "interval_lo_m",
+    "interval_hi_m",
+    "box_d_m",
+    "box_dv_mps",
+    "box_v_mps",
+    "box_half_d_m",
+    "box_half_dv_mps",
+    "box_half_v_mps",
+    *(f"plan_a{i}_mps2" for i in range(PLAN_COLUMNS)),
+    "command_mps2",
+    "applied_mps2",
+    "qhat",
+    "alpha_hat",
+    "safety_lower_bound",
+    "status",
+    "min_ttc_s",
+    "collided",
+    "render_ms",
+    "perception_ms",
+    "control_us",
+    "sumo_ms",
+    "step_ms",
+)
+
+CONTINGENCY_STATUSES = frozenset({"contingency", "solver_failed", "failed", "infeasible"})
+"""Plan statuses counted as contingency steps (the MPC fell back to a_min or could not solve)."""
+
+
+def _f(x: Any) -> str:
+    """Float as repr (round-trips bit-exactly); None/NaN as empty."""
+    if x is None:
+        return ""
+    x = float(x)
+    return "" if math.isnan(x) else repr(x)
+
+
+def _row(r: StepRecord) -> list[str]:
+    t, est, plan = r.truth, r.estimate, r.plan
+    accel: Sequence[float] = [] if plan is None else [float(a) for a in plan.accel]
+    plan_cols = [_f(accel[i]) if i < len(accel) else "" for i in range(PLAN_COLUMNS)]
+    lead_id = getattr(t, "lead_id", None)
+    return [
+        _f(r.time_s),
+        str(r.step),
+        r.ego_id,
+        "" if lead_id is None else str(lead_id),
+        _f(t.headway_m),
+        _f(t.relative_speed_mps),
+        _f(t.ego_speed_mps),
+        _f(t.lead_speed_mps),
+        str(int(r.lead_in_range)),
+        _f(est.mu_m),
+        _f(est.sigma_m),
+        _f(r.interval[0]),
+        _f(r.interval[1]),
+        *(_f(x) for x in est.xbar),
+        *(_f(x) for x in r.box_half),
+        *plan_cols,
+        _f(r.command_mps2),
+        _f(r.applied_mps2),
+        "" if plan is None else _f(plan.qhat),
+        "" if plan is None else _f(plan.alpha_hat),
+        "" if plan is None else _f(plan.safety_lower_bound),
+        r.status,
+        _f(r.min_ttc_s),
+        str(int(r.collided)),
+        _f(r.timings.render_ms),
+        _f(r.timings.perception_ms),
+        _f(r.timings.control_us),
+        _f(r.timings.sumo_ms),
+        _f(r.timings.step_ms),
+    ]
+
+
+def write_trace(path: Path, records: Iterable[StepRecord]) -> None:
+    """trace.csv: one row per ego per step (`TRACE_COLUMNS`)."""
+    with open(path, "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(TRACE_COLUMNS)
+        w.writerows(_row(r) for r in records)
+
+
+def _json_safe(x: Any) -> Any:
+    """NaN/inf -> None, numpy scalars -> Python, recursively (metrics.json must be strict JSON)."""
+    if isinstance(x, Mapping):
+        return {str(k): _json_safe(v) for k, v in x.items()}
+    if isinstance(x, list | tuple):
+        return [_json_safe(v) for v in x]
+    if isinstance(x, bool | np.bool_):
+        return bool(x)
+    if isinstance(x, int | np.integer):
+        return int(x)
+    if isinstance(x, float | np.floating):
+        return float(x) if math.isfinite(x) else None
+    return x
+
+
+def _median(xs: Sequence[float]) -> float | None:
+    return float(np.median(xs)) if len(xs) else None
+
+
+def _in_box(r: StepRecord, tol: float = 1e-9) -> bool:
+    t = r.truth
+    x = (float(t.headway_m), float(t.relative_speed_mps), float(t.ego_speed_mps))
+    return all(abs(x[j] - float(r.estimate.xbar[j])) <= float(r.box_half[j]) + tol for j in range(3))
+
+
+def episode_metrics(
+    records: Sequence[StepRecord],
+    *,
+    step_s: float,
+    v_set_mps: float | None,
+    wall_s: float,
+    collision: bool,
+) -> dict[str, Any]:
+    """The metrics of one ego's (or all egos' pooled) records; see the module docstring for definitions."""
+    steps = len({r.step for r in records})
+    gaps = [float(r.truth.headway_m) for r in records if _finite(r.truth.headway_m)]
+    in_range = [r for r in records if r.lead_in_range]
+    covered = [r.interval[0] <= float(r.truth.headway_m) <= r.interval[1] for r in in_range]
+    boxed = [_in_box(r) for r in in_range]
+    bounds = [float(r.plan.safety_lower_bound) for r in records if r.plan is not None]
+    ttc = min((r.min_ttc_s for r in records), default=math.inf)
+    jerks: list[float] = []
+    by_ego: dict[str, list[StepRecord]] = {}
+    for r in records:
+        by_ego.setdefault(r.ego_id, []).append(r)
+    for rs in by_ego.values():
+        a = np.array([r.applied_mps2 for r in rs])
+        jerks.extend((np.diff(a) / step_s).tolist())
+    speed_err = [float(r.truth.ego_speed_mps) - v_set_mps for r in records] if v_set_mps is not None else []
+    sim_time_s = steps * step_s
+    render = [r.timings.render_ms for r in records if r.timings.render_ms > 0]
+    # perception and SUMO time is per step (batched): count each step once
+    per_step = {r.step: r.timings.perception_ms for r in records}
+    return {
+        "collision": bool(collision),
+        "min_gap_m": min(gaps) if gaps else None,
+        "final_gap_m": gaps[-1] if gaps else None,
+        "min_ttc_s": ttc,
+        "steps": steps,
+        "sim_time_s": sim_time_s,
+        "wall_s": wall_s,
+        "realtime_factor": sim_time_s / wall_s if wall_s > 0 else None,
+        "interval_coverage": float(np.mean(covered)) if covered else None,
+        "box_coverage": float(np.mean(boxed)) if boxed else None,
+        "coverage_steps": len(in_range),
+        "min_safety_lower_bound": min(bounds) if bounds else None,
+        "contingency_steps": sum(r.status in CONTINGENCY_STATUSES for r in records),
+        "rms_jerk": float(np.sqrt(np.mean(np.square(jerks)))) if jerks else None,
+        "speed_tracking_rmse": float(np.sqrt(np.mean(np.square(speed_err)))) if speed_err else None,
+        "perception_ms_median": _median(list(per_step.values())),
+        "control_us_median": _median([r.timings.control_us for r in records if r.plan is not None]),
+        "render_ms_median": _median(render),
+    }
+
+
+def _finite(x: Any) -> bool:
+    return x is not None and math.isfinite(float(x))
+
+
+def run_metrics(
+    records: Sequence[StepRecord],
+    *,
+    step_s: float,
+    v_set_mps: float | None,
+    wall_s: float,
+    collision: Mapping[str, Any] | None,
+    extra: Mapping[str, Any] | None = None,
+    per_ego_extra: Mapping[str, Mapping[str, Any]] | None = None,
+) -> dict[str, Any]:
+    """Pooled metrics over egos plus an `egos` breakdown; JSON-safe (no NaN/inf: null)."""
+    collided = set(collision["egos"]) if collision else set()
+    out = episode_metrics(
+        records, step_s=step_s, v_set_mps=v_set_mps, wall_s=wall_s, collision=bool(collided)
+    )
+    out["collision_info"] = dict(collision) if collision else None
+    egos: dict[str, Any] = {}
+    for ego in dict.fromkeys(r.ego_id for r in records):
+        rs = [r for r in records if r.ego_id == ego]
+        m = episode_metrics(rs, step_s=step_s, v_set_mps=v_set_mps, wall_s=wall_s, collision=ego in collided)
+        m.update((per_ego_extra or {}).get(ego, {}))
+        egos[ego] = m
+    out["egos"] = egos
+    out.update(extra or {})
+    return _json_safe(out)
+
+
+def write_metrics(path: Path, metrics: Mapping[str, Any]) -> None:
+    with open(path, "w") as fh:
+        json.dump(_json_safe(metrics), fh, indent=2, allow_nan=False)
+        fh.write("\n")
+
+
+def _series(records: Sequence[StepRecord], fn: Any) -> NDArray[np.float64]:
+    return np.array([np.nan if (v := fn(r)) is None else float(v) for r in records], dtype=np.float64)
+
+
+def write_figure(
+    path: Path, records: Sequence[StepRecord], *, title: str = "", d_s_m: float | None = None
+) -> None:
+    """Five panels like the paper's Fig. 8 for one ego: (a) headway estimate, conformal band, truth; (b) qhat;
+    (c) ego and lead speed; (d) acceleration; (e) probabilistic safety lower bound 1 - 2 alpha_hat."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    t = _series(records, lambda r: r.time_s)
+    fig, ax = plt.subplots(5, 1, figsize=(7.0, 10.0), sharex=True, constrained_layout=True)
+    lo, hi = _series(records, lambda r: r.interval[0]), _series(records, lambda r: r.interval[1])
+    ax[0].fill_between(t, lo, hi, color="tab:blue", alpha=0.25, lw=0, label="conformal interval (90 %)")
+    ax[0].plot(t, _series(records, lambda r: r.estimate.mu_m), color="tab:blue", lw=1.2, label="estimate")
+    ax[0].plot(t, _series(records, lambda r: r.truth.headway_m), "k--", lw=1.0, label="truth")
+    if d_s_m is not None:
+        ax[0].axhline(d_s_m, color="tab:red", lw=0.8, ls=":", label="$d_s$")
+    ax[0].set_ylabel("headway [m]")
+    ax[0].legend(loc="best", fontsize=7)
+    ax[1].plot(t, _series(records, lambda r: None if r.plan is None else r.plan.qhat), color="tab:purple")
+    ax[1].axhline(0.0, color="grey", lw=0.6)
+    ax[1].set_ylabel(r"$\hat q$")
+    ax[2].plot(t, _series(records, lambda r: r.truth.ego_speed_mps), label="ego")
+    ax[2].plot(t, _series(records, lambda r: r.truth.lead_speed_mps), label="lead")
+    ax[2].set_ylabel("speed [m/s]")
+    ax[2].legend(loc="best", fontsize=7)
+    ax[3].plot(t, _series(records, lambda r: r.applied_mps2), label="applied")
+    ax[3].plot(t, _series(records, lambda r: r.command_mps2), lw=0.8, ls="--", label="command")
+    ax[3].set_ylabel(r"accel [m/s$^2$]")
+    ax[3].legend(loc="best", fontsize=7)
+    ax[4].plot(
+        t,
+        _series(records, lambda r: None if r.plan is None else r.plan.safety_lower_bound),
+        color="tab:green",
+    )
+    ax[4].set_ylim(-0.05, 1.05)
+    ax[4].set_ylabel(r"$1-2\hat\alpha$")
+    ax[4].set_xlabel("time [s]")
+    for a, letter in zip(ax, "abcde"):
+        a.grid(alpha=0.3)
+        a.set_title(f"({letter})", loc="left", fontsize=8)
+    if title:
+        fig.suptitle(title, fontsize=10)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+class VideoWriter:
+    """MP4 (mp4v) of the stereo view, upscaled, with the estimate, its conformal interval and the truth drawn on it.
+
+    Frames are written as they come, so a long run does not hold its images in memory."""
+
+    def __init__(self, path: Path, *, fps: float, scale: int = 4, range_m: float = 80.0) -> None:
+        self.path = Path(path)
+        self.fps = fps
+        self.scale = scale
+        self.range_m = range_m
+        self._writer: Any = None
+        self.frames = 0
+
+    def add(self, left: NDArray[np.uint8], right: NDArray[np.uint8], record: StepRecord) -> None:
+        import cv2
+
+        s = self.scale
+        pair = np.concatenate([left, right], axis=1)
+        img = cv2.resize(pair, (pair.shape[1] * s, pair.shape[0] * s), interpolation=cv2.INTER_NEAREST)
+        img = cv2.cvtColor(np.ascontiguousarray(img), cv2.COLOR_RGB2BGR)
+        h, w = img.shape[:2]
+        bar = np.full((64, w, 3), 30, np.uint8)
+        # headway gauge: conformal interval as a band, estimate as a tick, truth as a white tick
+        x0, x1 = 10, w - 10
+
+        def px(d: float) -> int:
+            return int(round(x0 + (x1 - x0) * min(max(d, 0.0), self.range_m) / self.range_m))
+
+        lo, hi = record.interval
+        cv2.rectangle(bar, (px(lo), 8), (px(hi), 28), (200, 140, 40), -1)
+        cv2.line(bar, (px(record.estimate.mu_m), 4), (px(record.estimate.mu_m), 32), (40, 200, 255), 2)
+        d = record.truth.headway_m
+        if _finite(d):
+            cv2.line(bar, (px(float(d)), 4), (px(float(d)), 32), (255, 255, 255), 1)
+        truth = f"{float(d):5.1f}" if _finite(d) else "  -  "
+        txt = (
+            f"t={record.time_s:5.1f}s  d^={record.estimate.mu_m:5.1f} m  90% [{lo:5.1f}, {hi:5.1f}]  "
+            f"true {truth}  a={record.command_mps2:+.1f}  {record.status}"
+        )
+        cv2.putText(bar, txt, (10, 52), cv2.FONT_HERSHEY_SIMPLEX, 0.42, (230, 230, 230), 1, cv2.LINE_AA)
+        frame = np.concatenate([img, bar], axis=0)
+        if self._writer is None:
+            fourcc = cv2.VideoWriter_fourcc(*"mp4v")  # type: ignore[attr-defined]
+            self._writer = cv2.VideoWriter(str(self.path), fourcc, self.fps, (frame.shape[1], frame.shape[0]))
+            if not self._writer.isOpened():
+                raise RuntimeError(f"cannot open video writer for {self.path}")
+        self._writer.write(frame)
+        self.frames += 1
+
+    def close(self) -> None:
+        if self._writer is not None:
+            self._writer.release()
+            self._writer = None
+
+
+def write_run(
+    out_dir: Path,
+    records: Sequence[StepRecord],
+    metrics: Mapping[str, Any],
+    *,
+    figure: bool = True,
+    title: str = "",
+    d_s_m: float | None = None,
+) -> dict[str, Path]:
+    """trace.csv, metrics.json and fig8.png (ego 0; fig8_<ego>.png for the others) into `out_dir`."""
+    out_dir.mkdir(parents=True, exist_ok=True)
+    paths = {"trace": out_dir / "trace.csv", "metrics": out_dir / "metrics.json"}
+    write_trace(paths["trace"], records)
+    write_metrics(paths["metrics"], metrics)
+    if figure and records:
+        egos = list(dict.fromkeys(r.ego_id for r in records))
+        for i, ego in enumerate(egos):
+            p = out_dir / ("fig8.png" if i == 0 else f"fig8_{ego}.png")
+            write_figure(p, [r for r in records if r.ego_id == ego], title=f"{title} ({ego})", d_s_m=d_s_m)
+            paths.setdefault("figure", p)
+    return paths
