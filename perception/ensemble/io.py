@@ -1,0 +1,115 @@
+"""Save and load a DeepEnsemble: state dicts (torch.save, loaded with weights_only=True), calibration scores
+(.npy, no pickle) and model_card.json, which holds the architecture and the sha256 of every file."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+
+from perception.ensemble.models import DeepEnsemble, EnsembleSpec
+from perception.ensemble.prune import densify_state_dict, sparsify_state_dict
+
+CARD_JSON = "model_card.json"
+SCORES_FILE = "calibration_scores.npy"
+FORMAT_VERSION = 1
+SHIPPED_DIR = Path(__file__).resolve().parent.parent / "weights"
+
+
+class WeightsError(RuntimeError):
+    """The weights directory is missing, incomplete, or a file does not match its recorded checksum."""
+
+
+def sha256_file(path: Path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for chunk in iter(lambda: fh.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()
+
+
+def path_file(index: int, name: str) -> str:
+    return f"path{index}_{name}.pt"
+
+
+def save_ensemble(
+    ensemble: DeepEnsemble, out_dir: str | Path, sparse_heads: bool = True, card: dict[str, Any] | None = None
+) -> dict[str, Any]:
+    """Write the ensemble into ``out_dir`` and return the model-card dict written to model_card.json.
+
+    ``sparse_heads`` stores the head matrices in CSR form (use it for pruned heads). ``card`` adds fields
+    (data spec, training profile, metrics) to the card; ``spec`` and ``files`` are filled in here.
+    """
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    files: dict[str, str] = {}
+    for i, (path, pspec) in enumerate(zip(ensemble.path_modules, ensemble.spec.paths)):
+        state = {k: v.detach().clone().contiguous() for k, v in path.state_dict().items()}
+        if sparse_heads:
+            state = sparsify_state_dict(state, prefix="head.")
+        fname = path_file(i, pspec.name)
+        torch.save(state, out / fname)
+        files[fname] = sha256_file(out / fname)
+    np.save(out / SCORES_FILE, np.asarray(ensemble.calibration_scores, dtype=np.float64), allow_pickle=False)
+    files[SCORES_FILE] = sha256_file(out / SCORES_FILE)
+    doc: dict[str, Any] = dict(card or {})
+    doc.update({"format": FORMAT_VERSION, "spec": ensemble.spec.to_dict(), "files": files})
+    (out / CARD_JSON).write_text(json.dumps(doc, indent=2, sort_keys=False) + "\n")
+    return doc
+
+
+def read_card(path: str | Path | None = None) -> dict[str, Any]:
+    """model_card.json of a weights directory (None = the shipped weights)."""
+    d = SHIPPED_DIR if path is None else Path(path)
+    card = d / CARD_JSON
+    if not card.is_file():
+        raise WeightsError(
+            f"{card}: no model card; train an ensemble with `cosim train --profile full --out {d}` first"
+        )
+    try:
+        doc = json.loads(card.read_text())
+    except json.JSONDecodeError as exc:
+        raise WeightsError(f"{card}: not valid JSON ({exc})") from exc
+    for key in ("format", "spec", "files"):
+        if key not in doc:
+            raise WeightsError(f"{card}: missing key {key!r}")
+    if doc["format"] != FORMAT_VERSION:
+        raise WeightsError(f"{card}: format {doc['format']!r} is not the supported {FORMAT_VERSION}")
+    return doc
+
+
+def verify_checksums(path: str | Path | None = None) -> dict[str, Any]:
+    """Check every file listed in the card against its sha256; return the card."""
+    d = SHIPPED_DIR if path is None else Path(path)
+    doc = read_card(d)
+    for fname, digest in doc["files"].items():
+        f = d / fname
+        if not f.is_file():
+            raise WeightsError(f"{f}: listed in {CARD_JSON} but missing")
+        got = sha256_file(f)
+        if got != digest:
+            raise WeightsError(
+                f"{f}: sha256 {got[:12]}... does not match {CARD_JSON} ({digest[:12]}...): corrupt"
+            )
+    return doc
+
+
+def load_ensemble(path: str | Path | None = None) -> DeepEnsemble:
+    """Load a saved ensemble (None = the shipped weights in perception/weights), verifying checksums."""
+    d = SHIPPED_DIR if path is None else Path(path)
+    doc = verify_checksums(d)
+    spec = EnsembleSpec.from_dict(doc["spec"])
+    scores = np.load(d / SCORES_FILE, allow_pickle=False)
+    ens = DeepEnsemble(spec, calibration_scores=scores)
+    for i, (path_mod, pspec) in enumerate(zip(ens.path_modules, spec.paths)):
+        fname = path_file(i, pspec.name)
+        if fname not in doc["files"]:
+            raise WeightsError(f"{d / CARD_JSON}: no file entry {fname!r} for path {i} ({pspec.name})")
+        state = torch.load(d / fname, map_location="cpu", weights_only=True)
+        path_mod.load_state_dict(densify_state_dict(state))
+    ens.eval()
+    return ens

@@ -1,0 +1,359 @@
+"""The deep ensemble of section 3.2: three torchvision backbones, MLP heads, the Gaussian mixture (eq. 7).
+
+Each path maps a stereo pair to (mu_i, sigma_i^2) of the headway. Two ways of feeding the pair are implemented:
+
+- ``siamese``: the paper's form (eq. 5d), one backbone embeds each image separately, the head sees [z_l, z_r];
+- ``stacked``: the pair enters one backbone as a 6-channel image (one backbone pass per pair instead of two).
+
+Labels are normalised by ``range_m`` inside the networks; everything the public API returns is in metres.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import asdict, dataclass, field
+from typing import Any, cast
+
+import numpy as np
+import torch
+import torchvision.models as tvm
+from numpy.typing import NDArray
+from torch import nn
+from torch.nn import functional as F
+from torchvision.models.efficientnet import EfficientNet, MBConvConfig
+
+BACKBONES = ("mobilenet_v2", "mobilenet_v3", "efficientnet")
+STEREO_MODES = ("stacked", "siamese")
+VAR_EPS = 1e-6  # the paper's epsilon in sigma^2 <- eps + softplus(raw), in normalised units
+
+
+@dataclass(frozen=True)
+class PathSpec:
+    """Architecture of one ensemble path."""
+
+    backbone: str
+    """One of ``BACKBONES``."""
+    width_mult: float = 0.5
+    """torchvision width multiplier of the backbone (channels scale with it)."""
+    depth_mult: float = 1.0
+    """EfficientNet depth multiplier (number of repeated blocks); ignored by the MobileNets."""
+    stereo: str = "stacked"
+    """How the pair is fed: ``stacked`` (6 channels, one pass) or ``siamese`` (shared backbone, two passes)."""
+    embed_dim: int = 256
+    """Size of the per-pass embedding z that the head reads (siamese: the head reads 2 * embed_dim)."""
+    hidden: tuple[int, ...] = (512, 128)
+    """Hidden layer widths of the MLP head (section 5.1: 512 and 128)."""
+
+    def __post_init__(self) -> None:
+        if self.backbone not in BACKBONES:
+            raise ValueError(f"PathSpec.backbone must be one of {BACKBONES} (got {self.backbone!r})")
+        if self.stereo not in STEREO_MODES:
+            raise ValueError(f"PathSpec.stereo must be one of {STEREO_MODES} (got {self.stereo!r})")
+        if not self.width_mult > 0 or not self.depth_mult > 0:
+            raise ValueError(
+                f"PathSpec.width_mult and depth_mult must be > 0 (got {self.width_mult}, {self.depth_mult})"
+            )
+        if self.embed_dim < 1 or any(h < 1 for h in self.hidden):
+            raise ValueError(
+                f"PathSpec.embed_dim and hidden must be >= 1 (got {self.embed_dim}, {self.hidden})"
+            )
+
+    @property
+    def name(self) -> str:
+        return self.backbone
+
+    def to_dict(self) -> dict[str, Any]:
+        d = asdict(self)
+        d["hidden"] = list(self.hidden)
+        return d
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> PathSpec:
+        d = dict(d)
+        if "hidden" in d:
+            d["hidden"] = tuple(int(h) for h in d["hidden"])
+        return cls(**d)
+
+
+@dataclass(frozen=True)
+class EnsembleSpec:
+    """Everything needed to rebuild a DeepEnsemble before loading its state dicts."""
+
+    paths: tuple[PathSpec, ...]
+    range_m: float = 70.0
+    """Headway reported for "no lead within range" (free road); labels are divided by it inside the nets."""
+    image_hw: tuple[int, int] = (64, 128)
+    """Input image (height, width) in pixels; must match the renderer's CameraSpec."""
+    pixel_mean: float = 0.45
+    pixel_std: float = 0.25
+    camera: dict[str, Any] = field(default_factory=dict)
+    """The CameraSpec (as a dict) the ensemble was trained on: the loop must render at that spec."""
+
+    def __post_init__(self) -> None:
+        if len(self.paths) < 1:
+            raise ValueError("EnsembleSpec.paths must hold at least one PathSpec")
+        if not self.range_m > 0:
+            raise ValueError(f"EnsembleSpec.range_m must be > 0 (got {self.range_m})")
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "paths": [p.to_dict() for p in self.paths],
+            "range_m": self.range_m,
+            "image_hw": list(self.image_hw),
+            "pixel_mean": self.pixel_mean,
+            "pixel_std": self.pixel_std,
+            "camera": dict(self.camera),
+        }
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> EnsembleSpec:
+        return cls(
+            paths=tuple(PathSpec.from_dict(p) for p in d["paths"]),
+            range_m=float(d["range_m"]),
+            image_hw=(int(d["image_hw"][0]), int(d["image_hw"][1])),
+            pixel_mean=float(d["pixel_mean"]),
+            pixel_std=float(d["pixel_std"]),
+            camera=dict(d.get("camera", {})),
+        )
+
+
+def _set_bn_momentum(module: nn.Module, momentum: float = 0.1) -> None:
+    # torchvision's MobileNetV3 uses 0.01, which makes eval-mode statistics trail training by epochs.
+    for m in module.modules():
+        if isinstance(m, nn.BatchNorm2d):
+            m.momentum = momentum
+
+
+def _efficientnet_features(width_mult: float, depth_mult: float) -> nn.Sequential:
+    conf = _partial_mbconv(width_mult, depth_mult)
+    net = EfficientNet(conf, dropout=0.0, stochastic_depth_prob=0.0, num_classes=1)
+    return net.features
+
+
+def _partial_mbconv(width_mult: float, depth_mult: float) -> list[MBConvConfig]:
+    rows = [  # EfficientNet-B0's stages (expand, kernel, stride, in, out, layers)
+        (1, 3, 1, 32, 16, 1),
+        (6, 3, 2, 16, 24, 2),
+        (6, 5, 2, 24, 40, 2),
+        (6, 3, 2, 40, 80, 3),
+        (6, 5, 1, 80, 112, 3),
+        (6, 5, 2, 112, 192, 4),
+        (6, 3, 1, 192, 320, 1),
+    ]
+    return [MBConvConfig(*r, width_mult=width_mult, depth_mult=depth_mult) for r in rows]
+
+
+def build_backbone(spec: PathSpec) -> nn.Sequential:
+    """torchvision feature extractor without its final 1x1 expansion conv (our embedding layer replaces it)."""
+    if spec.backbone == "mobilenet_v2":
+        feats = tvm.mobilenet_v2(weights=None, width_mult=spec.width_mult).features
+    elif spec.backbone == "mobilenet_v3":
+        feats = tvm.mobilenet_v3_small(weights=None, width_mult=spec.width_mult).features
+    else:
+        feats = _efficientnet_features(spec.width_mult, spec.depth_mult)
+    feats = nn.Sequential(*list(feats.children())[:-1])
+    if spec.stereo == "stacked":
+        first: Any = feats[0]
+        stem = first[0]
+        if not isinstance(stem, nn.Conv2d):
+            raise TypeError(f"unexpected stem {type(stem).__name__} in {spec.backbone}")
+        first[0] = nn.Conv2d(
+            6,
+            stem.out_channels,
+            kernel_size=stem.kernel_size,  # type: ignore[arg-type]
+            stride=stem.stride,  # type: ignore[arg-type]
+            padding=stem.padding,  # type: ignore[arg-type]
+            bias=False,
+        )
+    _set_bn_momentum(feats)
+    return feats
+
+
+class MLPHead(nn.Module):
+    """z -> hidden ReLU layers -> (mu_norm, raw); the variance is VAR_EPS + softplus(raw) (section 5.1)."""
+
+    def __init__(self, in_dim: int, hidden: Sequence[int]) -> None:
+        super().__init__()
+        dims = [in_dim, *hidden, 2]
+        self.layers = nn.ModuleList(nn.Linear(a, b) for a, b in zip(dims[:-1], dims[1:]))
+
+    @property
+    def linears(self) -> list[nn.Linear]:
+        return [cast(nn.Linear, layer) for layer in self.layers]
+
+    def forward(self, z: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        layers = self.linears
+        for layer in layers[:-1]:
+            z = F.relu(layer(z))
+        out = layers[-1](z)
+        return out[:, 0], VAR_EPS + F.softplus(out[:, 1])
+
+
+class HeadwayPath(nn.Module):
+    """One ensemble path: backbone -> embedding -> MLP head, in normalised units (d / range_m)."""
+
+    def __init__(self, spec: PathSpec, image_hw: tuple[int, int] = (64, 128)) -> None:
+        super().__init__()
+        self.spec = spec
+        self.backbone = build_backbone(spec)
+        in_ch = 6 if spec.stereo == "stacked" else 3
+        with torch.no_grad():
+            self.backbone.eval()
+            fmap = self.backbone(torch.zeros(1, in_ch, *image_hw))
+            self.backbone.train()
+        # Keep the coarse spatial layout (pooled to at most 2x4): the lead's image row is a strong range cue.
+        self.pool_hw = (min(2, fmap.shape[2]), min(4, fmap.shape[3]))
+        flat = fmap.shape[1] * self.pool_hw[0] * self.pool_hw[1]
+        self.embed = nn.Sequential(nn.Flatten(), nn.Linear(flat, spec.embed_dim), nn.ReLU(inplace=True))
+        head_in = spec.embed_dim * (2 if spec.stereo == "siamese" else 1)
+        self.head = MLPHead(head_in, spec.hidden)
+
+    def embedding(self, left: torch.Tensor, right: torch.Tensor) -> torch.Tensor:
+        """z^(0) of eq. 5c: what the head reads (cached when only the head is fine-tuned)."""
+        if self.spec.stereo == "stacked":
+            x = torch.cat([left, right], dim=1)
+            return self.embed(F.adaptive_avg_pool2d(self.backbone(x), self.pool_hw))
+        b = left.shape[0]
+        z = self.embed(F.adaptive_avg_pool2d(self.backbone(torch.cat([left, right], dim=0)), self.pool_hw))
+        return torch.cat([z[:b], z[b:]], dim=1)
+
+    def forward(self, left: torch.Tensor, right: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        return self.head(self.embedding(left, right))
+
+
+def mixture(
+    mu: NDArray[np.float64], var: NDArray[np.float64]
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Eq. 7: mean and variance of the equal-weight Gaussian mixture over the last axis (paths)."""
+    mu = np.asarray(mu, dtype=np.float64)
+    var = np.asarray(var, dtype=np.float64)
+    m = mu.mean(axis=-1)
+    v = (var + mu**2).mean(axis=-1) - m**2
+    return m, v
+
+
+def gaussian_nll(mu: torch.Tensor, var: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
+    """Eq. 6 averaged over the batch: log sigma^2 + (d - mu)^2 / sigma^2."""
+    return (torch.log(var) + (target - mu) ** 2 / var).mean()
+
+
+def to_input(images_u8: NDArray[np.uint8], spec: EnsembleSpec, name: str = "image") -> torch.Tensor:
+    """uint8 (B, H, W, 3) -> float32 (B, 3, H, W), normalised, channels_last memory (no copy of the batch)."""
+    h, w = spec.image_hw
+    a = np.asarray(images_u8)
+    if a.dtype != np.uint8 or a.ndim != 4 or a.shape[1:] != (h, w, 3):
+        raise ValueError(f"{name} batch must be uint8 of shape (B, {h}, {w}, 3) (got {a.dtype} {a.shape})")
+    # permute of an NHWC array is already channels_last; .float() keeps that layout
+    t = torch.from_numpy(np.ascontiguousarray(a)).permute(0, 3, 1, 2).float()
+    return t.sub_(255.0 * spec.pixel_mean).mul_(1.0 / (255.0 * spec.pixel_std))
+
+
+class DeepEnsemble(nn.Module):
+    """The m-path deep ensemble; implements perception.estimator.HeadwayEstimator.
+
+    ``estimate`` takes uint8 stereo batches (B, H, W, 3) and returns the eq. 7 mixture (mu, var) in metres and
+    m^2. Samples with no lead within range are labelled ``range_m`` in training, so free road reads as
+    mu close to ``range_m``; callers treat mu >= range_m as "no lead".
+    """
+
+    def __init__(self, spec: EnsembleSpec, calibration_scores: NDArray[np.float64] | None = None) -> None:
+        super().__init__()
+        self.spec = spec
+        self.paths = nn.ModuleList(HeadwayPath(p, spec.image_hw) for p in spec.paths)
+        scores = (
+            np.zeros(0) if calibration_scores is None else np.asarray(calibration_scores, dtype=np.float64)
+        )
+        self.calibration_scores: NDArray[np.float64] = np.sort(scores)
+        self.eval()
+
+    @property
+    def path_modules(self) -> list[HeadwayPath]:
+        return [cast(HeadwayPath, p) for p in self.paths]
+
+    @property
+    def path_names(self) -> list[str]:
+        return [p.name for p in self.spec.paths]
+
+    @property
+    def range_m(self) -> float:
+        return self.spec.range_m
+
+    @property
+    def camera(self) -> dict[str, Any]:
+        return dict(self.spec.camera)
+
+    @property
+    def pixel_mean(self) -> float:
+        """Inputs are (x - pixel_mean) / pixel_std with x the image in [0, 1]."""
+        return self.spec.pixel_mean
+
+    @property
+    def pixel_std(self) -> float:
+        return self.spec.pixel_std
+
+    def set_calibration_scores(self, scores: NDArray[np.float64]) -> None:
+        scores = np.asarray(scores, dtype=np.float64)
+        if scores.ndim != 1 or not np.all(np.isfinite(scores)):
+            raise ValueError(f"calibration scores must be a finite 1-D array (got shape {scores.shape})")
+        self.calibration_scores = np.sort(scores)
+
+    def preprocess(
+        self, left_u8: NDArray[np.uint8], right_u8: NDArray[np.uint8]
+    ) -> tuple[torch.Tensor, torch.Tensor]:
+        """uint8 (B, H, W, 3) pair -> normalised float tensors (B, 3, H, W) in channels_last memory."""
+        out = [to_input(img, self.spec, name) for name, img in (("left", left_u8), ("right", right_u8))]
+        if out[0].shape[0] != out[1].shape[0]:
+            raise ValueError(f"left and right batch sizes differ ({out[0].shape[0]} vs {out[1].shape[0]})")
+        return out[0], out[1]
+
+    def forward_tensors(
+        self, left_t: torch.Tensor, right_t: torch.Tensor
+    ) -> tuple[torch.Tensor, torch.Tensor]:
+        """Differentiable per-path (mu (B, m), var (B, m)) in metres and m^2 (FGSM differentiates this)."""
+        mus, vars_ = [], []
+        for path in self.path_modules:
+            mu, var = path(left_t, right_t)
+            mus.append(mu)
+            vars_.append(var)
+        r = self.spec.range_m
+        return torch.stack(mus, dim=1) * r, torch.stack(vars_, dim=1) * (r * r)
+
+    def predict_paths(
+        self, left_u8: NDArray[np.uint8], right_u8: NDArray[np.uint8], batch_size: int = 256
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """Per-path (mu (B, m), var (B, m)) as float64 numpy, evaluated in eval mode in chunks."""
+        n = len(left_u8)
+        mus = np.empty((n, len(self.paths)))
+        vars_ = np.empty((n, len(self.paths)))
+        was_training = self.training
+        self.eval()
+        with torch.inference_mode():
+            for s in range(0, n, batch_size):
+                lt, rt = self.preprocess(left_u8[s : s + batch_size], right_u8[s : s + batch_size])
+                mu, var = self.forward_tensors(lt, rt)
+                mus[s : s + batch_size] = mu.double().numpy()
+                vars_[s : s + batch_size] = var.double().numpy()
+        self.train(was_training)
+        return mus, vars_
+
+    def estimate(
+        self, left_u8: NDArray[np.uint8], right_u8: NDArray[np.uint8]
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """Eq. 7 mixture (mu (B,), var (B,)) in metres and m^2."""
+        mus, vars_ = self.predict_paths(left_u8, right_u8)
+        return mixture(mus, vars_)
+
+    def scores(
+        self, left_u8: NDArray[np.uint8], right_u8: NDArray[np.uint8], headway_m: NDArray[np.float64]
+    ) -> NDArray[np.float64]:
+        """Normalised nonconformity scores |mu - d| / sigma of the mixture (Prop. 1), unsorted."""
+        mu, var = self.estimate(left_u8, right_u8)
+        return np.abs(mu - np.asarray(headway_m, dtype=np.float64)) / np.sqrt(var)
+
+
+def count_params(module: nn.Module) -> int:
+    return sum(int(p.numel()) for p in module.parameters())
+
+
+def param_bytes(module: nn.Module) -> int:
+    return sum(int(p.numel()) * p.element_size() for p in module.parameters())

@@ -1,0 +1,400 @@
+"""Training of the deep ensemble: profiles, the per-path loop with per-epoch checkpoints and resume, then
+pruning (section 5.1), calibration (Prop. 1) and the saved artefacts.
+
+The paths are trained one after the other, each from its own seed. Per path: AdamW with a linear warm-up and a
+cosine decay of the learning rate over all steps, squared error on the mean for the first
+``mse_warmup_epochs`` (it avoids an early NLL plateau), then the Gaussian NLL of eq. 6. Labels are d / range_m.
+Shuffling uses a generator seeded by (seed, path, epoch), so a run resumed from an epoch checkpoint continues
+exactly where the interrupted one stood.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+from dataclasses import asdict, dataclass, field, replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+from numpy.typing import NDArray
+
+from perception.ensemble.io import save_ensemble
+from perception.ensemble.models import (
+    DeepEnsemble,
+    EnsembleSpec,
+    HeadwayPath,
+    PathSpec,
+    gaussian_nll,
+    mixture,
+)
+from perception.ensemble.prune import PruneReport, prune_heads
+
+ProgressFn = Callable[[str, int, int, dict[str, float]], None]
+"""progress(stage, done, total, info): stage names the work ("train mobilenet_v2", "prune", ...)."""
+
+COVERAGE_LEVELS = (0.8, 0.9, 0.95)
+MAE_BINS_M = ((2.0, 10.0), (10.0, 20.0), (2.0, 20.0), (20.0, 40.0), (40.0, 60.0), (60.0, 70.0))
+
+
+@dataclass(frozen=True)
+class TrainProfile:
+    """A training recipe: data sizes, architectures, optimiser and pruning settings."""
+
+    name: str
+    n_train: int
+    """Training scenes (the paper: 29,580)."""
+    n_cal: int
+    """Calibration scenes (the paper: 10,000)."""
+    n_test: int
+    """In-distribution test scenes (at least 5,000 for the full profile)."""
+    paths: tuple[PathSpec, ...]
+    epochs: tuple[int, ...]
+    """Training epochs per path (same order as ``paths``)."""
+    batch_size: int = 64
+    lr: float = 2e-3
+    """Peak AdamW learning rate."""
+    weight_decay: float = 1e-4
+    warmup_steps: int = 100
+    """Linear learning-rate warm-up, optimiser steps."""
+    mse_warmup_epochs: float = 1.0
+    """Epochs trained with squared error on the mean before switching to the NLL (may be fractional)."""
+    prune_iterations: int = 6
+    prune_fraction: float = 0.5
+    finetune_epochs: int = 5
+    finetune_lr: float = 3e-4
+    range_m: float = 70.0
+    """Headway for "no lead within range"; labels are saturated there and divided by it."""
+    threads: int = 2
+    """torch intra-op threads."""
+
+    def __post_init__(self) -> None:
+        if len(self.paths) != len(self.epochs):
+            raise ValueError(
+                f"TrainProfile.epochs needs one entry per path ({len(self.paths)}), got {self.epochs}"
+            )
+        for key in ("n_train", "n_cal", "n_test", "batch_size", "threads"):
+            if getattr(self, key) < 1:
+                raise ValueError(f"TrainProfile.{key} must be >= 1 (got {getattr(self, key)})")
+        if any(e < 1 for e in self.epochs):
+            raise ValueError(f"TrainProfile.epochs must all be >= 1 (got {self.epochs})")
+        if not self.lr > 0:
+            raise ValueError(f"TrainProfile.lr must be > 0 (got {self.lr})")
+
+    def with_stereo(self, stereo: str) -> TrainProfile:
+        return replace(self, paths=tuple(replace(p, stereo=stereo) for p in self.paths))
+
+    def to_dict(self) -> dict[str, Any]:
+        d = asdict(self)
+        d["paths"] = [p.to_dict() for p in self.paths]
+        d["epochs"] = list(self.epochs)
+        return d
+
+
+_FULL_PATHS = (
+    PathSpec("mobilenet_v2", width_mult=0.5),
+    PathSpec("mobilenet_v3", width_mult=0.75),
+    PathSpec("efficientnet", width_mult=0.5, depth_mult=0.5),
+)
+
+PROFILES: dict[str, TrainProfile] = {
+    "quick": TrainProfile(
+        name="quick",
+        n_train=1200,
+        n_cal=400,
+        n_test=400,
+        paths=(
+            PathSpec("mobilenet_v2", width_mult=0.25, embed_dim=64, hidden=(64, 32)),
+            PathSpec("mobilenet_v3", width_mult=0.25, embed_dim=64, hidden=(64, 32)),
+            PathSpec("efficientnet", width_mult=0.25, depth_mult=0.25, embed_dim=64, hidden=(64, 32)),
+        ),
+        epochs=(2, 2, 2),
+        batch_size=32,
+        lr=3e-3,
+        warmup_steps=20,
+        mse_warmup_epochs=0.5,
+        prune_iterations=2,
+        finetune_epochs=1,
+    ),
+    "full": TrainProfile(
+        name="full",
+        n_train=29_580,
+        n_cal=10_000,
+        n_test=5_000,
+        paths=_FULL_PATHS,
+        epochs=(12, 18, 12),
+    ),
+}
+
+
+def get_profile(name: str) -> TrainProfile:
+    if name not in PROFILES:
+        raise ValueError(f"unknown training profile {name!r}; valid: {sorted(PROFILES)}")
+    return PROFILES[name]
+
+
+@dataclass
+class StereoSplit:
+    """One split of rendered data: uint8 (n, H, W, 3) left/right images and headways in metres."""
+
+    left: NDArray[np.uint8]
+    right: NDArray[np.uint8]
+    headway_m: NDArray[np.float64]
+
+    def __post_init__(self) -> None:
+        n = len(self.headway_m)
+        if self.left.shape != self.right.shape or len(self.left) != n:
+            raise ValueError(
+                f"StereoSplit: left {self.left.shape}, right {self.right.shape} and headway ({n},) disagree"
+            )
+
+    def __len__(self) -> int:
+        return len(self.headway_m)
+
+
+@dataclass
+class FitResult:
+    ensemble: DeepEnsemble
+    report: dict[str, Any] = field(default_factory=dict)
+
+
+def _lr_at(step: int, total: int, profile: TrainProfile) -> float:
+    if step < profile.warmup_steps:
+        return profile.lr * (step + 1) / profile.warmup_steps
+    frac = (step - profile.warmup_steps) / max(1, total - profile.warmup_steps)
+    return profile.lr * 0.5 * (1.0 + math.cos(math.pi * min(1.0, frac)))
+
+
+def _ckpt_path(work: Path, index: int, name: str) -> Path:
+    return work / f"ckpt_path{index}_{name}.pt"
+
+
+def train_path(
+    path: HeadwayPath,
+    index: int,
+    data: StereoSplit,
+    spec: EnsembleSpec,
+    profile: TrainProfile,
+    epochs: int,
+    seed: int,
+    work_dir: Path | None = None,
+    resume: bool = False,
+    progress: ProgressFn | None = None,
+) -> list[dict[str, float]]:
+    """Train one path in place; checkpoint after every epoch into ``work_dir``; return per-epoch history."""
+    from perception.ensemble.models import to_input
+
+    torch.manual_seed(seed * 1000 + index)
+    path.train()
+    opt = torch.optim.AdamW(path.parameters(), lr=profile.lr, weight_decay=profile.weight_decay)
+    history: list[dict[str, float]] = []
+    start_epoch = 0
+    ckpt = None if work_dir is None else _ckpt_path(work_dir, index, path.spec.name)
+    if resume and ckpt is not None and ckpt.is_file():
+        state = torch.load(ckpt, map_location="cpu", weights_only=True)
+        path.load_state_dict(state["model"])
+        opt.load_state_dict(state["opt"])
+        start_epoch = int(state["epoch"])
+        history = [dict(h) for h in state["history"]]
+    n = len(data)
+    steps_per_epoch = math.ceil(n / profile.batch_size)
+    total_steps = steps_per_epoch * epochs
+    y_all = torch.from_numpy(np.minimum(data.headway_m, profile.range_m) / profile.range_m).float()
+    stage = f"train {path.spec.name}"
+    for epoch in range(start_epoch, epochs):
+        t0 = time.perf_counter()
+        gen = np.random.default_rng([seed, index, epoch])
+        perm = gen.permutation(n)
+        sum_loss, sum_abs, count = 0.0, 0.0, 0
+        for b in range(steps_per_epoch):
+            step = epoch * steps_per_epoch + b
+            for g in opt.param_groups:
+                g["lr"] = _lr_at(step, total_steps, profile)
+            idx = np.sort(perm[b * profile.batch_size : (b + 1) * profile.batch_size])
+            left = to_input(data.left[idx], spec)
+            right = to_input(data.right[idx], spec)
+            y = y_all[idx]
+            mu, var = path(left, right)
+            if step < profile.mse_warmup_epochs * steps_per_epoch:
+                loss = torch.mean((mu - y) ** 2)
+            else:
+                loss = gaussian_nll(mu, var, y)
+            opt.zero_grad(set_to_none=True)
+            loss.backward()
+            torch.nn.utils.clip_grad_norm_(path.parameters(), 5.0)
+            opt.step()
+            sum_loss += float(loss.detach()) * len(idx)
+            sum_abs += float(torch.sum(torch.abs(mu.detach() - y))) * profile.range_m
+            count += len(idx)
+            if progress is not None:
+                progress(
+                    stage,
+                    step + 1,
+                    total_steps,
+                    {"epoch": epoch + 1, "loss": sum_loss / count, "mae_m": sum_abs / count},
+                )
+        history.append(
+            {
+                "epoch": float(epoch + 1),
+                "loss": sum_loss / count,
+                "train_mae_m": sum_abs / count,
+                "wall_s": time.perf_counter() - t0,
+            }
+        )
+        if ckpt is not None:
+            torch.save(
+                {"model": path.state_dict(), "opt": opt.state_dict(), "epoch": epoch + 1, "history": history},
+                ckpt,
+            )
+    path.eval()
+    return history
+
+
+def embeddings(
+    path: HeadwayPath, data: StereoSplit, spec: EnsembleSpec, batch_size: int = 256
+) -> torch.Tensor:
+    """Frozen-backbone embeddings z^(0) of a whole split (eval mode), for head fine-tuning."""
+    from perception.ensemble.models import to_input
+
+    path.eval()
+    out = []
+    with torch.inference_mode():
+        for s in range(0, len(data), batch_size):
+            out.append(
+                path.embedding(
+                    to_input(data.left[s : s + batch_size], spec),
+                    to_input(data.right[s : s + batch_size], spec),
+                )
+            )
+    return torch.cat(out).clone()
+
+
+def conformal_coverage(
+    scores_cal: NDArray[np.float64],
+    mu: NDArray[np.float64],
+    sigma: NDArray[np.float64],
+    d: NDArray[np.float64],
+) -> dict[str, dict[str, float]]:
+    """Split-conformal coverage and mean interval width on a test split at COVERAGE_LEVELS."""
+    from perception.conformal import conformal_quantile
+
+    out = {}
+    for level in COVERAGE_LEVELS:
+        q = float(conformal_quantile(np.sort(scores_cal), 1.0 - level))
+        covered = np.abs(mu - d) <= q * sigma
+        out[f"{level:.2f}"] = {
+            "q": q,
+            "coverage": float(covered.mean()),
+            "mean_width_m": float(np.mean(2 * q * sigma)),
+        }
+    return out
+
+
+def mae_by_bin(mu: NDArray[np.float64], d: NDArray[np.float64]) -> dict[str, float]:
+    out = {"all": float(np.mean(np.abs(mu - d)))}
+    for lo, hi in MAE_BINS_M:
+        sel = (d >= lo) & (d < hi)
+        out[f"{lo:g}-{hi:g}"] = float(np.mean(np.abs(mu[sel] - d[sel]))) if sel.any() else float("nan")
+    return out
+
+
+def evaluate_split(ensemble: DeepEnsemble, data: StereoSplit) -> dict[str, Any]:
+    """MAE overall and per bin for each path and the mixture, and conformal coverage, on one split."""
+    mus, vars_ = ensemble.predict_paths(data.left, data.right)
+    d = np.minimum(data.headway_m, ensemble.range_m)
+    mu, var = mixture(mus, vars_)
+    res: dict[str, Any] = {
+        "paths": {name: mae_by_bin(mus[:, i], d) for i, name in enumerate(ensemble.path_names)},
+        "ensemble": mae_by_bin(mu, d),
+    }
+    if len(ensemble.calibration_scores):
+        res["coverage"] = conformal_coverage(ensemble.calibration_scores, mu, np.sqrt(var), d)
+    return res
+
+
+def fit_ensemble(
+    profile: TrainProfile,
+    train: StereoSplit,
+    cal: StereoSplit,
+    test: StereoSplit,
+    out_dir: str | Path,
+    seed: int = 0,
+    camera: dict[str, Any] | None = None,
+    resume: bool = False,
+    progress: ProgressFn | None = None,
+    card: dict[str, Any] | None = None,
+) -> FitResult:
+    """Train every path, prune the heads, calibrate and save into ``out_dir`` (checkpoints in out_dir/work)."""
+    torch.set_num_threads(profile.threads)
+    out = Path(out_dir)
+    work = out / "work"
+    work.mkdir(parents=True, exist_ok=True)
+    h, w = train.left.shape[1:3]
+    spec = EnsembleSpec(
+        paths=profile.paths, range_m=profile.range_m, image_hw=(h, w), camera=dict(camera or {})
+    )
+    torch.manual_seed(seed)  # initial weights of every path
+    ens = DeepEnsemble(spec)
+    timings: dict[str, float] = {}
+    histories: dict[str, list[dict[str, float]]] = {}
+    t_all = time.perf_counter()
+    for i, (path, epochs) in enumerate(zip(ens.path_modules, profile.epochs)):
+        t0 = time.perf_counter()
+        histories[path.spec.name] = train_path(
+            path, i, train, spec, profile, epochs, seed, work_dir=work, resume=resume, progress=progress
+        )
+        timings[f"train_{path.spec.name}_s"] = time.perf_counter() - t0
+        timings[f"train_{path.spec.name}_epochs_s"] = sum(e["wall_s"] for e in histories[path.spec.name])
+
+    t0 = time.perf_counter()
+    ens.eval()
+    dense_test = evaluate_split(ens, test)
+    y_train = torch.from_numpy(np.minimum(train.headway_m, profile.range_m) / profile.range_m).float()
+    names = ens.path_names
+    train_z = {n: embeddings(p, train, spec) for n, p in zip(names, ens.path_modules)}
+    test_z = {n: embeddings(p, test, spec) for n, p in zip(names, ens.path_modules)}
+    heads = {n: p.head for n, p in zip(names, ens.path_modules)}
+    if progress is not None:
+        progress("prune", 0, profile.prune_iterations, {})
+    report: PruneReport
+    report, _ = prune_heads(
+        heads,
+        train_z,
+        y_train,
+        test_z,
+        np.minimum(test.headway_m, profile.range_m),
+        profile.range_m,
+        iterations=profile.prune_iterations,
+        fraction=profile.prune_fraction,
+        finetune_epochs=profile.finetune_epochs,
+        lr=profile.finetune_lr,
+        seed=seed,
+        on_iteration=None
+        if progress is None
+        else (lambda it: progress("prune", it, profile.prune_iterations, {})),  # type: ignore[misc]
+    )
+    timings["prune_s"] = time.perf_counter() - t0
+
+    t0 = time.perf_counter()
+    ens.set_calibration_scores(ens.scores(cal.left, cal.right, np.minimum(cal.headway_m, profile.range_m)))
+    timings["calibrate_s"] = time.perf_counter() - t0
+    test_metrics = evaluate_split(ens, test)
+    timings["total_s"] = time.perf_counter() - t_all
+    rep: dict[str, Any] = {
+        "profile": profile.to_dict(),
+        "seed": seed,
+        "timings_s": timings,
+        "history": histories,
+        "test_dense": dense_test,
+        "test_pruned": test_metrics,
+        "pruning": report.to_dict(),
+        "n_calibration": len(cal),
+        "n_test": len(test),
+        "n_train": len(train),
+    }
+    doc = dict(card or {})
+    doc["training"] = rep
+    save_ensemble(ens, out, sparse_heads=profile.prune_iterations > 0, card=doc)
+    return FitResult(ensemble=ens, report=rep)
