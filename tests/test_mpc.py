@@ -1,0 +1,471 @@
+"""Conformal tube MPC: optimum against an independent exhaustive active-set KKT solver and scipy, statuses, tube safety."""
+
+from __future__ import annotations
+
+import itertools
+import math
+from types import SimpleNamespace
+
+import numpy as np
+import piqp
+import pytest
+
+from control import (
+    CONTROLLER_NAMES,
+    ConformalTubeMPC,
+    Controller,
+    FixedAlphaTubeMPC,
+    MPCSettings,
+    NominalMPC,
+    PlanStatus,
+    make_controller,
+)
+
+SCORES = np.sort(np.abs(np.random.default_rng(123).standard_t(4, 2000)))
+
+
+# ---- an independent reference: the QP rebuilt by simulating the paper's model, solved by active-set enumeration ----
+
+
+def simulate(x0, r0, a, dt):
+    """States and tube half-sizes along the horizon, written directly from eq. (2) and Prop. 3."""
+    d, dv, v = x0
+    rd, rdv, rv = r0
+    xs, rs = [(d, dv, v)], [(rd, rdv, rv)]
+    for ai in a:
+        d = d + dt * dv - 0.5 * dt * dt * ai
+        dv = dv - dt * ai
+        v = v + dt * ai
+        rd = rd + dt * rdv
+        xs.append((d, dv, v))
+        rs.append((rd, rdv, rv))
+    return np.array(xs), np.array(rs)
+
+
+def ref_problem(s: MPCSettings, x0, r0, a_prev, q_fixed=None):
+    """Objective f(z) and constraint rows g(z) <= 0 as plain functions of z = (a..., [q])."""
+    N = s.horizon_steps
+    nz = N if q_fixed is not None else N + 1
+    lead_short = np.zeros(N + 1)
+    if s.lead_accel_min_mps2 is not None:
+        lead_short = 0.5 * abs(s.lead_accel_min_mps2) * (s.dt_s * np.arange(N + 1)) ** 2
+
+    def split(z):
+        z = np.asarray(z, dtype=float)
+        return z[:N], (q_fixed if q_fixed is not None else z[N])
+
+    def f(z):
+        a, q = split(z)
+        xs, _ = simulate(x0, r0, a, s.dt_s)
+        prev = np.concatenate([[a_prev], a[:-1]])
+        J = np.sum(s.r1 * a**2 + s.r2 * (a - prev) ** 2)
+        J += np.sum(s.q1 * xs[1:, 1] ** 2 + s.q2 * (xs[1:, 2] - s.v_set_mps) ** 2)
+        if q_fixed is None:
+            J -= s.rho * q
+        return J
+
+    def g(z):
+        a, q = split(z)
+        xs, rs = simulate(x0, r0, a, s.dt_s)
+        rows = []
+        for i in range(N + 1):
+            d, _, v = xs[i]
+            rd, _, rv = rs[i]
+            rows.append(-(d - lead_short[i]) + s.time_gap_s * v + q * (rd + s.time_gap_s * rv) + s.stop_distance_m)
+            rows.append(v + q * rv - s.v_max_mps)
+            rows.append(-v + q * rv + s.v_min_mps)
+        rows.extend(s.a_min_mps2 - a)
+        rows.extend(a - s.a_max_mps2)
+        return np.array(rows)
+
+    return f, g, nz
+
+
+def quadratic_form(f, nz):
+    """Exact Hessian/gradient/constant of a quadratic function from evaluations at unit points."""
+    E = np.eye(nz)
+    f0 = f(np.zeros(nz))
+    H = np.empty((nz, nz))
+    gr = np.array([(f(E[j]) - f(-E[j])) / 2 for j in range(nz)])
+    for j in range(nz):
+        for k in range(nz):
+            H[j, k] = f(E[j] + E[k]) - f(E[j]) - f(E[k]) + f0
+    return 0.5 * (H + H.T), gr, f0
+
+
+def affine_form(g, nz):
+    E = np.eye(nz)
+    g0 = g(np.zeros(nz))
+    return np.column_stack([g(E[j]) - g0 for j in range(nz)]), -g0  # rows: M z <= h
+
+
+def active_set_reference(s, x0, r0, a_prev, q_fixed=None):
+    """Global optimum of the convex QP by enumerating active sets and checking the KKT conditions."""
+    f, g, nz = ref_problem(s, x0, r0, a_prev, q_fixed)
+    H, gr, f0 = quadratic_form(f, nz)
+    M, h = affine_form(g, nz)
+    const = np.all(np.abs(M) < 1e-12, axis=1)
+    if np.any(h[const] < -1e-12):
+        return None  # a row no decision enters is violated
+    Mv, hv = M[~const], h[~const]
+    best = None
+    for k in range(nz + 1):
+        for W in itertools.combinations(range(Mv.shape[0]), k):
+            W = list(W)
+            MW = Mv[W]
+            K = np.block([[H, MW.T], [MW, np.zeros((k, k))]])
+            rhs = np.concatenate([-gr, hv[W]])
+            try:
+                sol = np.linalg.solve(K, rhs)
+            except np.linalg.LinAlgError:
+                continue
+            if not np.allclose(K @ sol, rhs, atol=1e-8):
+                continue
+            z, lam = sol[:nz], sol[nz:]
+            if np.all(Mv @ z <= hv + 1e-7) and np.all(lam >= -1e-7):
+                val = 0.5 * z @ H @ z + gr @ z + f0
+                if best is None or val < best[1] - 1e-9:
+                    best = (z, val)
+    return best, f
+
+
+def random_state(rng):
+    x0 = np.array([rng.uniform(0.0, 80.0), rng.uniform(-10.0, 10.0), rng.uniform(0.0, 20.0)])
+    r0 = np.array([rng.uniform(0.05, 3.0), rng.uniform(0.05, 3.0), 0.0])
+    return x0, r0, rng.uniform(-6.0, 6.0)
+
+
+SETTINGS_CASES = [
+    MPCSettings(),
+    MPCSettings(time_gap_s=1.2, v_set_mps=15.0, stop_distance_m=5.0),
+    MPCSettings(lead_accel_min_mps2=-3.0, rho=20.0),
+]
+
+
+@pytest.mark.parametrize("s", SETTINGS_CASES, ids=["paper", "time_gap", "lead_accel"])
+def test_conformal_tube_matches_active_set_reference_before_and_after_update(s):
+    rng = np.random.default_rng(7)
+    long_lived = ConformalTubeMPC(s, SCORES)  # every solve after the first is an `update`
+    for _ in range(25):
+        x0, r0, a_prev = random_state(rng)
+        ref, f = active_set_reference(s, x0, r0, a_prev)
+        z_ref, val_ref = ref
+        fresh = ConformalTubeMPC(s, SCORES)  # first solve = `setup`
+        for mpc in (fresh, long_lived):
+            plan = mpc.solve(x0, r0, a_prev)
+            z = np.append(plan.accel, plan.qhat)
+            if z_ref[-1] >= 0:
+                assert plan.status is PlanStatus.SOLVED
+                np.testing.assert_allclose(z, z_ref, atol=1e-5, rtol=1e-6)
+                assert f(z) == pytest.approx(val_ref, abs=1e-6, rel=1e-8)
+                assert plan.command == plan.accel[0]
+            else:
+                assert plan.status is PlanStatus.CONTINGENCY_QHAT_NEGATIVE
+                assert plan.qhat == pytest.approx(z_ref[-1], abs=1e-5)
+                assert plan.command == s.a_min_mps2
+
+
+def test_conformal_tube_matches_scipy_trust_constr_longer_horizon():
+    from scipy.optimize import LinearConstraint, minimize
+
+    s = MPCSettings(horizon_steps=5, time_gap_s=0.5)
+    rng = np.random.default_rng(11)
+    mpc = ConformalTubeMPC(s, SCORES)
+    checked = 0
+    for _ in range(30):
+        x0, r0, a_prev = random_state(rng)
+        plan = mpc.solve(x0, r0, a_prev)
+        if plan.status is not PlanStatus.SOLVED:
+            continue
+        f, g, nz = ref_problem(s, x0, r0, a_prev)
+        H, gr, _ = quadratic_form(f, nz)
+        M, h = affine_form(g, nz)
+        z0 = np.zeros(nz)
+        z0[-1] = -200.0  # a = 0 with a very negative qhat is always feasible
+        res = minimize(
+            f,
+            z0,
+            jac=lambda z, H=H, gr=gr: H @ z + gr,
+            hess=lambda z, H=H: H,
+            method="trust-constr",
+            constraints=[LinearConstraint(M, -np.inf, h)],
+            options={"gtol": 1e-10, "xtol": 1e-12, "maxiter": 5000},
+        )
+        assert res.success, res.message
+        z = np.append(plan.accel, plan.qhat)
+        assert np.all(g(z) <= 1e-6)
+        assert f(z) <= res.fun + 1e-6
+        np.testing.assert_allclose(z, res.x, atol=1e-4)
+        checked += 1
+    assert checked >= 5
+
+
+@pytest.mark.parametrize("alpha", [0.05, 0.2])
+def test_fixed_alpha_matches_reference(alpha):
+    s = MPCSettings()
+    rng = np.random.default_rng(5)
+    mpc = FixedAlphaTubeMPC(s, SCORES, alpha)
+    q = mpc.quantile
+    n_solved = n_infeasible = 0
+    for _ in range(25):
+        x0, r0, a_prev = random_state(rng)
+        out = active_set_reference(s, x0, r0, a_prev, q_fixed=q)
+        plan = mpc.solve(x0, r0, a_prev)
+        if out is None:
+            assert plan.status is PlanStatus.INFEASIBLE_CURRENT_STATE
+            n_infeasible += 1
+            continue
+        ref, f = out
+        if ref is None:
+            assert plan.status is PlanStatus.INFEASIBLE
+            n_infeasible += 1
+        else:
+            assert plan.status is PlanStatus.SOLVED
+            np.testing.assert_allclose(plan.accel, ref[0], atol=1e-5)
+            assert plan.qhat == q
+            n_solved += 1
+        if plan.status is not PlanStatus.SOLVED:
+            assert plan.command == s.a_min_mps2
+    assert n_solved >= 5 and n_infeasible >= 3
+
+
+def test_nominal_ignores_uncertainty_and_matches_reference():
+    s = MPCSettings()
+    rng = np.random.default_rng(9)
+    mpc = NominalMPC(s)
+    for _ in range(15):
+        x0, r0, a_prev = random_state(rng)
+        x0[0] = rng.uniform(12.0, 80.0)
+        out = active_set_reference(s, x0, np.zeros(3), a_prev, q_fixed=0.0)
+        plan = mpc.solve(x0, r0, a_prev)
+        plan_other_r = mpc.solve(x0, 10 * r0, a_prev)
+        ref, _ = out
+        if ref is None:
+            assert plan.status is PlanStatus.INFEASIBLE
+        else:
+            np.testing.assert_allclose(plan.accel, ref[0], atol=1e-5)
+            np.testing.assert_allclose(plan_other_r.accel, plan.accel, atol=1e-9)
+            assert plan.qhat == 0.0 and plan.safety_lower_bound == 0.0
+
+
+def _box_corners(xbar, r, q):
+    return np.array([xbar + q * r * np.array(sgn) for sgn in itertools.product((-1.0, 1.0), repeat=3)])
+
+
+@pytest.mark.parametrize("s", SETTINGS_CASES[:2], ids=["paper", "time_gap"])
+def test_every_box_of_planned_tube_satisfies_constraints(s):
+    C = np.array([[-1.0, 0.0, s.time_gap_s], [0.0, 0.0, 1.0], [0.0, 0.0, -1.0]])
+    b = np.array([-s.stop_distance_m, s.v_max_mps, -s.v_min_mps])
+    rng = np.random.default_rng(3)
+    mpc = ConformalTubeMPC(s, SCORES)
+    n_solved = 0
+    for _ in range(200):
+        x0, r0, a_prev = random_state(rng)
+        plan = mpc.solve(x0, r0, a_prev)
+        if plan.status is not PlanStatus.SOLVED:
+            continue
+        n_solved += 1
+        assert plan.qhat >= 0
+        xbars, rs = plan.tube()
+        assert xbars.shape == rs.shape == (s.horizon_steps + 1, 3)
+        for i in range(s.horizon_steps + 1):
+            corners = _box_corners(xbars[i], rs[i], plan.qhat)
+            assert np.all(corners @ C.T <= b + 1e-6), (i, plan)
+        assert 0.0 <= plan.alpha_hat <= 1.0
+        assert plan.safety_lower_bound == max(0.0, 1.0 - 2.0 * plan.alpha_hat)
+    assert n_solved > 100
+
+
+def test_safety_bound_matches_miscoverage_of_scores():
+    mpc = ConformalTubeMPC(MPCSettings(), SCORES)
+    plan = mpc.solve([25.0, -1.0, 12.0], [0.4, 0.5, 0.0], 0.0)
+    assert plan.ok
+    n_hat = np.sum(SCORES <= plan.qhat)
+    assert plan.alpha_hat == pytest.approx(1 - n_hat / (SCORES.size + 1))
+
+
+# ---- statuses and fail-safe --------------------------------------------------------------------------------------
+
+
+def _assert_failsafe(plan, s, status):
+    assert plan.status is status, plan
+    assert plan.command == s.a_min_mps2
+    np.testing.assert_array_equal(plan.accel, np.full(s.horizon_steps, s.a_min_mps2))
+    assert plan.safety_lower_bound == 0.0 and plan.alpha_hat == 1.0
+    assert not plan.ok and plan.detail
+
+
+def test_contingency_when_current_headway_is_unsafe():
+    s = MPCSettings()
+    mpc = ConformalTubeMPC(s, SCORES)
+    plan = mpc.solve([7.0, 0.0, 15.0], [0.5, 0.6, 0.0], 1.0)
+    _assert_failsafe(plan, s, PlanStatus.CONTINGENCY_QHAT_NEGATIVE)
+    # The i = 0 row bounds qhat: (d0 - d_s) / sigma0 = -6.
+    assert plan.qhat == pytest.approx(-6.0, abs=1e-6)
+
+
+def test_current_row_bounds_qhat_even_when_future_is_safe():
+    # Lead far faster than the ego: the future boxes are roomy, the current one is the binding row.
+    s = MPCSettings()
+    plan = ConformalTubeMPC(s, SCORES).solve([12.0, 8.0, 10.0], [1.0, 0.1, 0.0], 0.0)
+    assert plan.ok and plan.qhat == pytest.approx(2.0, abs=1e-6)
+
+
+def test_unbounded_when_tube_has_zero_size():
+    s = MPCSettings()
+    plan = ConformalTubeMPC(s, SCORES).solve([40.0, 0.0, 15.0], [0.0, 0.0, 0.0], 0.0)
+    _assert_failsafe(plan, s, PlanStatus.UNBOUNDED)
+
+
+def test_infeasible_current_state_rows():
+    s = MPCSettings()
+    mpc = ConformalTubeMPC(s, SCORES)
+    _assert_failsafe(mpc.solve([40.0, 0.0, 21.0], [0.5, 0.5, 0.0], 0.0), s, PlanStatus.INFEASIBLE_CURRENT_STATE)
+    _assert_failsafe(mpc.solve([40.0, 0.0, -0.5], [0.5, 0.5, 0.0], 0.0), s, PlanStatus.INFEASIBLE_CURRENT_STATE)
+    # Perfectly known headway below d_s: no qhat can help.
+    _assert_failsafe(mpc.solve([8.0, 0.0, 10.0], [0.0, 0.5, 0.0], 0.0), s, PlanStatus.INFEASIBLE_CURRENT_STATE)
+    assert mpc.solve([40.0, 0.0, 15.0], [0.5, 0.5, 0.0], 0.0).ok  # and it recovers
+
+
+def test_fixed_alpha_infeasible_is_contingency():
+    s = MPCSettings()
+    mpc = FixedAlphaTubeMPC(s, SCORES, 0.05)
+    # Closing at 10 m/s from 25 m: even full braking cannot keep the q(0.05) tube beyond d_s.
+    _assert_failsafe(mpc.solve([25.0, -10.0, 20.0], [1.0, 1.0, 0.0], 0.0), s, PlanStatus.INFEASIBLE)
+
+
+def test_max_iter_status():
+    s = MPCSettings(solver_max_iter=1)
+    _assert_failsafe(
+        ConformalTubeMPC(s, SCORES).solve([40.0, 0.0, 15.0], [0.5, 0.7, 0.0], 0.0), s, PlanStatus.MAX_ITER
+    )
+
+
+@pytest.mark.parametrize("bad", [(math.nan, 0, 0, 0.5, 0.5, 0), (40, 0, 15, math.inf, 0.5, 0), (40, 0, 15, 0.5, 0.5, math.nan)])
+def test_non_finite_inputs_fail_safe_and_recover(bad):
+    s = MPCSettings()
+    mpc = ConformalTubeMPC(s, SCORES)
+    good = mpc.solve([40.0, 0.0, 15.0], [0.5, 0.7, 0.0], 0.0)
+    plan = mpc.solve(bad[:3], bad[3:5] + (0.0,), bad[5])
+    _assert_failsafe(plan, s, PlanStatus.INVALID_INPUT)
+    again = mpc.solve([40.0, 0.0, 15.0], [0.5, 0.7, 0.0], 0.0)
+    np.testing.assert_allclose(again.accel, good.accel, atol=1e-9)
+    for other in (FixedAlphaTubeMPC(s, SCORES, 0.1), NominalMPC(s)):
+        _assert_failsafe(other.solve([math.nan, 0.0, 15.0], [0.5, 0.7, 0.0], 0.0), s, PlanStatus.INVALID_INPUT)
+
+
+def test_negative_half_size_is_invalid_input():
+    s = MPCSettings()
+    plan = ConformalTubeMPC(s, SCORES).solve([40.0, 0.0, 15.0], [-0.5, 0.7, 0.0], 0.0)
+    _assert_failsafe(plan, s, PlanStatus.INVALID_INPUT)
+
+
+def test_wrong_shapes_raise():
+    mpc = ConformalTubeMPC(MPCSettings(), SCORES)
+    with pytest.raises(ValueError, match=r"xbar0 must have shape \(3,\)"):
+        mpc.solve([40.0, 0.0], [0.5, 0.7, 0.0], 0.0)
+    with pytest.raises(ValueError, match=r"r0 must have shape \(3,\)"):
+        mpc.solve([40.0, 0.0, 15.0], [0.5, 0.7], 0.0)
+
+
+class _FaultySolver:
+    """Wraps a real PIQP solver and forces a status: fault injection for the statuses PIQP rarely produces."""
+
+    def __init__(self, real, status, x=None):
+        self._real, self._status, self._x = real, status, x
+        self.settings = real.settings
+
+    def setup(self, **kw):
+        self._real.setup(**kw)
+
+    def update(self, **kw):
+        self._real.update(**kw)
+
+    def solve(self):
+        self._real.solve()
+        return self._status
+
+    @property
+    def result(self):
+        real = self._real.result
+        return SimpleNamespace(x=real.x if self._x is None else self._x, info=real.info)
+
+
+@pytest.mark.parametrize(
+    "status, x, expected",
+    [
+        (piqp.PIQP_NUMERICS, None, PlanStatus.NUMERICS),
+        (piqp.PIQP_UNSOLVED, None, PlanStatus.SOLVER_ERROR),
+        (piqp.PIQP_INVALID_SETTINGS, None, PlanStatus.SOLVER_ERROR),
+        (piqp.PIQP_PRIMAL_INFEASIBLE, None, PlanStatus.INFEASIBLE),
+        (piqp.PIQP_SOLVED, np.array([1.0, math.nan, 0.0, 2.0]), PlanStatus.NUMERICS),
+    ],
+)
+def test_injected_solver_faults_never_leak_junk(status, x, expected):
+    s = MPCSettings()
+    mpc = ConformalTubeMPC(s, SCORES)
+    mpc._solver = _FaultySolver(mpc._solver, status, x)
+    _assert_failsafe(mpc.solve([40.0, 0.0, 15.0], [0.5, 0.7, 0.0], 0.0), s, expected)
+
+
+# ---- settings, lead-acceleration option, factory -----------------------------------------------------------------
+
+
+def test_paper_defaults():
+    s = MPCSettings()
+    assert (s.horizon_steps, s.dt_s, s.stop_distance_m, s.time_gap_s) == (3, 1.0, 10.0, 0.0)
+    assert (s.v_min_mps, s.v_max_mps, s.a_min_mps2, s.a_max_mps2) == (0.0, 20.0, -6.0, 6.0)
+    assert (s.r1, s.r2, s.q1, s.q2, s.rho) == (1.0, 5.0, 1.0, 10.0, 100.0)
+
+
+@pytest.mark.parametrize(
+    "kw, match",
+    [
+        ({"horizon_steps": 0}, "horizon_steps"),
+        ({"dt_s": 0.0}, "dt_s"),
+        ({"v_min_mps": 20.0}, "v_min_mps"),
+        ({"a_min_mps2": 1.0}, "a_min_mps2"),
+        ({"rho": -1.0}, "rho"),
+        ({"q2": math.nan}, "q2"),
+        ({"lead_accel_min_mps2": 2.0}, "lead_accel_min_mps2"),
+        ({"stop_distance_m": -1.0}, "stop_distance_m"),
+    ],
+)
+def test_settings_validation_names_the_field(kw, match):
+    with pytest.raises(ValueError, match=match):
+        MPCSettings(**kw)
+
+
+def test_lead_accel_bound_is_off_by_default_and_tightens_when_set():
+    assert MPCSettings().lead_accel_min_mps2 is None
+    x0, r0 = [30.0, 0.0, 15.0], [0.5, 0.5, 0.0]
+    base = ConformalTubeMPC(MPCSettings(), SCORES)
+    explicit_paper = active_set_reference(MPCSettings(), np.array(x0), np.array(r0), 0.0)[0]
+    p0 = base.solve(x0, r0, 0.0)
+    np.testing.assert_allclose(np.append(p0.accel, p0.qhat), explicit_paper[0], atol=1e-5)
+    tight = ConformalTubeMPC(MPCSettings(lead_accel_min_mps2=-2.0), SCORES).solve(x0, r0, 0.0)
+    # The binding row is i = 3: it moves by |a_L| (3 dt)^2 / 2 = 9 m; its qhat coefficient is sigma + 3 sigma' = 2.
+    # (qhat enters the cost linearly, so a constant shift of the binding row only moves qhat.)
+    assert tight.ok and tight.qhat == pytest.approx(p0.qhat - 9.0 / 2.0, abs=1e-6)
+    assert tight.alpha_hat > p0.alpha_hat
+    harsh = ConformalTubeMPC(MPCSettings(lead_accel_min_mps2=-5.0), SCORES).solve(x0, r0, 0.0)
+    assert harsh.status is PlanStatus.CONTINGENCY_QHAT_NEGATIVE
+
+
+def test_make_controller():
+    s = MPCSettings()
+    assert isinstance(make_controller("conformal_tube", s, SCORES), ConformalTubeMPC)
+    fixed = make_controller("fixed_alpha_tube", s, SCORES, alpha=0.1)
+    assert isinstance(fixed, FixedAlphaTubeMPC) and fixed.alpha == 0.1
+    assert isinstance(make_controller("nominal", s), NominalMPC)
+    for name in CONTROLLER_NAMES:
+        kw = {"alpha": 0.1} if name == "fixed_alpha_tube" else {}
+        assert isinstance(make_controller(name, s, SCORES, **kw), Controller)
+    with pytest.raises(ValueError, match="valid names: conformal_tube, fixed_alpha_tube, nominal"):
+        make_controller("lqr", s, SCORES)
+    with pytest.raises(ValueError, match="needs calibration_scores"):
+        make_controller("conformal_tube", s)
+    with pytest.raises(ValueError, match="alpha"):
+        make_controller("fixed_alpha_tube", s, SCORES)
+    with pytest.raises(ValueError, match="infinite quantile"):
+        FixedAlphaTubeMPC(s, SCORES[:10], alpha=0.01)
