@@ -1,0 +1,445 @@
+"""Headless stereo renderer: road, markings and vehicle boxes from poses, drawn with cv2 at sub-pixel precision.
+
+Per frame: copy the precomputed background, cull the road pieces and vehicles near the ego, project them with
+numpy for both cameras at once (the right camera is the left one shifted by f b / Z), clip at the near plane and
+fill with cv2 using fixed-point vertices (``shift``) and anti-aliased vehicle edges, so that a car a few pixels
+wide still moves and shrinks smoothly with distance. Vehicles are drawn far to near (painter's order).
+
+Images are RGB, uint8, shape (H, W, 3).
+"""
+
+from __future__ import annotations
+
+import math
+import zlib
+from collections.abc import Sequence
+
+import cv2
+import numpy as np
+from numpy.typing import NDArray
+
+from cosim.render.camera import CameraSpec, VehiclePose, focal_px
+from cosim.render.road import RoadGeometry
+from cosim.render.weather import WeatherEffect, WeatherSpec, make_effect
+
+__all__ = ["StereoRenderer", "LEAD_STYLES", "LEAD_RGB", "UNSEEN_LEAD_RGB", "vehicle_rgb"]
+
+LEAD_STYLES = ("training", "unseen")
+
+_SHIFT = 4  # fixed-point bits of the vertex coordinates handed to cv2 (1/16 px)
+_ONE = float(1 << _SHIFT)
+
+LEAD_RGB = (58.0, 74.0, 110.0)
+"""The lead's body colour in training conditions (slate blue; red tail lights stand out on it)."""
+UNSEEN_LEAD_RGB = (228.0, 178.0, 30.0)
+"""The lead's body colour with lead_style="unseen" (yellow): never seen in training."""
+
+# Colours of the other vehicles, picked by a hash of the vehicle id (no slate blue: that is the lead's).
+_TRAFFIC_RGB = np.array(
+    [
+        (226.0, 226.0, 224.0),  # white
+        (172.0, 174.0, 178.0),  # silver
+        (112.0, 114.0, 118.0),  # grey
+        (34.0, 34.0, 38.0),  # black
+        (160.0, 30.0, 32.0),  # red
+        (26.0, 34.0, 66.0),  # dark blue
+        (40.0, 88.0, 58.0),  # green
+        (188.0, 174.0, 140.0),  # beige
+        (90.0, 60.0, 40.0),  # brown
+        (70.0, 120.0, 160.0),  # light blue
+    ]
+)
+
+_WINDOW_RGB = (28.0, 33.0, 44.0)
+_SUN = (0.35, -0.45, 0.82)  # unit-ish light direction (from the sun) for face shading, world frame
+_AMBIENT, _DIFFUSE = 0.55, 0.45
+
+# Unit templates in the vehicle frame (x forward in [-0.5, 0.5] * L, y left in [-0.5, 0.5] * W, z up in [0, 1] * H).
+# Points 0-7: box corners; 8-11: rear window; 12-19: two light quads (left, right or bar + centre brake light).
+_BOX = [
+    (-0.5, -0.5, 0.0),
+    (-0.5, 0.5, 0.0),
+    (-0.5, 0.5, 1.0),
+    (-0.5, -0.5, 1.0),
+    (0.5, -0.5, 0.0),
+    (0.5, 0.5, 0.0),
+    (0.5, 0.5, 1.0),
+    (0.5, -0.5, 1.0),
+]
+
+
+def _rear_rect(y0: float, y1: float, z0: float, z1: float) -> list[tuple[float, float, float]]:
+    """A rectangle on the rear face (x = -L/2), vertices in the same winding as the rear face."""
+    return [(-0.5, y0, z0), (-0.5, y1, z0), (-0.5, y1, z1), (-0.5, y0, z1)]
+
+
+_TEMPLATE_STD = np.array(
+    _BOX
+    + _rear_rect(-0.40, 0.40, 0.62, 0.90)
+    + _rear_rect(0.30, 0.46, 0.46, 0.58)
+    + _rear_rect(-0.46, -0.30, 0.46, 0.58)
+)
+_TEMPLATE_UNSEEN = np.array(
+    _BOX
+    + _rear_rect(-0.46, 0.46, 0.70, 0.96)
+    + _rear_rect(-0.48, 0.48, 0.34, 0.40)  # one full-width light bar
+    + _rear_rect(-0.08, 0.08, 0.62, 0.66)  # high centre brake light
+)
+_FACES = {
+    "rear": (0, 1, 2, 3),
+    "front": (4, 7, 6, 5),
+    "left": (1, 5, 6, 2),
+    "right": (0, 3, 7, 4),
+    "top": (3, 2, 6, 7),
+}
+_FACE_NAMES = ("rear", "front", "left", "right", "top")
+_FACE_IDX = [np.array(_FACES[n]) for n in _FACE_NAMES]
+_WINDOW_IDX = np.array([8, 9, 10, 11])
+_LIGHT_IDX = (np.array([12, 13, 14, 15]), np.array([16, 17, 18, 19]))
+
+
+def vehicle_rgb(vid: str) -> tuple[float, float, float]:
+    """The body colour of a non-lead vehicle: a stable hash of its id (crc32, not Python's salted hash)."""
+    h = zlib.crc32(vid.encode("utf-8"))
+    base = _TRAFFIC_RGB[h % len(_TRAFFIC_RGB)]
+    jitter = 0.88 + 0.24 * ((h >> 8) & 0xFF) / 255.0
+    r, g, b = np.clip(base * jitter, 0, 255)
+    return (float(r), float(g), float(b))
+
+
+def _clip_near(poly: NDArray[np.float64], near: float) -> list[tuple[float, float, float]]:
+    """Sutherland-Hodgman clip of a polygon (n, 3) in rig coordinates against the plane Z = near."""
+    out: list[tuple[float, float, float]] = []
+    n = len(poly)
+    for i in range(n):
+        x0, y0, z0 = poly[i]
+        x1, y1, z1 = poly[(i + 1) % n]
+        in0, in1 = z0 > near, z1 > near
+        if in0:
+            out.append((x0, y0, z0))
+        if in0 != in1:
+            t = (near - z0) / (z1 - z0)
+            out.append((x0 + t * (x1 - x0), y0 + t * (y1 - y0), near))
+    return out
+
+
+class StereoRenderer:
+    """Renders a left/right RGB pair for an ego from vehicle poses on a static road.
+
+    ``lead_style="training"`` draws the lead (``VehiclePose.is_lead``) with its one fixed appearance;
+    ``"unseen"`` gives it a different colour and rear layout (a light bar, a larger window) for
+    out-of-distribution tests. Other vehicles' colours follow from a hash of their id.
+
+    >>> r = StereoRenderer(CameraSpec(), RoadGeometry.straight(), WeatherSpec("clear"))
+    >>> ego = VehiclePose("ego", 0.0, -5.25, 0.0)
+    >>> left, right = r.render(ego, [VehiclePose("lead", 30.0, -5.25, 0.0, is_lead=True)], seed=0, frame=0)
+    >>> left.shape, left.dtype
+    ((64, 128, 3), dtype('uint8'))
+    """
+
+    def __init__(
+        self,
+        camera: CameraSpec | None = None,
+        road: RoadGeometry | None = None,
+        weather: WeatherSpec | None = None,
+        lead_style: str = "training",
+    ) -> None:
+        if lead_style not in LEAD_STYLES:
+            raise ValueError(f"lead_style must be one of {LEAD_STYLES} (got {lead_style!r})")
+        self.camera = camera or CameraSpec()
+        self.road = road if road is not None else RoadGeometry.from_lanes([])
+        self.weather = weather or WeatherSpec("clear")
+        self.lead_style = lead_style
+        self.effect: WeatherEffect = make_effect(self.weather, self.camera)
+        cam = self.camera
+        self._f = focal_px(cam)
+        self._cx, self._cy = cam.cx_px, cam.cy_px
+        self._half_b = 0.5 * cam.baseline_m
+        self._near, self._far = cam.near_m, cam.far_m
+        self._mh = cam.mount_height_m
+        # Lateral half-width of the frustum per metre of depth, with a margin for pieces straddling its edge.
+        self._tan_half = math.tan(math.radians(cam.hfov_deg) / 2.0) * 1.05
+        palette = self.effect.palette
+        self._road_rgb = palette.road
+        self._marking_rgb = palette.marking
+        self._surf = self.road.surface_quads
+        self._surf_c, self._surf_r = self.road.surface_bounds
+        self._mark = self.road.marking_quads
+        self._mark_c, self._mark_r = self.road.marking_bounds
+        self._junc = self.road.junctions
+        self._junc_c, self._junc_r = self.road.junction_bounds
+        lead_rgb = UNSEEN_LEAD_RGB if lead_style == "unseen" else LEAD_RGB
+        self._lead_rgb = np.array(lead_rgb)
+        self._rgb_cache: dict[str, tuple[float, float, float]] = {}
+
+    # ----------------------------------------------------------------------------------------------- road
+    def _cull(
+        self, centres: NDArray[np.float64], radii: NDArray[np.float64], frame: tuple[float, ...]
+    ) -> NDArray[np.intp]:
+        ox, oy, hx, hy = frame
+        dx = centres[:, 0] - ox
+        dy = centres[:, 1] - oy
+        z = dx * hx + dy * hy
+        x = dx * hy - dy * hx
+        zr = z + radii
+        keep = (
+            (zr > self._near)
+            & (z - radii < self._far)
+            & (np.abs(x) - radii < zr * self._tan_half + self._half_b)
+        )
+        return np.flatnonzero(keep)
+
+    def _project_ground(
+        self, polys: NDArray[np.float64], frame: tuple[float, ...]
+    ) -> tuple[list[NDArray[np.int32]], list[NDArray[np.int32]]]:
+        """Ground polygons (n, k, 2) -> fixed-point pixel polygons for the left and right camera."""
+        ox, oy, hx, hy = frame
+        dx = polys[..., 0] - ox
+        dy = polys[..., 1] - oy
+        z = dx * hx + dy * hy
+        x = dx * hy - dy * hx
+        inside = z > self._near
+        full = inside.all(axis=1)
+        left: list[NDArray[np.int32]] = []
+        right: list[NDArray[np.int32]] = []
+        if full.any():
+            zf, xf = z[full], x[full]
+            inv = self._f / zf
+            ul = self._cx + (xf + self._half_b) * inv
+            ur = ul - 2.0 * self._half_b * inv
+            v = self._cy + self._mh * inv
+            vf = np.rint(v * _ONE)
+            left.extend(np.stack([np.rint(ul * _ONE), vf], axis=-1).astype(np.int32))
+            right.extend(np.stack([np.rint(ur * _ONE), vf], axis=-1).astype(np.int32))
+        partial = np.flatnonzero(inside.any(axis=1) & ~full)
+        for i in partial:
+            pts = np.stack([x[i], np.full(len(x[i]), self._mh), z[i]], axis=1)
+            clipped = _clip_near(pts, self._near)
+            if len(clipped) < 3:
+                continue
+            c = np.array(clipped)
+            pl, pr = self._to_pixels(c)
+            left.append(pl)
+            right.append(pr)
+        return left, right
+
+    def _to_pixels(self, pts_rig: NDArray[np.float64]) -> tuple[NDArray[np.int32], NDArray[np.int32]]:
+        """Rig points (n, 3) with Z > 0 -> fixed-point (n, 2) int32 polygons for the left and right camera."""
+        inv = self._f / pts_rig[:, 2]
+        ul = self._cx + (pts_rig[:, 0] + self._half_b) * inv
+        ur = ul - 2.0 * self._half_b * inv
+        v = np.rint((self._cy + pts_rig[:, 1] * inv) * _ONE)
+        return (
+            np.stack([np.rint(ul * _ONE), v], axis=-1).astype(np.int32),
+            np.stack([np.rint(ur * _ONE), v], axis=-1).astype(np.int32),
+        )
+
+    def _draw_road(self, imgs: tuple[NDArray[np.uint8], NDArray[np.uint8]], frame: tuple[float, ...]) -> None:
+        idx = self._cull(self._surf_c, self._surf_r, frame)
+        if len(idx):
+            pl, pr = self._project_ground(self._surf[idx], frame)
+            if pl:
+                cv2.fillPoly(imgs[0], pl, self._road_rgb, cv2.LINE_8, _SHIFT)
+                cv2.fillPoly(imgs[1], pr, self._road_rgb, cv2.LINE_8, _SHIFT)
+        # Junction shapes may overlap lane ends: each gets its own fill (fillPoly is even-odd across contours).
+        if self._junc:
+            for j in self._cull(self._junc_c, self._junc_r, frame):
+                poly = self._junc[j][None]
+                pl, pr = self._project_ground(poly, frame)
+                if pl:
+                    cv2.fillPoly(imgs[0], pl, self._road_rgb, cv2.LINE_8, _SHIFT)
+                    cv2.fillPoly(imgs[1], pr, self._road_rgb, cv2.LINE_8, _SHIFT)
+        idx = self._cull(self._mark_c, self._mark_r, frame)
+        if len(idx):
+            pl, pr = self._project_ground(self._mark[idx], frame)
+            if pl:
+                # Anti-aliased: distant markings are thinner than a pixel and would flicker otherwise.
+                cv2.fillPoly(imgs[0], pl, self._marking_rgb, cv2.LINE_AA, _SHIFT)
+                cv2.fillPoly(imgs[1], pr, self._marking_rgb, cv2.LINE_AA, _SHIFT)
+
+    # ------------------------------------------------------------------------------------------- vehicles
+    def _colour(self, pose: VehiclePose) -> NDArray[np.float64]:
+        if pose.is_lead:
+            return self._lead_rgb
+        rgb = self._rgb_cache.get(pose.vid)
+        if rgb is None:
+            rgb = vehicle_rgb(pose.vid)
+            self._rgb_cache[pose.vid] = rgb
+        return np.array(rgb)
+
+    def _draw_vehicles(
+        self,
+        imgs: tuple[NDArray[np.uint8], NDArray[np.uint8]],
+        ego: VehiclePose,
+        others: Sequence[VehiclePose],
+        frame: tuple[float, ...],
+    ) -> tuple[list[tuple[float, float, float]], list[tuple[float, float, float]]]:
+        """Draw every vehicle in view, far to near; returns the tail-light spots (u, v, r) per camera."""
+        lights: tuple[list[tuple[float, float, float]], list[tuple[float, float, float]]] = ([], [])
+        poses = [p for p in others if p.vid != ego.vid]
+        if not poses:
+            return lights
+        ox, oy, hx, hy = frame
+        a = np.array([(p.x, p.y, p.yaw_rad, p.length_m, p.width_m, p.height_m) for p in poses])
+        dx = a[:, 0] - ox
+        dy = a[:, 1] - oy
+        zc = dx * hx + dy * hy
+        xc = dx * hy - dy * hx
+        rad = 0.5 * np.hypot(a[:, 3], a[:, 4])
+        zr = zc + rad
+        keep = (
+            (zr > self._near)
+            & (zc - rad < self._far)
+            & (np.abs(xc) - rad < zr * self._tan_half + self._half_b)
+        )
+        sel = np.flatnonzero(keep)
+        if len(sel) == 0:
+            return lights
+        # Painter's order: farthest first.
+        sel = sel[np.argsort(-np.hypot(zc[sel], xc[sel]), kind="stable")]
+        a = a[sel]
+        vis_poses = [poses[i] for i in sel]
+        n = len(sel)
+        c, s = np.cos(a[:, 2]), np.sin(a[:, 2])
+        unseen = np.array([p.is_lead and self.lead_style == "unseen" for p in vis_poses])
+        tmpl = np.where(unseen[:, None, None], _TEMPLATE_UNSEEN[None], _TEMPLATE_STD[None])
+        lx = tmpl[..., 0] * a[:, 3:4]
+        ly = tmpl[..., 1] * a[:, 4:5]
+        lz = tmpl[..., 2] * a[:, 5:6]
+        wx = a[:, 0:1] + lx * c[:, None] - ly * s[:, None] - ox
+        wy = a[:, 1:2] + lx * s[:, None] + ly * c[:, None] - oy
+        Z = wx * hx + wy * hy
+        X = wx * hy - wy * hx
+        Y = self._mh - lz
+        in_front = (Z > self._near).all(axis=1)
+        inv = self._f / np.maximum(Z, self._near)
+        ul = self._cx + (X + self._half_b) * inv
+        ur = ul - 2.0 * self._half_b * inv
+        v = np.rint((self._cy + Y * inv) * _ONE)
+        pix = (
+            np.stack([np.rint(ul * _ONE), v], axis=-1).astype(np.int32),
+            np.stack([np.rint(ur * _ONE), v], axis=-1).astype(np.int32),
+        )
+        # Which faces each camera sees: the camera lies outside the face's plane (camera in the vehicle frame).
+        lxs, lys = [], []
+        for side_sign in (1.0, -1.0):
+            cxw = ox - side_sign * self._half_b * hy - a[:, 0]
+            cyw = oy + side_sign * self._half_b * hx - a[:, 1]
+            lxs.append(cxw * c + cyw * s)
+            lys.append(-cxw * s + cyw * c)
+        half_l, half_w = 0.5 * a[:, 3], 0.5 * a[:, 4]
+        sees = [
+            np.stack(
+                [lxs[k] < -half_l, lxs[k] > half_l, lys[k] > half_w, lys[k] < -half_w, self._mh > a[:, 5]],
+                axis=1,
+            )
+            for k in (0, 1)
+        ]
+        # Lambert shading by face orientation in the world (rear, front, left, right, top).
+        sx, sy, sz = _SUN
+        ndot = np.stack(
+            [-(c * sx + s * sy), c * sx + s * sy, -s * sx + c * sy, s * sx - c * sy, np.full(n, sz)], axis=1
+        )
+        shade = _AMBIENT + _DIFFUSE * np.maximum(ndot, 0.0)
+        body = np.array([self._colour(p) for p in vis_poses])
+        light_base = np.array(
+            [self.effect.lead_light_rgb if p.is_lead else self.effect.tail_light_rgb for p in vis_poses]
+        )
+        rgb = np.concatenate(
+            [
+                body[:, None, :] * shade[:, :, None],
+                np.broadcast_to(_WINDOW_RGB, (n, 1, 3)),
+                light_base[:, None, :],
+            ],
+            axis=1,
+        )
+        rgb = self.effect.vehicle_colours(rgb, zc[sel], xc[sel])
+        if self.effect.lit_tail_lights:
+            rgb[:, 6] = light_base
+        colours = np.clip(rgb, 0, 255).tolist()
+        aa = cv2.LINE_AA
+        for k in range(n):
+            col = colours[k]
+            if in_front[k]:
+                for side in (0, 1):
+                    img, p, see = imgs[side], pix[side][k], sees[side][k]
+                    for fi in range(5):
+                        if see[fi]:
+                            cv2.fillConvexPoly(img, p[_FACE_IDX[fi]], col[fi], aa, _SHIFT)
+                    if see[0]:
+                        cv2.fillConvexPoly(img, p[_WINDOW_IDX], col[5], aa, _SHIFT)
+                        for li in _LIGHT_IDX:
+                            q = p[li]
+                            cv2.fillConvexPoly(img, q, col[6], aa, _SHIFT)
+                            if self.effect.lit_tail_lights:
+                                qc = q.mean(axis=0) / _ONE
+                                r = 0.5 * float(np.ptp(q[:, 0])) / _ONE
+                                lights[side].append((float(qc[0]), float(qc[1]), r))
+            else:
+                self._draw_clipped(imgs, X[k], Y[k], Z[k], [sees[0][k], sees[1][k]], col)
+        return lights
+
+    def _draw_clipped(
+        self,
+        imgs: tuple[NDArray[np.uint8], NDArray[np.uint8]],
+        X: NDArray[np.float64],
+        Y: NDArray[np.float64],
+        Z: NDArray[np.float64],
+        sees: list[NDArray[np.bool_]],
+        col: list[list[float]],
+    ) -> None:
+        """A vehicle reaching behind the near plane: clip each polygon in 3D before projecting it."""
+        pts = np.stack([X, Y, Z], axis=1)
+        polys = [(fi, _FACE_IDX[fi]) for fi in range(5)]
+        polys += [(5, _WINDOW_IDX), (6, _LIGHT_IDX[0]), (6, _LIGHT_IDX[1])]
+        for ci, idx in polys:
+            clipped = _clip_near(pts[idx], self._near)
+            if len(clipped) < 3:
+                continue
+            pl, pr = self._to_pixels(np.array(clipped))
+            for side, p in ((0, pl), (1, pr)):
+                face_ok = sees[side][ci] if ci < 5 else sees[side][0]
+                if face_ok:
+                    cv2.fillConvexPoly(imgs[side], p, col[ci], cv2.LINE_AA, _SHIFT)
+
+    # ---------------------------------------------------------------------------------------------- frame
+    def render(
+        self, ego: VehiclePose, others: Sequence[VehiclePose], seed: int = 0, frame: int = 0
+    ) -> tuple[NDArray[np.uint8], NDArray[np.uint8]]:
+        """The left and right RGB images (H, W, 3) uint8 of the ego's cameras; deterministic given (seed, frame)."""
+        if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+            raise ValueError(f"seed must be a non-negative integer (got {seed!r})")
+        if isinstance(frame, bool) or not isinstance(frame, (int, np.integer)) or frame < 0:
+            raise ValueError(f"frame must be a non-negative integer (got {frame!r})")
+        hx, hy = math.cos(ego.yaw_rad), math.sin(ego.yaw_rad)
+        reach = 0.5 * ego.length_m + self.camera.mount_forward_m
+        view = (ego.x + reach * hx, ego.y + reach * hy, hx, hy)
+        bg = self.effect.background
+        imgs = (bg[0].copy(), bg[1].copy())
+        self._draw_road(imgs, view)
+        self.effect.after_road(imgs[0], 0)
+        self.effect.after_road(imgs[1], 1)
+        lights = self._draw_vehicles(imgs, ego, others, view)
+        left = self.effect.post(imgs[0], int(seed), int(frame), 0, lights[0])
+        right = self.effect.post(imgs[1], int(seed), int(frame), 1, lights[1])
+        return left, right
+
+    def render_batch(
+        self,
+        egos: Sequence[VehiclePose],
+        others: Sequence[Sequence[VehiclePose]],
+        seed: int = 0,
+        frame: int = 0,
+    ) -> tuple[NDArray[np.uint8], NDArray[np.uint8]]:
+        """Render several egos: ``others[i]`` are the vehicles around ``egos[i]``; returns (B, H, W, 3) arrays.
+
+        Ego i uses the random stream (seed + i, frame), so each ego's weather noise is its own.
+        """
+        if len(egos) != len(others):
+            raise ValueError(f"render_batch: {len(egos)} egos but {len(others)} vehicle lists")
+        h, w = self.camera.height_px, self.camera.width_px
+        left = np.empty((len(egos), h, w, 3), dtype=np.uint8)
+        right = np.empty_like(left)
+        for i, (ego, near) in enumerate(zip(egos, others)):
+            left[i], right[i] = self.render(ego, near, seed=seed + i, frame=frame)
+        return left, right

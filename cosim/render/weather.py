@@ -1,0 +1,357 @@
+"""Weather for the stereo renderer: palettes, per-pixel lighting/fog maps and image post-processing (cv2).
+
+Every effect is precomputed per renderer where it can be (background, lighting and fog maps, noise and streak
+textures); per frame only cheap saturating cv2 arithmetic runs, randomised by a numpy Generator seeded from
+(seed, frame), so a frame is reproducible and consecutive frames differ.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import cast
+
+import cv2
+import numpy as np
+from numpy.typing import NDArray
+
+from cosim.render.camera import CameraSpec, focal_px
+
+__all__ = ["WeatherSpec", "Palette", "WeatherEffect", "make_effect", "WEATHER_KINDS"]
+
+WEATHER_KINDS = ("clear", "rain", "night")
+
+RGB = tuple[float, float, float]
+
+
+@dataclass(frozen=True)
+class WeatherSpec:
+    """Weather of a scene: ``kind`` in {"clear", "rain", "night"}, ``intensity`` in [0, 1].
+
+    Rain: 0 = a light drizzle, 1 = a downpour (streaks, blur, contrast loss, drops on the lens).
+    Night: 0 = dusk, 1 = a dark road lit only by the ego's headlights (plus sensor noise).
+    Clear ignores the intensity.
+    """
+
+    kind: str = "clear"
+    intensity: float = 0.7
+
+    def __post_init__(self) -> None:
+        if self.kind not in WEATHER_KINDS:
+            raise ValueError(f"WeatherSpec.kind must be one of {WEATHER_KINDS} (got {self.kind!r})")
+        if isinstance(self.intensity, bool) or not isinstance(self.intensity, (int, float)):
+            raise ValueError(f"WeatherSpec.intensity must be a number in [0, 1] (got {self.intensity!r})")
+        if not 0.0 <= float(self.intensity) <= 1.0:
+            raise ValueError(f"WeatherSpec.intensity must be in [0, 1] (got {self.intensity!r})")
+
+
+@dataclass(frozen=True)
+class Palette:
+    """Colours (RGB, 0..255) of the static scene."""
+
+    sky_top: RGB
+    sky_horizon: RGB
+    ground_near: RGB
+    ground_far: RGB
+    road: RGB
+    marking: RGB
+
+
+CLEAR_PALETTE = Palette(
+    sky_top=(105.0, 155.0, 225.0),
+    sky_horizon=(200.0, 220.0, 240.0),
+    ground_near=(92.0, 112.0, 76.0),
+    ground_far=(132.0, 145.0, 118.0),
+    road=(88.0, 88.0, 94.0),
+    marking=(236.0, 236.0, 226.0),
+)
+
+
+def _ground_depth_m(camera: CameraSpec) -> NDArray[np.float64]:
+    """Depth of the flat ground seen by each row (inf at and above the horizon), shape (H,)."""
+    f = focal_px(camera)
+    rows = np.arange(camera.height_px, dtype=np.float64) - camera.cy_px
+    with np.errstate(divide="ignore"):
+        depth = np.where(rows > 0.0, f * camera.mount_height_m / np.maximum(rows, 1e-9), np.inf)
+    return depth
+
+
+def build_background(camera: CameraSpec, palette: Palette) -> NDArray[np.uint8]:
+    """Sky gradient above the horizon row, ground (fading to the far colour with distance) below it."""
+    h, w = camera.height_px, camera.width_px
+    rows = np.arange(h, dtype=np.float64)
+    img = np.empty((h, w, 3), dtype=np.float64)
+    t_sky = np.clip(rows / max(camera.cy_px, 1.0), 0.0, 1.0)[:, None]
+    sky = (1 - t_sky) * np.array(palette.sky_top) + t_sky * np.array(palette.sky_horizon)
+    depth = _ground_depth_m(camera)
+    t_far = (1.0 - np.exp(-np.where(np.isfinite(depth), depth, 1e9) / 60.0))[:, None]
+    ground = (1 - t_far) * np.array(palette.ground_near) + t_far * np.array(palette.ground_far)
+    is_sky = (rows <= camera.cy_px)[:, None]
+    img[:] = np.where(is_sky, sky, ground)[:, None, :]
+    # The horizon falls between two rows when H is even: blend that row for a sub-pixel horizon.
+    frac = camera.cy_px - math.floor(camera.cy_px)
+    if frac > 0.0:
+        r = math.ceil(camera.cy_px)
+        img[r] = 0.5 * (np.array(palette.sky_horizon) + ground[r])[None, :]
+    return np.clip(np.rint(img), 0, 255).astype(np.uint8)
+
+
+class WeatherEffect:
+    """Clear weather: the base class; rain and night override the hooks.
+
+    Hooks, in the order the renderer calls them: ``background[side]`` (copied per frame), ``after_road(img,
+    side)`` (in place, before vehicles), ``vehicle_colours(rgb, depth_m, lateral_m)`` (per vehicle face colours),
+    ``post(img, seed, frame, side, lights)`` (after vehicles; may return a new array).
+    """
+
+    kind = "clear"
+    lit_tail_lights = False
+    palette = CLEAR_PALETTE
+    tail_light_rgb: RGB = (190.0, 24.0, 24.0)
+    lead_light_rgb: RGB = (215.0, 35.0, 30.0)
+
+    def __init__(self, spec: WeatherSpec, camera: CameraSpec) -> None:
+        self.spec = spec
+        self.camera = camera
+        self.intensity = float(spec.intensity)
+        bg = build_background(camera, self.palette)
+        self.background = (bg, bg)
+
+    def after_road(self, img: NDArray[np.uint8], side: int) -> None:
+        """Lighting or fog on the static scene; nothing in clear weather."""
+
+    def vehicle_colours(
+        self, rgb: NDArray[np.float64], depth_m: NDArray[np.float64], lateral_m: NDArray[np.float64]
+    ) -> NDArray[np.float64]:
+        """Face colours (V, k, 3) of vehicles at rig depth/lateral offset (V,): unchanged in clear weather."""
+        return rgb
+
+    def post(
+        self,
+        img: NDArray[np.uint8],
+        seed: int,
+        frame: int,
+        side: int,
+        lights: list[tuple[float, float, float]],
+    ) -> NDArray[np.uint8]:
+        """Image-space effects after the scene is drawn; ``lights`` are tail lights as (u, v, radius) px.
+
+        Randomness comes from numpy Generators seeded from (seed, frame, side), so a frame is reproducible.
+        """
+        return img
+
+
+RAIN_PALETTE = Palette(
+    sky_top=(128.0, 134.0, 146.0),
+    sky_horizon=(172.0, 176.0, 184.0),
+    ground_near=(70.0, 82.0, 64.0),
+    ground_far=(110.0, 116.0, 106.0),
+    road=(62.0, 64.0, 70.0),
+    marking=(196.0, 196.0, 190.0),
+)
+
+
+class RainEffect(WeatherEffect):
+    """Rain: distance fog toward a grey haze, wet dark road, blur, falling streaks and drops on the lens."""
+
+    kind = "rain"
+    palette = RAIN_PALETTE
+    haze_rgb: RGB = (168.0, 172.0, 180.0)
+    n_textures = 24
+
+    def __init__(self, spec: WeatherSpec, camera: CameraSpec) -> None:
+        super().__init__(spec, camera)
+        k = self.intensity
+        h, w = camera.height_px, camera.width_px
+        self.visibility_m = 260.0 - 200.0 * k  # meteorological range shrinks with the rain rate
+        depth = _ground_depth_m(camera)
+        alpha_rows = np.clip(
+            1.0 - np.exp(-np.where(np.isfinite(depth), depth, 1e9) / self.visibility_m), 0, 0.92
+        )
+        alpha = np.broadcast_to(alpha_rows[:, None, None], (h, w, 3))
+        # Saturating cv2 arithmetic on uint8: img * (1 - a) + haze * a, the fog of the ground by its row.
+        self._keep = np.rint(255.0 * (1.0 - alpha)).astype(np.uint8)
+        self._haze = np.rint(alpha * np.array(self.haze_rgb)).astype(np.uint8)
+        self.blur_sigma_px = 0.35 + 0.55 * k
+        self.contrast = 1.0 - 0.35 * k
+        # Streak textures: thin slanted bright lines, a pool precomputed once; frames pick one and shift it.
+        tex_rng = np.random.default_rng(0x5EED)
+        self._streaks = np.zeros((self.n_textures, h, w, 3), dtype=np.uint8)
+        n_streaks = int(round(20 + 90 * k))
+        scale = w / 128.0
+        for t in range(self.n_textures):
+            layer = np.zeros((h, w), dtype=np.uint8)
+            for _ in range(n_streaks):
+                x0 = tex_rng.uniform(-10, w + 10)
+                y0 = tex_rng.uniform(-10, h)
+                length = tex_rng.uniform(4, 14) * scale
+                ang = math.radians(tex_rng.normal(100.0, 4.0))
+                x1, y1 = x0 + length * math.cos(ang), y0 + length * math.sin(ang)
+                val = int(tex_rng.uniform(25, 70) * (0.6 + 0.4 * k))
+                cv2.line(
+                    layer, (int(x0 * 16), int(y0 * 16)), (int(x1 * 16), int(y1 * 16)), val, 1, cv2.LINE_AA, 4
+                )
+            self._streaks[t] = layer[:, :, None]
+        self.n_drops = int(round(1 + 6 * k))
+        self.drop_period_frames = 15  # drops sit on the lens for a while (1.5 s at 10 Hz), then change
+
+    def after_road(self, img: NDArray[np.uint8], side: int) -> None:
+        cv2.multiply(img, self._keep, dst=img, scale=1.0 / 255.0)
+        cv2.add(img, self._haze, dst=img)
+
+    def vehicle_colours(
+        self, rgb: NDArray[np.float64], depth_m: NDArray[np.float64], lateral_m: NDArray[np.float64]
+    ) -> NDArray[np.float64]:
+        a = np.clip(1.0 - np.exp(-np.maximum(depth_m, 0.0) / self.visibility_m), 0.0, 0.92)[:, None, None]
+        return (1.0 - a) * rgb * 0.85 + a * np.array(self.haze_rgb)  # 0.85: overcast light
+
+    def post(
+        self,
+        img: NDArray[np.uint8],
+        seed: int,
+        frame: int,
+        side: int,
+        lights: list[tuple[float, float, float]],
+    ) -> NDArray[np.uint8]:
+        rng = np.random.default_rng((seed, frame, side))
+        h, w = img.shape[:2]
+        out = cast(NDArray[np.uint8], cv2.GaussianBlur(img, (0, 0), self.blur_sigma_px))
+        # Loss of contrast toward the haze level.
+        out = cast(
+            NDArray[np.uint8], cv2.addWeighted(out, self.contrast, out, 0.0, (1.0 - self.contrast) * 150.0)
+        )
+        idx = int(rng.integers(self.n_textures))
+        shift = int(rng.integers(w))
+        streaks = self._streaks[idx]
+        if shift:
+            streaks = np.concatenate([streaks[:, shift:], streaks[:, :shift]], axis=1)
+        cv2.add(out, streaks, dst=out)
+        # Lens drops: the same drops for drop_period_frames, drawn from their own stream so they persist.
+        return self._drops(out, seed, frame, side)
+
+    def _drops(self, img: NDArray[np.uint8], seed: int, frame: int, side: int) -> NDArray[np.uint8]:
+        h, w = img.shape[:2]
+        if self.n_drops == 0:
+            return img
+        mask = np.zeros((h, w), dtype=np.uint8)
+        # Own stream keyed by the drop period, so drops persist on the lens over several frames.
+        drop_rng = np.random.default_rng((seed, frame // self.drop_period_frames, side, 1))
+        scale = w / 128.0
+        for _ in range(self.n_drops):
+            cx, cy = drop_rng.uniform(0, w), drop_rng.uniform(0, h)
+            r = drop_rng.uniform(2.0, 6.0) * scale
+            cv2.circle(mask, (int(cx * 16), int(cy * 16)), int(r * 16), 255, -1, cv2.LINE_AA, 4)
+        mask = cast(NDArray[np.uint8], cv2.GaussianBlur(mask, (0, 0), 1.0))  # soft rim
+        m = mask.astype(np.float32)[:, :, None] * (0.85 / 255.0)
+        # A drop refracts a blurred, upside-down view of the scene (slightly brighter: it gathers sky light).
+        refr = cv2.GaussianBlur(img[::-1], (0, 0), 2.5).astype(np.float32) * 1.03 + 4.0
+        out = img.astype(np.float32) * (1.0 - m) + refr * m
+        return np.clip(out, 0, 255).astype(np.uint8)
+
+
+NIGHT_SKY = Palette(
+    sky_top=(4.0, 6.0, 16.0),
+    sky_horizon=(16.0, 18.0, 30.0),
+    ground_near=CLEAR_PALETTE.ground_near,
+    ground_far=CLEAR_PALETTE.ground_far,
+    road=CLEAR_PALETTE.road,
+    marking=CLEAR_PALETTE.marking,
+)
+
+
+class NightEffect(WeatherEffect):
+    """Night: low ambient light, the ego's low-beam cone on the road, lit tail lights with glow, sensor noise."""
+
+    kind = "night"
+    lit_tail_lights = True
+    palette = CLEAR_PALETTE  # the ground is lit by the light maps; the sky gets its own dark colours
+    tail_light_rgb: RGB = (255.0, 60.0, 45.0)
+    lead_light_rgb: RGB = (255.0, 70.0, 50.0)
+    n_textures = 16
+    lamp_offset_m = 0.7
+    """Lateral offset of each headlight from the ego's centreline."""
+
+    def __init__(self, spec: WeatherSpec, camera: CameraSpec) -> None:
+        super().__init__(spec, camera)
+        k = self.intensity
+        h, w = camera.height_px, camera.width_px
+        f = focal_px(camera)
+        self.ambient = 0.45 * (1.0 - k) + 0.05 * k
+        sky = build_background(camera, NIGHT_SKY)
+        depth = _ground_depth_m(camera)
+        cols = np.arange(w, dtype=np.float64) - camera.cx_px
+        is_ground = np.isfinite(depth)
+        maps = []
+        backgrounds = []
+        for side in (0, 1):
+            shift = 0.5 * camera.baseline_m * (1.0 if side == 0 else -1.0)  # camera X -> rig X
+            z = np.where(is_ground, depth, 1e9)[:, None] * np.ones((1, w))
+            x_rig = cols[None, :] * z / f - shift
+            gain = self.ambient + self._headlights(x_rig, z)
+            gain = np.where(is_ground[:, None], gain, 1.0)
+            g = np.clip(gain, 0.0, 1.0)[:, :, None] * np.ones((1, 1, 3))
+            maps.append(np.rint(255.0 * g).astype(np.uint8))
+            bg = self.background[side].copy()
+            bg[~is_ground] = sky[~is_ground]
+            backgrounds.append(bg)
+        self._gain = (maps[0], maps[1])
+        self.background = (backgrounds[0], backgrounds[1])
+        self.noise_sigma = 2.0 + 6.0 * k
+        tex_rng = np.random.default_rng(0x4E16)
+        self._noise = np.rint(tex_rng.normal(0.0, self.noise_sigma, (self.n_textures, h, w, 3))).astype(
+            np.int16
+        )
+        self.glow_sigma_px = 1.2 * w / 128.0
+
+    def _headlights(self, x_rig: NDArray[np.float64], z: NDArray[np.float64]) -> NDArray[np.float64]:
+        """Relative illuminance of the low beams on a point (rig X, Z), 1 at the bright centre of the cone."""
+        total = np.zeros_like(z)
+        for lamp in (-self.lamp_offset_m, self.lamp_offset_m):
+            ang = np.arctan2(x_rig - lamp, np.maximum(z, 0.1))
+            cone = np.exp(-((ang / 0.32) ** 2))
+            falloff = 1.0 / (1.0 + (np.maximum(z, 0.0) / 22.0) ** 2)
+            near_dark = 1.0 - np.exp(-((np.maximum(z, 0.0) / 3.0) ** 2))  # the bonnet hides the lamps' foot
+            total += 0.6 * cone * falloff * near_dark
+        return total
+
+    def after_road(self, img: NDArray[np.uint8], side: int) -> None:
+        cv2.multiply(img, self._gain[side], dst=img, scale=1.0 / 255.0)
+
+    def vehicle_colours(
+        self, rgb: NDArray[np.float64], depth_m: NDArray[np.float64], lateral_m: NDArray[np.float64]
+    ) -> NDArray[np.float64]:
+        gain = self.ambient + self._headlights(lateral_m, depth_m)
+        return rgb * np.clip(gain, 0.0, 1.0)[:, None, None]
+
+    def post(
+        self,
+        img: NDArray[np.uint8],
+        seed: int,
+        frame: int,
+        side: int,
+        lights: list[tuple[float, float, float]],
+    ) -> NDArray[np.uint8]:
+        rng = np.random.default_rng((seed, frame, side))
+        h, w = img.shape[:2]
+        if lights:
+            glow = np.zeros_like(img)
+            for u, v, r in lights:
+                rad = 0.5 + 1.4 * r
+                cv2.circle(glow, (int(u * 16), int(v * 16)), int(rad * 16), (110, 18, 12), -1, cv2.LINE_AA, 4)
+            glow = cast(NDArray[np.uint8], cv2.GaussianBlur(glow, (0, 0), self.glow_sigma_px))
+            cv2.add(img, glow, dst=img)
+        idx = int(rng.integers(self.n_textures))
+        dy, dx = int(rng.integers(h)), int(rng.integers(w))
+        noise = np.roll(self._noise[idx], (dy, dx), axis=(0, 1))
+        out = img.astype(np.int16)
+        out += noise
+        return np.clip(out, 0, 255).astype(np.uint8)
+
+
+def make_effect(spec: WeatherSpec, camera: CameraSpec) -> WeatherEffect:
+    """The effect object for a weather spec."""
+    if spec.kind == "clear":
+        return WeatherEffect(spec, camera)
+    if spec.kind == "rain":
+        return RainEffect(spec, camera)
+    return NightEffect(spec, camera)
