@@ -20,7 +20,7 @@ import numpy as np
 import torch
 from numpy.typing import ArrayLike, NDArray
 
-from perception.conformal import conformal_quantile
+from perception.conformal import conformal_quantile, conformal_rank
 
 __all__ = [
     "COVERAGE_LEVELS",
@@ -299,7 +299,7 @@ def coverage_test(n_covered: int, n_test: int, n_cal: int, level: float) -> Cove
         raise ValueError(f"n_cal and n_test must be >= 1, got n_cal={n_cal}, n_test={n_test}")
     if not 0 <= n_covered <= n_test:
         raise ValueError(f"n_covered must be in [0, n_test={n_test}], got {n_covered}")
-    k = math.ceil((n_cal + 1) * lv - 1e-9)
+    k = conformal_rank(n_cal, 1.0 - lv)
     if k > n_cal:
         raise ValueError(f"n_cal={n_cal} is too small for level {lv}: the conformal quantile is infinite")
     pmf = _betabinom_pmf(n_test, float(k), float(n_cal + 1 - k))
