@@ -112,8 +112,12 @@ def build(name: str, source_dir: Path, out_dir: Path) -> Path:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--check", action="store_true", help="rebuild into a temp dir and diff with the committed")
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    parser.add_argument(
+        "--check", action="store_true", help="rebuild into a temp dir and diff with the committed"
+    )
     args = parser.parse_args(argv)
     write_ring_sources(NETWORKS_DIR)
     if args.check:

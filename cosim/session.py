@@ -1,0 +1,716 @@
+"""The libsumo session: one scenario in SUMO, in-process and headless, stepped by the co-simulation loop.
+
+SUMO drives the lead (scripted profile, Krauss / EIDM with driver imperfection, or whoever is ahead in traffic) and
+the background traffic; the egos are driven from outside with ``setAcceleration`` (SUMO's safety checks and lane
+changes off), or by SUMO's own ACC car-following model for the ``sumo_acc`` baseline. Collisions are real contact
+(``--collision.mingap-factor 0``), reported, never teleported away. libsumo allows one simulation per process, so
+only one session may be open at a time; always close it (use ``with``).
+
+    >>> with SumoSession(load_scenario("sumo_scenarios/paper_experiment.toml")) as sim:  # doctest: +SKIP
+    ...     truth = sim.ground_truth("ego0")
+    ...     sim.apply_acceleration("ego0", -2.0)
+    ...     sim.step()
+"""
+
+from __future__ import annotations
+
+import bisect
+import math
+import os
+import shutil
+import tempfile
+from collections.abc import Sequence
+from dataclasses import dataclass
+from functools import cached_property
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+from xml.sax.saxutils import quoteattr
+
+import numpy as np
+
+from cosim.scenario import (
+    TRUCK_HEIGHT_M,
+    TRUCK_LENGTH_M,
+    TRUCK_WIDTH_M,
+    VEHICLE_HEIGHT_M,
+    VEHICLE_LENGTH_M,
+    VEHICLE_WIDTH_M,
+    Scenario,
+    ScenarioError,
+)
+
+if TYPE_CHECKING:
+    from cosim.render import RoadGeometry, VehiclePose
+
+EGO_SPEED_MODE = 32
+"""All of SUMO's speed checks off (safe speed, accel/decel limits, right of way): the controller decides."""
+TRUTH_RANGE_M = 250.0
+"""Leader search distance for the ground truth; no leader within it means headway = +inf."""
+MAX_ROUTE_SPEED_MPS = 40.0
+"""Used to size how many laps of a loop route a vehicle is given."""
+
+
+class SessionError(RuntimeError):
+    """The simulation cannot go on as the scenario says (an ego did not appear, left the network, ...)."""
+
+
+@dataclass(frozen=True)
+class EgoTruth:
+    """Ground truth of one ego at the current time."""
+
+    headway_m: float
+    """Bumper-to-bumper distance to the vehicle directly ahead in the ego's lane, +inf if none within range."""
+    lead_id: str | None
+    """That vehicle (after a cut-in: the cutter), None if none within range."""
+    ego_speed_mps: float
+    lead_speed_mps: float
+    """nan when there is no leader in range."""
+    relative_speed_mps: float
+    """v_lead - v_ego, nan when there is no leader in range."""
+    ego_accel_mps2: float
+    """The acceleration SUMO applied over the last step."""
+
+
+@dataclass(frozen=True)
+class _Vehicle:
+    """A vehicle to insert at t = 0."""
+
+    id: str
+    type: str
+    front_m: float
+    """Route coordinate of the front bumper."""
+    lane: int
+    speed_mps: float
+
+
+_active: SumoSession | None = None
+
+
+def sumo_binary() -> str:
+    """The `sumo` binary of the eclipse-sumo package (PATH as a fallback)."""
+    try:
+        import sumo
+
+        candidate = os.path.join(sumo.SUMO_HOME, "bin", "sumo")
+        if os.path.exists(candidate):
+            return candidate
+    except ImportError:
+        pass
+    found = shutil.which("sumo")
+    if found is None:
+        raise SessionError("the sumo binary was not found: install the eclipse-sumo package")
+    return found
+
+
+class SumoSession:
+    """One running SUMO simulation of a scenario (see the module docstring).
+
+    ``sumo_acc`` (default: the scenario's controller is ``sumo_acc``) lets SUMO's ACC car-following model drive the
+    egos with the MPC settings' limits (a_min, a_max, v_set), stopping distance d_s as minGap and time gap T_s;
+    `apply_acceleration` is then refused. ``extra_args`` are appended to SUMO's command line.
+    """
+
+    def __init__(
+        self,
+        scenario: Scenario,
+        *,
+        sumo_acc: bool | None = None,
+        truth_range_m: float = TRUTH_RANGE_M,
+        extra_args: Sequence[str] = (),
+    ) -> None:
+        global _active
+        if _active is not None:
+            raise SessionError(
+                "another SumoSession is open in this process (libsumo runs one): close it first"
+            )
+        self.scenario = scenario
+        self.step_s = scenario.step_s
+        self.sumo_acc = scenario.controller.name == "sumo_acc" if sumo_acc is None else bool(sumo_acc)
+        self.truth_range_m = float(truth_range_m)
+        self.ego_ids: list[str] = list(scenario.ego_ids)
+        self.lead_id: str | None = scenario.lead.id if scenario.lead.behaviour != "traffic" else None
+        self._net = scenario.net
+        self._route_len = self._net.route_length_m(scenario.route)
+        self._loop = self._net.is_loop(scenario.route)
+        self._vehicles = self._plan_vehicles()  # may raise ScenarioError: before SUMO starts
+        self._commands: dict[str, float] = {}
+        self._collisions: list[Any] = []
+        self._collided: set[str] = set()
+        self._dims: dict[str, tuple[float, float, float]] = {}
+        self._context_range: dict[str, float] = {}
+        self._cut_in_done = False
+        self.cut_in_landed: bool | None = None if scenario.traffic.cut_in is None else False
+        """After the cut-in time: whether the cutter became the target ego's leader."""
+        self._tmp = Path(tempfile.mkdtemp(prefix="cosim_sumo_"))
+        self._closed = False
+        import libsumo
+
+        self._ts = libsumo
+        self._t0 = 0.0
+        try:
+            routes = self._write_routes(self._tmp / "scenario.rou.xml")
+            libsumo.start(self._command(routes, extra_args))
+            _active = self
+            self._setup()
+        except BaseException:
+            self.close()
+            raise
+
+    # ------------------------------------------------------------------ set-up
+
+    def _command(self, routes: Path, extra_args: Sequence[str]) -> list[str]:
+        s = self.scenario
+        route_files = [str(routes)] + ([str(s.routes)] if s.routes is not None else [])
+        cmd = [
+            sumo_binary(),
+            "--net-file",
+            str(s.network),
+            "--route-files",
+            ",".join(route_files),
+            "--seed",
+            str(s.seed),
+            "--step-length",
+            repr(s.step_s),
+            "--collision.action",
+            "warn",
+            "--collision.mingap-factor",
+            "0",
+            "--collision.check-junctions",
+            "true",
+            "--time-to-teleport",
+            "-1",  # a stop-and-go jam must stay a jam, not be teleported away
+            "--no-step-log",
+            "true",
+            "--no-warnings",
+            "true",
+            "--duration-log.disable",
+            "true",
+            "--device.ssm.explicit",
+            ",".join(self.ego_ids),
+            "--device.ssm.measures",
+            "TTC DRAC",
+            "--device.ssm.range",
+            "100",
+            "--device.ssm.file",
+            os.devnull,
+            "--device.ssm.trajectories",
+            "false",
+        ]
+        if s.traffic.lane_change_duration_s > 0:
+            cmd += ["--lanechange.duration", repr(s.traffic.lane_change_duration_s)]
+        return cmd + list(extra_args)
+
+    def _setup(self) -> None:
+        ts = self._ts
+        s = self.scenario
+        if s.road_speed_limit_mps is not None:
+            for e in s.route:
+                ts.edge.setMaxSpeed(e, s.road_speed_limit_mps)
+        ts.simulationStep()  # the insertion step: vehicles appear at their departPos, not yet moved
+        self._t0 = ts.simulation.getTime()
+        present = set(ts.vehicle.getIDList())
+        missing = [v.id for v in self._vehicles if v.id not in present]
+        if missing:
+            egos = [m for m in missing if m in self.ego_ids]
+            what = f"ego(s) {egos}" if egos else f"vehicle(s) {missing[:5]}"
+            raise SessionError(
+                f"{s.path}: {what} not in the simulation after the first step (SUMO refused or delayed the "
+                "insertion: check start positions, lanes and the route)"
+            )
+        for e in self.ego_ids:
+            ts.vehicle.setLaneChangeMode(e, 0)
+            if not self.sumo_acc:
+                ts.vehicle.setSpeedMode(e, EGO_SPEED_MODE)
+            self._commands[e] = 0.0
+        if self.lead_id is not None:
+            ts.vehicle.setLaneChangeMode(self.lead_id, 0)  # the lead stays the lead unless something cuts in
+            if s.lead.behaviour == "profile":
+                ts.vehicle.setSpeedMode(self.lead_id, EGO_SPEED_MODE)
+        c = s.traffic.cut_in
+        if c is not None:
+            ts.vehicle.setLaneChangeMode(c.vehicle, 0)
+            ts.vehicle.setSpeed(c.vehicle, self._cutter_speed())
+        if s.traffic.lane_change == "off":
+            for v in self._vehicles:
+                if v.type.startswith("bg_"):
+                    ts.vehicle.setLaneChangeMode(v.id, 0)
+        self._collect_collisions()
+
+    def _cutter_speed(self) -> float:
+        c = self.scenario.traffic.cut_in
+        assert c is not None
+        if c.speed_mps is not None:
+            return c.speed_mps
+        target = c.ego or self.ego_ids[0]
+        return next(e.speed_mps for e in self.scenario.egos if e.id == target)
+
+    def _plan_vehicles(self) -> list[_Vehicle]:
+        s = self.scenario
+        placed = s.placements()
+        out: list[_Vehicle] = []
+        if self.lead_id is not None:
+            front, lane = placed[self.lead_id]
+            out.append(_Vehicle(self.lead_id, "lead_t", front, lane, s.lead.speed_mps))
+        for e in s.egos:
+            front, lane = placed[e.id]
+            out.append(_Vehicle(e.id, "ego_acc_t" if self.sumo_acc else "ego_t", front, lane, e.speed_mps))
+        c = s.traffic.cut_in
+        if c is not None:
+            target = c.ego or self.ego_ids[0]
+            front = placed[target][0] + c.ahead_m + VEHICLE_LENGTH_M
+            out.append(_Vehicle(c.vehicle, "cutter_t", front, c.from_lane, self._cutter_speed()))
+        out += self._plan_traffic(out)
+        return out
+
+    def _plan_traffic(self, fixed: list[_Vehicle]) -> list[_Vehicle]:
+        """Background vehicles from the seed: lanes round-robin, positions random or even, clear of the egos."""
+        s = self.scenario
+        t = s.traffic
+        if t.vehicles == 0:
+            return []
+        rng = np.random.default_rng(s.seed)
+        length = self._route_len
+        lanes = t.lanes if t.lanes is not None else tuple(range(self._net.edges[s.route[0]].lanes))
+        if t.region_m is not None:
+            lo, hi = t.region_m
+        elif self._loop:
+            lo, hi = 0.0, length
+        else:
+            lead_front = max(v.front_m for v in fixed)
+            lo, hi = 0.0, min(length, lead_front + 400.0)
+        if not self._loop:
+            lo, hi = max(lo, VEHICLE_LENGTH_M), min(hi, length)
+        trucks = rng.random(t.vehicles) < t.truck_fraction
+        per_lane: dict[int, list[bool]] = {ln: [] for ln in lanes}
+        for k in range(t.vehicles):
+            per_lane[lanes[k % len(lanes)]].append(bool(trucks[k]))
+        ego_lanes = {v.lane for v in fixed if v.id in self.ego_ids or v.id == self.lead_id}
+        platoon = [v for v in fixed if v.id in self.ego_ids or v.id == self.lead_id]
+        out: list[_Vehicle] = []
+        idx = 0
+        for lane, kinds in per_lane.items():
+            if not kinds:
+                continue
+            # forbidden front positions: the fixed vehicles' extents, and the ego-lead gap (keep_clear)
+            blocked: list[tuple[float, float]] = []
+            for v in fixed:
+                if v.lane == lane:
+                    blocked.append(
+                        (v.front_m - VEHICLE_LENGTH_M - t.min_gap_m, v.front_m + TRUCK_LENGTH_M + t.min_gap_m)
+                    )
+            if t.keep_clear and lane in ego_lanes and platoon and self.lead_id is not None:
+                rear = min(v.front_m for v in platoon) - VEHICLE_LENGTH_M
+                front = max(v.front_m for v in platoon)
+                blocked.append((rear - t.min_gap_m, front + TRUCK_LENGTH_M + t.min_gap_m))
+            free = _free_intervals(lo, hi, blocked, length if self._loop else None)
+            need = max(TRUCK_LENGTH_M if k else VEHICLE_LENGTH_M for k in kinds) + t.min_gap_m
+            fronts = (
+                _even(free, len(kinds), need)
+                if t.placement == "even"
+                else _random(free, len(kinds), need, rng)
+            )
+            if fronts is None:
+                raise ScenarioError(
+                    f"{s.path}: traffic.vehicles cannot place {len(kinds)} vehicles on lane {lane} with "
+                    f"min_gap_m = {t.min_gap_m:g} in the free {sum(b - a for a, b in free):.0f} m (got {t.vehicles})"
+                )
+            for front, truck in zip(sorted(fronts), kinds):
+                speed = t.speed_mps + rng.uniform(-t.speed_spread_mps, t.speed_spread_mps)
+                vid = f"bg{idx}"
+                idx += 1
+                out.append(_Vehicle(vid, "bg_truck" if truck else "bg_car", front, lane, max(0.0, speed)))
+        return out
+
+    def _vehicle_route(self, front_m: float) -> tuple[list[str], float]:
+        """Edges from the vehicle's start edge on (laps of a loop), and its position on the first one."""
+        route = list(self.scenario.route)
+        if self._loop:
+            front_m %= self._route_len
+        i, pos = self._net.locate(route, front_m)
+        if not self._loop:
+            return route[i:], pos
+        laps = int(math.ceil(self.scenario.duration_s * MAX_ROUTE_SPEED_MPS / self._route_len)) + 2
+        rotated = route[i:] + route[:i]
+        return rotated * laps, pos
+
+    def _write_routes(self, path: Path) -> Path:
+        s = self.scenario
+        t = s.traffic
+        lead = s.lead
+        lines = ["<routes>"]
+        car = f'length="{VEHICLE_LENGTH_M}" width="{VEHICLE_WIDTH_M}" height="{VEHICLE_HEIGHT_M}"'
+        ego_v = max(MAX_ROUTE_SPEED_MPS, max(e.speed_mps for e in s.egos))
+        # egos: the decel limit must not clip the controller's braking (speed mode 32 ignores it anyway)
+        lines.append(
+            f'  <vType id="ego_t" {car} minGap="2.5" accel="10" decel="10" emergencyDecel="10" sigma="0" '
+            f'maxSpeed="{ego_v}" speedFactor="1" speedDev="0" color="0,0,1"/>'
+        )
+        if self.sumo_acc:
+            m = _mpc_settings(s.controller.settings)
+            # SUMO needs tau > 0: the paper's T_s = 0 becomes one step, the smallest gap SUMO can honour
+            tau = max(float(m.get("time_gap_s", 0.0)), self.step_s)
+            lines.append(
+                f'  <vType id="ego_acc_t" {car} carFollowModel="ACC" minGap="{m.get("stop_distance_m", 10.0)}" '
+                f'accel="{m.get("a_max_mps2", 6.0)}" decel="{-m.get("a_min_mps2", -6.0)}" '
+                f'emergencyDecel="{-m.get("a_min_mps2", -6.0)}" tau="{tau}" sigma="0" '
+                f'maxSpeed="{min(m.get("v_set_mps", 20.0), m.get("v_max_mps", 20.0))}" speedFactor="1" '
+                'speedDev="0" color="0,1,1"/>'
+            )
+        lead_model = {"profile": "Krauss", "krauss": "Krauss", "eidm": "EIDM", "traffic": "Krauss"}[
+            lead.behaviour
+        ]
+        lead_speed = (
+            lead.desired_speed_mps if lead.desired_speed_mps is not None else max(lead.speed_mps, 1.0)
+        )
+        if lead.behaviour == "profile":
+            lead_speed = max(MAX_ROUTE_SPEED_MPS, max(lead.speed_profile()[1]))
+        accel = lead.max_accel_mps2 if lead.max_accel_mps2 is not None else 2.6
+        decel = lead.max_decel_mps2 if lead.max_decel_mps2 is not None else 4.5
+        lines.append(
+            f'  <vType id="lead_t" {car} carFollowModel="{lead_model}" {_imperfection(lead_model, lead.sigma)} '
+            f'accel="{accel}" decel="{decel}" emergencyDecel="{max(decel, 9.0)}" maxSpeed="{lead_speed}" '
+            'speedFactor="1" speedDev="0" color="1,0,0"/>'
+        )
+        lines.append(
+            f'  <vType id="cutter_t" {car} accel="2.6" decel="4.5" sigma="0" maxSpeed="{MAX_ROUTE_SPEED_MPS}" '
+            'speedFactor="1" speedDev="0" color="1,0.5,0"/>'
+        )
+        model = {"krauss": "Krauss", "eidm": "EIDM", "idm": "IDM"}[t.model]
+        lc = {
+            "default": "",
+            "off": 'lcSpeedGain="0" lcKeepRight="0" lcCooperative="0"',
+            "eager": 'lcSpeedGain="3" lcKeepRight="0.5" lcAssertive="1.5"',
+        }[t.lane_change]
+        common = (
+            f'carFollowModel="{model}" {_imperfection(model, t.sigma)} tau="{t.tau_s}" accel="{t.accel_mps2}" '
+            f'decel="{t.decel_mps2}" speedFactor="{t.speed_factor}" speedDev="{t.speed_factor_dev}" {lc}'
+        )
+        if t.min_speed_mps > 0:
+            common += f' minSpeed="{t.min_speed_mps}"'
+        lines.append(f'  <vType id="bg_car" {car} {common}/>')
+        lines.append(
+            f'  <vType id="bg_truck" vClass="truck" length="{TRUCK_LENGTH_M}" width="{TRUCK_WIDTH_M}" '
+            f'height="{TRUCK_HEIGHT_M}" {common} maxSpeed="25"/>'
+        )
+        for v in self._vehicles:
+            edges, pos = self._vehicle_route(v.front_m)
+            lines.append(
+                f'  <vehicle id={quoteattr(v.id)} type="{v.type}" depart="0" departPos="{pos:.6f}" '
+                f'departLane="{v.lane}" departSpeed="{v.speed_mps:.6f}" insertionChecks="none">'
+            )
+            lines.append(f'    <route edges="{" ".join(edges)}"/>')
+            lines.append("  </vehicle>")
+        lines.append("</routes>")
+        path.write_text("\n".join(lines) + "\n")
+        return path
+
+    # ------------------------------------------------------------------ state
+
+    @property
+    def time_s(self) -> float:
+        """Scenario time: 0 at the start state (SUMO's own clock is one insertion step ahead)."""
+        return self._ts.simulation.getTime() - self._t0
+
+    @cached_property
+    def road(self) -> RoadGeometry:
+        """Lane polygons and markings of the network, built once."""
+        from cosim.render import RoadGeometry
+
+        return RoadGeometry.from_net_file(self.scenario.network)
+
+    def _require(self, vid: str) -> None:
+        if vid not in self._ts.vehicle.getIDList():
+            raise SessionError(f"vehicle {vid!r} is not in the simulation at t = {self.time_s:.2f} s")
+
+    def ground_truth(self, ego_id: str) -> EgoTruth:
+        """Headway (bumper to bumper), the leader and the speeds of one ego, now."""
+        v = self._ts.vehicle
+        try:
+            speed = v.getSpeed(ego_id)
+        except self._ts.TraCIException:
+            self._require(ego_id)
+            raise
+        accel = v.getAcceleration(ego_id)
+        leader = v.getLeader(ego_id, self.truth_range_m)
+        if leader is None or not leader[0]:
+            return EgoTruth(math.inf, None, speed, math.nan, math.nan, accel)
+        lid, gap = leader
+        headway = gap + v.getMinGap(ego_id)  # getLeader reports the gap minus the follower's minGap
+        if headway > self.truth_range_m:
+            return EgoTruth(math.inf, None, speed, math.nan, math.nan, accel)
+        lead_speed = v.getSpeed(lid)
+        return EgoTruth(headway, lid, speed, lead_speed, lead_speed - speed, accel)
+
+    def leader(self, ego_id: str) -> str | None:
+        """The vehicle directly ahead of the ego in its lane within the truth range (None if none)."""
+        leader = self._ts.vehicle.getLeader(ego_id, self.truth_range_m)
+        return leader[0] if leader is not None and leader[0] else None
+
+    def _dimensions(self, vid: str) -> tuple[float, float, float]:
+        vt = self._ts.vehicle.getTypeID(vid)
+        dims = self._dims.get(vt)
+        if dims is None:
+            t = self._ts.vehicletype
+            dims = (t.getLength(vt), t.getWidth(vt), t.getHeight(vt))
+            self._dims[vt] = dims
+        return dims
+
+    def scene(self, ego_id: str, range_m: float) -> tuple[VehiclePose, list[VehiclePose]]:
+        """The ego's pose and the pose of every other vehicle whose front is within range_m of the ego's front."""
+        from cosim.render import VehiclePose
+
+        ts = self._ts
+        if self._context_range.get(ego_id) != range_m:
+            self._require(ego_id)
+            ts.vehicle.subscribeContext(
+                ego_id,
+                ts.constants.CMD_GET_VEHICLE_VARIABLE,
+                float(range_m),
+                [ts.constants.VAR_POSITION, ts.constants.VAR_ANGLE],
+            )
+            self._context_range[ego_id] = range_m
+        ctx = ts.vehicle.getContextSubscriptionResults(ego_id)
+        if ego_id not in ctx:
+            self._require(ego_id)
+        lead = self.leader(ego_id)
+        pos_k, ang_k = ts.constants.VAR_POSITION, ts.constants.VAR_ANGLE
+        ego_pose = None
+        others: list[VehiclePose] = []
+        for vid, val in ctx.items():
+            length, width, height = self._dimensions(vid)
+            yaw = math.radians(90.0 - val[ang_k])
+            fx, fy = val[pos_k]
+            pose = VehiclePose(
+                vid=vid,
+                x=fx - 0.5 * length * math.cos(yaw),
+                y=fy - 0.5 * length * math.sin(yaw),
+                yaw_rad=yaw,
+                length_m=length,
+                width_m=width,
+                height_m=height,
+                is_lead=vid == lead,
+            )
+            if vid == ego_id:
+                ego_pose = pose
+            else:
+                others.append(pose)
+        if ego_pose is None:
+            raise SessionError(f"ego {ego_id!r} missing from its own context at t = {self.time_s:.2f} s")
+        return ego_pose, others
+
+    # ------------------------------------------------------------------ control
+
+    def apply_acceleration(self, ego_id: str, accel_mps2: float) -> None:
+        """Command the ego's acceleration over the coming step (re-issued every step until changed)."""
+        if ego_id not in self._commands:
+            raise ValueError(f"unknown ego {ego_id!r} (egos: {', '.join(self.ego_ids)})")
+        if self.sumo_acc:
+            raise SessionError(
+                f"ego {ego_id!r} is driven by SUMO's ACC model (sumo_acc): no acceleration applies"
+            )
+        a = float(accel_mps2)
+        if not math.isfinite(a):
+            raise ValueError(f"acceleration for {ego_id!r} must be finite (got {accel_mps2!r})")
+        self._commands[ego_id] = a
+
+    def _lead_step(self, t_next: float) -> None:
+        """Scripted lead: the profile speed at the end of the coming step, within its accel / decel caps."""
+        lead = self.scenario.lead
+        if self.lead_id is None or lead.behaviour != "profile":
+            return
+        ts, vs = self._profile
+        v_target = _interp(ts, vs, t_next)
+        v_now = self._ts.vehicle.getSpeed(self.lead_id)
+        if lead.max_decel_mps2 is not None:
+            v_target = max(v_target, v_now - lead.max_decel_mps2 * self.step_s)
+        if lead.max_accel_mps2 is not None:
+            v_target = min(v_target, v_now + lead.max_accel_mps2 * self.step_s)
+        self._ts.vehicle.setSpeed(self.lead_id, max(0.0, v_target))
+
+    @cached_property
+    def _profile(self) -> tuple[tuple[float, ...], tuple[float, ...]]:
+        return self.scenario.lead.speed_profile()
+
+    def _cut_in_step(self, t_now: float) -> None:
+        c = self.scenario.traffic.cut_in
+        if c is None:
+            return
+        target = c.ego or self.ego_ids[0]
+        if not self._cut_in_done and t_now + 1e-9 >= c.at_s:
+            lane = self._ts.vehicle.getLaneIndex(target)
+            # the request holds for the rest of the run; mode 0 makes SUMO execute it without courtesy checks
+            self._ts.vehicle.changeLane(c.vehicle, lane, self.scenario.duration_s + 10.0)
+            self._cut_in_done = True
+        elif self._cut_in_done and not self.cut_in_landed:
+            self.cut_in_landed = self.leader(target) == c.vehicle
+
+    def step(self) -> None:
+        """Advance one SUMO step: lead behaviour, cut-in, ego commands, then simulationStep."""
+        ts = self._ts
+        t_now = self.time_s
+        self._lead_step(t_now + self.step_s)
+        self._cut_in_step(t_now)
+        if not self.sumo_acc:
+            for e, a in self._commands.items():
+                try:
+                    ts.vehicle.setAcceleration(e, a, self.step_s)
+                except ts.TraCIException:
+                    self._require(e)
+                    raise
+        ts.simulationStep()
+        self._collect_collisions()
+
+    def _collect_collisions(self) -> None:
+        egos = set(self.ego_ids)
+        for c in self._ts.simulation.getCollisions():
+            self._collisions.append(c)
+            for vid in (c.collider, c.victim):
+                if vid in egos:
+                    self._collided.add(vid)
+
+    def collided_egos(self) -> set[str]:
+        """Egos involved in any collision (real contact) so far."""
+        return set(self._collided)
+
+    @property
+    def collisions(self) -> list[Any]:
+        """SUMO's collision records so far (collider, victim, type, lane, pos, speeds)."""
+        return list(self._collisions)
+
+    def ssm(self, ego_id: str) -> dict[str, float]:
+        """Live SSM-device values of an ego: the minimum TTC (s, inf if none) and maximum DRAC (m/s^2) so far."""
+        v = self._ts.vehicle
+
+        def num(key: str, default: float) -> float:
+            try:
+                return float(v.getParameter(ego_id, f"device.ssm.{key}"))
+            except (ValueError, self._ts.TraCIException):
+                return default
+
+        return {"min_ttc_s": num("minTTC", math.inf), "max_drac_mps2": num("maxDRAC", 0.0)}
+
+    # ------------------------------------------------------------------ lifetime
+
+    def close(self) -> None:
+        """End the simulation and remove its temporary files (safe to call twice)."""
+        global _active
+        if self._closed:
+            return
+        self._closed = True
+        if _active is self:
+            try:
+                self._ts.close()
+            finally:
+                _active = None
+        shutil.rmtree(self._tmp, ignore_errors=True)
+
+    def __enter__(self) -> SumoSession:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+# ---------------------------------------------------------------------------------------------------------------
+
+
+def _imperfection(model: str, sigma: float) -> str:
+    """Driver imperfection attributes: Krauss' sigma; EIDM's estimation and reaction errors scaled by sigma."""
+    if model == "Krauss":
+        return f'sigma="{sigma}" sigmaStep="1"'
+    if model == "EIDM":
+        # EIDM has no sigma: its perception / action errors play that role (0 = a perfect driver)
+        return f'sigmaleader="{0.5 * sigma}" sigmagap="{0.5 * sigma}" sigmaerror="{0.3 * sigma}"'
+    return ""
+
+
+def _mpc_settings(overrides: dict[str, Any]) -> dict[str, Any]:
+    """MPCSettings defaults with the scenario's overrides (plain dict, so the session needs no control import)."""
+    out: dict[str, Any] = {}
+    try:
+        import dataclasses
+
+        from control import MPCSettings
+
+        out = dataclasses.asdict(MPCSettings())
+    except ImportError:
+        pass
+    out.update(overrides)
+    return out
+
+
+def _interp(ts: Sequence[float], vs: Sequence[float], t: float) -> float:
+    """Piecewise-linear interpolation, held constant outside the knots."""
+    if t <= ts[0]:
+        return vs[0]
+    if t >= ts[-1]:
+        return vs[-1]
+    i = bisect.bisect_right(ts, t)
+    t0, t1, v0, v1 = ts[i - 1], ts[i], vs[i - 1], vs[i]
+    return v0 + (v1 - v0) * (t - t0) / (t1 - t0)
+
+
+def _free_intervals(
+    lo: float, hi: float, blocked: list[tuple[float, float]], loop: float | None
+) -> list[tuple[float, float]]:
+    """[lo, hi] minus the blocked intervals (each wrapped modulo the loop length when loop is given)."""
+    spans: list[tuple[float, float]] = []
+    for a, b in blocked:
+        if loop is None:
+            spans.append((a, b))
+        else:
+            for shift in (-loop, 0.0, loop):
+                spans.append((a + shift, b + shift))
+    spans.sort()
+    free: list[tuple[float, float]] = []
+    cur = lo
+    for a, b in spans:
+        if b <= cur:
+            continue
+        if a > cur:
+            free.append((cur, min(a, hi)))
+        cur = max(cur, b)
+        if cur >= hi:
+            break
+    if cur < hi:
+        free.append((cur, hi))
+    return [(a, b) for a, b in free if b > a]
+
+
+def _even(free: list[tuple[float, float]], n: int, spacing: float) -> list[float] | None:
+    """n fronts spread evenly over the concatenated free intervals (None if they would be closer than spacing)."""
+    total = sum(b - a for a, b in free)
+    if n == 0:
+        return []
+    step = total / n
+    if step < spacing:
+        return None
+    out = []
+    for k in range(n):
+        s = (k + 0.5) * step
+        for a, b in free:
+            if s <= b - a:
+                out.append(a + s)
+                break
+            s -= b - a
+    return out
+
+
+def _random(
+    free: list[tuple[float, float]], n: int, spacing: float, rng: np.random.Generator
+) -> list[float] | None:
+    """n uniform fronts in the free intervals, pairwise at least spacing apart (None if it cannot be done)."""
+    lengths = np.array([b - a for a, b in free])
+    if n == 0:
+        return []
+    if lengths.sum() <= 0:
+        return None
+    out: list[float] = []
+    for _ in range(200 * n):
+        i = int(rng.choice(len(free), p=lengths / lengths.sum()))
+        x = float(rng.uniform(free[i][0], free[i][1]))
+        if all(abs(x - y) >= spacing for y in out):
+            out.append(x)
+            if len(out) == n:
+                return out
+    return None
