@@ -114,7 +114,7 @@ def normalized_score(mu: ArrayLike, sigma: ArrayLike, d: ArrayLike) -> FloatArra
     bad = ~(s > 0.0)
     if bad.any():
         i = int(np.flatnonzero(bad.ravel())[0])
-        raise ValueError(f"sigma must be > 0, got sigma[{i}] = {s.ravel()[i]!r}")
+        raise ValueError(f"sigma must be > 0, got sigma[{i}] = {float(s.ravel()[i])!r}")
     return np.abs(m - t) / s
 
 

@@ -61,7 +61,9 @@ class HeteroscedasticErrorModel:
             raise ValueError(f"sigma_log_sd must be >= 0, got {self.sigma_log_sd!r}")
         lo, hi = self.calibration_range_m
         if not (0.0 <= lo < hi and math.isfinite(hi)):
-            raise ValueError(f"calibration_range_m must satisfy 0 <= lo < hi, got {self.calibration_range_m!r}")
+            raise ValueError(
+                f"calibration_range_m must satisfy 0 <= lo < hi, got {self.calibration_range_m!r}"
+            )
 
     def scale(self, d_true: ArrayLike) -> FloatArray:
         """True error scale s(d), m."""
@@ -82,9 +84,7 @@ class HeteroscedasticErrorModel:
         sigma = self.sigma_bias * s * np.exp(self.sigma_log_sd * z)
         return mu, sigma
 
-    def calibration_set(
-        self, n: int, rng: np.random.Generator
-    ) -> tuple[FloatArray, FloatArray, FloatArray]:
+    def calibration_set(self, n: int, rng: np.random.Generator) -> tuple[FloatArray, FloatArray, FloatArray]:
         """n calibration triples (mu, sigma, d) with d uniform on ``calibration_range_m``."""
         if int(n) != n or n < 1:
             raise ValueError(f"n must be a positive integer, got {n!r}")

@@ -71,7 +71,9 @@ def ref_problem(s: MPCSettings, x0, r0, a_prev, q_fixed=None):
         for i in range(N + 1):
             d, _, v = xs[i]
             rd, _, rv = rs[i]
-            rows.append(-(d - lead_short[i]) + s.time_gap_s * v + q * (rd + s.time_gap_s * rv) + s.stop_distance_m)
+            rows.append(
+                -(d - lead_short[i]) + s.time_gap_s * v + q * (rd + s.time_gap_s * rv) + s.stop_distance_m
+            )
             rows.append(v + q * rv - s.v_max_mps)
             rows.append(-v + q * rv + s.v_min_mps)
         rows.extend(s.a_min_mps2 - a)
@@ -320,10 +322,16 @@ def test_unbounded_when_tube_has_zero_size():
 def test_infeasible_current_state_rows():
     s = MPCSettings()
     mpc = ConformalTubeMPC(s, SCORES)
-    _assert_failsafe(mpc.solve([40.0, 0.0, 21.0], [0.5, 0.5, 0.0], 0.0), s, PlanStatus.INFEASIBLE_CURRENT_STATE)
-    _assert_failsafe(mpc.solve([40.0, 0.0, -0.5], [0.5, 0.5, 0.0], 0.0), s, PlanStatus.INFEASIBLE_CURRENT_STATE)
+    _assert_failsafe(
+        mpc.solve([40.0, 0.0, 21.0], [0.5, 0.5, 0.0], 0.0), s, PlanStatus.INFEASIBLE_CURRENT_STATE
+    )
+    _assert_failsafe(
+        mpc.solve([40.0, 0.0, -0.5], [0.5, 0.5, 0.0], 0.0), s, PlanStatus.INFEASIBLE_CURRENT_STATE
+    )
     # Perfectly known headway below d_s: no qhat can help.
-    _assert_failsafe(mpc.solve([8.0, 0.0, 10.0], [0.0, 0.5, 0.0], 0.0), s, PlanStatus.INFEASIBLE_CURRENT_STATE)
+    _assert_failsafe(
+        mpc.solve([8.0, 0.0, 10.0], [0.0, 0.5, 0.0], 0.0), s, PlanStatus.INFEASIBLE_CURRENT_STATE
+    )
     assert mpc.solve([40.0, 0.0, 15.0], [0.5, 0.5, 0.0], 0.0).ok  # and it recovers
 
 
@@ -341,7 +349,9 @@ def test_max_iter_status():
     )
 
 
-@pytest.mark.parametrize("bad", [(math.nan, 0, 0, 0.5, 0.5, 0), (40, 0, 15, math.inf, 0.5, 0), (40, 0, 15, 0.5, 0.5, math.nan)])
+@pytest.mark.parametrize(
+    "bad", [(math.nan, 0, 0, 0.5, 0.5, 0), (40, 0, 15, math.inf, 0.5, 0), (40, 0, 15, 0.5, 0.5, math.nan)]
+)
 def test_non_finite_inputs_fail_safe_and_recover(bad):
     s = MPCSettings()
     mpc = ConformalTubeMPC(s, SCORES)
@@ -351,7 +361,9 @@ def test_non_finite_inputs_fail_safe_and_recover(bad):
     again = mpc.solve([40.0, 0.0, 15.0], [0.5, 0.7, 0.0], 0.0)
     np.testing.assert_allclose(again.accel, good.accel, atol=1e-9)
     for other in (FixedAlphaTubeMPC(s, SCORES, 0.1), NominalMPC(s)):
-        _assert_failsafe(other.solve([math.nan, 0.0, 15.0], [0.5, 0.7, 0.0], 0.0), s, PlanStatus.INVALID_INPUT)
+        _assert_failsafe(
+            other.solve([math.nan, 0.0, 15.0], [0.5, 0.7, 0.0], 0.0), s, PlanStatus.INVALID_INPUT
+        )
 
 
 def test_negative_half_size_is_invalid_input():
@@ -469,3 +481,12 @@ def test_make_controller():
         make_controller("fixed_alpha_tube", s, SCORES)
     with pytest.raises(ValueError, match="infinite quantile"):
         FixedAlphaTubeMPC(s, SCORES[:10], alpha=0.01)
+
+
+def test_docstring_examples():
+    import doctest
+
+    import control.tube_mpc
+
+    result = doctest.testmod(control.tube_mpc)
+    assert result.failed == 0 and result.attempted > 0
