@@ -13,6 +13,7 @@ from __future__ import annotations
 import math
 import zlib
 from collections.abc import Sequence
+from typing import cast
 
 import cv2
 import numpy as np
@@ -110,10 +111,11 @@ def vehicle_rgb(vid: str) -> tuple[float, float, float]:
 def _clip_near(poly: NDArray[np.float64], near: float) -> list[tuple[float, float, float]]:
     """Sutherland-Hodgman clip of a polygon (n, 3) in rig coordinates against the plane Z = near."""
     out: list[tuple[float, float, float]] = []
-    n = len(poly)
+    pts = poly.tolist()
+    n = len(pts)
     for i in range(n):
-        x0, y0, z0 = poly[i]
-        x1, y1, z1 = poly[(i + 1) % n]
+        x0, y0, z0 = pts[i]
+        x1, y1, z1 = pts[(i + 1) % n]
         in0, in1 = z0 > near, z1 > near
         if in0:
             out.append((x0, y0, z0))
@@ -157,6 +159,10 @@ class StereoRenderer:
         self._half_b = 0.5 * cam.baseline_m
         self._near, self._far = cam.near_m, cam.far_m
         self._mh = cam.mount_height_m
+        # Depth at which the flat ground leaves the image at the bottom edge (row H - 1/2), any column.
+        rows_below = cam.height_px - 0.5 - cam.cy_px
+        self._ground_min_z = self._f * self._mh / rows_below
+        self._ground_clip_z = max(self._near, 0.9 * self._ground_min_z)
         # Lateral half-width of the frustum per metre of depth, with a margin for pieces straddling its edge.
         self._tan_half = math.tan(math.radians(cam.hfov_deg) / 2.0) * 1.05
         palette = self.effect.palette
@@ -165,6 +171,8 @@ class StereoRenderer:
         self._surf = self.road.surface_quads
         self._surf_c, self._surf_r = self.road.surface_bounds
         self._mark = self.road.marking_quads
+        self._surf_ids: NDArray[np.int64] = np.asarray(self.road.surface_strips, dtype=np.int64)
+        self._mark_ids: NDArray[np.int64] = np.asarray(self.road.marking_strips, dtype=np.int64)
         self._mark_c, self._mark_r = self.road.marking_bounds
         self._junc = self.road.junctions
         self._junc_c, self._junc_r = self.road.junction_bounds
@@ -190,72 +198,104 @@ class StereoRenderer:
         return np.flatnonzero(keep)
 
     def _project_ground(
-        self, polys: NDArray[np.float64], frame: tuple[float, ...]
+        self, polys: NDArray[np.float64], frame: tuple[float, ...], strips: NDArray[np.int64] | None = None
     ) -> tuple[list[NDArray[np.int32]], list[NDArray[np.int32]]]:
-        """Ground polygons (n, k, 2) -> fixed-point pixel polygons for the left and right camera."""
+        """Ground polygons (n, k, 2) -> fixed-point pixel polygons (as lists of arrays) for the two cameras.
+
+        The ground is only visible beyond ``ground_min_z`` (it passes below the bottom image row nearer than
+        that, whatever the column), so polygons wholly nearer are culled and the rest are clipped at a plane just
+        inside that depth: the cut falls below the image and the result is exact. With ``strips`` (quads only),
+        runs of consecutive quads of one strip are merged into one polygon: far fewer edges for cv2 to fill.
+        """
         ox, oy, hx, hy = frame
         dx = polys[..., 0] - ox
         dy = polys[..., 1] - oy
         z = dx * hx + dy * hy
         x = dx * hy - dy * hx
-        inside = z > self._near
+        zc = self._ground_clip_z
+        inside = z > zc
         full = inside.all(axis=1)
         left: list[NDArray[np.int32]] = []
         right: list[NDArray[np.int32]] = []
-        if full.any():
+        nf = int(full.sum())
+        if nf:
             zf, xf = z[full], x[full]
             inv = self._f / zf
             ul = self._cx + (xf + self._half_b) * inv
             ur = ul - 2.0 * self._half_b * inv
-            v = self._cy + self._mh * inv
-            vf = np.rint(v * _ONE)
-            left.extend(np.stack([np.rint(ul * _ONE), vf], axis=-1).astype(np.int32))
-            right.extend(np.stack([np.rint(ur * _ONE), vf], axis=-1).astype(np.int32))
-        partial = np.flatnonzero(inside.any(axis=1) & ~full)
+            vf = np.rint((self._cy + self._mh * inv) * _ONE)
+            pl = np.stack([np.rint(ul * _ONE), vf], axis=-1).astype(np.int32)
+            pr = np.stack([np.rint(ur * _ONE), vf], axis=-1).astype(np.int32)
+            if strips is None or nf == 1:
+                # One (n, k, 2) array is a valid contour list for cv2.fillPoly: no per-polygon Python work.
+                left.append(pl)
+                right.append(pr)
+            else:
+                sid = strips[full]
+                pos = np.flatnonzero(full)
+                breaks = np.flatnonzero((np.diff(pos) != 1) | (np.diff(sid) != 0)) + 1
+                bounds = [0, *breaks.tolist(), nf]
+                single = [a for a, b in zip(bounds[:-1], bounds[1:]) if b - a == 1]
+                if single:
+                    left.append(pl[single])
+                    right.append(pr[single])
+                for a, b in zip(bounds[:-1], bounds[1:]):
+                    if b - a > 1:
+                        # Quad vertices are right_i, right_i+1, left_i+1, left_i: walk up the right side,
+                        # back down the left side.
+                        for out, p in ((left, pl), (right, pr)):
+                            out.append(np.concatenate([p[a:b, 0], p[b - 1, 1:3], p[a:b, 3][::-1]])[None])
+        partial = np.flatnonzero(inside.any(axis=1) & ~full & (z.max(axis=1) > self._ground_min_z))
         for i in partial:
-            pts = np.stack([x[i], np.full(len(x[i]), self._mh), z[i]], axis=1)
-            clipped = _clip_near(pts, self._near)
-            if len(clipped) < 3:
-                continue
-            c = np.array(clipped)
-            pl, pr = self._to_pixels(c)
-            left.append(pl)
-            right.append(pr)
+            clipped = _clip_near(np.stack([x[i], np.full(len(x[i]), self._mh), z[i]], axis=1), zc)
+            if len(clipped) >= 3:
+                pl, pr = self._to_pixels(clipped)
+                left.append(pl[None])
+                right.append(pr[None])
         return left, right
 
-    def _to_pixels(self, pts_rig: NDArray[np.float64]) -> tuple[NDArray[np.int32], NDArray[np.int32]]:
-        """Rig points (n, 3) with Z > 0 -> fixed-point (n, 2) int32 polygons for the left and right camera."""
-        inv = self._f / pts_rig[:, 2]
-        ul = self._cx + (pts_rig[:, 0] + self._half_b) * inv
-        ur = ul - 2.0 * self._half_b * inv
-        v = np.rint((self._cy + pts_rig[:, 1] * inv) * _ONE)
-        return (
-            np.stack([np.rint(ul * _ONE), v], axis=-1).astype(np.int32),
-            np.stack([np.rint(ur * _ONE), v], axis=-1).astype(np.int32),
-        )
+    def _to_pixels(
+        self, pts_rig: list[tuple[float, float, float]]
+    ) -> tuple[NDArray[np.int32], NDArray[np.int32]]:
+        """A few rig points with Z > 0 -> fixed-point (n, 2) int32 polygons for the left and right camera."""
+        f, cx, cy, hb = self._f, self._cx, self._cy, self._half_b
+        left, right = [], []
+        for x, y, z in pts_rig:
+            inv = f / z
+            v = round((cy + y * inv) * _ONE)
+            left.append((round((cx + (x + hb) * inv) * _ONE), v))
+            right.append((round((cx + (x - hb) * inv) * _ONE), v))
+        return np.array(left, dtype=np.int32), np.array(right, dtype=np.int32)
+
+    def _fill_ground(
+        self,
+        imgs: tuple[NDArray[np.uint8], NDArray[np.uint8]],
+        polys: NDArray[np.float64],
+        frame: tuple[float, ...],
+        rgb: tuple[float, float, float],
+        line_type: int,
+        strips: NDArray[np.int64] | None = None,
+    ) -> None:
+        pl, pr = self._project_ground(polys, frame, strips)
+        for img, groups in ((imgs[0], pl), (imgs[1], pr)):
+            for g in groups:
+                # g is an (n, k, 2) array: cv2 takes it as n contours (the stubs only know sequences).
+                cv2.fillPoly(img, cast("Sequence[NDArray[np.int32]]", g), rgb, line_type, _SHIFT)
 
     def _draw_road(self, imgs: tuple[NDArray[np.uint8], NDArray[np.uint8]], frame: tuple[float, ...]) -> None:
         idx = self._cull(self._surf_c, self._surf_r, frame)
         if len(idx):
-            pl, pr = self._project_ground(self._surf[idx], frame)
-            if pl:
-                cv2.fillPoly(imgs[0], pl, self._road_rgb, cv2.LINE_8, _SHIFT)
-                cv2.fillPoly(imgs[1], pr, self._road_rgb, cv2.LINE_8, _SHIFT)
+            self._fill_ground(imgs, self._surf[idx], frame, self._road_rgb, cv2.LINE_8, self._surf_ids[idx])
         # Junction shapes may overlap lane ends: each gets its own fill (fillPoly is even-odd across contours).
         if self._junc:
             for j in self._cull(self._junc_c, self._junc_r, frame):
-                poly = self._junc[j][None]
-                pl, pr = self._project_ground(poly, frame)
-                if pl:
-                    cv2.fillPoly(imgs[0], pl, self._road_rgb, cv2.LINE_8, _SHIFT)
-                    cv2.fillPoly(imgs[1], pr, self._road_rgb, cv2.LINE_8, _SHIFT)
+                self._fill_ground(imgs, self._junc[j][None], frame, self._road_rgb, cv2.LINE_8)
         idx = self._cull(self._mark_c, self._mark_r, frame)
         if len(idx):
-            pl, pr = self._project_ground(self._mark[idx], frame)
-            if pl:
-                # Anti-aliased: distant markings are thinner than a pixel and would flicker otherwise.
-                cv2.fillPoly(imgs[0], pl, self._marking_rgb, cv2.LINE_AA, _SHIFT)
-                cv2.fillPoly(imgs[1], pr, self._marking_rgb, cv2.LINE_AA, _SHIFT)
+            # Anti-aliased: distant markings are thinner than a pixel and would flicker otherwise.
+            self._fill_ground(
+                imgs, self._mark[idx], frame, self._marking_rgb, cv2.LINE_AA, self._mark_ids[idx]
+            )
 
     # ------------------------------------------------------------------------------------------- vehicles
     def _colour(self, pose: VehiclePose) -> NDArray[np.float64]:
@@ -332,7 +372,7 @@ class StereoRenderer:
             np.stack(
                 [lxs[k] < -half_l, lxs[k] > half_l, lys[k] > half_w, lys[k] < -half_w, self._mh > a[:, 5]],
                 axis=1,
-            )
+            ).tolist()
             for k in (0, 1)
         ]
         # Lambert shading by face orientation in the world (rear, front, left, right, top).
@@ -357,10 +397,18 @@ class StereoRenderer:
         if self.effect.lit_tail_lights:
             rgb[:, 6] = light_base
         colours = np.clip(rgb, 0, 255).tolist()
+        # Off-screen in both cameras (all vertices beyond one image edge): nothing to draw.
+        w16, h16 = (self.camera.width_px + 1) * _ONE, (self.camera.height_px + 1) * _ONE
+        u_all = np.concatenate([pix[0][..., 0], pix[1][..., 0]], axis=1)
+        v_all = pix[0][..., 1]
+        off = (u_all.max(axis=1) < -_ONE) | (u_all.min(axis=1) > w16) | (v_all.max(axis=1) < -_ONE)
+        off |= v_all.min(axis=1) > h16
+        draw_fast = (in_front & ~off).tolist()
+        in_front_l = in_front.tolist()
         aa = cv2.LINE_AA
         for k in range(n):
             col = colours[k]
-            if in_front[k]:
+            if draw_fast[k]:
                 for side in (0, 1):
                     img, p, see = imgs[side], pix[side][k], sees[side][k]
                     for fi in range(5):
@@ -375,7 +423,7 @@ class StereoRenderer:
                                 qc = q.mean(axis=0) / _ONE
                                 r = 0.5 * float(np.ptp(q[:, 0])) / _ONE
                                 lights[side].append((float(qc[0]), float(qc[1]), r))
-            else:
+            elif not in_front_l[k]:
                 self._draw_clipped(imgs, X[k], Y[k], Z[k], [sees[0][k], sees[1][k]], col)
         return lights
 
@@ -385,22 +433,24 @@ class StereoRenderer:
         X: NDArray[np.float64],
         Y: NDArray[np.float64],
         Z: NDArray[np.float64],
-        sees: list[NDArray[np.bool_]],
+        sees: list[list[bool]],
         col: list[list[float]],
     ) -> None:
         """A vehicle reaching behind the near plane: clip each polygon in 3D before projecting it."""
         pts = np.stack([X, Y, Z], axis=1)
-        polys = [(fi, _FACE_IDX[fi]) for fi in range(5)]
-        polys += [(5, _WINDOW_IDX), (6, _LIGHT_IDX[0]), (6, _LIGHT_IDX[1])]
-        for ci, idx in polys:
+        polys = [(fi, fi, _FACE_IDX[fi]) for fi in range(5)]
+        polys += [(0, 5, _WINDOW_IDX), (0, 6, _LIGHT_IDX[0]), (0, 6, _LIGHT_IDX[1])]
+        for face, ci, idx in polys:
+            if not (sees[0][face] or sees[1][face]):
+                continue
             clipped = _clip_near(pts[idx], self._near)
             if len(clipped) < 3:
                 continue
-            pl, pr = self._to_pixels(np.array(clipped))
-            for side, p in ((0, pl), (1, pr)):
-                face_ok = sees[side][ci] if ci < 5 else sees[side][0]
-                if face_ok:
-                    cv2.fillConvexPoly(imgs[side], p, col[ci], cv2.LINE_AA, _SHIFT)
+            pl, pr = self._to_pixels(clipped)
+            if sees[0][face]:
+                cv2.fillConvexPoly(imgs[0], pl, col[ci], cv2.LINE_AA, _SHIFT)
+            if sees[1][face]:
+                cv2.fillConvexPoly(imgs[1], pr, col[ci], cv2.LINE_AA, _SHIFT)
 
     # ---------------------------------------------------------------------------------------------- frame
     def render(

@@ -78,16 +78,14 @@ def _strip_quads(left: NDArray[np.float64], right: NDArray[np.float64]) -> NDArr
     return np.stack([right[:-1], right[1:], left[1:], left[:-1]], axis=1)
 
 
-def _dashes(line: NDArray[np.float64], style: MarkingStyle) -> NDArray[np.float64]:
-    """Dash quads (k, 4, 2) along a polyline, phase fixed by arc length so dashes stay put in the world."""
+def _dashes(line: NDArray[np.float64], style: MarkingStyle) -> list[NDArray[np.float64]]:
+    """Dashes along a polyline, each a strip of quads (k, 4, 2); phase fixed by arc length so they stay put."""
     seg = np.diff(line, axis=0)
     seg_len = np.hypot(seg[:, 0], seg[:, 1])
     arc = np.concatenate([[0.0], np.cumsum(seg_len)])
     total = float(arc[-1])
     period = style.dash_m + style.gap_m
     starts = np.arange(0.5 * style.gap_m, total - 1e-6, period)
-    if len(starts) == 0:
-        return np.zeros((0, 4, 2))
     ends = np.minimum(starts + style.dash_m, total)
     quads = []
     half = 0.5 * style.width_m
@@ -99,7 +97,16 @@ def _dashes(line: NDArray[np.float64], style: MarkingStyle) -> NDArray[np.float6
         if len(pts) < 2 or s1 - s0 < 1e-3:
             continue
         quads.append(_strip_quads(_offset(pts, half), _offset(pts, -half)))
-    return np.concatenate(quads, axis=0) if quads else np.zeros((0, 4, 2))
+    return quads
+
+
+def _concat_strips(strips: list[NDArray[np.float64]]) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
+    """Concatenate strips of quads, returning the quads and the strip id of each quad."""
+    strips = [q for q in strips if len(q)]
+    if not strips:
+        return np.zeros((0, 4, 2)), np.zeros(0, dtype=np.int64)
+    ids = np.concatenate([np.full(len(q), i, dtype=np.int64) for i, q in enumerate(strips)])
+    return np.concatenate(strips, axis=0), ids
 
 
 @dataclass(frozen=True)
@@ -109,15 +116,28 @@ class RoadGeometry:
     ``surface_quads`` (P, 4, 2): lane surface pieces (adjacent, non-overlapping, drawn in one fill).
     ``junctions``: junction polygons, each (n, 2), drawn one by one (they may overlap lane ends).
     ``marking_quads`` (Q, 4, 2): painted lines, dashed between lanes of one edge, solid at the road edges.
-    ``*_centres`` / ``*_radii``: bounding circles for culling.
+    ``surface_strips`` / ``marking_strips`` (P,) / (Q,): strip id per quad. Consecutive quads of one strip share
+    an edge (the pieces of one lane or solid line), so a visible run of them is filled as one polygon.
+    ``*_bounds``: bounding circles for culling.
     """
 
     surface_quads: NDArray[np.float64]
     marking_quads: NDArray[np.float64]
     junctions: tuple[NDArray[np.float64], ...] = ()
     style: MarkingStyle = field(default_factory=MarkingStyle)
+    surface_strips: NDArray[np.int64] | None = None
+    marking_strips: NDArray[np.int64] | None = None
 
     def __post_init__(self) -> None:
+        # Without strip ids every quad is its own strip (always correct, only slower to fill).
+        for name, quads in (("surface_strips", self.surface_quads), ("marking_strips", self.marking_quads)):
+            ids = getattr(self, name)
+            if ids is None:
+                object.__setattr__(self, name, np.arange(len(quads), dtype=np.int64))
+            elif np.shape(ids) != (len(quads),):
+                raise ValueError(
+                    f"RoadGeometry.{name} must have one id per quad ({len(quads)}), got {np.shape(ids)}"
+                )
         for name in ("surface_quads", "marking_quads"):
             arr = getattr(self, name)
             if arr.ndim != 3 or arr.shape[1:] != (4, 2):
@@ -216,7 +236,7 @@ class RoadGeometry:
                 if i == len(lanes) - 1:
                     markings.append(_strip_quads(_offset(left, half), _offset(left, -half)))
                 else:
-                    markings.append(_dashes(left, style))
+                    markings.extend(_dashes(left, style))
         junction_polys = []
         for j, raw in enumerate(junctions):
             poly = np.asarray(raw, dtype=np.float64)
@@ -224,9 +244,13 @@ class RoadGeometry:
                 raise ValueError(f"junctions[{j}] must be a finite (n, 2) array (got {poly.shape})")
             if len(poly) >= 3:
                 junction_polys.append(poly)
+        surface_quads, surface_strips = _concat_strips(surface)
+        marking_quads, marking_strips = _concat_strips(markings)
         return cls(
-            surface_quads=np.concatenate(surface, axis=0) if surface else np.zeros((0, 4, 2)),
-            marking_quads=np.concatenate(markings, axis=0) if markings else np.zeros((0, 4, 2)),
+            surface_quads=surface_quads,
+            marking_quads=marking_quads,
+            surface_strips=surface_strips,
+            marking_strips=marking_strips,
             junctions=tuple(junction_polys),
             style=style,
         )
