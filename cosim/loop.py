@@ -274,3 +274,25 @@ def build_loop(
         renderer=renderer,
         settings=settings,
     )
+
+
+@dataclass
+class Episode:
+    """The outcome of `run_scenario`: all records (per step, per ego) and the first collision, if any."""
+
+    records: list[StepRecord]
+    collision: dict[str, Any] | None
+    ego_ids: list[str]
+    q_report: float
+    wall_s: float
+
+
+def run_scenario(scenario: Any, *, settings: LoopSettings | None = None) -> Episode:
+    """Open a SUMO session for `scenario`, run the closed loop to its end and close the session."""
+    from cosim.session import SumoSession
+
+    with SumoSession(scenario) as sim:
+        loop = build_loop(scenario, sim, settings=settings)
+        t0 = time.perf_counter()
+        records = loop.run()
+        return Episode(records, loop.collision, loop.ego_ids, loop.q_report, time.perf_counter() - t0)

@@ -87,8 +87,9 @@ TRACE_COLUMNS = (
     "step_ms",
 )
 
-CONTINGENCY_STATUSES = frozenset({"contingency", "solver_failed", "failed", "infeasible"})
-"""Plan statuses counted as contingency steps (the MPC fell back to a_min or could not solve)."""
+NON_CONTINGENCY_STATUSES = frozenset({"solved", "external"})
+"""Every other status is a contingency step: the MPC found no safe tube (qhat < 0) or no solution, and braked at
+a_min (`control.PlanStatus`)."""
 
 
 def _f(x: Any) -> str:
@@ -211,7 +212,7 @@ def episode_metrics(
         "box_coverage": float(np.mean(boxed)) if boxed else None,
         "coverage_steps": len(in_range),
         "min_safety_lower_bound": min(bounds) if bounds else None,
-        "contingency_steps": sum(r.status in CONTINGENCY_STATUSES for r in records),
+        "contingency_steps": sum(r.status not in NON_CONTINGENCY_STATUSES for r in records),
         "rms_jerk": float(np.sqrt(np.mean(np.square(jerks)))) if jerks else None,
         "speed_tracking_rmse": float(np.sqrt(np.mean(np.square(speed_err)))) if speed_err else None,
         "perception_ms_median": _median(list(per_step.values())),

@@ -204,7 +204,7 @@ def execute(
         next(iter(loop.controllers.values())).settings if loop is not None and loop.controllers else None
     )
     v_set = getattr(settings, "v_set_mps", None)
-    d_s = getattr(settings, "d_s_m", None)
+    d_s = getattr(settings, "stop_distance_m", None)
     metrics = run_metrics(
         records,
         step_s=scenario.step_s,
