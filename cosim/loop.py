@@ -164,7 +164,9 @@ class CoSimLoop:
         estimates = self.provider.perceive(left, right, odo, views)
         perception_ms = (time.perf_counter() - t0) * 1e3
 
-        plans, commands, control_us = [], [], []
+        plans: list[Any] = []
+        commands: list[float] = []
+        control_us: list[float] = []
         for i, e in enumerate(self.ego_ids):
             ctrl = self.controllers[e]
             if ctrl.external:

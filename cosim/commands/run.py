@@ -25,12 +25,20 @@ def register(subparsers: Any) -> None:
     p = subparsers.add_parser(
         "run",
         help="run one scenario in closed loop and write its trace, metrics, figure (and video)",
-        description="Run one scenario file in closed loop: SUMO -> stereo render -> perception -> conformal state "
-        "box -> controller -> SUMO, one 0.1 s step at a time, until the scenario's duration or the first "
-        "collision involving an ego. Writes trace.csv, metrics.json, fig8.png and scenario.toml (the resolved "
-        "scenario, overrides applied) into the run directory. Exit code 0 also when the ego collides (a result); "
-        "2 for a bad scenario file; 1 when the run fails midway.",
-        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+        description="Run one scenario file in closed loop: SUMO -> stereo render -> perception -> conformal\n"
+        "state box -> controller -> SUMO, one SUMO step (0.1 s) at a time, until the scenario's duration or\n"
+        "the first collision involving an ego. The run directory gets trace.csv (one row per ego per step),\n"
+        "metrics.json, fig8.png (the paper's Fig. 8 panels) and scenario.toml (the resolved scenario with\n"
+        "the overrides below applied).\n\n"
+        "exit codes: 0 the episode ran (a collision is a result, recorded in metrics.json); 1 the run failed\n"
+        "midway (partial results written); 2 a bad scenario file or option; 3 a collision with\n"
+        "--fail-on-collision.",
+        epilog="examples:\n"
+        "  cosim run sumo_scenarios/paper_experiment.toml --out runs/demo\n"
+        "  cosim run sumo_scenarios/hard_brake.toml --perception oracle --controller sumo_acc\n"
+        "  cosim run sumo_scenarios/cut_in.toml --weather rain --seed 4 --video\n"
+        "options left out keep the scenario file's value.",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     p.add_argument(
         "scenario", metavar="SCENARIO", type=Path, help="scenario file (TOML), e.g. sumo_scenarios/*.toml"
