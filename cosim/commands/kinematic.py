@@ -1,0 +1,48 @@
+"""`cosim kinematic`: the closed-loop check without SUMO (paper section 5.3 on its kinematic model).
+
+Writes fig8.png (five panels like the paper's Fig. 8) and metrics.json into --out and prints where they are.
+Exit codes: 0 no collision and the ego settles at or beyond d_s; 1 otherwise (the files are still written).
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+from typing import Any
+
+from control import CONTROLLER_NAMES
+
+
+def register(subparsers: Any) -> None:
+    p = subparsers.add_parser(
+        "kinematic",
+        help="closed-loop check of the conformal tube MPC on the paper's kinematic model (no SUMO)",
+        description="Replay the paper's section 5.3 experiment on its kinematic model: the ego starts at an unsafe "
+        "headway and brakes, the lead decelerates after 2 s, the ego follows. Synthetic heavy-tailed, "
+        "heteroscedastic headway errors; calibration scores from the same error model; Prop. 2 box from "
+        "estimates 1 s apart with odometry; the MPC re-solved every 0.1 s. Writes fig8.png and metrics.json.",
+        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+    )
+    p.add_argument("--out", metavar="DIR", type=Path, default=Path("runs/kinematic"), help="output directory")
+    p.add_argument("--seed", metavar="N", type=int, default=0, help="random seed (errors and calibration)")
+    p.add_argument("--controller", choices=CONTROLLER_NAMES, default="conformal_tube", help="controller")
+    p.add_argument("--alpha", type=float, default=0.1, help="miscoverage for --controller fixed_alpha_tube")
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from cosim.kinematic import KinematicScenario, run_kinematic_check, write_outputs
+
+    alpha = args.alpha if args.controller == "fixed_alpha_tube" else None
+    result = run_kinematic_check(KinematicScenario(controller=args.controller, alpha=alpha), seed=args.seed)
+    fig, metrics = write_outputs(result, args.out)
+    m = result.metrics
+    print(
+        f"kinematic check ({m['controller']}, seed {args.seed}): collided={m['collided']}, "
+        f"min headway {m['min_headway_m']:.2f} m, settled headway {m['settled_headway_m']:.2f} m "
+        f"(d_s = {m['stop_distance_m']:g} m), contingency steps {m['contingency_steps']}/{m['steps']}"
+    )
+    print(f"figure:  {fig}")
+    print(f"metrics: {metrics}")
+    ok = not m["collided"] and m["settled_at_or_beyond_stop_distance"]
+    return 0 if ok else 1

@@ -1,0 +1,77 @@
+"""Closed-loop kinematic check: no collision and the ego settles at or beyond d_s, for every controller."""
+
+from __future__ import annotations
+
+import argparse
+import json
+
+import numpy as np
+import pytest
+
+from cosim.commands import kinematic as kinematic_cmd
+from cosim.kinematic import KinematicScenario, run_kinematic_check, write_outputs
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_conformal_tube_no_collision_and_settles_beyond_stop_distance(seed):
+    res = run_kinematic_check(KinematicScenario(), seed=seed)
+    m, tr = res.metrics, res.trace
+    ds = res.scenario.mpc.stop_distance_m
+    assert not m["collided"]
+    assert np.all(tr["d_true_m"] > 0)
+    assert m["settled_at_or_beyond_stop_distance"] and m["settled_headway_m"] >= ds
+    # It starts unsafe (6 m < d_s), so the first steps are contingency braking at a_min.
+    assert tr["d_true_m"][0] < ds and tr["status"][0] == "contingency_qhat_negative"
+    assert tr["a_cmd_mps2"][0] == res.scenario.mpc.a_min_mps2
+    # Once recovered it stays beyond d_s, and the ego follows the slower lead instead of v_s.
+    assert m["min_headway_after_recovery_m"] >= ds
+    assert m["settled_speed_error_mps"] < 2.0 and tr["v_ego_mps"][-50:].max() < res.scenario.mpc.v_set_mps - 5
+    assert m["steps"] == round(res.scenario.duration_s / res.scenario.control_step_s)
+
+
+@pytest.mark.parametrize("controller, alpha", [("fixed_alpha_tube", 0.1), ("nominal", None)])
+def test_baselines_do_not_collide(controller, alpha):
+    res = run_kinematic_check(KinematicScenario(controller=controller, alpha=alpha), seed=0)
+    assert not res.metrics["collided"] and res.metrics["settled_at_or_beyond_stop_distance"]
+
+
+def test_same_seed_same_run_and_seeds_differ():
+    a = run_kinematic_check(seed=3).trace["mu_m"]
+    np.testing.assert_array_equal(a, run_kinematic_check(seed=3).trace["mu_m"])
+    assert not np.array_equal(a, run_kinematic_check(seed=4).trace["mu_m"])
+
+
+def test_a_lead_braking_too_hard_for_the_gap_collides():
+    # The check can fail: from 3 m behind, closing at 10 m/s, no controller can avoid the lead.
+    sc = KinematicScenario(initial_headway_m=3.0, ego_speed0_mps=20.0, lead_speed0_mps=10.0)
+    res = run_kinematic_check(sc, seed=0)
+    assert res.metrics["collided"] and res.trace["t_s"][-1] < sc.duration_s
+
+
+def test_scenario_validation():
+    with pytest.raises(ValueError, match="lead_brake_mps2"):
+        KinematicScenario(lead_brake_mps2=1.0)
+    with pytest.raises(ValueError, match="control_step_s"):
+        KinematicScenario(control_step_s=0.0)
+
+
+def test_cli_writes_figure_and_metrics(tmp_path, capsys):
+    parser = argparse.ArgumentParser()
+    kinematic_cmd.register(parser.add_subparsers())
+    args = parser.parse_args(["kinematic", "--out", str(tmp_path / "k"), "--seed", "1"])
+    assert args.func(args) == 0
+    out = capsys.readouterr().out
+    assert str(tmp_path / "k" / "fig8.png") in out and "metrics.json" in out
+    fig = (tmp_path / "k" / "fig8.png").read_bytes()
+    assert fig[:8] == b"\x89PNG\r\n\x1a\n" and len(fig) > 20_000
+    metrics = json.loads((tmp_path / "k" / "metrics.json").read_text())
+    assert metrics["seed"] == 1 and metrics["collided"] is False
+    assert metrics["scenario"]["mpc"]["stop_distance_m"] == 10.0
+
+
+def test_write_outputs_after_collision(tmp_path):
+    res = run_kinematic_check(
+        KinematicScenario(initial_headway_m=3.0, ego_speed0_mps=20.0, lead_speed0_mps=10.0)
+    )
+    fig, metrics = write_outputs(res, tmp_path)
+    assert fig.exists() and json.loads(metrics.read_text())["collided"] is True
