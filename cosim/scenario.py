@@ -255,6 +255,8 @@ class TrafficSpec:
     accel_mps2: float = 2.6
     decel_mps2: float = 4.5
     min_speed_mps: float = 0.0
+    reaction_time_s: float = 0.0
+    """Driver reaction time: SUMO's actionStepLength, rounded to steps (0 = decide every step)."""
     cut_in: CutInSpec | None = None
 
 
@@ -852,6 +854,7 @@ def _parse_traffic(t: _Table, egos: Sequence[EgoSpec]) -> TrafficSpec:
         accel_mps2=t.number("accel_mps2", 2.6, gt=0.0, le=15.0),
         decel_mps2=t.number("decel_mps2", 4.5, gt=0.0, le=15.0),
         min_speed_mps=t.number("min_speed_mps", 0.0, ge=0.0, le=MAX_PLAUSIBLE_SPEED_MPS),
+        reaction_time_s=t.number("reaction_time_s", 0.0, ge=0.0, le=5.0),
         cut_in=cut_in,
     )
 
@@ -942,13 +945,18 @@ def _check_geometry(s: Scenario, where: str) -> None:
     keys = {s.lead.id: "lead.start_position_m"}
     keys.update({e.id: f"ego[{i}]" for i, e in enumerate(s.egos)})
     placed = _placements(s, where)
-    for vid, (front, lane) in placed.items():
-        key = keys[vid]
-        if not loop and not VEHICLE_LENGTH_M <= front <= length:
+    # egos first: a lead lane that defaults to ego[0]'s is ego[0]'s mistake
+    order = [e.id for e in s.egos] + [v for v in placed if v not in {e.id for e in s.egos}]
+    for vid in [v for v in order[::-1] if not loop]:  # the lead first: the egos are placed behind it
+        front = placed[vid][0]
+        if not VEHICLE_LENGTH_M <= front <= length:
             raise ScenarioError(
-                f"{where}: {key} puts the front bumper off the route: it must lie in "
+                f"{where}: {keys[vid]} puts the front bumper off the route: it must lie in "
                 f"[{VEHICLE_LENGTH_M:g}, {length:g}] m (got {front:g})"
             )
+    for vid in order:
+        front, lane = placed[vid]
+        key = keys[vid]
         idx, _ = net.locate(s.route, front % length if loop else front)
         lanes = net.edges[s.route[idx]].lanes
         if lane >= lanes:

@@ -209,7 +209,8 @@ class SumoSession:
         ts.simulationStep()  # the insertion step: vehicles appear at their departPos, not yet moved
         self._t0 = ts.simulation.getTime()
         present = set(ts.vehicle.getIDList())
-        missing = [v.id for v in self._vehicles if v.id not in present]
+        expected = list(self.ego_ids) + [v.id for v in self._vehicles if v.id not in self.ego_ids]
+        missing = [vid for vid in expected if vid not in present]
         if missing:
             egos = [m for m in missing if m in self.ego_ids]
             what = f"ego(s) {egos}" if egos else f"vehicle(s) {missing[:5]}"
@@ -278,9 +279,9 @@ class SumoSession:
         else:
             lead_front = max(v.front_m for v in fixed)
             lo, hi = 0.0, min(length, lead_front + 400.0)
-        if not self._loop:
-            lo, hi = max(lo, VEHICLE_LENGTH_M), min(hi, length)
         trucks = rng.random(t.vehicles) < t.truck_fraction
+        if not self._loop:
+            lo, hi = max(lo, TRUCK_LENGTH_M if trucks.any() else VEHICLE_LENGTH_M), min(hi, length)
         per_lane: dict[int, list[bool]] = {ln: [] for ln in lanes}
         for k in range(t.vehicles):
             per_lane[lanes[k % len(lanes)]].append(bool(trucks[k]))
@@ -307,7 +308,7 @@ class SumoSession:
             fronts = (
                 _even(free, len(kinds), need)
                 if t.placement == "even"
-                else _random(free, len(kinds), need, rng)
+                else _random(free, len(kinds), need, rng, length if self._loop else None)
             )
             if fronts is None:
                 raise ScenarioError(
@@ -387,6 +388,9 @@ class SumoSession:
         )
         if t.min_speed_mps > 0:
             common += f' minSpeed="{t.min_speed_mps}"'
+        if t.reaction_time_s > 0:
+            steps = max(1, round(t.reaction_time_s / s.step_s))
+            common += f' actionStepLength="{steps * s.step_s}"'
         lines.append(f'  <vType id="bg_car" {car} {common}/>')
         lines.append(
             f'  <vType id="bg_truck" vClass="truck" length="{TRUCK_LENGTH_M}" width="{TRUCK_WIDTH_M}" '
@@ -697,9 +701,13 @@ def _even(free: list[tuple[float, float]], n: int, spacing: float) -> list[float
 
 
 def _random(
-    free: list[tuple[float, float]], n: int, spacing: float, rng: np.random.Generator
+    free: list[tuple[float, float]],
+    n: int,
+    spacing: float,
+    rng: np.random.Generator,
+    loop: float | None = None,
 ) -> list[float] | None:
-    """n uniform fronts in the free intervals, pairwise at least spacing apart (None if it cannot be done)."""
+    """n uniform fronts in the free intervals, pairwise at least spacing apart (around the loop if given)."""
     lengths = np.array([b - a for a, b in free])
     if n == 0:
         return []
@@ -709,8 +717,13 @@ def _random(
     for _ in range(200 * n):
         i = int(rng.choice(len(free), p=lengths / lengths.sum()))
         x = float(rng.uniform(free[i][0], free[i][1]))
-        if all(abs(x - y) >= spacing for y in out):
+        if all(_dist(x, y, loop) >= spacing for y in out):
             out.append(x)
             if len(out) == n:
                 return out
     return None
+
+
+def _dist(x: float, y: float, loop: float | None) -> float:
+    d = abs(x - y)
+    return d if loop is None else min(d, loop - d)
