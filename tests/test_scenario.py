@@ -329,3 +329,24 @@ def test_controller_names_match_the_loop() -> None:
     from cosim.controllers import CONTROLLER_NAMES
 
     assert tuple(CONTROLLER_NAMES) == CONTROLLERS
+
+
+def test_cli_lists_the_shipped_scenarios(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    from cosim.commands import scenarios as cmd
+
+    parser = __import__("argparse").ArgumentParser()
+    cmd.register(parser.add_subparsers())
+    args = parser.parse_args(["scenarios"])
+    assert args.func(args) == 0
+    out = capsys.readouterr().out
+    for p in shipped_scenarios():
+        s = load_scenario(p)
+        assert re.search(rf"^{s.name} .*{re.escape(s.description)}$", out, re.M)
+    write(tmp_path, BASE, "good.toml")
+    write(tmp_path, replace(BASE, "duration_s = 10.0", "duration_s = -1.0"), "bad.toml")
+    args = parser.parse_args(["scenarios", "--dir", str(tmp_path)])
+    assert args.func(args) == 2
+    captured = capsys.readouterr()
+    assert "bad.toml: duration_s must be > 0 (got -1)" in captured.err and "test scenario" in captured.out
+    args = parser.parse_args(["scenarios", "--dir", str(tmp_path / "empty")])
+    assert args.func(args) == 2

@@ -1,0 +1,55 @@
+"""`cosim scenarios`: list the shipped scenario files (name and description), validating each on the way.
+
+Exit codes: 0 every file listed is valid; 2 a file failed validation (reported on stderr) or the folder is empty.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import Any
+
+from cosim.scenario import ScenarioError, load_scenario, shipped_scenarios
+
+
+def register(subparsers: Any) -> None:
+    p = subparsers.add_parser(
+        "scenarios",
+        help="list the shipped scenarios (name and description)",
+        description="List the scenario files in sumo_scenarios/ (or DIR) with their name, network, egos, "
+        "duration and description. Each file is fully validated on the way, so a broken file is reported, "
+        "not silently skipped.",
+        epilog="examples:\n  cosim scenarios\n  cosim scenarios --paths\n  cosim scenarios --dir my_scenarios",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    p.add_argument("--dir", metavar="DIR", type=Path, default=None, help="folder of .toml scenario files")
+    p.add_argument("--paths", action="store_true", help="print each file's path instead of the table")
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    paths = shipped_scenarios(args.dir)
+    if not paths:
+        print(f"error: no scenario files in {args.dir or 'sumo_scenarios/'}", file=sys.stderr)
+        return 2
+    rows: list[tuple[str, str, str, str, str]] = []
+    failed = 0
+    for path in paths:
+        try:
+            s = load_scenario(path)
+        except ScenarioError as exc:
+            print(f"error: {exc}", file=sys.stderr)
+            failed += 1
+            continue
+        if args.paths:
+            print(path)
+            continue
+        egos = f"{len(s.egos)} ego" + ("s" if len(s.egos) > 1 else "")
+        rows.append((s.name, s.network.stem.removesuffix(".net"), egos, f"{s.duration_s:g} s", s.description))
+    if rows:
+        header = ("name", "network", "egos", "duration", "description")
+        widths = [max(len(r[i]) for r in [header, *rows]) for i in range(4)]
+        for r in [header, *rows]:
+            print("  ".join(r[i].ljust(widths[i]) for i in range(4)) + "  " + r[4])
+    return 2 if failed else 0
