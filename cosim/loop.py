@@ -9,8 +9,10 @@ the first collision involving an ego (recorded in the last records and in `CoSim
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
+import warnings
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -259,6 +261,16 @@ def build_loop(
             model=p.model,
             noisy=p.noisy,
         )
+    mismatch_fn = getattr(provider, "camera_mismatch", None)
+    if mismatch_fn is not None:
+        diff = mismatch_fn(dataclasses.asdict(scenario.camera))
+        if diff:
+            # a deliberate out-of-distribution study may want this; the coverage guarantee then does not hold
+            warnings.warn(
+                f"{scenario.path}: camera differs from the one the ensemble was trained on "
+                f"(field: trained vs rendering): {diff}",
+                stacklevel=2,
+            )
     c = scenario.controller
     controllers = make_controllers(c.name, ego_ids, provider.calibration_scores, c.settings, c.alpha)
     renderer = None

@@ -256,8 +256,25 @@ class EnsembleProvider:
         self.estimator = load_ensemble(model)
         self.calibration_scores = np.sort(np.asarray(self.estimator.calibration_scores, dtype=np.float64))
         self.range_m = float(self.estimator.range_m)
+        if self.calibration_scores.size == 0:
+            raise ValueError(
+                f"ensemble {model or 'perception/weights'} has no calibration scores: calibrate it first"
+            )
         lag = _lag_steps(lag_s, step_s)
         self._boxes = [_LaggedBox(lag, step_s, integration) for _ in range(n_egos)]
+
+    def camera_mismatch(self, camera: Mapping[str, Any]) -> dict[str, tuple[Any, Any]]:
+        """Camera fields where the rendering spec differs from the one the ensemble was trained on:
+        {field: (trained, rendering)}. Empty when they agree (or the ensemble records no camera)."""
+        trained = dict(getattr(self.estimator, "camera", {}) or {})
+        out = {}
+        for k, v in trained.items():
+            have = camera.get(k, v)
+            if isinstance(have, tuple):
+                have = list(have)
+            if have != v:
+                out[k] = (v, have)
+        return out
 
     def perceive(
         self,

@@ -214,3 +214,54 @@ def test_min_ttc_is_tracked() -> None:
     ttc = [r.min_ttc_s for r in ep.records]
     assert all(b <= a for a, b in zip(ttc, ttc[1:]))  # a running minimum
     assert math.isfinite(ttc[-1])  # the lead braked at t = 5 s: the ego closed in
+
+
+@pytest.fixture(scope="module")
+def tiny_ensemble_dir(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A real (untrained, one-path) ensemble saved the way the shipped weights are: exercises the provider's
+    batching, loading and box, not the accuracy."""
+    import dataclasses as dc
+
+    from cosim.render import CameraSpec
+    from perception.ensemble import DeepEnsemble, EnsembleSpec, PathSpec, save_ensemble
+
+    spec = EnsembleSpec(
+        paths=(PathSpec("mobilenet_v3", width_mult=0.25, embed_dim=16, hidden=(16,)),),
+        camera=dc.asdict(CameraSpec()),
+    )
+    d = tmp_path_factory.mktemp("ens")
+    save_ensemble(DeepEnsemble(spec, calibration_scores=half_normal_scores(500)), d, sparse_heads=False)
+    return d
+
+
+@pytest.mark.slow
+def test_ensemble_provider_in_the_loop(tiny_ensemble_dir: Path) -> None:
+    s = dataclasses.replace(_scenario("platoon", perception="ensemble"), duration_s=0.5)
+    with SumoSession(s) as sim:
+        provider = make_provider("ensemble", n_egos=3, step_s=s.step_s, seed=s.seed, model=tiny_ensemble_dir)
+        loop = build_loop(s, sim, provider=provider)
+        records = loop.run()
+    assert len(records) == 3 * s.steps
+    assert all(math.isfinite(r.estimate.mu_m) and r.estimate.sigma_m > 0 for r in records)
+    assert all(r.timings.perception_ms > 0 for r in records)
+    # the box follows Prop. 2 from the ensemble's own estimates: centre d = mu, r = [sigma, sigma', 0]
+    r = records[-1]
+    assert (
+        r.estimate.xbar[0] == r.estimate.mu_m
+        and r.estimate.r[0] == r.estimate.sigma_m
+        and r.estimate.r[2] == 0
+    )
+    assert provider.range_m == 70.0 or provider.range_m > 0
+
+
+@pytest.mark.slow
+def test_ensemble_camera_mismatch_warns(tiny_ensemble_dir: Path) -> None:
+    from cosim.render import CameraSpec
+
+    s = dataclasses.replace(
+        _scenario("hard_brake", perception="ensemble"), duration_s=0.2, camera=CameraSpec(hfov_deg=30.0)
+    )
+    with SumoSession(s) as sim:
+        provider = make_provider("ensemble", n_egos=1, step_s=s.step_s, seed=s.seed, model=tiny_ensemble_dir)
+        with pytest.warns(UserWarning, match="hfov_deg"):
+            build_loop(s, sim, provider=provider)
