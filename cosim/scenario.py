@@ -69,6 +69,8 @@ class EdgeInfo:
     lanes: int
     length_m: float
     """Length of lane 0 (SUMO keeps the lanes of a straight or centred edge equally long)."""
+    speed_mps: float = math.inf
+    """Speed limit of lane 0."""
 
 
 @dataclass(frozen=True)
@@ -133,7 +135,12 @@ def read_net(path: Path) -> NetInfo:
             lane_length[ln.get("id", "")] = float(ln.get("length", "0"))
         if e.get("function") == "internal":
             continue
-        edges[e.get("id", "")] = EdgeInfo(e.get("id", ""), len(lanes), float(lanes[0].get("length", "0")))
+        edges[e.get("id", "")] = EdgeInfo(
+            e.get("id", ""),
+            len(lanes),
+            float(lanes[0].get("length", "0")),
+            float(lanes[0].get("speed", "inf")),
+        )
     succ: dict[str, set[str]] = {}
     via: dict[tuple[str, str], float] = {}
     for c in root.iter("connection"):
@@ -971,6 +978,36 @@ def _check_geometry(s: Scenario, where: str) -> None:
                 f"{where}: ego gaps need {span:g} m but the loop route is {length:g} m long (got {len(placed)} "
                 "vehicles)"
             )
+    # SUMO aborts (a fatal error, after start) when a vehicle departs faster than its lane allows
+    speeds = {s.lead.id: ("lead.speed_mps", s.lead.speed_mps)}
+    speeds.update({e.id: (f"ego[{i}].speed_mps", e.speed_mps) for i, e in enumerate(s.egos)})
+    for vid in order:
+        key, v = speeds[vid]
+        edge = net.edges[s.route[net.locate(s.route, placed[vid][0] % length)[0]]]
+        limit = s.road_speed_limit_mps if s.road_speed_limit_mps is not None else edge.speed_mps
+        if v > limit + 1e-9:
+            raise ScenarioError(
+                f"{where}: {key} exceeds the speed limit {limit:g} m/s of edge '{edge.id}' (got {v:g})"
+            )
+    limit = (
+        s.road_speed_limit_mps
+        if s.road_speed_limit_mps is not None
+        else min(net.edges[e].speed_mps for e in s.route)
+    )
+    fastest = s.traffic.speed_mps + s.traffic.speed_spread_mps
+    if s.traffic.vehicles > 0 and fastest > limit + 1e-9:
+        raise ScenarioError(
+            f"{where}: traffic.speed_mps + speed_spread_mps exceeds the speed limit {limit:g} m/s (got {fastest:g})"
+        )
+    if (
+        s.traffic.cut_in is not None
+        and s.traffic.cut_in.speed_mps is not None
+        and s.traffic.cut_in.speed_mps > limit
+    ):
+        raise ScenarioError(
+            f"{where}: traffic.cut_in.speed_mps exceeds the speed limit {limit:g} m/s "
+            f"(got {s.traffic.cut_in.speed_mps:g})"
+        )
     c = s.traffic.cut_in
     if c is not None:
         target = c.ego or s.egos[0].id

@@ -255,6 +255,18 @@ BAD_CASES = [
     ),
     (("[lead]", "[weather]\nkind = 3\n\n[lead]"), r"weather.kind must be a string \(got 3\)"),
     (
+        ("duration_s = 10.0", "duration_s = 10.0\nroad_speed_limit_mps = 12.5"),
+        r"ego\[0\].speed_mps exceeds the speed limit 12.5 m/s of edge 'hw' \(got 15\)",
+    ),
+    (
+        ("speed_mps = 15.0\nprofile", "speed_mps = 35.0\nprofile"),
+        r"lead.speed_mps exceeds the speed limit 33.33 m/s of edge 'hw' \(got 35\)",
+    ),
+    (
+        ("[lead]", "[traffic]\nvehicles = 3\nspeed_mps = 33.0\n\n[lead]"),
+        r"traffic.speed_mps \+ speed_spread_mps exceeds the speed limit 33.33 m/s \(got 35\)",
+    ),
+    (
         ("[lead]", "[perception.noisy]\nbogus = 1\n\n[lead]"),
         r"unknown key 'perception.noisy.bogus' \(valid: ",
     ),

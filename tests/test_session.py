@@ -318,3 +318,32 @@ def test_impossible_traffic_is_refused_before_sumo_starts() -> None:
         SumoSession(s)
     with SumoSession(scenario("basic_follow")):  # nothing was left open
         pass
+
+
+def test_traffic_lead_is_whoever_is_ahead() -> None:
+    s = scenario("highway_traffic")
+    lead = dataclasses.replace(s.lead, behaviour="traffic")
+    egos = (dataclasses.replace(s.egos[0], gap_m=None, position_m=300.0),)
+    traffic = dataclasses.replace(s.traffic, keep_clear=False)
+    with SumoSession(dataclasses.replace(s, lead=lead, egos=egos, traffic=traffic)) as sim:
+        assert sim.lead_id is None and "lead" not in libsumo.vehicle.getIDList()
+        t = sim.ground_truth("ego0")
+        assert t.lead_id is not None and t.lead_id.startswith("bg")
+        assert t.headway_m == pytest.approx(route_gap("ego0", t.lead_id), abs=1e-6)
+
+
+def test_an_ego_that_leaves_the_network_is_an_error() -> None:
+    s = scenario("basic_follow")
+    s = dataclasses.replace(s, egos=(dataclasses.replace(s.egos[0], gap_m=None, position_m=4995.0),))
+    s = dataclasses.replace(s, lead=dataclasses.replace(s.lead, start_position_m=4000.0))
+    with SumoSession(s) as sim:
+        with pytest.raises(SessionError, match=r"vehicle 'ego0' is not in the simulation at t = "):
+            for _ in range(20):
+                sim.step()
+                sim.ground_truth("ego0")
+
+
+def test_road_speed_limit_applies_to_the_route() -> None:
+    s = dataclasses.replace(scenario("basic_follow"), road_speed_limit_mps=16.5)
+    with SumoSession(s):
+        assert libsumo.lane.getMaxSpeed("hw_1") == 16.5
