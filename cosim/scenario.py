@@ -263,7 +263,8 @@ class TrafficSpec:
     decel_mps2: float = 4.5
     min_speed_mps: float = 0.0
     reaction_time_s: float = 0.0
-    """Driver reaction time: SUMO's actionStepLength, rounded to steps (0 = decide every step)."""
+    """Driver reaction time: SUMO's actionStepLength, rounded to steps (0 = decide every step). > 0 switches the
+    whole simulation to ballistic position updates (SUMO requires it); ego speeds still change by exactly a*dt."""
     cut_in: CutInSpec | None = None
 
 

@@ -196,6 +196,9 @@ class SumoSession:
             "--device.ssm.trajectories",
             "false",
         ]
+        if s.traffic.reaction_time_s > 0:
+            # SUMO requires ballistic position updates with action steps (it would switch silently otherwise)
+            cmd += ["--step-method.ballistic", "true"]
         if s.traffic.lane_change_duration_s > 0:
             cmd += ["--lanechange.duration", repr(s.traffic.lane_change_duration_s)]
         return cmd + list(extra_args)

@@ -111,6 +111,29 @@ def build(name: str, source_dir: Path, out_dir: Path) -> Path:
     return out
 
 
+def check() -> list[str]:
+    """Rebuild sources and networks in a temp dir; the names of committed files that differ (empty: up to date)."""
+    stale = []
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp_dir = Path(tmp)
+        write_ring_sources(tmp_dir)
+        for name in NETWORKS:
+            for suffix in (".nod.xml", ".edg.xml"):
+                if name == "ring":
+                    new_src = (tmp_dir / f"{name}{suffix}").read_text()
+                    if new_src != (NETWORKS_DIR / f"{name}{suffix}").read_text():
+                        stale.append(f"{name}{suffix}")
+                else:
+                    shutil.copy(NETWORKS_DIR / f"{name}{suffix}", tmp_dir / f"{name}{suffix}")
+            new = build(name, tmp_dir, tmp_dir).read_text().splitlines()
+            old = (NETWORKS_DIR / f"{name}.net.xml").read_text().splitlines()
+            diff = list(difflib.unified_diff(old, new, lineterm="", n=1))
+            if diff:
+                stale.append(f"{name}.net.xml")
+                print(f"{name}.net.xml differs from a fresh build:\n" + "\n".join(diff[:40]))
+    return stale
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(
         description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
@@ -119,19 +142,13 @@ def main(argv: list[str] | None = None) -> int:
         "--check", action="store_true", help="rebuild into a temp dir and diff with the committed"
     )
     args = parser.parse_args(argv)
-    write_ring_sources(NETWORKS_DIR)
     if args.check:
-        with tempfile.TemporaryDirectory() as tmp:
-            ok = True
-            for name in NETWORKS:
-                new = build(name, NETWORKS_DIR, Path(tmp)).read_text().splitlines()
-                old = (NETWORKS_DIR / f"{name}.net.xml").read_text().splitlines()
-                diff = list(difflib.unified_diff(old, new, lineterm="", n=1))
-                if diff:
-                    ok = False
-                    print(f"{name}.net.xml differs from a fresh build:\n" + "\n".join(diff[:40]))
-            print("networks up to date" if ok else "networks out of date: run build_networks.py")
-            return 0 if ok else 1
+        stale = check()
+        print(
+            "networks up to date" if not stale else f"out of date: {', '.join(stale)}: run build_networks.py"
+        )
+        return 0 if not stale else 1
+    write_ring_sources(NETWORKS_DIR)
     for name in NETWORKS:
         print(build(name, NETWORKS_DIR, NETWORKS_DIR))
     return 0

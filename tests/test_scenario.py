@@ -362,3 +362,13 @@ def test_cli_lists_the_shipped_scenarios(capsys: pytest.CaptureFixture[str], tmp
     assert "bad.toml: duration_s must be > 0 (got -1)" in captured.err and "test scenario" in captured.out
     args = parser.parse_args(["scenarios", "--dir", str(tmp_path / "empty")])
     assert args.func(args) == 2
+
+
+def test_committed_networks_match_a_fresh_netconvert_build() -> None:
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("build_networks", SCENARIOS / "build_networks.py")
+    assert spec is not None and spec.loader is not None
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    assert mod.check() == []
