@@ -313,15 +313,46 @@ def write_figure(
 class VideoWriter:
     """MP4 (mp4v) of the stereo view, upscaled, with the estimate, its conformal interval and the truth drawn on it.
 
-    Frames are written as they come, so a long run does not hold its images in memory."""
+    With the rendering `camera` (a `cosim.render.CameraSpec`) the interval is also drawn on the road in both
+    images: a band between the ground rows of its ends (pinhole, zero pitch: row = cy + f h / Z), the estimate as
+    a line. Frames are written as they come, so a long run does not hold its images in memory."""
 
-    def __init__(self, path: Path, *, fps: float, scale: int = 4, range_m: float = 80.0) -> None:
+    def __init__(
+        self, path: Path, *, fps: float, scale: int = 4, range_m: float = 80.0, camera: Any | None = None
+    ) -> None:
         self.path = Path(path)
         self.fps = fps
         self.scale = scale
         self.range_m = range_m
+        self.camera = camera
         self._writer: Any = None
         self.frames = 0
+
+    def _draw_on_road(self, img: NDArray[Any], record: StepRecord, x_off_px: int, side: float) -> None:
+        """Interval band and estimate line on the ego's lane of one upscaled image (side: +1 left camera)."""
+        import cv2
+
+        cam: Any = self.camera
+        s = self.scale
+        f, cx, cy = cam.fx_px * s, (cam.cx_px + 0.5) * s, (cam.cy_px + 0.5) * s
+        h_cam, lateral = cam.mount_height_m, side * 0.5 * cam.baseline_m  # lane centre seen from this camera
+        near = cam.near_m + 0.5
+
+        def quad(d_near: float, d_far: float) -> NDArray[np.int32]:
+            pts = []
+            for d, sgn in ((d_near, -1), (d_far, -1), (d_far, 1), (d_near, 1)):
+                z = max(d - cam.mount_forward_m, near)
+                pts.append((x_off_px + cx + f * (lateral + sgn * 1.6) / z, cy + f * h_cam / z))
+            return np.round(np.array(pts)).astype(np.int32)
+
+        lo, hi = record.interval
+        if not (math.isfinite(lo) and math.isfinite(hi)) or hi <= 0:
+            return
+        overlay = img.copy()
+        cv2.fillPoly(overlay, [quad(max(lo, 0.0), hi)], (220, 150, 40))
+        cv2.addWeighted(overlay, 0.45, img, 0.55, 0.0, dst=img)
+        q = quad(record.estimate.mu_m, record.estimate.mu_m)
+        cv2.line(img, tuple(q[0]), tuple(q[3]), (40, 200, 255), 2, cv2.LINE_AA)
 
     def add(self, left: NDArray[np.uint8], right: NDArray[np.uint8], record: StepRecord) -> None:
         import cv2
@@ -331,6 +362,9 @@ class VideoWriter:
         img = cv2.resize(pair, (pair.shape[1] * s, pair.shape[0] * s), interpolation=cv2.INTER_NEAREST)
         img = cv2.cvtColor(np.ascontiguousarray(img), cv2.COLOR_RGB2BGR)
         h, w = img.shape[:2]
+        if self.camera is not None:
+            self._draw_on_road(img, record, 0, 1.0)
+            self._draw_on_road(img, record, left.shape[1] * s, -1.0)
         bar = np.full((64, w, 3), 30, np.uint8)
         # headway gauge: conformal interval as a band, estimate as a tick, truth as a white tick
         x0, x1 = 10, w - 10

@@ -170,7 +170,10 @@ def execute(
                 for i, e in enumerate(loop.ego_ids):
                     name = "video.mp4" if i == 0 else f"video_{e}.mp4"
                     videos[e] = VideoWriter(
-                        out_dir / name, fps=1.0 / scenario.step_s, range_m=loop.provider.range_m
+                        out_dir / name,
+                        fps=1.0 / scenario.step_s,
+                        range_m=loop.provider.range_m,
+                        camera=scenario.camera,
                     )
             from tqdm import tqdm
 
@@ -201,8 +204,8 @@ def execute(
                         ssm[e] = {f"ssm_{k}": v for k, v in sim.ssm(e).items()}
                     except Exception:  # noqa: BLE001 - SSM values are extras; a failed read must not lose the run
                         ssm[e] = {}
-    except Exception as exc:  # noqa: BLE001 - record what ran, then report the failure
-        error = f"{type(exc).__name__}: {exc}"
+    except (Exception, KeyboardInterrupt) as exc:  # noqa: BLE001 - record what ran, then report the failure
+        error = "interrupted" if isinstance(exc, KeyboardInterrupt) else f"{type(exc).__name__}: {exc}"
         (out_dir / "error.log").write_text(traceback.format_exc())
     finally:
         for v in videos.values():
