@@ -13,7 +13,7 @@ from __future__ import annotations
 import math
 import zlib
 from collections.abc import Sequence
-from typing import cast
+from typing import Any, cast
 
 import cv2
 import numpy as np
@@ -108,6 +108,35 @@ def vehicle_rgb(vid: str) -> tuple[float, float, float]:
     return (float(r), float(g), float(b))
 
 
+_CHUNK = 16  # road pieces per culling chunk (consecutive pieces are neighbours along a lane)
+
+
+class _Layer:
+    """Bounding circles of road pieces and of chunks of _CHUNK consecutive pieces, for two-level culling."""
+
+    def __init__(
+        self,
+        centres: NDArray[np.float64],
+        radii: NDArray[np.float64],
+        chunk_centres: NDArray[np.float64],
+        chunk_radii: NDArray[np.float64],
+    ) -> None:
+        self.centres, self.radii = centres, radii
+        self.chunk_centres, self.chunk_radii = chunk_centres, chunk_radii
+
+    @classmethod
+    def build(cls, centres: NDArray[np.float64], radii: NDArray[np.float64]) -> _Layer:
+        n = len(centres)
+        n_chunks = -(-n // _CHUNK)
+        cc = np.zeros((n_chunks, 2))
+        cr = np.zeros(n_chunks)
+        for k in range(n_chunks):
+            c, r = centres[k * _CHUNK : (k + 1) * _CHUNK], radii[k * _CHUNK : (k + 1) * _CHUNK]
+            cc[k] = 0.5 * (c.min(axis=0) + c.max(axis=0))
+            cr[k] = float(np.max(np.hypot(*(c - cc[k]).T) + r))
+        return cls(centres, radii, cc, cr)
+
+
 def _clip_near(poly: NDArray[np.float64], near: float) -> list[tuple[float, float, float]]:
     """Sutherland-Hodgman clip of a polygon (n, 3) in rig coordinates against the plane Z = near."""
     out: list[tuple[float, float, float]] = []
@@ -139,6 +168,9 @@ class StereoRenderer:
     ((64, 128, 3), dtype('uint8'))
     """
 
+    _edge_line_type = cv2.LINE_AA
+    """Fill mode of vehicles and markings (anti-aliased); the benchmark's supersampling peer sets LINE_8."""
+
     def __init__(
         self,
         camera: CameraSpec | None = None,
@@ -169,6 +201,8 @@ class StereoRenderer:
         self._road_rgb = palette.road
         self._marking_rgb = palette.marking
         self._surf = self.road.surface_quads
+        self._surf_layer = _Layer.build(*self.road.surface_bounds)
+        self._mark_layer = _Layer.build(*self.road.marking_bounds)
         self._surf_c, self._surf_r = self.road.surface_bounds
         self._mark = self.road.marking_quads
         self._surf_ids: NDArray[np.int64] = np.asarray(self.road.surface_strips, dtype=np.int64)
@@ -184,6 +218,7 @@ class StereoRenderer:
     def _cull(
         self, centres: NDArray[np.float64], radii: NDArray[np.float64], frame: tuple[float, ...]
     ) -> NDArray[np.intp]:
+        """Indices of the bounding circles that may intersect the view frustum (between near and far)."""
         ox, oy, hx, hy = frame
         dx = centres[:, 0] - ox
         dy = centres[:, 1] - oy
@@ -197,15 +232,26 @@ class StereoRenderer:
         )
         return np.flatnonzero(keep)
 
+    def _cull_layer(self, layer: _Layer, frame: tuple[float, ...]) -> NDArray[np.intp]:
+        """Visible pieces of a road layer: cull chunks of consecutive pieces first, then the pieces in them."""
+        chunks = self._cull(layer.chunk_centres, layer.chunk_radii, frame)
+        if len(chunks) == 0:
+            return chunks
+        idx = (chunks[:, None] * _CHUNK + np.arange(_CHUNK)).ravel()
+        idx = idx[idx < len(layer.centres)]
+        return idx[self._cull(layer.centres[idx], layer.radii[idx], frame)]
+
     def _project_ground(
         self, polys: NDArray[np.float64], frame: tuple[float, ...], strips: NDArray[np.int64] | None = None
-    ) -> tuple[list[NDArray[np.int32]], list[NDArray[np.int32]]]:
-        """Ground polygons (n, k, 2) -> fixed-point pixel polygons (as lists of arrays) for the two cameras.
+    ) -> tuple[list[Any], list[Any]]:
+        """Ground polygons (n, k, 2) -> fixed-point pixel polygons for the left and right camera.
 
-        The ground is only visible beyond ``ground_min_z`` (it passes below the bottom image row nearer than
-        that, whatever the column), so polygons wholly nearer are culled and the rest are clipped at a plane just
-        inside that depth: the cut falls below the image and the result is exact. With ``strips`` (quads only),
-        runs of consecutive quads of one strip are merged into one polygon: far fewer edges for cv2 to fill.
+        Returns per camera a list of contour groups, each an (m, k', 2) int32 array that one cv2.fillPoly call
+        takes as m contours. The ground is only visible beyond ``ground_min_z`` (it passes below the bottom image
+        row nearer than that, whatever the column), so polygons wholly nearer are culled and the rest are clipped
+        at a plane just inside that depth: the cut falls below the image and the result is exact. With
+        ``strips`` (quads only), runs of consecutive quads of one strip are merged into one polygon: far fewer
+        edges for cv2 to fill.
         """
         ox, oy, hx, hy = frame
         dx = polys[..., 0] - ox
@@ -215,8 +261,24 @@ class StereoRenderer:
         zc = self._ground_clip_z
         inside = z > zc
         full = inside.all(axis=1)
-        left: list[NDArray[np.int32]] = []
-        right: list[NDArray[np.int32]] = []
+        partial = inside.any(axis=1) & ~full & (z.max(axis=1) > self._ground_min_z)
+        if polys.shape[1] == 4 and partial.any():
+            # Strip quads crossing the clip plane with one edge (0-3 or 1-2) behind it stay quads when clipped:
+            # slide the two hidden vertices along their long edges to the plane, vectorised.
+            for back, front, pattern in (
+                ((0, 3), (1, 2), (False, True, True, False)),
+                ((1, 2), (0, 3), (True, False, False, True)),
+            ):
+                m = partial & np.all(inside == np.array(pattern), axis=1)
+                if m.any():
+                    for b, f_ in zip(back, front):
+                        t = (zc * 1.0000001 - z[m, b]) / (z[m, f_] - z[m, b])
+                        x[m, b] += t * (x[m, f_] - x[m, b])
+                        z[m, b] = zc * 1.0000001
+                    full |= m
+                    partial &= ~m
+        left: list[Any] = []
+        right: list[Any] = []
         nf = int(full.sum())
         if nf:
             zf, xf = z[full], x[full]
@@ -227,7 +289,6 @@ class StereoRenderer:
             pl = np.stack([np.rint(ul * _ONE), vf], axis=-1).astype(np.int32)
             pr = np.stack([np.rint(ur * _ONE), vf], axis=-1).astype(np.int32)
             if strips is None or nf == 1:
-                # One (n, k, 2) array is a valid contour list for cv2.fillPoly: no per-polygon Python work.
                 left.append(pl)
                 right.append(pr)
             else:
@@ -239,19 +300,28 @@ class StereoRenderer:
                 if single:
                     left.append(pl[single])
                     right.append(pr[single])
+                runs_l: list[NDArray[np.int32]] = []
+                runs_r: list[NDArray[np.int32]] = []
                 for a, b in zip(bounds[:-1], bounds[1:]):
                     if b - a > 1:
                         # Quad vertices are right_i, right_i+1, left_i+1, left_i: walk up the right side,
                         # back down the left side.
-                        for out, p in ((left, pl), (right, pr)):
-                            out.append(np.concatenate([p[a:b, 0], p[b - 1, 1:3], p[a:b, 3][::-1]])[None])
-        partial = np.flatnonzero(inside.any(axis=1) & ~full & (z.max(axis=1) > self._ground_min_z))
-        for i in partial:
+                        runs_l.append(np.concatenate([pl[a:b, 0], pl[b - 1, 1:3], pl[a:b, 3][::-1]]))
+                        runs_r.append(np.concatenate([pr[a:b, 0], pr[b - 1, 1:3], pr[a:b, 3][::-1]]))
+                if runs_l:
+                    left.append(runs_l)
+                    right.append(runs_r)
+        extra_l: list[NDArray[np.int32]] = []
+        extra_r: list[NDArray[np.int32]] = []
+        for i in np.flatnonzero(partial):
             clipped = _clip_near(np.stack([x[i], np.full(len(x[i]), self._mh), z[i]], axis=1), zc)
             if len(clipped) >= 3:
-                pl, pr = self._to_pixels(clipped)
-                left.append(pl[None])
-                right.append(pr[None])
+                cl, cr = self._to_pixels(clipped)
+                extra_l.append(cl)
+                extra_r.append(cr)
+        if extra_l:
+            left.append(extra_l)
+            right.append(extra_r)
         return left, right
 
     def _to_pixels(
@@ -279,22 +349,22 @@ class StereoRenderer:
         pl, pr = self._project_ground(polys, frame, strips)
         for img, groups in ((imgs[0], pl), (imgs[1], pr)):
             for g in groups:
-                # g is an (n, k, 2) array: cv2 takes it as n contours (the stubs only know sequences).
+                # g is an (n, k, 2) array or a list of (k_i, 2) arrays: n contours, filled even-odd in one call.
                 cv2.fillPoly(img, cast("Sequence[NDArray[np.int32]]", g), rgb, line_type, _SHIFT)
 
     def _draw_road(self, imgs: tuple[NDArray[np.uint8], NDArray[np.uint8]], frame: tuple[float, ...]) -> None:
-        idx = self._cull(self._surf_c, self._surf_r, frame)
+        idx = self._cull_layer(self._surf_layer, frame)
         if len(idx):
             self._fill_ground(imgs, self._surf[idx], frame, self._road_rgb, cv2.LINE_8, self._surf_ids[idx])
         # Junction shapes may overlap lane ends: each gets its own fill (fillPoly is even-odd across contours).
         if self._junc:
             for j in self._cull(self._junc_c, self._junc_r, frame):
                 self._fill_ground(imgs, self._junc[j][None], frame, self._road_rgb, cv2.LINE_8)
-        idx = self._cull(self._mark_c, self._mark_r, frame)
+        idx = self._cull_layer(self._mark_layer, frame)
         if len(idx):
             # Anti-aliased: distant markings are thinner than a pixel and would flicker otherwise.
             self._fill_ground(
-                imgs, self._mark[idx], frame, self._marking_rgb, cv2.LINE_AA, self._mark_ids[idx]
+                imgs, self._mark[idx], frame, self._marking_rgb, self._edge_line_type, self._mark_ids[idx]
             )
 
     # ------------------------------------------------------------------------------------------- vehicles
@@ -405,7 +475,7 @@ class StereoRenderer:
         off |= v_all.min(axis=1) > h16
         draw_fast = (in_front & ~off).tolist()
         in_front_l = in_front.tolist()
-        aa = cv2.LINE_AA
+        aa = self._edge_line_type
         for k in range(n):
             col = colours[k]
             if draw_fast[k]:
@@ -448,9 +518,9 @@ class StereoRenderer:
                 continue
             pl, pr = self._to_pixels(clipped)
             if sees[0][face]:
-                cv2.fillConvexPoly(imgs[0], pl, col[ci], cv2.LINE_AA, _SHIFT)
+                cv2.fillConvexPoly(imgs[0], pl, col[ci], self._edge_line_type, _SHIFT)
             if sees[1][face]:
-                cv2.fillConvexPoly(imgs[1], pr, col[ci], cv2.LINE_AA, _SHIFT)
+                cv2.fillConvexPoly(imgs[1], pr, col[ci], self._edge_line_type, _SHIFT)
 
     # ---------------------------------------------------------------------------------------------- frame
     def render(

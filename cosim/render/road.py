@@ -96,6 +96,12 @@ def _dashes(line: NDArray[np.float64], style: MarkingStyle) -> list[NDArray[np.f
         pts = np.stack([np.interp(s, arc, line[:, 0]), np.interp(s, arc, line[:, 1])], axis=1)
         if len(pts) < 2 or s1 - s0 < 1e-3:
             continue
+        if len(pts) > 2:
+            # A dash across a shape point that is (nearly) straight stays one quad: one polygon to fill.
+            chord = pts[-1] - pts[0]
+            normal = np.array([-chord[1], chord[0]]) / max(float(np.hypot(*chord)), 1e-9)
+            if np.max(np.abs((pts[1:-1] - pts[0]) @ normal)) < 0.02:
+                pts = pts[[0, -1]]
         quads.append(_strip_quads(_offset(pts, half), _offset(pts, -half)))
     return quads
 
