@@ -344,13 +344,15 @@ class SumoSession:
         lines = ["<routes>"]
         car = f'length="{VEHICLE_LENGTH_M}" width="{VEHICLE_WIDTH_M}" height="{VEHICLE_HEIGHT_M}"'
         ego_v = max(MAX_ROUTE_SPEED_MPS, max(e.speed_mps for e in s.egos))
-        # egos: the decel limit must not clip the controller's braking (speed mode 32 ignores it anyway)
+        m = _mpc_settings(s.controller.settings)
+        # speed mode 32 lets setAcceleration exceed these; they matter to the others: SUMO's lane-change model
+        # judges a gap in front of an ego by the ego's decel, so it must be the controller's real limit
         lines.append(
-            f'  <vType id="ego_t" {car} minGap="2.5" accel="10" decel="10" emergencyDecel="10" sigma="0" '
-            f'maxSpeed="{ego_v}" speedFactor="1" speedDev="0" color="0,0,1"/>'
+            f'  <vType id="ego_t" {car} minGap="2.5" accel="{m.get("a_max_mps2", 6.0)}" '
+            f'decel="{-m.get("a_min_mps2", -6.0)}" emergencyDecel="{max(9.0, -m.get("a_min_mps2", -6.0))}" '
+            f'sigma="0" maxSpeed="{ego_v}" speedFactor="1" speedDev="0" color="0,0,1"/>'
         )
         if self.sumo_acc:
-            m = _mpc_settings(s.controller.settings)
             # SUMO needs tau > 0: the paper's T_s = 0 becomes one step, the smallest gap SUMO can honour
             tau = max(float(m.get("time_gap_s", 0.0)), self.step_s)
             lines.append(

@@ -135,8 +135,10 @@ def test_traffic_is_placed_clear_and_lane_changes_happen() -> None:
         assert v.getLaneIndex("ego0") == s.egos[0].lane  # the ego never changes lane itself
 
 
-def test_cut_in_lands_between_ego_and_lead() -> None:
+@pytest.mark.parametrize("lc_duration_s", [1.5, 0.0])
+def test_cut_in_lands_between_ego_and_lead(lc_duration_s: float) -> None:
     s = scenario("cut_in")
+    s = dataclasses.replace(s, traffic=dataclasses.replace(s.traffic, lane_change_duration_s=lc_duration_s))
     c = s.traffic.cut_in
     assert c is not None
     with SumoSession(s) as sim:
