@@ -174,16 +174,17 @@ class RainEffect(WeatherEffect):
         self._haze = np.rint(alpha * np.array(self.haze_rgb)).astype(np.uint8)
         self.blur_sigma_px = 0.35 + 0.55 * k
         self.contrast = 1.0 - 0.35 * k
-        # Streak textures: thin slanted bright lines, a pool precomputed once; frames pick one and shift it.
+        # Streak textures: thin slanted bright lines, a pool of textures twice the image height precomputed
+        # once; a frame picks one and a row offset (a contiguous window: rain falling), both from its Generator.
         tex_rng = np.random.default_rng(0x5EED)
-        self._streaks = np.zeros((self.n_textures, h, w, 3), dtype=np.uint8)
-        n_streaks = int(round(20 + 90 * k))
+        self._streaks = np.zeros((self.n_textures, 2 * h, w, 3), dtype=np.uint8)
+        n_streaks = int(round(2 * (20 + 90 * k)))
         scale = w / 128.0
         for t in range(self.n_textures):
-            layer = np.zeros((h, w), dtype=np.uint8)
+            layer = np.zeros((2 * h, w), dtype=np.uint8)
             for _ in range(n_streaks):
                 x0 = tex_rng.uniform(-10, w + 10)
-                y0 = tex_rng.uniform(-10, h)
+                y0 = tex_rng.uniform(-10, 2 * h)
                 length = tex_rng.uniform(4, 14) * scale
                 ang = math.radians(tex_rng.normal(100.0, 4.0))
                 x1, y1 = x0 + length * math.cos(ang), y0 + length * math.sin(ang)
@@ -194,6 +195,7 @@ class RainEffect(WeatherEffect):
             self._streaks[t] = layer[:, :, None]
         self.n_drops = int(round(1 + 6 * k))
         self.drop_period_frames = 15  # drops sit on the lens for a while (1.5 s at 10 Hz), then change
+        self._drop_cache: dict[tuple[int, int, int], tuple[NDArray[np.uint8], NDArray[np.uint8]]] = {}
 
     def after_road(self, img: NDArray[np.uint8], side: int) -> None:
         cv2.multiply(img, self._keep, dst=img, scale=1.0 / 255.0)
@@ -214,39 +216,48 @@ class RainEffect(WeatherEffect):
         lights: list[tuple[float, float, float]],
     ) -> NDArray[np.uint8]:
         rng = np.random.default_rng((seed, frame, side))
-        h, w = img.shape[:2]
+        h = img.shape[0]
         out = cast(NDArray[np.uint8], cv2.GaussianBlur(img, (0, 0), self.blur_sigma_px))
         # Loss of contrast toward the haze level.
         out = cast(
             NDArray[np.uint8], cv2.addWeighted(out, self.contrast, out, 0.0, (1.0 - self.contrast) * 150.0)
         )
-        idx = int(rng.integers(self.n_textures))
-        shift = int(rng.integers(w))
-        streaks = self._streaks[idx]
-        if shift:
-            streaks = np.concatenate([streaks[:, shift:], streaks[:, :shift]], axis=1)
-        cv2.add(out, streaks, dst=out)
-        # Lens drops: the same drops for drop_period_frames, drawn from their own stream so they persist.
-        return self._drops(out, seed, frame, side)
-
-    def _drops(self, img: NDArray[np.uint8], seed: int, frame: int, side: int) -> NDArray[np.uint8]:
-        h, w = img.shape[:2]
+        idx, dy = int(rng.integers(self.n_textures)), int(rng.integers(h))
+        cv2.add(out, self._streaks[idx, dy : dy + h], dst=out)
         if self.n_drops == 0:
-            return img
+            return out
+        keep, drop = self._drop_masks(seed, frame // self.drop_period_frames, side, out.shape)
+        # A drop refracts a blurred, upside-down view of the scene (slightly brighter: it gathers sky light).
+        refr = cv2.GaussianBlur(np.ascontiguousarray(out[::-1]), (0, 0), 2.5)
+        refr = cv2.convertScaleAbs(refr, alpha=1.03, beta=4.0)
+        cv2.multiply(refr, drop, dst=refr, scale=1.0 / 255.0)
+        cv2.multiply(out, keep, dst=out, scale=1.0 / 255.0)
+        cv2.add(out, refr, dst=out)
+        return out
+
+    def _drop_masks(
+        self, seed: int, period: int, side: int, shape: tuple[int, ...]
+    ) -> tuple[NDArray[np.uint8], NDArray[np.uint8]]:
+        """(keep, drop) uint8 weights (sum 255) of the lens drops of one drop period; cached: they persist."""
+        key = (seed, period, side)
+        cached = self._drop_cache.get(key)
+        if cached is not None:
+            return cached
+        h, w = shape[:2]
         mask = np.zeros((h, w), dtype=np.uint8)
-        # Own stream keyed by the drop period, so drops persist on the lens over several frames.
-        drop_rng = np.random.default_rng((seed, frame // self.drop_period_frames, side, 1))
+        drop_rng = np.random.default_rng((seed, period, side, 1))
         scale = w / 128.0
         for _ in range(self.n_drops):
             cx, cy = drop_rng.uniform(0, w), drop_rng.uniform(0, h)
             r = drop_rng.uniform(2.0, 6.0) * scale
             cv2.circle(mask, (int(cx * 16), int(cy * 16)), int(r * 16), 255, -1, cv2.LINE_AA, 4)
-        mask = cast(NDArray[np.uint8], cv2.GaussianBlur(mask, (0, 0), 1.0))  # soft rim
-        m = mask.astype(np.float32)[:, :, None] * (0.85 / 255.0)
-        # A drop refracts a blurred, upside-down view of the scene (slightly brighter: it gathers sky light).
-        refr = cv2.GaussianBlur(img[::-1], (0, 0), 2.5).astype(np.float32) * 1.03 + 4.0
-        out = img.astype(np.float32) * (1.0 - m) + refr * m
-        return np.clip(out, 0, 255).astype(np.uint8)
+        soft = cv2.GaussianBlur(mask, (0, 0), 1.0).astype(np.float64) * 0.85  # soft rim, 85 % opaque
+        drop = np.repeat(np.rint(soft).astype(np.uint8)[:, :, None], 3, axis=2)
+        keep = (255 - drop).astype(np.uint8)
+        if len(self._drop_cache) >= 8:
+            self._drop_cache.clear()
+        self._drop_cache[key] = (keep, drop)
+        return keep, drop
 
 
 NIGHT_SKY = Palette(
@@ -297,10 +308,14 @@ class NightEffect(WeatherEffect):
         self._gain = (maps[0], maps[1])
         self.background = (backgrounds[0], backgrounds[1])
         self.noise_sigma = 2.0 + 6.0 * k
+        # Zero-mean sensor noise as two saturating uint8 layers (add the positive part, subtract the negative
+        # one), textures twice the image height: a frame takes a contiguous window of rows, no int16 round trip.
         tex_rng = np.random.default_rng(0x4E16)
-        self._noise = np.rint(tex_rng.normal(0.0, self.noise_sigma, (self.n_textures, h, w, 3))).astype(
-            np.int16
+        noise = np.clip(
+            np.rint(tex_rng.normal(0.0, self.noise_sigma, (self.n_textures, 2 * h, w, 3))), -255, 255
         )
+        self._noise_pos = np.maximum(noise, 0).astype(np.uint8)
+        self._noise_neg = np.maximum(-noise, 0).astype(np.uint8)
         self.glow_sigma_px = 1.2 * w / 128.0
 
     def _headlights(self, x_rig: NDArray[np.float64], z: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -340,12 +355,10 @@ class NightEffect(WeatherEffect):
                 cv2.circle(glow, (int(u * 16), int(v * 16)), int(rad * 16), (110, 18, 12), -1, cv2.LINE_AA, 4)
             glow = cast(NDArray[np.uint8], cv2.GaussianBlur(glow, (0, 0), self.glow_sigma_px))
             cv2.add(img, glow, dst=img)
-        idx = int(rng.integers(self.n_textures))
-        dy, dx = int(rng.integers(h)), int(rng.integers(w))
-        noise = np.roll(self._noise[idx], (dy, dx), axis=(0, 1))
-        out = img.astype(np.int16)
-        out += noise
-        return np.clip(out, 0, 255).astype(np.uint8)
+        idx, dy = int(rng.integers(self.n_textures)), int(rng.integers(h))
+        cv2.add(img, self._noise_pos[idx, dy : dy + h], dst=img)
+        cv2.subtract(img, self._noise_neg[idx, dy : dy + h], dst=img)
+        return img
 
 
 def make_effect(spec: WeatherSpec, camera: CameraSpec) -> WeatherEffect:
