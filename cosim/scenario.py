@@ -375,6 +375,8 @@ def _fmt(value: object) -> str:
         return repr(value)
     if isinstance(value, Path):
         return repr(str(value))
+    if isinstance(value, float) and value.is_integer() and abs(value) < 1e15:
+        return str(int(value))
     return str(value)
 
 
@@ -507,6 +509,16 @@ def _read_profile_csv(path: Path) -> tuple[tuple[float, ...], tuple[float, ...]]
             ts.append(t)
             vs.append(v)
     return tuple(ts), tuple(vs)
+
+
+def _interp_first(ts: Sequence[float], vs: Sequence[float]) -> float:
+    """The profile's speed at t = 0 (held before the first knot)."""
+    if ts[0] >= 0.0 or len(ts) == 1:
+        return vs[0]
+    for i in range(1, len(ts)):
+        if ts[i] >= 0.0:
+            return vs[i - 1] + (vs[i] - vs[i - 1]) * (0.0 - ts[i - 1]) / (ts[i] - ts[i - 1])
+    return vs[-1]
 
 
 def _check_profile(t: _Table, k: str, ts: Sequence[float], vs: Sequence[float]) -> None:
@@ -791,12 +803,23 @@ def _parse_lead(t: _Table, base: Path, egos: Sequence[EgoSpec]) -> LeadSpec:
         except (OSError, ValueError) as exc:
             raise t.fail("profile_file", f"is not a t_s,v_mps CSV ({exc})", str(profile_file)) from None
         _check_profile(t, "profile_file", ts, vs)
+        profile_v0 = _interp_first(ts, vs)
+    elif profile is not None:
+        profile_v0 = _interp_first([p[0] for p in profile], [p[1] for p in profile])
+    else:
+        profile_v0 = None
+    # a scripted lead starts at its profile's speed: anything else would be a jump at the first step
+    speed = t.number(
+        "speed_mps", 15.0 if profile_v0 is None else profile_v0, ge=0.0, le=MAX_PLAUSIBLE_SPEED_MPS
+    )
+    if profile_v0 is not None and abs(speed - profile_v0) > 1e-6:
+        raise t.fail("speed_mps", f"must equal the profile's speed at t = 0, {profile_v0:g} m/s", speed)
     return LeadSpec(
         id=t.string("id", "lead"),
         behaviour=behaviour,
         start_position_m=t.number("start_position_m", 100.0),
         lane=t.integer("lane", egos[0].lane, ge=0),
-        speed_mps=t.number("speed_mps", 15.0, ge=0.0, le=MAX_PLAUSIBLE_SPEED_MPS),
+        speed_mps=speed,
         profile=profile,
         profile_file=profile_file,
         sigma=t.number("sigma", 0.0, ge=0.0, le=1.0),

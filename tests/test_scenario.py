@@ -255,11 +255,15 @@ BAD_CASES = [
     ),
     (("[lead]", "[weather]\nkind = 3\n\n[lead]"), r"weather.kind must be a string \(got 3\)"),
     (
+        ("speed_mps = 15.0\nprofile", "speed_mps = 12.0\nprofile"),
+        r"lead.speed_mps must equal the profile's speed at t = 0, 15 m/s \(got 12\)",
+    ),
+    (
         ("duration_s = 10.0", "duration_s = 10.0\nroad_speed_limit_mps = 12.5"),
         r"ego\[0\].speed_mps exceeds the speed limit 12.5 m/s of edge 'hw' \(got 15\)",
     ),
     (
-        ("speed_mps = 15.0\nprofile", "speed_mps = 35.0\nprofile"),
+        ("speed_mps = 15.0\nprofile = [[0.0, 15.0]", "speed_mps = 35.0\nprofile = [[0.0, 35.0]"),
         r"lead.speed_mps exceeds the speed limit 33.33 m/s of edge 'hw' \(got 35\)",
     ),
     (

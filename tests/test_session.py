@@ -349,3 +349,25 @@ def test_road_speed_limit_applies_to_the_route() -> None:
     s = dataclasses.replace(scenario("basic_follow"), road_speed_limit_mps=16.5)
     with SumoSession(s):
         assert libsumo.lane.getMaxSpeed("hw_1") == 16.5
+
+
+def test_drive_cycle_lead_follows_the_csv() -> None:
+    s = scenario("drive_cycle")
+    ts, vs = s.lead.speed_profile()
+    with SumoSession(s) as sim:
+        got = {}
+        while sim.time_s < 30.0 - 1e-9:
+            sim.step()
+            got[round(sim.time_s, 1)] = libsumo.vehicle.getSpeed("lead")
+    for t in (5.0, 13.0, 15.0, 20.0, 26.5):
+        assert got[t] == pytest.approx(float(np.interp(t, ts, vs)), abs=1e-9)
+
+
+def test_extra_routes_file_adds_vehicles(tmp_path: Path) -> None:
+    rou = tmp_path / "extra.rou.xml"
+    rou.write_text(
+        '<routes><vehicle id="extra0" depart="0" departPos="400" departLane="2" departSpeed="10">'
+        '<route edges="hw"/></vehicle></routes>'
+    )
+    with SumoSession(dataclasses.replace(scenario("basic_follow"), routes=rou)):
+        assert "extra0" in libsumo.vehicle.getIDList()
