@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import math
 import time
+from bisect import bisect_right
 from dataclasses import dataclass, field
 from enum import Enum
 from typing import Any, Protocol, runtime_checkable
@@ -45,6 +46,7 @@ __all__ = [
 
 FloatArray = NDArray[np.float64]
 _INF = math.inf
+_ZERO3 = (0.0, 0.0, 0.0)
 
 
 class PlanStatus(str, Enum):
@@ -95,8 +97,9 @@ class Plan:
     """PIQP iterations (0 when the solver was not called)."""
     detail: str = ""
     """Human-readable cause for a non-solved status."""
-    xbar0: FloatArray | None = field(default=None, repr=False)
-    r0: FloatArray | None = field(default=None, repr=False)
+    xbar0: tuple[float, float, float] | None = field(default=None, repr=False)
+    """The state box centre this plan was computed from (None for invalid input)."""
+    r0: tuple[float, float, float] | None = field(default=None, repr=False)
     dt_s: float = 1.0
 
     @property
@@ -167,7 +170,6 @@ class _CondensedTubeMPC:
             # The lead may fall |a_L| t^2 / 2 short of its constant-speed path by time t = i dt.
             bb[0::3] -= 0.5 * abs(s.lead_accel_min_mps2) * (dt * np.arange(1, N + 1)) ** 2
         self._bb = bb
-        self._h = np.array(bb)
 
         # Cost: sum r1 a_i^2 + r2 (a_i - a_{i-1})^2 + sum_{i>=1} (x_i - xs)' Q (x_i - xs), as 1/2 a'Pa + c'a.
         Q = np.diag([0.0, s.q1, s.q2])
@@ -182,8 +184,7 @@ class _CondensedTubeMPC:
             kc -= 2.0 * Gam[i].T @ Q @ xs
         ka = np.zeros(N)
         ka[0] = -2.0 * s.r2
-        # c_a = K @ [d, dv, v, a_prev, 1].
-        self._K = np.column_stack([Kx, ka, kc])
+        self._Kx, self._ka, self._kc = Kx, ka, kc
         self._Paa = 2.0 * H
 
         nz = N + 1 if self._qhat_is_decision else N
@@ -191,9 +192,15 @@ class _CondensedTubeMPC:
         P = np.zeros((nz, nz))
         P[:N, :N] = self._Paa
         self._P = np.asfortranarray(P)
-        self._c = np.zeros(nz)
-        if self._qhat_is_decision:
-            self._c[N] = -s.rho
+        # Every number that changes per step is one affine map of v = [d, dv, v, rd, rdv, rv, a_prev, 1]:
+        # buf = M v = [c (nz); h_u (3N); qhat column of G (3N, tube MPC only)]. One matmul per step.
+        self._v = np.zeros(8)
+        self._v[7] = 1.0
+        self._M = self._affine_map(N, nz)
+        self._buf = np.zeros(self._M.shape[0])
+        self._c = self._buf[:nz]
+        self._h = self._buf[nz : nz + 3 * N]
+        self._gq = self._buf[nz + 3 * N :]
         G = np.zeros((3 * N, nz))
         G[:, :N] = self._Ga
         self._G = np.asfortranarray(G)
@@ -202,8 +209,7 @@ class _CondensedTubeMPC:
         if self._qhat_is_decision:
             self._xl[N] = -_INF
             self._xu[N] = _INF
-        self._xvec = np.empty(5)
-        self._xvec[4] = 1.0
+        self._a_lo, self._a_hi = s.a_min_mps2, s.a_max_mps2
         self._fail_accel = np.full(N, s.a_min_mps2)
         self._fail_accel.flags.writeable = False
 
@@ -216,20 +222,44 @@ class _CondensedTubeMPC:
         self._is_setup = False
 
     # -- helpers ---------------------------------------------------------------------------------------------------
-    @staticmethod
-    def _vec3(v: ArrayLike, name: str) -> FloatArray:
-        a = np.asarray(v, dtype=np.float64)
-        if a.shape != (3,):
-            raise ValueError(f"{name} must have shape (3,), got {a.shape}")
-        return a
+    def _affine_map(self, N: int, nz: int) -> FloatArray:
+        """Rows of M for c and h_u (both variants); the tube MPC appends the qhat column rows."""
+        M = np.zeros((nz + 3 * N, 8))
+        M[:N, 0:3] = self._Kx
+        M[:N, 6] = self._ka
+        M[:N, 7] = self._kc
+        if self._qhat_is_decision:
+            M[N, 7] = -self.settings.rho
+        M[nz:, 0:3] = -self._Hx
+        M[nz:, 7] = self._bb
+        return M
+
+    def _load_inputs(self, xbar0: ArrayLike, r0: ArrayLike, a_prev: float) -> list[float] | None:
+        """Copy the inputs into v and return them as floats; None when any is non-finite. Bad shapes raise."""
+        v = self._v
+        try:
+            if len(xbar0) != 3 or len(r0) != 3:  # type: ignore[arg-type]
+                raise ValueError
+            v[0:3] = xbar0
+            v[3:6] = r0
+        except (TypeError, ValueError):
+            raise ValueError(
+                f"xbar0 and r0 must have shape (3,), got {np.shape(xbar0)} and {np.shape(r0)}"
+            ) from None
+        v[6] = a_prev
+        vals: list[float] = v.tolist()
+        total = sum(vals)
+        if total - total != 0.0:  # NaN or inf somewhere (or a sum beyond 1e308): not a usable state
+            return None
+        return vals
 
     def _failsafe(
         self,
         status: PlanStatus,
         detail: str,
         t0: int,
-        x: FloatArray | None,
-        r: FloatArray | None,
+        x: tuple[float, float, float] | None,
+        r: tuple[float, float, float] | None,
         it: int = 0,
     ) -> Plan:
         return Plan(
@@ -247,7 +277,7 @@ class _CondensedTubeMPC:
             dt_s=self.settings.dt_s,
         )
 
-    def _run_solver(self) -> tuple[Any, int]:
+    def _run_solver(self) -> tuple[Any, int, FloatArray]:
         solver = self._solver
         if self._is_setup:
             solver.update(c=self._c, G=self._G, h_u=self._h, x_u=self._xu)
@@ -255,7 +285,16 @@ class _CondensedTubeMPC:
             solver.setup(P=self._P, c=self._c, G=self._G, h_u=self._h, x_l=self._xl, x_u=self._xu)
             self._is_setup = True
         status = solver.solve()
-        return status, int(solver.result.info.iter)
+        res = solver.result
+        return status, res.info.iter, res.x
+
+    def _clip(self, zx: FloatArray, z: list[float]) -> tuple[FloatArray, float]:
+        """Planned accelerations inside [a_min, a_max] (PIQP meets bounds only to its tolerance) and a_0."""
+        N, lo, hi = self._N, self._a_lo, self._a_hi
+        a = zx[:N]
+        if min(z[:N]) < lo or max(z[:N]) > hi:
+            a = np.clip(a, lo, hi)
+        return a, float(a[0])
 
     def qp_data(self) -> dict[str, FloatArray]:
         """Copies of the QP numbers of the last ``solve`` (min 1/2 z'Pz + c'z s.t. G z <= h_u, x_l <= z <= x_u)."""
@@ -286,76 +325,90 @@ class ConformalTubeMPC(_CondensedTubeMPC):
     def __init__(self, settings: MPCSettings, calibration_scores: ArrayLike) -> None:
         super().__init__(settings)
         self.calibration_scores = _sorted_scores(calibration_scores, "ConformalTubeMPC")
+        self._scores_list = self.calibration_scores.tolist()
+        self._n_plus_1 = float(self.calibration_scores.size + 1)
+        # The tube MPC's map also yields the qhat column of G.
+        M = self._M
+        self._M = np.zeros((M.shape[0] + 3 * self._N, 8))
+        self._M[: M.shape[0]] = M
+        self._M[M.shape[0] :, 3:6] = self._Rq
+        self._buf = np.zeros(self._M.shape[0])
+        nz, n3 = self._nz, 3 * self._N
+        self._c, self._h, self._gq = self._buf[:nz], self._buf[nz : nz + n3], self._buf[nz + n3 :]
 
     def solve(self, xbar0: ArrayLike, r0: ArrayLike, a_prev: float) -> Plan:
         """One MPC step from the state box centre xbar0 = [mu, mu', v] and half-size r0 = [sigma, sigma', 0]."""
+        # Written with Python floats and one matmul: this runs every 0.1 s for every ego, and the per-call
+        # overhead of small numpy operations would otherwise exceed the solve itself.
         t0 = time.perf_counter_ns()
-        x = self._vec3(xbar0, "xbar0")
-        r = self._vec3(r0, "r0")
-        s = self.settings
-        a_prev = float(a_prev)
-        if not (np.isfinite(x).all() and np.isfinite(r).all() and math.isfinite(a_prev)):
+        vals = self._load_inputs(xbar0, r0, a_prev)
+        if vals is None:
             return self._failsafe(PlanStatus.INVALID_INPUT, "non-finite xbar0, r0 or a_prev", t0, None, None)
-        if r[0] < 0.0 or r[1] < 0.0 or r[2] < 0.0:
-            return self._failsafe(PlanStatus.INVALID_INPUT, f"negative half-size r0={r.tolist()}", t0, x, r)
+        d0, _, v0, rd, rdv, rv, _, _ = vals
+        x, r = (vals[0], vals[1], vals[2]), (rd, rdv, rv)
+        if rd < 0.0 or rdv < 0.0 or rv < 0.0:
+            return self._failsafe(PlanStatus.INVALID_INPUT, f"negative half-size r0={list(r)}", t0, x, r)
 
         # i = 0 rows: each bounds qhat from above (|C| r0 > 0) or is a fixed check (|C| r0 = 0).
-        d0, v0 = float(x[0]), float(x[2])
-        rd, rv = float(r[0]) + s.time_gap_s * float(r[2]), float(r[2])
+        s = self.settings
         q_ub = _INF
-        for slack, coef, name in (
-            (d0 - s.time_gap_s * v0 - s.stop_distance_m, rd, "headway"),
-            (s.v_max_mps - v0, rv, "v_max"),
-            (v0 - s.v_min_mps, rv, "v_min"),
-        ):
-            if coef > 0.0:
-                q_ub = min(q_ub, slack / coef)
-            elif slack < 0.0:
-                return self._failsafe(
-                    PlanStatus.INFEASIBLE_CURRENT_STATE,
-                    f"current {name} row violated by {-slack:.3g}",
-                    t0,
-                    x,
-                    r,
-                )
+        slack = d0 - s.time_gap_s * v0 - s.stop_distance_m
+        coef = rd + s.time_gap_s * rv
+        if coef > 0.0:
+            q_ub = slack / coef
+        elif slack < 0.0:
+            return self._failsafe(
+                PlanStatus.INFEASIBLE_CURRENT_STATE, f"current headway row violated by {-slack:.3g}", t0, x, r
+            )
+        if rv > 0.0:
+            q_ub = min(q_ub, (s.v_max_mps - v0) / rv, (v0 - s.v_min_mps) / rv)
+        elif not s.v_min_mps <= v0 <= s.v_max_mps:
+            return self._failsafe(
+                PlanStatus.INFEASIBLE_CURRENT_STATE,
+                f"current speed {v0:.4g} m/s outside [v_min, v_max] = [{s.v_min_mps:g}, {s.v_max_mps:g}]",
+                t0,
+                x,
+                r,
+            )
 
         N = self._N
-        xv = self._xvec
-        xv[:3] = x
-        xv[3] = a_prev
-        np.dot(self._K, xv, out=self._c[:N])
-        np.dot(self._Rq, r, out=self._G[:, N])
-        np.subtract(self._bb, self._Hx @ x, out=self._h)
+        np.dot(self._M, self._v, out=self._buf)
+        self._G[:, N] = self._gq
         self._xu[N] = q_ub
-
-        status, it = self._run_solver()
+        status, it, zx = self._run_solver()
         if status != piqp.PIQP_SOLVED:
             st = _PIQP_STATUS.get(status, PlanStatus.SOLVER_ERROR)
             return self._failsafe(st, f"PIQP status {status.name}", t0, x, r, it)
-        z = self._solver.result.x
-        if not np.isfinite(z).all():
+        z = zx.tolist()
+        total = sum(z)
+        if total - total != 0.0:
             return self._failsafe(PlanStatus.NUMERICS, "PIQP returned non-finite x", t0, x, r, it)
-        qhat = float(z[N])
+        qhat = z[N]
         if qhat < 0.0:
             plan = self._failsafe(
                 PlanStatus.CONTINGENCY_QHAT_NEGATIVE, f"qhat = {qhat:.4g} < 0: no safe tube", t0, x, r, it
             )
             plan.qhat = qhat
             return plan
-        accel = np.minimum(np.maximum(z[:N], s.a_min_mps2), s.a_max_mps2)
-        alpha_hat = miscoverage(self.calibration_scores, qhat)
+        accel = zx[:N]
+        if min(z[:N]) < self._a_lo or max(z[:N]) > self._a_hi:  # PIQP meets bounds to its tolerance only
+            accel = np.clip(accel, self._a_lo, self._a_hi)
+        command = float(accel[0])
+        # alpha_hat of Prop. 5 by bisection on the sorted scores (the same count as `miscoverage`).
+        alpha_hat = 1.0 - bisect_right(self._scores_list, qhat) / self._n_plus_1
         return Plan(
-            accel=accel,
-            qhat=qhat,
-            alpha_hat=alpha_hat,
-            safety_lower_bound=max(0.0, 1.0 - 2.0 * alpha_hat),
-            command=float(accel[0]),
-            status=PlanStatus.SOLVED,
-            solve_time_us=(time.perf_counter_ns() - t0) * 1e-3,
-            iterations=it,
-            xbar0=x,
-            r0=r,
-            dt_s=s.dt_s,
+            accel,
+            qhat,
+            alpha_hat,
+            max(0.0, 1.0 - 2.0 * alpha_hat),
+            command,
+            PlanStatus.SOLVED,
+            (time.perf_counter_ns() - t0) * 1e-3,
+            it,
+            "",
+            x,
+            r,
+            s.dt_s,
         )
 
 
@@ -364,12 +417,16 @@ class _FixedQuantileMPC(_CondensedTubeMPC):
 
     _qhat_is_decision = False
 
-    def __init__(self, settings: MPCSettings, q: float, sorted_scores: FloatArray | None) -> None:
+    def __init__(
+        self, settings: MPCSettings, q: float, sorted_scores: FloatArray | None, uses_r: bool
+    ) -> None:
         super().__init__(settings)
         self._q = float(q)
         self._scores = sorted_scores
         self._alpha_hat = 1.0 if sorted_scores is None else miscoverage(sorted_scores, self._q)
-        self._uses_r = True
+        self._uses_r = uses_r
+        if uses_r:
+            self._M[self._nz :, 3:6] = -self._q * self._Rq  # h_u = bb - Hx x0 - q Rq r0
 
     @property
     def quantile(self) -> float:
@@ -378,58 +435,44 @@ class _FixedQuantileMPC(_CondensedTubeMPC):
     def solve(self, xbar0: ArrayLike, r0: ArrayLike, a_prev: float) -> Plan:
         """One MPC step; the tube xbar_i +- q r_i must satisfy C x <= b for i = 0..N, else contingency (a_min)."""
         t0 = time.perf_counter_ns()
-        x = self._vec3(xbar0, "xbar0")
-        s = self.settings
-        a_prev = float(a_prev)
-        if self._uses_r:
-            r = self._vec3(r0, "r0")
-            if not np.isfinite(r).all():
-                return self._failsafe(PlanStatus.INVALID_INPUT, "non-finite r0", t0, None, None)
-            if r[0] < 0.0 or r[1] < 0.0 or r[2] < 0.0:
+        vals = self._load_inputs(xbar0, r0 if self._uses_r else _ZERO3, a_prev)
+        if vals is None:
+            return self._failsafe(PlanStatus.INVALID_INPUT, "non-finite xbar0, r0 or a_prev", t0, None, None)
+        d0, _, v0, rd, rdv, rv, _, _ = vals
+        x, r = (vals[0], vals[1], vals[2]), (rd, rdv, rv)
+        if rd < 0.0 or rdv < 0.0 or rv < 0.0:
+            return self._failsafe(PlanStatus.INVALID_INPUT, f"negative half-size r0={list(r)}", t0, x, r)
+        s, q = self.settings, self._q
+        for slack, name in (
+            (d0 - s.time_gap_s * v0 - s.stop_distance_m - q * (rd + s.time_gap_s * rv), "headway"),
+            (s.v_max_mps - v0 - q * rv, "v_max"),
+            (v0 - s.v_min_mps - q * rv, "v_min"),
+        ):
+            if slack < 0.0:
                 return self._failsafe(
-                    PlanStatus.INVALID_INPUT, f"negative half-size r0={r.tolist()}", t0, x, r
+                    PlanStatus.INFEASIBLE_CURRENT_STATE,
+                    f"current {name} row violated by {-slack:.3g} at q = {q:.4g}",
+                    t0,
+                    x,
+                    r,
                 )
-        else:
-            r = np.zeros(3)
-        if not (np.isfinite(x).all() and math.isfinite(a_prev)):
-            return self._failsafe(PlanStatus.INVALID_INPUT, "non-finite xbar0 or a_prev", t0, None, None)
-
-        q = self._q
-        slack0 = self._b - self._C @ x - q * (self._absC @ r)
-        if (slack0 < 0.0).any():
-            j = int(np.argmin(slack0))
-            name = ("headway", "v_max", "v_min")[j]
-            return self._failsafe(
-                PlanStatus.INFEASIBLE_CURRENT_STATE,
-                f"current {name} row violated by {-slack0[j]:.3g} at q = {q:.4g}",
-                t0,
-                x,
-                r,
-            )
-        xv = self._xvec
-        xv[:3] = x
-        xv[3] = a_prev
-        np.dot(self._K, xv, out=self._c)
-        h = self._bb - self._Hx @ x
-        if q != 0.0:
-            h -= q * (self._Rq @ r)
-        self._h[:] = h
-
-        status, it = self._run_solver()
+        np.dot(self._M, self._v, out=self._buf)
+        status, it, zx = self._run_solver()
         if status != piqp.PIQP_SOLVED:
             st = _PIQP_STATUS.get(status, PlanStatus.SOLVER_ERROR)
             return self._failsafe(st, f"PIQP status {status.name}", t0, x, r, it)
-        z = self._solver.result.x
-        if not np.isfinite(z).all():
+        z = zx.tolist()
+        total = sum(z)
+        if total - total != 0.0:
             return self._failsafe(PlanStatus.NUMERICS, "PIQP returned non-finite x", t0, x, r, it)
-        accel = np.minimum(np.maximum(z, s.a_min_mps2), s.a_max_mps2)
-        a = self._alpha_hat
+        accel, command = self._clip(zx, z)
+        a_hat = self._alpha_hat
         return Plan(
             accel=accel,
             qhat=q,
-            alpha_hat=a,
-            safety_lower_bound=max(0.0, 1.0 - 2.0 * a),
-            command=float(accel[0]),
+            alpha_hat=a_hat,
+            safety_lower_bound=max(0.0, 1.0 - 2.0 * a_hat),
+            command=command,
             status=PlanStatus.SOLVED,
             solve_time_us=(time.perf_counter_ns() - t0) * 1e-3,
             iterations=it,
@@ -460,7 +503,7 @@ class FixedAlphaTubeMPC(_FixedQuantileMPC):
             )
         if q < 0.0:
             raise ValueError(f"FixedAlphaTubeMPC: quantile q(alpha={alpha!r}) = {q!r} is negative")
-        super().__init__(settings, q, scores)
+        super().__init__(settings, q, scores, uses_r=True)
         self.alpha = float(alpha)
 
 
@@ -472,8 +515,7 @@ class NominalMPC(_FixedQuantileMPC):
 
     def __init__(self, settings: MPCSettings, calibration_scores: ArrayLike | None = None) -> None:
         scores = None if calibration_scores is None else _sorted_scores(calibration_scores, "NominalMPC")
-        super().__init__(settings, 0.0, scores)
-        self._uses_r = False
+        super().__init__(settings, 0.0, scores, uses_r=False)
 
 
 CONTROLLER_NAMES = ("conformal_tube", "fixed_alpha_tube", "nominal")

@@ -374,10 +374,11 @@ def test_negative_half_size_is_invalid_input():
 
 def test_wrong_shapes_raise():
     mpc = ConformalTubeMPC(MPCSettings(), SCORES)
-    with pytest.raises(ValueError, match=r"xbar0 must have shape \(3,\)"):
-        mpc.solve([40.0, 0.0], [0.5, 0.7, 0.0], 0.0)
-    with pytest.raises(ValueError, match=r"r0 must have shape \(3,\)"):
-        mpc.solve([40.0, 0.0, 15.0], [0.5, 0.7], 0.0)
+    for bad_x, bad_r in (([40.0, 0.0], [0.5, 0.7, 0.0]), ([40.0, 0.0, 15.0], [0.5, 0.7]), (40.0, [0, 0, 0])):
+        with pytest.raises(ValueError, match=r"xbar0 and r0 must have shape \(3,\)"):
+            mpc.solve(bad_x, bad_r, 0.0)
+    with pytest.raises(ValueError, match=r"must have shape"):
+        mpc.solve(np.zeros((3, 1)), [0.5, 0.7, 0.0], 0.0)
 
 
 class _FaultySolver:

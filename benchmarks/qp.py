@@ -1,0 +1,265 @@
+"""Time one conformal tube MPC step against bare PIQP, PyDrake, OSQP and DAQP on the same QPs.
+
+Our step is `ConformalTubeMPC.solve` (build the numbers, PIQP update + solve, status gate, alpha_hat, Plan). The peers
+solve the identical condensed QP (4 variables, 9 rows + bounds) recorded from our controller along a random walk of
+states; each peer is built once and only gets new numbers per step, and all peers run interleaved in one process
+(rotating order per step) so that clock drift and cache effects hit them alike. Peers that are not installed are
+skipped with a note (``pip install -e ".[bench]"`` installs them).
+
+Targets (issue 2): ours within 1.3x of bare PIQP; at least 3x faster than PyDrake (the paper's solver).
+
+    OMP_NUM_THREADS=1 .venv/bin/python benchmarks/qp.py [--steps 3000] [--seed 0]
+"""
+
+from __future__ import annotations
+
+import os
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+
+import argparse  # noqa: E402
+import math  # noqa: E402
+import time  # noqa: E402
+from collections.abc import Callable  # noqa: E402
+from typing import Any  # noqa: E402
+
+import numpy as np  # noqa: E402
+import piqp  # noqa: E402
+
+from control import ConformalTubeMPC, MPCSettings  # noqa: E402
+from perception.synthetic import HeteroscedasticErrorModel  # noqa: E402
+
+BIG = 1e20  # stands in for infinity where a solver wants finite bounds
+
+
+def random_walk(n: int, rng: np.random.Generator) -> list[tuple[np.ndarray, np.ndarray, float]]:
+    """States (xbar0, r0, a_prev) along a random walk that stays in the ACC envelope."""
+    x = np.array([30.0, 0.0, 12.0])
+    sig, sig_d = 0.8, 1.2
+    a_prev = 0.0
+    out = []
+    for _ in range(n):
+        x = x + rng.normal(0.0, [0.8, 0.3, 0.2])
+        x[0] = np.clip(x[0], 12.0, 70.0)
+        x[1] = np.clip(x[1], -6.0, 6.0)
+        x[2] = np.clip(x[2], 0.5, 19.5)
+        sig = float(np.clip(sig * math.exp(rng.normal(0, 0.1)), 0.2, 3.0))
+        sig_d = float(np.clip(sig_d * math.exp(rng.normal(0, 0.1)), 0.3, 5.0))
+        a_prev = float(np.clip(a_prev + rng.normal(0, 0.5), -6, 6))
+        out.append((x.copy(), np.array([sig, sig_d, 0.0]), a_prev))
+    return out
+
+
+class Peer:
+    name = ""
+
+    def step(self, i: int) -> Any:
+        """The timed part: new numbers, solve, read the solution."""
+        raise NotImplementedError
+
+    def solution(self, out: Any) -> np.ndarray:
+        """(a0, a1, a2, ...) from what step returned (not timed)."""
+        return np.asarray(out, dtype=float)
+
+
+class Ours(Peer):
+    name = "ours (ConformalTubeMPC.solve)"
+
+    def __init__(self, settings, scores, states):
+        self.mpc = ConformalTubeMPC(settings, scores)
+        self.states = states
+
+    def step(self, i):
+        x, r, a = self.states[i]
+        return self.mpc.solve(x, r, a)
+
+    def solution(self, out):
+        return np.append(out.accel, out.qhat) if out.ok else np.full(4, np.nan)
+
+
+class BarePiqp(Peer):
+    name = "bare PIQP (update + solve)"
+
+    def __init__(self, settings, qps):
+        self.qps = qps
+        q = qps[0]
+        self.s = piqp.DenseSolver()
+        self.s.settings.eps_abs = settings.solver_eps_abs
+        self.s.settings.eps_rel = settings.solver_eps_rel
+        self.s.settings.max_iter = settings.solver_max_iter
+        self.s.setup(P=q["P"], c=q["c"], G=q["G"], h_u=q["h_u"], x_l=q["x_l"], x_u=q["x_u"])
+
+    def step(self, i):
+        q = self.qps[i]
+        self.s.update(c=q["c"], G=q["G"], h_u=q["h_u"], x_u=q["x_u"])
+        self.s.solve()
+        return self.s.result.x
+
+
+class Drake(Peer):
+    def __init__(self, qps):
+        from pydrake.solvers import MathematicalProgram, Solve
+
+        self._solve = Solve
+        self.qps = qps
+        q = qps[0]
+        prog = MathematicalProgram()
+        self.z = prog.NewContinuousVariables(4, "z")
+        self.cost = prog.AddQuadraticCost(q["P"], q["c"], self.z, is_convex=True)
+        self.lin = prog.AddLinearConstraint(q["G"], np.full(9, -np.inf), q["h_u"], self.z)
+        self.box = prog.AddBoundingBoxConstraint(q["x_l"], np.minimum(q["x_u"], BIG), self.z)
+        self.prog = prog
+        res = Solve(prog)
+        self.name = f"PyDrake Solve ({res.get_solver_id().name()})"
+
+    def step(self, i):
+        q = self.qps[i]
+        self.cost.evaluator().UpdateCoefficients(q["P"], q["c"])
+        self.lin.evaluator().UpdateCoefficients(q["G"], np.full(9, -np.inf), q["h_u"])
+        self.box.evaluator().set_bounds(q["x_l"], np.minimum(q["x_u"], BIG))
+        res = self._solve(self.prog)
+        return res.GetSolution(self.z)
+
+
+class Osqp(Peer):
+    name = "OSQP (update + solve, default tolerances)"
+
+    def __init__(self, qps):
+        import osqp
+        from scipy import sparse
+
+        self.qps = qps
+        q = qps[0]
+        nz = 4
+        # A = [G; I] with the qhat column kept structurally dense so that only values change.
+        A = np.vstack([q["G"], np.eye(nz)])
+        mask = np.ones_like(A, dtype=bool)
+        mask[9:] = np.eye(nz, dtype=bool)
+        rows, cols = np.nonzero(mask.T)  # column-major order, as CSC stores it
+        self._idx = (cols, rows)
+        Acsc = sparse.csc_matrix((A[cols, rows], (cols, rows)), shape=A.shape)
+        Acsc.data = A[cols, rows]
+        P = sparse.triu(sparse.csc_matrix(q["P"]), format="csc")
+        self.s = osqp.OSQP()
+        self.s.setup(P=P, q=q["c"], A=Acsc, l=self._l(q), u=self._u(q), verbose=False)
+
+    @staticmethod
+    def _l(q):
+        return np.concatenate([np.full(9, -np.inf), q["x_l"]])
+
+    @staticmethod
+    def _u(q):
+        return np.concatenate([q["h_u"], q["x_u"]])
+
+    def step(self, i):
+        q = self.qps[i]
+        A = np.vstack([q["G"], np.eye(4)])
+        self.s.update(q=q["c"], l=self._l(q), u=self._u(q), Ax=A[self._idx])
+        return self.s.solve().x
+
+
+class Daqp(Peer):
+    name = "DAQP (daqp.solve, eps_prox auto)"
+
+    def __init__(self, qps):
+        import daqp
+
+        self._solve = daqp.solve
+        self.qps = qps
+
+    def step(self, i):
+        q = self.qps[i]
+        up = np.concatenate([np.minimum(q["x_u"], BIG), q["h_u"]])
+        lo = np.concatenate([np.maximum(q["x_l"], -BIG), np.full(9, -BIG)])
+        x, _, flag, _ = self._solve(q["P"], q["c"], q["G"], up, lo, np.zeros(13, dtype=np.int32), eps_prox=-1)
+        return x
+
+
+def _try(name: str, make: Callable[[], Peer], notes: list[str]) -> Peer | None:
+    try:
+        return make()
+    except ImportError as exc:
+        notes.append(f"{name}: skipped, not installed ({exc.name}); pip install -e '.[bench]'")
+    return None
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--steps", type=int, default=3000)
+    ap.add_argument("--warmup", type=int, default=200)
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument(
+        "--peers",
+        default="drake,osqp,daqp",
+        help="comma-separated optional peers (ours and bare PIQP always run)",
+    )
+    args = ap.parse_args(argv)
+
+    settings = MPCSettings()
+    rng = np.random.default_rng(args.seed)
+    scores = HeteroscedasticErrorModel().calibration_scores(10_000, rng)
+    n = args.steps + args.warmup
+    states = random_walk(n, rng)
+    # Record the exact QP numbers our controller builds at every state (a separate instance).
+    rec = ConformalTubeMPC(settings, scores)
+    qps: list[dict[str, Any]] = []
+    ref = np.empty((n, 4))
+    solved = np.zeros(n, dtype=bool)
+    for i, (x, r, a) in enumerate(states):
+        p = rec.solve(x, r, a)
+        qps.append(rec.qp_data())
+        solved[i] = p.ok or p.status.value == "contingency_qhat_negative"
+        ref[i] = np.append(rec._solver.result.x[:3], rec._solver.result.x[3])
+
+    notes: list[str] = []
+    peers: list[Peer] = [Ours(settings, scores, states), BarePiqp(settings, qps)]
+    optional = {"drake": ("PyDrake", lambda: Drake(qps)), "osqp": ("OSQP", lambda: Osqp(qps))}
+    optional["daqp"] = ("DAQP", lambda: Daqp(qps))
+    for key in [k.strip() for k in args.peers.split(",") if k.strip()]:
+        if key not in optional:
+            raise SystemExit(f"--peers: unknown peer {key!r}; valid: {', '.join(optional)}")
+        name, make = optional[key]
+        p = _try(name, make, notes)
+        if p is not None:
+            peers.append(p)
+
+    times = {p.name: np.empty(args.steps) for p in peers}
+    err = {p.name: 0.0 for p in peers}
+    order = list(range(len(peers)))
+    for i in range(n):
+        order = order[1:] + order[:1]  # rotate who goes first
+        for j in order:
+            peer = peers[j]
+            t0 = time.perf_counter_ns()
+            out = peer.step(i)
+            dt = time.perf_counter_ns() - t0
+            if i >= args.warmup:
+                times[peer.name][i - args.warmup] = dt * 1e-3
+                if solved[i] and ref[i, 3] >= 0:
+                    err[peer.name] = max(
+                        err[peer.name], float(np.max(np.abs(peer.solution(out)[:3] - ref[i, :3])))
+                    )
+
+    print(
+        f"QP benchmark: {args.steps} steps (+{args.warmup} warm-up), interleaved, OMP_NUM_THREADS="
+        f"{os.environ.get('OMP_NUM_THREADS')}; states: random walk; {int(solved.sum())}/{n} solved or qhat<0"
+    )
+    print(f"{'peer':48s} {'median us':>10s} {'p99 us':>9s} {'max |a - ours|':>15s}")
+    med = {k: float(np.median(v)) for k, v in times.items()}
+    for k, v in times.items():
+        print(f"{k:48s} {med[k]:10.1f} {np.percentile(v, 99):9.1f} {err[k]:15.2e}")
+    ours, bare = peers[0].name, peers[1].name
+    print(f"ratio ours / bare PIQP (median): {med[ours] / med[bare]:.2f}  (target <= 1.3)")
+    for k in med:
+        if k.startswith("PyDrake"):
+            print(f"ratio PyDrake / ours (median): {med[k] / med[ours]:.2f}  (target >= 3)")
+    for k in med:
+        if k not in (ours, bare) and not k.startswith("PyDrake"):
+            print(f"ratio {k.split(' ')[0]} / ours (median): {med[k] / med[ours]:.2f}")
+    for note in notes:
+        print("note:", note)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
