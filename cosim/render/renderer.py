@@ -97,6 +97,7 @@ _FACE_NAMES = ("rear", "front", "left", "right", "top")
 _FACE_IDX = [np.array(_FACES[n]) for n in _FACE_NAMES]
 _WINDOW_IDX = np.array([8, 9, 10, 11])
 _LIGHT_IDX = (np.array([12, 13, 14, 15]), np.array([16, 17, 18, 19]))
+_POLY_IDX = np.array([*(_FACES[n] for n in _FACE_NAMES), (8, 9, 10, 11), (12, 13, 14, 15), (16, 17, 18, 19)])
 
 
 def vehicle_rgb(vid: str) -> tuple[float, float, float]:
@@ -476,23 +477,31 @@ class StereoRenderer:
         draw_fast = (in_front & ~off).tolist()
         in_front_l = in_front.tolist()
         aa = self._edge_line_type
+        # All polygons of all vehicles gathered once per camera: (n, 8, 4, 2), faces 0-4, window, two lights.
+        polys = (np.ascontiguousarray(pix[0][:, _POLY_IDX]), np.ascontiguousarray(pix[1][:, _POLY_IDX]))
+        lit = self.effect.lit_tail_lights
+        if lit:
+            # Tail-light spots (u, v, half-width) in pixels for the night glow.
+            spots = []
+            for side in (0, 1):
+                q = polys[side][:, 6:8].astype(np.float64) / _ONE
+                centre = q.mean(axis=2)
+                half = 0.5 * (q[..., 0].max(axis=2) - q[..., 0].min(axis=2))
+                spots.append(np.concatenate([centre, half[..., None]], axis=2).tolist())
         for k in range(n):
             col = colours[k]
             if draw_fast[k]:
                 for side in (0, 1):
-                    img, p, see = imgs[side], pix[side][k], sees[side][k]
+                    img, p, see = imgs[side], polys[side][k], sees[side][k]
                     for fi in range(5):
                         if see[fi]:
-                            cv2.fillConvexPoly(img, p[_FACE_IDX[fi]], col[fi], aa, _SHIFT)
+                            cv2.fillConvexPoly(img, p[fi], col[fi], aa, _SHIFT)
                     if see[0]:
-                        cv2.fillConvexPoly(img, p[_WINDOW_IDX], col[5], aa, _SHIFT)
-                        for li in _LIGHT_IDX:
-                            q = p[li]
-                            cv2.fillConvexPoly(img, q, col[6], aa, _SHIFT)
-                            if self.effect.lit_tail_lights:
-                                qc = q.mean(axis=0) / _ONE
-                                r = 0.5 * float(np.ptp(q[:, 0])) / _ONE
-                                lights[side].append((float(qc[0]), float(qc[1]), r))
+                        cv2.fillConvexPoly(img, p[5], col[5], aa, _SHIFT)
+                        cv2.fillConvexPoly(img, p[6], col[6], aa, _SHIFT)
+                        cv2.fillConvexPoly(img, p[7], col[6], aa, _SHIFT)
+                        if lit:
+                            lights[side].extend(tuple(spot) for spot in spots[side][k])
             elif not in_front_l[k]:
                 self._draw_clipped(imgs, X[k], Y[k], Z[k], [sees[0][k], sees[1][k]], col)
         return lights
