@@ -276,7 +276,8 @@ class PerceptionSpec:
     model: Path | None = None
     """Ensemble directory (default: the shipped one in perception/weights)."""
     noisy: dict[str, Any] = field(default_factory=dict)
-    """Overrides of perception.synthetic.HeteroscedasticErrorModel fields for the noisy provider."""
+    """perception.synthetic.HeteroscedasticErrorModel fields for the noisy provider (every field, file values
+    over the defaults)."""
 
 
 @dataclass(frozen=True)
@@ -285,7 +286,7 @@ class ControllerSpec:
     alpha: float | None = None
     """Miscoverage of the fixed-alpha tube MPC (required by fixed_alpha_tube only)."""
     settings: dict[str, Any] = field(default_factory=dict)
-    """control.MPCSettings field overrides."""
+    """control.MPCSettings fields: every field, the file's [controller.settings] over the paper's defaults."""
 
 
 @dataclass(frozen=True)
@@ -917,8 +918,7 @@ def _parse_perception(t: _Table, base: Path, where: str) -> PerceptionSpec:
     noisy: dict[str, Any] = dict(noisy_t.data)
     cls = _optional_class("perception.synthetic", "HeteroscedasticErrorModel")
     if cls is not None and dataclasses.is_dataclass(cls):
-        noisy = _dataclass_overrides(noisy_t, cls)
-        _construct(where, "perception.noisy", cls, noisy)
+        noisy = _filled(_construct(where, "perception.noisy", cls, _dataclass_overrides(noisy_t, cls)))
     return PerceptionSpec(provider=provider, lag_s=lag_s, model=model, noisy=noisy)
 
 
@@ -930,9 +930,24 @@ def _parse_controller(t: _Table, where: str) -> ControllerSpec:
     settings: dict[str, Any] = dict(st.data)
     cls = _optional_class("control", "MPCSettings")
     if cls is not None and dataclasses.is_dataclass(cls):
-        settings = _dataclass_overrides(st, cls)
-        _construct(where, "controller.settings", cls, settings)
+        settings = _filled(_construct(where, "controller.settings", cls, _dataclass_overrides(st, cls)))
     return ControllerSpec(name=name, alpha=alpha, settings=settings)
+
+
+def _filled(obj: Any) -> dict[str, Any]:
+    """Every init field of a constructed settings dataclass that TOML can hold (None means: the default)."""
+
+    def plain(v: Any) -> bool:
+        if isinstance(v, tuple | list):
+            return all(plain(x) for x in v)
+        return isinstance(v, bool | int | float | str)
+
+    out = {}
+    for f in dataclasses.fields(obj):
+        v = getattr(obj, f.name)
+        if f.init and v is not None and plain(v):
+            out[f.name] = tuple(v) if isinstance(v, list) else v
+    return out
 
 
 def _optional_class(module: str, name: str) -> type | None:
