@@ -207,6 +207,8 @@ class StereoRenderer:
         self._surf_c, self._surf_r = self.road.surface_bounds
         self._mark = self.road.marking_quads
         self._surf_ids: NDArray[np.int64] = np.asarray(self.road.surface_strips, dtype=np.int64)
+        # Marking strip ids shifted past the surface ones, so the two never merge into one run.
+        self._mark_id_offset = int(self._surf_ids.max()) + 1 if len(self._surf_ids) else 0
         self._mark_ids: NDArray[np.int64] = np.asarray(self.road.marking_strips, dtype=np.int64)
         self._mark_c, self._mark_r = self.road.marking_bounds
         self._junc = self.road.junctions
@@ -243,22 +245,24 @@ class StereoRenderer:
         return idx[self._cull(layer.centres[idx], layer.radii[idx], frame)]
 
     def _project_ground(
-        self, polys: NDArray[np.float64], frame: tuple[float, ...], strips: NDArray[np.int64] | None = None
-    ) -> tuple[list[Any], list[Any]]:
-        """Ground polygons (n, k, 2) -> fixed-point pixel polygons for the left and right camera.
+        self,
+        polys: NDArray[np.float64],
+        frame: tuple[float, ...],
+        strips: NDArray[np.int64] | None = None,
+        layers: NDArray[np.int64] | None = None,
+    ) -> list[tuple[int, Any, Any]]:
+        """Ground polygons (n, k, 2) -> fixed-point pixel contour groups ``(layer, left, right)``.
 
-        Returns per camera a list of contour groups, each an (m, k', 2) int32 array that one cv2.fillPoly call
-        takes as m contours. The ground is only visible beyond ``ground_min_z`` (it passes below the bottom image
-        row nearer than that, whatever the column), so polygons wholly nearer are culled and the rest are clipped
-        at a plane just inside that depth: the cut falls below the image and the result is exact. With
-        ``strips`` (quads only), runs of consecutive quads of one strip are merged into one polygon: far fewer
-        edges for cv2 to fill.
+        Each group is an (m, k', 2) int32 array or a list of (k_i, 2) arrays: m contours for one cv2.fillPoly
+        call. ``layers`` (n,) tags each polygon (surface 0, markings 1: projected together, filled apart).
+        The ground is only visible beyond ``ground_min_z`` (it passes below the bottom image row nearer than
+        that, whatever the column), so polygons wholly nearer are culled and the rest are clipped at a plane just
+        inside that depth: the cut falls below the image and the result is exact. With ``strips`` (quads only),
+        runs of consecutive quads of one strip are merged into one polygon: far fewer edges for cv2 to fill.
         """
         ox, oy, hx, hy = frame
-        dx = polys[..., 0] - ox
-        dy = polys[..., 1] - oy
-        z = dx * hx + dy * hy
-        x = dx * hy - dy * hx
+        zx = (polys - np.array([ox, oy])) @ np.array([[hx, hy], [hy, -hx]])
+        z, x = zx[..., 0], zx[..., 1]
         zc = self._ground_clip_z
         inside = z > zc
         full = inside.all(axis=1)
@@ -278,52 +282,51 @@ class StereoRenderer:
                         z[m, b] = zc * 1.0000001
                     full |= m
                     partial &= ~m
-        left: list[Any] = []
-        right: list[Any] = []
-        nf = int(full.sum())
+        if layers is None:
+            layers = np.zeros(len(polys), dtype=np.int64)
+        groups: list[tuple[int, Any, Any]] = []
+        pos = np.flatnonzero(full)
+        nf = len(pos)
         if nf:
-            zf, xf = z[full], x[full]
-            inv = self._f / zf
-            ul = self._cx + (xf + self._half_b) * inv
-            ur = ul - 2.0 * self._half_b * inv
-            vf = np.rint((self._cy + self._mh * inv) * _ONE)
-            pl = np.stack([np.rint(ul * _ONE), vf], axis=-1).astype(np.int32)
-            pr = np.stack([np.rint(ur * _ONE), vf], axis=-1).astype(np.int32)
-            if strips is None or nf == 1:
-                left.append(pl)
-                right.append(pr)
+            inv = self._f / z[pos]
+            uv = np.empty((nf, polys.shape[1], 3))
+            uv[..., 0] = self._cx + (x[pos] + self._half_b) * inv
+            uv[..., 1] = uv[..., 0] - 2.0 * self._half_b * inv
+            uv[..., 2] = self._cy + self._mh * inv
+            q = np.rint(uv * _ONE).astype(np.int32)
+            pl = np.ascontiguousarray(q[..., [0, 2]])
+            pr = np.ascontiguousarray(q[..., [1, 2]])
+            lay = layers[pos]
+            if strips is None:
+                for layer in np.unique(lay).tolist():
+                    sel = lay == layer
+                    groups.append((layer, pl[sel], pr[sel]))
             else:
-                sid = strips[full]
-                pos = np.flatnonzero(full)
+                sid = strips[pos]
                 breaks = np.flatnonzero((np.diff(pos) != 1) | (np.diff(sid) != 0)) + 1
                 bounds = [0, *breaks.tolist(), nf]
-                single = [a for a, b in zip(bounds[:-1], bounds[1:]) if b - a == 1]
-                if single:
-                    left.append(pl[single])
-                    right.append(pr[single])
-                runs_l: list[NDArray[np.int32]] = []
-                runs_r: list[NDArray[np.int32]] = []
+                lay_l = lay.tolist()
+                singles: dict[int, list[int]] = {}
+                runs: dict[int, tuple[list[NDArray[np.int32]], list[NDArray[np.int32]]]] = {}
                 for a, b in zip(bounds[:-1], bounds[1:]):
-                    if b - a > 1:
+                    if b - a == 1:
+                        singles.setdefault(lay_l[a], []).append(a)
+                    else:
                         # Quad vertices are right_i, right_i+1, left_i+1, left_i: walk up the right side,
                         # back down the left side.
-                        runs_l.append(np.concatenate([pl[a:b, 0], pl[b - 1, 1:3], pl[a:b, 3][::-1]]))
-                        runs_r.append(np.concatenate([pr[a:b, 0], pr[b - 1, 1:3], pr[a:b, 3][::-1]]))
-                if runs_l:
-                    left.append(runs_l)
-                    right.append(runs_r)
-        extra_l: list[NDArray[np.int32]] = []
-        extra_r: list[NDArray[np.int32]] = []
-        for i in np.flatnonzero(partial):
+                        rl, rr = runs.setdefault(lay_l[a], ([], []))
+                        rl.append(np.concatenate([pl[a:b, 0], pl[b - 1, 1:3], pl[a:b, 3][::-1]]))
+                        rr.append(np.concatenate([pr[a:b, 0], pr[b - 1, 1:3], pr[a:b, 3][::-1]]))
+                for layer, idx in singles.items():
+                    groups.append((layer, pl[idx], pr[idx]))
+                for layer, (rl, rr) in runs.items():
+                    groups.append((layer, rl, rr))
+        for i in np.flatnonzero(partial).tolist():
             clipped = _clip_near(np.stack([x[i], np.full(len(x[i]), self._mh), z[i]], axis=1), zc)
             if len(clipped) >= 3:
                 cl, cr = self._to_pixels(clipped)
-                extra_l.append(cl)
-                extra_r.append(cr)
-        if extra_l:
-            left.append(extra_l)
-            right.append(extra_r)
-        return left, right
+                groups.append((int(layers[i]), [cl], [cr]))
+        return groups
 
     def _to_pixels(
         self, pts_rig: list[tuple[float, float, float]]
@@ -338,35 +341,39 @@ class StereoRenderer:
             right.append((round((cx + (x - hb) * inv) * _ONE), v))
         return np.array(left, dtype=np.int32), np.array(right, dtype=np.int32)
 
-    def _fill_ground(
+    def _fill_groups(
         self,
         imgs: tuple[NDArray[np.uint8], NDArray[np.uint8]],
-        polys: NDArray[np.float64],
-        frame: tuple[float, ...],
+        groups: list[tuple[int, Any, Any]],
+        layer: int,
         rgb: tuple[float, float, float],
         line_type: int,
-        strips: NDArray[np.int64] | None = None,
     ) -> None:
-        pl, pr = self._project_ground(polys, frame, strips)
-        for img, groups in ((imgs[0], pl), (imgs[1], pr)):
-            for g in groups:
-                # g is an (n, k, 2) array or a list of (k_i, 2) arrays: n contours, filled even-odd in one call.
-                cv2.fillPoly(img, cast("Sequence[NDArray[np.int32]]", g), rgb, line_type, _SHIFT)
+        for lay, gl, gr in groups:
+            if lay == layer:
+                # An (n, k, 2) array or a list of (k_i, 2) arrays: n contours, filled even-odd in one call.
+                cv2.fillPoly(imgs[0], cast("Sequence[NDArray[np.int32]]", gl), rgb, line_type, _SHIFT)
+                cv2.fillPoly(imgs[1], cast("Sequence[NDArray[np.int32]]", gr), rgb, line_type, _SHIFT)
 
     def _draw_road(self, imgs: tuple[NDArray[np.uint8], NDArray[np.uint8]], frame: tuple[float, ...]) -> None:
-        idx = self._cull_layer(self._surf_layer, frame)
-        if len(idx):
-            self._fill_ground(imgs, self._surf[idx], frame, self._road_rgb, cv2.LINE_8, self._surf_ids[idx])
+        # Surface (layer 0) and markings (layer 1) are projected in one pass, then filled in order.
+        idx_s = self._cull_layer(self._surf_layer, frame)
+        idx_m = self._cull_layer(self._mark_layer, frame)
+        groups: list[tuple[int, Any, Any]] = []
+        if len(idx_s) or len(idx_m):
+            polys = np.concatenate([self._surf[idx_s], self._mark[idx_m]])
+            strips = np.concatenate([self._surf_ids[idx_s], self._mark_ids[idx_m] + self._mark_id_offset])
+            layers = np.repeat(np.array([0, 1]), [len(idx_s), len(idx_m)])
+            groups = self._project_ground(polys, frame, strips, layers)
+        self._fill_groups(imgs, groups, 0, self._road_rgb, cv2.LINE_8)
         # Junction shapes may overlap lane ends: each gets its own fill (fillPoly is even-odd across contours).
         if self._junc:
             for j in self._cull(self._junc_c, self._junc_r, frame):
-                self._fill_ground(imgs, self._junc[j][None], frame, self._road_rgb, cv2.LINE_8)
-        idx = self._cull_layer(self._mark_layer, frame)
-        if len(idx):
-            # Anti-aliased: distant markings are thinner than a pixel and would flicker otherwise.
-            self._fill_ground(
-                imgs, self._mark[idx], frame, self._marking_rgb, self._edge_line_type, self._mark_ids[idx]
-            )
+                self._fill_groups(
+                    imgs, self._project_ground(self._junc[j][None], frame), 0, self._road_rgb, cv2.LINE_8
+                )
+        # Anti-aliased: distant markings are thinner than a pixel and would flicker otherwise.
+        self._fill_groups(imgs, groups, 1, self._marking_rgb, self._edge_line_type)
 
     # ------------------------------------------------------------------------------------------- vehicles
     def _colour(self, pose: VehiclePose) -> NDArray[np.float64]:
