@@ -87,6 +87,7 @@ class BarePiqp(Peer):
         self.s.settings.eps_abs = settings.solver_eps_abs
         self.s.settings.eps_rel = settings.solver_eps_rel
         self.s.settings.max_iter = settings.solver_max_iter
+        self.s.settings.preconditioner_iter = settings.solver_preconditioner_iter
         self.s.setup(P=q["P"], c=q["c"], G=q["G"], h_u=q["h_u"], x_l=q["x_l"], x_u=q["x_u"])
 
     def step(self, i):
@@ -188,6 +189,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--steps", type=int, default=3000)
     ap.add_argument("--warmup", type=int, default=200)
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--preconditioner-iter", type=int, default=MPCSettings().solver_preconditioner_iter)
     ap.add_argument(
         "--peers",
         default="drake,osqp,daqp",
@@ -195,7 +197,7 @@ def main(argv: list[str] | None = None) -> int:
     )
     args = ap.parse_args(argv)
 
-    settings = MPCSettings()
+    settings = MPCSettings(solver_preconditioner_iter=args.preconditioner_iter)
     rng = np.random.default_rng(args.seed)
     scores = HeteroscedasticErrorModel().calibration_scores(10_000, rng)
     n = args.steps + args.warmup

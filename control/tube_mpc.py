@@ -218,6 +218,7 @@ class _CondensedTubeMPC:
         ps.max_iter = s.solver_max_iter
         ps.eps_abs = s.solver_eps_abs
         ps.eps_rel = s.solver_eps_rel
+        ps.preconditioner_iter = s.solver_preconditioner_iter
         ps.verbose = False
         self._is_setup = False
 

@@ -442,6 +442,8 @@ def test_paper_defaults():
         ({"q2": math.nan}, "q2"),
         ({"lead_accel_min_mps2": 2.0}, "lead_accel_min_mps2"),
         ({"stop_distance_m": -1.0}, "stop_distance_m"),
+        ({"solver_preconditioner_iter": -1}, "solver_preconditioner_iter"),
+        ({"solver_max_iter": 2.5}, "solver_max_iter"),
     ],
 )
 def test_settings_validation_names_the_field(kw, match):
