@@ -110,3 +110,17 @@ def test_run_no_render_refuses_ensemble(tmp_path: Path, capsys: pytest.CaptureFi
         main(["run", str(src), "--perception", "ensemble", "--no-render", "--out", str(tmp_path / "o")]) == 2
     )
     assert "needs rendered images" in capsys.readouterr().err
+
+
+def test_setup_failure_is_one_line_without_outputs(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    empty = tmp_path / "no_weights"
+    empty.mkdir()
+    src = _short_copy(tmp_path, "hard_brake", 1.0)
+    src.write_text(src.read_text() + f'\n[perception]\nprovider = "ensemble"\nmodel = "{empty}"\n')
+    out = tmp_path / "o"
+    assert main(["run", str(src), "--out", str(out)]) == 1
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("error: ") and "model card" in err and len(err.splitlines()) == 1
+    assert not (out / "metrics.json").exists() and "WeightsError" in (out / "error.log").read_text()

@@ -1,8 +1,9 @@
 """`cosim run SCENARIO`: one closed-loop co-simulation episode, written to a run directory.
 
 Exit codes: 0 the episode ran (a collision is a result, recorded in metrics.json); 1 the run failed midway (what was
-recorded so far is still written); 2 a bad scenario file or option ("error: <message>", no traceback);
-3 a collision when --fail-on-collision is given.
+recorded so far is still written) or could not be set up (e.g. missing ensemble weights); 2 a bad scenario file,
+option or setting ("error: <message>", no traceback); 3 a collision when --fail-on-collision is given. Tracebacks go
+to error.log in the run directory.
 """
 
 from __future__ import annotations
@@ -207,6 +208,10 @@ def execute(
     except (Exception, KeyboardInterrupt) as exc:  # noqa: BLE001 - record what ran, then report the failure
         error = "interrupted" if isinstance(exc, KeyboardInterrupt) else f"{type(exc).__name__}: {exc}"
         (out_dir / "error.log").write_text(traceback.format_exc())
+        if loop is None and not isinstance(exc, KeyboardInterrupt):
+            # set-up failed (placement, weights, settings): nothing ran, so there is nothing to record
+            print(f"error: {exc}", file=sys.stderr)
+            return EXIT_BAD_INPUT if isinstance(exc, ValueError) else EXIT_FAILED
     finally:
         for v in videos.values():
             v.close()
