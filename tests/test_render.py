@@ -355,3 +355,16 @@ def test_render_batch_matches_single_renders() -> None:
     np.testing.assert_array_equal(left[1], single[0])
     with pytest.raises(ValueError, match="vehicle lists"):
         r.render_batch(egos, others[:1])
+
+
+def test_road_geometry_validation_names_the_input() -> None:
+    with pytest.raises(ValueError, match=r"edges\[0\]\[1\]"):
+        RoadGeometry.from_lanes([[np.zeros((2, 2)) + [[0, 0], [10, 0]], np.zeros((2, 3))]])
+    with pytest.raises(ValueError, match="lane width"):
+        RoadGeometry.from_lanes([[np.array([[0.0, 0.0], [10.0, 0.0]])]], lane_width_m=0.1)
+    with pytest.raises(ValueError, match="surface_quads"):
+        RoadGeometry(surface_quads=np.zeros((3, 3, 2)), marking_quads=np.zeros((0, 4, 2)))
+    # A curved lane keeps its width: the surface quads of a ring span exactly one lane width radially.
+    ring = RoadGeometry.ring(40.0, n_lanes=2, lane_width_m=3.5)
+    r = np.hypot(ring.surface_quads[..., 0], ring.surface_quads[..., 1])
+    np.testing.assert_allclose([r.min(), r.max()], [40.0 - 3.5 - 1.75, 40.0 + 1.75], atol=0.02)
