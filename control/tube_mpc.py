@@ -292,7 +292,7 @@ class _CondensedTubeMPC:
     def _clip(self, zx: FloatArray, z: list[float]) -> tuple[FloatArray, float]:
         """Planned accelerations inside [a_min, a_max] (PIQP meets bounds only to its tolerance) and a_0."""
         N, lo, hi = self._N, self._a_lo, self._a_hi
-        a = zx[:N]
+        a = zx[:N].copy()  # PIQP's result.x is a view of solver memory that the next solve overwrites
         if min(z[:N]) < lo or max(z[:N]) > hi:
             a = np.clip(a, lo, hi)
         return a, float(a[0])
@@ -391,7 +391,7 @@ class ConformalTubeMPC(_CondensedTubeMPC):
             )
             plan.qhat = qhat
             return plan
-        accel = zx[:N]
+        accel = zx[:N].copy()  # PIQP's result.x is a view of solver memory that the next solve overwrites
         if min(z[:N]) < self._a_lo or max(z[:N]) > self._a_hi:  # PIQP meets bounds to its tolerance only
             accel = np.clip(accel, self._a_lo, self._a_hi)
         command = float(accel[0])

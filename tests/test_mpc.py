@@ -497,3 +497,28 @@ def test_docstring_examples():
 
     result = doctest.testmod(control.tube_mpc)
     assert result.failed == 0 and result.attempted > 0
+
+
+@pytest.mark.parametrize("name", CONTROLLER_NAMES)
+def test_plans_are_not_overwritten_by_later_solves(name):
+    kw = {"alpha": 0.1} if name == "fixed_alpha_tube" else {}
+    mpc = make_controller(name, MPCSettings(), SCORES, **kw)
+    first = mpc.solve([40.0, 0.0, 15.0], [0.5, 0.7, 0.0], 0.0)
+    kept = first.accel.copy()
+    second = mpc.solve([30.0, -2.0, 12.0], [0.5, 0.7, 0.0], 1.0)
+    assert first.ok and second.ok and not np.allclose(second.accel, kept)
+    np.testing.assert_array_equal(first.accel, kept)
+
+
+def test_recovers_after_failure_statuses():
+    s = MPCSettings()
+    good = ([35.0, -1.0, 14.0], [0.6, 0.9, 0.0], 0.5)
+    reference = ConformalTubeMPC(s, SCORES).solve(*good)
+    mpc = ConformalTubeMPC(s, SCORES)
+    for bad in (
+        ([40.0, 0.0, 15.0], [0.0, 0.0, 0.0], 0.0),  # unbounded
+        ([7.0, 0.0, 15.0], [0.5, 0.6, 0.0], 0.0),  # contingency
+        ([40.0, 0.0, 25.0], [0.5, 0.6, 0.0], 0.0),  # infeasible current state
+    ):
+        assert not mpc.solve(*bad).ok
+        np.testing.assert_allclose(mpc.solve(*good).accel, reference.accel, atol=1e-9)
