@@ -143,6 +143,19 @@ def run_command(args: argparse.Namespace) -> int:
     )
 
 
+def _summary(m: dict[str, Any]) -> str:
+    def f(key: str, fmt: str) -> str:
+        v = m.get(key)
+        return "-" if v is None else format(v, fmt)
+
+    return (
+        f"{m['scenario']}: {m['steps']} steps, {m['controller']} + {m['perception']}: "
+        f"collision {'YES' if m['collision'] else 'no'}, min gap {f('min_gap_m', '.2f')} m, "
+        f"interval coverage {f('interval_coverage', '.3f')}, contingency steps {m['contingency_steps']}, "
+        f"{f('realtime_factor', '.0f')}x real time"
+    )
+
+
 def execute(
     scenario: Any,
     out_dir: Path,
@@ -246,6 +259,7 @@ def execute(
         },
     )
     paths = write_run(out_dir, records, metrics, title=scenario.name, d_s_m=d_s)
+    print(_summary(metrics))
     print(f"results: {out_dir}")
     if "figure" in paths:
         print(f"figure:  {paths['figure']}")
