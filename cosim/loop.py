@@ -122,7 +122,7 @@ class CoSimLoop:
         self.q_report = float(conformal_quantile(provider.calibration_scores, self.settings.report_alpha))
         self.k = 0
         self.collision: dict[str, Any] | None = None
-        """Set at the first collision involving an ego: {'time_s', 'egos'}."""
+        """Set at the first collision involving an ego: {'time_s', 'egos', 'contacts'} (SUMO's records)."""
         self._truths = [session.ground_truth(e) for e in self.ego_ids]
         self._a_prev = [0.0] * len(self.ego_ids)
         self._min_ttc = [math.inf] * len(self.ego_ids)
@@ -225,7 +225,20 @@ class CoSimLoop:
             )
         self._truths = new_truths
         if collided and self.collision is None:
-            self.collision = {"time_s": float(self.session.time_s), "egos": sorted(collided)}
+            self.collision = {
+                "time_s": float(self.session.time_s),
+                "egos": sorted(collided),
+                "contacts": [
+                    {
+                        "collider": str(c.collider),
+                        "victim": str(c.victim),
+                        "type": str(c.type),
+                        "collider_speed_mps": float(c.colliderSpeed),
+                        "victim_speed_mps": float(c.victimSpeed),
+                    }
+                    for c in getattr(self.session, "collisions", [])
+                ],
+            }
         self.k += 1
         return records
 

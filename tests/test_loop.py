@@ -123,6 +123,10 @@ def test_collision_ends_the_episode_and_is_recorded() -> None:
         loop.controllers["ego0"].mpc = Ram()
         records = loop.run()
     assert loop.collision is not None and loop.collision["egos"] == ["ego0"]
+    assert (
+        loop.collision["contacts"][0]["collider"] == "ego0"
+        and loop.collision["contacts"][0]["victim"] == "lead"
+    )
     assert records[-1].collided and not any(r.collided for r in records[:-1])
     assert len(records) < s.steps
 
