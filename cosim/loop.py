@@ -138,8 +138,8 @@ class CoSimLoop:
             return None, None, [0.0] * len(self.ego_ids)
         lefts, rights, ms = [], [], []
         for i, e in enumerate(self.ego_ids):
-            t0 = time.perf_counter()
             ego, others = self.session.scene(e, self.settings.scene_range_m)
+            t0 = time.perf_counter()  # render time per stereo pair only (the scene query is SUMO's)
             # per-ego seed so weather noise differs between egos but stays reproducible
             left_i, right_i = self.renderer.render(ego, others, self.seed * 64 + i, self.k)
             ms.append((time.perf_counter() - t0) * 1e3)
