@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import json
 import math
+from dataclasses import asdict
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -251,3 +254,106 @@ def test_fgsm_sweep_degrades_and_counts_progress() -> None:
     assert recs[0].mae_m == pytest.approx(float(np.mean(np.abs(mu0 - d.numpy()))), rel=1e-6)
     assert recs[0].intervals[-1].coverage >= 0.95  # clean set = calibration set
     assert recs[1].mean_nll > recs[0].mean_nll
+
+
+# --------------------------------------------------------------------------------- the evaluate command
+def _tiny_model_dir(tmp_path: Path) -> tuple[Path, Path]:
+    """A small untrained ensemble saved like a training run: pruned-format weights + dense checkpoints."""
+    from cosim.dataset import generate_scenes
+    from cosim.render import CameraSpec
+    from perception.ensemble import DeepEnsemble, EnsembleSpec, PathSpec, save_ensemble
+
+    torch.manual_seed(0)
+    paths = tuple(
+        PathSpec(b, width_mult=0.1, depth_mult=0.1, embed_dim=8, hidden=(16, 8))
+        for b in ("mobilenet_v2", "mobilenet_v3", "efficientnet")
+    )
+    ens = DeepEnsemble(EnsembleSpec(paths=paths, camera=asdict(CameraSpec())))
+    ckpt = tmp_path / "checkpoints"
+    ckpt.mkdir()
+    for i, (p, spec) in enumerate(zip(ens.path_modules, paths)):
+        torch.save({"model": p.state_dict(), "epoch": 1}, ckpt / f"ckpt_path{i}_{spec.name}.pt")
+    cal = generate_scenes(60, seed=21)
+    left, right = cal.render()
+    ens.set_calibration_scores(ens.scores(left, right, cal.headway_m))
+    model = tmp_path / "model"
+    save_ensemble(ens, model, sparse_heads=True)
+    return model, ckpt
+
+
+def test_evaluate_command_runs_on_a_tiny_set_and_its_numbers_are_right(tmp_path: Path) -> None:
+    from cosim.commands import evaluate as cmd
+    from cosim.dataset import generate_scenes
+    from perception.ensemble import load_ensemble
+
+    model, ckpt = _tiny_model_dir(tmp_path)
+    out = tmp_path / "eval"
+    settings = cmd.EvaluationSettings(
+        n_test=40, n_ood=12, n_fgsm=6, n_trajectory=10, epsilons=(0.0, 4 / 255), batch_size=64, latency_reps=0
+    )
+    res = cmd.run_evaluation(model, out, settings, seed=3, progress=False)
+    assert res["dense_dir"] == str(ckpt)  # found next to the model, as fit_ensemble leaves it
+    for name in ("results.json", "results.md", "fig3_pruning.png", "fig4_trajectory.png", "fig5_fgsm.png"):
+        if name == "fig3_pruning.png":
+            continue  # the tiny model has no pruning report
+        assert (out / name).stat().st_size > 1000, name
+    assert (out / "fig6_ood.png").is_file()
+    doc = json.loads(
+        (out / "results.json").read_text(), parse_constant=lambda c: pytest.fail(f"non-JSON {c}")
+    )
+    assert set(doc["ood"]) == {"clear", "rain", "night", "unseen_lead"}
+    assert [r["epsilon"] for r in doc["fgsm"]["records"]] == [0.0, 4 / 255]
+    assert set(doc["trajectory"]) == {"before pruning", "after pruning"}
+
+    # Recompute the in-distribution numbers independently from the same scene draw.
+    scenes = generate_scenes(40, seed=cmd._split_seed(3, 1))
+    left, right = scenes.render()
+    ens = load_ensemble(model)
+    mu, var = ens.estimate(left, right)
+    got = doc["in_distribution"]["pruned"]["ensemble"]
+    assert got["mae_m"] == pytest.approx(float(np.mean(np.abs(mu - scenes.headway_m))), rel=1e-6)
+    q = np.sort(ens.calibration_scores)[math.ceil(61 * 0.9) - 1]
+    cov = float(np.mean(np.abs(mu - scenes.headway_m) <= q * np.sqrt(var)))
+    assert next(s for s in got["intervals"] if s["level"] == 0.9)["coverage"] == pytest.approx(cov)
+    # Untrained dense and "pruned" weights are the same here: the two variants must agree.
+    assert doc["in_distribution"]["dense"]["ensemble"]["mae_m"] == pytest.approx(got["mae_m"], rel=1e-5)
+    md = (out / "results.md").read_text()
+    assert "### FGSM on both images" in md and "| unseen_lead |" in md
+
+
+def test_evaluate_cli_rejects_a_missing_model(tmp_path: Path) -> None:
+    from cosim.cli import main
+    from perception.ensemble import WeightsError
+
+    with pytest.raises(WeightsError, match="no model card"):
+        main(
+            [
+                "evaluate",
+                "--model",
+                str(tmp_path / "nope"),
+                "--out",
+                str(tmp_path / "o"),
+                "--quick",
+                "--no-progress",
+            ]
+        )
+
+
+def test_trajectory_scenes_sweep_and_clear_lane() -> None:
+    from cosim.commands.evaluate import trajectory_scenes
+    from cosim.dataset import generate_scenes
+
+    scenes = generate_scenes(30, seed=4, networks=("highway",))
+    traj = trajectory_scenes(scenes, 21)
+    assert traj.headway_m[0] == pytest.approx(5.0) and traj.headway_m[10] == pytest.approx(60.0)
+    assert traj.headway_m[-1] == pytest.approx(5.0)
+    ego = traj.ego[0]
+    # Lead rear bumper minus ego front bumper along the heading equals the headway.
+    gap = (traj.lead[:, 0] - ego[0]) * math.cos(ego[2]) + (traj.lead[:, 1] - ego[1]) * math.sin(ego[2])
+    np.testing.assert_allclose(gap - 0.5 * ego[3] - 0.5 * traj.lead[:, 3], traj.headway_m, atol=1e-9)
+    n = int(traj.others_n[0])
+    rel = traj.others[0, :n, :2] - ego[:2]
+    lat = -rel[:, 0] * math.sin(ego[2]) + rel[:, 1] * math.cos(ego[2])
+    fwd = rel[:, 0] * math.cos(ego[2]) + rel[:, 1] * math.sin(ego[2])
+    assert not np.any((np.abs(lat) < 2.5) & (fwd > 0) & (fwd < 80.0))  # nothing between ego and lead
+    assert len(set(traj.seed.tolist())) == 21

@@ -46,17 +46,34 @@ class EvaluationSettings:
     """Rain / night intensity in [0, 1] of the OOD sets."""
     batch_size: int = 128
     """Inference batch size (FGSM uses half of it)."""
+    fgsm_objective: str = "mixture"
+    """What FGSM ascends: "mixture" (NLL of the eq. 7 mixture) or "paths" (sum of the paths' eq. 6 NLLs)."""
+    latency_reps: int = 50
+    """Timed single-pair calls for the latency figure (median reported); 0 skips the latency measurement."""
 
     def __post_init__(self) -> None:
         for name in ("n_test", "n_ood", "n_fgsm", "n_trajectory", "batch_size"):
             if getattr(self, name) < 1:
                 raise ValueError(f"EvaluationSettings.{name} must be >= 1 (got {getattr(self, name)})")
+        if self.latency_reps < 0:
+            raise ValueError(f"EvaluationSettings.latency_reps must be >= 0 (got {self.latency_reps})")
+        if self.fgsm_objective not in ("mixture", "paths"):
+            raise ValueError(
+                f"EvaluationSettings.fgsm_objective must be 'mixture' or 'paths' (got {self.fgsm_objective!r})"
+            )
         if not 0.0 <= self.ood_intensity <= 1.0:
             raise ValueError(f"EvaluationSettings.ood_intensity must be in [0, 1] (got {self.ood_intensity})")
 
     @classmethod
     def quick(cls) -> EvaluationSettings:
-        return cls(n_test=200, n_ood=64, n_fgsm=32, n_trajectory=40, epsilons=(0.0, 2 / 255, 8 / 255))
+        return cls(
+            n_test=200,
+            n_ood=64,
+            n_fgsm=32,
+            n_trajectory=40,
+            epsilons=(0.0, 2 / 255, 8 / 255),
+            latency_reps=10,
+        )
 
 
 OOD_CONDITIONS: tuple[tuple[str, str, str], ...] = (
@@ -412,7 +429,7 @@ def trajectory_scenes(scenes: Any, n_frames: int, lo_m: float = 5.0, hi_m: float
     return base
 
 
-def _latency(model: Any, left: Any, right: Any, reps: int = 50) -> dict[str, float]:
+def _latency(model: Any, left: Any, right: Any, reps: int) -> dict[str, float]:
     """Median latency of one stereo pair on one thread and batched throughput on two threads."""
     import torch
 
@@ -429,7 +446,7 @@ def _latency(model: Any, left: Any, right: Any, reps: int = 50) -> dict[str, flo
         b = min(64, len(left))
         model.estimate(left[:b], right[:b])
         t0 = time.perf_counter()
-        n_rep = 5
+        n_rep = max(1, min(5, reps // 10))
         for _ in range(n_rep):
             model.estimate(left[:b], right[:b])
         tp = n_rep * b / (time.perf_counter() - t0)
@@ -471,7 +488,7 @@ def run_evaluation(
     """Run the whole evaluation and write results.json, results.md and the figures into ``out_dir``."""
     import torch
 
-    from cosim.dataset import generate_scenes
+    from cosim.dataset import SceneSettings, generate_scenes
     from cosim.render import CameraSpec, WeatherSpec
     from perception.ensemble import load_ensemble, read_card
 
@@ -480,6 +497,8 @@ def run_evaluation(
     pruned = load_ensemble(model_dir)
     card = read_card(model_dir)
     camera = CameraSpec(**pruned.camera) if pruned.camera else None
+    # Draw test scenes the way the training data were drawn (the card records the settings).
+    scene_settings = SceneSettings(**card["data"]["settings"]) if "settings" in card.get("data", {}) else None
     if dense_dir is None:
         dense_dir = find_dense_dir(model_dir)
     dense = load_dense(dense_dir, pruned) if dense_dir is not None else None
@@ -500,7 +519,7 @@ def run_evaluation(
     }
 
     # In distribution: fresh scenes, clear weather, the training lead.
-    test = generate_scenes(settings.n_test, seed=_split_seed(seed, 1))
+    test = generate_scenes(settings.n_test, seed=_split_seed(seed, 1), settings=scene_settings)
     t_left, t_right = _render(test, None, "training", camera, "test", progress)
     d_test = test.headway_m
     mu_p, var_p = _predict(pruned, t_left, t_right, "test (pruned)", b, progress)
@@ -511,7 +530,7 @@ def run_evaluation(
     dense_scores = None
     if dense is not None:
         # The dense ensemble has no stored calibration: calibrate it on a fresh calibration draw.
-        cal = generate_scenes(settings.n_test, seed=_split_seed(seed, 2))
+        cal = generate_scenes(settings.n_test, seed=_split_seed(seed, 2), settings=scene_settings)
         c_left, c_right = _render(cal, None, "training", camera, "dense calibration", progress)
         mu_c, var_c = _predict(dense, c_left, c_right, "calibration (dense)", b, progress)
         mu_cm, var_cm = ev.mixture(mu_c, var_c)
@@ -558,18 +577,34 @@ def run_evaluation(
             scores,
             settings.epsilons,
             levels,
+            objective=settings.fgsm_objective,  # type: ignore[arg-type]
             batch_size=max(1, b // 2),
             progress=bar.update,
         )
-    results["fgsm"] = {"n": n_fgsm, "objective": "mixture", "records": [asdict(r) for r in records]}
+    results["fgsm"] = {
+        "n": n_fgsm,
+        "objective": settings.fgsm_objective,
+        "records": [asdict(r) for r in records],
+    }
     ex_eps = max(settings.epsilons)
-    al, ar = ev.fgsm_perturb(forward, left01[:1], right01[:1], torch.as_tensor(d_test[:1]).float(), ex_eps)
+    al, ar = ev.fgsm_perturb(
+        forward,
+        left01[:1],
+        right01[:1],
+        torch.as_tensor(d_test[:1]).float(),
+        ex_eps,
+        settings.fgsm_objective,  # type: ignore[arg-type]
+    )
     examples = tuple(
         x[0].permute(1, 2, 0).numpy().astype(np.float64) for x in (left01[:1], al, right01[:1], ar)
     )
 
     # Trajectory 5 -> 60 -> 5 m (fig. 4).
-    traj = trajectory_scenes(test, settings.n_trajectory)
+    # Background: a straight-driving highway scene of its own draw (the test set may hold none).
+    traj = trajectory_scenes(
+        generate_scenes(30, seed=_split_seed(seed, 3), settings=scene_settings, networks=("highway",)),
+        settings.n_trajectory,
+    )
     tr_left, tr_right = _render(traj, None, "training", camera, "trajectory", progress)
     t_s = 0.1 * np.arange(settings.n_trajectory, dtype=np.float64)
     variants = []
@@ -589,7 +624,9 @@ def run_evaluation(
         for v in variants
     }
 
-    results["latency"] = _latency(pruned, t_left, t_right)
+    results["latency"] = (
+        _latency(pruned, t_left, t_right, settings.latency_reps) if settings.latency_reps else {}
+    )
     results["pruning"] = card.get("training", {}).get("pruning")
 
     figs = {
@@ -700,7 +737,8 @@ def results_markdown(results: dict[str, Any]) -> str:
 
     fg = results["fgsm"]
     lv = [s["level"] for s in fg["records"][0]["intervals"]]
-    out.append(f"### FGSM on both images ({fg['n']} test pairs, NLL of the mixture, clean calibration)\n")
+    obj = "NLL of the mixture" if fg["objective"] == "mixture" else "sum of the paths' NLLs"
+    out.append(f"### FGSM on both images ({fg['n']} test pairs, ascending the {obj}, clean calibration)\n")
     header = ["epsilon", "MAE (m)", "mean sigma (m)"] + [f"coverage {x:g}" for x in lv]
     header += [f"width {x:g} (m)" for x in lv] + [f"width needed {x:g} (m)" for x in lv]
     rows = []
@@ -808,6 +846,12 @@ def register(subparsers: Any) -> None:
     p.add_argument(
         "--n-test", type=int, default=None, help="override the number of in-distribution test scenes"
     )
+    p.add_argument(
+        "--fgsm-objective",
+        choices=("mixture", "paths"),
+        default="mixture",
+        help="FGSM ascends the NLL of the ensemble mixture (default) or the sum of the paths' NLLs",
+    )
     p.add_argument("--no-progress", action="store_true", help="no progress bars")
     p.set_defaults(func=_main)
 
@@ -818,6 +862,7 @@ def _main(args: argparse.Namespace) -> int:
     settings = EvaluationSettings.quick() if args.quick else EvaluationSettings()
     if args.n_test is not None:
         settings = replace(settings, n_test=args.n_test)
+    settings = replace(settings, fgsm_objective=args.fgsm_objective)
     res = run_evaluation(
         args.model, args.out, settings, seed=args.seed, dense_dir=args.dense, progress=not args.no_progress
     )

@@ -68,6 +68,7 @@ def test_quick_ensemble_coverage_is_consistent_with_1_minus_alpha(trained: dict[
         f"{t.level:g}: {t.n_covered / t.n_test:.3f} (p_low {t.p_low:.3g}, p_high {t.p_high:.3g})"
         for t in tests
     )
+    print(f"\nquick ensemble, {N_CAL} calibration / {N_TEST} test scenes: coverage {report}")
     for t in tests:
         assert t.p_low > PER_TEST, f"coverage below 1 - alpha beyond chance: {report}"
         assert t.p_high > PER_TEST, f"coverage above what exchangeability allows: {report}"
