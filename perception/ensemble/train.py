@@ -191,7 +191,9 @@ def train_path(
     opt = torch.optim.AdamW(path.parameters(), lr=profile.lr, weight_decay=profile.weight_decay)
     history: list[dict[str, float]] = []
     start_epoch = 0
-    ckpt = None if work_dir is None else _ckpt_path(work_dir, index, path.spec.name)
+    ckpt = None if work_dir is None else _ckpt_path(Path(work_dir), index, path.spec.name)
+    if ckpt is not None:
+        ckpt.parent.mkdir(parents=True, exist_ok=True)
     if resume and ckpt is not None and ckpt.is_file():
         state = torch.load(ckpt, map_location="cpu", weights_only=True)
         path.load_state_dict(state["model"])
@@ -325,11 +327,16 @@ def fit_ensemble(
     resume: bool = False,
     progress: ProgressFn | None = None,
     card: dict[str, Any] | None = None,
+    work_dir: str | Path | None = None,
 ) -> FitResult:
-    """Train every path, prune the heads, calibrate and save into ``out_dir`` (checkpoints in out_dir/work)."""
+    """Train every path, prune the heads, calibrate and save into ``out_dir``.
+
+    Per-epoch checkpoints go to ``work_dir`` (default ``out_dir/../checkpoints``); with ``resume`` a path
+    restarts from its last checkpoint (a finished path is not retrained).
+    """
     torch.set_num_threads(profile.threads)
     out = Path(out_dir)
-    work = out / "work"
+    work = out.parent / "checkpoints" if work_dir is None else Path(work_dir)
     work.mkdir(parents=True, exist_ok=True)
     h, w = train.left.shape[1:3]
     spec = EnsembleSpec(
@@ -398,3 +405,97 @@ def fit_ensemble(
     doc["training"] = rep
     save_ensemble(ens, out, sparse_heads=profile.prune_iterations > 0, card=doc)
     return FitResult(ensemble=ens, report=rep)
+
+
+def model_card_markdown(doc: dict[str, Any], wall_s: float | None = None) -> str:
+    """A short human-readable model card from a model_card.json document."""
+    tr = doc.get("training", {})
+    prof = tr.get("profile", {})
+    lines = ["# Deep-ensemble headway estimator: model card", ""]
+    lines += [
+        "Three paths (torchvision backbones trained from scratch, MLP heads 512-128, Gaussian NLL of eq. 6),",
+        "combined as the Gaussian mixture of eq. 7; heads pruned 6 x 50 % by magnitude (section 5.1) and stored",
+        "as CSR; split-conformal scores |mu - d| / sigma on the calibration split (Prop. 1).",
+        "",
+        "## Architecture",
+        "",
+        "| path | backbone | width | depth | stereo feeding | embedding | head |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for p in doc["spec"]["paths"]:
+        lines.append(
+            f"| {p['backbone']} | {p['backbone']} | {p['width_mult']} | {p['depth_mult']} | {p['stereo']} | "
+            f"{p['embed_dim']} | {'-'.join(str(h) for h in p['hidden'])} |"
+        )
+    spec = doc["spec"]
+    lines += [
+        "",
+        f"Input {spec['image_hw'][0]}x{spec['image_hw'][1]} px per camera; range_m = {spec['range_m']} m "
+        "(free road / no lead within range is reported as range_m).",
+        "",
+    ]
+    data = doc.get("data")
+    if data:
+        lines += ["## Data", "", f"- generator: `{data.get('generator')}`; {data.get('conditions')}"]
+        lines += [f"- {k}: {v['n']} scenes, seed {v['seed']}" for k, v in data.get("splits", {}).items()]
+        lines += [f"- {data.get('free_road')}", ""]
+    if prof:
+        lines += [
+            "## Training profile",
+            "",
+            f"- profile `{prof.get('name')}`, seed {tr.get('seed')}, epochs per path {prof.get('epochs')}, "
+            f"batch {prof.get('batch_size')}, AdamW lr {prof.get('lr')} (cosine, {prof.get('warmup_steps')} warm-up "
+            f"steps), weight decay {prof.get('weight_decay')}, squared-error warm-up {prof.get('mse_warmup_epochs')} "
+            f"epoch(s) then NLL, {prof.get('threads')} CPU threads",
+            f"- pruning: {prof.get('prune_iterations')} iterations x {prof.get('prune_fraction')}, "
+            f"{prof.get('finetune_epochs')} fine-tune epochs each on cached frozen-backbone embeddings",
+        ]
+        tim = tr.get("timings_s", {})
+        if tim:
+            lines.append("- wall time: " + ", ".join(f"{k} {v:.0f} s" for k, v in tim.items()))
+        if wall_s is not None:
+            lines.append(
+                f"- wall time of the whole recipe (scenes, rendering, training, pruning): {wall_s:.0f} s"
+            )
+        lines.append("")
+    for key, title in (("test_dense", "before pruning"), ("test_pruned", "after pruning (shipped)")):
+        res = tr.get(key)
+        if not res:
+            continue
+        bins = list(res["ensemble"])
+        lines += [
+            f"## Test MAE (m), {title}",
+            "",
+            "| | " + " | ".join(bins) + " |",
+            "|---" * (len(bins) + 1) + "|",
+        ]
+        rows = [*res["paths"].items(), ("ensemble", res["ensemble"])]
+        for name, vals in rows:
+            lines.append(f"| {name} | " + " | ".join(f"{vals[b]:.2f}" for b in bins) + " |")
+        lines.append("")
+        if "coverage" in res:
+            lines += ["| 1 - alpha | q | coverage | mean width (m) |", "|---|---|---|---|"]
+            for lvl, c in res["coverage"].items():
+                lines.append(f"| {lvl} | {c['q']:.3f} | {c['coverage']:.4f} | {c['mean_width_m']:.2f} |")
+            lines.append("")
+    pr = tr.get("pruning")
+    if pr:
+        lines += [
+            "## Pruning (paper Fig. 3)",
+            "",
+            "| iteration | path | nonzeros | stored bytes | dense bytes | MAE (m) |",
+            "|---|---|---|---|---|---|",
+        ]
+        for r in pr["records"]:
+            lines.append(
+                f"| {r['iteration']} | {r['path']} | {r['nonzeros']} | {r['stored_bytes']} | {r['dense_bytes']} | "
+                f"{r['mae_m']:.3f} |"
+            )
+        lines += [
+            "",
+            "Ensemble MAE per iteration: " + ", ".join(f"{m:.3f}" for m in pr["ensemble_mae_m"]),
+            "",
+        ]
+    lines += ["## Files (sha256)", ""]
+    lines += [f"- `{k}`: `{v}`" for k, v in doc["files"].items()]
+    return "\n".join(lines) + "\n"

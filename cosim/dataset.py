@@ -1,0 +1,616 @@
+"""Scene records for training, calibrating and testing the headway ensemble, drawn from SUMO traffic.
+
+How a scene is made (and why):
+
+1. A SUMO run of a shipped network (``highway``: 3 lanes with lane-changing mixed traffic; ``ring``: one curved
+   lane) with a traffic density, vehicle mix and SUMO seed drawn per run. After a warm-up, at regular intervals a
+   few vehicles are picked as egos; the poses of every vehicle near them come from SUMO.
+2. The lead is *placed*, not taken from SUMO: a headway ``d ~ U(min_headway_m, range_m)`` is drawn and a lead of
+   fixed appearance and size is put on the ego's lane, its rear bumper ``d`` ahead of the ego's front bumper along
+   the lane (so the ring's curvature is respected), heading along the lane. SUMO vehicles between the ego and the
+   lead in that lane are removed. This covers the headway range evenly, from a stopped queue (2 m) to the range
+   limit, which raw SUMO traffic would not. On the ring the lead must stay inside the camera's field of view:
+   ``d`` is drawn up to the largest headway at which the lead's centre is still seen (about 35 m there).
+3. With probability ``free_fraction`` the scene has no lead within range: the ego's lane is cleared up to
+   ``range_m`` ahead and the label is ``range_m``. That is the defined "free road" answer: labels saturate at
+   ``range_m`` (70 m by default), and the estimator reports about ``range_m`` when no lead is within range.
+
+Only records are stored (poses, sizes, vehicle ids, labels, seeds) as plain arrays in .npz files (never pickle);
+images are rendered on demand, deterministically from the per-scene seed. Splits drawn with different seeds are
+independent draws from the same distribution (exchangeable, the paper's Remark 2).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import tempfile
+from collections.abc import Sequence
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+NETWORKS_DIR = Path(__file__).resolve().parent.parent / "sumo_scenarios" / "networks"
+MAX_OTHERS = 32
+"""Vehicles kept per scene besides ego and lead (the nearest ones ahead of the ego)."""
+LEAD_SIZE_M = (4.9, 1.9, 1.5)
+"""Length, width, height of the lead: fixed, as the paper fixes its lead model (a mid-size sedan)."""
+POSE_COLS = ("x", "y", "yaw_rad", "length_m", "width_m", "height_m")
+FORMAT_VERSION = 1
+
+
+@dataclass(frozen=True)
+class SceneSettings:
+    """How scenes are drawn; stored with every SceneSet."""
+
+    range_m: float = 70.0
+    """Perception range: headways are drawn up to it; "no lead within range" is labelled with it."""
+    min_headway_m: float = 2.0
+    """Smallest headway drawn (a stopped queue)."""
+    free_fraction: float = 0.08
+    """Share of scenes with no lead within range (free road)."""
+    ring_fraction: float = 0.3
+    """Share of SUMO runs on the ring network; the rest run on the highway."""
+    scenes_per_run: int = 60
+    """Scenes taken from one SUMO run before a new run (new density and seed) starts."""
+    egos_per_sample: int = 3
+    """Egos picked at each sampling instant of a run."""
+    sample_interval_s: float = 2.0
+    """Simulated time between sampling instants."""
+    warmup_s: float = 60.0
+    """Simulated time before the first sample (the highway fills up)."""
+    sumo_step_s: float = 0.5
+    """SUMO step for data generation (only poses matter, so a coarse step is fine)."""
+    view_m: float = 120.0
+    """Vehicles farther than this from the ego are not recorded."""
+    hfov_deg: float = 45.0
+    """Camera field of view used to keep the placed lead visible on curves."""
+
+    def __post_init__(self) -> None:
+        if not 0 < self.min_headway_m < self.range_m:
+            raise ValueError(
+                f"SceneSettings: need 0 < min_headway_m < range_m (got {self.min_headway_m}, {self.range_m})"
+            )
+        for key in ("free_fraction", "ring_fraction"):
+            if not 0.0 <= getattr(self, key) <= 1.0:
+                raise ValueError(f"SceneSettings.{key} must be in [0, 1] (got {getattr(self, key)})")
+        for key in ("scenes_per_run", "egos_per_sample"):
+            if getattr(self, key) < 1:
+                raise ValueError(f"SceneSettings.{key} must be >= 1 (got {getattr(self, key)})")
+
+
+@dataclass
+class SceneSet:
+    """Scene records as arrays (one row per scene). Render with :meth:`render`; persist with :meth:`save`."""
+
+    network: NDArray[np.str_]
+    """(n,) network name per scene ("highway" | "ring")."""
+    seed: NDArray[np.int64]
+    """(n,) render seed per scene."""
+    run_seed: NDArray[np.int64]
+    """(n,) SUMO seed of the run the scene came from."""
+    time_s: NDArray[np.float64]
+    """(n,) simulated time of the scene in its run."""
+    ego_vid: NDArray[np.str_]
+    ego: NDArray[np.float64]
+    """(n, 6) ego pose, columns POSE_COLS (centre x, y; yaw; length, width, height)."""
+    ego_speed_mps: NDArray[np.float64]
+    has_lead: NDArray[np.bool_]
+    lead: NDArray[np.float64]
+    """(n, 6) lead pose (NaN rows where there is no lead)."""
+    headway_m: NDArray[np.float64]
+    """(n,) label: bumper-to-bumper headway along the lane, ``range_m`` for free road."""
+    others: NDArray[np.float64]
+    """(n, MAX_OTHERS, 6) poses of other vehicles (NaN padding)."""
+    others_vid: NDArray[np.str_]
+    others_n: NDArray[np.int64]
+    settings: SceneSettings = field(default_factory=SceneSettings)
+    base_seed: int = 0
+
+    def __len__(self) -> int:
+        return len(self.headway_m)
+
+    def subset(self, idx: Sequence[int] | NDArray[np.int64] | slice) -> SceneSet:
+        arrays = {k: getattr(self, k)[idx] for k in _ARRAY_FIELDS}
+        return SceneSet(**arrays, settings=self.settings, base_seed=self.base_seed)
+
+    def save(self, path: str | Path) -> Path:
+        path = Path(path)
+        meta = {"format": FORMAT_VERSION, "settings": asdict(self.settings), "base_seed": self.base_seed}
+        np.savez_compressed(
+            path, meta=np.array(json.dumps(meta)), **{k: getattr(self, k) for k in _ARRAY_FIELDS}
+        )
+        return path if path.suffix == ".npz" else path.with_suffix(path.suffix + ".npz")
+
+    @classmethod
+    def load(cls, path: str | Path) -> SceneSet:
+        with np.load(path, allow_pickle=False) as z:
+            meta = json.loads(str(z["meta"]))
+            if meta.get("format") != FORMAT_VERSION:
+                raise ValueError(f"{path}: scene-set format {meta.get('format')!r} is not {FORMAT_VERSION}")
+            missing = [k for k in _ARRAY_FIELDS if k not in z]
+            if missing:
+                raise ValueError(f"{path}: scene set lacks arrays {missing}")
+            arrays = {k: z[k] for k in _ARRAY_FIELDS}
+        return cls(**arrays, settings=SceneSettings(**meta["settings"]), base_seed=int(meta["base_seed"]))
+
+    def poses(self, i: int, lead_style: str = "training") -> tuple[Any, list[Any]]:
+        """(ego, others) as cosim.render VehiclePose objects for scene ``i`` (lead included in others)."""
+        from cosim.render import VehiclePose
+
+        def pose(vid: str, row: NDArray[np.float64], is_lead: bool = False) -> Any:
+            return VehiclePose(
+                vid=vid,
+                x=float(row[0]),
+                y=float(row[1]),
+                yaw_rad=float(row[2]),
+                length_m=float(row[3]),
+                width_m=float(row[4]),
+                height_m=float(row[5]),
+                is_lead=is_lead,
+            )
+
+        ego = pose(str(self.ego_vid[i]), self.ego[i])
+        others = [pose(str(self.others_vid[i, k]), self.others[i, k]) for k in range(int(self.others_n[i]))]
+        if self.has_lead[i]:
+            others.append(pose("lead", self.lead[i], is_lead=True))
+        return ego, others
+
+    def render(
+        self,
+        weather: Any = None,
+        lead_style: str = "training",
+        camera: Any = None,
+        progress: Any = None,
+    ) -> tuple[NDArray[np.uint8], NDArray[np.uint8]]:
+        """Render every scene: (left, right) uint8 arrays (n, H, W, 3), deterministic per scene seed.
+
+        ``weather`` a cosim.render.WeatherSpec (None = clear), ``lead_style`` "training" (the fixed lead
+        appearance) or "unseen" (an appearance never shown in training), ``camera`` a CameraSpec or its dict
+        (None = CameraSpec()). ``progress(done, total)`` is called every 500 scenes.
+        """
+        from cosim.render import CameraSpec, RoadGeometry, StereoRenderer, WeatherSpec
+
+        if lead_style not in ("training", "unseen"):
+            raise ValueError(f"lead_style must be 'training' or 'unseen' (got {lead_style!r})")
+        cam = (
+            CameraSpec() if camera is None else (CameraSpec(**camera) if isinstance(camera, dict) else camera)
+        )
+        wx = WeatherSpec() if weather is None else weather
+        n = len(self)
+        left = np.empty((n, cam.height_px, cam.width_px, 3), dtype=np.uint8)
+        right = np.empty_like(left)
+        renderers: dict[str, Any] = {}
+        for i in range(n):
+            net = str(self.network[i])
+            if net not in renderers:
+                road = RoadGeometry.from_net_file(network_file(net))
+                renderers[net] = StereoRenderer(cam, road, wx, lead_style=lead_style)
+            ego, others = self.poses(i)
+            left[i], right[i] = renderers[net].render(ego, others, seed=int(self.seed[i]), frame=0)
+            if progress is not None and (i + 1) % 500 == 0:
+                progress(i + 1, n)
+        return left, right
+
+
+_ARRAY_FIELDS = (
+    "network",
+    "seed",
+    "run_seed",
+    "time_s",
+    "ego_vid",
+    "ego",
+    "ego_speed_mps",
+    "has_lead",
+    "lead",
+    "headway_m",
+    "others",
+    "others_vid",
+    "others_n",
+)
+
+
+def network_file(name: str) -> Path:
+    path = NETWORKS_DIR / f"{name}.net.xml"
+    if not path.is_file():
+        valid = sorted(p.name.removesuffix(".net.xml") for p in NETWORKS_DIR.glob("*.net.xml"))
+        raise ValueError(f"unknown network {name!r}; valid: {valid}")
+    return path
+
+
+class LaneChain:
+    """A lane followed through its successors as one polyline (closed on the ring): arc length <-> pose."""
+
+    def __init__(
+        self, lane_ids: list[str], shapes: list[NDArray[np.float64]], lengths: list[float], closed: bool
+    ):
+        pts: list[NDArray[np.float64]] = []
+        self.offset: dict[
+            str, tuple[float, float]
+        ] = {}  # lane id -> (chain s at lane start, geom/SUMO scale)
+        s0 = 0.0
+        for lid, shape, sumo_len in zip(lane_ids, shapes, lengths):
+            seg = np.linalg.norm(np.diff(shape, axis=0), axis=1).sum()
+            self.offset[lid] = (s0, float(seg) / max(sumo_len, 1e-9))
+            pts.append(shape if not pts else shape[1:] if np.allclose(shape[0], pts[-1][-1]) else shape)
+            s0 += float(seg)
+        self.points = np.concatenate(pts)
+        if closed and not np.allclose(self.points[0], self.points[-1]):
+            self.points = np.vstack([self.points, self.points[:1]])
+        d = np.linalg.norm(np.diff(self.points, axis=0), axis=1)
+        self.cum = np.concatenate([[0.0], np.cumsum(d)])
+        self.length = float(self.cum[-1])
+        self.closed = closed
+
+    def s_of(self, lane_id: str, lane_pos: float) -> float:
+        start, scale = self.offset[lane_id]
+        return start + lane_pos * scale
+
+    def pose_at(self, s: float) -> tuple[float, float, float]:
+        """(x, y, yaw) on the chain at arc length s (wrapped on a closed chain, clamped on an open one)."""
+        s = s % self.length if self.closed else min(max(s, 0.0), self.length)
+        k = int(np.clip(np.searchsorted(self.cum, s, side="right") - 1, 0, len(self.cum) - 2))
+        p0, p1 = self.points[k], self.points[k + 1]
+        t = (s - self.cum[k]) / max(self.cum[k + 1] - self.cum[k], 1e-12)
+        x, y = p0 + t * (p1 - p0)
+        return float(x), float(y), math.atan2(p1[1] - p0[1], p1[0] - p0[0])
+
+    def project(self, xy: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """(s, lateral offset) of points (k, 2) on the chain (nearest segment)."""
+        a = self.points[:-1][None]
+        ab = (self.points[1:] - self.points[:-1])[None]
+        ap = xy[:, None, :] - a
+        seg2 = np.maximum((ab**2).sum(-1), 1e-12)
+        t = np.clip((ap * ab).sum(-1) / seg2, 0.0, 1.0)
+        proj = a + t[..., None] * ab
+        dist = np.linalg.norm(xy[:, None, :] - proj, axis=-1)
+        k = np.argmin(dist, axis=1)
+        rows = np.arange(len(xy))
+        return self.cum[k] + t[rows, k] * np.sqrt(seg2[0, k]), dist[rows, k]
+
+
+def lane_chains(net_path: Path) -> tuple[dict[str, LaneChain], dict[str, float]]:
+    """Chains of every normal lane of a network (lane id -> chain), and lane widths."""
+    import sumolib
+
+    net = sumolib.net.readNet(str(net_path), withInternal=False)
+    lanes = {lane.getID(): lane for e in net.getEdges(withInternal=False) for lane in e.getLanes()}
+    chains: dict[str, LaneChain] = {}
+    widths = {lid: float(lane.getWidth()) for lid, lane in lanes.items()}
+    for lid in sorted(lanes):
+        if lid in chains:
+            continue
+        ids = [lid]
+        closed = False
+        while True:
+            outs = [c.getToLane().getID() for c in lanes[ids[-1]].getOutgoing()]
+            outs = [o for o in outs if o in lanes]
+            if len(outs) != 1:
+                break
+            if outs[0] == ids[0]:
+                closed = True
+                break
+            if outs[0] in ids:
+                break
+            ids.append(outs[0])
+        chain = LaneChain(
+            ids,
+            [np.asarray(lanes[i].getShape(), dtype=np.float64)[:, :2] for i in ids],
+            [float(lanes[i].getLength()) for i in ids],
+            closed,
+        )
+        for i in ids:
+            chains.setdefault(i, chain)
+    return chains, widths
+
+
+def _route_file(path: Path, network: str, rng: np.random.Generator, duration_s: float) -> None:
+    """Random traffic for one run: vehicle mix, density and driver imperfection drawn per run."""
+    types = (
+        '<vType id="car" length="4.5" width="1.8" height="1.5" maxSpeed="36" speedFactor="normc(1,0.12,0.7,1.3)"'
+        ' sigma="{sigma}" accel="2.6" decel="4.5" minGap="2.0" lcSpeedGain="{lcg}"/>\n'
+        '<vType id="van" length="6.0" width="2.0" height="2.3" maxSpeed="33" speedFactor="normc(0.95,0.1,0.7,1.2)"'
+        ' sigma="{sigma}" accel="2.0" decel="4.0" minGap="2.5"/>\n'
+        '<vType id="truck" length="12.0" width="2.5" height="3.6" maxSpeed="25" vClass="truck"'
+        ' speedFactor="normc(0.9,0.05,0.7,1.0)" sigma="{sigma}" accel="1.2" decel="3.5" minGap="2.5"/>\n'
+    ).format(sigma=f"{rng.uniform(0.1, 0.7):.3f}", lcg=f"{rng.uniform(0.5, 2.0):.3f}")
+    shares = rng.dirichlet([6.0, 2.0, 1.0])
+    body = []
+    if network == "ring":
+        n = int(rng.integers(5, 31))
+        for j in range(4):  # one closed route per start edge, long enough for any run
+            edges = " ".join(f"ring{(j + i) % 4}" for i in range(400))
+            body.append(f'<route id="loop{j}" edges="{edges}"/>')
+        kinds = rng.choice(["car", "van", "truck"], size=n, p=shares)
+        for k in range(n):
+            pos = 300.0 * k / n
+            edge = int(pos // 75) % 4
+            body.append(
+                f'<vehicle id="r{k}" type="{kinds[k]}" route="loop{edge}" depart="0"'
+                f' departPos="{min(pos - 75.0 * edge, 74.0):.2f}" departSpeed="0" insertionChecks="none"/>'
+            )
+    else:
+        per_lane_vph = rng.uniform(150.0, 1800.0)
+        for kind, share in zip(("car", "van", "truck"), shares):
+            body.append(
+                f'<flow id="f_{kind}" type="{kind}" begin="0" end="{duration_s:.0f}" from="hw" to="hw"'
+                f' vehsPerHour="{3 * per_lane_vph * share:.1f}" departLane="random" departSpeed="random"/>'
+            )
+    path.write_text(
+        '<?xml version="1.0" encoding="UTF-8"?>\n<routes>\n' + types + "\n".join(body) + "\n</routes>\n"
+    )
+
+
+def generate_scenes(
+    n: int,
+    seed: int,
+    settings: SceneSettings | None = None,
+    networks: Sequence[str] = ("highway", "ring"),
+    progress: Any = None,
+) -> SceneSet:
+    """Draw ``n`` scene records from SUMO runs (see the module docstring), deterministically from ``seed``."""
+    import libsumo
+
+    st = SceneSettings() if settings is None else settings
+    if n < 1:
+        raise ValueError(f"generate_scenes: n must be >= 1 (got {n})")
+    for net in networks:
+        network_file(net)
+    rng = np.random.default_rng([seed, 0x5CE7E])
+    chains = {net: lane_chains(network_file(net)) for net in networks}
+    rows: list[dict[str, Any]] = []
+    with tempfile.TemporaryDirectory(prefix="cosim_scenes_") as tmp:
+        run = 0
+        while len(rows) < n:
+            if "ring" in networks and "highway" in networks:
+                net = "ring" if rng.random() < st.ring_fraction else "highway"
+            else:
+                net = networks[int(rng.integers(len(networks)))]
+            run_seed = int(rng.integers(0, 2**31 - 1))
+            want = min(st.scenes_per_run, n - len(rows))
+            n_samples = math.ceil(want / st.egos_per_sample) + 2
+            duration = st.warmup_s + st.sample_interval_s * (n_samples + 2)
+            route = Path(tmp) / f"run{run}.rou.xml"
+            _route_file(route, net, rng, duration + 10)
+            libsumo.start(
+                [
+                    "sumo",
+                    "-n",
+                    str(network_file(net)),
+                    "-r",
+                    str(route),
+                    "--seed",
+                    str(run_seed),
+                    "--step-length",
+                    str(st.sumo_step_s),
+                    "--no-step-log",
+                    "true",
+                    "--no-warnings",
+                    "true",
+                    "--collision.action",
+                    "none",
+                    "--begin",
+                    "0",
+                    "--end",
+                    str(duration + 10),
+                ]
+            )
+            try:
+                rows.extend(_sample_run(libsumo, net, chains[net], st, rng, run_seed, want, duration))
+            finally:
+                libsumo.close()
+            run += 1
+            if progress is not None:
+                progress(min(len(rows), n), n)
+    return _to_sceneset(rows[:n], st, seed)
+
+
+def _vehicle_rows(
+    traci: Any,
+) -> tuple[list[str], NDArray[np.float64], list[str], NDArray[np.float64], NDArray[np.float64]]:
+    ids = list(traci.vehicle.getIDList())
+    poses = np.empty((len(ids), 6))
+    lanes, lane_pos, speeds = [], np.empty(len(ids)), np.empty(len(ids))
+    for k, vid in enumerate(ids):
+        fx, fy = traci.vehicle.getPosition(vid)
+        yaw = math.radians(90.0 - traci.vehicle.getAngle(vid))
+        length = traci.vehicle.getLength(vid)
+        poses[k] = (
+            fx - 0.5 * length * math.cos(yaw),
+            fy - 0.5 * length * math.sin(yaw),
+            yaw,
+            length,
+            traci.vehicle.getWidth(vid),
+            traci.vehicle.getHeight(vid),
+        )
+        lanes.append(traci.vehicle.getLaneID(vid))
+        lane_pos[k] = traci.vehicle.getLanePosition(vid)
+        speeds[k] = traci.vehicle.getSpeed(vid)
+    return ids, poses, lanes, lane_pos, speeds
+
+
+def _max_visible_headway(
+    chain: LaneChain, s_front: float, ego_pose: NDArray[np.float64], st: SceneSettings
+) -> float:
+    """Largest headway (up to range_m) at which the lead's centre stays inside the camera's field of view."""
+    half = math.radians(st.hfov_deg) / 2.0 - math.radians(2.0)
+    fx = ego_pose[0] + 0.5 * ego_pose[3] * math.cos(ego_pose[2])
+    fy = ego_pose[1] + 0.5 * ego_pose[3] * math.sin(ego_pose[2])
+    best = st.min_headway_m
+    for d in np.arange(st.min_headway_m, st.range_m + 1e-9, 1.0):
+        x, y, _ = chain.pose_at(s_front + d + 0.5 * LEAD_SIZE_M[0])
+        bearing = math.atan2(y - fy, x - fx) - ego_pose[2]
+        bearing = (bearing + math.pi) % (2 * math.pi) - math.pi
+        if abs(bearing) > half:
+            break
+        best = float(d)
+    return best
+
+
+def _sample_run(
+    traci: Any,
+    net: str,
+    chain_info: tuple[dict[str, LaneChain], dict[str, float]],
+    st: SceneSettings,
+    rng: np.random.Generator,
+    run_seed: int,
+    want: int,
+    duration: float,
+) -> list[dict[str, Any]]:
+    chains, widths = chain_info
+    out: list[dict[str, Any]] = []
+    t = 0.0
+    next_sample = st.warmup_s
+    while len(out) < want and t < duration:
+        traci.simulationStep()
+        t = traci.simulation.getTime()
+        if t + 1e-9 < next_sample:
+            continue
+        next_sample += st.sample_interval_s
+        ids, poses, lanes, lane_pos, speeds = _vehicle_rows(traci)
+        cand = [k for k, lane in enumerate(lanes) if lane in chains]
+        if net == "highway":  # the lane must continue far enough for a lead at range_m
+            cand = [k for k in cand if chains[lanes[k]].length - lane_pos[k] > st.range_m + 20.0]
+        if not cand:
+            continue
+        picks = rng.choice(cand, size=min(st.egos_per_sample, len(cand)), replace=False)
+        for k in picks:
+            if len(out) >= want:
+                break
+            out.append(
+                _make_scene(k, ids, poses, lanes, lane_pos, speeds, chains, widths, net, st, rng, run_seed, t)
+            )
+    return out
+
+
+def _make_scene(
+    k: int,
+    ids: list[str],
+    poses: NDArray[np.float64],
+    lanes: list[str],
+    lane_pos: NDArray[np.float64],
+    speeds: NDArray[np.float64],
+    chains: dict[str, LaneChain],
+    widths: dict[str, float],
+    net: str,
+    st: SceneSettings,
+    rng: np.random.Generator,
+    run_seed: int,
+    t: float,
+) -> dict[str, Any]:
+    chain = chains[lanes[k]]
+    ego = poses[k]
+    s_front = chain.s_of(lanes[k], lane_pos[k])
+    has_lead = bool(rng.random() >= st.free_fraction)
+    d_max = _max_visible_headway(chain, s_front, ego, st) if chain.closed else st.range_m
+    d = float(rng.uniform(st.min_headway_m, max(d_max, st.min_headway_m + 1e-3))) if has_lead else st.range_m
+    lead = np.full(6, np.nan)
+    if has_lead:
+        lx, ly, lyaw = chain.pose_at(s_front + d + 0.5 * LEAD_SIZE_M[0])
+        lead[:] = (lx, ly, lyaw, *LEAD_SIZE_M)
+    # Keep the others ahead of the ego within view, minus those in its lane up to the lead (or up to range_m).
+    keep = []
+    others_mask = np.ones(len(ids), dtype=bool)
+    others_mask[k] = False
+    rel = poses[:, :2] - ego[:2]
+    fwd = rel @ np.array([math.cos(ego[2]), math.sin(ego[2])])
+    dist = np.linalg.norm(rel, axis=1)
+    near = others_mask & (dist < st.view_m) & (fwd > -0.5 * ego[3])
+    idx = np.nonzero(near)[0]
+    if len(idx):
+        s_o, lat = chain.project(poses[idx, :2])
+        ds = s_o - s_front
+        if chain.closed:
+            ds = ds % chain.length
+        half_lane = 0.5 * widths[lanes[k]]
+        in_lane = lat < half_lane + 0.5 * poses[idx, 4] - 0.3
+        clear_to = d + LEAD_SIZE_M[0] + 2.0 if has_lead else st.range_m + 5.0
+        blocked = in_lane & (ds + 0.5 * poses[idx, 3] > -ego[3]) & (ds - 0.5 * poses[idx, 3] < clear_to)
+        keep = [int(i) for i, b in zip(idx, blocked) if not b]
+        keep.sort(key=lambda i: dist[i])
+        keep = keep[:MAX_OTHERS]
+    return {
+        "network": net,
+        "seed": int(rng.integers(0, 2**31 - 1)),
+        "run_seed": run_seed,
+        "time_s": float(t),
+        "ego_vid": ids[k],
+        "ego": ego.copy(),
+        "ego_speed_mps": float(speeds[k]),
+        "has_lead": has_lead,
+        "lead": lead,
+        "headway_m": d,
+        "others": poses[keep].copy(),
+        "others_vid": [ids[i] for i in keep],
+    }
+
+
+def _to_sceneset(rows: list[dict[str, Any]], st: SceneSettings, seed: int) -> SceneSet:
+    n = len(rows)
+    others = np.full((n, MAX_OTHERS, 6), np.nan)
+    others_vid = np.full((n, MAX_OTHERS), "", dtype="<U32")
+    others_n = np.zeros(n, dtype=np.int64)
+    for i, r in enumerate(rows):
+        m = len(r["others_vid"])
+        others[i, :m] = r["others"]
+        others_vid[i, :m] = r["others_vid"]
+        others_n[i] = m
+    return SceneSet(
+        network=np.array([r["network"] for r in rows], dtype="<U16"),
+        seed=np.array([r["seed"] for r in rows], dtype=np.int64),
+        run_seed=np.array([r["run_seed"] for r in rows], dtype=np.int64),
+        time_s=np.array([r["time_s"] for r in rows], dtype=np.float64),
+        ego_vid=np.array([r["ego_vid"] for r in rows], dtype="<U32"),
+        ego=np.array([r["ego"] for r in rows], dtype=np.float64).reshape(n, 6),
+        ego_speed_mps=np.array([r["ego_speed_mps"] for r in rows], dtype=np.float64),
+        has_lead=np.array([r["has_lead"] for r in rows], dtype=bool),
+        lead=np.array([r["lead"] for r in rows], dtype=np.float64).reshape(n, 6),
+        headway_m=np.array([r["headway_m"] for r in rows], dtype=np.float64),
+        others=others,
+        others_vid=others_vid,
+        others_n=others_n,
+        settings=st,
+        base_seed=seed,
+    )
+
+
+SPLITS = ("train", "cal", "test")
+"""Standard split names; each is drawn from its own seed (independent, exchangeable draws)."""
+
+
+def split_seed(seed: int, split: str) -> int:
+    """The scene seed of a standard split for a base seed (train/cal/test never share SUMO runs)."""
+    if split not in SPLITS:
+        raise ValueError(f"unknown split {split!r}; valid: {SPLITS}")
+    return 1000 * int(seed) + 1 + SPLITS.index(split)
+
+
+def standard_splits(
+    sizes: dict[str, int],
+    seed: int,
+    settings: SceneSettings | None = None,
+    cache_dir: str | Path | None = None,
+) -> dict[str, SceneSet]:
+    """Scene sets for the splits in ``sizes`` (e.g. a TrainProfile's n_train/n_cal/n_test).
+
+    With ``cache_dir`` a split already saved there (same size, seed and settings) is loaded instead of redrawn.
+    """
+    out: dict[str, SceneSet] = {}
+    st = SceneSettings() if settings is None else settings
+    for split, n in sizes.items():
+        s_seed = split_seed(seed, split)
+        cached = None if cache_dir is None else Path(cache_dir) / f"scenes_{split}.npz"
+        if cached is not None and cached.is_file():
+            sc = SceneSet.load(cached)
+            if len(sc) == n and sc.base_seed == s_seed and sc.settings == st:
+                out[split] = sc
+                continue
+        sc = generate_scenes(n, s_seed, st)
+        if cached is not None:
+            cached.parent.mkdir(parents=True, exist_ok=True)
+            sc.save(cached)
+        out[split] = sc
+    return out
