@@ -10,7 +10,11 @@ __all__ = ["MPCSettings"]
 
 @dataclass(frozen=True)
 class MPCSettings:
-    """MPC problem data. Defaults are the paper's (section 5.3); validated on construction (ValueError)."""
+    """MPC problem data. Numeric defaults are the paper's (section 5.3); validated on construction (ValueError).
+
+    Two fields depart from the paper on purpose and are on by default: ``qhat_cap`` and ``alpha_floor`` (see
+    their docstrings); ``MPCSettings(qhat_cap=None, alpha_floor=None)`` is the paper's exact Prop. 5 QP.
+    """
 
     horizon_steps: int = 3
     """Prediction horizon N (number of planned accelerations)."""
@@ -44,6 +48,21 @@ class MPCSettings:
     """Optional lower bound on the lead's acceleration over the horizon, m/s^2 (<= 0). None (default) keeps the
     paper's constant-lead-speed tube. A value b tightens headway row i by |b| (i dt)^2 / 2: the most the lead can
     fall short of its constant-speed path (conservative: the lead stopping early is not credited)."""
+    qhat_cap: str | float | None = "max_score"
+    """Upper bound on the tube quantile qhat of the conformal tube MPC (combined with the i = 0 bound by min).
+    ``"max_score"`` (default): the largest calibration score; a float > 0: that value; ``None``: no cap, the
+    paper's exact Prop. 5 QP. A deliberate departure from the paper: alpha_hat(qhat) = 1 - n_hat/(n+1) stops
+    falling once qhat reaches the largest score, so a larger qhat certifies nothing more, yet the reward
+    rho qhat keeps growing; with a tiny tube (e.g. sigma = 0.05 m) it paid the ego to brake and open the gap
+    without limit. The cap also bounds the QP when sigma = sigma' = 0 (without it: status ``unbounded``)."""
+    alpha_floor: float | None = 0.05
+    """Safety floor of the conformal tube MPC, a miscoverage in (0, 0.5). The QP is first solved with
+    qhat >= q(alpha_floor) (the conformal quantile of the calibration scores), so every plan it applies certifies
+    at least 1 - 2 alpha_floor; when no tube at that level exists (that QP is infeasible) it is solved again
+    without the floor (the paper's Prop. 5 QP; qhat < 0 there -> a_min contingency). ``None``: the paper's exact
+    form (qhat free). A deliberate departure from the paper: its remark reserves qhat < 0 for "no safe
+    trajectory exists", but with qhat free the optimiser also gave qhat away for speed tracking (v_s far above
+    the lead's speed), which triggered the contingency by choice and a +a_max / a_min chatter."""
     solver_max_iter: int = 200
     """PIQP iteration limit per solve."""
     solver_eps_abs: float = 1e-8
@@ -57,7 +76,13 @@ class MPCSettings:
     def __post_init__(self) -> None:
         for f in fields(self):
             v = getattr(self, f.name)
-            if f.name == "lead_accel_min_mps2" and v is None:
+            if f.name in ("lead_accel_min_mps2", "alpha_floor", "qhat_cap") and v is None:
+                continue
+            if f.name == "qhat_cap" and isinstance(v, str):
+                if v != "max_score":
+                    raise ValueError(
+                        f'MPCSettings.qhat_cap must be "max_score", a number > 0 or None, got {v!r}'
+                    )
                 continue
             if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
                 raise ValueError(f"MPCSettings.{f.name} must be a finite number, got {v!r}")
@@ -82,6 +107,14 @@ class MPCSettings:
             raise ValueError(
                 "MPCSettings needs a_min_mps2 < 0 <= a_max_mps2 (a_min is the braking fail-safe), "
                 f"got a_min_mps2={self.a_min_mps2!r}, a_max_mps2={self.a_max_mps2!r}"
+            )
+        if self.qhat_cap is not None and not isinstance(self.qhat_cap, str) and not self.qhat_cap > 0.0:
+            raise ValueError(
+                f'MPCSettings.qhat_cap must be "max_score", a number > 0 or None, got {self.qhat_cap!r}'
+            )
+        if self.alpha_floor is not None and not 0.0 < self.alpha_floor < 0.5:
+            raise ValueError(
+                f"MPCSettings.alpha_floor must be in (0, 0.5) (1 - 2 alpha_floor > 0) or None, got {self.alpha_floor!r}"
             )
         if self.lead_accel_min_mps2 is not None and self.lead_accel_min_mps2 > 0.0:
             raise ValueError(

@@ -47,6 +47,8 @@ __all__ = [
 FloatArray = NDArray[np.float64]
 _INF = math.inf
 _ZERO3 = (0.0, 0.0, 0.0)
+_SNAP = 1e-7  # relative distance within which a solved qhat counts as at its upper bound
+_FLOOR_FALLBACK = "no tube at q(alpha_floor): solved again with qhat free (paper QP)"
 
 
 class PlanStatus(str, Enum):
@@ -101,6 +103,12 @@ class Plan:
     """The state box centre this plan was computed from (None for invalid input)."""
     r0: tuple[float, float, float] | None = field(default=None, repr=False)
     dt_s: float = 1.0
+    floor_active: bool = False
+    """True when the plan satisfies the safety floor qhat >= q(alpha_floor) (conformal tube MPC with
+    ``alpha_floor`` set); False when the floor is off, or no tube at that level existed and the paper's QP
+    (qhat free) decided."""
+    solves: int = 0
+    """PIQP solves in this step: 1, or 2 when the floor QP had no solution and the paper QP was solved too."""
 
     @property
     def ok(self) -> bool:
@@ -188,22 +196,35 @@ class _CondensedTubeMPC:
         self._Paa = 2.0 * H
 
         nz = N + 1 if self._qhat_is_decision else N
+        n3 = 3 * N
         self._nz = nz
         P = np.zeros((nz, nz))
         P[:N, :N] = self._Paa
         self._P = np.asfortranarray(P)
-        # Every number that changes per step is one affine map of v = [d, dv, v, rd, rdv, rv, a_prev, 1]:
-        # buf = M v = [c (nz); h_u (3N); qhat column of G (3N, tube MPC only)]. One matmul per step.
+        # Every number that changes per step is one affine map of v = [d, dv, v, rd, rdv, rv, a_prev, 1], written
+        # by one matmul straight into solver-ready memory: mem = [G column-major (3N nz) | c (nz) | h_u (3N)].
+        # G's last column (the qhat column of the tube MPC) is contiguous there, so M's rows are ordered
+        # [qhat column (3N, tube MPC only); c; h_u] and the matmul writes mem[3N N:] without any copy.
         self._v = np.zeros(8)
         self._v[7] = 1.0
-        self._M = self._affine_map(N, nz)
-        self._buf = np.zeros(self._M.shape[0])
-        self._c = self._buf[:nz]
-        self._h = self._buf[nz : nz + 3 * N]
-        self._gq = self._buf[nz + 3 * N :]
-        G = np.zeros((3 * N, nz))
-        G[:, :N] = self._Ga
-        self._G = np.asfortranarray(G)
+        self._mem = np.zeros(n3 * nz + nz + n3)
+        self._G = self._mem[: n3 * nz].reshape(nz, n3).T  # Fortran-ordered view, as PIQP wants
+        self._G[:, :N] = self._Ga
+        self._c = self._mem[n3 * nz : n3 * nz + nz]
+        self._h = self._mem[n3 * nz + nz :]
+        self._out = self._mem[n3 * N :]
+        n_g = n3 if self._qhat_is_decision else 0
+        M = np.zeros((n_g + nz + n3, 8))
+        if self._qhat_is_decision:
+            M[:n3, 3:6] = self._Rq
+            M[n3 + N, 7] = -s.rho
+        M[n_g : n_g + N, 0:3] = self._Kx
+        M[n_g : n_g + N, 6] = self._ka
+        M[n_g : n_g + N, 7] = self._kc
+        self._h_rows = slice(n_g + nz, n_g + nz + n3)
+        M[self._h_rows, 0:3] = -self._Hx
+        M[self._h_rows, 7] = self._bb
+        self._M = M
         self._xl = np.full(nz, s.a_min_mps2)
         self._xu = np.full(nz, s.a_max_mps2)
         if self._qhat_is_decision:
@@ -223,18 +244,6 @@ class _CondensedTubeMPC:
         self._is_setup = False
 
     # -- helpers ---------------------------------------------------------------------------------------------------
-    def _affine_map(self, N: int, nz: int) -> FloatArray:
-        """Rows of M for c and h_u (both variants); the tube MPC appends the qhat column rows."""
-        M = np.zeros((nz + 3 * N, 8))
-        M[:N, 0:3] = self._Kx
-        M[:N, 6] = self._ka
-        M[:N, 7] = self._kc
-        if self._qhat_is_decision:
-            M[N, 7] = -self.settings.rho
-        M[nz:, 0:3] = -self._Hx
-        M[nz:, 7] = self._bb
-        return M
-
     def _load_inputs(self, xbar0: ArrayLike, r0: ArrayLike, a_prev: float) -> list[float] | None:
         """Copy the inputs into v and return them as floats; None when any is non-finite. Bad shapes raise."""
         v = self._v
@@ -262,6 +271,7 @@ class _CondensedTubeMPC:
         x: tuple[float, float, float] | None,
         r: tuple[float, float, float] | None,
         it: int = 0,
+        solves: int = 0,
     ) -> Plan:
         return Plan(
             accel=self._fail_accel,
@@ -276,12 +286,13 @@ class _CondensedTubeMPC:
             xbar0=x,
             r0=r,
             dt_s=self.settings.dt_s,
+            solves=solves,
         )
 
     def _run_solver(self) -> tuple[Any, int, FloatArray]:
         solver = self._solver
         if self._is_setup:
-            solver.update(c=self._c, G=self._G, h_u=self._h, x_u=self._xu)
+            solver.update(c=self._c, h_u=self._h)  # G and the bounds are constant here
         else:
             solver.setup(P=self._P, c=self._c, G=self._G, h_u=self._h, x_l=self._xl, x_u=self._xu)
             self._is_setup = True
@@ -325,44 +336,70 @@ class ConformalTubeMPC(_CondensedTubeMPC):
 
     def __init__(self, settings: MPCSettings, calibration_scores: ArrayLike) -> None:
         super().__init__(settings)
-        self.calibration_scores = _sorted_scores(calibration_scores, "ConformalTubeMPC")
-        self._scores_list = self.calibration_scores.tolist()
-        self._n_plus_1 = float(self.calibration_scores.size + 1)
-        # The tube MPC's map also yields the qhat column of G.
-        M = self._M
-        self._M = np.zeros((M.shape[0] + 3 * self._N, 8))
-        self._M[: M.shape[0]] = M
-        self._M[M.shape[0] :, 3:6] = self._Rq
-        self._buf = np.zeros(self._M.shape[0])
-        nz, n3 = self._nz, 3 * self._N
-        self._c, self._h, self._gq = self._buf[:nz], self._buf[nz : nz + n3], self._buf[nz + n3 :]
+        s = settings
+        scores = _sorted_scores(calibration_scores, "ConformalTubeMPC")
+        self.calibration_scores = scores
+        self._scores_list = scores.tolist()
+        self._n_plus_1 = float(scores.size + 1)
+        if s.qhat_cap is None:
+            cap = _INF
+        elif s.qhat_cap == "max_score":
+            cap = float(scores[-1])
+        else:
+            cap = float(s.qhat_cap)
+        self.qhat_cap = cap
+        """Upper bound on qhat from ``settings.qhat_cap`` (inf when None)."""
+        self.floor_quantile: float | None = None
+        """q(alpha_floor), the lower bound on qhat of the first solve; None when ``settings.alpha_floor`` is None."""
+        if s.alpha_floor is not None:
+            qf = conformal_quantile(scores, s.alpha_floor)
+            if not math.isfinite(qf):
+                raise ValueError(
+                    f"ConformalTubeMPC: alpha_floor={s.alpha_floor!r} gives an infinite quantile with "
+                    f"n={scores.size} calibration scores (need n >= {math.ceil(1.0 / s.alpha_floor) - 1}, "
+                    "or alpha_floor=None)"
+                )
+            if qf > cap:
+                raise ValueError(
+                    f"ConformalTubeMPC: qhat_cap={cap!r} is below the floor q(alpha_floor={s.alpha_floor!r}) = {qf!r}"
+                )
+            self.floor_quantile = qf
+        self._has_floor = self.floor_quantile is not None
+        self._q_floor = _INF if self.floor_quantile is None else self.floor_quantile
+        self._lo_loaded = -_INF  # the qhat lower bound that the solver holds
 
     def solve(self, xbar0: ArrayLike, r0: ArrayLike, a_prev: float) -> Plan:
-        """One MPC step from the state box centre xbar0 = [mu, mu', v] and half-size r0 = [sigma, sigma', 0]."""
+        """One MPC step from the state box centre xbar0 = [mu, mu', v] and half-size r0 = [sigma, sigma', 0].
+
+        With ``alpha_floor`` set, the QP is first solved with qhat >= q(alpha_floor) and, only when that is
+        infeasible (or the i = 0 rows already bound qhat below the floor), again with qhat free (Prop. 5);
+        ``plan.floor_active`` says whether the floor held, ``plan.solves`` how many PIQP solves the step took.
+        """
         # Written with Python floats and one matmul: this runs every 0.1 s for every ego, and the per-call
         # overhead of small numpy operations would otherwise exceed the solve itself.
         t0 = time.perf_counter_ns()
         vals = self._load_inputs(xbar0, r0, a_prev)
         if vals is None:
             return self._failsafe(PlanStatus.INVALID_INPUT, "non-finite xbar0, r0 or a_prev", t0, None, None)
-        d0, _, v0, rd, rdv, rv, _, _ = vals
-        x, r = (vals[0], vals[1], vals[2]), (rd, rdv, rv)
+        d0, dv0, v0, rd, rdv, rv, _, _ = vals
+        x, r = (d0, dv0, v0), (rd, rdv, rv)
         if rd < 0.0 or rdv < 0.0 or rv < 0.0:
             return self._failsafe(PlanStatus.INVALID_INPUT, f"negative half-size r0={list(r)}", t0, x, r)
 
         # i = 0 rows: each bounds qhat from above (|C| r0 > 0) or is a fixed check (|C| r0 = 0).
         s = self.settings
-        q_ub = _INF
+        q_hi = self.qhat_cap
         slack = d0 - s.time_gap_s * v0 - s.stop_distance_m
         coef = rd + s.time_gap_s * rv
         if coef > 0.0:
-            q_ub = slack / coef
+            if slack < q_hi * coef:
+                q_hi = slack / coef
         elif slack < 0.0:
             return self._failsafe(
                 PlanStatus.INFEASIBLE_CURRENT_STATE, f"current headway row violated by {-slack:.3g}", t0, x, r
             )
         if rv > 0.0:
-            q_ub = min(q_ub, (s.v_max_mps - v0) / rv, (v0 - s.v_min_mps) / rv)
+            q_hi = min(q_hi, (s.v_max_mps - v0) / rv, (v0 - s.v_min_mps) / rv)
         elif not s.v_min_mps <= v0 <= s.v_max_mps:
             return self._failsafe(
                 PlanStatus.INFEASIBLE_CURRENT_STATE,
@@ -373,43 +410,85 @@ class ConformalTubeMPC(_CondensedTubeMPC):
             )
 
         N = self._N
-        np.dot(self._M, self._v, out=self._buf)
-        self._G[:, N] = self._gq
-        self._xu[N] = q_ub
-        status, it, zx = self._run_solver()
+        np.dot(self._M, self._v, out=self._out)  # the qhat column of G, c and h_u, in place
+        xl, xu = self._xl, self._xu
+        xu[N] = q_hi
+        # The floor is tried unless the i = 0 rows already rule it out (no solve needed to see that).
+        floor_active = self._has_floor and self._q_floor <= q_hi
+        lo = self._q_floor if floor_active else -_INF
+        solver = self._solver
+        if not self._is_setup:
+            xl[N] = lo
+            solver.setup(P=self._P, c=self._c, G=self._G, h_u=self._h, x_l=xl, x_u=xu)
+            self._is_setup, self._lo_loaded = True, lo
+        elif lo != self._lo_loaded:
+            xl[N] = lo
+            solver.update(c=self._c, G=self._G, h_u=self._h, x_l=xl, x_u=xu)
+            self._lo_loaded = lo
+        else:
+            solver.update(c=self._c, G=self._G, h_u=self._h, x_u=xu)
+        status = solver.solve()
+        solves, it = 1, 0
+        if floor_active and status != piqp.PIQP_SOLVED:
+            # No tube at the floor's level (or the solver could not find one): the paper's QP, qhat free.
+            it = solver.result.info.iter
+            floor_active, lo = False, -_INF
+            xl[N] = lo
+            solver.update(x_l=xl)
+            self._lo_loaded = lo
+            status = solver.solve()
+            solves = 2
+        res = solver.result
+        it += res.info.iter
         if status != piqp.PIQP_SOLVED:
             st = _PIQP_STATUS.get(status, PlanStatus.SOLVER_ERROR)
-            return self._failsafe(st, f"PIQP status {status.name}", t0, x, r, it)
+            return self._failsafe(st, f"PIQP status {status.name}", t0, x, r, it, solves)
+        zx = res.x
         z = zx.tolist()
         total = sum(z)
         if total - total != 0.0:
-            return self._failsafe(PlanStatus.NUMERICS, "PIQP returned non-finite x", t0, x, r, it)
+            return self._failsafe(PlanStatus.NUMERICS, "PIQP returned non-finite x", t0, x, r, it, solves)
+        # qhat inside its bounds: PIQP meets them to its tolerance only, and alpha_hat is a step function of
+        # qhat (a qhat 1e-12 below a cap at the largest score would lose that score).
         qhat = z[N]
+        if q_hi - qhat < _SNAP * (1.0 + abs(q_hi)):  # also true above q_hi; false for q_hi = inf
+            qhat = q_hi
+        elif qhat < lo:
+            qhat = lo
         if qhat < 0.0:
             plan = self._failsafe(
-                PlanStatus.CONTINGENCY_QHAT_NEGATIVE, f"qhat = {qhat:.4g} < 0: no safe tube", t0, x, r, it
+                PlanStatus.CONTINGENCY_QHAT_NEGATIVE,
+                f"qhat = {qhat:.4g} < 0: no safe tube",
+                t0,
+                x,
+                r,
+                it,
+                solves,
             )
             plan.qhat = qhat
             return plan
-        accel = zx[:N].copy()  # PIQP's result.x is a view of solver memory that the next solve overwrites
-        if min(z[:N]) < self._a_lo or max(z[:N]) > self._a_hi:  # PIQP meets bounds to its tolerance only
-            accel = np.clip(accel, self._a_lo, self._a_hi)
-        command = float(accel[0])
+        a = z[:N]
+        lo_a, hi_a = self._a_lo, self._a_hi
+        if min(a) < lo_a or max(a) > hi_a:  # PIQP meets bounds to its tolerance only
+            a = [lo_a if ai < lo_a else hi_a if ai > hi_a else ai for ai in a]
         # alpha_hat of Prop. 5 by bisection on the sorted scores (the same count as `miscoverage`).
         alpha_hat = 1.0 - bisect_right(self._scores_list, qhat) / self._n_plus_1
+        bound = 1.0 - 2.0 * alpha_hat
         return Plan(
-            accel,
+            np.array(a),  # a copy: PIQP's result.x is solver memory that the next solve overwrites
             qhat,
             alpha_hat,
-            max(0.0, 1.0 - 2.0 * alpha_hat),
-            command,
+            bound if bound > 0.0 else 0.0,
+            a[0],
             PlanStatus.SOLVED,
             (time.perf_counter_ns() - t0) * 1e-3,
             it,
-            "",
+            "" if solves == 1 else _FLOOR_FALLBACK,
             x,
             r,
             s.dt_s,
+            floor_active,
+            solves,
         )
 
 
@@ -427,7 +506,7 @@ class _FixedQuantileMPC(_CondensedTubeMPC):
         self._alpha_hat = 1.0 if sorted_scores is None else miscoverage(sorted_scores, self._q)
         self._uses_r = uses_r
         if uses_r:
-            self._M[self._nz :, 3:6] = -self._q * self._Rq  # h_u = bb - Hx x0 - q Rq r0
+            self._M[self._h_rows, 3:6] = -self._q * self._Rq  # h_u = bb - Hx x0 - q Rq r0
 
     @property
     def quantile(self) -> float:
@@ -457,15 +536,15 @@ class _FixedQuantileMPC(_CondensedTubeMPC):
                     x,
                     r,
                 )
-        np.dot(self._M, self._v, out=self._buf)
+        np.dot(self._M, self._v, out=self._out)
         status, it, zx = self._run_solver()
         if status != piqp.PIQP_SOLVED:
             st = _PIQP_STATUS.get(status, PlanStatus.SOLVER_ERROR)
-            return self._failsafe(st, f"PIQP status {status.name}", t0, x, r, it)
+            return self._failsafe(st, f"PIQP status {status.name}", t0, x, r, it, 1)
         z = zx.tolist()
         total = sum(z)
         if total - total != 0.0:
-            return self._failsafe(PlanStatus.NUMERICS, "PIQP returned non-finite x", t0, x, r, it)
+            return self._failsafe(PlanStatus.NUMERICS, "PIQP returned non-finite x", t0, x, r, it, 1)
         accel, command = self._clip(zx, z)
         a_hat = self._alpha_hat
         return Plan(
@@ -480,6 +559,7 @@ class _FixedQuantileMPC(_CondensedTubeMPC):
             xbar0=x,
             r0=r,
             dt_s=s.dt_s,
+            solves=1,
         )
 
 

@@ -127,6 +127,8 @@ def run_kinematic_check(scenario: KinematicScenario | None = None, seed: int = 0
     ).split()
     rows: dict[str, list[float]] = {k: [] for k in keys}
     statuses: list[str] = []
+    floor_active: list[bool] = []
+    solves: list[int] = []
     a_prev = 0.0
     collided = False
     for k in range(n_steps):
@@ -164,6 +166,8 @@ def run_kinematic_check(scenario: KinematicScenario | None = None, seed: int = 0
         ):
             rows[key].append(float(val))
         statuses.append(plan.status.value)
+        floor_active.append(plan.floor_active)
+        solves.append(plan.solves)
         d += s_lead - s_ego
         v, v_lead = v_new, v_lead_new
         acc.append(a_real)
@@ -174,6 +178,8 @@ def run_kinematic_check(scenario: KinematicScenario | None = None, seed: int = 0
 
     trace: dict[str, NDArray[Any]] = {k: np.asarray(vals) for k, vals in rows.items()}
     trace["status"] = np.asarray(statuses)
+    trace["floor_active"] = np.asarray(floor_active, dtype=bool)
+    trace["solves"] = np.asarray(solves, dtype=np.int64)
     return KinematicResult(sc, seed, trace, _metrics(sc, trace, collided, d))
 
 
@@ -189,6 +195,10 @@ def _metrics(
     status_counts = {s: int(np.sum(tr["status"] == s)) for s in sorted(set(tr["status"].tolist()))}
     after_recovery = t >= sc.lead_brake_start_s
     solve = tr["solve_time_us"]
+    contingency = tr["status"] != PlanStatus.SOLVED.value
+    recovered = int(np.argmax(~contingency)) if (~contingency).any() else t.size
+    a = tr["a_cmd_mps2"]
+    at_max, at_min = a >= sc.mpc.a_max_mps2 - 1e-6, a <= sc.mpc.a_min_mps2 + 1e-6
     return {
         "controller": sc.controller,
         "collided": bool(collided),
@@ -200,7 +210,12 @@ def _metrics(
         "settled_headway_m": float(d[settle].mean()),
         "settled_at_or_beyond_stop_distance": bool(d[settle].min() >= ds),
         "settled_speed_error_mps": float(np.abs(tr["v_ego_mps"][settle] - tr["v_lead_mps"][settle]).mean()),
-        "contingency_steps": int(np.sum(tr["status"] != PlanStatus.SOLVED.value)),
+        "contingency_steps": int(np.sum(contingency)),
+        "contingency_steps_after_recovery": int(np.sum(contingency[recovered:])),
+        "a_min_steps": int(np.sum(at_min)),
+        "bang_bang_switches": int(np.sum((at_max[:-1] & at_min[1:]) | (at_min[:-1] & at_max[1:]))),
+        "floor_active_steps": int(np.sum(tr["floor_active"])),
+        "two_solve_steps": int(np.sum(tr["solves"] == 2)),
         "status_counts": status_counts,
         "mean_safety_lower_bound": float(tr["safety_lower_bound"].mean()),
         "min_safety_lower_bound_after_recovery": (
@@ -209,6 +224,9 @@ def _metrics(
         "headway_in_tube_rate": float(inside[has_tube].mean()) if has_tube.any() else None,
         "solve_time_us_median": float(np.median(solve)),
         "solve_time_us_p99": float(np.percentile(solve, 99)),
+        "solve_time_us_p99_two_solves": (
+            float(np.percentile(solve[tr["solves"] == 2], 99)) if np.any(tr["solves"] == 2) else None
+        ),
         "steps": int(t.size),
     }
 

@@ -8,6 +8,7 @@ import json
 import numpy as np
 import pytest
 
+from control import MPCSettings
 from cosim.commands import kinematic as kinematic_cmd
 from cosim.kinematic import KinematicScenario, run_kinematic_check, write_outputs
 
@@ -27,6 +28,25 @@ def test_conformal_tube_no_collision_and_settles_beyond_stop_distance(seed):
     assert m["min_headway_after_recovery_m"] >= ds
     assert m["settled_speed_error_mps"] < 2.0 and tr["v_ego_mps"][-50:].max() < res.scenario.mpc.v_set_mps - 5
     assert m["steps"] == round(res.scenario.duration_s / res.scenario.control_step_s)
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_safety_floor_stops_the_contingency_chatter_of_the_paper_qp(seed):
+    # The paper's QP (qhat free) gives qhat away for speed tracking (v_s = 20 m/s, lead at 8 m/s), drops below 0,
+    # brakes at a_min, then accelerates again: about half the steps at a_min, ~50 direct a_max <-> a_min switches.
+    paper = run_kinematic_check(
+        KinematicScenario(mpc=MPCSettings(qhat_cap=None, alpha_floor=None)), seed=seed
+    )
+    res = run_kinematic_check(KinematicScenario(), seed=seed)
+    p, m = paper.metrics, res.metrics
+    assert p["contingency_steps"] > 0.4 * p["steps"] and p["bang_bang_switches"] > 30
+    assert not m["collided"] and m["settled_at_or_beyond_stop_distance"]
+    # With the floor the contingency is left to the start (6 m < d_s) and to rare noisy relative-speed estimates.
+    assert m["contingency_steps_after_recovery"] < 0.1 * m["steps"]
+    assert m["a_min_steps"] < 0.15 * m["steps"] and m["bang_bang_switches"] <= 3
+    assert m["floor_active_steps"] > 0.8 * m["steps"]
+    assert m["mean_safety_lower_bound"] > 0.7 > 0.2 > p["mean_safety_lower_bound"]
+    assert m["two_solve_steps"] < 0.1 * m["steps"]
 
 
 @pytest.mark.parametrize("controller, alpha", [("fixed_alpha_tube", 0.1), ("nominal", None)])

@@ -42,8 +42,18 @@ def simulate(x0, r0, a, dt):
     return np.array(xs), np.array(rs)
 
 
-def ref_problem(s: MPCSettings, x0, r0, a_prev, q_fixed=None):
-    """Objective f(z) and constraint rows g(z) <= 0 as plain functions of z = (a..., [q])."""
+def ref_qhat_bounds(s: MPCSettings, scores=SCORES):
+    """(floor, cap) on qhat written from the settings' docstrings: q(alpha_floor) (Algorithm 1's rank) and max score."""
+    srt = sorted(scores)
+    cap = math.inf if s.qhat_cap is None else srt[-1] if s.qhat_cap == "max_score" else float(s.qhat_cap)
+    floor = None
+    if s.alpha_floor is not None:
+        floor = srt[math.ceil((len(srt) + 1) * (1.0 - s.alpha_floor)) - 1]
+    return floor, cap
+
+
+def ref_problem(s: MPCSettings, x0, r0, a_prev, q_fixed=None, q_lo=-math.inf, q_hi=math.inf):
+    """Objective f(z) and constraint rows g(z) <= 0 as plain functions of z = (a..., [q]); q_lo <= q <= q_hi."""
     N = s.horizon_steps
     nz = N if q_fixed is not None else N + 1
     lead_short = np.zeros(N + 1)
@@ -78,6 +88,10 @@ def ref_problem(s: MPCSettings, x0, r0, a_prev, q_fixed=None):
             rows.append(-v + q * rv + s.v_min_mps)
         rows.extend(s.a_min_mps2 - a)
         rows.extend(a - s.a_max_mps2)
+        if q_fixed is None and q_hi < math.inf:
+            rows.append(q - q_hi)
+        if q_fixed is None and q_lo > -math.inf:
+            rows.append(q_lo - q)
         return np.array(rows)
 
     return f, g, nz
@@ -101,9 +115,9 @@ def affine_form(g, nz):
     return np.column_stack([g(E[j]) - g0 for j in range(nz)]), -g0  # rows: M z <= h
 
 
-def active_set_reference(s, x0, r0, a_prev, q_fixed=None):
+def active_set_reference(s, x0, r0, a_prev, q_fixed=None, q_lo=-math.inf, q_hi=math.inf):
     """Global optimum of the convex QP by enumerating active sets and checking the KKT conditions."""
-    f, g, nz = ref_problem(s, x0, r0, a_prev, q_fixed)
+    f, g, nz = ref_problem(s, x0, r0, a_prev, q_fixed, q_lo, q_hi)
     H, gr, f0 = quadratic_form(f, nz)
     M, h = affine_form(g, nz)
     const = np.all(np.abs(M) < 1e-12, axis=1)
@@ -135,59 +149,114 @@ def active_set_reference(s, x0, r0, a_prev, q_fixed=None):
     return best, f
 
 
-def random_state(rng):
+def tube_reference(s, x0, r0, a_prev):
+    """The conformal tube MPC's optimum as the settings document it: the floor QP (q(alpha_floor) <= qhat <= cap)
+    when it is feasible, else the QP with qhat <= cap only. Returns ((z, value), f, floor_held)."""
+    floor, cap = ref_qhat_bounds(s)
+    if floor is not None:
+        best, f = active_set_reference(s, x0, r0, a_prev, q_lo=floor, q_hi=cap)
+        if best is not None:
+            return best, f, True
+    best, f = active_set_reference(s, x0, r0, a_prev, q_hi=cap)
+    return best, f, False
+
+
+def random_state(rng, small_sigma=False):
     x0 = np.array([rng.uniform(0.0, 80.0), rng.uniform(-10.0, 10.0), rng.uniform(0.0, 20.0)])
-    r0 = np.array([rng.uniform(0.05, 3.0), rng.uniform(0.05, 3.0), 0.0])
+    if small_sigma:
+        # log-uniform from 0.02 (oracle-like) so that the qhat cap binds. Not used without a cap: qhat then
+        # reaches the hundreds and PIQP's optimum is off by ~2e-4 (one reason for the cap).
+        r0 = np.array([math.exp(rng.uniform(math.log(0.02), math.log(3.0))) for _ in range(2)] + [0.0])
+    else:
+        r0 = np.array([rng.uniform(0.05, 3.0), rng.uniform(0.05, 3.0), 0.0])
     return x0, r0, rng.uniform(-6.0, 6.0)
 
 
+PAPER = {"qhat_cap": None, "alpha_floor": None}  # the paper's exact Prop. 5 QP
 SETTINGS_CASES = [
+    MPCSettings(**PAPER),
+    MPCSettings(time_gap_s=1.2, v_set_mps=15.0, stop_distance_m=5.0, **PAPER),
+    MPCSettings(lead_accel_min_mps2=-3.0, rho=20.0, **PAPER),
     MPCSettings(),
     MPCSettings(time_gap_s=1.2, v_set_mps=15.0, stop_distance_m=5.0),
-    MPCSettings(lead_accel_min_mps2=-3.0, rho=20.0),
+    MPCSettings(alpha_floor=None),
+    MPCSettings(qhat_cap=None, alpha_floor=0.2, lead_accel_min_mps2=-1.0),
+    MPCSettings(qhat_cap=3.5, alpha_floor=0.1),
+]
+CASE_IDS = [
+    "paper",
+    "time_gap",
+    "lead_accel",
+    "default",
+    "default_time_gap",
+    "cap_only",
+    "floor_only",
+    "cap_3.5",
 ]
 
 
-@pytest.mark.parametrize("s", SETTINGS_CASES, ids=["paper", "time_gap", "lead_accel"])
+@pytest.mark.parametrize("s", SETTINGS_CASES, ids=CASE_IDS)
 def test_conformal_tube_matches_active_set_reference_before_and_after_update(s):
     rng = np.random.default_rng(7)
     long_lived = ConformalTubeMPC(s, SCORES)  # every solve after the first is an `update`
+    floor, cap = ref_qhat_bounds(s)
+    branches = set()
+    n_capped = 0
     for _ in range(60):
-        x0, r0, a_prev = random_state(rng)
-        ref, f = active_set_reference(s, x0, r0, a_prev)
-        z_ref, val_ref = ref
+        x0, r0, a_prev = random_state(rng, small_sigma=cap < math.inf)
+        (z_ref, val_ref), f, floor_held = tube_reference(s, x0, r0, a_prev)
+        branches.add(floor_held)
         fresh = ConformalTubeMPC(s, SCORES)  # first solve = `setup`
         for mpc in (fresh, long_lived):
             plan = mpc.solve(x0, r0, a_prev)
             z = np.append(plan.accel, plan.qhat)
+            assert plan.floor_active is floor_held
+            assert plan.solves in (1, 2) and (plan.solves == 2) <= (floor is not None and not floor_held)
             if z_ref[-1] >= 0:
                 assert plan.status is PlanStatus.SOLVED
                 np.testing.assert_allclose(z, z_ref, atol=1e-5, rtol=1e-6)
                 assert f(z) == pytest.approx(val_ref, abs=1e-4, rel=1e-7)
                 assert plan.command == plan.accel[0]
+                assert plan.qhat <= cap and (not floor_held or plan.qhat >= floor)
+                n_capped += plan.qhat == cap
             else:
                 assert plan.status is PlanStatus.CONTINGENCY_QHAT_NEGATIVE
                 assert plan.qhat == pytest.approx(z_ref[-1], abs=1e-5)
                 assert plan.command == s.a_min_mps2
+    if floor is not None:
+        assert branches == {True, False}  # both branches of the floor logic were exercised
+    assert (n_capped > 0) is (cap < math.inf)  # the cap binds in some of these states (none without a cap)
 
 
-def test_conformal_tube_matches_scipy_trust_constr_longer_horizon():
-    from scipy.optimize import LinearConstraint, minimize
+@pytest.mark.parametrize("paper", [True, False], ids=["paper", "default"])
+def test_conformal_tube_matches_scipy_trust_constr_longer_horizon(paper):
+    """Independent of the active-set code: HiGHS (linprog) decides whether the floor QP is feasible, trust-constr
+    finds the optimum of the QP so chosen."""
+    from scipy.optimize import LinearConstraint, linprog, minimize
 
-    s = MPCSettings(horizon_steps=5, time_gap_s=0.5)
+    s = MPCSettings(horizon_steps=5, time_gap_s=0.5, **(PAPER if paper else {}))
+    floor, cap = ref_qhat_bounds(s)
     rng = np.random.default_rng(11)
     mpc = ConformalTubeMPC(s, SCORES)
-    checked = 0
+    checked, branches = 0, set()
     for _ in range(30):
-        x0, r0, a_prev = random_state(rng)
+        x0, r0, a_prev = random_state(rng, small_sigma=not paper)
         plan = mpc.solve(x0, r0, a_prev)
+        floor_held = False
+        if floor is not None:
+            f, g, nz = ref_problem(s, x0, r0, a_prev, q_lo=floor, q_hi=cap)
+            M, h = affine_form(g, nz)
+            lp = linprog(np.zeros(nz), A_ub=M, b_ub=h, bounds=[(None, None)] * nz, method="highs")
+            floor_held = lp.status == 0
+        assert plan.floor_active is floor_held
+        branches.add(floor_held)
         if plan.status is not PlanStatus.SOLVED:
             continue
-        f, g, nz = ref_problem(s, x0, r0, a_prev)
+        f, g, nz = ref_problem(s, x0, r0, a_prev, q_lo=floor if floor_held else -math.inf, q_hi=cap)
         H, gr, _ = quadratic_form(f, nz)
         M, h = affine_form(g, nz)
         z0 = np.zeros(nz)
-        z0[-1] = -200.0  # a = 0 with a very negative qhat is always feasible
+        z0[-1] = -200.0  # a = 0 with a very negative qhat is feasible without the floor
         res = minimize(
             f,
             z0,
@@ -204,6 +273,7 @@ def test_conformal_tube_matches_scipy_trust_constr_longer_horizon():
         np.testing.assert_allclose(z, res.x, atol=1e-4)
         checked += 1
     assert checked >= 5
+    assert branches == ({False} if paper else {True, False})
 
 
 @pytest.mark.parametrize("alpha", [0.05, 0.2])
@@ -282,6 +352,78 @@ def test_every_box_of_planned_tube_satisfies_constraints(s):
     assert n_solved > 100
 
 
+# ---- the safety floor and the qhat cap ------------------------------------------------------------------------------
+
+
+def test_floor_holds_where_the_paper_qp_trades_qhat_for_speed():
+    # Lead at the ego's speed 20 m ahead, v_s far above: the paper's QP gives qhat away for speed tracking,
+    # goes below 0 and brakes at a_min; a tube at q(0.05) exists, and the floor QP keeps it.
+    x0, r0 = [20.0, 0.0, 12.0], [0.5, 0.7, 0.0]
+    paper = ConformalTubeMPC(MPCSettings(**PAPER), SCORES).solve(x0, r0, 0.0)
+    assert paper.status is PlanStatus.CONTINGENCY_QHAT_NEGATIVE and paper.command == -6.0
+    mpc = ConformalTubeMPC(MPCSettings(), SCORES)
+    floor, _ = ref_qhat_bounds(MPCSettings())
+    assert mpc.floor_quantile == floor
+    plan = mpc.solve(x0, r0, 0.0)
+    assert plan.ok and plan.floor_active and plan.solves == 1 and plan.detail == ""
+    assert plan.qhat == pytest.approx(floor, abs=1e-6) and plan.qhat >= floor
+    assert plan.safety_lower_bound >= 1.0 - 2 * 0.05 and plan.command > -1.0
+    (z_ref, _), _, held = tube_reference(MPCSettings(), np.array(x0), np.array(r0), 0.0)
+    assert held
+    np.testing.assert_allclose(np.append(plan.accel, plan.qhat), z_ref, atol=1e-5)
+
+
+def test_infeasible_floor_falls_back_to_the_paper_qp():
+    paper = ConformalTubeMPC(MPCSettings(**PAPER), SCORES)
+    mpc = ConformalTubeMPC(MPCSettings(), SCORES)
+    # Closing at 12 m/s from 25 m: no tube at q(0.05) (the i = 0 row alone would allow qhat = 30).
+    x0, r0 = [25.0, -12.0, 20.0], [0.5, 0.7, 0.0]
+    ref = paper.solve(x0, r0, 0.0)
+    plan = mpc.solve(x0, r0, 0.0)
+    assert plan.status is ref.status is PlanStatus.CONTINGENCY_QHAT_NEGATIVE
+    assert plan.solves == 2 and not plan.floor_active and plan.qhat == pytest.approx(ref.qhat, abs=1e-6)
+    # Fallback to a solved paper plan (rare: the largest feasible qhat lies in [0, q(0.05))).
+    x0, r0 = [14.0, -2.0, 20.0], [0.5, 1.4, 0.0]
+    ref = paper.solve(x0, r0, 0.0)
+    plan = mpc.solve(x0, r0, 0.0)
+    assert ref.ok and 0.0 <= ref.qhat < mpc.floor_quantile
+    assert plan.ok and plan.solves == 2 and not plan.floor_active and "alpha_floor" in plan.detail
+    np.testing.assert_allclose(np.append(plan.accel, plan.qhat), np.append(ref.accel, ref.qhat), atol=1e-6)
+    # The i = 0 row alone rules the floor out: one solve, the paper's plan.
+    x0, r0 = [11.0, 0.0, 10.0], [0.5, 0.7, 0.0]
+    plan, ref = mpc.solve(x0, r0, 0.0), paper.solve(x0, r0, 0.0)
+    assert plan.solves == 1 and not plan.floor_active and plan.qhat == pytest.approx(ref.qhat, abs=1e-6)
+    # ... and the next step gets the floor back.
+    again = mpc.solve([20.0, 0.0, 12.0], [0.5, 0.7, 0.0], 0.0)
+    assert again.floor_active and again.qhat >= mpc.floor_quantile
+
+
+def test_floor_needs_enough_scores_and_cap_above_floor():
+    with pytest.raises(ValueError, match=r"alpha_floor=0.05 gives an infinite quantile .*\(need n >= 19"):
+        ConformalTubeMPC(MPCSettings(), SCORES[:10])
+    assert ConformalTubeMPC(MPCSettings(alpha_floor=None), SCORES[:10]).floor_quantile is None
+    with pytest.raises(ValueError, match="qhat_cap=1.0 is below the floor"):
+        ConformalTubeMPC(MPCSettings(qhat_cap=1.0), SCORES)
+
+
+def _half_normal(n):
+    from statistics import NormalDist
+
+    return np.array([NormalDist().inv_cdf(0.5 + 0.5 * (i + 0.5) / n) for i in range(n)])
+
+
+@pytest.mark.parametrize("v", [10.0, 15.0])
+def test_tiny_tube_no_longer_rewards_opening_the_gap(v):
+    # Oracle-like perception: sigma = 0.05 m, sigma' = 0.1 m/s, a lead at the ego's speed 30 m ahead.
+    scores = _half_normal(10_000)
+    x0, r0 = [30.0, 0.0, v], [0.05, 0.1, 0.0]
+    paper = ConformalTubeMPC(MPCSettings(**PAPER), scores).solve(x0, r0, 0.0)
+    assert paper.ok and paper.command < -2.0 and paper.qhat > 60  # the measured problem: brake to earn qhat
+    plan = ConformalTubeMPC(MPCSettings(), scores).solve(x0, r0, 0.0)
+    assert plan.ok and plan.command > 0.0 and plan.qhat == scores[-1]
+    assert plan.safety_lower_bound == pytest.approx(1.0 - 2.0 / (scores.size + 1))
+
+
 def test_safety_bound_matches_miscoverage_of_scores():
     mpc = ConformalTubeMPC(MPCSettings(), SCORES)
     plan = mpc.solve([25.0, -1.0, 12.0], [0.4, 0.5, 0.0], 0.0)
@@ -317,10 +459,27 @@ def test_current_row_bounds_qhat_even_when_future_is_safe():
     assert plan.ok and plan.qhat == pytest.approx(2.0, abs=1e-6)
 
 
-def test_unbounded_when_tube_has_zero_size():
+def test_unbounded_when_tube_has_zero_size_without_cap():
+    for kw in (PAPER, {"qhat_cap": None}):  # with the floor: both solves are unbounded
+        s = MPCSettings(**kw)
+        plan = ConformalTubeMPC(s, SCORES).solve([40.0, 0.0, 15.0], [0.0, 0.0, 0.0], 0.0)
+        _assert_failsafe(plan, s, PlanStatus.UNBOUNDED)
+        assert plan.solves == (1 if kw is PAPER else 2)
+
+
+def test_cap_bounds_qhat_at_largest_score_and_zero_tube_is_solved():
     s = MPCSettings()
-    plan = ConformalTubeMPC(s, SCORES).solve([40.0, 0.0, 15.0], [0.0, 0.0, 0.0], 0.0)
-    _assert_failsafe(plan, s, PlanStatus.UNBOUNDED)
+    mpc = ConformalTubeMPC(s, SCORES)
+    assert mpc.qhat_cap == SCORES.max()
+    plan = mpc.solve([40.0, 0.0, 15.0], [0.0, 0.0, 0.0], 0.0)
+    # Zero tube: every qhat is safe; the cap stops the reward where alpha_hat stops falling.
+    assert plan.ok and plan.qhat == SCORES.max()
+    assert plan.alpha_hat == pytest.approx(1.0 / (SCORES.size + 1))
+    # The i = 0 bound, when lower, still wins (min of the two).
+    plan = mpc.solve([12.0, 8.0, 10.0], [1.0, 0.1, 0.0], 0.0)
+    assert plan.ok and plan.qhat == pytest.approx(2.0, abs=1e-6)
+    fixed = ConformalTubeMPC(MPCSettings(qhat_cap=3.0, alpha_floor=None), SCORES)
+    assert fixed.qhat_cap == 3.0 and fixed.solve([40.0, 0.0, 15.0], [0.05, 0.1, 0.0], 0.0).qhat == 3.0
 
 
 def test_infeasible_current_state_rows():
@@ -433,6 +592,8 @@ def test_paper_defaults():
     assert (s.horizon_steps, s.dt_s, s.stop_distance_m, s.time_gap_s) == (3, 1.0, 10.0, 0.0)
     assert (s.v_min_mps, s.v_max_mps, s.a_min_mps2, s.a_max_mps2) == (0.0, 20.0, -6.0, 6.0)
     assert (s.r1, s.r2, s.q1, s.q2, s.rho) == (1.0, 5.0, 1.0, 10.0, 100.0)
+    # The two deliberate departures from the paper, on by default; None restores the paper's QP.
+    assert (s.qhat_cap, s.alpha_floor) == ("max_score", 0.05)
 
 
 @pytest.mark.parametrize(
@@ -448,6 +609,13 @@ def test_paper_defaults():
         ({"stop_distance_m": -1.0}, "stop_distance_m"),
         ({"solver_preconditioner_iter": -1}, "solver_preconditioner_iter"),
         ({"solver_max_iter": 2.5}, "solver_max_iter"),
+        ({"qhat_cap": "max"}, "qhat_cap"),
+        ({"qhat_cap": 0.0}, "qhat_cap"),
+        ({"qhat_cap": math.inf}, "qhat_cap"),
+        ({"qhat_cap": True}, "qhat_cap"),
+        ({"alpha_floor": 0.0}, "alpha_floor"),
+        ({"alpha_floor": 0.5}, "alpha_floor"),
+        ({"alpha_floor": math.nan}, "alpha_floor"),
     ],
 )
 def test_settings_validation_names_the_field(kw, match):
@@ -456,18 +624,18 @@ def test_settings_validation_names_the_field(kw, match):
 
 
 def test_lead_accel_bound_is_off_by_default_and_tightens_when_set():
-    assert MPCSettings().lead_accel_min_mps2 is None
+    assert MPCSettings(**PAPER).lead_accel_min_mps2 is None
     x0, r0 = [30.0, 0.0, 15.0], [0.5, 0.5, 0.0]
-    base = ConformalTubeMPC(MPCSettings(), SCORES)
-    explicit_paper = active_set_reference(MPCSettings(), np.array(x0), np.array(r0), 0.0)[0]
+    base = ConformalTubeMPC(MPCSettings(**PAPER), SCORES)
+    explicit_paper = active_set_reference(MPCSettings(**PAPER), np.array(x0), np.array(r0), 0.0)[0]
     p0 = base.solve(x0, r0, 0.0)
     np.testing.assert_allclose(np.append(p0.accel, p0.qhat), explicit_paper[0], atol=1e-5)
-    tight = ConformalTubeMPC(MPCSettings(lead_accel_min_mps2=-2.0), SCORES).solve(x0, r0, 0.0)
+    tight = ConformalTubeMPC(MPCSettings(lead_accel_min_mps2=-2.0, **PAPER), SCORES).solve(x0, r0, 0.0)
     # The binding row is i = 3: it moves by |a_L| (3 dt)^2 / 2 = 9 m; its qhat coefficient is sigma + 3 sigma' = 2.
     # (qhat enters the cost linearly, so a constant shift of the binding row only moves qhat.)
     assert tight.ok and tight.qhat == pytest.approx(p0.qhat - 9.0 / 2.0, abs=1e-6)
     assert tight.alpha_hat > p0.alpha_hat
-    harsh = ConformalTubeMPC(MPCSettings(lead_accel_min_mps2=-5.0), SCORES).solve(x0, r0, 0.0)
+    harsh = ConformalTubeMPC(MPCSettings(lead_accel_min_mps2=-5.0, **PAPER), SCORES).solve(x0, r0, 0.0)
     assert harsh.status is PlanStatus.CONTINGENCY_QHAT_NEGATIVE
 
 
@@ -511,7 +679,7 @@ def test_plans_are_not_overwritten_by_later_solves(name):
 
 
 def test_recovers_after_failure_statuses():
-    s = MPCSettings()
+    s = MPCSettings(**PAPER)
     good = ([35.0, -1.0, 14.0], [0.6, 0.9, 0.0], 0.5)
     reference = ConformalTubeMPC(s, SCORES).solve(*good)
     mpc = ConformalTubeMPC(s, SCORES)
