@@ -1,14 +1,17 @@
 """Time one conformal tube MPC step against bare PIQP, PyDrake, OSQP and DAQP on the same QPs.
 
-Our step is `ConformalTubeMPC.solve` (build the numbers, PIQP update + solve, status gate, alpha_hat, Plan). The peers
-solve the identical condensed QP (4 variables, 9 rows + bounds) recorded from our controller along a random walk of
-states; each peer is built once and only gets new numbers per step, and all peers run interleaved in one process
-(rotating order per step) so that clock drift and cache effects hit them alike. Peers that are not installed are
-skipped with a note (``pip install -e ".[bench]"`` installs them).
+Our step is `ConformalTubeMPC.solve` (build the numbers, PIQP update + solve -- twice when the safety floor's QP is
+infeasible --, status gate, alpha_hat, Plan). Bare PIQP replays, with the same settings, exactly the solver calls our
+controller made at each state (the same `update` arguments, one or two `solve`s), recorded along a random walk of
+states by a separate controller instance; so ours / bare is our overhead alone. The other peers solve the QP whose
+solution our step applied (the floor QP, or the paper QP after a fallback; one solve each: conservative for the
+PyDrake ratio). Each peer is built once and only gets new numbers per step, and all peers run interleaved in one
+process (rotating order per step) so that clock drift and cache effects hit them alike. Peers that are not installed
+are skipped with a note (``pip install -e ".[bench]"`` installs them).
 
 Targets (issue 2): ours within 1.3x of bare PIQP; at least 3x faster than PyDrake (the paper's solver).
 
-    OMP_NUM_THREADS=1 .venv/bin/python benchmarks/qp.py [--steps 3000] [--seed 0]
+    OMP_NUM_THREADS=1 .venv/bin/python benchmarks/qp.py [--steps 3000] [--seed 0] [--paper]
 """
 
 from __future__ import annotations
@@ -78,23 +81,49 @@ class Ours(Peer):
 
 
 class BarePiqp(Peer):
-    name = "bare PIQP (update + solve)"
+    name = "bare PIQP (same calls: update + solve)"
 
-    def __init__(self, settings, qps):
-        self.qps = qps
-        q = qps[0]
+    def __init__(self, settings, setup_kw, calls):
+        self.calls = calls
         self.s = piqp.DenseSolver()
         self.s.settings.eps_abs = settings.solver_eps_abs
         self.s.settings.eps_rel = settings.solver_eps_rel
         self.s.settings.max_iter = settings.solver_max_iter
         self.s.settings.preconditioner_iter = settings.solver_preconditioner_iter
-        self.s.setup(P=q["P"], c=q["c"], G=q["G"], h_u=q["h_u"], x_l=q["x_l"], x_u=q["x_u"])
+        self.s.settings.verbose = False
+        self.s.setup(**setup_kw)
 
     def step(self, i):
-        q = self.qps[i]
-        self.s.update(c=q["c"], G=q["G"], h_u=q["h_u"], x_u=q["x_u"])
-        self.s.solve()
-        return self.s.result.x
+        s = self.s
+        for kw in self.calls[i]:  # one or two (update arguments) per step, each followed by a solve
+            s.update(**kw)
+            s.solve()
+        return s.result.x
+
+
+class _Recorder:
+    """Stands in for our controller's PIQP solver and records every call (copies of the arrays)."""
+
+    def __init__(self, real):
+        self._real = real
+        self.settings = real.settings
+        self.setup_kw: dict[str, np.ndarray] = {}
+        self.step_calls: list[dict[str, np.ndarray]] = []
+
+    def setup(self, **kw):
+        self.setup_kw = {k: np.array(v, order="F") for k, v in kw.items()}
+        self._real.setup(**kw)
+
+    def update(self, **kw):
+        self.step_calls.append({k: np.array(v, order="F") for k, v in kw.items()})
+        self._real.update(**kw)
+
+    def solve(self):
+        return self._real.solve()
+
+    @property
+    def result(self):
+        return self._real.result
 
 
 class Drake(Peer):
@@ -189,6 +218,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--steps", type=int, default=3000)
     ap.add_argument("--warmup", type=int, default=200)
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--paper", action="store_true", help="the paper's QP: qhat_cap=None, alpha_floor=None")
     ap.add_argument("--preconditioner-iter", type=int, default=MPCSettings().solver_preconditioner_iter)
     ap.add_argument(
         "--peers",
@@ -197,24 +227,35 @@ def main(argv: list[str] | None = None) -> int:
     )
     args = ap.parse_args(argv)
 
-    settings = MPCSettings(solver_preconditioner_iter=args.preconditioner_iter)
+    kw = {"qhat_cap": None, "alpha_floor": None} if args.paper else {}
+    settings = MPCSettings(solver_preconditioner_iter=args.preconditioner_iter, **kw)
     rng = np.random.default_rng(args.seed)
     scores = HeteroscedasticErrorModel().calibration_scores(10_000, rng)
     n = args.steps + args.warmup
     states = random_walk(n, rng)
-    # Record the exact QP numbers our controller builds at every state (a separate instance).
+    # Record the exact solver calls and QP numbers our controller makes at every state (a separate instance).
     rec = ConformalTubeMPC(settings, scores)
+    recorder = _Recorder(rec._solver)
+    rec._solver = recorder
     qps: list[dict[str, Any]] = []
+    calls: list[list[dict[str, np.ndarray]]] = []
     ref = np.empty((n, 4))
     solved = np.zeros(n, dtype=bool)
+    n_solves = np.zeros(n, dtype=int)
+    floor_held = np.zeros(n, dtype=bool)
     for i, (x, r, a) in enumerate(states):
+        recorder.step_calls = []
         p = rec.solve(x, r, a)
+        calls.append(recorder.step_calls)
         qps.append(rec.qp_data())
         solved[i] = p.ok or p.status.value == "contingency_qhat_negative"
-        ref[i] = np.append(rec._solver.result.x[:3], rec._solver.result.x[3])
+        n_solves[i], floor_held[i] = p.solves, p.floor_active
+        ref[i] = recorder.result.x
+    # Step 0 ran `setup` (the bare peer ran it in __init__): replay its numbers as an update.
+    calls[0] = [{k: v for k, v in recorder.setup_kw.items() if k != "P"}] + calls[0]
 
     notes: list[str] = []
-    peers: list[Peer] = [Ours(settings, scores, states), BarePiqp(settings, qps)]
+    peers: list[Peer] = [Ours(settings, scores, states), BarePiqp(settings, recorder.setup_kw, calls)]
     optional = {"drake": ("PyDrake", lambda: Drake(qps)), "osqp": ("OSQP", lambda: Osqp(qps))}
     optional["daqp"] = ("DAQP", lambda: Daqp(qps))
     for key in [k.strip() for k in args.peers.split(",") if k.strip()]:
@@ -245,6 +286,11 @@ def main(argv: list[str] | None = None) -> int:
     print(
         f"QP benchmark: {args.steps} steps (+{args.warmup} warm-up), interleaved, OMP_NUM_THREADS="
         f"{os.environ.get('OMP_NUM_THREADS')}; states: random walk; {int(solved.sum())}/{n} solved or qhat<0"
+    )
+    print(
+        f"settings: qhat_cap={settings.qhat_cap!r}, alpha_floor={settings.alpha_floor!r}, "
+        f"preconditioner_iter={settings.solver_preconditioner_iter}; floor held {int(floor_held.sum())}/{n}, "
+        f"two solves {int((n_solves == 2).sum())}/{n}"
     )
     print(f"{'peer':48s} {'median us':>10s} {'p99 us':>9s} {'max |a - ours|':>15s}")
     med = {k: float(np.median(v)) for k, v in times.items()}

@@ -70,8 +70,10 @@ class MPCSettings:
     solver_eps_rel: float = 1e-9
     """PIQP relative tolerance."""
     solver_preconditioner_iter: int = 10
-    """PIQP Ruiz equilibration passes per update (PIQP's default 10; 0 skips it: ~25 % faster on this tiny,
-    well-scaled QP, planned accelerations within ~1e-4 m/s^2)."""
+    """PIQP Ruiz equilibration passes per update (PIQP's default 10). 0 skips it: ~15 % faster per step, but
+    kept at 10 because with 0 one of the reference tests' planned a_2 was off by 2e-5 m/s^2 (> the 1e-5
+    tolerance); on the QP benchmark's random walk both settings differ from a tight-tolerance solve by up to
+    ~2e-4 m/s^2 in a_1..a_{N-1} (a weakly determined direction), never in the status."""
 
     def __post_init__(self) -> None:
         for f in fields(self):

@@ -47,6 +47,9 @@ __all__ = [
 FloatArray = NDArray[np.float64]
 _INF = math.inf
 _ZERO3 = (0.0, 0.0, 0.0)
+_SOLVED = piqp.PIQP_SOLVED
+_now_ns = time.perf_counter_ns
+_array = np.array
 _SNAP = 1e-7  # relative distance within which a solved qhat counts as at its upper bound
 _FLOOR_FALLBACK = "no tube at q(alpha_floor): solved again with qhat free (paper QP)"
 
@@ -70,6 +73,7 @@ class PlanStatus(str, Enum):
     """Non-finite inputs or negative half-sizes."""
 
 
+_SOLVED_STATUS = PlanStatus.SOLVED
 _PIQP_STATUS = {
     piqp.PIQP_PRIMAL_INFEASIBLE: PlanStatus.INFEASIBLE,
     piqp.PIQP_DUAL_INFEASIBLE: PlanStatus.UNBOUNDED,
@@ -366,7 +370,11 @@ class ConformalTubeMPC(_CondensedTubeMPC):
             self.floor_quantile = qf
         self._has_floor = self.floor_quantile is not None
         self._q_floor = _INF if self.floor_quantile is None else self.floor_quantile
-        self._lo_loaded = -_INF  # the qhat lower bound that the solver holds
+        self._alpha_floor_hat = miscoverage(scores, self._q_floor)
+        self._alpha_cap_hat = miscoverage(scores, cap)
+        self._lo_loaded = math.nan  # the qhat lower bound that the solver holds (NaN: none yet)
+        self._row0 = (s.time_gap_s, s.stop_distance_m, s.v_max_mps, s.v_min_mps)
+        self._dt = s.dt_s
 
     def solve(self, xbar0: ArrayLike, r0: ArrayLike, a_prev: float) -> Plan:
         """One MPC step from the state box centre xbar0 = [mu, mu', v] and half-size r0 = [sigma, sigma', 0].
@@ -375,22 +383,33 @@ class ConformalTubeMPC(_CondensedTubeMPC):
         infeasible (or the i = 0 rows already bound qhat below the floor), again with qhat free (Prop. 5);
         ``plan.floor_active`` says whether the floor held, ``plan.solves`` how many PIQP solves the step took.
         """
-        # Written with Python floats and one matmul: this runs every 0.1 s for every ego, and the per-call
-        # overhead of small numpy operations would otherwise exceed the solve itself.
-        t0 = time.perf_counter_ns()
-        vals = self._load_inputs(xbar0, r0, a_prev)
-        if vals is None:
+        # Written with Python floats, one matmul and no helper calls on the solved path: this runs every 0.1 s
+        # for every ego, and the per-call overhead of small numpy operations would otherwise rival the solve.
+        t0 = _now_ns()
+        v = self._v
+        try:
+            if len(xbar0) != 3 or len(r0) != 3:  # type: ignore[arg-type]
+                raise ValueError
+            v[0:3] = xbar0
+            v[3:6] = r0
+        except (TypeError, ValueError):
+            raise ValueError(
+                f"xbar0 and r0 must have shape (3,), got {np.shape(xbar0)} and {np.shape(r0)}"
+            ) from None
+        v[6] = a_prev
+        d0, dv0, v0, rd, rdv, rv, ap, _ = v.tolist()
+        total = d0 + dv0 + v0 + rd + rdv + rv + ap
+        if total - total != 0.0:  # NaN or inf somewhere (or a sum beyond 1e308): not a usable state
             return self._failsafe(PlanStatus.INVALID_INPUT, "non-finite xbar0, r0 or a_prev", t0, None, None)
-        d0, dv0, v0, rd, rdv, rv, _, _ = vals
         x, r = (d0, dv0, v0), (rd, rdv, rv)
         if rd < 0.0 or rdv < 0.0 or rv < 0.0:
             return self._failsafe(PlanStatus.INVALID_INPUT, f"negative half-size r0={list(r)}", t0, x, r)
 
         # i = 0 rows: each bounds qhat from above (|C| r0 > 0) or is a fixed check (|C| r0 = 0).
-        s = self.settings
+        ts, ds, v_max, v_min = self._row0
         q_hi = self.qhat_cap
-        slack = d0 - s.time_gap_s * v0 - s.stop_distance_m
-        coef = rd + s.time_gap_s * rv
+        slack = d0 - ts * v0 - ds
+        coef = rd + ts * rv
         if coef > 0.0:
             if slack < q_hi * coef:
                 q_hi = slack / coef
@@ -399,52 +418,57 @@ class ConformalTubeMPC(_CondensedTubeMPC):
                 PlanStatus.INFEASIBLE_CURRENT_STATE, f"current headway row violated by {-slack:.3g}", t0, x, r
             )
         if rv > 0.0:
-            q_hi = min(q_hi, (s.v_max_mps - v0) / rv, (v0 - s.v_min_mps) / rv)
-        elif not s.v_min_mps <= v0 <= s.v_max_mps:
+            q_hi = min(q_hi, (v_max - v0) / rv, (v0 - v_min) / rv)
+        elif not v_min <= v0 <= v_max:
             return self._failsafe(
                 PlanStatus.INFEASIBLE_CURRENT_STATE,
-                f"current speed {v0:.4g} m/s outside [v_min, v_max] = [{s.v_min_mps:g}, {s.v_max_mps:g}]",
+                f"current speed {v0:.4g} m/s outside [v_min, v_max] = [{v_min:g}, {v_max:g}]",
                 t0,
                 x,
                 r,
             )
 
         N = self._N
-        np.dot(self._M, self._v, out=self._out)  # the qhat column of G, c and h_u, in place
+        self._M.dot(v, self._out)  # the qhat column of G, c and h_u, in place
         xl, xu = self._xl, self._xu
         xu[N] = q_hi
         # The floor is tried unless the i = 0 rows already rule it out (no solve needed to see that).
-        floor_active = self._has_floor and self._q_floor <= q_hi
-        lo = self._q_floor if floor_active else -_INF
+        lo = self._q_floor
+        floor_active = self._has_floor and lo <= q_hi
+        if not floor_active:
+            lo = -_INF
         solver = self._solver
-        if not self._is_setup:
-            xl[N] = lo
-            solver.setup(P=self._P, c=self._c, G=self._G, h_u=self._h, x_l=xl, x_u=xu)
-            self._is_setup, self._lo_loaded = True, lo
-        elif lo != self._lo_loaded:
-            xl[N] = lo
-            solver.update(c=self._c, G=self._G, h_u=self._h, x_l=xl, x_u=xu)
-            self._lo_loaded = lo
+        if lo != self._lo_loaded:
+            xl[N] = self._lo_loaded = lo
+            if self._is_setup:
+                solver.update(c=self._c, G=self._G, h_u=self._h, x_l=xl, x_u=xu)
         else:
             solver.update(c=self._c, G=self._G, h_u=self._h, x_u=xu)
+        if not self._is_setup:
+            solver.setup(P=self._P, c=self._c, G=self._G, h_u=self._h, x_l=xl, x_u=xu)
+            self._is_setup = True
         status = solver.solve()
-        solves, it = 1, 0
-        if floor_active and status != piqp.PIQP_SOLVED:
-            # No tube at the floor's level (or the solver could not find one): the paper's QP, qhat free.
-            it = solver.result.info.iter
-            floor_active, lo = False, -_INF
-            xl[N] = lo
-            solver.update(x_l=xl)
-            self._lo_loaded = lo
-            status = solver.solve()
-            solves = 2
-        res = solver.result
-        it += res.info.iter
-        if status != piqp.PIQP_SOLVED:
-            st = _PIQP_STATUS.get(status, PlanStatus.SOLVER_ERROR)
-            return self._failsafe(st, f"PIQP status {status.name}", t0, x, r, it, solves)
-        zx = res.x
-        z = zx.tolist()
+        solves = 1
+        if status != _SOLVED:
+            if floor_active:
+                # No tube at the floor's level (or the solver could not find one): the paper's QP, qhat free.
+                it0 = solver.result.info.iter
+                floor_active, lo = False, -_INF
+                xl[N] = self._lo_loaded = lo
+                solver.update(x_l=xl)
+                status = solver.solve()
+                solves = 2
+                res = solver.result
+                it = it0 + res.info.iter
+            else:
+                it = solver.result.info.iter
+            if status != _SOLVED:
+                st = _PIQP_STATUS.get(status, PlanStatus.SOLVER_ERROR)
+                return self._failsafe(st, f"PIQP status {status.name}", t0, x, r, it, solves)
+        else:
+            res = solver.result
+            it = res.info.iter
+        z = res.x.tolist()
         total = sum(z)
         if total - total != 0.0:
             return self._failsafe(PlanStatus.NUMERICS, "PIQP returned non-finite x", t0, x, r, it, solves)
@@ -453,7 +477,7 @@ class ConformalTubeMPC(_CondensedTubeMPC):
         qhat = z[N]
         if q_hi - qhat < _SNAP * (1.0 + abs(q_hi)):  # also true above q_hi; false for q_hi = inf
             qhat = q_hi
-        elif qhat < lo:
+        elif qhat - lo < _SNAP * (1.0 + abs(lo)):  # also true below lo; false for lo = -inf
             qhat = lo
         if qhat < 0.0:
             plan = self._failsafe(
@@ -467,26 +491,32 @@ class ConformalTubeMPC(_CondensedTubeMPC):
             )
             plan.qhat = qhat
             return plan
-        a = z[:N]
+        del z[N]
         lo_a, hi_a = self._a_lo, self._a_hi
-        if min(a) < lo_a or max(a) > hi_a:  # PIQP meets bounds to its tolerance only
-            a = [lo_a if ai < lo_a else hi_a if ai > hi_a else ai for ai in a]
-        # alpha_hat of Prop. 5 by bisection on the sorted scores (the same count as `miscoverage`).
-        alpha_hat = 1.0 - bisect_right(self._scores_list, qhat) / self._n_plus_1
+        if min(z) < lo_a or max(z) > hi_a:  # PIQP meets bounds to its tolerance only
+            z = [lo_a if ai < lo_a else hi_a if ai > hi_a else ai for ai in z]
+        # alpha_hat of Prop. 5: the same count as `miscoverage`, known in advance at the floor and at the cap
+        # (where most plans sit), else by bisection on the sorted scores.
+        if qhat == self._q_floor:
+            alpha_hat = self._alpha_floor_hat
+        elif qhat == self.qhat_cap:
+            alpha_hat = self._alpha_cap_hat
+        else:
+            alpha_hat = 1.0 - bisect_right(self._scores_list, qhat) / self._n_plus_1
         bound = 1.0 - 2.0 * alpha_hat
         return Plan(
-            np.array(a),  # a copy: PIQP's result.x is solver memory that the next solve overwrites
+            _array(z),  # a copy: PIQP's result.x is solver memory that the next solve overwrites
             qhat,
             alpha_hat,
             bound if bound > 0.0 else 0.0,
-            a[0],
-            PlanStatus.SOLVED,
-            (time.perf_counter_ns() - t0) * 1e-3,
+            z[0],
+            _SOLVED_STATUS,
+            (_now_ns() - t0) * 1e-3,
             it,
             "" if solves == 1 else _FLOOR_FALLBACK,
             x,
             r,
-            s.dt_s,
+            self._dt,
             floor_active,
             solves,
         )

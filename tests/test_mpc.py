@@ -219,6 +219,7 @@ def test_conformal_tube_matches_active_set_reference_before_and_after_update(s):
                 assert plan.command == plan.accel[0]
                 assert plan.qhat <= cap and (not floor_held or plan.qhat >= floor)
                 n_capped += plan.qhat == cap
+                assert plan.alpha_hat == 1.0 - np.sum(SCORES <= plan.qhat) / (SCORES.size + 1)
             else:
                 assert plan.status is PlanStatus.CONTINGENCY_QHAT_NEGATIVE
                 assert plan.qhat == pytest.approx(z_ref[-1], abs=1e-5)
