@@ -518,6 +518,8 @@ def run_evaluation(
         "card": _card_facts(card),
     }
 
+    stage_s: dict[str, float] = {}
+    t_stage = time.perf_counter()
     # In distribution: fresh scenes, clear weather, the training lead.
     test = generate_scenes(settings.n_test, seed=_split_seed(seed, 1), settings=scene_settings)
     t_left, t_right = _render(test, None, "training", camera, "test", progress)
@@ -544,6 +546,7 @@ def run_evaluation(
             results["in_distribution"]["dense"], int(dense_scores.size)
         )
 
+    stage_s["in_distribution"], t_stage = time.perf_counter() - t_stage, time.perf_counter()
     # Out of distribution: the same scene records, rendered under other conditions.
     n_ood = min(settings.n_ood, len(test))
     sub = test.subset(np.arange(n_ood))
@@ -563,6 +566,7 @@ def run_evaluation(
         mu, var = ev.mixture(mp, vp)
         views.append(ConditionView(name, d_sub, mu, np.sqrt(var), left[0], metrics["ensemble"]))
 
+    stage_s["ood"], t_stage = time.perf_counter() - t_stage, time.perf_counter()
     # FGSM on both images, clean calibration kept (the loop would not know it is attacked).
     n_fgsm = min(settings.n_fgsm, len(test))
     left01 = ev.to_unit_tensor(t_left[:n_fgsm])
@@ -599,6 +603,7 @@ def run_evaluation(
         x[0].permute(1, 2, 0).numpy().astype(np.float64) for x in (left01[:1], al, right01[:1], ar)
     )
 
+    stage_s["fgsm"], t_stage = time.perf_counter() - t_stage, time.perf_counter()
     # Trajectory 5 -> 60 -> 5 m (fig. 4).
     # Background: a straight-driving highway scene of its own draw (the test set may hold none).
     traj = trajectory_scenes(
@@ -624,11 +629,13 @@ def run_evaluation(
         for v in variants
     }
 
+    stage_s["trajectory"], t_stage = time.perf_counter() - t_stage, time.perf_counter()
     results["latency"] = (
         _latency(pruned, t_left, t_right, settings.latency_reps) if settings.latency_reps else {}
     )
     results["pruning"] = card.get("training", {}).get("pruning")
 
+    stage_s["latency"], t_stage = time.perf_counter() - t_stage, time.perf_counter()
     figs = {
         "fig4_trajectory": out_dir / "fig4_trajectory.png",
         "fig5_fgsm": out_dir / "fig5_fgsm.png",
@@ -641,6 +648,8 @@ def run_evaluation(
         figs["fig3_pruning"] = out_dir / "fig3_pruning.png"
         plot_pruning(figs["fig3_pruning"], results["pruning"])
     results["figures"] = {k: v.name for k, v in figs.items()}
+    stage_s["figures"] = time.perf_counter() - t_stage
+    results["stage_wall_s"] = stage_s
     results["wall_s"] = time.perf_counter() - t_start
     (out_dir / "results.json").write_text(json.dumps(_jsonable(results), indent=1) + "\n")
     (out_dir / "results.md").write_text(results_markdown(results))
@@ -819,6 +828,9 @@ def results_markdown(results: dict[str, Any]) -> str:
         f"Latency measured by `cosim evaluate` on this machine; training times (s) from the model card "
         f"(profile {card.get('profile')}).\n"
     )
+    if "stage_wall_s" in results:
+        stages = ", ".join(f"{k} {v:.0f} s" for k, v in results["stage_wall_s"].items())
+        out.append(f"Evaluation wall time {results.get('wall_s', float('nan')):.0f} s ({stages}).\n")
     return "\n".join(out)
 
 
