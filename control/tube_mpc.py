@@ -447,28 +447,31 @@ class ConformalTubeMPC(_CondensedTubeMPC):
         if not self._is_setup:
             solver.setup(P=self._P, c=self._c, G=self._G, h_u=self._h, x_l=xl, x_u=xu)
             self._is_setup = True
+            # PIQP's result.x and result.info are live views of solver memory (set up once, never reallocated):
+            # fetched once here, read after every solve.
+            res = solver.result
+            self._res_x, self._res_info = res.x, res.info
+        info = self._res_info
         status = solver.solve()
         solves = 1
         if status != _SOLVED:
             if floor_active:
                 # No tube at the floor's level (or the solver could not find one): the paper's QP, qhat free.
-                it0 = solver.result.info.iter
+                it0 = info.iter
                 floor_active, lo = False, -_INF
                 xl[N] = self._lo_loaded = lo
                 solver.update(x_l=xl)
                 status = solver.solve()
                 solves = 2
-                res = solver.result
-                it = it0 + res.info.iter
+                it = it0 + info.iter
             else:
-                it = solver.result.info.iter
+                it = info.iter
             if status != _SOLVED:
                 st = _PIQP_STATUS.get(status, PlanStatus.SOLVER_ERROR)
                 return self._failsafe(st, f"PIQP status {status.name}", t0, x, r, it, solves)
         else:
-            res = solver.result
-            it = res.info.iter
-        z = res.x.tolist()
+            it = info.iter
+        z = self._res_x.tolist()
         total = sum(z)
         if total - total != 0.0:
             return self._failsafe(PlanStatus.NUMERICS, "PIQP returned non-finite x", t0, x, r, it, solves)
