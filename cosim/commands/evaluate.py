@@ -275,18 +275,27 @@ def plot_pruning(out: Path, pruning: dict[str, Any]) -> None:
     if not records:
         raise ValueError("pruning report has no 'records'")
     names = list(dict.fromkeys(r["path"] for r in records))
+    big = max(r["stored_bytes"] for r in records) >= 1e6
+    unit, scale = ("MB", 1e6) if big else ("kB", 1e3)
     fig, axes = plt.subplots(1, 3, figsize=(13, 3.6))
     for i, name in enumerate(names):
         rs = sorted((r for r in records if r["path"] == name), key=lambda r: r["iteration"])
         it = [r["iteration"] for r in rs]
         c = PATH_COLORS[i % len(PATH_COLORS)]
         axes[0].plot(it, [r["nonzeros"] for r in rs], "o-", color=c, label=name)
-        axes[1].plot(it, [r["stored_bytes"] / 1e6 for r in rs], "o-", color=c, label=name)
+        axes[1].plot(it, [r["stored_bytes"] / scale for r in rs], "o-", color=c, label=name)
+        axes[1].axhline(rs[0]["dense_bytes"] / scale, color=c, ls=":", lw=1)
         axes[2].plot(it, [r["mae_m"] for r in rs], "o-", color=c, label=name)
+        for ax in axes:
+            ax.set_xticks(it)
     ens_mae = pruning.get("ensemble_mae_m", [])
     if ens_mae:
         axes[2].plot(range(len(ens_mae)), ens_mae, "s-", color="purple", label="ensemble")
-    titles = ("(a) head weights, nonzeros", "(b) head storage (MB, as stored)", "(c) test MAE (m)")
+    titles = (
+        "(a) head weights, nonzeros",
+        f"(b) head storage ({unit}, as stored; dotted: dense)",
+        "(c) test MAE (m)",
+    )
     for ax, title in zip(axes, titles):
         ax.set_title(title)
         ax.set_xlabel("pruning iteration (0 = dense)")
