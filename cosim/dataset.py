@@ -54,9 +54,9 @@ class SceneSettings:
     """Share of scenes with no lead within range (free road)."""
     ring_fraction: float = 0.3
     """Share of SUMO runs on the ring network; the rest run on the highway."""
-    scenes_per_run: int = 60
+    scenes_per_run: int = 20
     """Scenes taken from one SUMO run before a new run (new density and seed) starts."""
-    egos_per_sample: int = 3
+    egos_per_sample: int = 2
     """Egos picked at each sampling instant of a run."""
     sample_interval_s: float = 2.0
     """Simulated time between sampling instants."""
@@ -335,6 +335,8 @@ def _route_file(path: Path, network: str, rng: np.random.Generator, duration_s: 
     else:
         per_lane_vph = rng.uniform(150.0, 1800.0)
         for kind, share in zip(("car", "van", "truck"), shares):
+            if 3 * per_lane_vph * share < 1.0:  # SUMO refuses a flow rate that rounds to zero
+                continue
             body.append(
                 f'<flow id="f_{kind}" type="{kind}" begin="0" end="{duration_s:.0f}" from="hw" to="hw"'
                 f' vehsPerHour="{3 * per_lane_vph * share:.1f}" departLane="random" departSpeed="random"/>'

@@ -70,7 +70,9 @@ def test_no_other_vehicle_between_ego_and_lead(scenes: SceneSet) -> None:
             o = scenes.others[i, k]
             same_lane = abs(o[1] - lane_y) < 1.0
             if same_lane:
-                assert o[0] - 0.5 * o[3] > front_x + scenes.headway_m[i] - 1e-6, f"scene {i}: vehicle in the gap"
+                assert o[0] - 0.5 * o[3] > front_x + scenes.headway_m[i] - 1e-6, (
+                    f"scene {i}: vehicle in the gap"
+                )
     assert len(chains) == 3
 
 

@@ -98,8 +98,12 @@ def verify_checksums(path: str | Path | None = None) -> dict[str, Any]:
     return doc
 
 
-def load_ensemble(path: str | Path | None = None) -> DeepEnsemble:
-    """Load a saved ensemble (None = the shipped weights in perception/weights), verifying checksums."""
+def load_ensemble(path: str | Path | None = None, fold_bn: bool = True) -> DeepEnsemble:
+    """Load a saved ensemble (None = the shipped weights in perception/weights), verifying checksums.
+
+    ``fold_bn`` folds BatchNorm into the convolutions (faster inference, same outputs up to rounding);
+    pass False to fine-tune the loaded ensemble.
+    """
     d = SHIPPED_DIR if path is None else Path(path)
     doc = verify_checksums(d)
     spec = EnsembleSpec.from_dict(doc["spec"])
@@ -112,4 +116,4 @@ def load_ensemble(path: str | Path | None = None) -> DeepEnsemble:
         state = torch.load(d / fname, map_location="cpu", weights_only=True)
         path_mod.load_state_dict(densify_state_dict(state))
     ens.eval()
-    return ens
+    return ens.fold_batchnorm() if fold_bn else ens

@@ -10,6 +10,7 @@ Labels are normalised by ``range_m`` inside the networks; everything the public 
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import asdict, dataclass, field
 from typing import Any, cast
@@ -36,7 +37,8 @@ class PathSpec:
     width_mult: float = 0.5
     """torchvision width multiplier of the backbone (channels scale with it)."""
     depth_mult: float = 1.0
-    """EfficientNet depth multiplier (number of repeated blocks); ignored by the MobileNets."""
+    """Depth multiplier: repeats per stage scale by it (EfficientNet's own rule; MobileNetV2: ceil(n * d));
+    ignored by MobileNetV3-small."""
     stereo: str = "stacked"
     """How the pair is fed: ``stacked`` (6 channels, one pass) or ``siamese`` (shared backbone, two passes)."""
     embed_dim: int = 256
@@ -143,10 +145,62 @@ def _partial_mbconv(width_mult: float, depth_mult: float) -> list[MBConvConfig]:
     return [MBConvConfig(*r, width_mult=width_mult, depth_mult=depth_mult) for r in rows]
 
 
+_MNV2_SETTING = (  # torchvision's MobileNetV2 stages: expansion t, channels c, repeats n, stride s
+    (1, 16, 1, 1),
+    (6, 24, 2, 2),
+    (6, 32, 3, 2),
+    (6, 64, 4, 2),
+    (6, 96, 3, 1),
+    (6, 160, 3, 2),
+    (6, 320, 1, 1),
+)
+
+
+def fold_batchnorm(module: nn.Module) -> nn.Module:
+    """Fold every BatchNorm2d that follows a Conv2d inside a Sequential into the conv (eval-mode inference).
+
+    Same outputs up to rounding, about a third fewer layers to dispatch: batch-1 CPU latency is per-layer bound.
+    """
+    for child in module.children():
+        fold_batchnorm(child)
+    if isinstance(module, nn.Sequential):
+        names = list(module._modules)
+        for a, b in zip(names[:-1], names[1:]):
+            conv, bn = module._modules[a], module._modules[b]
+            if isinstance(conv, nn.Conv2d) and isinstance(bn, nn.BatchNorm2d):
+                module._modules[a] = _fold(conv, bn)
+                module._modules[b] = nn.Identity()
+    return module
+
+
+def _fold(conv: nn.Conv2d, bn: nn.BatchNorm2d) -> nn.Conv2d:
+    if bn.running_mean is None or bn.running_var is None:
+        raise ValueError("fold_batchnorm needs BatchNorm2d layers with running statistics")
+    fused = nn.Conv2d(
+        conv.in_channels,
+        conv.out_channels,
+        conv.kernel_size,  # type: ignore[arg-type]
+        stride=conv.stride,  # type: ignore[arg-type]
+        padding=conv.padding,  # type: ignore[arg-type]
+        dilation=conv.dilation,  # type: ignore[arg-type]
+        groups=conv.groups,
+        bias=True,
+    )
+    with torch.no_grad():
+        scale = bn.weight / torch.sqrt(bn.running_var + bn.eps)  # type: ignore[operator]
+        fused.weight.copy_(conv.weight * scale.reshape(-1, 1, 1, 1))
+        b0 = conv.bias if conv.bias is not None else torch.zeros_like(bn.running_mean)  # type: ignore[arg-type]
+        fused.bias.copy_((b0 - bn.running_mean) * scale + bn.bias)  # type: ignore[operator,union-attr]
+    return fused.to(memory_format=torch.channels_last)
+
+
 def build_backbone(spec: PathSpec) -> nn.Sequential:
     """torchvision feature extractor without its final 1x1 expansion conv (our embedding layer replaces it)."""
     if spec.backbone == "mobilenet_v2":
-        feats = tvm.mobilenet_v2(weights=None, width_mult=spec.width_mult).features
+        setting = [[t, c, max(1, math.ceil(n * spec.depth_mult)), st] for t, c, n, st in _MNV2_SETTING]
+        feats = tvm.mobilenet_v2(
+            weights=None, width_mult=spec.width_mult, inverted_residual_setting=setting
+        ).features
     elif spec.backbone == "mobilenet_v3":
         feats = tvm.mobilenet_v3_small(weights=None, width_mult=spec.width_mult).features
     else:
@@ -207,6 +261,8 @@ class HeadwayPath(nn.Module):
         self.embed = nn.Sequential(nn.Flatten(), nn.Linear(flat, spec.embed_dim), nn.ReLU(inplace=True))
         head_in = spec.embed_dim * (2 if spec.stereo == "siamese" else 1)
         self.head = MLPHead(head_in, spec.hidden)
+        # to_input yields channels_last tensors; matching weights avoid a slow mixed-layout conv path on CPU
+        self.to(memory_format=torch.channels_last)
 
     def embedding(self, left: torch.Tensor, right: torch.Tensor) -> torch.Tensor:
         """z^(0) of eq. 5c: what the head reads (cached when only the head is fine-tuned)."""
@@ -264,7 +320,23 @@ class DeepEnsemble(nn.Module):
             np.zeros(0) if calibration_scores is None else np.asarray(calibration_scores, dtype=np.float64)
         )
         self.calibration_scores: NDArray[np.float64] = np.sort(scores)
+        self.folded = False
         self.eval()
+
+    def train(self, mode: bool = True) -> DeepEnsemble:
+        if mode and getattr(self, "folded", False):
+            raise RuntimeError(
+                "this ensemble's BatchNorm layers are folded for inference: it cannot be trained"
+            )
+        return super().train(mode)
+
+    def fold_batchnorm(self) -> DeepEnsemble:
+        """Fold BatchNorm into the convolutions for inference (in place; the ensemble can no longer train)."""
+        self.eval()
+        for path in self.path_modules:
+            fold_batchnorm(path.backbone)
+        self.folded = True
+        return self
 
     @property
     def path_modules(self) -> list[HeadwayPath]:
@@ -326,14 +398,16 @@ class DeepEnsemble(nn.Module):
         mus = np.empty((n, len(self.paths)))
         vars_ = np.empty((n, len(self.paths)))
         was_training = self.training
-        self.eval()
+        if was_training:  # eval()/train() walk every submodule: costly at batch 1, so only when needed
+            self.eval()
         with torch.inference_mode():
             for s in range(0, n, batch_size):
                 lt, rt = self.preprocess(left_u8[s : s + batch_size], right_u8[s : s + batch_size])
                 mu, var = self.forward_tensors(lt, rt)
                 mus[s : s + batch_size] = mu.double().numpy()
                 vars_[s : s + batch_size] = var.double().numpy()
-        self.train(was_training)
+        if was_training:
+            self.train()
         return mus, vars_
 
     def estimate(

@@ -67,15 +67,18 @@ class TrainProfile:
     finetune_lr: float = 3e-4
     range_m: float = 70.0
     """Headway for "no lead within range"; labels are saturated there and divided by it."""
-    threads: int = 2
-    """torch intra-op threads."""
+    threads: int = 1
+    """torch intra-op threads per process. One: on a shared 2-core machine, two OpenMP threads spin at every
+    barrier while the other is descheduled and ran 10-20x slower than one thread in our measurements."""
+    workers: int = 3
+    """Paths trained at the same time, one process each (1 = in this process)."""
 
     def __post_init__(self) -> None:
         if len(self.paths) != len(self.epochs):
             raise ValueError(
                 f"TrainProfile.epochs needs one entry per path ({len(self.paths)}), got {self.epochs}"
             )
-        for key in ("n_train", "n_cal", "n_test", "batch_size", "threads"):
+        for key in ("n_train", "n_cal", "n_test", "batch_size", "threads", "workers"):
             if getattr(self, key) < 1:
                 raise ValueError(f"TrainProfile.{key} must be >= 1 (got {getattr(self, key)})")
         if any(e < 1 for e in self.epochs):
@@ -93,8 +96,8 @@ class TrainProfile:
         return d
 
 
-_FULL_PATHS = (
-    PathSpec("mobilenet_v2", width_mult=0.5),
+_FULL_PATHS = (  # sized for <= 10 ms per pair for all three on one CPU core (benchmarks/perception.py)
+    PathSpec("mobilenet_v2", width_mult=0.5, depth_mult=0.5),
     PathSpec("mobilenet_v3", width_mult=0.75),
     PathSpec("efficientnet", width_mult=0.5, depth_mult=0.5),
 )
@@ -102,7 +105,7 @@ _FULL_PATHS = (
 PROFILES: dict[str, TrainProfile] = {
     "quick": TrainProfile(
         name="quick",
-        n_train=1200,
+        n_train=1000,
         n_cal=400,
         n_test=400,
         paths=(
@@ -124,7 +127,7 @@ PROFILES: dict[str, TrainProfile] = {
         n_cal=10_000,
         n_test=5_000,
         paths=_FULL_PATHS,
-        epochs=(12, 18, 12),
+        epochs=(10, 12, 8),
     ),
 }
 
@@ -254,6 +257,124 @@ def train_path(
     return history
 
 
+def _worker_main(job: dict[str, Any], queue: Any) -> None:
+    """Entry of a training process: one path, data memory-mapped from the .npy files the parent wrote."""
+    try:
+        torch.set_num_threads(job["profile"].threads)
+        data = StereoSplit(
+            np.load(job["left"], mmap_mode="r"), np.load(job["right"], mmap_mode="r"), np.load(job["headway"])
+        )
+        spec: EnsembleSpec = job["spec"]
+        i: int = job["index"]
+        path = HeadwayPath(spec.paths[i], spec.image_hw)
+        path.load_state_dict(torch.load(job["init"], map_location="cpu", weights_only=True))
+        last = [0.0]
+
+        def report(stage: str, done: int, total: int, info: dict[str, float]) -> None:
+            now = time.perf_counter()
+            if done == total or now - last[0] > 1.0:
+                last[0] = now
+                queue.put(("progress", i, (stage, done, total, info)))
+
+        t0 = time.perf_counter()
+        hist = train_path(
+            path,
+            i,
+            data,
+            spec,
+            job["profile"],
+            job["epochs"],
+            job["seed"],
+            work_dir=Path(job["work"]),
+            resume=job["resume"],
+            progress=report,
+        )
+        queue.put(("done", i, (hist, time.perf_counter() - t0)))
+    except BaseException as exc:  # the parent must learn of any failure, not wait forever
+        import traceback
+
+        queue.put(("error", job["index"], f"{type(exc).__name__}: {exc}\n{traceback.format_exc()}"))
+
+
+def _train_paths_in_workers(
+    ens: DeepEnsemble,
+    train: StereoSplit,
+    spec: EnsembleSpec,
+    profile: TrainProfile,
+    seed: int,
+    work: Path,
+    resume: bool,
+    progress: ProgressFn | None,
+) -> tuple[dict[str, list[dict[str, float]]], dict[str, float]]:
+    """Train the paths in ``profile.workers`` spawned processes (one thread each), longest job first."""
+    import multiprocessing as mp
+    import queue as queue_mod
+
+    files = {k: work / f"train_{k}.npy" for k in ("left", "right", "headway")}
+    for k, arr in (("left", train.left), ("right", train.right), ("headway", train.headway_m)):
+        np.save(files[k], np.ascontiguousarray(arr), allow_pickle=False)
+    ctx = mp.get_context("spawn")
+    q = ctx.Queue()
+    jobs: list[dict[str, Any]] = []
+    for i, (path, epochs) in enumerate(zip(ens.path_modules, profile.epochs)):
+        init = work / f"init_path{i}_{path.spec.name}.pt"
+        torch.save(path.state_dict(), init)
+        jobs.append(
+            {
+                "index": i,
+                "spec": spec,
+                "profile": profile,
+                "epochs": epochs,
+                "seed": seed,
+                "work": str(work),
+                "resume": resume,
+                "init": str(init),
+                **{k: str(v) for k, v in files.items()},
+            }
+        )
+    # rough cost per epoch by backbone (MobileNetV3 is about half the others), longest jobs first
+    jobs.sort(
+        key=lambda j: -j["epochs"] * (0.5 if spec.paths[j["index"]].backbone == "mobilenet_v3" else 1.0)
+    )
+    pending = list(jobs)
+    running: dict[int, Any] = {}
+    histories: dict[str, list[dict[str, float]]] = {}
+    times: dict[str, float] = {}
+    try:
+        while pending or running:
+            while pending and len(running) < profile.workers:
+                job = pending.pop(0)
+                proc = ctx.Process(target=_worker_main, args=(job, q), daemon=True)
+                proc.start()
+                running[int(job["index"])] = proc
+            try:
+                kind, i, payload = q.get(timeout=5.0)
+            except queue_mod.Empty:
+                for i, proc in list(running.items()):
+                    if not proc.is_alive() and proc.exitcode not in (0, None):
+                        raise RuntimeError(
+                            f"training process of path {i} died (exit code {proc.exitcode})"
+                        ) from None
+                continue
+            if kind == "progress" and progress is not None:
+                progress(*payload)
+            elif kind == "done":
+                name = spec.paths[i].name
+                histories[name], times[name] = payload
+                running.pop(i).join()
+            elif kind == "error":
+                raise RuntimeError(f"training of path {i} ({spec.paths[i].name}) failed: {payload}")
+    finally:
+        for proc in running.values():
+            proc.terminate()
+    for i, path in enumerate(ens.path_modules):
+        state = torch.load(_ckpt_path(work, i, path.spec.name), map_location="cpu", weights_only=True)
+        path.load_state_dict(state["model"])
+    for f in files.values():
+        f.unlink(missing_ok=True)
+    return {p.name: histories[p.name] for p in spec.paths}, times
+
+
 def embeddings(
     path: HeadwayPath, data: StereoSplit, spec: EnsembleSpec, batch_size: int = 256
 ) -> torch.Tensor:
@@ -347,13 +468,22 @@ def fit_ensemble(
     timings: dict[str, float] = {}
     histories: dict[str, list[dict[str, float]]] = {}
     t_all = time.perf_counter()
-    for i, (path, epochs) in enumerate(zip(ens.path_modules, profile.epochs)):
-        t0 = time.perf_counter()
-        histories[path.spec.name] = train_path(
-            path, i, train, spec, profile, epochs, seed, work_dir=work, resume=resume, progress=progress
+    if profile.workers > 1:
+        histories, path_times = _train_paths_in_workers(
+            ens, train, spec, profile, seed, work, resume, progress
         )
-        timings[f"train_{path.spec.name}_s"] = time.perf_counter() - t0
-        timings[f"train_{path.spec.name}_epochs_s"] = sum(e["wall_s"] for e in histories[path.spec.name])
+    else:
+        histories, path_times = {}, {}
+        for i, (path, epochs) in enumerate(zip(ens.path_modules, profile.epochs)):
+            t0 = time.perf_counter()
+            histories[path.spec.name] = train_path(
+                path, i, train, spec, profile, epochs, seed, work_dir=work, resume=resume, progress=progress
+            )
+            path_times[path.spec.name] = time.perf_counter() - t0
+    timings["train_paths_wall_s"] = time.perf_counter() - t_all
+    for name, hist in histories.items():
+        timings[f"train_{name}_s"] = path_times[name]
+        timings[f"train_{name}_epochs_s"] = sum(e["wall_s"] for e in hist)
 
     t0 = time.perf_counter()
     ens.eval()
