@@ -95,10 +95,19 @@ class BarePiqp(Peer):
 
     def step(self, i):
         s = self.s
-        for kw in self.calls[i]:  # one or two (update arguments) per step, each followed by a solve
-            s.update(**kw)
+        for args in self.calls[i]:  # one or two updates per step (positional, as ours), each with a solve
+            s.update(*args)
             s.solve()
         return s.result.x
+
+
+UPDATE_ARGS = ("P", "c", "A", "b", "G", "h_l", "h_u", "x_l", "x_u")
+"""`piqp.DenseSolver.update`'s parameters in order (our controller passes them positionally)."""
+
+
+def _positional(named: dict[str, Any]) -> tuple[np.ndarray | None, ...]:
+    """Copies of an update's arrays in positional order, None where not given."""
+    return tuple(None if named.get(k) is None else np.array(named[k], order="F") for k in UPDATE_ARGS)
 
 
 class _Recorder:
@@ -108,15 +117,16 @@ class _Recorder:
         self._real = real
         self.settings = real.settings
         self.setup_kw: dict[str, np.ndarray] = {}
-        self.step_calls: list[dict[str, np.ndarray]] = []
+        self.step_calls: list[tuple[np.ndarray | None, ...]] = []
 
     def setup(self, **kw):
         self.setup_kw = {k: np.array(v, order="F") for k, v in kw.items()}
         self._real.setup(**kw)
 
-    def update(self, **kw):
-        self.step_calls.append({k: np.array(v, order="F") for k, v in kw.items()})
-        self._real.update(**kw)
+    def update(self, *args, **kw):
+        named = {k: v for k, v in zip(UPDATE_ARGS, args) if v is not None} | kw
+        self.step_calls.append(_positional(named))
+        self._real.update(**named)
 
     def solve(self):
         return self._real.solve()
@@ -238,7 +248,7 @@ def main(argv: list[str] | None = None) -> int:
     recorder = _Recorder(rec._solver)
     rec._solver = recorder
     qps: list[dict[str, Any]] = []
-    calls: list[list[dict[str, np.ndarray]]] = []
+    calls: list[list[tuple[np.ndarray | None, ...]]] = []
     ref = np.empty((n, 4))
     solved = np.zeros(n, dtype=bool)
     n_solves = np.zeros(n, dtype=int)
@@ -251,8 +261,6 @@ def main(argv: list[str] | None = None) -> int:
         solved[i] = p.ok or p.status.value == "contingency_qhat_negative"
         n_solves[i], floor_held[i] = p.solves, p.floor_active
         ref[i] = recorder.result.x
-    # Step 0 ran `setup` (the bare peer ran it in __init__): replay its numbers as an update.
-    calls[0] = [{k: v for k, v in recorder.setup_kw.items() if k != "P"}] + calls[0]
 
     notes: list[str] = []
     peers: list[Peer] = [Ours(settings, scores, states), BarePiqp(settings, recorder.setup_kw, calls)]

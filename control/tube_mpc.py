@@ -373,8 +373,39 @@ class ConformalTubeMPC(_CondensedTubeMPC):
         self._alpha_floor_hat = miscoverage(scores, self._q_floor)
         self._alpha_cap_hat = miscoverage(scores, cap)
         self._lo_loaded = math.nan  # the qhat lower bound that the solver holds (NaN: none yet)
-        self._row0 = (s.time_gap_s, s.stop_distance_m, s.v_max_mps, s.v_min_mps)
-        self._dt = s.dt_s
+        self._hot: tuple[Any, ...] | None = None
+
+    def _hot_state(self) -> tuple[Any, ...]:
+        """Everything `solve` reads, in one tuple: one attribute load and an unpack instead of ~25 instance-dict
+        lookups, which cost most when the caches are cold (the control loop runs rendering and perception
+        between two steps). Built at the first solve (after ``setup``, for PIQP's result views)."""
+        s, solver = self.settings, self._solver
+        res = solver.result
+        return (
+            self._v,
+            self._M.dot,
+            self._out,
+            self._xl,
+            self._xu,
+            self._c,
+            self._G,
+            self._h,
+            self._N,
+            solver,
+            res.x,  # live views of solver memory (set up once, never reallocated): read after every solve
+            res.info,
+            (s.time_gap_s, s.stop_distance_m, s.v_max_mps, s.v_min_mps),
+            self.qhat_cap,
+            self._has_floor,
+            self._q_floor,
+            self._a_lo,
+            self._a_hi,
+            self._scores_list,
+            self._n_plus_1,
+            self._alpha_floor_hat,
+            self._alpha_cap_hat,
+            s.dt_s,
+        )
 
     def solve(self, xbar0: ArrayLike, r0: ArrayLike, a_prev: float) -> Plan:
         """One MPC step from the state box centre xbar0 = [mu, mu', v] and half-size r0 = [sigma, sigma', 0].
@@ -386,7 +417,11 @@ class ConformalTubeMPC(_CondensedTubeMPC):
         # Written with Python floats, one matmul and no helper calls on the solved path: this runs every 0.1 s
         # for every ego, and the per-call overhead of small numpy operations would otherwise rival the solve.
         t0 = _now_ns()
-        v = self._v
+        hot = self._hot
+        if hot is None:  # first call: PIQP `setup` (the tube numbers of this first state), then the hot tuple
+            return self._first_solve(xbar0, r0, a_prev, t0)
+        (v, mdot, out, xl, xu, c, G, h, N, solver, res_x, info, row0, cap, has_floor, q_floor, a_lo, a_hi,
+         scores, n1, alpha_floor_hat, alpha_cap_hat, dt) = hot  # fmt: skip
         try:
             if len(xbar0) != 3 or len(r0) != 3:  # type: ignore[arg-type]
                 raise ValueError
@@ -405,9 +440,10 @@ class ConformalTubeMPC(_CondensedTubeMPC):
         if rd < 0.0 or rdv < 0.0 or rv < 0.0:
             return self._failsafe(PlanStatus.INVALID_INPUT, f"negative half-size r0={list(r)}", t0, x, r)
 
-        # i = 0 rows: each bounds qhat from above (|C| r0 > 0) or is a fixed check (|C| r0 = 0).
-        ts, ds, v_max, v_min = self._row0
-        q_hi = self.qhat_cap
+        # i = 0 rows: each bounds qhat from above (|C| r0 > 0) or is a fixed check (|C| r0 = 0). q_hi starts at
+        # the cap (inf without one).
+        q_hi = cap
+        ts, ds, v_max, v_min = row0
         slack = d0 - ts * v0 - ds
         coef = rd + ts * rv
         if coef > 0.0:
@@ -428,30 +464,17 @@ class ConformalTubeMPC(_CondensedTubeMPC):
                 r,
             )
 
-        N = self._N
-        self._M.dot(v, self._out)  # the qhat column of G, c and h_u, in place
-        xl, xu = self._xl, self._xu
+        mdot(v, out)  # the qhat column of G, c and h_u, in place
         xu[N] = q_hi
         # The floor is tried unless the i = 0 rows already rule it out (no solve needed to see that).
-        lo = self._q_floor
-        floor_active = self._has_floor and lo <= q_hi
-        if not floor_active:
-            lo = -_INF
-        solver = self._solver
+        floor_active = has_floor and q_floor <= q_hi
+        lo = q_floor if floor_active else -_INF
+        # update(P, c, A, b, G, h_l, h_u, x_l, x_u) positionally: pybind parses keywords ~0.5 us slower.
         if lo != self._lo_loaded:
             xl[N] = self._lo_loaded = lo
-            if self._is_setup:
-                solver.update(c=self._c, G=self._G, h_u=self._h, x_l=xl, x_u=xu)
+            solver.update(None, c, None, None, G, None, h, xl, xu)
         else:
-            solver.update(c=self._c, G=self._G, h_u=self._h, x_u=xu)
-        if not self._is_setup:
-            solver.setup(P=self._P, c=self._c, G=self._G, h_u=self._h, x_l=xl, x_u=xu)
-            self._is_setup = True
-            # PIQP's result.x and result.info are live views of solver memory (set up once, never reallocated):
-            # fetched once here, read after every solve.
-            res = solver.result
-            self._res_x, self._res_info = res.x, res.info
-        info = self._res_info
+            solver.update(None, c, None, None, G, None, h, None, xu)
         status = solver.solve()
         solves = 1
         if status != _SOLVED:
@@ -471,7 +494,7 @@ class ConformalTubeMPC(_CondensedTubeMPC):
                 return self._failsafe(st, f"PIQP status {status.name}", t0, x, r, it, solves)
         else:
             it = info.iter
-        z = self._res_x.tolist()
+        z = res_x.tolist()
         total = sum(z)
         if total - total != 0.0:
             return self._failsafe(PlanStatus.NUMERICS, "PIQP returned non-finite x", t0, x, r, it, solves)
@@ -495,17 +518,16 @@ class ConformalTubeMPC(_CondensedTubeMPC):
             plan.qhat = qhat
             return plan
         del z[N]
-        lo_a, hi_a = self._a_lo, self._a_hi
-        if min(z) < lo_a or max(z) > hi_a:  # PIQP meets bounds to its tolerance only
-            z = [lo_a if ai < lo_a else hi_a if ai > hi_a else ai for ai in z]
+        if min(z) < a_lo or max(z) > a_hi:  # PIQP meets bounds to its tolerance only
+            z = [a_lo if ai < a_lo else a_hi if ai > a_hi else ai for ai in z]
         # alpha_hat of Prop. 5: the same count as `miscoverage`, known in advance at the floor and at the cap
         # (where most plans sit), else by bisection on the sorted scores.
-        if qhat == self._q_floor:
-            alpha_hat = self._alpha_floor_hat
-        elif qhat == self.qhat_cap:
-            alpha_hat = self._alpha_cap_hat
+        if qhat == q_floor:
+            alpha_hat = alpha_floor_hat
+        elif qhat == cap:
+            alpha_hat = alpha_cap_hat
         else:
-            alpha_hat = 1.0 - bisect_right(self._scores_list, qhat) / self._n_plus_1
+            alpha_hat = 1.0 - bisect_right(scores, qhat) / n1
         bound = 1.0 - 2.0 * alpha_hat
         return Plan(
             _array(z),  # a copy: PIQP's result.x is solver memory that the next solve overwrites
@@ -519,10 +541,24 @@ class ConformalTubeMPC(_CondensedTubeMPC):
             "" if solves == 1 else _FLOOR_FALLBACK,
             x,
             r,
-            self._dt,
+            dt,
             floor_active,
             solves,
         )
+
+    def _first_solve(self, xbar0: ArrayLike, r0: ArrayLike, a_prev: float, t0: int) -> Plan:
+        """PIQP `setup` with this state's numbers (zeros for an unusable state), then the regular step."""
+        vals = self._load_inputs(xbar0, r0, a_prev)  # raises on bad shapes, like `solve`
+        if vals is not None:
+            self._M.dot(self._v, self._out)
+        self._xu[self._N] = self.qhat_cap
+        self._xl[self._N] = self._lo_loaded = -_INF
+        self._solver.setup(P=self._P, c=self._c, G=self._G, h_u=self._h, x_l=self._xl, x_u=self._xu)
+        self._is_setup = True
+        self._hot = self._hot_state()
+        plan = self.solve(xbar0, r0, a_prev)
+        plan.solve_time_us = (_now_ns() - t0) * 1e-3
+        return plan
 
 
 class _FixedQuantileMPC(_CondensedTubeMPC):

@@ -555,8 +555,8 @@ class _FaultySolver:
     def setup(self, **kw):
         self._real.setup(**kw)
 
-    def update(self, **kw):
-        self._real.update(**kw)
+    def update(self, *args, **kw):
+        self._real.update(*args, **kw)
 
     def solve(self):
         self._real.solve()
