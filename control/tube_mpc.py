@@ -15,6 +15,13 @@ Rows that no decision enters are checked in numpy, not handed to the solver (Pro
   cause; ``accel`` is then a_min over the horizon, never the solver's iterate.
 - Non-finite inputs or negative half-sizes (a perception glitch at run time) give the same fail-safe with status
   ``invalid_input``, so a control loop never stops on bad data; wrong shapes are programming errors: ValueError.
+
+Two deliberate departures from Prop. 5, on by default (``MPCSettings.qhat_cap``, ``MPCSettings.alpha_floor``;
+both None = the paper's exact QP): qhat <= the largest calibration score (beyond it alpha_hat certifies nothing
+more, so rewarding qhat there only bought a needlessly large gap), and a first solve with qhat >= q(alpha_floor)
+that falls back to the free-qhat QP only when no tube at that level exists: the paper's remark reserves qhat < 0
+(the a_min contingency) for "no acceleration trajectory can safely regulate the system", not for a trade of
+safety against speed tracking.
 """
 
 from __future__ import annotations
@@ -326,6 +333,9 @@ class _CondensedTubeMPC:
 
 class ConformalTubeMPC(_CondensedTubeMPC):
     """Conformal tube MPC of Prop. 5: maximises the tube's quantile qhat jointly with the ACC cost.
+
+    By default with the qhat cap and the safety floor of `MPCSettings` (see the module docstring); at most two
+    PIQP solves per step (the second only when the floor QP has no solution), the problem set up once.
 
     Example:
         >>> import numpy as np
