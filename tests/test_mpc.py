@@ -691,3 +691,14 @@ def test_recovers_after_failure_statuses():
     ):
         assert not mpc.solve(*bad).ok
         np.testing.assert_allclose(mpc.solve(*good).accel, reference.accel, atol=1e-9)
+
+
+def test_first_call_invalid_then_solves_like_a_fresh_controller():
+    good = ([35.0, -1.0, 14.0], [0.6, 0.9, 0.0], 0.5)
+    reference = ConformalTubeMPC(MPCSettings(), SCORES).solve(*good)
+    for bad in (([math.nan, 0.0, 15.0], [0.5, 0.7, 0.0], 0.0), ([40.0, 0.0, 25.0], [0.5, 0.6, 0.0], 0.0)):
+        mpc = ConformalTubeMPC(MPCSettings(), SCORES)
+        assert not mpc.solve(*bad).ok  # the first call sets PIQP up, even with unusable numbers
+        plan = mpc.solve(*good)
+        assert plan.ok and plan.floor_active == reference.floor_active
+        np.testing.assert_allclose(plan.accel, reference.accel, atol=1e-9)
