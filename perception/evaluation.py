@@ -12,7 +12,7 @@ Prop. 1, ``[mu - q sigma, mu + q sigma]`` with ``q`` the conformal quantile of t
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import asdict, dataclass
 from typing import Any, Literal
 
@@ -32,6 +32,7 @@ __all__ = [
     "FGSMRecord",
     "IntervalStats",
     "RequiredInterval",
+    "conditional_coverage",
     "coverage_test",
     "evaluate_predictions",
     "fgsm_perturb",
@@ -323,11 +324,13 @@ def evaluate_predictions(
     bins: Sequence[tuple[float, float]] = HEADWAY_BINS_M,
     target_bins: Sequence[tuple[float, float]] = TARGET_BINS_M,
     levels: Iterable[float] = COVERAGE_LEVELS,
+    groups: Mapping[str, ArrayLike] | None = None,
 ) -> dict[str, Any]:
     """All in-distribution / OOD metrics of one test set as a JSON-ready dict.
 
     Per path and for the ensemble: MAE overall, per bin and per target bin, mean sigma; for the ensemble also
-    the conformal intervals per level and the interval the set would need.
+    the conformal intervals per level, the interval the set would need, and (with ``groups``, name -> boolean
+    mask) the coverage conditional on each group (conformal prediction guarantees only the marginal one).
     """
     mu_p = np.asarray(mu_paths, dtype=np.float64)
     var_p = np.asarray(var_paths, dtype=np.float64)
@@ -352,7 +355,35 @@ def evaluate_predictions(
     ens = point(mu, sigma)
     ens["intervals"] = [asdict(s) for s in interval_stats(mu, sigma, d_a, calibration_scores, levels)]
     ens["required"] = [asdict(r) for r in required_interval(mu, sigma, d_a, levels)]
+    if groups:
+        ens["conditional"] = {
+            k: [asdict(st) for st in v]
+            for k, v in conditional_coverage(mu, sigma, d_a, calibration_scores, groups, levels).items()
+        }
     return {"n": int(d_a.size), "paths": paths, "ensemble": ens}
+
+
+def conditional_coverage(
+    mu: ArrayLike,
+    sigma: ArrayLike,
+    d: ArrayLike,
+    calibration_scores: ArrayLike,
+    groups: Mapping[str, ArrayLike],
+    levels: Iterable[float] = COVERAGE_LEVELS,
+) -> dict[str, list[IntervalStats]]:
+    """:func:`interval_stats` restricted to each group (name -> boolean mask over the samples); empty groups
+    are left out."""
+    mu_a, s_a, d_a = _as_1d("mu", mu), _as_1d("sigma", sigma), _as_1d("d", d)
+    n = _check_same_length(mu=mu_a, sigma=s_a, d=d_a)
+    levels = tuple(levels)
+    out = {}
+    for name, mask in groups.items():
+        m = np.asarray(mask, dtype=bool)
+        if m.shape != (n,):
+            raise ValueError(f"group {name!r}: mask must have shape ({n},), got {m.shape}")
+        if m.any():
+            out[name] = interval_stats(mu_a[m], s_a[m], d_a[m], calibration_scores, levels)
+    return out
 
 
 # ------------------------------------------------------------------------------------------------------ FGSM

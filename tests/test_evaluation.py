@@ -102,6 +102,23 @@ def test_required_interval_hand_computed() -> None:
     assert cover >= 0.8 > np.mean(np.abs(d - mu) < out[0].q_needed * sigma)
 
 
+def test_conditional_coverage_by_group_hand_computed() -> None:
+    scores = np.arange(1.0, 10.0)  # q(0.2) = 8
+    mu = np.zeros(6)
+    sigma = np.ones(6)
+    d = np.array([1.0, 9.0, 2.0, 3.0, 10.0, 7.0])  # covered at q = 8: yes, no, yes, yes, no, yes
+    groups = {
+        "a": np.array([1, 1, 0, 0, 0, 0], bool),
+        "b": np.array([0, 0, 1, 1, 1, 1], bool),
+        "none": np.zeros(6, bool),
+    }
+    out = ev.conditional_coverage(mu, sigma, d, scores, groups, levels=(0.8,))
+    assert set(out) == {"a", "b"}  # empty groups are left out
+    assert out["a"][0].coverage == 0.5 and out["b"][0].coverage == 0.75
+    with pytest.raises(ValueError, match="group 'x': mask must have shape"):
+        ev.conditional_coverage(mu, sigma, d, scores, {"x": np.ones(3, bool)})
+
+
 def test_evaluate_predictions_structure_and_values() -> None:
     rng = np.random.default_rng(0)
     d = rng.uniform(2, 60, 200)
@@ -317,6 +334,8 @@ def test_evaluate_command_runs_on_a_tiny_set_and_its_numbers_are_right(tmp_path:
     assert next(s for s in got["intervals"] if s["level"] == 0.9)["coverage"] == pytest.approx(cov)
     # Untrained dense and "pruned" weights are the same here: the two variants must agree.
     assert doc["in_distribution"]["dense"]["ensemble"]["mae_m"] == pytest.approx(got["mae_m"], rel=1e-5)
+    cond = got["conditional"]
+    assert sum(st[0]["n"] for k, st in cond.items() if k.startswith(("lead", "free"))) == 40  # a partition
     md = (out / "results.md").read_text()
     assert "### FGSM on both images" in md and "| unseen_lead |" in md
 

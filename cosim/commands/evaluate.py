@@ -479,6 +479,21 @@ def _card_facts(card: dict[str, Any]) -> dict[str, Any]:
     return facts
 
 
+def scene_groups(scenes: Any, range_m: float) -> dict[str, NDArray[np.bool_]]:
+    """Masks for conditional coverage: true-headway bins, free road (no lead: label range_m), network."""
+    d = np.asarray(scenes.headway_m, dtype=np.float64)
+    free = ~np.asarray(scenes.has_lead, dtype=bool)
+    groups: dict[str, NDArray[np.bool_]] = {}
+    top = max(hi for _, hi in ev.HEADWAY_BINS_M)
+    for lo, hi in ev.HEADWAY_BINS_M:
+        groups[f"lead {lo:g}-{hi:g} m"] = ~free & (d >= lo) & ((d < hi) | ((hi == top) & (d == hi)))
+    groups[f"lead beyond {top:g} m"] = ~free & (d > top)
+    groups[f"free road (label {range_m:g} m)"] = free
+    for net in sorted(set(str(x) for x in scenes.network)):
+        groups[f"network {net}"] = np.asarray(scenes.network) == net
+    return groups
+
+
 def _coverage_tests(metrics: dict[str, Any], n_cal: int) -> list[dict[str, Any]]:
     return [
         asdict(ev.coverage_test(s["n_covered"], s["n"], n_cal, s["level"]))
@@ -534,7 +549,10 @@ def run_evaluation(
     t_left, t_right = _render(test, None, "training", camera, "test", progress)
     d_test = test.headway_m
     mu_p, var_p = _predict(pruned, t_left, t_right, "test (pruned)", b, progress)
-    results["in_distribution"] = {"pruned": ev.evaluate_predictions(mu_p, var_p, d_test, scores, names)}
+    groups = scene_groups(test, pruned.range_m)
+    results["in_distribution"] = {
+        "pruned": ev.evaluate_predictions(mu_p, var_p, d_test, scores, names, groups=groups)
+    }
     results["in_distribution"]["pruned"]["coverage_tests"] = _coverage_tests(
         results["in_distribution"]["pruned"], int(scores.size)
     )
@@ -570,7 +588,9 @@ def run_evaluation(
         else:
             left, right = _render(sub, wx, style, camera, name, progress)
             mp, vp = _predict(pruned, left, right, name, b, progress)
-        metrics = ev.evaluate_predictions(mp, vp, d_sub, scores, names)
+        metrics = ev.evaluate_predictions(
+            mp, vp, d_sub, scores, names, groups=scene_groups(sub, pruned.range_m)
+        )
         results["ood"][name] = metrics
         mu, var = ev.mixture(mp, vp)
         views.append(ConditionView(name, d_sub, mu, np.sqrt(var), left[0], metrics["ensemble"]))
@@ -752,6 +772,19 @@ def results_markdown(results: dict[str, Any]) -> str:
         f"Calibration: {results['n_calibration']} shipped scores (pruned); p(low)/p(high): exact beta-binomial "
         "tail probabilities of the observed coverage under exchangeability.\n"
     )
+
+    cond = ind["pruned"]["ensemble"].get("conditional")
+    if cond:
+        lvs = [s["level"] for s in ind["pruned"]["ensemble"]["intervals"]]
+        out.append(
+            "### In distribution: coverage conditional on the scene (pruned; only the marginal is guaranteed)\n"
+        )
+        header = ["group", "n"] + [f"coverage {x:g}" for x in lvs] + [f"width {x:g} (m)" for x in lvs]
+        rows = [
+            [g, str(st[0]["n"])] + [_f(s["coverage"], 3) for s in st] + [_f(s["mean_width_m"]) for s in st]
+            for g, st in cond.items()
+        ]
+        out.append(_table(header, rows))
 
     fg = results["fgsm"]
     lv = [s["level"] for s in fg["records"][0]["intervals"]]
