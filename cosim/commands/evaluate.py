@@ -390,6 +390,8 @@ def load_dense(dense_dir: Path, template: Any) -> Any:
                 f"{ckpt}: does not match the architecture of the evaluated model: {exc}"
             ) from exc
     dense.eval()
+    if getattr(template, "folded", False):
+        dense.fold_batchnorm()  # evaluate both variants the same way the loop runs them
     return dense
 
 
