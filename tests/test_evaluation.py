@@ -306,7 +306,14 @@ def test_evaluate_command_runs_on_a_tiny_set_and_its_numbers_are_right(tmp_path:
     model, ckpt = _tiny_model_dir(tmp_path)
     out = tmp_path / "eval"
     settings = cmd.EvaluationSettings(
-        n_test=40, n_ood=12, n_fgsm=6, n_trajectory=10, epsilons=(0.0, 4 / 255), batch_size=64, latency_reps=0
+        n_test=40,
+        n_ood=12,
+        n_fgsm=6,
+        n_trajectory=10,
+        epsilons=(0.0, 4 / 255),
+        ood_intensities=(1.0,),
+        batch_size=64,
+        latency_reps=0,
     )
     res = cmd.run_evaluation(model, out, settings, seed=3, progress=False)
     assert res["dense_dir"] == str(ckpt)  # found next to the model, as fit_ensemble leaves it
@@ -318,7 +325,7 @@ def test_evaluate_command_runs_on_a_tiny_set_and_its_numbers_are_right(tmp_path:
     doc = json.loads(
         (out / "results.json").read_text(), parse_constant=lambda c: pytest.fail(f"non-JSON {c}")
     )
-    assert set(doc["ood"]) == {"clear", "rain", "night", "unseen_lead"}
+    assert set(doc["ood"]) == {"clear", "rain 1", "night 1", "unseen lead"}
     assert [r["epsilon"] for r in doc["fgsm"]["records"]] == [0.0, 4 / 255]
     assert set(doc["trajectory"]) == {"before pruning", "after pruning"}
 
@@ -337,7 +344,7 @@ def test_evaluate_command_runs_on_a_tiny_set_and_its_numbers_are_right(tmp_path:
     cond = got["conditional"]
     assert sum(st[0]["n"] for k, st in cond.items() if k.startswith(("lead", "free"))) == 40  # a partition
     md = (out / "results.md").read_text()
-    assert "### FGSM on both images" in md and "| unseen_lead |" in md
+    assert "### FGSM on both images" in md and "| unseen lead |" in md
 
 
 def test_evaluate_cli_rejects_a_missing_model(tmp_path: Path) -> None:

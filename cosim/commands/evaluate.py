@@ -42,8 +42,8 @@ class EvaluationSettings:
     """FGSM step sizes on [0, 1] images."""
     levels: tuple[float, ...] = ev.COVERAGE_LEVELS
     """Coverage levels 1 - alpha."""
-    ood_intensity: float = 1.0
-    """Rain / night intensity in [0, 1] of the OOD sets."""
+    ood_intensities: tuple[float, ...] = (0.5, 1.0)
+    """Rain and night intensities in [0, 1] of the OOD sets (one set per kind and intensity)."""
     batch_size: int = 128
     """Inference batch size (FGSM uses half of it)."""
     fgsm_objective: str = "mixture"
@@ -61,8 +61,10 @@ class EvaluationSettings:
             raise ValueError(
                 f"EvaluationSettings.fgsm_objective must be 'mixture' or 'paths' (got {self.fgsm_objective!r})"
             )
-        if not 0.0 <= self.ood_intensity <= 1.0:
-            raise ValueError(f"EvaluationSettings.ood_intensity must be in [0, 1] (got {self.ood_intensity})")
+        if not self.ood_intensities or not all(0.0 <= x <= 1.0 for x in self.ood_intensities):
+            raise ValueError(
+                f"EvaluationSettings.ood_intensities must be values in [0, 1] (got {self.ood_intensities})"
+            )
 
     @classmethod
     def quick(cls) -> EvaluationSettings:
@@ -76,13 +78,13 @@ class EvaluationSettings:
         )
 
 
-OOD_CONDITIONS: tuple[tuple[str, str, str], ...] = (
-    # (name, weather kind, lead style)
-    ("clear", "clear", "training"),
-    ("rain", "rain", "training"),
-    ("night", "night", "training"),
-    ("unseen_lead", "clear", "unseen"),
-)
+def ood_conditions(intensities: Sequence[float]) -> list[tuple[str, str, float, str]]:
+    """(name, weather kind, intensity, lead style) of every test condition; "clear" is the in-distribution one."""
+    out = [("clear", "clear", 0.0, "training")]
+    for kind in ("rain", "night"):
+        out += [(f"{kind} {x:g}", kind, float(x), "training") for x in intensities]
+    out.append(("unseen lead", "clear", 0.0, "unseen"))
+    return out
 
 
 # ---------------------------------------------------------------------------------------------------- figures
@@ -582,8 +584,8 @@ def run_evaluation(
     d_sub = sub.headway_m
     views: list[ConditionView] = []
     results["ood"] = {}
-    for name, kind, style in OOD_CONDITIONS:
-        wx = WeatherSpec(kind, settings.ood_intensity) if kind != "clear" else None
+    for name, kind, intensity, style in ood_conditions(settings.ood_intensities):
+        wx = WeatherSpec(kind, intensity) if kind != "clear" else None
         if name == "clear":
             left, right = t_left[:n_ood], t_right[:n_ood]
             mp, vp = mu_p[:n_ood], var_p[:n_ood]
