@@ -257,3 +257,23 @@ def test_shipped_weights_load_and_give_finite_estimates() -> None:
     assert len(ens.calibration_scores) >= 1000
     assert np.all(np.diff(ens.calibration_scores) >= 0)
     assert ens.camera["width_px"] == w and ens.camera["height_px"] == h
+
+
+def test_folding_batchnorm_keeps_the_outputs() -> None:
+    torch.manual_seed(3)
+    ens = DeepEnsemble(EnsembleSpec(paths=TINY))
+    ens.train()
+    with torch.no_grad():  # non-trivial running statistics
+        x = torch.randn(8, 3, 64, 128)
+        ens.forward_tensors(x, x + 0.5)
+    ens.eval()
+    left, right = _images(np.random.default_rng(9), 3)
+    before = ens.estimate(left, right)
+    n_bn = sum(isinstance(m, torch.nn.BatchNorm2d) for m in ens.modules())
+    ens.fold_batchnorm()
+    assert n_bn > 0 and not any(isinstance(m, torch.nn.BatchNorm2d) for m in ens.modules())
+    after = ens.estimate(left, right)
+    np.testing.assert_allclose(after[0], before[0], rtol=1e-4, atol=1e-3)
+    np.testing.assert_allclose(after[1], before[1], rtol=1e-3)
+    with pytest.raises(RuntimeError, match="folded"):
+        ens.train()

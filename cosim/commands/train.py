@@ -98,10 +98,14 @@ def train_profile(
     def progress(stage: str, done: int, total: int, info: dict[str, float]) -> None:
         if not show_progress:
             return
-        if stage not in bars:
-            for b in bars.values():
-                b.close()
-            bars[stage] = tqdm(total=total, desc=stage, unit="step" if stage.startswith("train") else "it")
+        if stage not in bars:  # one bar per stage: paths train in parallel processes
+            bars[stage] = tqdm(
+                total=total,
+                desc=stage,
+                unit="step" if stage.startswith("train") else "it",
+                mininterval=5.0,
+                position=len(bars),
+            )
         b = bars[stage]
         b.update(done - b.n)
         if info:

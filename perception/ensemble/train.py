@@ -248,11 +248,13 @@ def train_path(
                 "wall_s": time.perf_counter() - t0,
             }
         )
-        if ckpt is not None:
+        if ckpt is not None:  # write then rename: an interruption never leaves a torn checkpoint
+            tmp = ckpt.with_suffix(".tmp")
             torch.save(
                 {"model": path.state_dict(), "opt": opt.state_dict(), "epoch": epoch + 1, "history": history},
-                ckpt,
+                tmp,
             )
+            tmp.replace(ckpt)
     path.eval()
     return history
 

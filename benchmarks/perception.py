@@ -1,0 +1,172 @@
+"""Perception speed: ensemble latency for one stereo pair on one core, batched throughput on two threads, and the
+stereo-feeding comparison (stacked vs siamese at equal CPU time).
+
+    OMP_NUM_THREADS=1 .venv/bin/python benchmarks/perception.py                 # latency + throughput
+    OMP_NUM_THREADS=1 .venv/bin/python benchmarks/perception.py --stereo 240    # + feeding comparison, 240 CPU-s each
+
+Every figure is printed with a peer measured in the same run (a single path), as a ratio, because the machine
+is shared and absolute times drift. The ensemble measured is the shipped one (perception/weights) when present,
+otherwise the full profile's architecture with random weights (same cost).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import statistics
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from perception.ensemble import DeepEnsemble, EnsembleSpec, PathSpec, get_profile, load_ensemble  # noqa: E402
+from perception.ensemble.io import SHIPPED_DIR  # noqa: E402
+
+
+def _ensemble() -> tuple[DeepEnsemble, str]:
+    if (SHIPPED_DIR / "model_card.json").is_file():
+        return load_ensemble(), "shipped weights"
+    torch.manual_seed(0)
+    return DeepEnsemble(
+        EnsembleSpec(paths=get_profile("full").paths)
+    ).fold_batchnorm(), "full-profile architecture"
+
+
+def _median_ms(fn: Any, reps: int, warmup: int = 20) -> float:
+    for _ in range(warmup):
+        fn()
+    ts = []
+    for _ in range(reps):
+        t0 = time.perf_counter()
+        fn()
+        ts.append(time.perf_counter() - t0)
+    return 1000.0 * statistics.median(ts)
+
+
+def latency_and_throughput(reps: int, batch: int) -> dict[str, Any]:
+    ens, what = _ensemble()
+    h, w = ens.spec.image_hw
+    rng = np.random.default_rng(0)
+    left = rng.integers(0, 256, (batch, h, w, 3), dtype=np.uint8)
+    right = rng.integers(0, 256, (batch, h, w, 3), dtype=np.uint8)
+    # the peer: the ensemble's cheapest single path, as its own one-path ensemble with the same weights
+    single = DeepEnsemble(EnsembleSpec(paths=ens.spec.paths[1:2], image_hw=ens.spec.image_hw))
+    single.paths[0] = ens.paths[1]
+    res: dict[str, Any] = {"ensemble": what, "paths": ens.path_names}
+    torch.set_num_threads(1)
+    res["latency_ms_ensemble"] = _median_ms(lambda: ens.estimate(left[:1], right[:1]), reps)
+    res["latency_ms_single_path"] = _median_ms(lambda: single.estimate(left[:1], right[:1]), reps)
+    res["latency_ratio_ensemble_to_single"] = res["latency_ms_ensemble"] / res["latency_ms_single_path"]
+    torch.set_num_threads(2)
+    n_rep = max(3, reps // 20)
+    t_ens = _median_ms(lambda: ens.estimate(left, right), n_rep, warmup=2) / 1000.0
+    t_one = _median_ms(lambda: single.estimate(left, right), n_rep, warmup=2) / 1000.0
+    torch.set_num_threads(1)
+    t_ens1 = _median_ms(lambda: ens.estimate(left, right), n_rep, warmup=2) / 1000.0
+    res["throughput_pairs_per_s_ensemble_2threads"] = batch / t_ens
+    res["throughput_pairs_per_s_single_path_2threads"] = batch / t_one
+    res["throughput_pairs_per_s_ensemble_1thread"] = batch / t_ens1
+    res["throughput_ratio_single_to_ensemble"] = t_ens / t_one
+    res["throughput_ratio_2threads_to_1thread"] = t_ens1 / t_ens
+    res["batch"] = batch
+    return res
+
+
+def stereo_comparison(cpu_s: float, n_train: int, n_test: int, backbone: str, width: float) -> dict[str, Any]:
+    """Train one path per feeding for the same CPU time on the same scenes; test MAE per bin."""
+    from cosim.dataset import generate_scenes
+    from perception.ensemble.models import HeadwayPath, gaussian_nll, to_input
+    from perception.ensemble.train import mae_by_bin
+
+    torch.set_num_threads(1)
+    tr, te = generate_scenes(n_train, seed=11), generate_scenes(n_test, seed=12)
+    (tl, trr), (el, er) = tr.render(), te.render()
+    y = torch.from_numpy(np.minimum(tr.headway_m, 70.0) / 70.0).float()
+    out: dict[str, Any] = {"cpu_s": cpu_s, "backbone": backbone, "width_mult": width, "n_train": n_train}
+    for stereo in ("stacked", "siamese"):
+        ps = PathSpec(backbone, width_mult=width, stereo=stereo)
+        spec = EnsembleSpec(paths=(ps,))
+        torch.manual_seed(0)
+        path = HeadwayPath(ps)
+        opt = torch.optim.AdamW(path.parameters(), lr=2e-3, weight_decay=1e-4)
+        rng = np.random.default_rng(0)
+        c0, step = time.process_time(), 0
+        while (used := time.process_time() - c0) < cpu_s:
+            frac = used / cpu_s
+            for g in opt.param_groups:
+                g["lr"] = 2e-3 * min(1.0, (step + 1) / 100) * 0.5 * (1 + math.cos(math.pi * frac))
+            idx = np.sort(rng.choice(len(y), 64, replace=False))
+            mu, var = path(to_input(tl[idx], spec), to_input(trr[idx], spec))
+            loss = torch.mean((mu - y[idx]) ** 2) if frac < 0.15 else gaussian_nll(mu, var, y[idx])
+            opt.zero_grad()
+            loss.backward()
+            torch.nn.utils.clip_grad_norm_(path.parameters(), 5.0)
+            opt.step()
+            step += 1
+        path.eval()
+        with torch.inference_mode():
+            mus = [
+                path(to_input(el[s : s + 256], spec), to_input(er[s : s + 256], spec))[0].numpy() * 70.0
+                for s in range(0, n_test, 256)
+            ]
+        mae = mae_by_bin(np.concatenate(mus), np.minimum(te.headway_m, 70.0))
+        out[stereo] = {
+            "steps": step,
+            "samples_seen": 64 * step,
+            "mae_m": {k: round(v, 3) for k, v in mae.items()},
+        }
+    out["mae_ratio_siamese_to_stacked"] = out["siamese"]["mae_m"]["all"] / out["stacked"]["mae_m"]["all"]
+    out["samples_ratio_stacked_to_siamese"] = out["stacked"]["samples_seen"] / out["siamese"]["samples_seen"]
+    return out
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--reps", type=int, default=200, help="timed batch-1 calls per figure")
+    ap.add_argument("--batch", type=int, default=64, help="batch size of the throughput figure")
+    ap.add_argument(
+        "--stereo", type=float, default=0.0, help="CPU seconds per feeding for the comparison (0: skip)"
+    )
+    ap.add_argument("--stereo-train", type=int, default=8000, help="training scenes of the comparison")
+    ap.add_argument("--json", type=Path, default=None, help="also write the figures to this JSON file")
+    args = ap.parse_args(argv)
+    res = latency_and_throughput(args.reps, args.batch)
+    print(
+        f"latency, one pair, 1 thread: ensemble {res['latency_ms_ensemble']:.2f} ms "
+        f"(target <= 10), single path {res['latency_ms_single_path']:.2f} ms, "
+        f"ratio {res['latency_ratio_ensemble_to_single']:.2f}x  [{res['ensemble']}]"
+    )
+    print(
+        f"throughput, batch {res['batch']}, 2 threads: ensemble {res['throughput_pairs_per_s_ensemble_2threads']:.0f}"
+        f" pairs/s, single path {res['throughput_pairs_per_s_single_path_2threads']:.0f} pairs/s "
+        f"(ratio {res['throughput_ratio_single_to_ensemble']:.2f}x); ensemble on 1 thread "
+        f"{res['throughput_pairs_per_s_ensemble_1thread']:.0f} pairs/s (2 vs 1 threads "
+        f"{res['throughput_ratio_2threads_to_1thread']:.2f}x)"
+    )
+    if args.stereo > 0:
+        cmp = stereo_comparison(args.stereo, args.stereo_train, 1500, "mobilenet_v3", 0.75)
+        res["stereo"] = cmp
+        for k in ("stacked", "siamese"):
+            m = cmp[k]["mae_m"]
+            print(
+                f"stereo {k:8s}: {cmp[k]['samples_seen']} samples in {cmp['cpu_s']:.0f} CPU-s, test MAE all "
+                f"{m['all']:.2f} m, 2-20 {m['2-20']:.2f}, 20-40 {m['20-40']:.2f}, 40-60 {m['40-60']:.2f}"
+            )
+        print(
+            f"stereo: stacked saw {cmp['samples_ratio_stacked_to_siamese']:.2f}x the samples; MAE siamese/stacked "
+            f"{cmp['mae_ratio_siamese_to_stacked']:.2f}"
+        )
+    if args.json is not None:
+        args.json.write_text(json.dumps(res, indent=2) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
