@@ -33,6 +33,8 @@ else:  # pragma: no cover - python 3.10 ships no tomllib
 if typing.TYPE_CHECKING:
     from cosim.render import CameraSpec, WeatherSpec
 
+NONE_STR = "none"
+"""How a scenario file switches an optional setting off (TOML has no null), e.g. alpha_floor = "none"."""
 CONTROLLERS = ("conformal_tube", "fixed_alpha_tube", "nominal", "sumo_acc")
 """Controller names a scenario may choose (``sumo_acc`` is SUMO's own ACC car-following model)."""
 PROVIDERS = ("ensemble", "oracle", "noisy")
@@ -544,6 +546,9 @@ def _dataclass_overrides(
     out: dict[str, Any] = {}
     for k, v in t.data.items():
         want = hints.get(k, object)
+        if v == NONE_STR and type(None) in typing.get_args(want):
+            out[k] = None  # TOML has no null: the string "none" switches an optional setting off
+            continue
         if not _matches(v, want):
             raise t.fail(k, f"must be {_type_name(want)}", v)
         out[k] = float(v) if _is_float_type(want) and isinstance(v, int) else v
@@ -942,10 +947,15 @@ def _filled(obj: Any) -> dict[str, Any]:
             return all(plain(x) for x in v)
         return isinstance(v, bool | int | float | str)
 
-    out = {}
+    out: dict[str, Any] = {}
     for f in dataclasses.fields(obj):
         v = getattr(obj, f.name)
-        if f.init and v is not None and plain(v):
+        if not f.init:
+            continue
+        if v is None:
+            if f.default is not None:  # switched off against a non-None default: dump writes "none"
+                out[f.name] = None
+        elif plain(v):
             out[f.name] = tuple(v) if isinstance(v, list) else v
     return out
 
@@ -1146,7 +1156,7 @@ def dump_scenario(s: Scenario, path: str | Path | None = None) -> str:
     perception["noisy"] = dict(s.perception.noisy)
     _toml_table("perception", perception, lines)
     controller = _as_dict(s.controller)
-    controller["settings"] = dict(s.controller.settings)
+    controller["settings"] = {k: NONE_STR if v is None else v for k, v in s.controller.settings.items()}
     _toml_table("controller", controller, lines)
     text = "\n".join(lines) + "\n"
     if path is not None:

@@ -376,3 +376,16 @@ def test_committed_networks_match_a_fresh_netconvert_build() -> None:
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
     assert mod.check() == []
+
+
+def test_optional_settings_switch_off_with_none_and_survive_dump(tmp_path: Path) -> None:
+    # the paper's exact QP: no qhat cap, no safety floor; TOML has no null, so the string "none" means None
+    text = BASE + '\n[controller]\n[controller.settings]\nalpha_floor = "none"\nqhat_cap = "none"\n'
+    s = load_scenario(write(tmp_path, text))
+    assert s.controller.settings["alpha_floor"] is None and s.controller.settings["qhat_cap"] is None
+    dump_scenario(s, tmp_path / "resolved.toml")
+    assert load_scenario(tmp_path / "resolved.toml") == s
+    # "none" is refused where the setting is not optional
+    bad = BASE + '\n[controller]\n[controller.settings]\nrho = "none"\n'
+    with pytest.raises(ScenarioError, match=r"controller\.settings\.rho must be"):
+        load_scenario(write(tmp_path, bad, "bad.toml"))
