@@ -266,6 +266,7 @@ def plot_ood(
         ax.set_title(title)
         ax.grid(alpha=0.3, axis="y")
     ax_c.legend(title="$1-\\alpha$", fontsize=7)
+    ax_c.set_ylim(0.0, 1.02)
     fig.savefig(out, dpi=120)
     plt.close(fig)
 
@@ -583,6 +584,7 @@ def run_evaluation(
     sub = test.subset(np.arange(n_ood))
     d_sub = sub.headway_m
     views: list[ConditionView] = []
+    ex_k = int(np.argmin(np.abs(d_sub - 15.0)))  # example image: a lead about 15 m ahead
     results["ood"] = {}
     for name, kind, intensity, style in ood_conditions(settings.ood_intensities):
         wx = WeatherSpec(kind, intensity) if kind != "clear" else None
@@ -597,7 +599,7 @@ def run_evaluation(
         )
         results["ood"][name] = metrics
         mu, var = ev.mixture(mp, vp)
-        views.append(ConditionView(name, d_sub, mu, np.sqrt(var), left[0], metrics["ensemble"]))
+        views.append(ConditionView(name, d_sub, mu, np.sqrt(var), left[ex_k], metrics["ensemble"]))
 
     stage_s["ood"], t_stage = time.perf_counter() - t_stage, time.perf_counter()
     # FGSM on both images, clean calibration kept (the loop would not know it is attacked).
