@@ -245,6 +245,15 @@ def test_fit_ensemble_end_to_end_on_random_images(tmp_path) -> None:
     assert card["training"]["profile"]["name"] == "quick"
     loaded = load_ensemble(tmp_path / "weights")
     np.testing.assert_allclose(loaded.calibration_scores, res.ensemble.calibration_scores)
+    # the dense variant: same backbones, the heads from before pruning (4x the nonzeros after 2 x 50 %)
+    dense = load_ensemble(tmp_path / "weights", variant="dense")
+    for p, q in zip(loaded.path_modules, dense.path_modules):
+        nz_p = sum(int((w != 0).sum()) for w in head_weights(p.head))
+        nz_q = sum(int((w != 0).sum()) for w in head_weights(q.head))
+        assert nz_q == sum(w.numel() for w in head_weights(q.head))
+        assert nz_p == pytest.approx(nz_q / 4, rel=0.01)
+    with pytest.raises(ValueError, match="variant"):
+        load_ensemble(tmp_path / "weights", variant="sparse")
 
 
 @pytest.mark.skipif(not (SHIPPED_DIR / "model_card.json").is_file(), reason="no shipped weights yet")

@@ -16,6 +16,7 @@ from perception.ensemble.prune import densify_state_dict, sparsify_state_dict
 
 CARD_JSON = "model_card.json"
 SCORES_FILE = "calibration_scores.npy"
+DENSE_HEADS_FILE = "dense_heads.pt"
 FORMAT_VERSION = 1
 SHIPPED_DIR = Path(__file__).resolve().parent.parent / "weights"
 
@@ -37,13 +38,21 @@ def path_file(index: int, name: str) -> str:
 
 
 def save_ensemble(
-    ensemble: DeepEnsemble, out_dir: str | Path, sparse_heads: bool = True, card: dict[str, Any] | None = None
+    ensemble: DeepEnsemble,
+    out_dir: str | Path,
+    sparse_heads: bool = True,
+    card: dict[str, Any] | None = None,
+    dense_heads: list[dict[str, torch.Tensor]] | None = None,
 ) -> dict[str, Any]:
     """Write the ensemble into ``out_dir`` and return the model-card dict written to model_card.json.
 
     ``sparse_heads`` stores the head matrices in CSR form (use it for pruned heads). ``card`` adds fields
     (data spec, training profile, metrics) to the card; ``spec`` and ``files`` are filled in here.
+    ``dense_heads`` (one head state dict per path, before pruning) go to dense_heads.pt: pruning only touches
+    the heads, so they and the saved backbones rebuild the dense ensemble (``load_ensemble(variant="dense")``).
     """
+    if ensemble.folded:
+        raise ValueError("save_ensemble: this ensemble has folded BatchNorm layers; save the unfolded one")
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     files: dict[str, str] = {}
@@ -56,6 +65,16 @@ def save_ensemble(
         files[fname] = sha256_file(out / fname)
     np.save(out / SCORES_FILE, np.asarray(ensemble.calibration_scores, dtype=np.float64), allow_pickle=False)
     files[SCORES_FILE] = sha256_file(out / SCORES_FILE)
+    if dense_heads is not None:
+        if len(dense_heads) != len(ensemble.spec.paths):
+            raise ValueError(f"dense_heads: one state dict per path needed ({len(ensemble.spec.paths)})")
+        flat = {
+            f"path{i}.{k}": v.detach().clone().contiguous()
+            for i, h in enumerate(dense_heads)
+            for k, v in h.items()
+        }
+        torch.save(flat, out / DENSE_HEADS_FILE)
+        files[DENSE_HEADS_FILE] = sha256_file(out / DENSE_HEADS_FILE)
     doc: dict[str, Any] = dict(card or {})
     doc.update({"format": FORMAT_VERSION, "spec": ensemble.spec.to_dict(), "files": files})
     (out / CARD_JSON).write_text(json.dumps(doc, indent=2, sort_keys=False) + "\n")
@@ -98,12 +117,17 @@ def verify_checksums(path: str | Path | None = None) -> dict[str, Any]:
     return doc
 
 
-def load_ensemble(path: str | Path | None = None, fold_bn: bool = True) -> DeepEnsemble:
+def load_ensemble(
+    path: str | Path | None = None, fold_bn: bool = True, variant: str = "pruned"
+) -> DeepEnsemble:
     """Load a saved ensemble (None = the shipped weights in perception/weights), verifying checksums.
 
     ``fold_bn`` folds BatchNorm into the convolutions (faster inference, same outputs up to rounding);
-    pass False to fine-tune the loaded ensemble.
+    pass False to fine-tune the loaded ensemble. ``variant="dense"`` swaps in the heads from before pruning
+    (dense_heads.pt); its calibration scores are then those of the pruned ensemble: recalibrate it.
     """
+    if variant not in ("pruned", "dense"):
+        raise ValueError(f"load_ensemble: variant must be 'pruned' or 'dense' (got {variant!r})")
     d = SHIPPED_DIR if path is None else Path(path)
     doc = verify_checksums(d)
     spec = EnsembleSpec.from_dict(doc["spec"])
@@ -115,5 +139,16 @@ def load_ensemble(path: str | Path | None = None, fold_bn: bool = True) -> DeepE
             raise WeightsError(f"{d / CARD_JSON}: no file entry {fname!r} for path {i} ({pspec.name})")
         state = torch.load(d / fname, map_location="cpu", weights_only=True)
         path_mod.load_state_dict(densify_state_dict(state))
+    if variant == "dense":
+        if DENSE_HEADS_FILE not in doc["files"]:
+            raise WeightsError(
+                f"{d / CARD_JSON}: no {DENSE_HEADS_FILE}: these weights hold only the pruned heads"
+            )
+        flat = torch.load(d / DENSE_HEADS_FILE, map_location="cpu", weights_only=True)
+        for i, path_mod in enumerate(ens.path_modules):
+            prefix = f"path{i}."
+            path_mod.head.load_state_dict(
+                {k[len(prefix) :]: v for k, v in flat.items() if k.startswith(prefix)}
+            )
     ens.eval()
     return ens.fold_batchnorm() if fold_bn else ens

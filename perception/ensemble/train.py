@@ -495,6 +495,7 @@ def fit_ensemble(
     train_z = {n: embeddings(p, train, spec) for n, p in zip(names, ens.path_modules)}
     test_z = {n: embeddings(p, test, spec) for n, p in zip(names, ens.path_modules)}
     heads = {n: p.head for n, p in zip(names, ens.path_modules)}
+    dense_heads = [{k: v.clone() for k, v in p.head.state_dict().items()} for p in ens.path_modules]
     if progress is not None:
         progress("prune", 0, profile.prune_iterations, {})
     report: PruneReport
@@ -535,7 +536,7 @@ def fit_ensemble(
     }
     doc = dict(card or {})
     doc["training"] = rep
-    save_ensemble(ens, out, sparse_heads=profile.prune_iterations > 0, card=doc)
+    save_ensemble(ens, out, sparse_heads=profile.prune_iterations > 0, card=doc, dense_heads=dense_heads)
     return FitResult(ensemble=ens, report=rep)
 
 
