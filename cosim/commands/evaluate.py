@@ -897,12 +897,19 @@ def register(subparsers: Any) -> None:
         "--dense",
         type=Path,
         default=None,
+        metavar="DIR",
         help="folder with the training run's dense per-path checkpoints (ckpt_path*.pt), to compare before/after "
         "pruning (default: MODEL/../checkpoints or MODEL/work if present)",
     )
-    p.add_argument("--out", type=Path, default=Path("runs/evaluate"), help="output directory")
+    p.add_argument(
+        "--out",
+        type=Path,
+        default=Path("runs/evaluate"),
+        metavar="DIR",
+        help="output directory (default: runs/evaluate)",
+    )
     p.add_argument("--quick", action="store_true", help="small sets (smoke test, seconds)")
-    p.add_argument("--seed", type=int, default=0, help="seed of the test scene draws")
+    p.add_argument("--seed", type=int, default=0, metavar="N", help="seed of the test scene draws")
     p.add_argument(
         "--n-test", type=int, default=None, help="override the number of in-distribution test scenes"
     )
