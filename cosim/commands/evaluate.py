@@ -891,7 +891,11 @@ def register(subparsers: Any) -> None:
         "and out of distribution (rain, night, unseen lead), and write results.json, results.md and figures.",
     )
     p.add_argument(
-        "--model", type=Path, default=None, help="weights directory (default: the shipped weights)"
+        "--model",
+        type=Path,
+        default=None,
+        metavar="DIR",
+        help="weights directory (default: the shipped weights)",
     )
     p.add_argument(
         "--dense",
@@ -911,7 +915,11 @@ def register(subparsers: Any) -> None:
     p.add_argument("--quick", action="store_true", help="small sets (smoke test, seconds)")
     p.add_argument("--seed", type=int, default=0, metavar="N", help="seed of the test scene draws")
     p.add_argument(
-        "--n-test", type=int, default=None, help="override the number of in-distribution test scenes"
+        "--n-test",
+        type=int,
+        default=None,
+        metavar="N",
+        help="override the number of in-distribution test scenes",
     )
     p.add_argument(
         "--fgsm-objective",
