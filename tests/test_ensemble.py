@@ -286,3 +286,27 @@ def test_folding_batchnorm_keeps_the_outputs() -> None:
     np.testing.assert_allclose(after[1], before[1], rtol=1e-3)
     with pytest.raises(RuntimeError, match="folded"):
         ens.train()
+
+
+def test_train_command_refuses_bad_arguments(capsys) -> None:
+    from cosim.cli import main
+
+    assert main(["train", "--profile", "huge"]) == 2
+    assert "unknown training profile 'huge'" in capsys.readouterr().out
+    assert main(["train", "--threads", "0"]) == 2
+    assert "--threads must be >= 1" in capsys.readouterr().out
+
+
+def test_ship_copies_verified_weights(tmp_path, monkeypatch, tiny_ensemble: DeepEnsemble) -> None:
+    import perception.ensemble.io as io
+    from cosim.commands.train import ship
+
+    save_ensemble(tiny_ensemble, tmp_path / "w")
+    (tmp_path / "w" / "model_card.md").write_text("# card\n")
+    monkeypatch.setattr(io, "SHIPPED_DIR", tmp_path / "ship")
+    assert ship(tmp_path / "w") == tmp_path / "ship"
+    assert (tmp_path / "ship" / "model_card.md").is_file()
+    np.testing.assert_array_equal(load_ensemble(tmp_path / "ship").calibration_scores, [1.0, 2.0])
+    (tmp_path / "w" / "calibration_scores.npy").write_bytes(b"junk")
+    with pytest.raises(WeightsError, match="calibration_scores.npy: sha256"):
+        ship(tmp_path / "w")

@@ -41,6 +41,9 @@ def register(subparsers: Any) -> None:
     )
     p.add_argument("--threads", type=int, default=None, help="torch threads (default: the profile's, 2)")
     p.add_argument("--no-progress", action="store_true", help="no progress bars (logs only)")
+    p.add_argument(
+        "--ship", action="store_true", help="copy the result into perception/weights (the shipped ensemble)"
+    )
     p.set_defaults(func=run)
 
 
@@ -61,7 +64,29 @@ def run(args: argparse.Namespace) -> int:
         profile = dataclasses.replace(profile, threads=args.threads)
     out = Path(args.out if args.out is not None else f"{DEFAULT_OUT}_{profile.name}")
     train_profile(profile, out, seed=args.seed, resume=args.resume, show_progress=not args.no_progress)
+    if args.ship:
+        dest = ship(out / "weights")
+        print(f"[cosim train] shipped to {dest}")
     return 0
+
+
+def ship(weights_dir: Path) -> Path:
+    """Replace the shipped ensemble (perception/weights) by the one in ``weights_dir`` (checksums verified)."""
+    import shutil
+
+    from perception.ensemble.io import CARD_JSON, SHIPPED_DIR, verify_checksums
+
+    doc = verify_checksums(weights_dir)
+    names = [*doc["files"], CARD_JSON, "model_card.md"]
+    SHIPPED_DIR.mkdir(parents=True, exist_ok=True)
+    for old in SHIPPED_DIR.iterdir():
+        if old.is_file() and (old.suffix in (".pt", ".npy") or old.name in (CARD_JSON, "model_card.md")):
+            old.unlink()
+    for name in names:
+        if (weights_dir / name).is_file():
+            shutil.copy2(weights_dir / name, SHIPPED_DIR / name)
+    verify_checksums(SHIPPED_DIR)
+    return SHIPPED_DIR
 
 
 def train_profile(

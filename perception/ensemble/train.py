@@ -629,6 +629,8 @@ def model_card_markdown(doc: dict[str, Any], wall_s: float | None = None) -> str
             "Ensemble MAE per iteration: " + ", ".join(f"{m:.3f}" for m in pr["ensemble_mae_m"]),
             "",
         ]
+    for title, body in doc.get("notes", {}).items():
+        lines += [f"## {title}", "", *([body] if isinstance(body, str) else body), ""]
     lines += ["## Files (sha256)", ""]
     lines += [f"- `{k}`: `{v}`" for k, v in doc["files"].items()]
     return "\n".join(lines) + "\n"
