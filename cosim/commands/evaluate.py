@@ -369,11 +369,12 @@ def find_dense_dir(model_dir: Path | None) -> Path | None:
     return None
 
 
-def load_dense(dense_dir: Path, template: Any) -> Any:
+def load_dense(dense_dir: Path, template: Any) -> tuple[Any, list[int]]:
     """The pre-pruning ensemble from a training run's per-epoch checkpoints (``ckpt_path{i}_{name}.pt``).
 
     Training ships only the pruned heads; its last epoch checkpoints hold the dense paths (before pruning).
-    ``dense_dir`` is the checkpoint folder or a folder holding it as checkpoints/ or work/.
+    ``dense_dir`` is the checkpoint folder or a folder holding it as checkpoints/ or work/. Returns the ensemble
+    and the epoch each path's checkpoint was written after (to check it is the last one).
     """
     import torch
 
@@ -381,11 +382,13 @@ def load_dense(dense_dir: Path, template: Any) -> Any:
 
     work = _ckpt_dir(dense_dir)
     dense = DeepEnsemble(template.spec)
+    epochs = []
     for i, (path, pspec) in enumerate(zip(dense.path_modules, template.spec.paths)):
         ckpt = work / f"ckpt_path{i}_{pspec.name}.pt"
         if not ckpt.is_file():
             raise FileNotFoundError(f"{ckpt}: no dense checkpoint of path {i} ({pspec.name}) for --dense")
         state = torch.load(ckpt, map_location="cpu", weights_only=True)
+        epochs.append(int(state.get("epoch", -1)))
         try:
             path.load_state_dict(state["model"])
         except RuntimeError as exc:
@@ -395,7 +398,7 @@ def load_dense(dense_dir: Path, template: Any) -> Any:
     dense.eval()
     if getattr(template, "folded", False):
         dense.fold_batchnorm()  # evaluate both variants the same way the loop runs them
-    return dense
+    return dense, epochs
 
 
 def trajectory_scenes(scenes: Any, n_frames: int, lo_m: float = 5.0, hi_m: float = 60.0) -> Any:
@@ -530,7 +533,7 @@ def run_evaluation(
     scene_settings = SceneSettings(**card["data"]["settings"]) if "settings" in card.get("data", {}) else None
     if dense_dir is None:
         dense_dir = find_dense_dir(model_dir)
-    dense = load_dense(dense_dir, pruned) if dense_dir is not None else None
+    dense, dense_epochs = load_dense(dense_dir, pruned) if dense_dir is not None else (None, [])
     names = pruned.path_names
     scores = np.asarray(pruned.calibration_scores, dtype=np.float64)
     if scores.size == 0:
@@ -543,6 +546,8 @@ def run_evaluation(
         "settings": asdict(settings),
         "n_calibration": int(scores.size),
         "dense_dir": None if dense_dir is None else str(dense_dir),
+        "dense_checkpoint_epochs": dense_epochs,
+        "profile_epochs": card.get("training", {}).get("profile", {}).get("epochs"),
         "path_names": names,
         "card": _card_facts(card),
     }
@@ -733,6 +738,12 @@ def results_markdown(results: dict[str, Any]) -> str:
     ind = results["in_distribution"]
     variants = [k for k in ("dense", "pruned") if k in ind]
     out = [f"Evaluation of `{results['model_dir']}`, seed {results['seed']}.\n"]
+    if results.get("dense_dir"):
+        out.append(
+            f"Before pruning: the training run's checkpoints in `{results['dense_dir']}` (epoch per path "
+            f"{results.get('dense_checkpoint_epochs')}, profile epochs {results.get('profile_epochs')}), calibrated "
+            f"on {ind['dense'].get('n_calibration', '?')} fresh scenes.\n"
+        )
     first = ind["pruned"]
     bins = [b for b in first["ensemble"]["mae_by_bin"]]
     tbins = [b for b in first["ensemble"]["mae_by_target_bin"]]
