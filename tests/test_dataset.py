@@ -118,3 +118,15 @@ def test_bad_settings_and_names_are_refused() -> None:
         generate_scenes(5, seed=0, networks=("moon",))
     with pytest.raises(ValueError, match="lead_style"):
         generate_scenes(3, seed=0, networks=("highway",)).render(lead_style="fancy")
+
+
+def test_ood_renders_differ_from_training_conditions(scenes: SceneSet) -> None:
+    from cosim.render import WeatherSpec
+
+    idx = np.nonzero(scenes.has_lead & (scenes.headway_m < 20))[0][:3]
+    sub = scenes.subset(idx)
+    clear = sub.render()[0].astype(int)
+    unseen = sub.render(lead_style="unseen")[0].astype(int)
+    night = sub.render(weather=WeatherSpec("night", 0.8))[0].astype(int)
+    assert np.abs(unseen - clear).mean() > 0.5  # only the lead changes
+    assert night.mean() < clear.mean() - 30
