@@ -33,10 +33,12 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from cosim.scenario import VEHICLE_HEIGHT_M, VEHICLE_LENGTH_M, VEHICLE_WIDTH_M
+
 NETWORKS_DIR = Path(__file__).resolve().parent.parent / "sumo_scenarios" / "networks"
 MAX_OTHERS = 32
 """Vehicles kept per scene besides ego and lead (the nearest ones ahead of the ego)."""
-LEAD_SIZE_M = (4.9, 1.9, 1.5)
+LEAD_SIZE_M = (VEHICLE_LENGTH_M, VEHICLE_WIDTH_M, VEHICLE_HEIGHT_M)
 """Length, width, height of the lead: fixed, as the paper fixes its lead model (a mid-size sedan)."""
 POSE_COLS = ("x", "y", "yaw_rad", "length_m", "width_m", "height_m")
 FORMAT_VERSION = 1

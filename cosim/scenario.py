@@ -47,8 +47,11 @@ LANE_CHANGE_STYLES = ("default", "off", "eager")
 
 VEHICLE_LENGTH_M = 4.9
 """Length of the egos, the lead and background cars (a mid-size sedan, like the paper's Lincoln MKZ)."""
-VEHICLE_WIDTH_M = 1.86
-VEHICLE_HEIGHT_M = 1.48
+VEHICLE_WIDTH_M = 1.9
+"""Width of the same car, m. One car model for SUMO's vTypes and the lead of the perception training data
+(cosim.dataset), so the lead the camera sees in closed loop is the lead the ensemble was trained on."""
+VEHICLE_HEIGHT_M = 1.5
+"""Height of the same car, m."""
 TRUCK_LENGTH_M = 12.0
 TRUCK_WIDTH_M = 2.5
 TRUCK_HEIGHT_M = 3.4

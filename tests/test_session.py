@@ -190,7 +190,7 @@ def test_scene_poses_follow_the_conventions() -> None:
         assert ego.vid == "ego0" and not ego.is_lead
         assert ego.yaw_rad == pytest.approx(yaw)
         assert (ego.x, ego.y) == pytest.approx((fx - 2.45 * math.cos(yaw), fy - 2.45 * math.sin(yaw)))
-        assert (ego.length_m, ego.width_m, ego.height_m) == pytest.approx((4.9, 1.86, 1.48))
+        assert (ego.length_m, ego.width_m, ego.height_m) == pytest.approx((4.9, 1.9, 1.5))
         assert others and all(o.vid != "ego0" for o in others)
         assert [o.vid for o in others if o.is_lead] == ["lead"]
         for o in others:
