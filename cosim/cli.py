@@ -22,15 +22,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name in COMMANDS:
-        modname = f"cosim.commands.{name}"
-        try:
-            mod = importlib.import_module(modname)
-        except ModuleNotFoundError as exc:
-            # a subcommand whose module is not written yet is skipped (integration leniency)
-            if exc.name == modname:
-                continue
-            raise
-        mod.register(sub)
+        importlib.import_module(f"cosim.commands.{name}").register(sub)
     return parser
 
 
