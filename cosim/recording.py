@@ -197,8 +197,12 @@ def episode_metrics(
     speed_err = [float(r.truth.ego_speed_mps) - v_set_mps for r in records] if v_set_mps is not None else []
     sim_time_s = steps * step_s
     render = [r.timings.render_ms for r in records if r.timings.render_ms > 0]
-    # perception and SUMO time is per step (batched): count each step once
+    # perception runs once per step for all egos (batched): the batch time counts once per step, and the
+    # per-ego figure is that time shared over the egos perceived in the step
     per_step = {r.step: r.timings.perception_ms for r in records}
+    egos_per_step: dict[int, int] = {}
+    for r in records:
+        egos_per_step[r.step] = egos_per_step.get(r.step, 0) + 1
     return {
         "collision": bool(collision),
         "min_gap_m": min(gaps) if gaps else None,
@@ -215,7 +219,8 @@ def episode_metrics(
         "contingency_steps": sum(r.status not in NON_CONTINGENCY_STATUSES for r in records),
         "rms_jerk": float(np.sqrt(np.mean(np.square(jerks)))) if jerks else None,
         "speed_tracking_rmse": float(np.sqrt(np.mean(np.square(speed_err)))) if speed_err else None,
-        "perception_ms_median": _median(list(per_step.values())),
+        "perception_ms_median": _median([ms / egos_per_step[k] for k, ms in per_step.items()]),
+        "perception_batch_ms_median": _median(list(per_step.values())),
         "control_us_median": _median([r.timings.control_us for r in records if r.plan is not None]),
         "render_ms_median": _median(render),
     }

@@ -155,3 +155,13 @@ def test_partial_results_are_written_when_a_run_fails(tmp_path: Path, scenario, 
     with open(out / "trace.csv", newline="") as fh:
         assert len(list(csv.DictReader(fh))) == 7
     assert (out / "fig8.png").exists() and "RuntimeError" in (out / "error.log").read_text()
+
+
+def test_perception_time_is_shared_over_the_egos_of_a_batched_step(episode: Episode) -> None:
+    one = _metrics(episode)
+    assert one["perception_ms_median"] == pytest.approx(one["perception_batch_ms_median"])
+    # the same steps seen by two egos: one batch per step, half of it per ego
+    two = list(episode.records) + [dataclasses.replace(r, ego_id="ego1") for r in episode.records]
+    m = _metrics(episode, two)
+    assert m["perception_batch_ms_median"] == pytest.approx(one["perception_batch_ms_median"])
+    assert m["perception_ms_median"] == pytest.approx(one["perception_batch_ms_median"] / 2)
