@@ -29,6 +29,7 @@ from perception.ensemble.prune import (
     from_csr,
     head_weights,
     init_masks,
+    prunable,
     sparsify_state_dict,
     to_csr,
 )
@@ -130,19 +131,21 @@ def test_pruning_removes_half_of_the_remaining_weights_each_iteration() -> None:
     torch.manual_seed(0)
     head = MLPHead(40, (32, 16))
     masks = init_masks(head)
-    total = sum(w.numel() for w in head_weights(head))
-    remaining = total
+    assert prunable(head) == [True, True, False]  # the 16 -> 2 output layer stays dense
+    remaining = [w.numel() for w in head_weights(head)]
     for _ in range(6):
         before = [w.detach().clone() for w in head_weights(head)]
         masks = prune_step(head, masks, 0.5)
-        alive = sum(int(m.sum()) for m in masks)
-        assert alive == remaining - remaining // 2
-        assert sum(int((w != 0).sum()) for w in head_weights(head)) == alive
-        # the removed ones are the smallest magnitudes among those that were alive
-        kept = torch.cat([b[m].abs() for b, m in zip(before, masks)])
-        removed = torch.cat([b[(b != 0) & ~m].abs() for b, m in zip(before, masks)])
-        assert float(removed.max()) <= float(kept.min())
+        alive = [int(m.sum()) for m in masks]
+        assert alive[:2] == [r - r // 2 for r in remaining[:2]]
+        assert alive[2] == head.linears[2].weight.numel()
+        assert [int((w != 0).sum()) for w in head_weights(head)][:2] == alive[:2]
+        # in each pruned layer the removed weights are the smallest magnitudes among those alive before
+        for b, m in list(zip(before, masks))[:2]:
+            removed = b[(b != 0) & ~m].abs()
+            assert float(removed.max()) <= float(b[m].abs().min())
         remaining = alive
+    assert sum(remaining[:2]) == 1280 // 64 + 512 // 64
 
 
 def test_sparse_round_trip_is_exact_and_smaller() -> None:
@@ -248,10 +251,10 @@ def test_fit_ensemble_end_to_end_on_random_images(tmp_path) -> None:
     # the dense variant: same backbones, the heads from before pruning (4x the nonzeros after 2 x 50 %)
     dense = load_ensemble(tmp_path / "weights", variant="dense")
     for p, q in zip(loaded.path_modules, dense.path_modules):
-        nz_p = sum(int((w != 0).sum()) for w in head_weights(p.head))
-        nz_q = sum(int((w != 0).sum()) for w in head_weights(q.head))
-        assert nz_q == sum(w.numel() for w in head_weights(q.head))
-        assert nz_p == pytest.approx(nz_q / 4, rel=0.01)
+        nz_p = sum(int((w != 0).sum()) for w in head_weights(p.head)[:-1])
+        nz_q = sum(int((w != 0).sum()) for w in head_weights(q.head)[:-1])
+        assert nz_q == sum(w.numel() for w in head_weights(q.head)[:-1])
+        assert nz_p == nz_q // 4
     with pytest.raises(ValueError, match="variant"):
         load_ensemble(tmp_path / "weights", variant="sparse")
 

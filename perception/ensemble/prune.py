@@ -1,7 +1,7 @@
 """Iterative magnitude pruning of the MLP heads (section 5.1) and their compact sparse storage.
 
-Each iteration removes ``fraction`` of the head's remaining weights (matrices only, biases stay dense) by
-global magnitude within the head, then fine-tunes the surviving weights. Fine-tuning runs on cached
+Each iteration removes ``fraction`` of the remaining weights of every hidden layer of a head (biases and the
+tiny output layer stay dense, see :func:`prunable`) by magnitude, then fine-tunes the surviving weights. Fine-tuning runs on cached
 embeddings of a frozen backbone, so it costs seconds on a CPU instead of full epochs.
 
 Pruned matrices are stored in CSR form: float32 values, int16 column indices (int32 when a layer has more
@@ -10,6 +10,7 @@ than 32,767 inputs) and int32 row pointers.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
@@ -23,8 +24,19 @@ SPARSE_SUFFIXES = (".csr_values", ".csr_cols", ".csr_rowptr", ".csr_shape")
 
 
 def head_weights(head: MLPHead) -> list[torch.Tensor]:
-    """The prunable weight matrices of a head, input layer first."""
+    """The weight matrices of a head, input layer first."""
     return [layer.weight for layer in head.linears]
+
+
+def prunable(head: MLPHead) -> list[bool]:
+    """Which of the head's matrices are pruned: the hidden layers, not the (hidden -> 2) output layer.
+
+    The output layer holds 0.1 % of the weights, but its mean row has weights an order of magnitude smaller than
+    its variance row: magnitude pruning empties the mean row and mu collapses to a constant (measured: MAE
+    0.3 -> 21 m within three rounds, unrecoverable by fine-tuning).
+    """
+    n = len(head.linears)
+    return [i < n - 1 for i in range(n)]
 
 
 def init_masks(head: MLPHead) -> list[torch.Tensor]:
@@ -33,29 +45,29 @@ def init_masks(head: MLPHead) -> list[torch.Tensor]:
 
 
 def prune_step(head: MLPHead, masks: list[torch.Tensor], fraction: float = 0.5) -> list[torch.Tensor]:
-    """Remove exactly floor(fraction * remaining) of the head's unmasked weights with the smallest magnitude.
+    """Remove floor(fraction * remaining) of every prunable layer's weights, smallest magnitudes first.
 
-    Ties break by position (stable sort), so the result is deterministic. Returns the new masks and zeroes the
-    removed weights in place.
+    Layer by layer, not by one threshold over the whole head: the layers' weight scales differ (fan-in 256 vs
+    128), and a global threshold emptied the small 128 -> 2 output layer (measured: ensemble MAE 0.5 -> 10 m
+    after one round). Ties break by position (stable sort). Returns the new masks; zeroes the removed weights.
     """
     if not 0.0 < fraction < 1.0:
         raise ValueError(f"prune fraction must be in (0, 1) (got {fraction})")
-    weights = head_weights(head)
-    flat_abs = torch.cat([w.detach().abs().flatten() for w in weights])
-    flat_mask = torch.cat([m.flatten() for m in masks])
-    alive = torch.nonzero(flat_mask).flatten()
-    n_remove = int(fraction * alive.numel())
-    order = torch.argsort(flat_abs[alive], stable=True)
-    new_flat = flat_mask.clone()
-    new_flat[alive[order[:n_remove]]] = False
     new_masks = []
-    start = 0
     with torch.no_grad():
-        for w in weights:
-            m = new_flat[start : start + w.numel()].reshape(w.shape)
-            w.mul_(m)
-            new_masks.append(m)
-            start += w.numel()
+        for w, m, p in zip(head_weights(head), masks, prunable(head)):
+            if not p:
+                new_masks.append(m)
+                continue
+            flat_mask = m.flatten()
+            alive = torch.nonzero(flat_mask).flatten()
+            n_remove = int(fraction * alive.numel())
+            order = torch.argsort(w.detach().abs().flatten()[alive], stable=True)
+            new_flat = flat_mask.clone()
+            new_flat[alive[order[:n_remove]]] = False
+            new_m = new_flat.reshape(w.shape)
+            w.mul_(new_m)
+            new_masks.append(new_m)
     return new_masks
 
 
@@ -174,16 +186,25 @@ def finetune_head(
     masks: list[torch.Tensor],
     epochs: int,
     lr: float,
-    batch_size: int = 256,
+    batch_size: int = 64,
     seed: int = 0,
 ) -> None:
-    """Fine-tune a (pruned) head on cached embeddings with the NLL of eq. 6, keeping pruned weights at zero."""
+    """Fine-tune a (pruned) head on cached embeddings with the NLL of eq. 6, keeping pruned weights at zero.
+
+    The learning rate decays from ``lr`` to 0 over the fine-tuning (cosine): the head starts at a converged
+    point, and a constant Adam step there drifts it away (measured: MAE x10 after 6 rounds at 3e-4 constant).
+    """
     opt = torch.optim.Adam(head.parameters(), lr=lr)
     gen = torch.Generator().manual_seed(seed)
     head.train()
+    steps = epochs * ((len(y) + batch_size - 1) // batch_size)
+    step = 0
     for _ in range(epochs):
         perm = torch.randperm(len(y), generator=gen)
         for s in range(0, len(y), batch_size):
+            for g in opt.param_groups:
+                g["lr"] = lr * 0.5 * (1.0 + math.cos(math.pi * step / steps))
+            step += 1
             idx = perm[s : s + batch_size]
             mu, var = head(z[idx])
             loss = gaussian_nll(mu, var, y[idx])

@@ -64,7 +64,7 @@ class TrainProfile:
     prune_iterations: int = 6
     prune_fraction: float = 0.5
     finetune_epochs: int = 5
-    finetune_lr: float = 3e-4
+    finetune_lr: float = 1e-3
     range_m: float = 70.0
     """Headway for "no lead within range"; labels are saturated there and divided by it."""
     threads: int = 1
