@@ -328,6 +328,8 @@ def test_evaluate_command_runs_on_a_tiny_set_and_its_numbers_are_right(tmp_path:
     assert set(doc["ood"]) == {"clear", "rain 1", "night 1", "unseen lead"}
     assert [r["epsilon"] for r in doc["fgsm"]["records"]] == [0.0, 4 / 255]
     assert set(doc["trajectory"]) == {"before pruning", "after pruning"}
+    assert set(doc["ood_dense"]) == set(doc["ood"]) and len(doc["fgsm_dense"]["records"]) == 2
+    assert (out / "fig6_ood_dense.png").is_file() and (out / "fig5_fgsm_dense.png").is_file()
 
     # Recompute the in-distribution numbers independently from the same scene draw.
     scenes = generate_scenes(40, seed=cmd._split_seed(3, 1))

@@ -48,6 +48,9 @@ class EvaluationSettings:
     """Inference batch size (FGSM uses half of it)."""
     fgsm_objective: str = "mixture"
     """What FGSM ascends: "mixture" (NLL of the eq. 7 mixture) or "paths" (sum of the paths' eq. 6 NLLs)."""
+    both_variants: bool = True
+    """Run the OOD sets and FGSM on the dense ensemble too (when its checkpoints are found), not only on the
+    pruned one."""
     latency_reps: int = 50
     """Timed single-pair calls for the latency figure (median reported); 0 skips the latency measurement."""
 
@@ -588,60 +591,71 @@ def run_evaluation(
     n_ood = min(settings.n_ood, len(test))
     sub = test.subset(np.arange(n_ood))
     d_sub = sub.headway_m
-    views: list[ConditionView] = []
     ex_k = int(np.argmin(np.abs(d_sub - 15.0)))  # example image: a lead about 15 m ahead
-    results["ood"] = {}
+    # (key suffix, model, calibration scores, clean predictions) of every variant that gets OOD and FGSM.
+    evals: list[tuple[str, Any, NDArray[np.float64], Any, Any]] = [("", pruned, scores, mu_p, var_p)]
+    if dense is not None and dense_scores is not None and settings.both_variants:
+        evals.append(("_dense", dense, dense_scores, mu_d, var_d))
+    views: dict[str, list[ConditionView]] = {key: [] for key, *_ in evals}
+    for key, *_ in evals:
+        results["ood" + key] = {}
+    sub_groups = scene_groups(sub, pruned.range_m)
     for name, kind, intensity, style in ood_conditions(settings.ood_intensities):
         wx = WeatherSpec(kind, intensity) if kind != "clear" else None
         if name == "clear":
             left, right = t_left[:n_ood], t_right[:n_ood]
-            mp, vp = mu_p[:n_ood], var_p[:n_ood]
         else:
             left, right = _render(sub, wx, style, camera, name, progress)
-            mp, vp = _predict(pruned, left, right, name, b, progress)
-        metrics = ev.evaluate_predictions(
-            mp, vp, d_sub, scores, names, groups=scene_groups(sub, pruned.range_m)
-        )
-        results["ood"][name] = metrics
-        mu, var = ev.mixture(mp, vp)
-        views.append(ConditionView(name, d_sub, mu, np.sqrt(var), left[ex_k], metrics["ensemble"]))
+        for key, model, sc, mu_clean, var_clean in evals:
+            if name == "clear":
+                mp, vp = mu_clean[:n_ood], var_clean[:n_ood]
+            else:
+                mp, vp = _predict(model, left, right, name + key.replace("_", " "), b, progress)
+            metrics = ev.evaluate_predictions(mp, vp, d_sub, sc, names, groups=sub_groups)
+            results["ood" + key][name] = metrics
+            mu, var = ev.mixture(mp, vp)
+            views[key].append(ConditionView(name, d_sub, mu, np.sqrt(var), left[ex_k], metrics["ensemble"]))
 
     stage_s["ood"], t_stage = time.perf_counter() - t_stage, time.perf_counter()
     # FGSM on both images, clean calibration kept (the loop would not know it is attacked).
     n_fgsm = min(settings.n_fgsm, len(test))
     left01 = ev.to_unit_tensor(t_left[:n_fgsm])
     right01 = ev.to_unit_tensor(t_right[:n_fgsm])
-    forward = ev.unit_forward(pruned.forward_tensors, pruned.spec.pixel_mean, pruned.spec.pixel_std)
-    with _bar("FGSM", n_fgsm * len(settings.epsilons), progress) as bar:
-        records = ev.fgsm_sweep(
-            forward,
-            left01,
-            right01,
-            d_test[:n_fgsm],
-            scores,
-            settings.epsilons,
-            levels,
-            objective=settings.fgsm_objective,  # type: ignore[arg-type]
-            batch_size=max(1, b // 2),
-            progress=bar.update,
-        )
-    results["fgsm"] = {
-        "n": n_fgsm,
-        "objective": settings.fgsm_objective,
-        "records": [asdict(r) for r in records],
-    }
     ex_eps = max(settings.epsilons)
-    al, ar = ev.fgsm_perturb(
-        forward,
-        left01[:1],
-        right01[:1],
-        torch.as_tensor(d_test[:1]).float(),
-        ex_eps,
-        settings.fgsm_objective,  # type: ignore[arg-type]
-    )
-    examples = tuple(
-        x[0].permute(1, 2, 0).numpy().astype(np.float64) for x in (left01[:1], al, right01[:1], ar)
-    )
+    fgsm_records: dict[str, list[ev.FGSMRecord]] = {}
+    fgsm_examples: dict[str, tuple[NDArray[np.float64], ...]] = {}
+    for key, model, sc, _, _ in evals:
+        forward = ev.unit_forward(model.forward_tensors, model.spec.pixel_mean, model.spec.pixel_std)
+        with _bar("FGSM" + key.replace("_", " "), n_fgsm * len(settings.epsilons), progress) as bar:
+            records = ev.fgsm_sweep(
+                forward,
+                left01,
+                right01,
+                d_test[:n_fgsm],
+                sc,
+                settings.epsilons,
+                levels,
+                objective=settings.fgsm_objective,  # type: ignore[arg-type]
+                batch_size=max(1, b // 2),
+                progress=bar.update,
+            )
+        fgsm_records[key] = records
+        results["fgsm" + key] = {
+            "n": n_fgsm,
+            "objective": settings.fgsm_objective,
+            "records": [asdict(r) for r in records],
+        }
+        al, ar = ev.fgsm_perturb(
+            forward,
+            left01[:1],
+            right01[:1],
+            torch.as_tensor(d_test[:1]).float(),
+            ex_eps,
+            settings.fgsm_objective,  # type: ignore[arg-type]
+        )
+        fgsm_examples[key] = tuple(
+            x[0].permute(1, 2, 0).numpy().astype(np.float64) for x in (left01[:1], al, right01[:1], ar)
+        )
 
     stage_s["fgsm"], t_stage = time.perf_counter() - t_stage, time.perf_counter()
     # Trajectory 5 -> 60 -> 5 m (fig. 4).
@@ -682,8 +696,12 @@ def run_evaluation(
         "fig6_ood": out_dir / "fig6_ood.png",
     }
     plot_trajectory(figs["fig4_trajectory"], t_s, traj.headway_m, variants, names, levels)
-    plot_fgsm(figs["fig5_fgsm"], records, examples, ex_eps)
-    plot_ood(figs["fig6_ood"], views, scores)
+    for key, _, sc, _, _ in evals:
+        if key:
+            figs["fig5_fgsm" + key] = out_dir / f"fig5_fgsm{key}.png"
+            figs["fig6_ood" + key] = out_dir / f"fig6_ood{key}.png"
+        plot_fgsm(figs["fig5_fgsm" + key], fgsm_records[key], fgsm_examples[key], ex_eps)
+        plot_ood(figs["fig6_ood" + key], views[key], sc)
     if results["pruning"] and results["pruning"].get("records"):
         figs["fig3_pruning"] = out_dir / "fig3_pruning.png"
         plot_pruning(figs["fig3_pruning"], results["pruning"])
@@ -803,41 +821,49 @@ def results_markdown(results: dict[str, Any]) -> str:
         ]
         out.append(_table(header, rows))
 
-    fg = results["fgsm"]
-    lv = [s["level"] for s in fg["records"][0]["intervals"]]
-    obj = "NLL of the mixture" if fg["objective"] == "mixture" else "sum of the paths' NLLs"
-    out.append(f"### FGSM on both images ({fg['n']} test pairs, ascending the {obj}, clean calibration)\n")
-    header = ["epsilon", "MAE (m)", "mean sigma (m)"] + [f"coverage {x:g}" for x in lv]
-    header += [f"width {x:g} (m)" for x in lv] + [f"width needed {x:g} (m)" for x in lv]
-    rows = []
-    for r in fg["records"]:
-        rows.append(
-            [f"{r['epsilon'] * 255:g}/255", _f(r["mae_m"]), _f(r["mean_sigma_m"])]
-            + [_f(s["coverage"], 3) for s in r["intervals"]]
-            + [_f(s["mean_width_m"]) for s in r["intervals"]]
-            + [_f(q["mean_width_m"]) for q in r["required"]]
+    lv = [s["level"] for s in results["fgsm"]["records"][0]["intervals"]]
+    for key in ("", "_dense"):
+        if "fgsm" + key not in results:
+            continue
+        tag = "after pruning (shipped)" if not key else "before pruning"
+        fg = results["fgsm" + key]
+        obj = "NLL of the mixture" if fg["objective"] == "mixture" else "sum of the paths' NLLs"
+        out.append(
+            f"### FGSM on both images ({fg['n']} test pairs, ascending the {obj}, clean calibration), {tag}\n"
         )
-    out.append(_table(header, rows))
+        header = ["epsilon", "MAE (m)", "mean sigma (m)"] + [f"coverage {x:g}" for x in lv]
+        header += [f"width {x:g} (m)" for x in lv] + [f"width needed {x:g} (m)" for x in lv]
+        rows = []
+        for r in fg["records"]:
+            rows.append(
+                [f"{r['epsilon'] * 255:g}/255", _f(r["mae_m"]), _f(r["mean_sigma_m"])]
+                + [_f(s["coverage"], 3) for s in r["intervals"]]
+                + [_f(s["mean_width_m"]) for s in r["intervals"]]
+                + [_f(q["mean_width_m"]) for q in r["required"]]
+            )
+        out.append(_table(header, rows))
 
-    ood = results["ood"]
-    clear_w = {s["level"]: s["mean_width_m"] for s in ood["clear"]["ensemble"]["intervals"]}
-    out.append(f"### Out of distribution (the same {ood['clear']['n']} scene records under each condition)\n")
-    header = ["condition", "MAE (m)", "mean sigma (m)"] + [f"coverage {x:g}" for x in lv]
-    header += [f"width {x:g} (m)" for x in lv] + ["width / clear (0.9)"]
-    header += [f"MAE {b['lo_m']:g}-{b['hi_m']:g}" for b in bins]
-    rows = []
-    for name, m in ood.items():
-        e = m["ensemble"]
-        w09 = next((s["mean_width_m"] for s in e["intervals"] if abs(s["level"] - 0.9) < 1e-9), None)
-        ratio = None if w09 is None or 0.9 not in clear_w else w09 / clear_w[0.9]
-        rows.append(
-            [name, _f(e["mae_m"]), _f(e["mean_sigma_m"])]
-            + [_f(s["coverage"], 3) for s in e["intervals"]]
-            + [_f(s["mean_width_m"]) for s in e["intervals"]]
-            + [_f(ratio)]
-            + [_f(b["mae_m"]) for b in e["mae_by_bin"]]
+        ood = results["ood" + key]
+        clear_w = {s["level"]: s["mean_width_m"] for s in ood["clear"]["ensemble"]["intervals"]}
+        out.append(
+            f"### Out of distribution (the same {ood['clear']['n']} scene records under each condition), {tag}\n"
         )
-    out.append(_table(header, rows))
+        header = ["condition", "MAE (m)", "mean sigma (m)"] + [f"coverage {x:g}" for x in lv]
+        header += [f"width {x:g} (m)" for x in lv] + ["width / clear (0.9)"]
+        header += [f"MAE {b['lo_m']:g}-{b['hi_m']:g}" for b in bins]
+        rows = []
+        for name, m in ood.items():
+            e = m["ensemble"]
+            w09 = next((s["mean_width_m"] for s in e["intervals"] if abs(s["level"] - 0.9) < 1e-9), None)
+            ratio = None if w09 is None or 0.9 not in clear_w else w09 / clear_w[0.9]
+            rows.append(
+                [name, _f(e["mae_m"]), _f(e["mean_sigma_m"])]
+                + [_f(s["coverage"], 3) for s in e["intervals"]]
+                + [_f(s["mean_width_m"]) for s in e["intervals"]]
+                + [_f(ratio)]
+                + [_f(b["mae_m"]) for b in e["mae_by_bin"]]
+            )
+        out.append(_table(header, rows))
 
     out.append("### Trajectory 5 -> 60 -> 5 m (fig. 4)\n")
     rows = []
