@@ -122,18 +122,20 @@ def plot_trajectory(
     path_names: Sequence[str],
     levels: Sequence[float] = ev.COVERAGE_LEVELS,
 ) -> None:
-    """Fig. 4: per-path mean +- sigma bands (left) and the ensemble with conformal bands (right), per variant."""
+    """Fig. 4: per-path mean +- sigma bands, the ensemble with conformal bands, and the ensemble's error
+    mu - d with the same bands (where narrow bands are visible), one row per variant."""
     plt = _plt()
-    fig, axes = plt.subplots(len(variants), 2, figsize=(12, 3.6 * len(variants)), squeeze=False, sharex=True)
+    fig, axes = plt.subplots(len(variants), 3, figsize=(17, 3.6 * len(variants)), squeeze=False, sharex=True)
+    letters = "abcdefghi"
     for row, var in enumerate(variants):
-        ax_p, ax_e = axes[row]
+        ax_p, ax_e, ax_r = axes[row]
         for i, name in enumerate(path_names):
             mu, s = var.mu_paths[:, i], np.sqrt(var.var_paths[:, i])
             c = PATH_COLORS[i % len(PATH_COLORS)]
             ax_p.plot(t_s, mu, color=c, lw=1.2, label=f"$\\mu_{i + 1}$ {name}")
             ax_p.fill_between(t_s, mu - s, mu + s, color=c, alpha=0.2, lw=0)
         ax_p.plot(t_s, d, color="red", lw=1.5, ls="--", label="ground truth $d_k$")
-        ax_p.set_title(f"({'abcdef'[2 * row]}) {var.label}: paths, $\\mu_i \\pm \\sigma_i$")
+        ax_p.set_title(f"({letters[3 * row]}) {var.label}: paths, $\\mu_i \\pm \\sigma_i$")
         mu, vv = ev.mixture(var.mu_paths, var.var_paths)
         s = np.sqrt(vv)
         for lv, a in sorted(zip(levels, BAND_ALPHAS[: len(levels)]), reverse=True):
@@ -143,11 +145,19 @@ def plot_trajectory(
             ax_e.fill_between(
                 t_s, mu - q * s, mu + q * s, color="purple", alpha=a, lw=0, label=f"$1-\\alpha$={lv:g}"
             )
+            ax_r.fill_between(
+                t_s, -q * s, q * s, color="purple", alpha=a, lw=0, label=f"$\\pm q\\sigma_k$, {lv:g}"
+            )
         ax_e.plot(t_s, mu, color="purple", lw=1.2, label="ensemble $\\mu_k$")
         ax_e.plot(t_s, d, color="red", lw=1.5, ls="--", label="ground truth $d_k$")
-        ax_e.set_title(f"({'abcdef'[2 * row + 1]}) {var.label}: ensemble, conformal sets")
-        for ax in (ax_p, ax_e):
-            ax.set_ylabel("headway (m)")
+        ax_e.set_title(f"({letters[3 * row + 1]}) {var.label}: ensemble, conformal sets")
+        ax_r.plot(t_s, mu - d, color="black", lw=1.0, label="error $\\mu_k - d_k$")
+        ax_r.axhline(0.0, color="red", ls="--", lw=1)
+        ax_r.set_title(f"({letters[3 * row + 2]}) {var.label}: error and conformal half-widths")
+        ax_r.set_ylabel("m")
+        for ax in (ax_p, ax_e, ax_r):
+            if ax is not ax_r:
+                ax.set_ylabel("headway (m)")
             ax.grid(alpha=0.3)
             ax.legend(fontsize=7, loc="upper left")
     for ax in axes[-1]:
@@ -675,6 +685,22 @@ def run_evaluation(
         TrajectoryPrediction(
             "after pruning" if dense is not None else "shipped (pruned)", mu_t, var_t, scores
         )
+    )
+    # Keep the per-frame predictions: fig. 4 can be redrawn without re-running the ensemble.
+    np.savez_compressed(
+        out_dir / "trajectory.npz",
+        t_s=t_s,
+        headway_m=traj.headway_m,
+        **{
+            f"{k}_{i}": x
+            for i, v in enumerate(variants)
+            for k, x in (
+                ("mu_paths", v.mu_paths),
+                ("var_paths", v.var_paths),
+                ("scores", v.calibration_scores),
+            )
+        },
+        labels=np.array([v.label for v in variants]),
     )
     results["trajectory"] = {
         v.label: ev.evaluate_predictions(
