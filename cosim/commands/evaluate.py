@@ -687,21 +687,16 @@ def run_evaluation(
         )
     )
     # Keep the per-frame predictions: fig. 4 can be redrawn without re-running the ensemble.
-    np.savez_compressed(
-        out_dir / "trajectory.npz",
-        t_s=t_s,
-        headway_m=traj.headway_m,
-        **{
-            f"{k}_{i}": x
-            for i, v in enumerate(variants)
-            for k, x in (
-                ("mu_paths", v.mu_paths),
-                ("var_paths", v.var_paths),
-                ("scores", v.calibration_scores),
-            )
-        },
-        labels=np.array([v.label for v in variants]),
-    )
+    arrays: dict[str, Any] = {
+        "t_s": t_s,
+        "headway_m": traj.headway_m,
+        "labels": np.array([v.label for v in variants]),
+    }
+    for i, v in enumerate(variants):
+        arrays.update(
+            {f"mu_paths_{i}": v.mu_paths, f"var_paths_{i}": v.var_paths, f"scores_{i}": v.calibration_scores}
+        )
+    np.savez_compressed(out_dir / "trajectory.npz", **arrays)
     results["trajectory"] = {
         v.label: ev.evaluate_predictions(
             v.mu_paths, v.var_paths, traj.headway_m, v.calibration_scores, names
