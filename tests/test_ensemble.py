@@ -259,8 +259,8 @@ def test_fit_ensemble_end_to_end_on_random_images(tmp_path) -> None:
         load_ensemble(tmp_path / "weights", variant="sparse")
 
 
-@pytest.mark.skipif(not (SHIPPED_DIR / "model_card.json").is_file(), reason="no shipped weights yet")
 def test_shipped_weights_load_and_give_finite_estimates() -> None:
+    assert (SHIPPED_DIR / "model_card.json").is_file()
     ens = load_ensemble()
     h, w = ens.spec.image_hw
     left, right = _images(np.random.default_rng(8), 2)
