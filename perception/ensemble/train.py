@@ -585,7 +585,9 @@ def model_card_markdown(doc: dict[str, Any], wall_s: float | None = None) -> str
         ]
         tim = tr.get("timings_s", {})
         if tim:
-            lines.append("- wall time: " + ", ".join(f"{k} {v:.0f} s" for k, v in tim.items()))
+            lines.append(
+                "- wall time of this invocation: " + ", ".join(f"{k} {v:.0f} s" for k, v in tim.items())
+            )
         if wall_s is not None:
             lines.append(
                 f"- wall time of the whole recipe (scenes, rendering, training, pruning): {wall_s:.0f} s"
