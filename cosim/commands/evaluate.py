@@ -544,9 +544,19 @@ def run_evaluation(
     camera = CameraSpec(**pruned.camera) if pruned.camera else None
     # Draw test scenes the way the training data were drawn (the card records the settings).
     scene_settings = SceneSettings(**card["data"]["settings"]) if "settings" in card.get("data", {}) else None
-    if dense_dir is None:
-        dense_dir = find_dense_dir(model_dir)
-    dense, dense_epochs = load_dense(dense_dir, pruned) if dense_dir is not None else (None, [])
+    dense: Any = None
+    dense_epochs: list[int] = []
+    dense_source = None
+    if dense_dir is None and "dense_heads.pt" in card.get("files", {}):
+        # The weights carry the heads from before pruning: backbones are shared, so that is the dense ensemble.
+        dense = load_ensemble(model_dir, variant="dense")
+        dense_source = f"{model_dir or 'perception/weights'}/dense_heads.pt"
+    else:
+        if dense_dir is None:
+            dense_dir = find_dense_dir(model_dir)
+        if dense_dir is not None:
+            dense, dense_epochs = load_dense(dense_dir, pruned)
+            dense_source = str(dense_dir)
     names = pruned.path_names
     scores = np.asarray(pruned.calibration_scores, dtype=np.float64)
     if scores.size == 0:
@@ -558,7 +568,7 @@ def run_evaluation(
         "seed": seed,
         "settings": asdict(settings),
         "n_calibration": int(scores.size),
-        "dense_dir": None if dense_dir is None else str(dense_dir),
+        "dense_dir": dense_source,
         "dense_checkpoint_epochs": dense_epochs,
         "profile_epochs": card.get("training", {}).get("profile", {}).get("epochs"),
         "path_names": names,
@@ -778,9 +788,12 @@ def results_markdown(results: dict[str, Any]) -> str:
     variants = [k for k in ("dense", "pruned") if k in ind]
     out = [f"Evaluation of `{results['model_dir']}`, seed {results['seed']}.\n"]
     if results.get("dense_dir"):
+        epochs = results.get("dense_checkpoint_epochs")
+        where = f"`{results['dense_dir']}`" + (
+            f" (epoch per path {epochs}, profile epochs {results.get('profile_epochs')})" if epochs else ""
+        )
         out.append(
-            f"Before pruning: the training run's checkpoints in `{results['dense_dir']}` (epoch per path "
-            f"{results.get('dense_checkpoint_epochs')}, profile epochs {results.get('profile_epochs')}), calibrated "
+            f"Before pruning: the same backbones with the heads from before pruning, from {where}, calibrated "
             f"on {ind['dense'].get('n_calibration', '?')} fresh scenes.\n"
         )
     first = ind["pruned"]
