@@ -385,3 +385,31 @@ def test_trajectory_scenes_sweep_and_clear_lane() -> None:
     fwd = rel[:, 0] * math.cos(ego[2]) + rel[:, 1] * math.sin(ego[2])
     assert not np.any((np.abs(lat) < 2.5) & (fwd > 0) & (fwd < 80.0))  # nothing between ego and lead
     assert len(set(traj.seed.tolist())) == 21
+
+
+def test_evaluate_uses_the_dense_heads_shipped_with_the_weights(tmp_path: Path) -> None:
+    from cosim.commands import evaluate as cmd
+    from perception.ensemble import load_ensemble, save_ensemble
+
+    model, _ = _tiny_model_dir(tmp_path)
+    ens = load_ensemble(model, fold_bn=False)
+    dense_heads = []
+    for p in ens.path_modules:  # "dense" heads that differ from the stored ones
+        dense_heads.append({k: v + 0.05 for k, v in p.head.state_dict().items()})
+    shipped = tmp_path / "shipped"
+    save_ensemble(ens, shipped, sparse_heads=True, dense_heads=dense_heads)
+    settings = cmd.EvaluationSettings(
+        n_test=24,
+        n_ood=6,
+        n_fgsm=4,
+        n_trajectory=6,
+        epsilons=(0.0,),
+        ood_intensities=(1.0,),
+        both_variants=False,
+        latency_reps=0,
+    )
+    res = cmd.run_evaluation(shipped, tmp_path / "eval", settings, seed=5, progress=False)
+    assert res["dense_dir"].endswith("dense_heads.pt")  # preferred over the checkpoints folder next to it
+    ind = res["in_distribution"]
+    assert ind["dense"]["ensemble"]["mae_m"] != pytest.approx(ind["pruned"]["ensemble"]["mae_m"], rel=1e-6)
+    assert "fgsm_dense" not in res
