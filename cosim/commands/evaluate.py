@@ -460,10 +460,14 @@ def trajectory_scenes(scenes: Any, n_frames: int, lo_m: float = 5.0, hi_m: float
 
 
 def _latency(model: Any, left: Any, right: Any, reps: int) -> dict[str, float]:
-    """Median latency of one stereo pair on one thread and batched throughput on two threads."""
+    """Median latency of one stereo pair on one thread; batch-64 throughput on one and on two threads.
+
+    On a shared machine the two-thread figure can be far below the one-thread one (OpenMP spin-waiting).
+    """
     import torch
 
     threads = torch.get_num_threads()
+    out: dict[str, float] = {}
     try:
         torch.set_num_threads(1)
         model.estimate(left[:1], right[:1])
@@ -472,17 +476,19 @@ def _latency(model: Any, left: Any, right: Any, reps: int) -> dict[str, float]:
             t0 = time.perf_counter()
             model.estimate(left[:1], right[:1])
             ts.append(time.perf_counter() - t0)
-        torch.set_num_threads(2)
+        out["pair_1thread_median_ms"] = 1e3 * float(np.median(ts))
         b = min(64, len(left))
-        model.estimate(left[:b], right[:b])
-        t0 = time.perf_counter()
         n_rep = max(1, min(5, reps // 10))
-        for _ in range(n_rep):
+        for n_threads in (1, 2):
+            torch.set_num_threads(n_threads)
             model.estimate(left[:b], right[:b])
-        tp = n_rep * b / (time.perf_counter() - t0)
+            t0 = time.perf_counter()
+            for _ in range(n_rep):
+                model.estimate(left[:b], right[:b])
+            out[f"batch{b}_{n_threads}thread_pairs_per_s"] = n_rep * b / (time.perf_counter() - t0)
     finally:
         torch.set_num_threads(threads)
-    return {"pair_1thread_median_ms": 1e3 * float(np.median(ts)), f"batch{b}_2threads_pairs_per_s": tp}
+    return out
 
 
 def _card_facts(card: dict[str, Any]) -> dict[str, Any]:
