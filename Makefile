@@ -25,10 +25,11 @@ typecheck: $(STAMP)
 test: $(STAMP) lint typecheck
 	$(BIN)/python -m pytest tests
 
-bench: $(STAMP)
+bench: $(STAMP)  
 	$(BIN)/python benchmarks/qp.py
 	$(BIN)/python benchmarks/render.py
 	$(BIN)/python benchmarks/loop.py
+	$(BIN)/python benchmarks/perception.py
 
 clean:
 	rm -rf $(VENV) runs build *.egg-info
