@@ -25,7 +25,7 @@ typecheck: $(STAMP)
 test: $(STAMP) lint typecheck
 	$(BIN)/python -m pytest tests
 
-bench: $(STAMP)  
+bench: $(STAMP)
 	$(BIN)/python benchmarks/qp.py
 	$(BIN)/python benchmarks/render.py
 	$(BIN)/python benchmarks/loop.py
