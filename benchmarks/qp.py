@@ -17,8 +17,13 @@ Targets (issue 2): ours within 1.3x of bare PIQP; at least 3x faster than PyDrak
 from __future__ import annotations
 
 import os
+import sys
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
+# Run as a script, Python puts benchmarks/ first on sys.path, where benchmarks/perception.py would shadow the
+# perception package that control imports.
+if sys.path and os.path.abspath(sys.path[0] or ".") == os.path.dirname(os.path.abspath(__file__)):
+    del sys.path[0]
 
 import argparse  # noqa: E402
 import math  # noqa: E402

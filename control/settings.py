@@ -69,11 +69,12 @@ class MPCSettings:
     """PIQP absolute tolerance."""
     solver_eps_rel: float = 1e-9
     """PIQP relative tolerance."""
-    solver_preconditioner_iter: int = 10
-    """PIQP Ruiz equilibration passes per update (PIQP's default 10). 0 skips it: ~15 % faster per step, but
-    kept at 10 because with 0 one of the reference tests' planned a_2 was off by 2e-5 m/s^2 (> the 1e-5
-    tolerance); on the QP benchmark's random walk both settings differ from a tight-tolerance solve by up to
-    ~2e-4 m/s^2 in a_1..a_{N-1} (a weakly determined direction), never in the status."""
+    solver_preconditioner_iter: int = 1
+    """PIQP Ruiz equilibration passes per update (PIQP's default is 10). 1 is ~2 us (~12 %) faster per step
+    than 10 and passes every reference test at the same tolerances; 0 (faster still) put one reference case's
+    a_2 2e-5 m/s^2 off (> the 1e-5 tolerance, also with eps 1e-10 / 1e-11) and 2 missed a reference objective.
+    On the QP benchmark's random walks 1 and 10 agree in every status, in qhat to 2e-6 (relative) and in a to
+    ~1e-4 m/s^2 (a weakly determined direction: both differ from DAQP's active-set optimum by ~2e-4)."""
 
     def __post_init__(self) -> None:
         for f in fields(self):

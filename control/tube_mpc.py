@@ -29,7 +29,6 @@ from __future__ import annotations
 import math
 import time
 from bisect import bisect_right
-from dataclasses import dataclass, field
 from enum import Enum
 from typing import Any, Protocol, runtime_checkable
 
@@ -56,7 +55,6 @@ _INF = math.inf
 _ZERO3 = (0.0, 0.0, 0.0)
 _SOLVED = piqp.PIQP_SOLVED
 _now_ns = time.perf_counter_ns
-_array = np.array
 _SNAP = 1e-7  # relative distance within which a solved qhat counts as at its upper bound
 _FLOOR_FALLBACK = "no tube at q(alpha_floor): solved again with qhat free (paper QP)"
 
@@ -89,12 +87,31 @@ _PIQP_STATUS = {
 }
 
 
-@dataclass(slots=True)
 class Plan:
-    """Result of one MPC step."""
+    """Result of one MPC step.
 
-    accel: FloatArray
-    """Planned accelerations a_k..a_{k+N-1}, m/s^2 (a_min everywhere unless solved)."""
+    A plain ``__slots__`` class rather than a dataclass, so that ``accel`` can be built lazily: the solved path
+    hands over its (already copied) Python list and the numpy array is made on first read, which keeps a
+    numpy call off the per-step critical path.
+    """
+
+    __slots__ = (
+        "_accel",
+        "qhat",
+        "alpha_hat",
+        "safety_lower_bound",
+        "command",
+        "status",
+        "solve_time_us",
+        "iterations",
+        "detail",
+        "xbar0",
+        "r0",
+        "dt_s",
+        "floor_active",
+        "solves",
+    )
+
     qhat: float
     """Conformal quantile of the planned tube (the tube is xbar_i +- qhat r_i); NaN when no QP optimum exists."""
     alpha_hat: float
@@ -106,20 +123,72 @@ class Plan:
     status: PlanStatus
     solve_time_us: float
     """Wall time of the whole step (build numbers, update, solve, alpha_hat), microseconds."""
-    iterations: int = 0
+    iterations: int
     """PIQP iterations (0 when the solver was not called)."""
-    detail: str = ""
+    detail: str
     """Human-readable cause for a non-solved status."""
-    xbar0: tuple[float, float, float] | None = field(default=None, repr=False)
+    xbar0: tuple[float, float, float] | None
     """The state box centre this plan was computed from (None for invalid input)."""
-    r0: tuple[float, float, float] | None = field(default=None, repr=False)
-    dt_s: float = 1.0
-    floor_active: bool = False
+    r0: tuple[float, float, float] | None
+    dt_s: float
+    floor_active: bool
     """True when the plan satisfies the safety floor qhat >= q(alpha_floor) (conformal tube MPC with
     ``alpha_floor`` set); False when the floor is off, or no tube at that level existed and the paper's QP
     (qhat free) decided."""
-    solves: int = 0
+    solves: int
     """PIQP solves in this step: 1, or 2 when the floor QP had no solution and the paper QP was solved too."""
+
+    def __init__(
+        self,
+        accel: ArrayLike,
+        qhat: float,
+        alpha_hat: float,
+        safety_lower_bound: float,
+        command: float,
+        status: PlanStatus,
+        solve_time_us: float,
+        iterations: int = 0,
+        detail: str = "",
+        xbar0: tuple[float, float, float] | None = None,
+        r0: tuple[float, float, float] | None = None,
+        dt_s: float = 1.0,
+        floor_active: bool = False,
+        solves: int = 0,
+    ) -> None:
+        self._accel = accel  # an ndarray, or a list/tuple turned into one on first read of `accel`
+        self.qhat = qhat
+        self.alpha_hat = alpha_hat
+        self.safety_lower_bound = safety_lower_bound
+        self.command = command
+        self.status = status
+        self.solve_time_us = solve_time_us
+        self.iterations = iterations
+        self.detail = detail
+        self.xbar0 = xbar0
+        self.r0 = r0
+        self.dt_s = dt_s
+        self.floor_active = floor_active
+        self.solves = solves
+
+    @property
+    def accel(self) -> FloatArray:
+        """Planned accelerations a_k..a_{k+N-1}, m/s^2 (a_min everywhere unless solved), shape (N,)."""
+        a = self._accel
+        if type(a) is not np.ndarray:
+            a = self._accel = np.array(a, dtype=np.float64)
+        return a  # type: ignore[return-value]
+
+    @accel.setter
+    def accel(self, value: ArrayLike) -> None:
+        self._accel = value
+
+    def __repr__(self) -> str:
+        return (
+            f"Plan(accel={self.accel!r}, qhat={self.qhat!r}, alpha_hat={self.alpha_hat!r}, "
+            f"safety_lower_bound={self.safety_lower_bound!r}, command={self.command!r}, status={self.status!r}, "
+            f"solve_time_us={self.solve_time_us!r}, iterations={self.iterations!r}, detail={self.detail!r}, "
+            f"dt_s={self.dt_s!r}, floor_active={self.floor_active!r}, solves={self.solves!r})"
+        )
 
     @property
     def ok(self) -> bool:
@@ -540,7 +609,7 @@ class ConformalTubeMPC(_CondensedTubeMPC):
             alpha_hat = 1.0 - bisect_right(scores, qhat) / n1
         bound = 1.0 - 2.0 * alpha_hat
         return Plan(
-            _array(z),  # a copy: PIQP's result.x is solver memory that the next solve overwrites
+            z,  # a list copied out of PIQP's result.x (solver memory); `Plan.accel` makes the array on first read
             qhat,
             alpha_hat,
             bound if bound > 0.0 else 0.0,
