@@ -309,14 +309,22 @@ def main(argv: list[str] | None = None) -> int:
     med = {k: float(np.median(v)) for k, v in times.items()}
     for k, v in times.items():
         print(f"{k:48s} {med[k]:10.1f} {np.percentile(v, 99):9.1f} {err[k]:15.2e}")
+    p99 = {k: float(np.percentile(v, 99)) for k, v in times.items()}
     ours, bare = peers[0].name, peers[1].name
-    print(f"ratio ours / bare PIQP (median): {med[ours] / med[bare]:.2f}  (target <= 1.3)")
+    print(
+        f"ratio ours / bare PIQP: median {med[ours] / med[bare]:.2f} (target <= 1.3), "
+        f"p99 {p99[ours] / p99[bare]:.2f}; our overhead {med[ours] - med[bare]:.1f} us (median)"
+    )
     for k in med:
         if k.startswith("PyDrake"):
-            print(f"ratio PyDrake / ours (median): {med[k] / med[ours]:.2f}  (target >= 3)")
+            print(
+                f"ratio PyDrake / ours: median {med[k] / med[ours]:.2f} (target >= 3), p99 {p99[k] / p99[ours]:.2f}"
+            )
     for k in med:
         if k not in (ours, bare) and not k.startswith("PyDrake"):
-            print(f"ratio {k.split(' ')[0]} / ours (median): {med[k] / med[ours]:.2f}")
+            print(
+                f"ratio {k.split(' ')[0]} / ours: median {med[k] / med[ours]:.2f}, p99 {p99[k] / p99[ours]:.2f}"
+            )
     for note in notes:
         print("note:", note)
     return 0
