@@ -580,9 +580,10 @@ class ConformalTubeMPC(_CondensedTubeMPC):
         # qhat inside its bounds: PIQP meets them to its tolerance only, and alpha_hat is a step function of
         # qhat (a qhat 1e-12 below a cap at the largest score would lose that score).
         qhat = z[N]
-        if q_hi - qhat < _SNAP * (1.0 + abs(q_hi)):  # also true above q_hi; false for q_hi = inf
+        # (|q| written out: a builtin call per step costs more than the branch when the caches are cold)
+        if q_hi - qhat < _SNAP * (1.0 + (q_hi if q_hi > 0.0 else -q_hi)):  # also true above q_hi; false for inf
             qhat = q_hi
-        elif qhat - lo < _SNAP * (1.0 + abs(lo)):  # also true below lo; false for lo = -inf
+        elif qhat - lo < _SNAP * (1.0 + (lo if lo > 0.0 else -lo)):  # also true below lo; false for lo = -inf
             qhat = lo
         if qhat < 0.0:
             plan = self._failsafe(
@@ -597,8 +598,10 @@ class ConformalTubeMPC(_CondensedTubeMPC):
             plan.qhat = qhat
             return plan
         del z[N]
-        if min(z) < a_lo or max(z) > a_hi:  # PIQP meets bounds to its tolerance only
-            z = [a_lo if ai < a_lo else a_hi if ai > a_hi else ai for ai in z]
+        for ai in z:  # PIQP meets bounds to its tolerance only (z is finite here)
+            if ai < a_lo or ai > a_hi:
+                z = [a_lo if ai < a_lo else a_hi if ai > a_hi else ai for ai in z]
+                break
         # alpha_hat of Prop. 5: the same count as `miscoverage`, known in advance at the floor and at the cap
         # (where most plans sit), else by bisection on the sorted scores.
         if qhat == q_floor:
