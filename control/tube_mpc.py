@@ -580,8 +580,9 @@ class ConformalTubeMPC(_CondensedTubeMPC):
         # qhat inside its bounds: PIQP meets them to its tolerance only, and alpha_hat is a step function of
         # qhat (a qhat 1e-12 below a cap at the largest score would lose that score).
         qhat = z[N]
-        # (|q| written out: a builtin call per step costs more than the branch when the caches are cold)
-        if q_hi - qhat < _SNAP * (1.0 + (q_hi if q_hi > 0.0 else -q_hi)):  # also true above q_hi; false for inf
+        # |q| written out: a builtin call per step costs more than the branch when the caches are cold. The
+        # first test is also true above q_hi and false for q_hi = inf.
+        if q_hi - qhat < _SNAP * (1.0 + (q_hi if q_hi > 0.0 else -q_hi)):
             qhat = q_hi
         elif qhat - lo < _SNAP * (1.0 + (lo if lo > 0.0 else -lo)):  # also true below lo; false for lo = -inf
             qhat = lo
