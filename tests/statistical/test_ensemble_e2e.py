@@ -29,9 +29,10 @@ FAMILY_ALPHA = 0.01
 PER_TEST = FAMILY_ALPHA / (2 * len(LEVELS))  # Bonferroni over both tails at each level
 N_CAL = 1000
 N_TEST = 1500
-# Short SUMO runs for the calibration and test draws: scenes of one run share their traffic, so many short runs
-# keep the test points close to independent (the exact test assumes exchangeable, not clustered, points).
-EVAL_SCENES = SceneSettings(scenes_per_run=10)
+# Very short SUMO runs for the calibration and test draws: scenes of one run share their network and traffic, and
+# the model's errors differ by network (ring vs highway), so long runs would cluster the points; 2 scenes per run
+# (one ego per sampling instant) keep them close to independent, as the exact test assumes. 500 runs: about 5 s.
+EVAL_SCENES = SceneSettings(scenes_per_run=2, egos_per_sample=1)
 
 
 def _split(n: int, seed: int, settings: SceneSettings | None = None, weather: Any = None) -> StereoSplit:
