@@ -287,6 +287,8 @@ class _CondensedTubeMPC:
         # [qhat column (3N, tube MPC only); c; h_u] and the matmul writes mem[3N N:] without any copy.
         self._v = np.zeros(8)
         self._v[7] = 1.0
+        # Views kept, not sliced per step: `view[...] = x` skips making a slice and a view (~0.25 us cold each).
+        self._v_x, self._v_r = self._v[0:3], self._v[3:6]
         self._mem = np.zeros(n3 * nz + nz + n3)
         self._G = self._mem[: n3 * nz].reshape(nz, n3).T  # Fortran-ordered view, as PIQP wants
         self._G[:, :N] = self._Ga
@@ -330,8 +332,8 @@ class _CondensedTubeMPC:
         try:
             if len(xbar0) != 3 or len(r0) != 3:  # type: ignore[arg-type]
                 raise ValueError
-            v[0:3] = xbar0
-            v[3:6] = r0
+            self._v_x[...] = xbar0
+            self._v_r[...] = r0
         except (TypeError, ValueError):
             raise ValueError(
                 f"xbar0 and r0 must have shape (3,), got {np.shape(xbar0)} and {np.shape(r0)}"
@@ -462,6 +464,8 @@ class ConformalTubeMPC(_CondensedTubeMPC):
         res = solver.result
         return (
             self._v,
+            self._v_x,
+            self._v_r,
             self._M.dot,
             self._out,
             self._xl,
@@ -499,13 +503,13 @@ class ConformalTubeMPC(_CondensedTubeMPC):
         hot = self._hot
         if hot is None:  # first call: PIQP `setup` (the tube numbers of this first state), then the hot tuple
             return self._first_solve(xbar0, r0, a_prev, t0)
-        (v, mdot, out, xl, xu, c, G, h, N, solver, res_x, info, row0, cap, has_floor, q_floor, a_lo, a_hi,
-         scores, n1, alpha_floor_hat, alpha_cap_hat, dt) = hot  # fmt: skip
+        (v, v_x, v_r, mdot, out, xl, xu, c, G, h, N, solver, res_x, info, row0, cap, has_floor, q_floor, a_lo,
+         a_hi, scores, n1, alpha_floor_hat, alpha_cap_hat, dt) = hot  # fmt: skip
         try:
             if len(xbar0) != 3 or len(r0) != 3:  # type: ignore[arg-type]
                 raise ValueError
-            v[0:3] = xbar0
-            v[3:6] = r0
+            v_x[...] = xbar0
+            v_r[...] = r0
         except (TypeError, ValueError):
             raise ValueError(
                 f"xbar0 and r0 must have shape (3,), got {np.shape(xbar0)} and {np.shape(r0)}"
