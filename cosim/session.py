@@ -86,20 +86,25 @@ class _Vehicle:
 _active: SumoSession | None = None
 
 
-def sumo_binary() -> str:
-    """The `sumo` binary of the eclipse-sumo package (PATH as a fallback)."""
+def sumo_tool(name: str) -> str:
+    """Path of a SUMO program (``sumo``, ``netconvert``) of the eclipse-sumo package (PATH as a fallback)."""
     try:
         import sumo
 
-        candidate = os.path.join(sumo.SUMO_HOME, "bin", "sumo")
+        candidate = os.path.join(sumo.SUMO_HOME, "bin", name)
         if os.path.exists(candidate):
             return candidate
     except ImportError:
         pass
-    found = shutil.which("sumo")
+    found = shutil.which(name)
     if found is None:
-        raise SessionError("the sumo binary was not found: install the eclipse-sumo package")
+        raise SessionError(f"the {name} binary was not found: install the eclipse-sumo package")
     return found
+
+
+def sumo_binary() -> str:
+    """The `sumo` binary of the eclipse-sumo package."""
+    return sumo_tool("sumo")
 
 
 class SumoSession:

@@ -14,13 +14,14 @@ from __future__ import annotations
 import argparse
 import difflib
 import math
-import os
 import re
 import shutil
 import subprocess
 import sys
 import tempfile
 from pathlib import Path
+
+from cosim.session import sumo_tool
 
 NETWORKS_DIR = Path(__file__).resolve().parent / "networks"
 
@@ -42,22 +43,6 @@ NETCONVERT_OPTIONS = (
     "0",
     "--no-warnings",
 )
-
-
-def netconvert_binary() -> str:
-    """Path of netconvert from the eclipse-sumo package (falls back to PATH)."""
-    try:
-        import sumo  # eclipse-sumo wheel
-
-        candidate = os.path.join(sumo.SUMO_HOME, "bin", "netconvert")
-        if os.path.exists(candidate):
-            return candidate
-    except ImportError:
-        pass
-    found = shutil.which("netconvert")
-    if found is None:
-        raise FileNotFoundError("netconvert not found: install the eclipse-sumo package")
-    return found
 
 
 def write_ring_sources(directory: Path) -> None:
@@ -94,7 +79,7 @@ def build(name: str, source_dir: Path, out_dir: Path) -> Path:
     """Run netconvert on <name>.nod.xml + <name>.edg.xml; returns the .net.xml path."""
     out = out_dir / f"{name}.net.xml"
     cmd = [
-        netconvert_binary(),
+        sumo_tool("netconvert"),
         "--node-files",
         str(source_dir / f"{name}.nod.xml"),
         "--edge-files",
