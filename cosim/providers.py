@@ -250,9 +250,15 @@ class EnsembleProvider:
         lag_s: float = 1.0,
         model: Path | None = None,
         integration: str = "euler",
+        torch_threads: int = 1,
     ) -> None:
+        import torch
+
         from perception.ensemble import load_ensemble
 
+        # One thread: a batch of a few stereo pairs gains nothing from more, and on a loaded machine OpenMP
+        # spin-waiting made two threads 10-20x slower (measured); studies parallelise over processes instead.
+        torch.set_num_threads(torch_threads)
         self.estimator = load_ensemble(model)
         self.calibration_scores = np.sort(np.asarray(self.estimator.calibration_scores, dtype=np.float64))
         self.range_m = float(self.estimator.range_m)
