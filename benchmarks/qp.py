@@ -6,7 +6,7 @@ controller made at each state (the same `update` arguments, one or two `solve`s)
 states by a separate controller instance; so ours / bare is our overhead alone. The other peers solve the QP whose
 solution our step applied (the floor QP, or the paper QP after a fallback; one solve each: conservative for the
 PyDrake ratio). Each peer is built once and only gets new numbers per step, and all peers run interleaved in one
-process (rotating order per step) so that clock drift and cache effects hit them alike. Peers that are not installed
+process (a fresh random order each step) so that clock drift and cache effects hit them alike. Peers that are not installed
 are skipped with a note (``pip install -e ".[bench]"`` installs them).
 
 Targets (issue 2): ours within 1.3x of bare PIQP; at least 3x faster than PyDrake (the paper's solver).
@@ -281,10 +281,11 @@ def main(argv: list[str] | None = None) -> int:
 
     times = {p.name: np.empty(args.steps) for p in peers}
     err = {p.name: 0.0 for p in peers}
-    order = list(range(len(peers)))
+    # A fresh random order each step: a fixed cyclic rotation keeps bare PIQP right after ours in almost every step,
+    # so it would find PIQP's code and data warm from our call; shuffling gives every peer the same neighbours.
+    shuffle_rng = np.random.default_rng(args.seed + 1)
     for i in range(n):
-        order = order[1:] + order[:1]  # rotate who goes first
-        for j in order:
+        for j in shuffle_rng.permutation(len(peers)):
             peer = peers[j]
             t0 = time.perf_counter_ns()
             out = peer.step(i)
