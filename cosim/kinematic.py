@@ -22,6 +22,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from control import MPCSettings, PlanStatus, make_controller
+from cosim.figures import five_panel_figure
 from perception.conformal import state_box
 from perception.synthetic import HeteroscedasticErrorModel
 
@@ -233,55 +234,28 @@ def _metrics(
 
 def write_outputs(result: KinematicResult, out_dir: str | Path) -> tuple[Path, Path]:
     """Write fig8.png (five panels) and metrics.json into out_dir; returns their paths."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     tr, sc = result.trace, result.scenario
-    t = tr["t_s"]
     qhat = tr["qhat"]
     band = np.where(np.isfinite(qhat) & (qhat >= 0), qhat, np.nan) * tr["sigma_m"]
-    fig, ax = plt.subplots(5, 1, figsize=(7.5, 11), sharex=True, constrained_layout=True)
-    ax[0].fill_between(
-        t,
-        tr["mu_m"] - band,
-        tr["mu_m"] + band,
-        color="tab:blue",
-        alpha=0.25,
-        lw=0,
-        label=r"conformal band $\mu \pm \hat q\,\sigma$",
-    )
-    ax[0].plot(t, tr["mu_m"], color="tab:blue", lw=1, label=r"estimate $\mu$")
-    ax[0].plot(t, tr["d_true_m"], color="k", lw=1.5, label="true headway")
-    ax[0].axhline(sc.mpc.stop_distance_m, color="tab:red", ls="--", lw=1, label=r"$d_s$")
-    ax[0].set_ylabel("headway (m)")
-    ax[0].legend(loc="best", fontsize=8)
-    ax[1].plot(t, qhat, color="tab:purple")
-    ax[1].axhline(0.0, color="grey", lw=0.8)
-    ax[1].set_ylabel(r"$\hat q$")
-    ax[2].plot(t, tr["v_ego_mps"], label="ego")
-    ax[2].plot(t, tr["v_lead_mps"], label="lead")
-    ax[2].axhline(sc.mpc.v_set_mps, color="grey", ls=":", lw=1, label=r"$v_s$")
-    ax[2].set_ylabel("speed (m/s)")
-    ax[2].legend(loc="best", fontsize=8)
-    ax[3].step(t, tr["a_cmd_mps2"], where="post", label="ego command")
-    ax[3].step(t, tr["a_lead_mps2"], where="post", label="lead")
-    ax[3].set_ylabel(r"accel. (m/s$^2$)")
-    ax[3].legend(loc="best", fontsize=8)
-    ax[4].plot(t, tr["safety_lower_bound"], color="tab:green")
-    ax[4].set_ylim(-0.05, 1.05)
-    ax[4].set_ylabel(r"$1 - 2\hat\alpha$")
-    ax[4].set_xlabel("time (s)")
-    for a, lab in zip(ax, "abcde"):
-        a.grid(alpha=0.3)
-        a.set_title(f"({lab})", loc="left", fontsize=9)
-    fig.suptitle(f"Kinematic closed-loop check: {sc.controller}, seed {result.seed}", fontsize=10)
     fig_path = out / "fig8.png"
-    fig.savefig(fig_path, dpi=110)
-    plt.close(fig)
+    five_panel_figure(
+        fig_path,
+        tr["t_s"],
+        mu=tr["mu_m"],
+        lo=tr["mu_m"] - band,
+        hi=tr["mu_m"] + band,
+        truth=tr["d_true_m"],
+        qhat=qhat,
+        speeds={"ego": tr["v_ego_mps"], "lead": tr["v_lead_mps"]},
+        accels={"ego command": tr["a_cmd_mps2"], "lead": tr["a_lead_mps2"]},
+        bound=tr["safety_lower_bound"],
+        d_s_m=sc.mpc.stop_distance_m,
+        v_set_mps=sc.mpc.v_set_mps,
+        band_label=r"conformal band $\mu \pm \hat q\,\sigma$",
+        title=f"Kinematic closed-loop check: {sc.controller}, seed {result.seed}",
+    )
     metrics = dict(result.metrics)
     metrics["seed"] = result.seed
     metrics["scenario"] = asdict(sc)

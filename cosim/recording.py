@@ -26,6 +26,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from cosim.figures import five_panel_figure
 from cosim.loop import StepRecord
 
 METRIC_KEYS = (
@@ -272,47 +273,31 @@ def write_figure(
 ) -> None:
     """Five panels like the paper's Fig. 8 for one ego: (a) headway estimate, conformal band, truth; (b) qhat;
     (c) ego and lead speed; (d) acceleration; (e) probabilistic safety lower bound 1 - 2 alpha_hat."""
-    import matplotlib
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    def plan_value(fn: Any) -> NDArray[np.float64]:
+        return _series(records, lambda r: None if r.plan is None else fn(r.plan))
 
-    t = _series(records, lambda r: r.time_s)
-    fig, ax = plt.subplots(5, 1, figsize=(7.0, 10.0), sharex=True, constrained_layout=True)
-    lo, hi = _series(records, lambda r: r.interval[0]), _series(records, lambda r: r.interval[1])
-    ax[0].fill_between(t, lo, hi, color="tab:blue", alpha=0.25, lw=0, label="conformal interval (90 %)")
-    ax[0].plot(t, _series(records, lambda r: r.estimate.mu_m), color="tab:blue", lw=1.2, label="estimate")
-    ax[0].plot(t, _series(records, lambda r: r.truth.headway_m), "k--", lw=1.0, label="truth")
-    if d_s_m is not None:
-        ax[0].axhline(d_s_m, color="tab:red", lw=0.8, ls=":", label="$d_s$")
-    ax[0].set_ylabel("headway [m]")
-    ax[0].legend(loc="best", fontsize=7)
-    ax[1].plot(t, _series(records, lambda r: None if r.plan is None else r.plan.qhat), color="tab:purple")
-    ax[1].axhline(0.0, color="grey", lw=0.6)
-    ax[1].set_ylabel(r"$\hat q$")
-    ax[2].plot(t, _series(records, lambda r: r.truth.ego_speed_mps), label="ego")
-    ax[2].plot(t, _series(records, lambda r: r.truth.lead_speed_mps), label="lead")
-    ax[2].set_ylabel("speed [m/s]")
-    ax[2].legend(loc="best", fontsize=7)
-    ax[3].plot(t, _series(records, lambda r: r.applied_mps2), label="applied")
-    ax[3].plot(t, _series(records, lambda r: r.command_mps2), lw=0.8, ls="--", label="command")
-    ax[3].set_ylabel(r"accel [m/s$^2$]")
-    ax[3].legend(loc="best", fontsize=7)
-    ax[4].plot(
-        t,
-        _series(records, lambda r: None if r.plan is None else r.plan.safety_lower_bound),
-        color="tab:green",
+    five_panel_figure(
+        path,
+        _series(records, lambda r: r.time_s),
+        mu=_series(records, lambda r: r.estimate.mu_m),
+        lo=_series(records, lambda r: r.interval[0]),
+        hi=_series(records, lambda r: r.interval[1]),
+        truth=_series(records, lambda r: r.truth.headway_m),
+        qhat=plan_value(lambda p: p.qhat),
+        speeds={
+            "ego": _series(records, lambda r: r.truth.ego_speed_mps),
+            "lead": _series(records, lambda r: r.truth.lead_speed_mps),
+        },
+        accels={
+            "applied": _series(records, lambda r: r.applied_mps2),
+            "command": _series(records, lambda r: r.command_mps2),
+        },
+        bound=plan_value(lambda p: p.safety_lower_bound),
+        d_s_m=d_s_m,
+        band_label="conformal interval (90 %)",
+        title=title,
     )
-    ax[4].set_ylim(-0.05, 1.05)
-    ax[4].set_ylabel(r"$1-2\hat\alpha$")
-    ax[4].set_xlabel("time [s]")
-    for a, letter in zip(ax, "abcde"):
-        a.grid(alpha=0.3)
-        a.set_title(f"({letter})", loc="left", fontsize=8)
-    if title:
-        fig.suptitle(title, fontsize=10)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
 
 
 class VideoWriter:
