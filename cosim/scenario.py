@@ -208,9 +208,14 @@ class LeadSpec:
     """profile: cap on the scripted deceleration; krauss / eidm: the vehicle type's decel (default 4.5)."""
     max_accel_mps2: float | None = None
     """profile: cap on the scripted acceleration; krauss / eidm: the vehicle type's accel (default 2.6)."""
+    manoeuvre: Any = None
+    """A parametric manoeuvre (a `cosim.manoeuvres.MANOEUVRES` class instance), alternative to profile."""
 
-    def speed_profile(self) -> tuple[tuple[float, ...], tuple[float, ...]]:
-        """(t_s, v_mps) knots of a profile lead, from profile or profile_file."""
+    def speed_profile(self, until_s: float = 3600.0) -> tuple[tuple[float, ...], tuple[float, ...]]:
+        """(t_s, v_mps) knots of a profile lead, from profile, profile_file or manoeuvre (compiled up to at least
+        ``until_s``: a periodic manoeuvre has no last knot)."""
+        if self.manoeuvre is not None:
+            return self.manoeuvre.profile(self.speed_mps, until_s)
         if self.profile is not None:
             return tuple(p[0] for p in self.profile), tuple(p[1] for p in self.profile)
         if self.profile_file is not None:
@@ -267,6 +272,8 @@ class TrafficSpec:
     accel_mps2: float = 2.6
     decel_mps2: float = 4.5
     min_speed_mps: float = 0.0
+    equipped_fraction: float = 0.0
+    """Share of the background vehicles that are equipped egos (camera + the scenario's controller), in [0, 1]."""
     reaction_time_s: float = 0.0
     """Driver reaction time: SUMO's actionStepLength, rounded to steps (0 = decide every step). > 0 switches the
     whole simulation to ballistic position updates (SUMO requires it); ego speeds still change by exactly a*dt."""
@@ -278,8 +285,17 @@ class PerceptionSpec:
     provider: str = "ensemble"
     lag_s: float = 1.0
     """Frames this far apart give the relative-speed interval (Prop. 2)."""
-    model: Path | None = None
-    """Ensemble directory (default: the shipped one in perception/weights)."""
+    model: str | Path | None = None
+    """A shipped ensemble by name (`perception.models.MODELS`; the file's reader fills in the default name) or an
+    ensemble folder (what `cosim train` writes under OUT/weights)."""
+
+    @property
+    def model_dir(self) -> Path:
+        """The ensemble folder of `model`."""
+        from perception.models import model_dir
+
+        return model_dir(self.model)
+
     noisy: dict[str, Any] = field(default_factory=dict)
     """perception.synthetic.HeteroscedasticErrorModel fields for the noisy provider (every field, file values
     over the defaults)."""
@@ -782,6 +798,7 @@ def _parse_lead(t: _Table, base: Path, egos: Sequence[EgoSpec]) -> LeadSpec:
             "desired_speed_mps",
             "max_decel_mps2",
             "max_accel_mps2",
+            "manoeuvre",
         ]
     )
     behaviour = t.string("behaviour", "profile", LEAD_BEHAVIOURS)
@@ -792,6 +809,12 @@ def _parse_lead(t: _Table, base: Path, egos: Sequence[EgoSpec]) -> LeadSpec:
         raise t.fail("profile_file", "conflicts with profile: give one of them", str(profile_file))
     if behaviour != "profile" and (profile_raw is not None or profile_file is not None):
         raise t.fail("profile", "only applies to behaviour = 'profile'", behaviour)
+    if "manoeuvre" in t.data:
+        if behaviour != "profile":
+            raise t.fail("manoeuvre", "only applies to behaviour = 'profile'", behaviour)
+        if profile_raw is not None or profile_file is not None:
+            other = "profile" if profile_raw is not None else "profile_file"
+            raise t.fail("manoeuvre", f"conflicts with {other}: give one of them", "a [lead.manoeuvre] table")
     if profile_raw is not None:
         if not isinstance(profile_raw, list):
             raise t.fail("profile", "must be a list of [t_s, v_mps] pairs", profile_raw)
@@ -823,6 +846,11 @@ def _parse_lead(t: _Table, base: Path, egos: Sequence[EgoSpec]) -> LeadSpec:
     )
     if profile_v0 is not None and abs(speed - profile_v0) > 1e-6:
         raise t.fail("speed_mps", f"must equal the profile's speed at t = 0, {profile_v0:g} m/s", speed)
+    max_decel = t.number("max_decel_mps2", None, gt=0.0, le=15.0)
+    max_accel = t.number("max_accel_mps2", None, gt=0.0, le=15.0)
+    manoeuvre = None
+    if "manoeuvre" in t.data:
+        manoeuvre = _parse_manoeuvre(t.table("manoeuvre"), speed, max_decel, max_accel)
     return LeadSpec(
         id=t.string("id", "lead"),
         behaviour=behaviour,
@@ -833,9 +861,66 @@ def _parse_lead(t: _Table, base: Path, egos: Sequence[EgoSpec]) -> LeadSpec:
         profile_file=profile_file,
         sigma=t.number("sigma", 0.0, ge=0.0, le=1.0),
         desired_speed_mps=t.number("desired_speed_mps", None, gt=0.0, le=MAX_PLAUSIBLE_SPEED_MPS),
-        max_decel_mps2=t.number("max_decel_mps2", None, gt=0.0, le=15.0),
-        max_accel_mps2=t.number("max_accel_mps2", None, gt=0.0, le=15.0),
+        max_decel_mps2=max_decel,
+        max_accel_mps2=max_accel,
+        manoeuvre=manoeuvre,
     )
+
+
+def _parse_manoeuvre(t: _Table, v0: float, max_decel: float | None, max_accel: float | None) -> Any:
+    """``[lead.manoeuvre]``: ``kind`` picks the class in `cosim.manoeuvres.MANOEUVRES`, its fields are the keys."""
+    from cosim.manoeuvres import MANOEUVRES
+
+    kind = t.string("kind", _MISSING, MANOEUVRES.names())
+    cls: Any = MANOEUVRES.get(kind)
+    t.check_unknown(["kind"] + [f.name for f in dataclasses.fields(cls)])
+    m = cls(**_read_fields(t, cls))
+    bad = m.check(v0)
+    if bad is not None:
+        raise t.fail(*bad)
+    # the session clips a scripted lead's speed changes to these caps: a manoeuvre beyond them would not be exact
+    for f in dataclasses.fields(cls):
+        v = getattr(m, f.name)
+        if f.name.startswith(("decel", "resume_decel")) and max_decel is not None and v > max_decel + 1e-9:
+            raise t.fail(f.name, f"exceeds lead.max_decel_mps2 = {max_decel:g}", v)
+        if (
+            "accel" in f.name
+            and not f.name.startswith("decel")
+            and max_accel is not None
+            and v > max_accel + 1e-9
+        ):
+            raise t.fail(f.name, f"exceeds lead.max_accel_mps2 = {max_accel:g}", v)
+    return m
+
+
+def _read_fields(t: _Table, cls: type) -> dict[str, Any]:
+    """Read every field of a schema dataclass (`cosim.schema.setting` metadata: bounds, choices) from ``t``."""
+    hints = typing.get_type_hints(cls)
+    out: dict[str, Any] = {}
+    for f in dataclasses.fields(cls):
+        if not f.init:
+            continue
+        md = f.metadata
+        default = _MISSING if f.default is dataclasses.MISSING else f.default
+        tp = hints.get(f.name, Any)
+        base_types = set(typing.get_args(tp)) - {type(None)} or {tp}
+        if base_types == {float}:
+            out[f.name] = t.number(
+                f.name, default, ge=md.get("ge"), gt=md.get("gt"), le=md.get("le"), lt=md.get("lt")
+            )
+        elif base_types == {int}:
+            ge, le = md.get("ge"), md.get("le")
+            out[f.name] = t.integer(
+                f.name, default, ge=None if ge is None else int(ge), le=None if le is None else int(le)
+            )
+        elif base_types == {bool}:
+            out[f.name] = t.boolean(f.name, default)
+        elif base_types == {str}:
+            choices = md.get("choices")
+            out[f.name] = t.string(f.name, default, choices() if callable(choices) else choices)
+        else:  # pragma: no cover - a schema class with a type the reader does not know is a programming error
+            raise TypeError(f"{cls.__name__}.{f.name}: unsupported schema type {tp!r}")
+    return out
 
 
 def _parse_traffic(t: _Table, egos: Sequence[EgoSpec]) -> TrafficSpec:
@@ -894,6 +979,7 @@ def _parse_traffic(t: _Table, egos: Sequence[EgoSpec]) -> TrafficSpec:
         accel_mps2=t.number("accel_mps2", 2.6, gt=0.0, le=15.0),
         decel_mps2=t.number("decel_mps2", 4.5, gt=0.0, le=15.0),
         min_speed_mps=t.number("min_speed_mps", 0.0, ge=0.0, le=MAX_PLAUSIBLE_SPEED_MPS),
+        equipped_fraction=t.number("equipped_fraction", 0.0, ge=0.0, le=1.0),
         reaction_time_s=t.number("reaction_time_s", 0.0, ge=0.0, le=5.0),
         cut_in=cut_in,
     )
@@ -921,13 +1007,29 @@ def _parse_perception(t: _Table, base: Path, where: str) -> PerceptionSpec:
     t.check_unknown(["provider", "lag_s", "model", "noisy"])
     provider = t.string("provider", "ensemble", PROVIDERS)
     lag_s = t.number("lag_s", 1.0, gt=0.0, le=10.0)
-    model = t.path("model", base, None)
+    model = _parse_model(t, base)
     noisy_t = t.table("noisy")
     noisy: dict[str, Any] = dict(noisy_t.data)
     cls = _optional_class("perception.synthetic", "HeteroscedasticErrorModel")
     if cls is not None and dataclasses.is_dataclass(cls):
         noisy = _filled(_construct(where, "perception.noisy", cls, _dataclass_overrides(noisy_t, cls)))
     return PerceptionSpec(provider=provider, lag_s=lag_s, model=model, noisy=noisy)
+
+
+def _parse_model(t: _Table, base: Path) -> str | Path:
+    """``perception.model``: a registered ensemble name, or a folder holding an ensemble's model_card.json."""
+    from perception.models import CARD_JSON, MODELS
+
+    v = t.string("model", MODELS.default)
+    if v in MODELS:
+        return str(v)
+    p = Path(v).expanduser()
+    p = (p if p.is_absolute() else base / p).resolve()
+    if not (p / CARD_JSON).is_file():
+        raise t.fail(
+            "model", f"must be a shipped model ({', '.join(MODELS.names())}) or a folder with {CARD_JSON}", v
+        )
+    return p
 
 
 def _parse_controller(t: _Table, where: str) -> ControllerSpec:
@@ -1148,6 +1250,8 @@ def dump_scenario(s: Scenario, path: str | Path | None = None) -> str:
     lead = _as_dict(s.lead)
     if lead["profile"] is not None:
         lead["profile"] = [list(p) for p in lead["profile"]]
+    if s.lead.manoeuvre is not None:
+        lead["manoeuvre"] = {"kind": s.lead.manoeuvre.kind, **_as_dict(s.lead.manoeuvre)}
     _toml_table("lead", lead, lines)
     traffic = _as_dict(s.traffic)
     if s.traffic.cut_in is not None:

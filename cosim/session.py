@@ -374,7 +374,7 @@ class SumoSession:
             lead.desired_speed_mps if lead.desired_speed_mps is not None else max(lead.speed_mps, 1.0)
         )
         if lead.behaviour == "profile":
-            lead_speed = max(MAX_ROUTE_SPEED_MPS, max(lead.speed_profile()[1]))
+            lead_speed = max(MAX_ROUTE_SPEED_MPS, max(lead.speed_profile(s.duration_s + 1.0)[1]))
         accel = lead.max_accel_mps2 if lead.max_accel_mps2 is not None else 2.6
         decel = lead.max_decel_mps2 if lead.max_decel_mps2 is not None else 4.5
         lines.append(
@@ -543,7 +543,7 @@ class SumoSession:
 
     @cached_property
     def _profile(self) -> tuple[tuple[float, ...], tuple[float, ...]]:
-        return self.scenario.lead.speed_profile()
+        return self.scenario.lead.speed_profile(self.scenario.duration_s + 1.0)
 
     def _cut_in_step(self, t_now: float) -> None:
         c = self.scenario.traffic.cut_in

@@ -117,10 +117,11 @@ def test_setup_failure_is_one_line_without_outputs(
 ) -> None:
     empty = tmp_path / "no_weights"
     empty.mkdir()
+    (empty / "model_card.json").write_text("{}")  # a card (else the scenario is refused up front), no weights
     src = _short_copy(tmp_path, "hard_brake", 1.0)
     src.write_text(src.read_text() + f'\n[perception]\nprovider = "ensemble"\nmodel = "{empty}"\n')
     out = tmp_path / "o"
     assert main(["run", str(src), "--out", str(out)]) == 1
     err = capsys.readouterr().err.strip()
-    assert err.startswith("error: ") and "model card" in err and len(err.splitlines()) == 1
+    assert err.startswith("error: ") and "model_card.json" in err and len(err.splitlines()) == 1
     assert not (out / "metrics.json").exists() and "WeightsError" in (out / "error.log").read_text()
