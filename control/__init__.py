@@ -1,5 +1,6 @@
 """Conformal tube MPC (paper Props. 4-5) and baselines, solved with PIQP. numpy + piqp only."""
 
+from control.registry import CONTROLLERS
 from control.settings import MPCSettings
 from control.tube_mpc import (
     CONTROLLER_NAMES,
@@ -13,6 +14,7 @@ from control.tube_mpc import (
 )
 
 __all__ = [
+    "CONTROLLERS",
     "CONTROLLER_NAMES",
     "ConformalTubeMPC",
     "Controller",

@@ -756,24 +756,16 @@ class NominalMPC(_FixedQuantileMPC):
 
 
 CONTROLLER_NAMES = ("conformal_tube", "fixed_alpha_tube", "nominal")
+"""The paper's three controllers; every registered name is in `control.CONTROLLERS`."""
 
 
 def make_controller(
     name: str, settings: MPCSettings, calibration_scores: ArrayLike | None = None, **kw: Any
 ) -> Controller:
-    """Controller by name: "conformal_tube", "fixed_alpha_tube" (needs alpha=...), or "nominal"."""
-    if name == "conformal_tube":
-        if kw:
-            raise ValueError(f"conformal_tube takes no options, got {sorted(kw)}")
-        return ConformalTubeMPC(settings, _sorted_scores(calibration_scores, "conformal_tube"))
-    if name == "fixed_alpha_tube":
-        if set(kw) != {"alpha"}:
-            raise ValueError(f"fixed_alpha_tube needs exactly the option alpha=..., got {sorted(kw)}")
-        return FixedAlphaTubeMPC(
-            settings, _sorted_scores(calibration_scores, "fixed_alpha_tube"), kw["alpha"]
-        )
-    if name == "nominal":
-        if kw:
-            raise ValueError(f"nominal takes no options, got {sorted(kw)}")
-        return NominalMPC(settings, calibration_scores)
-    raise ValueError(f"unknown controller {name!r}; valid names: {', '.join(CONTROLLER_NAMES)}")
+    """Controller by registered name (`control.CONTROLLERS`): "conformal_tube", "fixed_alpha_tube" (needs
+    alpha=...), "nominal", ...; an unknown name lists the valid ones."""
+    from control.registry import CONTROLLERS
+
+    if CONTROLLERS.entry(name).meta.get("external"):
+        raise ValueError(f"controller {name!r} is run by the simulator, not built here")
+    return CONTROLLERS.get(name)(settings, calibration_scores, **kw)

@@ -2,6 +2,10 @@
 
 Each subcommand module exposes `register(subparsers)`, which adds its parser and sets `func(args) -> int`.
 `main(argv)` returns the exit code, so tests call it with an argument list.
+
+Imports are lazy: `main` imports only the module of the subcommand being run (the others appear in ``cosim --help``
+by their one-line summary from `COMMANDS`), so ``cosim --help`` and a refused scenario never import torch.
+Adding a subcommand: its module in `cosim/commands/` and one line in `COMMANDS`.
 """
 
 from __future__ import annotations
@@ -11,23 +15,43 @@ import importlib
 import sys
 from collections.abc import Sequence
 
-COMMANDS = ("run", "scenarios", "kinematic", "train", "evaluate")
+COMMANDS: dict[str, str] = {
+    "run": "run one scenario in closed loop and write its trace, metrics, figure (and video)",
+    "scenarios": "list the shipped scenarios (name and description)",
+    "kinematic": "closed-loop check of the conformal tube MPC on the paper's kinematic model (no SUMO)",
+    "train": "train, prune and calibrate the deep-ensemble headway estimator",
+    "evaluate": "evaluate the deep ensemble: MAE, coverage, FGSM, OOD; figures and a results table",
+}
+"""Subcommand -> one-line summary (the module cosim.commands.<name> holds its parser)."""
 
 
-def build_parser() -> argparse.ArgumentParser:
+def build_parser(only: str | None = None, *, lazy: bool = False) -> argparse.ArgumentParser:
+    """The full parser; with ``lazy=True`` only ``only``'s module is imported, the rest are summary stubs."""
     parser = argparse.ArgumentParser(
         prog="cosim",
         description="Camera-based ACC under perception uncertainty: SUMO co-simulation, deep-ensemble perception "
         "with conformal calibration, conformal tube MPC.",
     )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
-    for name in COMMANDS:
-        importlib.import_module(f"cosim.commands.{name}").register(sub)
+    for name, summary in COMMANDS.items():
+        if not lazy or name == only:
+            importlib.import_module(f"cosim.commands.{name}").register(sub)
+        else:
+            sub.add_parser(name, help=summary, add_help=False)
     return parser
 
 
+def _command_of(argv: Sequence[str]) -> str | None:
+    """The subcommand named in argv (the first word that is not an option), if any."""
+    for a in argv:
+        if not a.startswith("-"):
+            return a if a in COMMANDS else None
+    return None
+
+
 def main(argv: Sequence[str] | None = None) -> int:
-    parser = build_parser()
+    argv = list(sys.argv[1:] if argv is None else argv)
+    parser = build_parser(_command_of(argv), lazy=True)
     try:
         args = parser.parse_args(argv)
     except SystemExit as exc:  # --help (0) and usage errors (2) return their code instead of exiting

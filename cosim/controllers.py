@@ -16,8 +16,23 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-CONTROLLER_NAMES = ("conformal_tube", "fixed_alpha_tube", "nominal", "sumo_acc")
-EXTERNAL_CONTROLLERS = frozenset({"sumo_acc"})
+from control.registry import CONTROLLERS
+
+
+def _sumo_acc(settings: Any, calibration_scores: Any = None, **kw: Any) -> Any:
+    raise ValueError("sumo_acc is SUMO's own car-following model: the SUMO session runs it")
+
+
+CONTROLLERS.register(
+    "sumo_acc",
+    _sumo_acc,
+    summary="SUMO's ACC car-following model with the MPC's limits, on ground truth (baseline)",
+    external=True,
+    options=(),
+)
+CONTROLLER_NAMES = CONTROLLERS.names()
+"""Names registered at import (kept for callers; new code reads control.CONTROLLERS)."""
+EXTERNAL_CONTROLLERS = frozenset(n for n in CONTROLLERS if CONTROLLERS.entry(n).meta.get("external"))
 """Controllers that SUMO runs itself (no acceleration is applied by the loop)."""
 
 
@@ -55,14 +70,11 @@ def make_controllers(
     alpha: float | None = None,
 ) -> dict[str, EgoController]:
     """One controller per ego, by name; an unknown name lists the valid ones."""
-    if name not in CONTROLLER_NAMES:
-        raise ValueError(f"unknown controller {name!r} (valid: {', '.join(CONTROLLER_NAMES)})")
+    entry = CONTROLLERS.entry(name)
     s = mpc_settings(settings)
-    if name in EXTERNAL_CONTROLLERS:
+    if entry.meta.get("external"):
         return {e: EgoController(name, None, s) for e in ego_ids}
-    from control import make_controller
-
     kw: dict[str, Any] = {}
-    if name == "fixed_alpha_tube" and alpha is not None:
+    if "alpha" in entry.meta.get("options", ()) and alpha is not None:
         kw["alpha"] = alpha
-    return {e: EgoController(name, make_controller(name, s, calibration_scores, **kw), s) for e in ego_ids}
+    return {e: EgoController(name, entry.obj(s, calibration_scores, **kw), s) for e in ego_ids}

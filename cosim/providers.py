@@ -34,7 +34,14 @@ from typing import Any, Protocol
 import numpy as np
 from numpy.typing import NDArray
 
-PROVIDER_NAMES = ("ensemble", "oracle", "noisy")
+from perception.registry import Registry
+
+PROVIDERS: Registry[Any] = Registry("perception provider")
+"""name -> factory ``f(*, n_egos, step_s, seed, lag_s, model, noisy, integration) -> PerceptionProvider``.
+
+Entry meta (read by scenario validation without building the provider): ``n_scores(perception_spec) -> int``, the
+calibration-set size; ``camera(perception_spec) -> dict``, the camera the estimator was trained for (image-based
+providers only). Register a new provider with ``PROVIDERS.register(name, factory, n_scores=..., summary=...)``."""
 
 DEFAULT_RANGE_M = 80.0
 """Free-road headway of the oracle and noisy providers when no estimator says otherwise (m)."""
@@ -196,7 +203,7 @@ class NoisyProvider:
         seed: int,
         lag_s: float = 1.0,
         overrides: Mapping[str, Any] | None = None,
-        n_calibration: int = 10_000,
+        n_calibration: int | None = None,
         integration: str = "euler",
     ) -> None:
         from perception.synthetic import HeteroscedasticErrorModel
@@ -207,6 +214,7 @@ class NoisyProvider:
             raise ValueError(f"perception.noisy: {exc}") from exc
         # separate streams: the calibration scores must not depend on the number of egos or steps
         cal_seq, run_seq = np.random.SeedSequence(seed).spawn(2)
+        n_calibration = NOISY_N_CALIBRATION if n_calibration is None else n_calibration
         self.calibration_scores = np.sort(
             np.asarray(
                 self.model.calibration_scores(n_calibration, np.random.default_rng(cal_seq)), np.float64
@@ -300,6 +308,69 @@ class EnsembleProvider:
         return out
 
 
+def _ensemble(
+    *, n_egos: int, step_s: float, lag_s: float, model: str | Path | None, integration: str, **_: Any
+) -> PerceptionProvider:
+    from perception.models import model_dir
+
+    return EnsembleProvider(n_egos, step_s, lag_s=lag_s, model=model_dir(model), integration=integration)
+
+
+def _oracle(**_: Any) -> PerceptionProvider:
+    return OracleProvider()
+
+
+def _noisy(
+    *,
+    n_egos: int,
+    step_s: float,
+    seed: int,
+    lag_s: float,
+    noisy: Mapping[str, Any] | None,
+    integration: str,
+    **_: Any,
+) -> PerceptionProvider:
+    return NoisyProvider(n_egos, step_s, seed, lag_s=lag_s, overrides=noisy, integration=integration)
+
+
+def _ensemble_scores(p: Any) -> int:
+    from perception.models import n_calibration
+
+    return n_calibration(p.model)
+
+
+def _ensemble_camera(p: Any) -> dict[str, Any]:
+    from perception.models import trained_camera
+
+    return trained_camera(p.model)
+
+
+PROVIDERS.register(
+    "ensemble",
+    _ensemble,
+    summary="the deep ensemble on the rendered stereo frames (perception.model picks the weights)",
+    default=True,
+    n_scores=_ensemble_scores,
+    camera=_ensemble_camera,
+)
+PROVIDERS.register(
+    "oracle",
+    _oracle,
+    summary="ground-truth headway and relative speed, lag-free, sigma 0.05 m (perfect perception)",
+    n_scores=lambda p: OracleSettings().n_calibration,
+)
+PROVIDERS.register(
+    "noisy",
+    _noisy,
+    summary="ground truth through the heteroscedastic error model of perception.synthetic",
+    n_scores=lambda p: NOISY_N_CALIBRATION,
+)
+NOISY_N_CALIBRATION = 10_000
+"""Calibration-set size of the noisy provider (its error model's scores)."""
+PROVIDER_NAMES = PROVIDERS.names()
+"""Registered names at import (kept for callers; new code reads PROVIDERS)."""
+
+
 def make_provider(
     name: str,
     *,
@@ -307,18 +378,22 @@ def make_provider(
     step_s: float,
     seed: int,
     lag_s: float = 1.0,
-    model: Path | None = None,
+    model: str | Path | None = None,
     noisy: Mapping[str, Any] | None = None,
     integration: str = "euler",
 ) -> PerceptionProvider:
-    """Build a provider by name (``ensemble`` | ``oracle`` | ``noisy``); an unknown name lists the valid ones.
+    """Build a registered provider by name (`PROVIDERS`); an unknown name lists the valid ones.
 
-    `integration` is how SUMO advances positions ("euler", its default, or "ballistic"): the odometry of the box
-    must use the same rule to reconstruct the ego's travel exactly."""
-    if name == "oracle":
-        return OracleProvider()
-    if name == "noisy":
-        return NoisyProvider(n_egos, step_s, seed, lag_s=lag_s, overrides=noisy, integration=integration)
-    if name == "ensemble":
-        return EnsembleProvider(n_egos, step_s, lag_s=lag_s, model=model, integration=integration)
-    raise ValueError(f"unknown perception provider {name!r} (valid: {', '.join(PROVIDER_NAMES)})")
+    `model` is a shipped ensemble's name or an ensemble folder (None: the default model). `integration` is how
+    SUMO advances positions ("euler", its default, or "ballistic"): the odometry of the box must use the same rule
+    to reconstruct the ego's travel exactly."""
+    factory = PROVIDERS.get(name)
+    return factory(
+        n_egos=n_egos,
+        step_s=step_s,
+        seed=seed,
+        lag_s=lag_s,
+        model=model,
+        noisy=noisy,
+        integration=integration,
+    )

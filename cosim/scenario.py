@@ -32,14 +32,10 @@ else:  # pragma: no cover - python 3.10 ships no tomllib
 
 if typing.TYPE_CHECKING:
     from cosim.render import CameraSpec, WeatherSpec
+    from perception.registry import Registry
 
 NONE_STR = "none"
 """How a scenario file switches an optional setting off (TOML has no null), e.g. alpha_floor = "none"."""
-CONTROLLERS = ("conformal_tube", "fixed_alpha_tube", "nominal", "sumo_acc")
-"""Controller names a scenario may choose (``sumo_acc`` is SUMO's own ACC car-following model)."""
-PROVIDERS = ("ensemble", "oracle", "noisy")
-"""Perception provider names."""
-WEATHER_KINDS = ("clear", "rain", "night")
 LEAD_BEHAVIOURS = ("profile", "krauss", "eidm", "traffic")
 TRAFFIC_MODELS = ("krauss", "eidm", "idm")
 TRAFFIC_PLACEMENTS = ("random", "even")
@@ -57,6 +53,31 @@ TRUCK_WIDTH_M = 2.5
 TRUCK_HEIGHT_M = 3.4
 MAX_PLAUSIBLE_SPEED_MPS = 70.0
 """Upper bound for any speed in a file (250 km/h): catches km/h typed as m/s."""
+
+
+def controllers() -> Registry[Any]:
+    """The controller registry (`control.CONTROLLERS`, with SUMO's ``sumo_acc`` registered by cosim.controllers)."""
+    from cosim.controllers import CONTROLLERS
+
+    return CONTROLLERS
+
+
+def providers() -> Registry[Any]:
+    """The perception provider registry (`cosim.providers.PROVIDERS`)."""
+    from cosim.providers import PROVIDERS
+
+    return PROVIDERS
+
+
+def weather_kinds() -> tuple[str, ...]:
+    """Registered weather effects (`cosim.render.weather.EFFECTS`)."""
+    from cosim.render.weather import EFFECTS
+
+    return EFFECTS.names()
+
+
+def _takes_alpha(name: str) -> bool:
+    return "alpha" in controllers().entry(name).meta.get("options", ())
 
 
 class ScenarioError(ValueError):
@@ -360,18 +381,18 @@ class Scenario:
         s = self
         where = "override"
         if controller is not None:
-            _check_choice(where, "controller.name", controller, CONTROLLERS)
-            if controller == "fixed_alpha_tube" and s.controller.alpha is None:
+            _check_choice(where, "controller.name", controller, controllers().names())
+            if _takes_alpha(controller) and s.controller.alpha is None:
                 s = dataclasses.replace(
                     s, controller=dataclasses.replace(s.controller, name=controller, alpha=0.1)
                 )
             else:
                 s = dataclasses.replace(s, controller=dataclasses.replace(s.controller, name=controller))
         if perception is not None:
-            _check_choice(where, "perception.provider", perception, PROVIDERS)
+            _check_choice(where, "perception.provider", perception, providers().names())
             s = dataclasses.replace(s, perception=dataclasses.replace(s.perception, provider=perception))
         if weather is not None:
-            _check_choice(where, "weather.kind", weather, WEATHER_KINDS)
+            _check_choice(where, "weather.kind", weather, weather_kinds())
             w = dataclasses.replace(s.weather, kind=weather)
             if weather != "clear" and getattr(w, "intensity", 1.0) == 0.0:
                 w = dataclasses.replace(w, intensity=0.7)  # "rain at zero intensity" is clear weather
@@ -380,6 +401,8 @@ class Scenario:
             if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
                 raise ScenarioError(f"{where}: seed must be an integer >= 0 (got {_fmt(seed)})")
             s = dataclasses.replace(s, seed=seed)
+        if s is not self:
+            _check_models(s, str(self.path))  # the provider or controller may have changed
         return s
 
 
@@ -671,8 +694,13 @@ def parse_scenario(data: Mapping[str, Any], path: Path, where: str | None = None
     )
     name = top.string("name", path.name.removesuffix(".toml"))
     description = top.string("description", "")
+    name = _check_name(top, name)
     duration_s = top.number("duration_s", 30.0, gt=0.0, le=24 * 3600.0)
     step_s = top.number("step_s", 0.1, gt=0.0, le=1.0)
+    if abs(step_s * 1000.0 - round(step_s * 1000.0)) > 1e-6:
+        raise top.fail("step_s", "must be a whole number of milliseconds (SUMO's clock)", step_s)
+    if duration_s < step_s - 1e-12:
+        raise top.fail("duration_s", f"must be at least one step, step_s = {step_s:g} s", duration_s)
     seed = top.integer("seed", 0, ge=0, le=2**31 - 1)
     network = top.path("network", base, _MISSING)
     assert network is not None  # required key: _MISSING raises before this
@@ -728,8 +756,8 @@ def parse_scenario(data: Mapping[str, Any], path: Path, where: str | None = None
             f"{where}: traffic.cut_in.ego must name an ego ({', '.join(e.id for e in egos)}) "
             f"(got {_fmt(traffic.cut_in.ego)})"
         )
-    if controller.name == "fixed_alpha_tube" and controller.alpha is None:
-        raise ScenarioError(f"{where}: controller.alpha is required by fixed_alpha_tube (got none)")
+    if _takes_alpha(controller.name) and controller.alpha is None:
+        raise ScenarioError(f"{where}: controller.alpha is required by {controller.name} (got none)")
 
     s = Scenario(
         name=name,
@@ -751,7 +779,168 @@ def parse_scenario(data: Mapping[str, Any], path: Path, where: str | None = None
         controller=controller,
     )
     _check_geometry(s, where)
+    _check_runnable(s, where)
     return s
+
+
+SUMO_ID_FORBIDDEN = " \t\n\r|\\'\";,<>&"
+"""Characters SUMO refuses in a vehicle or type id (SUMOXMLDefinitions::isValidVehicleID)."""
+
+
+def _check_id(t: _Table, k: str, vid: str) -> str:
+    if not vid or any(c in SUMO_ID_FORBIDDEN for c in vid):
+        raise t.fail(k, "is not a valid SUMO vehicle id (no spaces or any of |\\'\";,<>&)", vid)
+    return vid
+
+
+def _check_name(t: _Table, name: str) -> str:
+    """The run folder is named after the scenario: a name must not reach outside it."""
+    if (
+        not name
+        or name in (".", "..")
+        or any(c in name for c in "/\\")
+        or any(ord(c) < 32 for c in name)
+        or name.startswith(("~", "."))
+    ):
+        raise t.fail(
+            "name", "must be a plain file name (no path separators, not starting with '.' or '~')", name
+        )
+    return name
+
+
+def _check_runnable(s: Scenario, where: str) -> None:
+    """Refusals that need several keys at once: what SUMO would reject late or the loop would do wrong."""
+    if s.perception.lag_s < s.step_s - 1e-12:
+        raise ScenarioError(
+            f"{where}: perception.lag_s must be at least one step, step_s = {s.step_s:g} s "
+            f"(got {_fmt(s.perception.lag_s)})"
+        )
+    if s.routes is not None:
+        _check_routes_file(s, where)
+    _check_models(s, where)
+
+
+def _check_models(s: Scenario, where: str) -> None:
+    """The perception model and the controller's alphas must fit: a camera the ensemble was trained for, and
+    alphas whose conformal quantile is finite for the provider's calibration set."""
+    entry = providers().entry(s.perception.provider)
+    try:
+        n = int(entry.meta["n_scores"](s.perception))
+        trained = dict(entry.meta["camera"](s.perception)) if "camera" in entry.meta else {}
+    except (OSError, ValueError, KeyError):
+        return  # an unreadable model is reported (with its file) when the provider loads it
+    label = f"provider {s.perception.provider!r}"
+    if "camera" in entry.meta:
+        label = f"ensemble {_fmt(str(s.perception.model))}"
+    alphas: list[tuple[str, float]] = []
+    if s.controller.alpha is not None and _takes_alpha(s.controller.name):
+        alphas.append(("controller.alpha", s.controller.alpha))
+    floor = s.controller.settings.get("alpha_floor")
+    external = controllers().entry(s.controller.name).meta.get("external", False)
+    if isinstance(floor, int | float) and not isinstance(floor, bool) and not external:
+        alphas.append(("controller.settings.alpha_floor", float(floor)))
+    for key, alpha in alphas:
+        # q(alpha) is the ceil((n + 1)(1 - alpha))-th smallest score: infinite when that rank exceeds n
+        if alpha < 1.0 / (n + 1):
+            need = math.ceil(1.0 / alpha - 1.0)
+            raise ScenarioError(
+                f"{where}: {key} has an infinite conformal quantile with the {n} calibration scores of the {label} "
+                f"(it needs alpha >= 1/(n + 1) = {1.0 / (n + 1):.3g}, or {need} scores) (got {_fmt(alpha)})"
+            )
+    for k, want in trained.items():
+        have = getattr(s.camera, k, _MISSING)
+        if have is _MISSING:
+            continue
+        same = (
+            math.isclose(float(have), float(want), rel_tol=1e-9, abs_tol=1e-12)
+            if isinstance(have, int | float) and isinstance(want, int | float)
+            else have == want
+        )
+        if not same:
+            raise ScenarioError(
+                f"{where}: camera.{k} differs from the camera the {label} was trained for ({k} = {_fmt(want)}): "
+                f"render with its camera or choose another model (got {_fmt(have)})"
+            )
+
+
+ROUTE_TYPE_NUMBERS = (
+    "accel",
+    "decel",
+    "emergencyDecel",
+    "apparentDecel",
+    "sigma",
+    "tau",
+    "length",
+    "width",
+    "height",
+    "minGap",
+    "maxSpeed",
+    "speedFactor",
+    "speedDev",
+    "actionStepLength",
+    "desiredMaxSpeed",
+    "minGapLat",
+    "maxSpeedLat",
+)
+"""vType attributes that must be numbers (SUMO aborts on them after start otherwise)."""
+OWN_TYPES = ("ego_t", "ego_acc_t", "lead_t", "cutter_t", "bg_car", "bg_truck", "DEFAULT_VEHTYPE")
+
+
+def _check_routes_file(s: Scenario, where: str) -> None:
+    """The extra routes file must be SUMO route XML whose vTypes and vehicles SUMO can load beside ours."""
+    assert s.routes is not None
+    shown = str(s.routes)
+
+    def fail(what: str) -> ScenarioError:
+        return ScenarioError(f"{where}: routes {what} (got {_fmt(shown)})")
+
+    if s.routes.is_dir():
+        raise fail("is a folder, not a .rou.xml file")
+    try:
+        root = ET.parse(s.routes).getroot()
+    except (ET.ParseError, OSError, UnicodeDecodeError) as exc:
+        raise fail(f"is not valid XML ({exc})") from None
+    if root.tag not in ("routes", "additional"):
+        raise fail(f"must have a <routes> root element, not <{root.tag}>")
+    types = set(OWN_TYPES)
+    own_ids = (
+        {e.id for e in s.egos}
+        | {s.lead.id}
+        | ({s.traffic.cut_in.vehicle} if s.traffic.cut_in is not None else set())
+    )
+    for vt in root.iter("vType"):
+        tid = vt.get("id", "")
+        if not tid or any(c in SUMO_ID_FORBIDDEN for c in tid):
+            raise fail(f"has a vType with an invalid id {tid!r}")
+        if tid in OWN_TYPES:
+            raise fail(f"defines vType {tid!r}, a type the simulation defines itself")
+        for a in ROUTE_TYPE_NUMBERS:
+            v = vt.get(a)
+            if v is None:
+                continue
+            try:
+                x = float(v)
+            except ValueError:
+                raise fail(f"vType {tid!r} attribute {a} must be a number, not {v!r}") from None
+            if (
+                not math.isfinite(x)
+                or (x < 0 and a != "speedDev")
+                or (x <= 0 and a in ("length", "accel", "decel"))
+            ):
+                raise fail(f"vType {tid!r} attribute {a} is out of range ({v})")
+        types.add(tid)
+    for tag in ("vehicle", "trip", "flow"):
+        for el in root.iter(tag):
+            vid = el.get("id", "")
+            if not vid or any(c in SUMO_ID_FORBIDDEN for c in vid):
+                raise fail(f"has a <{tag}> with an invalid id {vid!r}")
+            if vid in own_ids or (
+                vid.startswith("bg") and vid[2:].isdigit() and int(vid[2:]) < s.traffic.vehicles
+            ):
+                raise fail(f"has a <{tag}> id {vid!r} that the scenario's own vehicles use")
+            vtype = el.get("type")
+            if vtype is not None and vtype not in types:
+                raise fail(f"<{tag}> {vid!r} uses vType {vtype!r}, which is not defined before it")
 
 
 def _parse_egos(top: _Table, where: str) -> tuple[EgoSpec, ...]:
@@ -774,7 +963,7 @@ def _parse_egos(top: _Table, where: str) -> tuple[EgoSpec, ...]:
             gap = 20.0
         egos.append(
             EgoSpec(
-                id=t.string("id", f"ego{i}"),
+                id=_check_id(t, "id", t.string("id", f"ego{i}")),
                 lane=t.integer("lane", 0, ge=0),
                 speed_mps=t.number("speed_mps", 15.0, ge=0.0, le=MAX_PLAUSIBLE_SPEED_MPS),
                 gap_m=gap,
@@ -852,7 +1041,7 @@ def _parse_lead(t: _Table, base: Path, egos: Sequence[EgoSpec]) -> LeadSpec:
     if "manoeuvre" in t.data:
         manoeuvre = _parse_manoeuvre(t.table("manoeuvre"), speed, max_decel, max_accel)
     return LeadSpec(
-        id=t.string("id", "lead"),
+        id=_check_id(t, "id", t.string("id", "lead")),
         behaviour=behaviour,
         start_position_m=t.number("start_position_m", 100.0),
         lane=t.integer("lane", egos[0].lane, ge=0),
@@ -952,7 +1141,7 @@ def _parse_traffic(t: _Table, egos: Sequence[EgoSpec]) -> TrafficSpec:
         c = t.table("cut_in")
         c.check_unknown([f.name for f in dataclasses.fields(CutInSpec)])
         cut_in = CutInSpec(
-            vehicle=c.string("vehicle", "cutter"),
+            vehicle=_check_id(c, "vehicle", c.string("vehicle", "cutter")),
             at_s=c.number("at_s", 5.0, ge=0.0),
             ego=c.string("ego", egos[0].id),
             from_lane=c.integer("from_lane", 1, ge=0),
@@ -990,7 +1179,7 @@ def _parse_weather(t: _Table, where: str) -> WeatherSpec:
 
     kw = _dataclass_overrides(t, WeatherSpec)
     if "kind" in kw:
-        _check_choice(where, t.key("kind"), kw["kind"], WEATHER_KINDS)
+        _check_choice(where, t.key("kind"), kw["kind"], weather_kinds())
     if "intensity" in kw and not 0.0 <= kw["intensity"] <= 1.0:
         raise t.fail("intensity", "must be in [0, 1]", kw["intensity"])
     return _construct(where, "weather", WeatherSpec, kw)
@@ -1005,7 +1194,7 @@ def _parse_camera(t: _Table, where: str) -> CameraSpec:
 
 def _parse_perception(t: _Table, base: Path, where: str) -> PerceptionSpec:
     t.check_unknown(["provider", "lag_s", "model", "noisy"])
-    provider = t.string("provider", "ensemble", PROVIDERS)
+    provider = t.string("provider", providers().default, providers().names())
     lag_s = t.number("lag_s", 1.0, gt=0.0, le=10.0)
     model = _parse_model(t, base)
     noisy_t = t.table("noisy")
@@ -1034,7 +1223,7 @@ def _parse_model(t: _Table, base: Path) -> str | Path:
 
 def _parse_controller(t: _Table, where: str) -> ControllerSpec:
     t.check_unknown(["name", "alpha", "settings"])
-    name = t.string("name", "conformal_tube", CONTROLLERS)
+    name = t.string("name", controllers().default, controllers().names())
     alpha = t.number("alpha", None, gt=0.0, lt=1.0)
     st = t.table("settings")
     settings: dict[str, Any] = dict(st.data)
@@ -1115,6 +1304,32 @@ def _check_geometry(s: Scenario, where: str) -> None:
                 f"{where}: {keys[vid]} puts the front bumper off the route: it must lie in "
                 f"[{VEHICLE_LENGTH_M:g}, {length:g}] m (got {front:g})"
             )
+    if loop:
+        # positions wrap around a loop: one beyond a lap would silently place the vehicle elsewhere
+        for vid in order:
+            front = placed[vid][0]
+            if vid == s.lead.id or next(e for e in s.egos if e.id == vid).position_m is not None:
+                key = keys[vid] if vid == s.lead.id else f"{keys[vid]}.position_m"
+                if not 0.0 <= front < length:
+                    raise ScenarioError(
+                        f"{where}: {key} is more than one lap of the {length:g} m loop route away: it must lie "
+                        f"in [0, {length:g}) m (got {front:g})"
+                    )
+    else:
+        # each vehicle's rear must be at or ahead of the front of the one behind it (same lane), at t = 0
+        chain = ([s.lead.id] if s.lead.behaviour != "traffic" else []) + [e.id for e in s.egos]
+        for ahead, behind in zip(chain, chain[1:]):
+            (fa, la), (fb, lb) = placed[ahead], placed[behind]
+            if la == lb and fb > fa - VEHICLE_LENGTH_M + 1e-9:
+                key = "lead.start_position_m" if ahead == s.lead.id else f"{keys[behind]}.position_m"
+                what = "the lead" if ahead == s.lead.id else f"ego {ahead!r}"
+                raise ScenarioError(
+                    f"{where}: {key} places {what} behind or overlapping {behind!r}: the rear bumper of {what} "
+                    f"is at {fa - VEHICLE_LENGTH_M:g} m and the front of {behind!r} at {fb:g} m (got {fa:g})"
+                    if ahead == s.lead.id
+                    else f"{where}: {key} places {behind!r} overlapping or ahead of {what}, whose rear bumper is "
+                    f"at {fa - VEHICLE_LENGTH_M:g} m (got {fb:g})"
+                )
     for vid in order:
         front, lane = placed[vid]
         key = keys[vid]

@@ -649,7 +649,9 @@ def test_make_controller():
     for name in CONTROLLER_NAMES:
         kw = {"alpha": 0.1} if name == "fixed_alpha_tube" else {}
         assert isinstance(make_controller(name, s, SCORES, **kw), Controller)
-    with pytest.raises(ValueError, match="valid names: conformal_tube, fixed_alpha_tube, nominal"):
+    with pytest.raises(
+        ValueError, match=r"unknown controller .* \(valid: conformal_tube, fixed_alpha_tube, nominal"
+    ):
         make_controller("lqr", s, SCORES)
     with pytest.raises(ValueError, match="needs calibration_scores"):
         make_controller("conformal_tube", s)

@@ -9,8 +9,8 @@ from pathlib import Path
 import pytest
 
 from cosim.scenario import (
-    CONTROLLERS,
     ScenarioError,
+    controllers,
     dump_scenario,
     load_scenario,
     read_net,
@@ -344,7 +344,8 @@ def test_networks_have_the_promised_geometry() -> None:
 def test_controller_names_match_the_loop() -> None:
     from cosim.controllers import CONTROLLER_NAMES
 
-    assert tuple(CONTROLLER_NAMES) == CONTROLLERS
+    assert tuple(CONTROLLER_NAMES) == controllers().names()
+    assert {"conformal_tube", "fixed_alpha_tube", "nominal", "sumo_acc"} <= set(CONTROLLER_NAMES)
 
 
 def test_cli_lists_the_shipped_scenarios(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:

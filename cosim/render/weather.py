@@ -16,10 +16,13 @@ import numpy as np
 from numpy.typing import NDArray
 
 from cosim.render.camera import CameraSpec, focal_px
+from perception.registry import Registry
 
-__all__ = ["WeatherSpec", "Palette", "WeatherEffect", "make_effect", "WEATHER_KINDS"]
+__all__ = ["EFFECTS", "WeatherSpec", "Palette", "WeatherEffect", "make_effect", "WEATHER_KINDS"]
 
-WEATHER_KINDS = ("clear", "rain", "night")
+EFFECTS: Registry[type[WeatherEffect]] = Registry("weather kind")
+"""kind -> effect class ``cls(spec: WeatherSpec, camera: CameraSpec)``. A new effect (e.g. fog) is one module that
+subclasses `WeatherEffect` and registers itself here (imported from ``cosim/render/__init__.py``)."""
 
 RGB = tuple[float, float, float]
 
@@ -37,8 +40,8 @@ class WeatherSpec:
     intensity: float = 0.7
 
     def __post_init__(self) -> None:
-        if self.kind not in WEATHER_KINDS:
-            raise ValueError(f"WeatherSpec.kind must be one of {WEATHER_KINDS} (got {self.kind!r})")
+        if self.kind not in EFFECTS:
+            raise ValueError(f"WeatherSpec.kind must be one of {EFFECTS.names()} (got {self.kind!r})")
         if isinstance(self.intensity, bool) or not isinstance(self.intensity, (int, float)):
             raise ValueError(f"WeatherSpec.intensity must be a number in [0, 1] (got {self.intensity!r})")
         if not 0.0 <= float(self.intensity) <= 1.0:
@@ -361,10 +364,17 @@ class NightEffect(WeatherEffect):
         return img
 
 
+EFFECTS.register("clear", WeatherEffect, summary="daylight, dry: no effect", default=True)
+EFFECTS.register(
+    "rain", RainEffect, summary="streaks, blur, contrast loss and drops on the lens; intensity 0-1"
+)
+EFFECTS.register(
+    "night", NightEffect, summary="dusk (0) to a dark road lit by the headlights (1), sensor noise"
+)
+WEATHER_KINDS = EFFECTS.names()
+"""Kinds registered at import (kept for callers; new code reads EFFECTS)."""
+
+
 def make_effect(spec: WeatherSpec, camera: CameraSpec) -> WeatherEffect:
-    """The effect object for a weather spec."""
-    if spec.kind == "clear":
-        return WeatherEffect(spec, camera)
-    if spec.kind == "rain":
-        return RainEffect(spec, camera)
-    return NightEffect(spec, camera)
+    """The registered effect object for a weather spec; an unknown kind lists the valid ones."""
+    return EFFECTS.get(spec.kind)(spec, camera)
