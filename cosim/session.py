@@ -353,18 +353,18 @@ class SumoSession:
         # speed mode 32 lets setAcceleration exceed these; they matter to the others: SUMO's lane-change model
         # judges a gap in front of an ego by the ego's decel, so it must be the controller's real limit
         lines.append(
-            f'  <vType id="ego_t" {car} minGap="2.5" accel="{m.get("a_max_mps2", 6.0)}" '
-            f'decel="{-m.get("a_min_mps2", -6.0)}" emergencyDecel="{max(9.0, -m.get("a_min_mps2", -6.0))}" '
+            f'  <vType id="ego_t" {car} minGap="2.5" accel="{m["a_max_mps2"]}" '
+            f'decel="{-m["a_min_mps2"]}" emergencyDecel="{max(9.0, -m["a_min_mps2"])}" '
             f'sigma="0" maxSpeed="{ego_v}" speedFactor="1" speedDev="0" color="0,0,1"/>'
         )
         if self.sumo_acc:
             # SUMO needs tau > 0: the paper's T_s = 0 becomes one step, the smallest gap SUMO can honour
-            tau = max(float(m.get("time_gap_s", 0.0)), self.step_s)
+            tau = max(float(m["time_gap_s"]), self.step_s)
             lines.append(
-                f'  <vType id="ego_acc_t" {car} carFollowModel="ACC" minGap="{m.get("stop_distance_m", 10.0)}" '
-                f'accel="{m.get("a_max_mps2", 6.0)}" decel="{-m.get("a_min_mps2", -6.0)}" '
-                f'emergencyDecel="{-m.get("a_min_mps2", -6.0)}" tau="{tau}" sigma="0" '
-                f'maxSpeed="{min(m.get("v_set_mps", 20.0), m.get("v_max_mps", 20.0))}" speedFactor="1" '
+                f'  <vType id="ego_acc_t" {car} carFollowModel="ACC" minGap="{m["stop_distance_m"]}" '
+                f'accel="{m["a_max_mps2"]}" decel="{-m["a_min_mps2"]}" '
+                f'emergencyDecel="{-m["a_min_mps2"]}" tau="{tau}" sigma="0" '
+                f'maxSpeed="{min(m["v_set_mps"], m["v_max_mps"])}" speedFactor="1" '
                 'speedDev="0" color="0,1,1"/>'
             )
         lead_model = {"profile": "Krauss", "krauss": "Krauss", "eidm": "EIDM", "traffic": "Krauss"}[
@@ -639,18 +639,13 @@ def _imperfection(model: str, sigma: float) -> str:
 
 
 def _mpc_settings(overrides: dict[str, Any]) -> dict[str, Any]:
-    """MPCSettings defaults with the scenario's overrides (plain dict, so the session needs no control import)."""
-    out: dict[str, Any] = {}
-    try:
-        import dataclasses
+    """`control.MPCSettings` with the scenario's overrides, as a plain dict: the one source of the MPC defaults
+    (the route writer must not repeat them)."""
+    import dataclasses
 
-        from control import MPCSettings
+    from control import MPCSettings
 
-        out = dataclasses.asdict(MPCSettings())
-    except ImportError:
-        pass
-    out.update(overrides)
-    return out
+    return dataclasses.asdict(dataclasses.replace(MPCSettings(), **overrides))
 
 
 def _interp(ts: Sequence[float], vs: Sequence[float], t: float) -> float:

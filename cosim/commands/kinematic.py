@@ -10,7 +10,7 @@ import argparse
 from pathlib import Path
 from typing import Any
 
-from control import CONTROLLER_NAMES
+from control import CONTROLLERS
 
 
 def register(subparsers: Any) -> None:
@@ -25,7 +25,8 @@ def register(subparsers: Any) -> None:
     )
     p.add_argument("--out", metavar="DIR", type=Path, default=Path("runs/kinematic"), help="output directory")
     p.add_argument("--seed", metavar="N", type=int, default=0, help="random seed (errors and calibration)")
-    p.add_argument("--controller", choices=CONTROLLER_NAMES, default="conformal_tube", help="controller")
+    built = [n for n in CONTROLLERS if not CONTROLLERS.entry(n).meta.get("external")]
+    p.add_argument("--controller", choices=built, default=CONTROLLERS.default, help="controller")
     p.add_argument("--alpha", type=float, default=0.1, help="miscoverage for --controller fixed_alpha_tube")
     p.set_defaults(func=run)
 

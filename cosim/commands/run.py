@@ -15,10 +15,10 @@ import traceback
 from pathlib import Path
 from typing import Any
 
-from cosim.controllers import CONTROLLER_NAMES
-from cosim.providers import PROVIDER_NAMES
+from cosim.controllers import CONTROLLERS
+from cosim.providers import PROVIDERS
+from cosim.render.weather import EFFECTS
 
-WEATHER_NAMES = ("clear", "rain", "night")
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_COLLISION = 0, 1, 2, 3
 
 
@@ -54,28 +54,27 @@ def register(subparsers: Any) -> None:
     p.add_argument(
         "--controller",
         metavar="NAME",
-        choices=CONTROLLER_NAMES,
+        choices=CONTROLLERS.names(),
         default=None,
-        help="override the scenario's controller: "
-        + ", ".join(CONTROLLER_NAMES)
-        + " (sumo_acc: SUMO's own ACC "
-        "car-following model with the same limits and time gap, seeing ground truth)",
+        help="override the scenario's controller (default: the scenario's, else "
+        + CONTROLLERS.default
+        + "): "
+        + "; ".join(f"{n}: {CONTROLLERS.entry(n).summary}" for n in CONTROLLERS),
     )
     p.add_argument(
         "--perception",
         metavar="NAME",
-        choices=PROVIDER_NAMES,
+        choices=PROVIDERS.names(),
         default=None,
-        help="override the scenario's perception provider: ensemble (the shipped deep ensemble on the rendered "
-        "images), oracle (ground truth, lag-free: the upper bound), noisy (ground truth + synthetic "
-        "heteroscedastic error)",
+        help="override the scenario's perception provider: "
+        + "; ".join(f"{n}: {PROVIDERS.entry(n).summary}" for n in PROVIDERS),
     )
     p.add_argument(
         "--weather",
         metavar="NAME",
-        choices=WEATHER_NAMES,
+        choices=EFFECTS.names(),
         default=None,
-        help="override the scenario's weather kind: " + ", ".join(WEATHER_NAMES),
+        help="override the scenario's weather kind: " + ", ".join(EFFECTS.names()),
     )
     p.add_argument(
         "--seed", metavar="N", type=int, default=None, help="override the scenario's seed (int >= 0)"
