@@ -89,9 +89,9 @@ def test_make_effect_refuses_an_unknown_weather_kind() -> None:
 
 
 def test_a_registered_weather_effect_is_valid_in_a_scenario(tmp_path) -> None:  # type: ignore[no-untyped-def]
-    from cosim.render.weather import EFFECTS, WeatherEffect
     from pathlib import Path
 
+    from cosim.render.weather import EFFECTS, WeatherEffect
     from cosim.scenario import load_scenario
 
     net = Path(__file__).resolve().parent.parent / "sumo_scenarios" / "networks" / "highway.net.xml"
