@@ -30,6 +30,8 @@ if sys.version_info >= (3, 11):
 else:  # pragma: no cover - python 3.10 ships no tomllib
     import tomli as tomllib
 
+from cosim.schema import REQUIRED, setting
+
 if typing.TYPE_CHECKING:
     from cosim.render import CameraSpec, WeatherSpec
     from perception.registry import Registry
@@ -189,48 +191,75 @@ def read_net(path: Path) -> NetInfo:
 # ----------------------------------------------------------------------------------------------------------------
 
 
-@dataclass(frozen=True)
+S = setting  # the schema's one source: each field's doc, default and bounds (cosim.schema)
+V_MAX = MAX_PLAUSIBLE_SPEED_MPS
+
+
+@dataclass(frozen=True, kw_only=True)
 class EgoSpec:
-    """One equipped (camera + MPC) vehicle and its start state."""
+    """One equipped (camera + MPC) vehicle and its start state (``[[ego]]``)."""
 
-    id: str
-    lane: int = 0
-    """Lane index on its start edge (0 = rightmost)."""
-    speed_mps: float = 15.0
-    gap_m: float | None = None
-    """Initial bumper-to-bumper headway to the vehicle ahead (the lead for ego[0], else the previous ego).
-    Defaults to 20 m when position_m is not given."""
-    position_m: float | None = None
-    """Alternative placement: front-bumper route coordinate in metres."""
+    id: str = S(REQUIRED, "vehicle id (SUMO's rules: no spaces, commas, ...)", default_doc="`ego<i>`")
+    lane: int = S(0, "lane index on its start edge (0 = rightmost)", ge=0)
+    speed_mps: float = S(15.0, "start speed (m/s)", ge=0.0, le=V_MAX)
+    gap_m: float | None = S(
+        None,
+        "start bumper-to-bumper headway to the vehicle ahead (the lead for ego[0], else the previous ego) (m)",
+        ge=0.0,
+        default_doc="20 (unless position_m)",
+    )
+    position_m: float | None = S(
+        None,
+        "alternative: front-bumper route coordinate (m); required when lead.behaviour = 'traffic'",
+        default_doc="none",
+    )
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class LeadSpec:
-    """The vehicle ego[0] follows, and how it drives."""
+    """The vehicle ego[0] follows, and how it drives (``[lead]``)."""
 
-    id: str = "lead"
-    behaviour: str = "profile"
-    """profile: scripted speed (SUMO safety checks off); krauss / eidm: SUMO car-following with driver
-    imperfection sigma; traffic: no dedicated lead, ego[0] follows whoever is ahead in the background traffic."""
-    start_position_m: float = 100.0
-    """Front-bumper route coordinate of the lead at t = 0 (m)."""
-    lane: int | None = None
-    """Lane index; defaults to ego[0]'s lane."""
-    speed_mps: float = 15.0
-    profile: tuple[tuple[float, float], ...] | None = None
-    """Piecewise-linear (t_s, v_mps) knots; held at the last value after the last knot."""
-    profile_file: Path | None = None
-    """CSV time series with columns t_s, v_mps (alternative to profile)."""
-    sigma: float = 0.0
-    """Driver imperfection in [0, 1] (krauss / eidm)."""
-    desired_speed_mps: float | None = None
-    """krauss / eidm: the speed the lead wants to drive (default: speed_mps)."""
-    max_decel_mps2: float | None = None
-    """profile: cap on the scripted deceleration; krauss / eidm: the vehicle type's decel (default 4.5)."""
-    max_accel_mps2: float | None = None
-    """profile: cap on the scripted acceleration; krauss / eidm: the vehicle type's accel (default 2.6)."""
-    manoeuvre: Any = None
-    """A parametric manoeuvre (a `cosim.manoeuvres.MANOEUVRES` class instance), alternative to profile."""
+    id: str = S("lead", "vehicle id")
+    behaviour: str = S(
+        "profile",
+        "profile: scripted speed (SUMO checks off); krauss / eidm: car-following with driver imperfection; "
+        "traffic: no dedicated lead, ego[0] follows whoever is ahead",
+        choices=LEAD_BEHAVIOURS,
+    )
+    start_position_m: float = S(100.0, "front-bumper route coordinate at t = 0 (m)")
+    lane: int | None = S(None, "lane index", ge=0, default_doc="ego[0]'s lane")
+    speed_mps: float = S(
+        15.0, "start speed (m/s)", ge=0.0, le=V_MAX, default_doc="15 (profile: its speed at 0)"
+    )
+    profile: tuple[tuple[float, float], ...] | None = S(
+        None, "list of `[t_s, v_mps]`: piecewise-linear speed, held after the last knot", default_doc="none"
+    )
+    profile_file: Path | None = S(
+        None, "CSV `t_s,v_mps` (header allowed), alternative to profile", default_doc="none"
+    )
+    sigma: float = S(0.0, "Krauss sigma; for EIDM it scales the estimation / driving errors", ge=0.0, le=1.0)
+    desired_speed_mps: float | None = S(
+        None, "krauss / eidm: the speed the lead wants (m/s)", gt=0.0, le=V_MAX, default_doc="speed_mps"
+    )
+    max_decel_mps2: float | None = S(
+        None,
+        "profile: cap on the scripted deceleration; krauss / eidm: the type's decel (m/s^2)",
+        gt=0.0,
+        le=15.0,
+        default_doc="none / 4.5",
+    )
+    max_accel_mps2: float | None = S(
+        None,
+        "profile: cap on the scripted acceleration; krauss / eidm: the type's accel (m/s^2)",
+        gt=0.0,
+        le=15.0,
+        default_doc="none / 2.6",
+    )
+    manoeuvre: Any = S(
+        None,
+        "`[lead.manoeuvre]`: a parametric scripted speed (`cosim.manoeuvres`), alternative to profile",
+        default_doc="none",
+    )
 
     def speed_profile(self, until_s: float = 3600.0) -> tuple[tuple[float, ...], tuple[float, ...]]:
         """(t_s, v_mps) knots of a profile lead, from profile, profile_file or manoeuvre (compiled up to at least
@@ -244,71 +273,100 @@ class LeadSpec:
         return (0.0,), (self.speed_mps,)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class CutInSpec:
     """A background vehicle that starts beside the gap between an ego and its leader and is forced into it."""
 
-    vehicle: str = "cutter"
-    at_s: float = 5.0
-    """Simulation time of the forced lane change (s)."""
-    ego: str = ""
-    """The ego whose gap is cut into (default: ego[0])."""
-    from_lane: int = 1
-    ahead_m: float = 10.0
-    """Bumper-to-bumper distance from the ego's front to the cutter's rear at t = 0 (m)."""
-    speed_mps: float | None = None
-    """The cutter holds this speed (SUMO's safe car-following still applies); default: the ego's speed."""
+    vehicle: str = S("cutter", "vehicle id of the cutter")
+    at_s: float = S(5.0, "time of the forced lane change (s)", ge=0.0)
+    ego: str = S("", "the ego whose gap is cut into", default_doc="ego[0]")
+    from_lane: int = S(1, "the cutter's start lane", ge=0)
+    ahead_m: float = S(10.0, "from the ego's front to the cutter's rear at t = 0 (m)", ge=0.0)
+    speed_mps: float | None = S(
+        None,
+        "the cutter holds this speed (SUMO's safe following still applies) (m/s)",
+        ge=0.0,
+        le=V_MAX,
+        default_doc="the ego's",
+    )
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class TrafficSpec:
-    """Background vehicles, inserted reproducibly from the scenario seed."""
+    """Background vehicles, placed reproducibly from the scenario seed before SUMO starts (``[traffic]``)."""
 
-    vehicles: int = 0
-    lanes: tuple[int, ...] | None = None
-    """Lane indices to place them on (default: every lane of the start edge)."""
-    region_m: tuple[float, float] | None = None
-    """Route coordinates [from, to] of the placement (default: the whole loop, or 0 .. lead + 400 m)."""
-    placement: str = "random"
-    """random: uniform positions with min_gap_m; even: equally spaced (a ring's density experiment)."""
-    min_gap_m: float = 6.0
-    speed_mps: float = 15.0
-    """Initial speed (m/s)."""
-    speed_spread_mps: float = 2.0
-    """Initial speeds are uniform in speed_mps +- this."""
-    model: str = "krauss"
-    sigma: float = 0.5
-    tau_s: float = 1.0
-    """Desired time headway of the car-following model (s)."""
-    speed_factor: float = 1.0
-    """Mean desired speed as a fraction of the lane speed limit."""
-    speed_factor_dev: float = 0.1
-    lane_change: str = "default"
-    """default | off | eager (more speed-gain lane changes)."""
-    lane_change_duration_s: float = 0.0
-    """0: SUMO's instantaneous lane change; > 0: continuous lane changes of this duration (all vehicles)."""
-    truck_fraction: float = 0.0
-    keep_clear: bool = True
-    """Leave the ego lanes between the last ego and the lead (plus min_gap_m) free at t = 0."""
-    accel_mps2: float = 2.6
-    decel_mps2: float = 4.5
-    min_speed_mps: float = 0.0
-    equipped_fraction: float = 0.0
-    """Share of the background vehicles that are equipped egos (camera + the scenario's controller), in [0, 1]."""
-    reaction_time_s: float = 0.0
-    """Driver reaction time: SUMO's actionStepLength, rounded to steps (0 = decide every step). > 0 switches the
-    whole simulation to ballistic position updates (SUMO requires it); ego speeds still change by exactly a*dt."""
-    cut_in: CutInSpec | None = None
+    vehicles: int = S(0, "how many", ge=0, le=5000)
+    lanes: tuple[int, ...] | None = S(
+        None, "list of lane indices used (round-robin)", default_doc="all lanes"
+    )
+    region_m: tuple[float, float] | None = S(
+        None,
+        "`[from, to]` route coordinates of the placement (m)",
+        default_doc="the loop or 0 .. lead + 400 m",
+    )
+    placement: str = S(
+        "random", "uniform with min_gap_m, or equally spaced (ring density)", choices=TRAFFIC_PLACEMENTS
+    )
+    min_gap_m: float = S(6.0, "least bumper-to-bumper spacing at t = 0 (m)", ge=0.0)
+    speed_mps: float = S(
+        15.0, "start speeds, uniform in speed_mps +- speed_spread_mps (m/s)", ge=0.0, le=V_MAX
+    )
+    speed_spread_mps: float = S(2.0, "spread of the start speeds (m/s)", ge=0.0)
+    model: str = S("krauss", "car-following model", choices=TRAFFIC_MODELS)
+    sigma: float = S(0.5, "driver imperfection", ge=0.0, le=1.0)
+    tau_s: float = S(1.0, "desired time headway of the car-following model (s)", gt=0.0, le=10.0)
+    speed_factor: float = S(1.0, "mean desired speed as a fraction of the limit", gt=0.0, le=3.0)
+    speed_factor_dev: float = S(0.1, "spread of the speed factor", ge=0.0, le=1.0)
+    lane_change: str = S("default", "lane-change eagerness", choices=LANE_CHANGE_STYLES)
+    lane_change_duration_s: float = S(
+        0.0, "> 0: continuous lane changes of this duration, all vehicles (s)", ge=0.0, le=20.0
+    )
+    truck_fraction: float = S(0.0, "share of 12 m trucks among the cars", ge=0.0, le=1.0)
+    keep_clear: bool = S(True, "nothing starts between the last ego and the lead")
+    accel_mps2: float = S(2.6, "acceleration of the car-following model (m/s^2)", gt=0.0, le=15.0)
+    decel_mps2: float = S(4.5, "deceleration of the car-following model (m/s^2)", gt=0.0, le=15.0)
+    min_speed_mps: float = S(0.0, "minimum speed (m/s)", ge=0.0, le=V_MAX)
+    equipped_fraction: float = S(
+        0.0,
+        "share of the background vehicles that are equipped egos (camera + the scenario's controller)",
+        ge=0.0,
+        le=1.0,
+    )
+    reaction_time_s: float = S(
+        0.0,
+        "drivers' reaction time (SUMO's action step, rounded to steps) (s); > 0 runs the whole simulation with "
+        "ballistic position updates, which SUMO requires for action steps (ego speeds still change by a dt)",
+        ge=0.0,
+        le=5.0,
+    )
+    cut_in: CutInSpec | None = S(
+        None, "`[traffic.cut_in]`: a car forced into an ego's gap", default_doc="none"
+    )
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class PerceptionSpec:
-    provider: str = "ensemble"
-    lag_s: float = 1.0
-    """Frames this far apart give the relative-speed interval (Prop. 2)."""
-    model: str | Path | None = None
-    """A shipped ensemble by name (`perception.models.MODELS`; the file's reader fills in the default name) or an
-    ensemble folder (what `cosim train` writes under OUT/weights)."""
+    """How the egos perceive the lead (``[perception]``)."""
+
+    provider: str = S(
+        REQUIRED,
+        "perception provider (`cosim.providers.PROVIDERS`)",
+        choices=lambda: providers().names(),
+        default_doc="the registry's default",
+    )
+    lag_s: float = S(
+        1.0, "frames this far apart give the relative-speed interval (Prop. 2) (s)", gt=0.0, le=10.0
+    )
+    model: str | Path | None = S(
+        None,
+        "a shipped ensemble by name (`perception.models.MODELS`) or an ensemble folder (`cosim train`'s OUT/weights)",
+        default_doc="the registry's default",
+    )
+    noisy: dict[str, Any] = field(
+        default_factory=dict,
+        metadata={"doc": "`[perception.noisy]`: `perception.synthetic.HeteroscedasticErrorModel` fields"},
+    )
+    """Every field of the noisy provider's error model (the file's values over the defaults)."""
 
     @property
     def model_dir(self) -> Path:
@@ -317,35 +375,57 @@ class PerceptionSpec:
 
         return model_dir(self.model)
 
-    noisy: dict[str, Any] = field(default_factory=dict)
-    """perception.synthetic.HeteroscedasticErrorModel fields for the noisy provider (every field, file values
-    over the defaults)."""
 
-
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class ControllerSpec:
-    name: str = "conformal_tube"
-    alpha: float | None = None
-    """Miscoverage of the fixed-alpha tube MPC (required by fixed_alpha_tube only)."""
-    settings: dict[str, Any] = field(default_factory=dict)
+    """The egos' controller (``[controller]``)."""
+
+    name: str = S(
+        REQUIRED,
+        "controller (`control.CONTROLLERS`)",
+        choices=lambda: controllers().names(),
+        default_doc="the registry's default",
+    )
+    alpha: float | None = S(
+        None,
+        "miscoverage of a controller that takes one (fixed_alpha_tube: required)",
+        gt=0.0,
+        lt=1.0,
+        default_doc="none",
+    )
+    settings: dict[str, Any] = field(
+        default_factory=dict,
+        metadata={"doc": "`[controller.settings]`: `control.MPCSettings` fields (every field, resolved)"},
+    )
     """control.MPCSettings fields: every field, the file's [controller.settings] over the paper's defaults."""
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Scenario:
-    name: str
-    description: str
-    path: Path = field(compare=False)
+    """A scenario file, resolved (the top-level keys)."""
+
+    name: str = S(REQUIRED, "names the run folder: a plain file name", default_doc="file stem")
+    description: str = S("", "one line, shown by `cosim scenarios`")
+    path: Path = field(compare=False, metadata={"key": False})
     """The file it was read from (not part of equality: a dumped copy elsewhere is the same scenario)."""
-    duration_s: float
-    step_s: float
-    seed: int
-    network: Path
-    routes: Path | None
-    route: tuple[str, ...]
-    """Edges every vehicle drives along (a loop is driven round and round)."""
-    road_speed_limit_mps: float | None
-    egos: tuple[EgoSpec, ...]
+    duration_s: float = S(30.0, "episode length (s); at least one step", gt=0.0, le=24 * 3600.0)
+    step_s: float = S(0.1, "SUMO step = control period (s); a whole number of milliseconds", gt=0.0, le=1.0)
+    seed: int = S(0, "SUMO's `--seed` and the background-traffic placement", ge=0, le=2**31 - 1)
+    network: Path = S(REQUIRED, "`.net.xml`; must exist", default_doc="required")
+    routes: Path | None = S(
+        None,
+        "an extra `.rou.xml` (e.g. more traffic); must be valid route XML whose vTypes SUMO accepts",
+        default_doc="none",
+    )
+    route: tuple[str, ...] = S(
+        REQUIRED,
+        "list of edge ids everyone drives; each must exist and follow the previous (a loop is driven round)",
+        default_doc="the network's edge chain",
+    )
+    road_speed_limit_mps: float | None = S(
+        None, "sets every route edge's speed limit (m/s)", gt=0.0, le=V_MAX, default_doc="the network's"
+    )
+    egos: tuple[EgoSpec, ...] = field(metadata={"key": "ego"})
     lead: LeadSpec
     traffic: TrafficSpec
     weather: WeatherSpec
@@ -672,36 +752,17 @@ def parse_scenario(data: Mapping[str, Any], path: Path, where: str | None = None
     where = str(path) if where is None else where
     base = path.parent
     top = _Table(where, data)
-    top.check_unknown(
-        [
-            "name",
-            "description",
-            "duration_s",
-            "step_s",
-            "seed",
-            "network",
-            "routes",
-            "route",
-            "road_speed_limit_mps",
-            "ego",
-            "lead",
-            "traffic",
-            "weather",
-            "camera",
-            "perception",
-            "controller",
-        ]
-    )
-    name = top.string("name", path.name.removesuffix(".toml"))
-    description = top.string("description", "")
+    top.check_unknown(_keys(Scenario))
+    name = _field(top, Scenario, "name", path.name.removesuffix(".toml"))
+    description = _field(top, Scenario, "description")
     name = _check_name(top, name)
-    duration_s = top.number("duration_s", 30.0, gt=0.0, le=24 * 3600.0)
-    step_s = top.number("step_s", 0.1, gt=0.0, le=1.0)
+    duration_s = _field(top, Scenario, "duration_s")
+    step_s = _field(top, Scenario, "step_s")
     if abs(step_s * 1000.0 - round(step_s * 1000.0)) > 1e-6:
         raise top.fail("step_s", "must be a whole number of milliseconds (SUMO's clock)", step_s)
     if duration_s < step_s - 1e-12:
         raise top.fail("duration_s", f"must be at least one step, step_s = {step_s:g} s", duration_s)
-    seed = top.integer("seed", 0, ge=0, le=2**31 - 1)
+    seed = _field(top, Scenario, "seed")
     network = top.path("network", base, _MISSING)
     assert network is not None  # required key: _MISSING raises before this
     if network.is_dir():
@@ -713,7 +774,7 @@ def parse_scenario(data: Mapping[str, Any], path: Path, where: str | None = None
     if not net.edges:
         raise top.fail("network", "has no edges", str(network))
     routes = top.path("routes", base, None)
-    speed_limit = top.number("road_speed_limit_mps", None, gt=0.0, le=MAX_PLAUSIBLE_SPEED_MPS)
+    speed_limit = _field(top, Scenario, "road_speed_limit_mps")
 
     route_raw = top.raw("route", None)
     if route_raw is None:
@@ -954,18 +1015,18 @@ def _parse_egos(top: _Table, where: str) -> tuple[EgoSpec, ...]:
         if not isinstance(item, Mapping):
             raise top.fail(f"ego[{i}]", "must be a table", item)
         t = _Table(where, item, f"ego[{i}]")
-        t.check_unknown(["id", "lane", "speed_mps", "gap_m", "position_m"])
-        position = t.number("position_m", None)
-        gap = t.number("gap_m", None, ge=0.0)
+        t.check_unknown(_keys(EgoSpec))
+        position = _field(t, EgoSpec, "position_m")
+        gap = _field(t, EgoSpec, "gap_m")
         if position is not None and gap is not None:
             raise t.fail("gap_m", "conflicts with position_m: give one of them", gap)
         if position is None and gap is None:
             gap = 20.0
         egos.append(
             EgoSpec(
-                id=_check_id(t, "id", t.string("id", f"ego{i}")),
-                lane=t.integer("lane", 0, ge=0),
-                speed_mps=t.number("speed_mps", 15.0, ge=0.0, le=MAX_PLAUSIBLE_SPEED_MPS),
+                id=_check_id(t, "id", _field(t, EgoSpec, "id", f"ego{i}")),
+                lane=_field(t, EgoSpec, "lane"),
+                speed_mps=_field(t, EgoSpec, "speed_mps"),
                 gap_m=gap,
                 position_m=position,
             )
@@ -974,23 +1035,8 @@ def _parse_egos(top: _Table, where: str) -> tuple[EgoSpec, ...]:
 
 
 def _parse_lead(t: _Table, base: Path, egos: Sequence[EgoSpec]) -> LeadSpec:
-    t.check_unknown(
-        [
-            "id",
-            "behaviour",
-            "start_position_m",
-            "lane",
-            "speed_mps",
-            "profile",
-            "profile_file",
-            "sigma",
-            "desired_speed_mps",
-            "max_decel_mps2",
-            "max_accel_mps2",
-            "manoeuvre",
-        ]
-    )
-    behaviour = t.string("behaviour", "profile", LEAD_BEHAVIOURS)
+    t.check_unknown(_keys(LeadSpec))
+    behaviour = _field(t, LeadSpec, "behaviour")
     profile_raw = t.raw("profile", None)
     profile_file = t.path("profile_file", base, None)
     profile: tuple[tuple[float, float], ...] | None = None
@@ -1030,26 +1076,24 @@ def _parse_lead(t: _Table, base: Path, egos: Sequence[EgoSpec]) -> LeadSpec:
     else:
         profile_v0 = None
     # a scripted lead starts at its profile's speed: anything else would be a jump at the first step
-    speed = t.number(
-        "speed_mps", 15.0 if profile_v0 is None else profile_v0, ge=0.0, le=MAX_PLAUSIBLE_SPEED_MPS
-    )
+    speed = _field(t, LeadSpec, "speed_mps", _MISSING if profile_v0 is None else profile_v0)
     if profile_v0 is not None and abs(speed - profile_v0) > 1e-6:
         raise t.fail("speed_mps", f"must equal the profile's speed at t = 0, {profile_v0:g} m/s", speed)
-    max_decel = t.number("max_decel_mps2", None, gt=0.0, le=15.0)
-    max_accel = t.number("max_accel_mps2", None, gt=0.0, le=15.0)
+    max_decel = _field(t, LeadSpec, "max_decel_mps2")
+    max_accel = _field(t, LeadSpec, "max_accel_mps2")
     manoeuvre = None
     if "manoeuvre" in t.data:
         manoeuvre = _parse_manoeuvre(t.table("manoeuvre"), speed, max_decel, max_accel)
     return LeadSpec(
-        id=_check_id(t, "id", t.string("id", "lead")),
+        id=_check_id(t, "id", _field(t, LeadSpec, "id")),
         behaviour=behaviour,
-        start_position_m=t.number("start_position_m", 100.0),
-        lane=t.integer("lane", egos[0].lane, ge=0),
+        start_position_m=_field(t, LeadSpec, "start_position_m"),
+        lane=_field(t, LeadSpec, "lane", egos[0].lane),
         speed_mps=speed,
         profile=profile,
         profile_file=profile_file,
-        sigma=t.number("sigma", 0.0, ge=0.0, le=1.0),
-        desired_speed_mps=t.number("desired_speed_mps", None, gt=0.0, le=MAX_PLAUSIBLE_SPEED_MPS),
+        sigma=_field(t, LeadSpec, "sigma"),
+        desired_speed_mps=_field(t, LeadSpec, "desired_speed_mps"),
         max_decel_mps2=max_decel,
         max_accel_mps2=max_accel,
         manoeuvre=manoeuvre,
@@ -1082,34 +1126,56 @@ def _parse_manoeuvre(t: _Table, v0: float, max_decel: float | None, max_accel: f
     return m
 
 
-def _read_fields(t: _Table, cls: type) -> dict[str, Any]:
-    """Read every field of a schema dataclass (`cosim.schema.setting` metadata: bounds, choices) from ``t``."""
-    hints = typing.get_type_hints(cls)
-    out: dict[str, Any] = {}
-    for f in dataclasses.fields(cls):
-        if not f.init:
-            continue
-        md = f.metadata
+@lru_cache(maxsize=64)
+def _schema_fields(cls: type) -> dict[str, tuple[dataclasses.Field[Any], Any]]:
+    """name -> (field, type hint) of a schema dataclass."""
+    try:
+        hints = typing.get_type_hints(cls)
+    except NameError:  # Scenario's WeatherSpec / CameraSpec are imported lazily (cosim.render imports cv2)
+        from cosim.render import CameraSpec, WeatherSpec
+
+        hints = typing.get_type_hints(cls, localns={"CameraSpec": CameraSpec, "WeatherSpec": WeatherSpec})
+    return {f.name: (f, hints.get(f.name, Any)) for f in dataclasses.fields(cls)}
+
+
+def _field(t: _Table, cls: type, name: str, default: Any = _MISSING, base: Path | None = None) -> Any:
+    """Read key ``name`` of ``t`` as field ``name`` of the schema class ``cls``: its type, bounds and choices from
+    the field's metadata (`cosim.schema.setting`), its default from the field unless ``default`` is given."""
+    f, tp = _schema_fields(cls)[name]
+    md = f.metadata
+    if default is _MISSING:
         default = _MISSING if f.default is dataclasses.MISSING else f.default
-        tp = hints.get(f.name, Any)
-        base_types = set(typing.get_args(tp)) - {type(None)} or {tp}
-        if base_types == {float}:
-            out[f.name] = t.number(
-                f.name, default, ge=md.get("ge"), gt=md.get("gt"), le=md.get("le"), lt=md.get("lt")
-            )
-        elif base_types == {int}:
-            ge, le = md.get("ge"), md.get("le")
-            out[f.name] = t.integer(
-                f.name, default, ge=None if ge is None else int(ge), le=None if le is None else int(le)
-            )
-        elif base_types == {bool}:
-            out[f.name] = t.boolean(f.name, default)
-        elif base_types == {str}:
-            choices = md.get("choices")
-            out[f.name] = t.string(f.name, default, choices() if callable(choices) else choices)
-        else:  # pragma: no cover - a schema class with a type the reader does not know is a programming error
-            raise TypeError(f"{cls.__name__}.{f.name}: unsupported schema type {tp!r}")
+    base_types = set(typing.get_args(tp)) - {type(None)} or {tp}
+    if base_types == {float}:
+        return t.number(name, default, ge=md.get("ge"), gt=md.get("gt"), le=md.get("le"), lt=md.get("lt"))
+    if base_types == {int}:
+        ge, le = md.get("ge"), md.get("le")
+        return t.integer(
+            name, default, ge=None if ge is None else int(ge), le=None if le is None else int(le)
+        )
+    if base_types == {bool}:
+        return t.boolean(name, default)
+    if base_types == {str}:
+        choices = md.get("choices")
+        return t.string(name, default, choices() if callable(choices) else choices)
+    if base_types == {Path} and base is not None:
+        return t.path(name, base, default)
+    raise TypeError(f"{cls.__name__}.{name}: the generic reader does not read {tp!r}")  # pragma: no cover
+
+
+def _keys(cls: type) -> list[str]:
+    """The file keys of a schema class, in field order (metadata ``key``: another name, or False for none)."""
+    out = []
+    for f in dataclasses.fields(cls):
+        key = f.metadata.get("key", f.name)
+        if key is not False:
+            out.append(str(key))
     return out
+
+
+def _read_fields(t: _Table, cls: type, skip: Sequence[str] = ()) -> dict[str, Any]:
+    """Every init field of a schema dataclass but ``skip``, read with `_field`."""
+    return {f.name: _field(t, cls, f.name) for f in dataclasses.fields(cls) if f.init and f.name not in skip}
 
 
 def _parse_traffic(t: _Table, egos: Sequence[EgoSpec]) -> TrafficSpec:
@@ -1139,37 +1205,19 @@ def _parse_traffic(t: _Table, egos: Sequence[EgoSpec]) -> TrafficSpec:
     cut_in = None
     if "cut_in" in t.data:
         c = t.table("cut_in")
-        c.check_unknown([f.name for f in dataclasses.fields(CutInSpec)])
+        c.check_unknown(_keys(CutInSpec))
         cut_in = CutInSpec(
-            vehicle=_check_id(c, "vehicle", c.string("vehicle", "cutter")),
-            at_s=c.number("at_s", 5.0, ge=0.0),
-            ego=c.string("ego", egos[0].id),
-            from_lane=c.integer("from_lane", 1, ge=0),
-            ahead_m=c.number("ahead_m", 10.0, ge=0.0),
-            speed_mps=c.number("speed_mps", None, ge=0.0, le=MAX_PLAUSIBLE_SPEED_MPS),
+            vehicle=_check_id(c, "vehicle", _field(c, CutInSpec, "vehicle")),
+            at_s=_field(c, CutInSpec, "at_s"),
+            ego=_field(c, CutInSpec, "ego", egos[0].id),
+            from_lane=_field(c, CutInSpec, "from_lane"),
+            ahead_m=_field(c, CutInSpec, "ahead_m"),
+            speed_mps=_field(c, CutInSpec, "speed_mps"),
         )
     return TrafficSpec(
-        vehicles=t.integer("vehicles", 0, ge=0, le=5000),
+        **_read_fields(t, TrafficSpec, skip=("lanes", "region_m", "cut_in")),
         lanes=lanes,
         region_m=region,
-        placement=t.string("placement", "random", TRAFFIC_PLACEMENTS),
-        min_gap_m=t.number("min_gap_m", 6.0, ge=0.0),
-        speed_mps=t.number("speed_mps", 15.0, ge=0.0, le=MAX_PLAUSIBLE_SPEED_MPS),
-        speed_spread_mps=t.number("speed_spread_mps", 2.0, ge=0.0),
-        model=t.string("model", "krauss", TRAFFIC_MODELS),
-        sigma=t.number("sigma", 0.5, ge=0.0, le=1.0),
-        tau_s=t.number("tau_s", 1.0, gt=0.0, le=10.0),
-        speed_factor=t.number("speed_factor", 1.0, gt=0.0, le=3.0),
-        speed_factor_dev=t.number("speed_factor_dev", 0.1, ge=0.0, le=1.0),
-        lane_change=t.string("lane_change", "default", LANE_CHANGE_STYLES),
-        lane_change_duration_s=t.number("lane_change_duration_s", 0.0, ge=0.0, le=20.0),
-        truck_fraction=t.number("truck_fraction", 0.0, ge=0.0, le=1.0),
-        keep_clear=t.boolean("keep_clear", True),
-        accel_mps2=t.number("accel_mps2", 2.6, gt=0.0, le=15.0),
-        decel_mps2=t.number("decel_mps2", 4.5, gt=0.0, le=15.0),
-        min_speed_mps=t.number("min_speed_mps", 0.0, ge=0.0, le=MAX_PLAUSIBLE_SPEED_MPS),
-        equipped_fraction=t.number("equipped_fraction", 0.0, ge=0.0, le=1.0),
-        reaction_time_s=t.number("reaction_time_s", 0.0, ge=0.0, le=5.0),
         cut_in=cut_in,
     )
 
@@ -1193,9 +1241,9 @@ def _parse_camera(t: _Table, where: str) -> CameraSpec:
 
 
 def _parse_perception(t: _Table, base: Path, where: str) -> PerceptionSpec:
-    t.check_unknown(["provider", "lag_s", "model", "noisy"])
-    provider = t.string("provider", providers().default, providers().names())
-    lag_s = t.number("lag_s", 1.0, gt=0.0, le=10.0)
+    t.check_unknown(_keys(PerceptionSpec))
+    provider = _field(t, PerceptionSpec, "provider", providers().default)
+    lag_s = _field(t, PerceptionSpec, "lag_s")
     model = _parse_model(t, base)
     noisy_t = t.table("noisy")
     noisy: dict[str, Any] = dict(noisy_t.data)
@@ -1222,9 +1270,9 @@ def _parse_model(t: _Table, base: Path) -> str | Path:
 
 
 def _parse_controller(t: _Table, where: str) -> ControllerSpec:
-    t.check_unknown(["name", "alpha", "settings"])
-    name = t.string("name", controllers().default, controllers().names())
-    alpha = t.number("alpha", None, gt=0.0, lt=1.0)
+    t.check_unknown(_keys(ControllerSpec))
+    name = _field(t, ControllerSpec, "name", controllers().default)
+    alpha = _field(t, ControllerSpec, "alpha")
     st = t.table("settings")
     settings: dict[str, Any] = dict(st.data)
     cls = _optional_class("control", "MPCSettings")
