@@ -1,7 +1,8 @@
 """The `cosim` console script: one entry point, one subcommand per module in `cosim/commands/`.
 
 Each subcommand module exposes `register(subparsers)`, which adds its parser and sets `func(args) -> int`.
-`main(argv)` returns the exit code, so tests call it with an argument list.
+`main(argv)` returns the exit code, so tests call it with an argument list. The error contract of every subcommand
+(`cosim.errors`): a user error prints ``error: <message>`` on stderr and returns 2, without a traceback.
 """
 
 from __future__ import annotations
@@ -10,6 +11,8 @@ import argparse
 import importlib
 import sys
 from collections.abc import Sequence
+
+from cosim.errors import EXIT_BAD_INPUT, EXIT_INTERRUPTED, is_user_error
 
 COMMANDS = ("run", "scenarios", "kinematic", "train", "evaluate")
 
@@ -35,7 +38,16 @@ def main(argv: Sequence[str] | None = None) -> int:
     if getattr(args, "func", None) is None:
         parser.print_help(sys.stderr)
         return 2
-    return int(args.func(args))
+    try:
+        return int(args.func(args))
+    except KeyboardInterrupt:
+        print("error: interrupted", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    except Exception as exc:
+        if not is_user_error(exc):
+            raise  # a bug: keep its traceback
+        print(f"error: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
 
 
 if __name__ == "__main__":

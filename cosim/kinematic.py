@@ -11,7 +11,6 @@ Both vehicles move exactly (piecewise-constant acceleration, speeds clamped at 0
 
 from __future__ import annotations
 
-import json
 import math
 from collections import deque
 from dataclasses import asdict, dataclass, field
@@ -24,6 +23,7 @@ from numpy.typing import NDArray
 from control import MPCSettings, PlanStatus, make_controller
 from cosim.figures import five_panel_figure
 from perception.conformal import state_box
+from perception.jsonio import write_json
 from perception.synthetic import HeteroscedasticErrorModel
 
 __all__ = ["KinematicScenario", "KinematicResult", "run_kinematic_check", "write_outputs"]
@@ -199,33 +199,37 @@ def _metrics(
     contingency = tr["status"] != PlanStatus.SOLVED.value
     recovered = int(np.argmax(~contingency)) if (~contingency).any() else t.size
     a = tr["a_cmd_mps2"]
+    jerk = np.diff(tr["a_ego_mps2"]) / sc.control_step_s  # applied (realised) acceleration, as `cosim run`
+    bound = tr["safety_lower_bound"]
     at_max, at_min = a >= sc.mpc.a_max_mps2 - 1e-6, a <= sc.mpc.a_min_mps2 + 1e-6
     return {
         "controller": sc.controller,
-        "collided": bool(collided),
+        "collision": bool(collided),
         "stop_distance_m": ds,
-        "initial_headway_m": sc.initial_headway_m,
-        "min_headway_m": float(min(d.min(), d_end)),
-        "min_headway_after_recovery_m": float(d[after_recovery].min()) if after_recovery.any() else None,
-        "final_headway_m": float(d_end),
-        "settled_headway_m": float(d[settle].mean()),
+        "initial_gap_m": sc.initial_headway_m,
+        "min_gap_m": float(min(d.min(), d_end)),
+        "min_gap_after_recovery_m": float(d[after_recovery].min()) if after_recovery.any() else None,
+        "final_gap_m": float(d_end),
+        "settled_gap_m": float(d[settle].mean()),
         "settled_at_or_beyond_stop_distance": bool(d[settle].min() >= ds),
         "settled_speed_error_mps": float(np.abs(tr["v_ego_mps"][settle] - tr["v_lead_mps"][settle]).mean()),
         "contingency_steps": int(np.sum(contingency)),
         "contingency_steps_after_recovery": int(np.sum(contingency[recovered:])),
         "a_min_steps": int(np.sum(at_min)),
+        "rms_jerk": float(np.sqrt(np.mean(np.square(jerk)))) if jerk.size else None,
         "bang_bang_switches": int(np.sum((at_max[:-1] & at_min[1:]) | (at_min[:-1] & at_max[1:]))),
         "floor_active_steps": int(np.sum(tr["floor_active"])),
         "two_solve_steps": int(np.sum(tr["solves"] == 2)),
         "status_counts": status_counts,
         "mean_safety_lower_bound": float(tr["safety_lower_bound"].mean()),
+        "min_safety_lower_bound": float(bound.min()),
         "min_safety_lower_bound_after_recovery": (
             float(tr["safety_lower_bound"][after_recovery].min()) if after_recovery.any() else None
         ),
-        "headway_in_tube_rate": float(inside[has_tube].mean()) if has_tube.any() else None,
-        "solve_time_us_median": float(np.median(solve)),
-        "solve_time_us_p99": float(np.percentile(solve, 99)),
-        "solve_time_us_p99_two_solves": (
+        "tube_coverage": float(inside[has_tube].mean()) if has_tube.any() else None,
+        "control_us_median": float(np.median(solve)),
+        "control_us_p99": float(np.percentile(solve, 99)),
+        "control_us_p99_two_solves": (
             float(np.percentile(solve[tr["solves"] == 2], 99)) if np.any(tr["solves"] == 2) else None
         ),
         "steps": int(t.size),
@@ -260,5 +264,5 @@ def write_outputs(result: KinematicResult, out_dir: str | Path) -> tuple[Path, P
     metrics["seed"] = result.seed
     metrics["scenario"] = asdict(sc)
     metrics_path = out / "metrics.json"
-    metrics_path.write_text(json.dumps(metrics, indent=2, default=float) + "\n")
+    write_json(metrics_path, metrics)
     return fig_path, metrics_path

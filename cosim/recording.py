@@ -17,7 +17,6 @@ Conventions:
 from __future__ import annotations
 
 import csv
-import json
 import math
 from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
@@ -28,6 +27,7 @@ from numpy.typing import NDArray
 
 from cosim.figures import five_panel_figure
 from cosim.loop import StepRecord
+from perception.jsonio import to_json_value, write_json
 
 METRIC_KEYS = (
     "collision",
@@ -149,17 +149,7 @@ def write_trace(path: Path, records: Iterable[StepRecord]) -> None:
 
 def _json_safe(x: Any) -> Any:
     """NaN/inf -> None, numpy scalars -> Python, recursively (metrics.json must be strict JSON)."""
-    if isinstance(x, Mapping):
-        return {str(k): _json_safe(v) for k, v in x.items()}
-    if isinstance(x, list | tuple):
-        return [_json_safe(v) for v in x]
-    if isinstance(x, bool | np.bool_):
-        return bool(x)
-    if isinstance(x, int | np.integer):
-        return int(x)
-    if isinstance(x, float | np.floating):
-        return float(x) if math.isfinite(x) else None
-    return x
+    return to_json_value(x)
 
 
 def _median(xs: Sequence[float]) -> float | None:
@@ -259,9 +249,7 @@ def run_metrics(
 
 
 def write_metrics(path: Path, metrics: Mapping[str, Any]) -> None:
-    with open(path, "w") as fh:
-        json.dump(_json_safe(metrics), fh, indent=2, allow_nan=False)
-        fh.write("\n")
+    write_json(path, metrics)
 
 
 def _series(records: Sequence[StepRecord], fn: Any) -> NDArray[np.float64]:

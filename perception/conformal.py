@@ -27,8 +27,11 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from perception.jsonio import write_json
+
 __all__ = [
     "NotCalibratedError",
+    "SortedScores",
     "SplitConformalCalibrator",
     "conformal_quantile",
     "conformal_rank",
@@ -91,17 +94,61 @@ def conformal_quantile(scores: ArrayLike, alpha: float) -> float:
     return float(np.partition(s, k - 1)[k - 1])
 
 
-def miscoverage(sorted_scores: FloatArray, qhat: float) -> float:
+class SortedScores:
+    """Calibration scores sorted ascending and read-only: the form in which `miscoverage` is O(log n).
+
+    Built from scores in any order (sorted once here); the array cannot be written afterwards, so the order cannot
+    be broken. ``np.asarray(s)`` and ``s.values`` give the sorted array (read-only, no copy).
+
+        >>> s = SortedScores([3.0, 1.0, 2.0])
+        >>> s.values
+        array([1., 2., 3.])
+        >>> miscoverage(s, 2.0)  # 2 of 3 scores <= 2: 1 - 2/4
+        0.5
+    """
+
+    __slots__ = ("_values",)
+
+    def __init__(self, scores: ArrayLike | SortedScores) -> None:
+        if isinstance(scores, SortedScores):
+            self._values: FloatArray = scores._values
+            return
+        v = np.sort(_scores_1d(scores, "calibration scores"))
+        v.flags.writeable = False
+        self._values = v
+
+    @property
+    def values(self) -> FloatArray:
+        """The scores, ascending (read-only)."""
+        return self._values
+
+    @property
+    def n(self) -> int:
+        return int(self._values.size)
+
+    def __len__(self) -> int:
+        return int(self._values.size)
+
+    def __array__(self, dtype: object = None, copy: bool | None = None) -> FloatArray:
+        v = self._values if dtype is None else self._values.astype(dtype, copy=False)  # type: ignore[call-overload]
+        return np.array(v, copy=True) if copy else v
+
+    def __repr__(self) -> str:
+        return f"SortedScores(n={self.n})"
+
+
+def miscoverage(scores: SortedScores | ArrayLike, qhat: float) -> float:
     """Miscoverage alpha_hat = 1 - n_hat/(n+1), n_hat = #{scores <= qhat}, that qhat certifies (Prop. 5).
 
-    O(log n): ``sorted_scores`` must be sorted ascending (not checked, it runs every control step; the calibrator
-    and the controllers hold sorted copies). A NaN qhat certifies nothing: 1.0.
+    O(log n) for `SortedScores` (what the calibrator and the controllers hold; build it once, outside a loop).
+    Scores in any other form are sorted first (O(n log n)), so an unsorted array gives the right answer too.
+    A NaN qhat certifies nothing: 1.0.
     """
+    s = scores._values if type(scores) is SortedScores else SortedScores(scores)._values
     if not qhat >= -math.inf:  # NaN: searchsorted would count it as +inf
         return 1.0
-    n = sorted_scores.shape[0]
-    n_hat = int(np.searchsorted(sorted_scores, qhat, side="right"))
-    return 1.0 - n_hat / (n + 1)
+    n_hat = int(np.searchsorted(s, qhat, side="right"))
+    return 1.0 - n_hat / (s.shape[0] + 1)
 
 
 def normalized_score(mu: ArrayLike, sigma: ArrayLike, d: ArrayLike) -> FloatArray:
@@ -151,40 +198,45 @@ class SplitConformalCalibrator:
     score_name = "abs_residual_over_sigma"
 
     def __init__(self) -> None:
-        self._scores: FloatArray | None = None
+        self._sorted: SortedScores | None = None
 
     # -- construction ------------------------------------------------------------------------------------------
     def calibrate(self, mu: ArrayLike, sigma: ArrayLike, d: ArrayLike) -> SplitConformalCalibrator:
         """Compute and store the sorted scores of a calibration set of (mu, sigma, d) triples; returns self."""
-        scores = normalized_score(mu, sigma, d).ravel()
-        self._scores = np.sort(_scores_1d(scores, "calibration scores"))
+        self._sorted = SortedScores(normalized_score(mu, sigma, d).ravel())
         return self
 
     @classmethod
     def from_scores(cls, scores: ArrayLike) -> SplitConformalCalibrator:
         """A calibrator from precomputed nonconformity scores (any order)."""
         cal = cls()
-        cal._scores = np.sort(_scores_1d(scores))
+        cal._sorted = SortedScores(scores)
         return cal
 
     # -- queries -------------------------------------------------------------------------------------------------
-    def _require(self, what: str) -> FloatArray:
-        if self._scores is None:
+    def _require_sorted(self, what: str) -> SortedScores:
+        if self._sorted is None:
             raise NotCalibratedError(
                 f"call calibrate(mu, sigma, d), from_scores(...) or load(path) before {what}()"
             )
-        return self._scores
+        return self._sorted
+
+    def _require(self, what: str) -> FloatArray:
+        return self._require_sorted(what).values
 
     @property
     def is_calibrated(self) -> bool:
-        return self._scores is not None
+        return self._sorted is not None
 
     @property
     def scores(self) -> FloatArray:
-        """Calibration scores, sorted ascending (a read-only view)."""
-        s = self._require("scores").view()
-        s.flags.writeable = False
-        return s
+        """Calibration scores, sorted ascending (read-only)."""
+        return self._require("scores")
+
+    @property
+    def sorted_scores(self) -> SortedScores:
+        """The scores as `SortedScores` (for `miscoverage` in a control loop)."""
+        return self._require_sorted("sorted_scores")
 
     @property
     def n(self) -> int:
@@ -216,7 +268,7 @@ class SplitConformalCalibrator:
 
     def miscoverage(self, qhat: float) -> float:
         """alpha_hat certified by the quantile qhat (Prop. 5), O(log n)."""
-        return miscoverage(self._require("miscoverage"), qhat)
+        return miscoverage(self._require_sorted("miscoverage"), qhat)
 
     # -- persistence (no pickle) -----------------------------------------------------------------------------------
     def save(self, path: str | Path) -> Path:
@@ -226,7 +278,7 @@ class SplitConformalCalibrator:
         if p.suffix == ".npz":
             np.savez(p, scores=s, score_name=np.array(self.score_name))
         elif p.suffix == ".json":
-            p.write_text(json.dumps({"score_name": self.score_name, "n": int(s.size), "scores": s.tolist()}))
+            write_json(p, {"score_name": self.score_name, "n": int(s.size), "scores": s}, indent=None)
         else:
             raise ValueError(f"calibration file must end in .npz or .json, got {str(p)!r}")
         return p

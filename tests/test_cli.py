@@ -93,6 +93,10 @@ def test_run_writes_all_outputs(tmp_path: Path, capsys: pytest.CaptureFixture[st
     assert m["realtime_factor"] > 0 and m["render_ms_median"] > 0 and m["control_us_median"] > 0
     assert set(m["egos"]) == {"ego0"} and all(k in m["egos"]["ego0"] for k in METRIC_KEYS)
     assert m["perception"] == "oracle" and m["seed"] == 5
+    # every key it wrote is defined once in the shared vocabulary (cosim/metrics.py), pooled and per ego
+    from cosim.metrics import unknown_keys
+
+    assert unknown_keys(m, "run") == [] and unknown_keys(m["egos"]["ego0"], "run") == []
     # the resolved scenario carries the overrides and loads again
     from cosim.scenario import load_scenario
 
@@ -120,7 +124,7 @@ def test_setup_failure_is_one_line_without_outputs(
     src = _short_copy(tmp_path, "hard_brake", 1.0)
     src.write_text(src.read_text() + f'\n[perception]\nprovider = "ensemble"\nmodel = "{empty}"\n')
     out = tmp_path / "o"
-    assert main(["run", str(src), "--out", str(out)]) == 1
+    assert main(["run", str(src), "--out", str(out)]) == 2  # missing weights are bad input (cosim.errors)
     err = capsys.readouterr().err.strip()
     assert err.startswith("error: ") and "model card" in err and len(err.splitlines()) == 1
     assert not (out / "metrics.json").exists() and "WeightsError" in (out / "error.log").read_text()

@@ -15,6 +15,7 @@ import perception.conformal as conformal
 import perception.synthetic as synthetic
 from perception.conformal import (
     NotCalibratedError,
+    SortedScores,
     SplitConformalCalibrator,
     conformal_quantile,
     empirical_coverage,
@@ -75,6 +76,29 @@ def test_miscoverage_matches_brute_force():
             n_hat = sum(1 for s in scores if s <= q)
             assert miscoverage(scores, q) == pytest.approx(1 - n_hat / (n + 1), abs=1e-15)
     assert miscoverage(np.array([1.0, 2.0]), math.nan) == 1.0
+
+
+def test_miscoverage_is_right_for_unsorted_scores_too():
+    # The sorted-scores contract cannot be broken: plain arrays in any order are sorted first, SortedScores are
+    # sorted once and read-only, and both give the brute-force count.
+    rng = np.random.default_rng(5)
+    scores = rng.exponential(size=200)  # unsorted
+    sorted_once = SortedScores(scores)
+    for q in [*rng.uniform(0.0, 4.0, 30), math.inf, -1.0]:
+        want = 1 - np.sum(scores <= q) / 201
+        assert miscoverage(scores, q) == pytest.approx(want, abs=1e-15)
+        assert miscoverage(sorted_once, q) == pytest.approx(want, abs=1e-15)
+        assert miscoverage(list(scores), q) == pytest.approx(want, abs=1e-15)
+    with pytest.raises(ValueError, match="read-only"):
+        sorted_once.values[0] = 99.0
+    with pytest.raises(ValueError, match="read-only"):
+        np.asarray(sorted_once)[0] = 99.0
+    assert np.all(np.diff(sorted_once.values) >= 0) and len(sorted_once) == 200
+    assert SortedScores(sorted_once).values is sorted_once.values  # no second sort, no copy
+    with pytest.raises(ValueError, match="NaN"):
+        SortedScores([1.0, math.nan])
+    cal = SplitConformalCalibrator.from_scores(scores)
+    assert cal.sorted_scores.values is cal.scores and cal.miscoverage(1.0) == miscoverage(scores, 1.0)
 
 
 def test_miscoverage_inverts_quantile():

@@ -10,6 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import torch
+from conftest import SavedFigures, ink_fraction, line_data, png_pixels
 from scipy import stats
 
 from perception import evaluation as ev
@@ -298,9 +299,12 @@ def _tiny_model_dir(tmp_path: Path) -> tuple[Path, Path]:
     return model, ckpt
 
 
-def test_evaluate_command_runs_on_a_tiny_set_and_its_numbers_are_right(tmp_path: Path) -> None:
-    from cosim.commands import evaluate as cmd
+def test_evaluate_command_runs_on_a_tiny_set_and_its_numbers_are_right(
+    tmp_path: Path, saved_figures: SavedFigures
+) -> None:
+    from cosim import evaluation as cmd
     from cosim.dataset import generate_scenes
+    from cosim.evaluation.scenes import scene_seed
     from perception.ensemble import load_ensemble
 
     model, ckpt = _tiny_model_dir(tmp_path)
@@ -317,11 +321,7 @@ def test_evaluate_command_runs_on_a_tiny_set_and_its_numbers_are_right(tmp_path:
     )
     res = cmd.run_evaluation(model, out, settings, seed=3, progress=False)
     assert res["dense_dir"] == str(ckpt)  # found next to the model, as fit_ensemble leaves it
-    for name in ("results.json", "results.md", "fig3_pruning.png", "fig4_trajectory.png", "fig5_fgsm.png"):
-        if name == "fig3_pruning.png":
-            continue  # the tiny model has no pruning report
-        assert (out / name).stat().st_size > 1000, name
-    assert (out / "fig6_ood.png").is_file()
+    assert not (out / "fig3_pruning.png").exists()  # the tiny model has no pruning report
     doc = json.loads(
         (out / "results.json").read_text(), parse_constant=lambda c: pytest.fail(f"non-JSON {c}")
     )
@@ -329,10 +329,37 @@ def test_evaluate_command_runs_on_a_tiny_set_and_its_numbers_are_right(tmp_path:
     assert [r["epsilon"] for r in doc["fgsm"]["records"]] == [0.0, 4 / 255]
     assert set(doc["trajectory"]) == {"before pruning", "after pruning"}
     assert set(doc["ood_dense"]) == set(doc["ood"]) and len(doc["fgsm_dense"]["records"]) == 2
-    assert (out / "fig6_ood_dense.png").is_file() and (out / "fig5_fgsm_dense.png").is_file()
+    assert set(doc["figures"].values()) == {
+        "fig4_trajectory.png",
+        "fig5_fgsm.png",
+        "fig6_ood.png",
+        "fig5_fgsm_dense.png",
+        "fig6_ood_dense.png",
+    }
+
+    # The figures draw these results (read from the matplotlib objects), and the PNGs decode with ink on them.
+    for name in doc["figures"].values():
+        assert ink_fraction(png_pixels(out / name)) > 0.02, name
+    traj = np.load(out / "trajectory.npz")
+    fig4 = saved_figures.panels("fig4_trajectory.png")
+    assert len(fig4) == 6  # (paths, ensemble, error) x (before, after pruning)
+    for ax in fig4[:2]:
+        np.testing.assert_allclose(line_data(ax, "ground truth $d_k$")[1], traj["headway_m"])
+    mu_after, _ = ev.mixture(traj["mu_paths_1"], traj["var_paths_1"])
+    np.testing.assert_allclose(line_data(fig4[4], "ensemble $\\mu_k$")[1], mu_after)
+    fig5 = saved_figures.panels("fig5_fgsm.png")
+    assert len(fig5) == 4 + 3  # clean and attacked left/right images, then coverage / width / size needed
+    recs = doc["fgsm"]["records"]
+    for j, lv in enumerate((0.8, 0.9, 0.95)):
+        cov = line_data(fig5[4], f"$1-\\alpha$={lv:g}")[1]
+        np.testing.assert_allclose(cov, [r["intervals"][j]["coverage"] for r in recs])
+    fig6 = saved_figures.panels("fig6_ood.png")
+    assert len(fig6) == 4 * 2 + 3  # per condition an image and a scatter; coverage, width and MAE bars
+    mae_bars = [p.get_height() for p in fig6[-1].patches]
+    np.testing.assert_allclose(mae_bars, [doc["ood"][c]["ensemble"]["mae_m"] for c in doc["ood"]])
 
     # Recompute the in-distribution numbers independently from the same scene draw.
-    scenes = generate_scenes(40, seed=cmd._split_seed(3, 1))
+    scenes = generate_scenes(40, seed=scene_seed(3, 1))
     left, right = scenes.render()
     ens = load_ensemble(model)
     mu, var = ens.estimate(left, right)
@@ -349,27 +376,32 @@ def test_evaluate_command_runs_on_a_tiny_set_and_its_numbers_are_right(tmp_path:
     assert "### FGSM on both images" in md and "| unseen lead |" in md
 
 
-def test_evaluate_cli_rejects_a_missing_model(tmp_path: Path) -> None:
+def test_evaluate_cli_refuses_a_missing_model_without_a_traceback(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     from cosim.cli import main
-    from perception.ensemble import WeightsError
 
-    with pytest.raises(WeightsError, match="no model card"):
-        main(
-            [
-                "evaluate",
-                "--model",
-                str(tmp_path / "nope"),
-                "--out",
-                str(tmp_path / "o"),
-                "--quick",
-                "--no-progress",
-            ]
-        )
+    empty = tmp_path / "nope"
+    empty.mkdir()
+    argv = ["evaluate", "--model", str(empty), "--out", str(tmp_path / "o"), "--quick", "--no-progress"]
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error: ") and "no model card" in err and "Traceback" not in err
+
+
+def test_results_json_writes_non_finite_numbers_as_null(tmp_path: Path) -> None:
+    # An interval level whose quantile is infinite with the model's 60 scores: `q` is null in results.json.
+    from perception.jsonio import read_json, write_json
+
+    stats = ev.interval_stats(np.zeros(3), np.ones(3), np.zeros(3), np.arange(1.0, 61.0), (0.99,))
+    assert math.isinf(stats[0].q)
+    write_json(tmp_path / "r.json", {"intervals": stats})
+    assert read_json(tmp_path / "r.json")["intervals"][0]["q"] is None
 
 
 def test_trajectory_scenes_sweep_and_clear_lane() -> None:
-    from cosim.commands.evaluate import trajectory_scenes
     from cosim.dataset import generate_scenes
+    from cosim.evaluation.scenes import trajectory_scenes
 
     scenes = generate_scenes(30, seed=4, networks=("highway",))
     traj = trajectory_scenes(scenes, 21)
@@ -388,7 +420,7 @@ def test_trajectory_scenes_sweep_and_clear_lane() -> None:
 
 
 def test_evaluate_uses_the_dense_heads_shipped_with_the_weights(tmp_path: Path) -> None:
-    from cosim.commands import evaluate as cmd
+    from cosim import evaluation as cmd
     from perception.ensemble import load_ensemble, save_ensemble
 
     model, _ = _tiny_model_dir(tmp_path)

@@ -143,8 +143,13 @@ def test_unknown_names_list_the_valid_ones() -> None:
         make_controllers("bogus", ["ego0"], half_normal_scores(100))
     with pytest.raises(ValueError, match="controller.settings: unknown key 'v_set'"):
         mpc_settings({"v_set": 3.0})
-    assert set(PROVIDER_NAMES) == {"ensemble", "oracle", "noisy"}
-    assert CONTROLLER_NAMES[0] == "conformal_tube"
+    # every listed name builds (the lists are what validation and the CLI offer)
+    for name in PROVIDER_NAMES:
+        if name != "ensemble":  # the ensemble provider loads weights: its own tests build it
+            assert make_provider(name, n_egos=1, step_s=0.1, seed=0).range_m > 0
+    for name in CONTROLLER_NAMES:
+        kw = {"alpha": 0.1} if name == "fixed_alpha_tube" else {}
+        assert set(make_controllers(name, ["e"], half_normal_scores(100), **kw)) == {"e"}
 
 
 def test_one_controller_object_per_ego_built_once() -> None:
@@ -255,7 +260,10 @@ def test_ensemble_provider_in_the_loop(tiny_ensemble_dir: Path) -> None:
         and r.estimate.r[0] == r.estimate.sigma_m
         and r.estimate.r[2] == 0
     )
-    assert provider.range_m == 70.0 or provider.range_m > 0
+    # free road is reported at the model's own range (its spec), not at a constant of the provider
+    from perception.ensemble import load_ensemble
+
+    assert provider.range_m == load_ensemble(tiny_ensemble_dir).range_m
 
 
 @pytest.mark.slow

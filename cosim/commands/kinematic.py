@@ -11,6 +11,7 @@ from pathlib import Path
 from typing import Any
 
 from control import CONTROLLER_NAMES
+from cosim.errors import EXIT_FAILED, EXIT_OK, InputError, check_out_dir
 
 
 def register(subparsers: Any) -> None:
@@ -33,16 +34,28 @@ def register(subparsers: Any) -> None:
 def run(args: argparse.Namespace) -> int:
     from cosim.kinematic import KinematicScenario, run_kinematic_check, write_outputs
 
+    check_out_dir(args.out)
+    if args.seed < 0:
+        raise InputError(f"--seed must be >= 0 (got {args.seed})")
     alpha = args.alpha if args.controller == "fixed_alpha_tube" else None
-    result = run_kinematic_check(KinematicScenario(controller=args.controller, alpha=alpha), seed=args.seed)
+    scenario = KinematicScenario(controller=args.controller, alpha=alpha)
+    if alpha is not None:
+        n = scenario.n_calibration
+        # q(alpha) is infinite below 1/(n+1): no tube of that coverage can be certified with n scores
+        if not 1.0 / (n + 1) <= alpha < 1.0:
+            raise InputError(
+                f"--alpha must be in [1/(n+1), 1) = [{1.0 / (n + 1):.2g}, 1) for the check's n = {n} "
+                f"calibration scores (got {alpha:g})"
+            )
+    result = run_kinematic_check(scenario, seed=args.seed)
     fig, metrics = write_outputs(result, args.out)
     m = result.metrics
     print(
-        f"kinematic check ({m['controller']}, seed {args.seed}): collided={m['collided']}, "
-        f"min headway {m['min_headway_m']:.2f} m, settled headway {m['settled_headway_m']:.2f} m "
+        f"kinematic check ({m['controller']}, seed {args.seed}): collision={m['collision']}, "
+        f"min gap {m['min_gap_m']:.2f} m, settled gap {m['settled_gap_m']:.2f} m "
         f"(d_s = {m['stop_distance_m']:g} m), contingency steps {m['contingency_steps']}/{m['steps']}"
     )
     print(f"figure:  {fig}")
     print(f"metrics: {metrics}")
-    ok = not m["collided"] and m["settled_at_or_beyond_stop_distance"]
-    return 0 if ok else 1
+    ok = not m["collision"] and m["settled_at_or_beyond_stop_distance"]
+    return EXIT_OK if ok else EXIT_FAILED

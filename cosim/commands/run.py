@@ -1,8 +1,8 @@
 """`cosim run SCENARIO`: one closed-loop co-simulation episode, written to a run directory.
 
 Exit codes: 0 the episode ran (a collision is a result, recorded in metrics.json); 1 the run failed midway (what was
-recorded so far is still written) or could not be set up (e.g. missing ensemble weights); 2 a bad scenario file,
-option or setting ("error: <message>", no traceback); 3 a collision when --fail-on-collision is given. Tracebacks go
+recorded so far is still written) or could not be set up; 2 a bad scenario file, option or setting, or missing or
+corrupt ensemble weights ("error: <message>", no traceback); 3 a collision when --fail-on-collision is given. Tracebacks go
 to error.log in the run directory.
 """
 
@@ -166,6 +166,7 @@ def execute(
     fail_on_collision: bool = False,
 ) -> int:
     """Run the episode and write its outputs (also when it fails midway); returns the exit code."""
+    from cosim.errors import is_user_error
     from cosim.loop import LoopSettings, build_loop
     from cosim.recording import VideoWriter, run_metrics, write_run
     from cosim.session import SumoSession
@@ -224,7 +225,7 @@ def execute(
         if loop is None and not isinstance(exc, KeyboardInterrupt):
             # set-up failed (placement, weights, settings): nothing ran, so there is nothing to record
             print(f"error: {exc}", file=sys.stderr)
-            return EXIT_BAD_INPUT if isinstance(exc, ValueError) else EXIT_FAILED
+            return EXIT_BAD_INPUT if isinstance(exc, ValueError) or is_user_error(exc) else EXIT_FAILED
     finally:
         for v in videos.values():
             v.close()

@@ -13,11 +13,13 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
-import json
 import platform
 import time
 from pathlib import Path
 from typing import Any
+
+from cosim.errors import InputError, check_out_dir
+from perception.jsonio import read_json, write_json
 
 DEFAULT_OUT = "runs/train"
 
@@ -53,16 +55,17 @@ def run(args: argparse.Namespace) -> int:
     try:
         profile = get_profile(args.profile)
     except ValueError as exc:
-        print(f"cosim train: {exc}")
-        return 2
+        raise InputError(f"--profile: {exc}") from exc
     if args.stereo is not None:
         profile = profile.with_stereo(args.stereo)
     if args.threads is not None:
         if args.threads < 1:
-            print(f"cosim train: --threads must be >= 1 (got {args.threads})")
-            return 2
+            raise InputError(f"--threads must be >= 1 (got {args.threads})")
         profile = dataclasses.replace(profile, threads=args.threads)
     out = Path(args.out if args.out is not None else f"{DEFAULT_OUT}_{profile.name}")
+    check_out_dir(out)
+    if args.seed < 0:
+        raise InputError(f"--seed must be >= 0 (got {args.seed})")
     train_profile(profile, out, seed=args.seed, resume=args.resume, show_progress=not args.no_progress)
     if args.ship:
         dest = ship(out / "weights")
@@ -164,9 +167,9 @@ def train_profile(
     for b in bars.values():
         b.close()
     wall = time.perf_counter() - t0
-    doc = json.loads((out / "weights" / "model_card.json").read_text())
+    doc = read_json(out / "weights" / "model_card.json")
     doc["wall_s_total"] = wall  # the card is not in its own checksum list, so it may be rewritten
-    (out / "weights" / "model_card.json").write_text(json.dumps(doc, indent=2) + "\n")
+    write_json(out / "weights" / "model_card.json", doc)
     (out / "weights" / "model_card.md").write_text(model_card_markdown(doc, wall_s=wall))
     ens = res.report["test_pruned"]["ensemble"]
     cov = res.report["test_pruned"].get("coverage", {})

@@ -13,6 +13,7 @@ import torch
 
 from perception.ensemble.models import DeepEnsemble, EnsembleSpec
 from perception.ensemble.prune import densify_state_dict, sparsify_state_dict
+from perception.jsonio import write_json
 
 CARD_JSON = "model_card.json"
 SCORES_FILE = "calibration_scores.npy"
@@ -77,7 +78,7 @@ def save_ensemble(
         files[DENSE_HEADS_FILE] = sha256_file(out / DENSE_HEADS_FILE)
     doc: dict[str, Any] = dict(card or {})
     doc.update({"format": FORMAT_VERSION, "spec": ensemble.spec.to_dict(), "files": files})
-    (out / CARD_JSON).write_text(json.dumps(doc, indent=2, sort_keys=False) + "\n")
+    write_json(out / CARD_JSON, doc)
     return doc
 
 
