@@ -46,6 +46,17 @@ def test_run_refuses_a_missing_scenario(tmp_path: Path, capsys: pytest.CaptureFi
     assert not (tmp_path / "o").exists()
 
 
+def test_run_refuses_an_out_that_is_a_file_before_sumo_starts(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    f = tmp_path / "afile"
+    f.write_text("x")
+    scenario = str(SCENARIOS / "basic_follow.toml")
+    _refused(["run", scenario, "--perception", "oracle", "--out", str(f)], capsys, "--out", "not a folder")
+    _refused(["run", scenario, "--perception", "oracle", "--out", str(f / "sub")], capsys, "which is a file")
+    assert f.read_text() == "x"
+
+
 def test_scenarios_refuses_an_empty_folder(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     _refused(["scenarios", "--dir", str(tmp_path)], capsys, str(tmp_path))
 

@@ -11,6 +11,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import SavedFigures, ink_fraction, line_data, png_pixels
 
 from cosim.loop import Episode, run_scenario
 from cosim.recording import (
@@ -102,14 +103,23 @@ def test_metrics_json_is_strict(tmp_path: Path, episode: Episode) -> None:
     }
 
 
-def test_figure_and_video(tmp_path: Path, episode: Episode, scenario) -> None:
+def test_figure_and_video(tmp_path: Path, episode: Episode, scenario, saved_figures: SavedFigures) -> None:
     import cv2
 
     fig = tmp_path / "fig8.png"
     write_figure(fig, episode.records, title="t", d_s_m=10.0)
-    assert fig.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    img = cv2.imread(str(fig))
-    assert img.shape[0] > img.shape[1]  # five stacked panels
+    img = png_pixels(fig)
+    assert img.shape[0] > img.shape[1] and 0.03 < ink_fraction(img) < 0.6  # five stacked panels, drawn
+    # what is drawn is this episode: (a) truth and estimate, (c) ego speed, (e) the bound, against the records
+    axes = saved_figures.panels("fig8.png")
+    assert len(axes) == 5 and axes[0].get_ylabel() == "headway [m]"
+    recs = episode.records
+    t, truth = line_data(axes[0], "truth")
+    np.testing.assert_allclose(t, [r.time_s for r in recs])
+    np.testing.assert_allclose(truth, [r.truth.headway_m for r in recs])
+    np.testing.assert_allclose(line_data(axes[0], "estimate")[1], [r.estimate.mu_m for r in recs])
+    np.testing.assert_allclose(line_data(axes[2], "ego")[1], [r.truth.ego_speed_mps for r in recs])
+    np.testing.assert_allclose(axes[4].get_lines()[0].get_ydata(), [r.plan.safety_lower_bound for r in recs])
 
     from cosim.render import StereoRenderer
     from cosim.session import SumoSession
@@ -154,7 +164,8 @@ def test_partial_results_are_written_when_a_run_fails(tmp_path: Path, scenario, 
     assert m["steps"] == 7 and "injected SUMO failure" in m["error"] and m["completed"] is False
     with open(out / "trace.csv", newline="") as fh:
         assert len(list(csv.DictReader(fh))) == 7
-    assert (out / "fig8.png").exists() and "RuntimeError" in (out / "error.log").read_text()
+    assert ink_fraction(png_pixels(out / "fig8.png")) > 0.03  # the partial run's figure is drawn, not empty
+    assert "RuntimeError" in (out / "error.log").read_text()
 
 
 def test_perception_time_is_shared_over_the_egos_of_a_batched_step(episode: Episode) -> None:

@@ -16,6 +16,7 @@ from pathlib import Path
 from typing import Any
 
 from cosim.controllers import CONTROLLER_NAMES
+from cosim.errors import InputError, check_out_dir
 from cosim.providers import PROVIDER_NAMES
 
 WEATHER_NAMES = ("clear", "rain", "night")
@@ -131,6 +132,10 @@ def run_command(args: argparse.Namespace) -> int:
         )
 
     out_dir: Path = args.out if args.out is not None else Path("runs") / scenario.name
+    try:
+        check_out_dir(out_dir)  # before SUMO starts: a file as --out would lose the whole run afterwards
+    except InputError as exc:
+        return _error(str(exc))
     out_dir.mkdir(parents=True, exist_ok=True)
     (out_dir / "scenario.toml").write_text(dump_scenario(scenario))
     return execute(
