@@ -295,9 +295,11 @@ def test_train_command_refuses_bad_arguments(capsys) -> None:
     from cosim.cli import main
 
     assert main(["train", "--profile", "huge"]) == 2
-    assert "unknown training profile 'huge'" in capsys.readouterr().out
+    out, err = capsys.readouterr()
+    assert err.startswith("error: ") and "unknown training profile 'huge'" in err and out == ""
     assert main(["train", "--threads", "0"]) == 2
-    assert "--threads must be >= 1" in capsys.readouterr().out
+    out, err = capsys.readouterr()
+    assert err.startswith("error: --threads must be >= 1") and out == ""
 
 
 def test_ship_copies_verified_weights(tmp_path, monkeypatch, tiny_ensemble: DeepEnsemble) -> None:
