@@ -6,6 +6,8 @@ Each subcommand module exposes `register(subparsers)`, which adds its parser and
 Imports are lazy: `main` imports only the module of the subcommand being run (the others appear in ``cosim --help``
 by their one-line summary from `COMMANDS`), so ``cosim --help`` and a refused scenario never import torch.
 Adding a subcommand: its module in `cosim/commands/` and one line in `COMMANDS`.
+The error contract of every subcommand (`cosim.errors`): a user error prints ``error: <message>``
+on stderr and returns 2, without a traceback.
 """
 
 from __future__ import annotations
@@ -14,6 +16,8 @@ import argparse
 import importlib
 import sys
 from collections.abc import Sequence
+
+from cosim.errors import EXIT_BAD_INPUT, EXIT_INTERRUPTED, is_user_error
 
 COMMANDS: dict[str, str] = {
     "run": "run one scenario in closed loop and write its trace, metrics, figure (and video)",
@@ -59,7 +63,16 @@ def main(argv: Sequence[str] | None = None) -> int:
     if getattr(args, "func", None) is None:
         parser.print_help(sys.stderr)
         return 2
-    return int(args.func(args))
+    try:
+        return int(args.func(args))
+    except KeyboardInterrupt:
+        print("error: interrupted", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    except Exception as exc:
+        if not is_user_error(exc):
+            raise  # a bug: keep its traceback
+        print(f"error: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
 
 
 if __name__ == "__main__":
