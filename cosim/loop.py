@@ -21,7 +21,15 @@ import numpy as np
 from numpy.typing import NDArray
 
 from cosim.controllers import EgoController, make_controllers
-from cosim.providers import Odometry, Perception, PerceptionProvider, TruthView, make_provider
+from cosim.providers import (
+    Odometry,
+    Perception,
+    PerceptionProvider,
+    TruthView,
+    fault_perception,
+    invalid_estimate,
+    make_provider,
+)
 
 REPORT_ALPHA = 0.1
 """Miscoverage of the reported conformal interval and box (trace, metrics, figure, video): the 90 % interval."""
@@ -39,6 +47,13 @@ class LoopSettings:
     """Vehicles within this distance of an ego are handed to its renderer (m)."""
     stop_on_collision: bool = True
     """End the episode at the first collision involving an ego."""
+    check_frames: bool = True
+    """Detect frozen and blank camera frames (for providers that read the frames) and fail safe on them."""
+    frozen_min_speed_mps: float = 1.0
+    """A frame identical to the previous one is "frozen" only while the ego moves at least this fast (m/s): a
+    standing ego in clear weather legitimately sees the same noise-free image twice."""
+    blank_max_range: int = 2
+    """A frame whose pixel values span at most this many levels (max - min over all channels) is blank."""
 
 
 @dataclass(frozen=True)
@@ -79,6 +94,9 @@ class StepRecord:
     """Smallest time-to-collision of this ego so far (s; inf when never closing)."""
     collided: bool
     timings: StepTimings
+    fault: str = ""
+    """Why perception was not trusted at this step ("" when it was; `cosim.providers.FAULTS`): the loop then
+    commanded the fail-safe a_min (status "fault") instead of solving the MPC."""
 
 
 def _finite_or_none(x: Any) -> float | None:
@@ -124,14 +142,82 @@ class CoSimLoop:
         self.collision: dict[str, Any] | None = None
         """Set at the first collision involving an ego: {'time_s', 'egos', 'contacts'} (SUMO's records)."""
         self._truths = [session.ground_truth(e) for e in self.ego_ids]
+        self.last_frames_checked: tuple[NDArray[np.uint8], NDArray[np.uint8]] | None = None
         self._a_prev = [0.0] * len(self.ego_ids)
         self._min_ttc = [math.inf] * len(self.ego_ids)
         self.last_frames: tuple[NDArray[np.uint8], NDArray[np.uint8]] | None = None
         """The batch of stereo frames of the last step, (B, H, W, 3) each (None when not rendering)."""
+        self.left_network: dict[str, Any] | None = None
+        """Set when an ego reached the end of its route and left the simulation: {'time_s', 'egos'}. The episode
+        ends there (the remaining road is gone), as a completed run."""
+        self.provider_errors = 0
+        """Steps at which `provider.perceive` itself raised (every ego failed safe)."""
 
     @property
     def done(self) -> bool:
-        return self.k >= self.n_steps or (self.collision is not None and self.settings.stop_on_collision)
+        return (
+            self.k >= self.n_steps
+            or (self.collision is not None and self.settings.stop_on_collision)
+            or self.left_network is not None
+        )
+
+    @property
+    def end_reason(self) -> str | None:
+        """Why the episode ended: "duration", "collision", "ego_left_network" (None while it runs)."""
+        if self.collision is not None and self.settings.stop_on_collision:
+            return "collision"
+        if self.left_network is not None:
+            return "ego_left_network"
+        return "duration" if self.k >= self.n_steps else None
+
+    def _frame_faults(self, left: NDArray[np.uint8] | None, right: NDArray[np.uint8] | None) -> list[str]:
+        """Per ego: "blank_frame", "frozen_frame" or "" (checked only where perception reads the frames)."""
+        n = len(self.ego_ids)
+        if left is None or right is None or not self.provider.uses_frames or not self.settings.check_frames:
+            return [""] * n
+        prev = self.last_frames_checked
+        self.last_frames_checked = (left, right)
+        out = []
+        lim = self.settings.blank_max_range
+        for i in range(n):
+            li, ri = left[i], right[i]
+            if int(li.max()) - int(li.min()) <= lim or int(ri.max()) - int(ri.min()) <= lim:
+                out.append("blank_frame")
+            elif (
+                prev is not None
+                and float(self._truths[i].ego_speed_mps) >= self.settings.frozen_min_speed_mps
+                and np.array_equal(li, prev[0][i])
+                and np.array_equal(ri, prev[1][i])
+            ):
+                out.append("frozen_frame")
+            else:
+                out.append("")
+        return out
+
+    def _perceive(
+        self, left: Any, right: Any, odo: list[Odometry], views: list[TruthView], frame_faults: list[str]
+    ) -> list[Perception]:
+        """The provider's estimates, with every untrusted one replaced by a fault record (fail-safe)."""
+        try:
+            estimates = list(self.provider.perceive(left, right, odo, views))
+        except Exception:  # noqa: BLE001 - a perception failure is a fault of this step, not of the run
+            self.provider_errors += 1
+            return [fault_perception(o.speed_mps, "estimator_error") for o in odo]
+        out = []
+        for i, est in enumerate(estimates):
+            fault = est.fault or frame_faults[i]
+            if not fault and (
+                invalid_estimate(est.mu_m, est.sigma_m)
+                or not (np.all(np.isfinite(est.xbar)) and np.all(np.isfinite(est.r)) and np.all(est.r >= 0))
+            ):
+                fault = "invalid_estimate"
+            if fault:
+                reject = getattr(self.provider, "reject", None)
+                if reject is not None and not est.fault:
+                    reject(i)  # keep the untrusted estimate out of the provider's lag window
+                est = fault_perception(odo[i].speed_mps, fault)
+            out.append(est)
+        return out
 
     def _render(self) -> tuple[NDArray[np.uint8] | None, NDArray[np.uint8] | None, list[float]]:
         if self.renderer is None:
@@ -162,8 +248,9 @@ class CoSimLoop:
         views = [
             TruthView(_finite_or_none(t.headway_m), _finite_or_none(t.relative_speed_mps)) for t in truths
         ]
+        frame_faults = self._frame_faults(left, right)
         t0 = time.perf_counter()
-        estimates = self.provider.perceive(left, right, odo, views)
+        estimates = self._perceive(left, right, odo, views, frame_faults)
         perception_ms = (time.perf_counter() - t0) * 1e3
 
         plans: list[Any] = []
@@ -177,6 +264,14 @@ class CoSimLoop:
                 control_us.append(0.0)
                 continue
             est = estimates[i]
+            if est.fault:
+                # untrusted perception: the fail-safe, as the MPC's own contingency (brake at a_min)
+                a = float(ctrl.settings.a_min_mps2)
+                self.session.apply_acceleration(e, a)
+                plans.append(None)
+                commands.append(a)
+                control_us.append(0.0)
+                continue
             t0 = time.perf_counter()
             plan = ctrl.mpc.solve(est.xbar, est.r, self._a_prev[i])
             control_us.append((time.perf_counter() - t0) * 1e6)
@@ -189,7 +284,11 @@ class CoSimLoop:
         self.session.step()
         collided = set(self.session.collided_egos())
         sumo_ms = (time.perf_counter() - t0) * 1e3
-        new_truths = [self.session.ground_truth(e) for e in self.ego_ids]
+        arrived = set(getattr(self.session, "arrived_egos", set)())
+        new_truths = [
+            self.session.ground_truth(e) if e not in arrived else _left_truth(truths[i], commands[i])
+            for i, e in enumerate(self.ego_ids)
+        ]
         step_ms = (time.perf_counter() - t_step) * 1e3
 
         records = []
@@ -217,13 +316,20 @@ class CoSimLoop:
                     plan=plan,
                     command_mps2=command,
                     applied_mps2=applied,
-                    status="external" if plan is None else str(getattr(plan.status, "value", plan.status)),
+                    status="fault"
+                    if est.fault and not self.controllers[e].external
+                    else "external"
+                    if plan is None
+                    else str(getattr(plan.status, "value", plan.status)),
                     min_ttc_s=self._min_ttc[i],
                     collided=e in collided,
                     timings=StepTimings(render_ms[i], perception_ms, control_us[i], sumo_ms, step_ms),
+                    fault=est.fault,
                 )
             )
         self._truths = new_truths
+        if arrived and self.left_network is None:
+            self.left_network = {"time_s": float(self.session.time_s), "egos": sorted(arrived)}
         if collided and self.collision is None:
             self.collision = {
                 "time_s": float(self.session.time_s),
@@ -251,6 +357,13 @@ class CoSimLoop:
             if on_step is not None:
                 on_step(recs)
         return out
+
+
+def _left_truth(before: Any, command: float) -> Any:
+    """Truth of an ego that left the network during the step: the last known one, its acceleration the command
+    (SUMO no longer reports it). Only used for the final record."""
+    a = float(command) if math.isfinite(command) else 0.0
+    return dataclasses.replace(before, ego_accel_mps2=a)
 
 
 def build_loop(

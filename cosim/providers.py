@@ -70,6 +70,28 @@ class Perception:
     """Box centre ``[d, dv, v]`` (m, m/s, m/s)."""
     r: NDArray[np.float64]
     """Box half-widths per unit quantile ``[sigma, sigma', 0]``."""
+    fault: str = ""
+    """Why this estimate must not be trusted ("" when it can): see `FAULTS`. The loop then brakes at a_min."""
+
+
+FAULTS = {
+    "estimator_error": "the estimator (or the provider) raised",
+    "invalid_estimate": "non-finite headway, or a negative or non-finite variance",
+    "frozen_frame": "the camera frame is identical to the previous one while the ego moves",
+    "blank_frame": "the camera frame is uniform (no contrast)",
+}
+"""Perception faults recorded in the trace's `fault` column; each gives the fail-safe a_min for that step."""
+
+
+def invalid_estimate(mu: float, sigma: float) -> bool:
+    """A headway estimate that cannot be used: non-finite mean, or a standard deviation that is not >= 0."""
+    return not (math.isfinite(mu) and math.isfinite(sigma) and sigma >= 0.0)
+
+
+def fault_perception(speed_mps: float, fault: str) -> Perception:
+    """The record of an untrusted step: no estimate (NaN), the ego's own speed known, the fault named."""
+    nan = math.nan
+    return Perception(nan, nan, np.array([nan, nan, speed_mps]), np.array([nan, nan, 0.0]), fault)
 
 
 class PerceptionProvider(Protocol):
@@ -119,17 +141,29 @@ class _LaggedBox:
 
         if self.estimates:
             self.accels.append(odo.accel_mps2)
+        if invalid_estimate(mu, sigma):
+            # kept as a hole (NaN) so the window keeps its timing; never used as the lagged estimate later
+            self.estimates.append((math.nan, math.nan))
+            nan = math.nan
+            return np.array([nan, nan, odo.speed_mps]), np.array([nan, nan, 0.0])
         self.estimates.append((mu, sigma))
-        if len(self.estimates) == 1:
-            # first step: the current estimate stands in for one a SUMO step earlier (see module docstring)
+        # the lagged estimate: the oldest valid one in the window (a fault leaves a hole, not a stale value)
+        j = next(i for i, (m, _) in enumerate(self.estimates) if not math.isnan(m))
+        if j == len(self.estimates) - 1:
+            # no earlier valid estimate: the current one stands in for one a SUMO step earlier (module docstring)
             mu_prev, sigma_prev, accels = mu, sigma, [0.0]
         else:
-            mu_prev, sigma_prev = self.estimates[0]
-            accels = list(self.accels)
+            mu_prev, sigma_prev = self.estimates[j]
+            accels = list(self.accels)[j:]
         xbar, r = state_box(
             mu, sigma, mu_prev, sigma_prev, odo.speed_mps, accels, self.step_s, integration=self.integration
         )
         return np.asarray(xbar, dtype=np.float64), np.asarray(r, dtype=np.float64)
+
+    def reject_last(self) -> None:
+        """Turn the newest estimate into a hole (its frame was not trusted after all)."""
+        if self.estimates:
+            self.estimates[-1] = (math.nan, math.nan)
 
 
 def _lag_steps(lag_s: float, step_s: float) -> int:
@@ -236,6 +270,10 @@ class NoisyProvider:
             out.append(Perception(m, s, xbar, r))
         return out
 
+    def reject(self, ego_index: int) -> None:
+        """The loop did not trust this ego's last estimate: keep it out of the lag window."""
+        self._boxes[ego_index].reject_last()
+
 
 class EnsembleProvider:
     """The deep ensemble on the batch of stereo frames; box from estimates lag_s apart plus odometry."""
@@ -268,6 +306,10 @@ class EnsembleProvider:
             )
         lag = _lag_steps(lag_s, step_s)
         self._boxes = [_LaggedBox(lag, step_s, integration) for _ in range(n_egos)]
+        self.errors = 0
+        """Steps at which the estimator raised (each a fault step for every ego)."""
+        self.first_error: str | None = None
+        """The first such error, for the run's metrics."""
 
     def camera_mismatch(self, camera: Mapping[str, Any]) -> dict[str, tuple[Any, Any]]:
         """Camera fields where the rendering spec differs from the one the ensemble was trained on:
@@ -291,13 +333,31 @@ class EnsembleProvider:
     ) -> list[Perception]:
         if left is None or right is None:
             raise ValueError("perception 'ensemble' needs rendered frames: run without --no-render")
-        mu, var = self.estimator.estimate(left, right)
+        n = len(odometry)
+        try:
+            mu, var = self.estimator.estimate(left, right)
+            mu = np.asarray(mu, dtype=np.float64).reshape(n)
+            var = np.asarray(var, dtype=np.float64).reshape(n)
+            faults = [""] * n
+        except Exception as exc:  # noqa: BLE001 - a failing estimator is a perception fault: fail safe, go on
+            mu, var = np.full(n, math.nan), np.full(n, math.nan)
+            faults = ["estimator_error"] * n
+            self.errors += 1
+            if self.first_error is None:
+                self.first_error = f"{type(exc).__name__}: {exc}"
         out = []
         for i, odo in enumerate(odometry):
-            m, s = float(mu[i]), math.sqrt(float(var[i]))
-            xbar, r = self._boxes[i].box(m, s, odo)
-            out.append(Perception(m, s, xbar, r))
+            m, v = float(mu[i]), float(var[i])
+            s = math.sqrt(v) if v >= 0.0 else math.nan  # NaN or negative variance: invalid, never sqrt'ed
+            if not faults[i] and invalid_estimate(m, s):
+                faults[i] = "invalid_estimate"
+            xbar, r = self._boxes[i].box(m, s, odo)  # an invalid estimate leaves a hole in the lag window
+            out.append(fault_perception(odo.speed_mps, faults[i]) if faults[i] else Perception(m, s, xbar, r))
         return out
+
+    def reject(self, ego_index: int) -> None:
+        """The loop did not trust this ego's last estimate (e.g. a frozen frame): keep it out of the lag window."""
+        self._boxes[ego_index].reject_last()
 
 
 def make_provider(

@@ -1,13 +1,20 @@
-"""Run outputs: trace.csv, metrics.json, fig8.png (the paper's Fig. 8 panels) and the MP4 of the stereo view.
+"""Run outputs: trace.csv / trace.parquet, metrics.json, status.json, fig8.png (the paper's Fig. 8 panels), the MP4.
 
-Everything is computed from the loop's `StepRecord`s, buffered in memory and written at the end (or when a run fails
-midway: `write_run` is called from a `finally`). Trace floats are written with repr() so that every column except the
-timing ones (names ending in _ms or _us) is bit-identical for the same seed.
+Everything is computed from the loop's `StepRecord`s. The trace streams to disk while the run goes (`TraceWriter`:
+buffered, flushed at least once per simulated second), so a run killed with `kill -9` leaves a valid partial
+trace.csv; trace.parquet (pyarrow, with the settings needed to read it in its schema metadata) is written when the
+trace is closed, because a Parquet file is readable only once its footer is. metrics.json and the final status.json
+are written atomically (temporary file + rename) at the very end, so nothing claims `completed: true` before then.
+Trace floats are written with repr() so that every column except the timing ones (names ending in _ms or _us) is
+bit-identical for the same seed.
 
 Conventions:
 - The reported interval and box use miscoverage alpha = 0.1 (`cosim.loop.REPORT_ALPHA`): interval
   ``mu -+ q(0.1) sigma`` (guarantee >= 0.9), box ``xbar -+ q(0.1) r`` (Prop. 2 guarantee >= 0.8).
-- `interval_coverage` / `box_coverage` count only steps with a lead within the provider's range.
+- `interval_coverage` / `box_coverage` count only steps with a lead within the provider's range and no fault.
+- `fault_steps`: steps whose perception was not trusted (the `fault` column: the estimator raised, returned a
+  non-finite or negative variance, or the camera frame was frozen or blank); the loop braked at a_min there
+  (status `fault`, a contingency step).
 - `speed_tracking_rmse` is the RMS of (ego speed - v_set) over all steps (following a slower lead counts as error).
 - `rms_jerk` is the RMS of the change of applied acceleration per SUMO step, divided by step_s (m/s^3).
 - `min_ttc_s` is the smallest time-to-collision d / (v_ego - v_lead) over closing steps (null when never closing);
@@ -19,6 +26,7 @@ from __future__ import annotations
 import csv
 import json
 import math
+import os
 from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
@@ -81,6 +89,7 @@ TRACE_COLUMNS = (
     "status",
     "min_ttc_s",
     "collided",
+    "fault",
     "render_ms",
     "perception_ms",
     "control_us",
@@ -93,50 +102,91 @@ NON_CONTINGENCY_STATUSES = frozenset({"solved", "external"})
 a_min (`control.PlanStatus`)."""
 
 
+_INT_COLUMNS = frozenset({"step"})
+_BOOL_COLUMNS = frozenset({"lead_in_range", "collided"})
+_STR_COLUMNS = frozenset({"ego_id", "lead_id", "status", "fault"})
+TRACE_UNITS = {
+    c: u
+    for c in TRACE_COLUMNS
+    for suffix, u in (
+        ("_s", "s"),
+        ("_m", "m"),
+        ("_mps", "m/s"),
+        ("_mps2", "m/s^2"),
+        ("_ms", "ms"),
+        ("_us", "us"),
+    )
+    if c.endswith(suffix)
+}
+"""Unit of each trace column whose name carries one (written into the Parquet schema's field metadata)."""
+
+
+def _num(x: Any) -> float | None:
+    """Float, or None for None/NaN (a missing value: empty in the CSV, null in Parquet)."""
+    if x is None:
+        return None
+    x = float(x)
+    return None if math.isnan(x) else x
+
+
 def _f(x: Any) -> str:
     """Float as repr (round-trips bit-exactly); None/NaN as empty."""
-    if x is None:
+    v = _num(x)
+    return "" if v is None else repr(v)
+
+
+def _values(r: StepRecord) -> tuple[Any, ...]:
+    """One trace row as typed values in `TRACE_COLUMNS` order (float | None, int, bool, str | None)."""
+    t, est, plan = r.truth, r.estimate, r.plan
+    accel: Sequence[float] = [] if plan is None else [float(a) for a in plan.accel]
+    plan_cols = [_num(accel[i]) if i < len(accel) else None for i in range(PLAN_COLUMNS)]
+    lead_id = getattr(t, "lead_id", None)
+    return (
+        _num(r.time_s),
+        int(r.step),
+        r.ego_id,
+        None if lead_id is None else str(lead_id),
+        _num(t.headway_m),
+        _num(t.relative_speed_mps),
+        _num(t.ego_speed_mps),
+        _num(t.lead_speed_mps),
+        bool(r.lead_in_range),
+        _num(est.mu_m),
+        _num(est.sigma_m),
+        _num(r.interval[0]),
+        _num(r.interval[1]),
+        *(_num(x) for x in est.xbar),
+        *(_num(x) for x in r.box_half),
+        *plan_cols,
+        _num(r.command_mps2),
+        _num(r.applied_mps2),
+        None if plan is None else _num(plan.qhat),
+        None if plan is None else _num(plan.alpha_hat),
+        None if plan is None else _num(plan.safety_lower_bound),
+        r.status,
+        _num(r.min_ttc_s),
+        bool(r.collided),
+        r.fault,
+        _num(r.timings.render_ms),
+        _num(r.timings.perception_ms),
+        _num(r.timings.control_us),
+        _num(r.timings.sumo_ms),
+        _num(r.timings.step_ms),
+    )
+
+
+def _csv_cell(v: Any) -> str:
+    if v is None:
         return ""
-    x = float(x)
-    return "" if math.isnan(x) else repr(x)
+    if isinstance(v, bool):
+        return str(int(v))
+    if isinstance(v, float):
+        return repr(v)
+    return str(v)
 
 
 def _row(r: StepRecord) -> list[str]:
-    t, est, plan = r.truth, r.estimate, r.plan
-    accel: Sequence[float] = [] if plan is None else [float(a) for a in plan.accel]
-    plan_cols = [_f(accel[i]) if i < len(accel) else "" for i in range(PLAN_COLUMNS)]
-    lead_id = getattr(t, "lead_id", None)
-    return [
-        _f(r.time_s),
-        str(r.step),
-        r.ego_id,
-        "" if lead_id is None else str(lead_id),
-        _f(t.headway_m),
-        _f(t.relative_speed_mps),
-        _f(t.ego_speed_mps),
-        _f(t.lead_speed_mps),
-        str(int(r.lead_in_range)),
-        _f(est.mu_m),
-        _f(est.sigma_m),
-        _f(r.interval[0]),
-        _f(r.interval[1]),
-        *(_f(x) for x in est.xbar),
-        *(_f(x) for x in r.box_half),
-        *plan_cols,
-        _f(r.command_mps2),
-        _f(r.applied_mps2),
-        "" if plan is None else _f(plan.qhat),
-        "" if plan is None else _f(plan.alpha_hat),
-        "" if plan is None else _f(plan.safety_lower_bound),
-        r.status,
-        _f(r.min_ttc_s),
-        str(int(r.collided)),
-        _f(r.timings.render_ms),
-        _f(r.timings.perception_ms),
-        _f(r.timings.control_us),
-        _f(r.timings.sumo_ms),
-        _f(r.timings.step_ms),
-    ]
+    return [_csv_cell(v) for v in _values(r)]
 
 
 def write_trace(path: Path, records: Iterable[StepRecord]) -> None:
@@ -145,6 +195,121 @@ def write_trace(path: Path, records: Iterable[StepRecord]) -> None:
         w = csv.writer(fh)
         w.writerow(TRACE_COLUMNS)
         w.writerows(_row(r) for r in records)
+
+
+def _parquet_table(rows: Sequence[tuple[Any, ...]], metadata: Mapping[str, Any] | None) -> Any:
+    import pyarrow as pa
+
+    fields, arrays = [], []
+    for j, name in enumerate(TRACE_COLUMNS):
+        col = [row[j] for row in rows]
+        if name in _INT_COLUMNS:
+            typ = pa.int64()
+        elif name in _BOOL_COLUMNS:
+            typ = pa.bool_()
+        elif name in _STR_COLUMNS:
+            typ = pa.string()
+        else:
+            typ = pa.float64()
+        unit = TRACE_UNITS.get(name)
+        fields.append(pa.field(name, typ, metadata={"unit": unit} if unit else None))
+        arrays.append(pa.array(col, type=typ))
+    meta = {"cosim.columns": json.dumps(list(TRACE_COLUMNS))}
+    for k, v in (metadata or {}).items():
+        meta[f"cosim.{k}"] = json.dumps(_json_safe(v))
+    meta["cosim.settings"] = json.dumps(_json_safe(dict(metadata or {})))
+    return pa.Table.from_arrays(arrays, schema=pa.schema(fields, metadata=meta))
+
+
+def write_parquet(
+    path: Path, records: Iterable[StepRecord], metadata: Mapping[str, Any] | None = None
+) -> None:
+    """trace.parquet: the trace.csv columns, typed (missing values null), with `metadata` in the schema."""
+    _write_parquet_rows(path, [_values(r) for r in records], metadata)
+
+
+def _write_parquet_rows(
+    path: Path, rows: Sequence[tuple[Any, ...]], metadata: Mapping[str, Any] | None
+) -> None:
+    import pyarrow.parquet as pq
+
+    tmp = path.with_name(path.name + ".tmp")
+    pq.write_table(_parquet_table(rows, metadata), tmp, compression="zstd")
+    os.replace(tmp, path)
+
+
+def read_trace_metadata(path: Path) -> dict[str, Any]:
+    """The settings written into a trace.parquet's schema (`TraceWriter` metadata), decoded from JSON."""
+    import pyarrow.parquet as pq
+
+    meta = pq.read_schema(path).metadata or {}
+    raw = meta.get(b"cosim.settings")
+    return {} if raw is None else dict(json.loads(raw))
+
+
+class TraceWriter:
+    """Streams the trace while the run goes: trace.csv appended row by row and flushed at least every
+    `flush_every_s` of simulated time (buffered in between, so the loop does not slow down); trace.parquet written
+    from the same rows at `close` (with `metadata`, e.g. d_s, time gap, horizon, step, in its schema).
+
+    A process killed at any point leaves trace.csv with every row up to the last flush (a valid CSV: rows are
+    written whole). Use as a context manager or call `close`."""
+
+    def __init__(
+        self,
+        out_dir: Path,
+        *,
+        metadata: Mapping[str, Any] | None = None,
+        flush_every_s: float = 1.0,
+        parquet: bool = True,
+    ) -> None:
+        if not flush_every_s > 0:
+            raise ValueError(f"flush_every_s must be > 0 (got {flush_every_s})")
+        self.csv_path = Path(out_dir) / "trace.csv"
+        self.parquet_path = Path(out_dir) / "trace.parquet"
+        self.metadata = dict(metadata or {})
+        self.flush_every_s = float(flush_every_s)
+        self.parquet = parquet
+        self._fh = open(self.csv_path, "w", newline="", buffering=1 << 16)
+        self._csv = csv.writer(self._fh)
+        self._csv.writerow(TRACE_COLUMNS)
+        self._fh.flush()
+        self._rows: list[tuple[Any, ...]] = []
+        self._last_flush_s = -math.inf
+        self.closed = False
+
+    @property
+    def rows(self) -> int:
+        return len(self._rows)
+
+    def add(self, records: Sequence[StepRecord]) -> None:
+        """Append one step's records; flushes when a simulated second has passed since the last flush."""
+        for r in records:
+            v = _values(r)
+            self._rows.append(v)
+            self._csv.writerow([_csv_cell(x) for x in v])
+        if records:
+            t = float(records[-1].time_s)
+            if t - self._last_flush_s >= self.flush_every_s - 1e-9:
+                self._fh.flush()
+                self._last_flush_s = t
+
+    def close(self, metadata: Mapping[str, Any] | None = None) -> None:
+        """Flush and close trace.csv, then write trace.parquet (`metadata` updates the constructor's)."""
+        if self.closed:
+            return
+        self.closed = True
+        self._fh.close()
+        if metadata:
+            self.metadata.update(metadata)
+        if self.parquet:
+            _write_parquet_rows(self.parquet_path, self._rows, self.metadata)
+
+    def __enter__(self) -> TraceWriter:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
 
 
 def _json_safe(x: Any) -> Any:
@@ -183,7 +348,8 @@ def episode_metrics(
     """The metrics of one ego's (or all egos' pooled) records; see the module docstring for definitions."""
     steps = len({r.step for r in records})
     gaps = [float(r.truth.headway_m) for r in records if _finite(r.truth.headway_m)]
-    in_range = [r for r in records if r.lead_in_range]
+    # a faulted step (estimator error, invalid estimate, frozen / blank frame) has no interval to cover with
+    in_range = [r for r in records if r.lead_in_range and not r.fault]
     covered = [r.interval[0] <= float(r.truth.headway_m) <= r.interval[1] for r in in_range]
     boxed = [_in_box(r) for r in in_range]
     bounds = [float(r.plan.safety_lower_bound) for r in records if r.plan is not None]
@@ -218,6 +384,7 @@ def episode_metrics(
         "coverage_steps": len(in_range),
         "min_safety_lower_bound": min(bounds) if bounds else None,
         "contingency_steps": sum(r.status not in NON_CONTINGENCY_STATUSES for r in records),
+        "fault_steps": sum(bool(r.fault) for r in records),
         "rms_jerk": float(np.sqrt(np.mean(np.square(jerks)))) if jerks else None,
         "speed_tracking_rmse": float(np.sqrt(np.mean(np.square(speed_err)))) if speed_err else None,
         "perception_ms_median": _median([ms / egos_per_step[k] for k, ms in per_step.items()]),
@@ -258,10 +425,18 @@ def run_metrics(
     return _json_safe(out)
 
 
-def write_metrics(path: Path, metrics: Mapping[str, Any]) -> None:
-    with open(path, "w") as fh:
-        json.dump(_json_safe(metrics), fh, indent=2, allow_nan=False)
+def write_json_atomic(path: Path, obj: Mapping[str, Any]) -> None:
+    """Strict JSON (NaN/inf as null) written to a temporary file and renamed: readers see the old or the new
+    file, never half of one."""
+    tmp = path.with_name(path.name + ".tmp")
+    with open(tmp, "w") as fh:
+        json.dump(_json_safe(obj), fh, indent=2, allow_nan=False)
         fh.write("\n")
+    os.replace(tmp, path)
+
+
+def write_metrics(path: Path, metrics: Mapping[str, Any]) -> None:
+    write_json_atomic(path, metrics)
 
 
 def _series(records: Sequence[StepRecord], fn: Any) -> NDArray[np.float64]:
@@ -397,16 +572,32 @@ def write_run(
     figure: bool = True,
     title: str = "",
     d_s_m: float | None = None,
+    trace: TraceWriter | None = None,
+    trace_metadata: Mapping[str, Any] | None = None,
 ) -> dict[str, Path]:
-    """trace.csv, metrics.json and fig8.png (ego 0; fig8_<ego>.png for the others) into `out_dir`."""
+    """trace.csv + trace.parquet, fig8.png (ego 0; fig8_<ego>.png for the others) and, last, metrics.json into
+    `out_dir`. With a streaming `trace` the trace is only closed (it already holds the rows)."""
     out_dir.mkdir(parents=True, exist_ok=True)
-    paths = {"trace": out_dir / "trace.csv", "metrics": out_dir / "metrics.json"}
-    write_trace(paths["trace"], records)
-    write_metrics(paths["metrics"], metrics)
-    if figure and records:
-        egos = list(dict.fromkeys(r.ego_id for r in records))
-        for i, ego in enumerate(egos):
-            p = out_dir / ("fig8.png" if i == 0 else f"fig8_{ego}.png")
-            write_figure(p, [r for r in records if r.ego_id == ego], title=f"{title} ({ego})", d_s_m=d_s_m)
-            paths.setdefault("figure", p)
+    paths = {
+        "trace": out_dir / "trace.csv",
+        "trace_parquet": out_dir / "trace.parquet",
+        "metrics": out_dir / "metrics.json",
+    }
+    if trace is not None:
+        trace.close(trace_metadata)
+    else:
+        write_trace(paths["trace"], records)
+        write_parquet(paths["trace_parquet"], records, trace_metadata)
+    try:
+        if figure and records:
+            egos = list(dict.fromkeys(r.ego_id for r in records))
+            for i, ego in enumerate(egos):
+                p = out_dir / ("fig8.png" if i == 0 else f"fig8_{ego}.png")
+                write_figure(
+                    p, [r for r in records if r.ego_id == ego], title=f"{title} ({ego})", d_s_m=d_s_m
+                )
+                paths.setdefault("figure", p)
+    finally:
+        # last, and also when a figure fails: metrics.json marks the end of a run
+        write_metrics(paths["metrics"], metrics)
     return paths

@@ -50,6 +50,19 @@ MAX_ROUTE_SPEED_MPS = 40.0
 """Used to size how many laps of a loop route a vehicle is given."""
 
 
+RUN_FILES = {
+    "routes": "scenario.rou.xml",
+    "replay_routes": "replay.rou.xml",
+    "replay_types": "replay.add.xml",
+    "replay_fcd": "replay.fcd.xml",
+    "fcd": "fcd.xml",
+    "ssm": "ssm.xml",
+    "collisions": "collisions.xml",
+    "sumocfg": "run.sumocfg",
+}
+"""The files a session with an ``output_dir`` writes there (SUMO-native run folder)."""
+
+
 class SessionError(RuntimeError):
     """The simulation cannot go on as the scenario says (an ego did not appear, left the network, ...)."""
 
@@ -113,6 +126,13 @@ class SumoSession:
     ``sumo_acc`` (default: the scenario's controller is ``sumo_acc``) lets SUMO's ACC car-following model drive the
     egos with the MPC settings' limits (a_min, a_max, v_set), stopping distance d_s as minGap and time gap T_s;
     `apply_acceleration` is then refused. ``extra_args`` are appended to SUMO's command line.
+
+    ``output_dir`` (a run folder) makes the session SUMO-native: SUMO's own files go there instead of a temporary
+    folder or /dev/null (`RUN_FILES`): the routes it ran (``scenario.rou.xml``), SSM and collision output, the
+    trajectories of the vehicles driven from outside (``replay.fcd.xml``, or every vehicle in ``fcd.xml`` with
+    ``fcd=True``) and ``run.sumocfg``, which ``sumo -c`` / ``sumo-gui -c`` run standalone: the externally driven
+    vehicles (egos, scripted lead, cutter) replayed as recorded by SUMO's fcd-replay device, the others driven by
+    SUMO as in the run (``replay.rou.xml``, same seed).
     """
 
     def __init__(
@@ -122,6 +142,8 @@ class SumoSession:
         sumo_acc: bool | None = None,
         truth_range_m: float = TRUTH_RANGE_M,
         extra_args: Sequence[str] = (),
+        output_dir: Path | None = None,
+        fcd: bool = False,
     ) -> None:
         global _active
         if _active is not None:
@@ -146,14 +168,23 @@ class SumoSession:
         self._cut_in_done = False
         self.cut_in_landed: bool | None = None if scenario.traffic.cut_in is None else False
         """After the cut-in time: whether the cutter became the target ego's leader."""
-        self._tmp = Path(tempfile.mkdtemp(prefix="cosim_sumo_"))
+        self._arrived: set[str] = set()
+        self.output_dir = None if output_dir is None else Path(output_dir)
+        self.fcd = bool(fcd)
+        # with a run folder nothing goes to a temporary folder, so even `kill -9` leaks none
+        self._tmp = (
+            self.output_dir if self.output_dir is not None else Path(tempfile.mkdtemp(prefix="cosim_sumo_"))
+        )
+        self._owns_tmp = self.output_dir is None
         self._closed = False
         import libsumo
 
         self._ts = libsumo
         self._t0 = 0.0
         try:
-            routes = self._write_routes(self._tmp / "scenario.rou.xml")
+            routes = self._write_routes(self._tmp / RUN_FILES["routes"])
+            if self.output_dir is not None:
+                self._write_replay_config()
             libsumo.start(self._command(routes, extra_args))
             _active = self
             self._setup()
@@ -197,16 +228,83 @@ class SumoSession:
             "--device.ssm.range",
             "100",
             "--device.ssm.file",
-            os.devnull,
+            os.devnull if self.output_dir is None else str(self.output_dir / RUN_FILES["ssm"]),
             "--device.ssm.trajectories",
             "false",
+            *self._behaviour_args(),
         ]
+        if self.output_dir is not None:
+            cmd += ["--collision-output", str(self.output_dir / RUN_FILES["collisions"])]
+            if self.fcd:
+                cmd += ["--fcd-output", str(self.output_dir / RUN_FILES["fcd"])]
+            else:
+                # only the vehicles driven from outside: what the standalone replay needs, cheap to write
+                cmd += ["--fcd-output", str(self.output_dir / RUN_FILES["replay_fcd"])]
+                cmd += ["--device.fcd.explicit", ",".join(self.replayed_ids)]
+        return cmd + list(extra_args)
+
+    def _behaviour_args(self) -> list[str]:
+        """Options that change how vehicles move (shared by the live run and the standalone replay)."""
+        s = self.scenario
+        args: list[str] = []
         if s.traffic.reaction_time_s > 0:
             # SUMO requires ballistic position updates with action steps (it would switch silently otherwise)
-            cmd += ["--step-method.ballistic", "true"]
+            args += ["--step-method.ballistic", "true"]
         if s.traffic.lane_change_duration_s > 0:
-            cmd += ["--lanechange.duration", repr(s.traffic.lane_change_duration_s)]
-        return cmd + list(extra_args)
+            args += ["--lanechange.duration", repr(s.traffic.lane_change_duration_s)]
+        return args
+
+    @property
+    def replayed_ids(self) -> list[str]:
+        """Vehicles the co-simulation drives from outside (egos, scripted lead, cutter): the replay plays them
+        back from their recorded trajectories; SUMO drives every other vehicle itself."""
+        ids = list(self.ego_ids)
+        if self.lead_id is not None:
+            ids.append(self.lead_id)
+        if self.scenario.traffic.cut_in is not None:
+            ids.append(self.scenario.traffic.cut_in.vehicle)
+        return ids
+
+    def _write_replay_config(self) -> None:
+        """run.sumocfg: SUMO's own configuration that replays this run standalone (`sumo -c`, `sumo-gui -c`).
+
+        Files of the run folder are referenced relative to it (SUMO resolves them against the .sumocfg), the
+        network and an extra routes file by absolute path. Written at the start, so a killed run has one too."""
+        assert self.output_dir is not None
+        s = self.scenario
+        out = self.output_dir
+        routes = [RUN_FILES["replay_routes"]] + (
+            [str(Path(s.routes).resolve())] if s.routes is not None else []
+        )
+        # SUMO's clock: the insertion step at 0, the scenario's t = 0 one step later (see `time_s`)
+        end = s.duration_s + 2 * s.step_s
+        opts: list[tuple[str, str]] = [
+            ("net-file", str(Path(s.network).resolve())),
+            ("additional-files", RUN_FILES["replay_types"]),
+            ("route-files", ",".join(routes)),
+            ("device.fcd-replay.files", RUN_FILES["replay_fcd"]),
+            ("begin", "0"),
+            ("end", repr(end)),
+            ("step-length", repr(s.step_s)),
+            ("seed", str(s.seed)),
+            ("collision.action", "warn"),
+            ("collision.mingap-factor", "0"),
+            ("collision.check-junctions", "true"),
+            ("time-to-teleport", "-1"),
+        ]
+        extra = self._behaviour_args()
+        opts += [(extra[i].lstrip("-"), extra[i + 1]) for i in range(0, len(extra), 2)]
+        lines = [
+            '<?xml version="1.0" encoding="UTF-8"?>',
+            f"<!-- cosim run {quoteattr(s.name)[1:-1]}: replays the recorded run; run it with `sumo -c "
+            f"{RUN_FILES['sumocfg']}` or open it in sumo-gui. The egos, the scripted lead and a cutter follow "
+            "their recorded trajectories (fcd-replay); SUMO drives the other vehicles as in the run. -->",
+            "<configuration>",
+        ]
+        for key, value in opts:
+            lines.append(f"    <{key} value={quoteattr(value)}/>")
+        lines.append("</configuration>")
+        (out / RUN_FILES["sumocfg"]).write_text("\n".join(lines) + "\n")
 
     def _setup(self) -> None:
         ts = self._ts
@@ -406,16 +504,28 @@ class SumoSession:
             f'  <vType id="bg_truck" vClass="truck" length="{TRUCK_LENGTH_M}" width="{TRUCK_WIDTH_M}" '
             f'height="{TRUCK_HEIGHT_M}" {common} maxSpeed="25"/>'
         )
+        replayed = set(self.replayed_ids)
+        # fcd-replay reads its trajectories before the route files: the types go to an additional file
+        type_lines = ["<additional>", *lines[1:], "</additional>"]
+        replay_lines = ["<routes>"]
         for v in self._vehicles:
             edges, pos = self._vehicle_route(v.front_m)
-            lines.append(
+            vehicle = [
                 f'  <vehicle id={quoteattr(v.id)} type="{v.type}" depart="0" departPos="{pos:.6f}" '
-                f'departLane="{v.lane}" departSpeed="{v.speed_mps:.6f}" insertionChecks="none">'
-            )
-            lines.append(f'    <route edges="{" ".join(edges)}"/>')
-            lines.append("  </vehicle>")
+                f'departLane="{v.lane}" departSpeed="{v.speed_mps:.6f}" insertionChecks="none">',
+                f'    <route edges="{" ".join(edges)}"/>',
+                "  </vehicle>",
+            ]
+            lines += vehicle
+            if v.id not in replayed:
+                replay_lines += vehicle
         lines.append("</routes>")
         path.write_text("\n".join(lines) + "\n")
+        if self.output_dir is not None:
+            # the standalone replay: the same types and SUMO-driven vehicles; the replayed ones come from FCD
+            replay_lines.append("</routes>")
+            (path.parent / RUN_FILES["replay_routes"]).write_text("\n".join(replay_lines) + "\n")
+            (path.parent / RUN_FILES["replay_types"]).write_text("\n".join(type_lines) + "\n")
         return path
 
     # ------------------------------------------------------------------ state
@@ -532,6 +642,8 @@ class SumoSession:
         lead = self.scenario.lead
         if self.lead_id is None or lead.behaviour != "profile":
             return
+        if not self._present(self.lead_id):
+            return  # the lead left the network or was removed: "no lead" from now on, nothing to script
         ts, vs = self._profile
         v_target = _interp(ts, vs, t_next)
         v_now = self._ts.vehicle.getSpeed(self.lead_id)
@@ -550,6 +662,8 @@ class SumoSession:
         if c is None:
             return
         target = c.ego or self.ego_ids[0]
+        if not (self._present(c.vehicle) and self._present(target)):
+            return  # the cutter (or its target) has left the network: no cut-in to perform or watch
         if not self._cut_in_done and t_now + 1e-9 >= c.at_s:
             lane = self._ts.vehicle.getLaneIndex(target)
             # the request holds for the rest of the run; mode 0 makes SUMO execute it without courtesy checks
@@ -573,6 +687,18 @@ class SumoSession:
                     raise
         ts.simulationStep()
         self._collect_collisions()
+        arrived = ts.simulation.getArrivedIDList()
+        if arrived:
+            self._arrived.update(e for e in arrived if e in self.ego_ids)
+            for e in self._arrived:
+                self._commands.pop(e, None)
+
+    def _present(self, vid: str) -> bool:
+        return vid in self._ts.vehicle.getIDList()
+
+    def arrived_egos(self) -> set[str]:
+        """Egos that reached the end of their route and left the simulation (SUMO removes them there)."""
+        return set(self._arrived)
 
     def _collect_collisions(self) -> None:
         egos = set(self.ego_ids)
@@ -616,7 +742,14 @@ class SumoSession:
                 self._ts.close()
             finally:
                 _active = None
-        shutil.rmtree(self._tmp, ignore_errors=True)
+        if self._owns_tmp:
+            shutil.rmtree(self._tmp, ignore_errors=True)
+        elif self.fcd and self.output_dir is not None:
+            _extract_vehicles(
+                self.output_dir / RUN_FILES["fcd"],
+                self.output_dir / RUN_FILES["replay_fcd"],
+                self.replayed_ids,
+            )
 
     def __enter__(self) -> SumoSession:
         return self
@@ -626,6 +759,19 @@ class SumoSession:
 
 
 # ---------------------------------------------------------------------------------------------------------------
+
+
+def _extract_vehicles(src: Path, dst: Path, ids: Sequence[str]) -> None:
+    """Copy an FCD file keeping only the named vehicles (SUMO writes one ``<vehicle .../>`` element per line)."""
+    keys = tuple(f"<vehicle id={quoteattr(i)}" for i in ids)
+    try:
+        with open(src) as fin, open(dst, "w") as fout:
+            for line in fin:
+                stripped = line.lstrip()
+                if not stripped.startswith("<vehicle ") or stripped.startswith(keys):
+                    fout.write(line)
+    except OSError:
+        pass  # the replay file is a convenience; a missing full FCD file (a failed start) is not an error here
 
 
 def _imperfection(model: str, sigma: float) -> str:

@@ -1,14 +1,25 @@
-"""`cosim run SCENARIO`: one closed-loop co-simulation episode, written to a run directory.
+"""`cosim run SCENARIO`: one closed-loop co-simulation episode, written to a run directory (the run folder).
 
 Exit codes: 0 the episode ran (a collision is a result, recorded in metrics.json); 1 the run failed midway (what was
 recorded so far is still written) or could not be set up (e.g. missing ensemble weights); 2 a bad scenario file,
-option or setting ("error: <message>", no traceback); 3 a collision when --fail-on-collision is given. Tracebacks go
-to error.log in the run directory.
+option, setting or --out folder ("error: <message>", no traceback, before SUMO starts); 3 a collision when
+--fail-on-collision is given. Tracebacks go to error.log in the run directory.
+
+The run folder (every file, what writes it and when: docs/ARCHITECTURE.md, "The run folder"): status.json first
+(state "running", pid, start time), then scenario.toml and SUMO's files (scenario.rou.xml, run.sumocfg, ...); the
+trace streams to trace.csv while the run goes; at the end trace.parquet, fig8.png, metrics.json and the final
+status.json. Reusing a folder first removes the files a previous run left there (`RUN_OUTPUTS`; other files are
+left alone) and is refused while another live process is running in it.
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
+import datetime
+import json
+import os
+import socket
 import sys
 import time
 import traceback
@@ -21,6 +32,129 @@ from cosim.providers import PROVIDER_NAMES
 WEATHER_NAMES = ("clear", "rain", "night")
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_COLLISION = 0, 1, 2, 3
 
+RUN_OUTPUTS = (
+    "status.json",
+    "scenario.toml",
+    "trace.csv",
+    "trace.parquet",
+    "metrics.json",
+    "error.log",
+    "fig8.png",
+    "video.mp4",
+    "scenario.rou.xml",
+    "replay.rou.xml",
+    "replay.add.xml",
+    "replay.fcd.xml",
+    "run.sumocfg",
+    "ssm.xml",
+    "collisions.xml",
+    "fcd.xml",
+)
+"""Files a run writes into its folder; `fig8_<ego>.png`, `video_<ego>.mp4` and `*.tmp` leftovers too."""
+RUN_OUTPUT_PATTERNS = ("fig8_*.png", "video_*.mp4", "*.json.tmp", "*.parquet.tmp")
+
+
+class OutDirError(ValueError):
+    """The --out folder cannot take a run (a file, under a file, not writable, or in use)."""
+
+
+def _say(msg: str) -> None:
+    """Print to stdout; a closed stdout (e.g. `| head`) must not fail a run whose results are on disk."""
+    try:
+        print(msg, flush=True)
+    except BrokenPipeError:
+        # point stdout at /dev/null so the interpreter's final flush does not fail either
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        os.close(devnull)
+
+
+def _pid_alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
+def prepare_out_dir(out_dir: Path) -> None:
+    """Check that `out_dir` can take a run and clear what an earlier run left there; raises `OutDirError`.
+
+    Refused: an existing file, a path under a file, a folder where no file can be created, a folder in which a
+    live process on this host is running (its status.json says "running"). Nothing of SUMO has started yet."""
+    out = Path(out_dir)
+    if out.exists() and not out.is_dir():
+        raise OutDirError(f"--out {out}: exists and is not a folder")
+    parent = out
+    while not parent.exists():
+        parent = parent.parent
+    if not parent.is_dir():
+        raise OutDirError(f"--out {out}: {parent} is a file, not a folder")
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise OutDirError(f"--out {out}: cannot create the folder ({exc.strerror})") from None
+    probe = out / f".cosim_write_probe_{os.getpid()}"
+    try:
+        probe.open("x").close()
+        probe.unlink()
+    except OSError as exc:
+        raise OutDirError(f"--out {out}: the folder is not writable ({exc.strerror})") from None
+    status = out / "status.json"
+    if status.is_file():
+        try:
+            st = json.loads(status.read_text())
+        except (OSError, ValueError):
+            st = {}
+        pid = st.get("pid")
+        if (
+            st.get("state") == "running"
+            and isinstance(pid, int)
+            and pid != os.getpid()
+            and st.get("host") == socket.gethostname()
+            and _pid_alive(pid)
+        ):
+            raise OutDirError(f"--out {out}: a run is still going on in this folder (pid {pid})")
+    for name in RUN_OUTPUTS:
+        (out / name).unlink(missing_ok=True)
+    for pattern in RUN_OUTPUT_PATTERNS:
+        for f in out.glob(pattern):
+            f.unlink(missing_ok=True)
+
+
+class RunStatus:
+    """status.json of a run folder: written at the start (state "running"), rewritten at the end (state
+    "completed" or "failed"), atomically. A run killed with `kill -9` leaves "running" with a dead pid."""
+
+    def __init__(self, out_dir: Path, **info: Any) -> None:
+        self.path = Path(out_dir) / "status.json"
+        self.data: dict[str, Any] = {
+            "state": "running",
+            "completed": False,
+            "started": _now(),
+            "ended": None,
+            "pid": os.getpid(),
+            "host": socket.gethostname(),
+            "argv": list(sys.argv),
+            **info,
+        }
+        self._write()
+
+    def _write(self) -> None:
+        from cosim.recording import write_json_atomic
+
+        write_json_atomic(self.path, self.data)
+
+    def finish(self, state: str, **info: Any) -> None:
+        self.data.update(state=state, completed=state == "completed", ended=_now(), **info)
+        self._write()
+
+
+def _now() -> str:
+    return datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds")
+
 
 def register(subparsers: Any) -> None:
     p = subparsers.add_parser(
@@ -28,9 +162,13 @@ def register(subparsers: Any) -> None:
         help="run one scenario in closed loop and write its trace, metrics, figure (and video)",
         description="Run one scenario file in closed loop: SUMO -> stereo render -> perception -> conformal\n"
         "state box -> controller -> SUMO, one SUMO step (0.1 s) at a time, until the scenario's duration or\n"
-        "the first collision involving an ego. The run directory gets trace.csv (one row per ego per step),\n"
-        "metrics.json, fig8.png (the paper's Fig. 8 panels) and scenario.toml (the resolved scenario with\n"
-        "the overrides below applied).\n\n"
+        "the first collision involving an ego (or an ego reaching the end of the road). The run directory\n"
+        "gets status.json (written first: running / completed / failed), trace.csv (one row per ego per\n"
+        "step, streamed while the run goes) and trace.parquet, metrics.json, fig8.png (the paper's Fig. 8\n"
+        "panels), scenario.toml (the resolved scenario with the overrides below applied) and SUMO's own\n"
+        "files: scenario.rou.xml, ssm.xml, collisions.xml and run.sumocfg, which `sumo -c` or `sumo-gui -c`\n"
+        "runs standalone (the egos replayed as recorded). Reusing a directory first removes the files of the\n"
+        "earlier run.\n\n"
         "exit codes: 0 the episode ran (a collision is a result, recorded in metrics.json); 1 the run failed\n"
         "midway (partial results written); 2 a bad scenario file or option; 3 a collision with\n"
         "--fail-on-collision.",
@@ -92,6 +230,12 @@ def register(subparsers: Any) -> None:
         help="skip rendering (faster; not with --perception "
         "ensemble, which needs the images, nor with --video)",
     )
+    p.add_argument(
+        "--fcd",
+        action="store_true",
+        help="also write SUMO's floating car data of every vehicle (fcd.xml; the egos and the scripted lead "
+        "are always recorded in replay.fcd.xml for run.sumocfg)",
+    )
     p.add_argument("--fail-on-collision", action="store_true", help="exit with code 3 if an ego collides")
     p.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
     p.set_defaults(func=run_command)
@@ -131,7 +275,11 @@ def run_command(args: argparse.Namespace) -> int:
         )
 
     out_dir: Path = args.out if args.out is not None else Path("runs") / scenario.name
-    out_dir.mkdir(parents=True, exist_ok=True)
+    try:
+        prepare_out_dir(out_dir)
+    except OutDirError as exc:
+        return _error(str(exc))
+    status = RunStatus(out_dir, scenario=scenario.name, scenario_file=str(args.scenario))
     (out_dir / "scenario.toml").write_text(dump_scenario(scenario))
     return execute(
         scenario,
@@ -140,6 +288,8 @@ def run_command(args: argparse.Namespace) -> int:
         video=args.video,
         progress=not args.no_progress,
         fail_on_collision=args.fail_on_collision,
+        fcd=args.fcd,
+        status=status,
     )
 
 
@@ -164,22 +314,33 @@ def execute(
     video: bool = False,
     progress: bool = False,
     fail_on_collision: bool = False,
+    fcd: bool = False,
+    status: RunStatus | None = None,
 ) -> int:
-    """Run the episode and write its outputs (also when it fails midway); returns the exit code."""
+    """Run the episode and write its outputs (also when it fails midway); returns the exit code.
+
+    The trace streams into `out_dir` while the run goes; SUMO's own files (routes, SSM, collisions, replay FCD,
+    run.sumocfg) go there too. `status` (made here when not given) is the run's status.json."""
     from cosim.loop import LoopSettings, build_loop
-    from cosim.recording import VideoWriter, run_metrics, write_run
+    from cosim.recording import TraceWriter, VideoWriter, run_metrics, write_run
     from cosim.session import SumoSession
 
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    if status is None:
+        status = RunStatus(out_dir, scenario=scenario.name)
     t_start = time.perf_counter()
     records: list[Any] = []
     loop: Any = None
+    trace: TraceWriter | None = None
     videos: dict[str, VideoWriter] = {}
     error: str | None = None
     wall_s = 0.0
     ssm: dict[str, dict[str, Any]] = {}
     try:
-        with SumoSession(scenario) as sim:
+        with SumoSession(scenario, output_dir=out_dir, fcd=fcd) as sim:
             loop = build_loop(scenario, sim, settings=LoopSettings(render=render))
+            trace = TraceWriter(out_dir, metadata=_trace_metadata(scenario, loop))
             if video:
                 for i, e in enumerate(loop.ego_ids):
                     name = "video.mp4" if i == 0 else f"video_{e}.mp4"
@@ -205,6 +366,7 @@ def execute(
                 while not loop.done:
                     recs = loop.step()
                     records.extend(recs)
+                    trace.add(recs)
                     if videos and loop.last_frames is not None:
                         left, right = loop.last_frames
                         for i, r in enumerate(recs):
@@ -220,9 +382,14 @@ def execute(
                         ssm[e] = {}
     except (Exception, KeyboardInterrupt) as exc:  # noqa: BLE001 - record what ran, then report the failure
         error = "interrupted" if isinstance(exc, KeyboardInterrupt) else f"{type(exc).__name__}: {exc}"
+        if isinstance(exc, KeyboardInterrupt) and str(exc):
+            error = f"interrupted ({exc})"
         (out_dir / "error.log").write_text(traceback.format_exc())
         if loop is None and not isinstance(exc, KeyboardInterrupt):
             # set-up failed (placement, weights, settings): nothing ran, so there is nothing to record
+            status.finish(
+                "failed", error=error, exit_code=EXIT_BAD_INPUT if isinstance(exc, ValueError) else 1
+            )
             print(f"error: {exc}", file=sys.stderr)
             return EXIT_BAD_INPUT if isinstance(exc, ValueError) else EXIT_FAILED
     finally:
@@ -234,6 +401,7 @@ def execute(
     )
     v_set = getattr(settings, "v_set_mps", None)
     d_s = getattr(settings, "stop_distance_m", None)
+    completed = error is None and loop is not None and loop.done
     metrics = run_metrics(
         records,
         step_s=scenario.step_s,
@@ -251,20 +419,38 @@ def execute(
             "render": render,
             "report_alpha": loop.settings.report_alpha if loop is not None else None,
             "q_report": loop.q_report if loop is not None else None,
-            "completed": error is None
-            and loop is not None
-            and (loop.k >= loop.n_steps or collision is not None),
+            "end_reason": loop.end_reason if loop is not None and completed else None,
+            "left_network": loop.left_network if loop is not None else None,
+            "perception_errors": _perception_errors(loop),
+            "completed": completed,
             "error": error,
             "total_wall_s": time.perf_counter() - t_start,
         },
     )
-    paths = write_run(out_dir, records, metrics, title=scenario.name, d_s_m=d_s)
-    print(_summary(metrics))
-    print(f"results: {out_dir}")
+    try:
+        paths = write_run(
+            out_dir,
+            records,
+            metrics,
+            title=scenario.name,
+            d_s_m=d_s,
+            trace=trace,
+            trace_metadata={"completed": completed, "end_reason": metrics["end_reason"], "error": error},
+        )
+    except BaseException as exc:
+        status.finish("failed", error=f"writing the results failed: {type(exc).__name__}: {exc}", exit_code=1)
+        raise
+    code = EXIT_FAILED if error is not None else EXIT_OK
+    if error is None and collision is not None and fail_on_collision:
+        code = EXIT_COLLISION
+    status.finish("completed" if completed else "failed", error=error, exit_code=code, steps=metrics["steps"])
+    _say(_summary(metrics))
+    _say(f"results: {out_dir}")
     if "figure" in paths:
-        print(f"figure:  {paths['figure']}")
+        _say(f"figure:  {paths['figure']}")
     if videos:
-        print(f"video:   {out_dir / 'video.mp4'}")
+        _say(f"video:   {out_dir / 'video.mp4'}")
+    _say(f"replay:  sumo-gui -c {out_dir / 'run.sumocfg'}")
     if error is not None:
         print(
             f"error: run failed at step {len(records) // max(1, metrics['egos_n'])}: {error} "
@@ -272,8 +458,61 @@ def execute(
             file=sys.stderr,
         )
         return EXIT_FAILED
+    if loop is not None and loop.left_network is not None:
+        _say(
+            f"ended at t = {loop.left_network['time_s']:.1f} s: {', '.join(loop.left_network['egos'])} "
+            "reached the end of the road"
+        )
     if collision is not None:
-        print(f"collision at t = {collision['time_s']:.1f} s involving {', '.join(collision['egos'])}")
-        if fail_on_collision:
-            return EXIT_COLLISION
-    return EXIT_OK
+        _say(f"collision at t = {collision['time_s']:.1f} s involving {', '.join(collision['egos'])}")
+    return code
+
+
+def _perception_errors(loop: Any) -> dict[str, Any] | None:
+    """Steps at which perception raised (provider or estimator) and the first message, when any did."""
+    if loop is None:
+        return None
+    n_est = int(getattr(loop.provider, "errors", 0))
+    if not (loop.provider_errors or n_est):
+        return None
+    return {
+        "provider_steps": loop.provider_errors,
+        "estimator_steps": n_est,
+        "first": getattr(loop.provider, "first_error", None),
+    }
+
+
+def _trace_metadata(scenario: Any, loop: Any) -> dict[str, Any]:
+    """What a reader of trace.parquet needs to interpret it: the controller's settings (d_s, time gap, horizon,
+    limits), the steps, the reported interval's level and quantile, the scenario's identity."""
+    ctrl = next(iter(loop.controllers.values()))
+    st = ctrl.settings
+    return {
+        "scenario": scenario.name,
+        "scenario_file": str(scenario.path),
+        "controller": scenario.controller.name,
+        "perception": scenario.perception.provider,
+        "weather": getattr(scenario.weather, "kind", None),
+        "seed": scenario.seed,
+        "step_s": scenario.step_s,
+        "duration_s": scenario.duration_s,
+        "lag_s": scenario.perception.lag_s,
+        "ego_ids": list(loop.ego_ids),
+        "stop_distance_m": st.stop_distance_m,
+        "time_gap_s": st.time_gap_s,
+        "horizon_steps": st.horizon_steps,
+        "mpc_dt_s": st.dt_s,
+        "a_min_mps2": st.a_min_mps2,
+        "a_max_mps2": st.a_max_mps2,
+        "v_min_mps": st.v_min_mps,
+        "v_max_mps": st.v_max_mps,
+        "v_set_mps": st.v_set_mps,
+        "report_alpha": loop.settings.report_alpha,
+        "q_report": loop.q_report,
+        "range_m": loop.provider.range_m,
+        "controller_settings": {
+            k: v
+            for k, v in dataclasses.asdict(st).items()
+            if isinstance(v, int | float | str | bool | type(None))
+        },
+    }
