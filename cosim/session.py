@@ -601,7 +601,10 @@ class SumoSession:
         ego_pose = None
         others: list[VehiclePose] = []
         for vid, val in ctx.items():
-            length, width, height = self._dimensions(vid)
+            try:
+                length, width, height = self._dimensions(vid)
+            except ts.TraCIException:
+                continue  # removed since the last step (the context still lists it): not on the road any more
             yaw = math.radians(90.0 - val[ang_k])
             fx, fy = val[pos_k]
             pose = VehiclePose(
