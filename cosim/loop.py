@@ -297,7 +297,7 @@ class CoSimLoop:
         for i, e in enumerate(self.ego_ids):
             t, est, plan = truths[i], estimates[i], plans[i]
             applied = float(new_truths[i].ego_accel_mps2)
-            command = applied if plan is None else commands[i]
+            command = applied if self.controllers[e].external else commands[i]
             self._a_prev[i] = command
             d = _finite_or_none(t.headway_m)
             closing = float(t.ego_speed_mps) - float(t.lead_speed_mps) if d is not None else 0.0
