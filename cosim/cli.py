@@ -14,8 +14,12 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import signal
 import sys
-from collections.abc import Sequence
+import threading
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
+from typing import Any
 
 from cosim.errors import EXIT_BAD_INPUT, EXIT_INTERRUPTED, is_user_error
 
@@ -63,16 +67,35 @@ def main(argv: Sequence[str] | None = None) -> int:
     if getattr(args, "func", None) is None:
         parser.print_help(sys.stderr)
         return 2
+    with _sigterm_as_interrupt():
+        try:
+            return int(args.func(args))
+        except KeyboardInterrupt:
+            print("error: interrupted", file=sys.stderr)
+            return EXIT_INTERRUPTED
+        except Exception as exc:
+            if not is_user_error(exc):
+                raise  # a bug: keep its traceback
+            print(f"error: {exc}", file=sys.stderr)
+            return EXIT_BAD_INPUT
+
+
+@contextmanager
+def _sigterm_as_interrupt() -> Iterator[None]:
+    """SIGTERM raises KeyboardInterrupt("SIGTERM"), as Ctrl-C does: partial results are written and temporary
+    folders removed by the same `finally` blocks (the default SIGTERM action kills without running them)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def handler(signum: int, frame: Any) -> None:
+        raise KeyboardInterrupt("SIGTERM")
+
+    previous = signal.signal(signal.SIGTERM, handler)
     try:
-        return int(args.func(args))
-    except KeyboardInterrupt:
-        print("error: interrupted", file=sys.stderr)
-        return EXIT_INTERRUPTED
-    except Exception as exc:
-        if not is_user_error(exc):
-            raise  # a bug: keep its traceback
-        print(f"error: {exc}", file=sys.stderr)
-        return EXIT_BAD_INPUT
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
 
 
 if __name__ == "__main__":
