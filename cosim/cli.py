@@ -6,14 +6,22 @@ Each subcommand module exposes `register(subparsers)`, which adds its parser and
 Imports are lazy: `main` imports only the module of the subcommand being run (the others appear in ``cosim --help``
 by their one-line summary from `COMMANDS`), so ``cosim --help`` and a refused scenario never import torch.
 Adding a subcommand: its module in `cosim/commands/` and one line in `COMMANDS`.
+The error contract of every subcommand (`cosim.errors`): a user error prints ``error: <message>``
+on stderr and returns 2, without a traceback.
 """
 
 from __future__ import annotations
 
 import argparse
 import importlib
+import signal
 import sys
-from collections.abc import Sequence
+import threading
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
+from typing import Any
+
+from cosim.errors import EXIT_BAD_INPUT, EXIT_INTERRUPTED, is_user_error
 
 COMMANDS: dict[str, str] = {
     "run": "run one scenario in closed loop and write its trace, metrics, figure (and video)",
@@ -59,7 +67,35 @@ def main(argv: Sequence[str] | None = None) -> int:
     if getattr(args, "func", None) is None:
         parser.print_help(sys.stderr)
         return 2
-    return int(args.func(args))
+    with _sigterm_as_interrupt():
+        try:
+            return int(args.func(args))
+        except KeyboardInterrupt:
+            print("error: interrupted", file=sys.stderr)
+            return EXIT_INTERRUPTED
+        except Exception as exc:
+            if not is_user_error(exc):
+                raise  # a bug: keep its traceback
+            print(f"error: {exc}", file=sys.stderr)
+            return EXIT_BAD_INPUT
+
+
+@contextmanager
+def _sigterm_as_interrupt() -> Iterator[None]:
+    """SIGTERM raises KeyboardInterrupt("SIGTERM"), as Ctrl-C does: partial results are written and temporary
+    folders removed by the same `finally` blocks (the default SIGTERM action kills without running them)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def handler(signum: int, frame: Any) -> None:
+        raise KeyboardInterrupt("SIGTERM")
+
+    previous = signal.signal(signal.SIGTERM, handler)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
 
 
 if __name__ == "__main__":
