@@ -924,26 +924,37 @@ def _check_models(s: Scenario, where: str) -> None:
             )
 
 
-ROUTE_TYPE_NUMBERS = (
-    "accel",
-    "decel",
-    "emergencyDecel",
-    "apparentDecel",
-    "sigma",
-    "tau",
-    "length",
-    "width",
-    "height",
-    "minGap",
-    "maxSpeed",
-    "speedFactor",
-    "speedDev",
-    "actionStepLength",
-    "desiredMaxSpeed",
-    "minGapLat",
-    "maxSpeedLat",
-)
-"""vType attributes that must be numbers (SUMO aborts on them after start otherwise)."""
+ROUTE_TYPE_NUMBERS: dict[str, tuple[float, bool, float]] = {
+    # attribute: (lower bound, lower bound allowed, upper bound), as SUMO checks them when it loads a vType
+    "accel": (0.0, False, math.inf),
+    "decel": (0.0, False, math.inf),
+    "emergencyDecel": (0.0, False, math.inf),
+    "apparentDecel": (0.0, False, math.inf),
+    "tau": (0.0, False, math.inf),
+    "sigma": (0.0, True, 1.0),
+    "length": (0.0, False, math.inf),
+    "width": (0.0, False, math.inf),
+    "height": (0.0, False, math.inf),
+    "minGap": (0.0, True, math.inf),
+    "maxSpeed": (0.0, False, math.inf),
+    "desiredMaxSpeed": (0.0, False, math.inf),
+    "speedDev": (0.0, True, math.inf),
+    "actionStepLength": (0.0, True, math.inf),
+    "minGapLat": (0.0, True, math.inf),
+    "maxSpeedLat": (0.0, False, math.inf),
+}
+"""vType attributes that must be numbers in these ranges (SUMO aborts on them after start otherwise)."""
+SUMO_CAR_FOLLOW_MODELS = (
+    "Krauss", "KraussOrig1", "KraussPS", "KraussX", "EIDM", "IDM", "IDMM", "ACC", "CACC", "Wiedemann", "W99",
+    "BKerner", "Daniel1", "PWagner2009", "SmartSK", "Rail", "CC",
+)  # fmt: skip
+SUMO_LANE_CHANGE_MODELS = ("LC2013", "SL2015", "DK2008", "default")
+SUMO_VEHICLE_CLASSES = (
+    "ignoring", "private", "emergency", "authority", "army", "vip", "pedestrian", "passenger", "hov", "taxi", "bus",
+    "coach", "delivery", "truck", "trailer", "tram", "rail_urban", "rail", "rail_electric", "rail_fast",
+    "motorcycle", "moped", "bicycle", "evehicle", "ship", "container", "cable_car", "subway", "aircraft",
+    "wheelchair", "scooter", "drone", "custom1", "custom2",
+)  # fmt: skip
 OWN_TYPES = ("ego_t", "ego_acc_t", "lead_t", "cutter_t", "bg_car", "bg_truck", "DEFAULT_VEHTYPE")
 
 
@@ -975,7 +986,7 @@ def _check_routes_file(s: Scenario, where: str) -> None:
             raise fail(f"has a vType with an invalid id {tid!r}")
         if tid in OWN_TYPES:
             raise fail(f"defines vType {tid!r}, a type the simulation defines itself")
-        for a in ROUTE_TYPE_NUMBERS:
+        for a, (lo, lo_ok, hi) in ROUTE_TYPE_NUMBERS.items():
             v = vt.get(a)
             if v is None:
                 continue
@@ -983,12 +994,27 @@ def _check_routes_file(s: Scenario, where: str) -> None:
                 x = float(v)
             except ValueError:
                 raise fail(f"vType {tid!r} attribute {a} must be a number, not {v!r}") from None
-            if (
-                not math.isfinite(x)
-                or (x < 0 and a != "speedDev")
-                or (x <= 0 and a in ("length", "accel", "decel"))
-            ):
-                raise fail(f"vType {tid!r} attribute {a} is out of range ({v})")
+            if not math.isfinite(x) or x < lo or (x == lo and not lo_ok) or x > hi:
+                shown_range = f"{'[' if lo_ok else '('}{lo:g}, {hi:g}]"
+                raise fail(f"vType {tid!r} attribute {a} must be in {shown_range}, not {v}")
+        sf = vt.get("speedFactor")
+        if sf is not None and not sf.startswith(("norm(", "normc(")):
+            try:
+                ok = float(sf) > 0
+            except ValueError:
+                ok = False
+            if not ok:
+                raise fail(
+                    f"vType {tid!r} attribute speedFactor must be a number > 0 or norm(...), not {sf!r}"
+                )
+        for a, known in (
+            ("carFollowModel", SUMO_CAR_FOLLOW_MODELS),
+            ("laneChangeModel", SUMO_LANE_CHANGE_MODELS),
+            ("vClass", SUMO_VEHICLE_CLASSES),
+        ):
+            v = vt.get(a)
+            if v is not None and v not in known:
+                raise fail(f"vType {tid!r} attribute {a} {v!r} is not one SUMO knows")
         types.add(tid)
     for tag in ("vehicle", "trip", "flow"):
         for el in root.iter(tag):

@@ -162,7 +162,24 @@ def test_camera_the_model_was_not_trained_for(tmp_path: Path) -> None:
         ),
         (
             "<routes><vType id='t' length='-4'/></routes>",
-            r"routes vType 't' attribute length is out of range",
+            r"routes vType 't' attribute length must be in \(0, inf\]",
+        ),
+        (
+            "<routes><vType id='t' sigma='2'/></routes>",
+            r"routes vType 't' attribute sigma must be in \[0, 1\]",
+        ),
+        ("<routes><vType id='t' tau='0'/></routes>", r"routes vType 't' attribute tau must be in \(0, inf\]"),
+        (
+            "<routes><vType id='t' carFollowModel='Bogus'/></routes>",
+            r"routes vType 't' attribute carFollowModel 'Bogus' is not",
+        ),
+        (
+            "<routes><vType id='t' vClass='spaceship'/></routes>",
+            r"routes vType 't' attribute vClass 'spaceship' is not",
+        ),
+        (
+            "<routes><vType id='t' speedFactor='fast'/></routes>",
+            r"routes vType 't' attribute speedFactor must be a number",
         ),
         (
             "<routes><vType id='ego_t'/></routes>",
