@@ -67,3 +67,19 @@ def test_perception_model_by_name_default_and_folder(tmp_path: Path) -> None:
         r"folder with model_card.json \(got 'fancy'\)",
     ):
         load(tmp_path, '\n[perception]\nmodel = "fancy"\n')
+
+
+def test_python_310_reads_toml_through_the_declared_tomli_fallback() -> None:
+    """cosim.scenario imports tomli on Python < 3.11 (no tomllib there): it must be a declared dependency."""
+    import re
+    import sys
+
+    text = (ROOT / "pyproject.toml").read_text(encoding="utf-8")
+    assert re.search(r"""["']tomli[^"']*;\s*python_version\s*<\s*['"]3\.11['"]["']""", text)
+    src = (ROOT / "cosim" / "scenario.py").read_text(encoding="utf-8")
+    assert (
+        "if sys.version_info >= (3, 11):\n    import tomllib\nelse:" in src
+        and "import tomli as tomllib" in src
+    )
+    if sys.version_info < (3, 11):  # pragma: no cover - exercised on a 3.10 interpreter
+        import tomli  # noqa: F401
