@@ -220,6 +220,9 @@ def test_cli_exits_2_before_sumo_without_traceback(
     [
         ["--help"],
         ["run", "--help"],
+        ["evaluate", "--help"],
+        ["train", "--help"],
+        ["kinematic", "--help"],
         ["run", "{bad}"],
         ["scenarios"],
     ],
