@@ -119,6 +119,23 @@ _ALL = (
     Metric("report_alpha", "fraction", "miscoverage of the reported interval and box", _R, "context"),
     Metric("q_report", "1", "conformal quantile q(report_alpha) of the estimator's scores", _R, "context"),
     Metric("completed", "bool", "the episode ran to its end or to its first collision", _R, "context"),
+    Metric(
+        "end_reason",
+        "text",
+        "why the episode ended: duration, collision, or an ego that left the network",
+        _R,
+        "context",
+    ),
+    Metric(
+        "left_network", "mapping", "time and egos that left the network (null when none did)", _R, "context"
+    ),
+    Metric("perception_errors", "mapping", "estimator exceptions per ego, counted (null when none)", _R),
+    Metric(
+        "fault_steps",
+        "count",
+        "steps whose estimate was not trusted (estimator error, invalid variance, frozen or blank frame): a_min",
+        _R,
+    ),
     Metric("error", "text", "why the run failed midway (null: it did not)", _R, "context"),
     # ------------------------------------------------------------------------------------------- kinematic
     Metric("stop_distance_m", "m", "the controller's d_s", _K, "context"),

@@ -91,7 +91,7 @@ def prepare_out_dir(out_dir: Path) -> None:
     while not parent.exists():
         parent = parent.parent
     if not parent.is_dir():
-        raise OutDirError(f"--out {out}: {parent} is a file, not a folder")
+        raise OutDirError(f"--out {out}: is under {parent}, which is a file")
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
@@ -375,6 +375,8 @@ def execute(
             finally:
                 wall_s = time.perf_counter() - t0
                 bar.close()
+                if trace.rows < len(records):  # an interrupt between the two appends above
+                    trace.add(records[trace.rows :])
                 for e in loop.ego_ids:
                     try:
                         ssm[e] = {f"ssm_{k}": v for k, v in sim.ssm(e).items()}
