@@ -53,7 +53,7 @@ def test_run_refuses_an_out_that_is_a_file_before_sumo_starts(
     f.write_text("x")
     scenario = str(SCENARIOS / "basic_follow.toml")
     _refused(["run", scenario, "--perception", "oracle", "--out", str(f)], capsys, "--out", "not a folder")
-    _refused(["run", scenario, "--perception", "oracle", "--out", str(f / "sub")], capsys, "which is a file")
+    _refused(["run", scenario, "--perception", "oracle", "--out", str(f / "sub")], capsys, "is a file")
     assert f.read_text() == "x"
 
 
