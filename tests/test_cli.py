@@ -9,6 +9,7 @@ import re
 from pathlib import Path
 
 import pytest
+from conftest import ink_fraction, png_pixels
 
 from cosim.cli import main
 from cosim.recording import METRIC_KEYS
@@ -84,6 +85,14 @@ def test_run_writes_all_outputs(tmp_path: Path, capsys: pytest.CaptureFixture[st
     assert f"results: {out}" in printed and str(out / "fig8.png") in printed
     for f in ("trace.csv", "metrics.json", "fig8.png", "scenario.toml", "video.mp4"):
         assert (out / f).stat().st_size > 0, f
+    assert ink_fraction(png_pixels(out / "fig8.png")) > 0.03  # a drawn figure, not an empty canvas
+    import cv2
+
+    cap = cv2.VideoCapture(str(out / "video.mp4"))
+    frames = 0
+    while cap.read()[0]:
+        frames += 1
+    assert frames == 20  # one frame per step
     text = (out / "metrics.json").read_text()
     assert "NaN" not in text and "Infinity" not in text
     m = json.loads(text)

@@ -102,6 +102,23 @@ def test_evaluate_refuses_missing_and_corrupt_weights(
         "model_card.json",
     )
     _refused(["evaluate", "--n-test", "0", "--out", str(tmp_path / "o")], capsys, "--n-test", "n_test")
+    # corrupt weights (a file that no longer matches its checksum in the model card): named, exit 2
+    import shutil
+
+    from perception.ensemble.io import SHIPPED_DIR
+
+    bad = tmp_path / "corrupt"
+    shutil.copytree(SHIPPED_DIR, bad)
+    victim = sorted(bad.glob("*.pt"))[0]
+    data = bytearray(victim.read_bytes())
+    data[len(data) // 2] ^= 0xFF  # one flipped byte
+    victim.write_bytes(bytes(data))
+    _refused(
+        ["evaluate", "--model", str(bad), "--out", str(tmp_path / "o2"), "--quick", "--no-progress"],
+        capsys,
+        victim.name,
+    )
+    assert not (tmp_path / "o2" / "results.json").exists()
 
 
 def test_a_bug_is_not_dressed_as_bad_input(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
