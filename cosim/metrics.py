@@ -112,34 +112,6 @@ _ALL = (
         "context",
     ),
     Metric("egos", "mapping", "the same metrics per ego id", _R, "context"),
-    Metric(
-        "fault_steps",
-        "count",
-        "steps whose estimate was not trusted (estimator error, negative variance, NaN, frozen or blank frame): "
-        "the fail-safe a_min was commanded, status `fault`",
-        _R,
-    ),
-    Metric(
-        "end_reason",
-        "text",
-        "why a completed episode ended: duration, collision, ego_left_network",
-        _R,
-        "context",
-    ),
-    Metric(
-        "left_network",
-        "mapping",
-        "the vehicle that left the network and when (null: none did)",
-        _R,
-        "context",
-    ),
-    Metric(
-        "perception_errors",
-        "mapping",
-        "steps at which perception raised (provider_steps, estimator_steps) and the first message (null: none)",
-        _R,
-        "context",
-    ),
     Metric("egos_n", "count", "equipped egos", _R, "context"),
     Metric("perception", "text", "perception provider", _R, "context"),
     Metric("weather", "text", "weather kind", _R, "context"),
@@ -147,6 +119,23 @@ _ALL = (
     Metric("report_alpha", "fraction", "miscoverage of the reported interval and box", _R, "context"),
     Metric("q_report", "1", "conformal quantile q(report_alpha) of the estimator's scores", _R, "context"),
     Metric("completed", "bool", "the episode ran to its end or to its first collision", _R, "context"),
+    Metric(
+        "end_reason",
+        "text",
+        "why the episode ended: duration, collision, or an ego that left the network",
+        _R,
+        "context",
+    ),
+    Metric(
+        "left_network", "mapping", "time and egos that left the network (null when none did)", _R, "context"
+    ),
+    Metric("perception_errors", "mapping", "estimator exceptions per ego, counted (null when none)", _R),
+    Metric(
+        "fault_steps",
+        "count",
+        "steps whose estimate was not trusted (estimator error, invalid variance, frozen or blank frame): a_min",
+        _R,
+    ),
     Metric("error", "text", "why the run failed midway (null: it did not)", _R, "context"),
     # ------------------------------------------------------------------------------------------- kinematic
     Metric("stop_distance_m", "m", "the controller's d_s", _K, "context"),
