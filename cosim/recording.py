@@ -175,18 +175,33 @@ def _values(r: StepRecord) -> tuple[Any, ...]:
     )
 
 
-def _csv_cell(v: Any) -> str:
-    if v is None:
-        return ""
-    if isinstance(v, bool):
-        return str(int(v))
-    if isinstance(v, float):
-        return repr(v)
-    return str(v)
+def _cell_float(v: float | None) -> str:
+    return "" if v is None else repr(v)
+
+
+def _cell_bool(v: bool) -> str:
+    return "1" if v else "0"
+
+
+def _cell_str(v: Any) -> str:
+    return "" if v is None else str(v)
+
+
+_CELL = tuple(
+    str
+    if c in _INT_COLUMNS
+    else _cell_bool
+    if c in _BOOL_COLUMNS
+    else _cell_str
+    if c in _STR_COLUMNS
+    else _cell_float
+    for c in TRACE_COLUMNS
+)
+"""One formatter per column (no per-cell type dispatch: this runs in the loop for every row)."""
 
 
 def _row(r: StepRecord) -> list[str]:
-    return [_csv_cell(v) for v in _values(r)]
+    return [f(v) for f, v in zip(_CELL, _values(r))]
 
 
 def write_trace(path: Path, records: Iterable[StepRecord]) -> None:
@@ -274,20 +289,20 @@ class TraceWriter:
         self._csv = csv.writer(self._fh)
         self._csv.writerow(TRACE_COLUMNS)
         self._fh.flush()
-        self._rows: list[tuple[Any, ...]] = []
+        # the records themselves are kept (references, no copy): trace.parquet is built from them at `close`,
+        # outside the loop
+        self._records: list[StepRecord] = []
         self._last_flush_s = -math.inf
         self.closed = False
 
     @property
     def rows(self) -> int:
-        return len(self._rows)
+        return len(self._records)
 
     def add(self, records: Sequence[StepRecord]) -> None:
         """Append one step's records; flushes when a simulated second has passed since the last flush."""
-        for r in records:
-            v = _values(r)
-            self._rows.append(v)
-            self._csv.writerow([_csv_cell(x) for x in v])
+        self._records.extend(records)
+        self._csv.writerows([_row(r) for r in records])
         if records:
             t = float(records[-1].time_s)
             if t - self._last_flush_s >= self.flush_every_s - 1e-9:
@@ -303,7 +318,7 @@ class TraceWriter:
         if metadata:
             self.metadata.update(metadata)
         if self.parquet:
-            _write_parquet_rows(self.parquet_path, self._rows, self.metadata)
+            _write_parquet_rows(self.parquet_path, [_values(r) for r in self._records], self.metadata)
 
     def __enter__(self) -> TraceWriter:
         return self

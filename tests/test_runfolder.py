@@ -143,8 +143,20 @@ def test_parquet_trace_matches_the_csv_and_carries_its_settings(tmp_path: Path) 
     rows = _csv_rows(out / "trace.csv")
     assert table.column_names == list(TRACE_COLUMNS) and table.num_rows == len(rows) == 20
     cols = table.to_pydict()
-    for name in ("mu_m", "box_half_dv_mps", "command_mps2", "qhat"):
-        got = [repr(v) if v is not None else "" for v in cols[name]]
+
+    def cell(v: object) -> str:
+        return (
+            ""
+            if v is None
+            else str(int(v))
+            if isinstance(v, bool)
+            else repr(v)
+            if isinstance(v, float)
+            else str(v)
+        )
+
+    for name in TRACE_COLUMNS:
+        got = [cell(v) for v in cols[name]]
         assert got == [r[name] for r in rows], name  # bit-identical floats, missing = null
     assert table.schema.field("step").type == "int64" and table.schema.field("collided").type == "bool"
     assert table.schema.field("headway_true_m").metadata == {b"unit": b"m"}
