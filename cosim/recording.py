@@ -553,8 +553,9 @@ class VideoWriter:
             return int(round(x0 + (x1 - x0) * min(max(d, 0.0), self.range_m) / self.range_m))
 
         lo, hi = record.interval
-        cv2.rectangle(bar, (px(lo), 8), (px(hi), 28), (200, 140, 40), -1)
-        cv2.line(bar, (px(record.estimate.mu_m), 4), (px(record.estimate.mu_m), 32), (40, 200, 255), 2)
+        if _finite(lo) and _finite(hi) and _finite(record.estimate.mu_m):  # a fault step has no estimate
+            cv2.rectangle(bar, (px(lo), 8), (px(hi), 28), (200, 140, 40), -1)
+            cv2.line(bar, (px(record.estimate.mu_m), 4), (px(record.estimate.mu_m), 32), (40, 200, 255), 2)
         d = record.truth.headway_m
         if _finite(d):
             cv2.line(bar, (px(float(d)), 4), (px(float(d)), 32), (255, 255, 255), 1)
@@ -562,6 +563,7 @@ class VideoWriter:
         txt = (
             f"t={record.time_s:5.1f}s  d^={record.estimate.mu_m:5.1f} m  90% [{lo:5.1f}, {hi:5.1f}]  "
             f"true {truth}  a={record.command_mps2:+.1f}  {record.status}"
+            + (f" ({record.fault})" if record.fault else "")
         )
         cv2.putText(bar, txt, (10, 52), cv2.FONT_HERSHEY_SIMPLEX, 0.42, (230, 230, 230), 1, cv2.LINE_AA)
         frame = np.concatenate([img, bar], axis=0)

@@ -423,7 +423,7 @@ class _FaultyRenderer:
 
 
 @pytest.mark.slow
-def test_perception_faults_fail_safe_are_recorded_and_the_run_goes_on() -> None:
+def test_perception_faults_fail_safe_are_recorded_and_the_run_goes_on(tmp_path: Path) -> None:
     s = load_scenario(SCENARIOS / "basic_follow.toml").with_overrides(perception="ensemble")
     s = dataclasses.replace(s, duration_s=3.5)
     faults = {3: "raise", 5: "nan_var", 7: "neg_var", 9: "nan_mu"}
@@ -447,6 +447,20 @@ def test_perception_faults_fail_safe_are_recorded_and_the_run_goes_on() -> None:
             # a faulted estimate is never replayed from the lag window: every later box is finite
             assert np.all(np.isfinite(r.estimate.xbar)) and np.all(np.isfinite(r.estimate.r)), r.step
     assert provider.errors == 1 and "injected estimator failure" in (provider.first_error or "")
+    # the outputs take fault steps (no estimate) in their stride: trace, figure, metrics, video
+    from cosim.recording import VideoWriter, run_metrics, write_run
+
+    m = run_metrics(records, step_s=s.step_s, v_set_mps=20.0, wall_s=1.0, collision=None)
+    assert m["fault_steps"] == len(expect) and m["coverage_steps"] == s.steps - len(expect)
+    write_run(tmp_path, records, m, d_s_m=10.0)
+    assert (tmp_path / "fig8.png").exists() and len(_csv_rows(tmp_path / "trace.csv")) == s.steps
+    assert sum(r["fault"] != "" for r in _csv_rows(tmp_path / "trace.csv")) == len(expect)
+    assert loop.last_frames is not None
+    video = VideoWriter(tmp_path / "v.mp4", fps=10.0, camera=s.camera)
+    for r in records[2:5]:
+        video.add(loop.last_frames[0][0], loop.last_frames[1][0], r)
+    video.close()
+    assert video.frames == 3
 
 
 def test_the_lag_window_skips_faulted_estimates() -> None:
