@@ -36,6 +36,7 @@ from numpy.typing import NDArray
 
 from cosim.figures import five_panel_figure
 from cosim.loop import StepRecord
+from perception.jsonio import to_json_value, write_json
 
 METRIC_KEYS = (
     "collision",
@@ -329,17 +330,7 @@ class TraceWriter:
 
 def _json_safe(x: Any) -> Any:
     """NaN/inf -> None, numpy scalars -> Python, recursively (metrics.json must be strict JSON)."""
-    if isinstance(x, Mapping):
-        return {str(k): _json_safe(v) for k, v in x.items()}
-    if isinstance(x, list | tuple):
-        return [_json_safe(v) for v in x]
-    if isinstance(x, bool | np.bool_):
-        return bool(x)
-    if isinstance(x, int | np.integer):
-        return int(x)
-    if isinstance(x, float | np.floating):
-        return float(x) if math.isfinite(x) else None
-    return x
+    return to_json_value(x)
 
 
 def _median(xs: Sequence[float]) -> float | None:
@@ -440,18 +431,8 @@ def run_metrics(
     return _json_safe(out)
 
 
-def write_json_atomic(path: Path, obj: Mapping[str, Any]) -> None:
-    """Strict JSON (NaN/inf as null) written to a temporary file and renamed: readers see the old or the new
-    file, never half of one."""
-    tmp = path.with_name(path.name + ".tmp")
-    with open(tmp, "w") as fh:
-        json.dump(_json_safe(obj), fh, indent=2, allow_nan=False)
-        fh.write("\n")
-    os.replace(tmp, path)
-
-
 def write_metrics(path: Path, metrics: Mapping[str, Any]) -> None:
-    write_json_atomic(path, metrics)
+    write_json(path, metrics)
 
 
 def _series(records: Sequence[StepRecord], fn: Any) -> NDArray[np.float64]:

@@ -1,8 +1,8 @@
 """`cosim run SCENARIO`: one closed-loop co-simulation episode, written to a run directory (the run folder).
 
 Exit codes: 0 the episode ran (a collision is a result, recorded in metrics.json); 1 the run failed midway (what was
-recorded so far is still written) or could not be set up (e.g. missing ensemble weights); 2 a bad scenario file,
-option, setting or --out folder ("error: <message>", no traceback, before SUMO starts); 3 a collision when
+recorded so far is still written) or could not be set up; 2 a bad scenario file, option, setting,
+--out folder, or missing or corrupt ensemble weights ("error: <message>", no traceback, before SUMO starts); 3 a collision when
 --fail-on-collision is given. Tracebacks go to error.log in the run directory.
 
 The run folder (every file, what writes it and when: docs/ARCHITECTURE.md, "The run folder"): status.json first
@@ -26,10 +26,10 @@ import traceback
 from pathlib import Path
 from typing import Any
 
-from cosim.controllers import CONTROLLER_NAMES
-from cosim.providers import PROVIDER_NAMES
+from cosim.controllers import CONTROLLERS
+from cosim.providers import PROVIDERS
+from cosim.render.weather import EFFECTS
 
-WEATHER_NAMES = ("clear", "rain", "night")
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_COLLISION = 0, 1, 2, 3
 
 RUN_OUTPUTS = (
@@ -51,7 +51,7 @@ RUN_OUTPUTS = (
     "fcd.xml",
 )
 """Files a run writes into its folder; `fig8_<ego>.png`, `video_<ego>.mp4` and `*.tmp` leftovers too."""
-RUN_OUTPUT_PATTERNS = ("fig8_*.png", "video_*.mp4", "*.json.tmp", "*.parquet.tmp")
+RUN_OUTPUT_PATTERNS = ("fig8_*.png", "video_*.mp4", ".*.tmp", "*.parquet.tmp")
 
 
 class OutDirError(ValueError):
@@ -143,9 +143,9 @@ class RunStatus:
         self._write()
 
     def _write(self) -> None:
-        from cosim.recording import write_json_atomic
+        from perception.jsonio import write_json
 
-        write_json_atomic(self.path, self.data)
+        write_json(self.path, self.data)
 
     def finish(self, state: str, **info: Any) -> None:
         self.data.update(state=state, completed=state == "completed", ended=_now(), **info)
@@ -192,28 +192,27 @@ def register(subparsers: Any) -> None:
     p.add_argument(
         "--controller",
         metavar="NAME",
-        choices=CONTROLLER_NAMES,
+        choices=CONTROLLERS.names(),
         default=None,
-        help="override the scenario's controller: "
-        + ", ".join(CONTROLLER_NAMES)
-        + " (sumo_acc: SUMO's own ACC "
-        "car-following model with the same limits and time gap, seeing ground truth)",
+        help="override the scenario's controller (default: the scenario's, else "
+        + CONTROLLERS.default
+        + "): "
+        + "; ".join(f"{n}: {CONTROLLERS.entry(n).summary}" for n in CONTROLLERS),
     )
     p.add_argument(
         "--perception",
         metavar="NAME",
-        choices=PROVIDER_NAMES,
+        choices=PROVIDERS.names(),
         default=None,
-        help="override the scenario's perception provider: ensemble (the shipped deep ensemble on the rendered "
-        "images), oracle (ground truth, lag-free: the upper bound), noisy (ground truth + synthetic "
-        "heteroscedastic error)",
+        help="override the scenario's perception provider: "
+        + "; ".join(f"{n}: {PROVIDERS.entry(n).summary}" for n in PROVIDERS),
     )
     p.add_argument(
         "--weather",
         metavar="NAME",
-        choices=WEATHER_NAMES,
+        choices=EFFECTS.names(),
         default=None,
-        help="override the scenario's weather kind: " + ", ".join(WEATHER_NAMES),
+        help="override the scenario's weather kind: " + ", ".join(EFFECTS.names()),
     )
     p.add_argument(
         "--seed", metavar="N", type=int, default=None, help="override the scenario's seed (int >= 0)"
@@ -321,6 +320,7 @@ def execute(
 
     The trace streams into `out_dir` while the run goes; SUMO's own files (routes, SSM, collisions, replay FCD,
     run.sumocfg) go there too. `status` (made here when not given) is the run's status.json."""
+    from cosim.errors import is_user_error
     from cosim.loop import LoopSettings, build_loop
     from cosim.recording import TraceWriter, VideoWriter, run_metrics, write_run
     from cosim.session import SumoSession
@@ -391,7 +391,7 @@ def execute(
                 "failed", error=error, exit_code=EXIT_BAD_INPUT if isinstance(exc, ValueError) else 1
             )
             print(f"error: {exc}", file=sys.stderr)
-            return EXIT_BAD_INPUT if isinstance(exc, ValueError) else EXIT_FAILED
+            return EXIT_BAD_INPUT if isinstance(exc, ValueError) or is_user_error(exc) else EXIT_FAILED
     finally:
         for v in videos.values():
             v.close()
