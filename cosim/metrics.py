@@ -91,7 +91,19 @@ _ALL = (
         "share of steps with a lead in range whose true state lies in the Prop. 2 state box",
         _R,
     ),
-    Metric("coverage_steps", "count", "steps with a lead in range (the denominator of the coverages)", _R),
+    Metric(
+        "coverage_steps",
+        "count",
+        "steps with a lead in range and no perception fault (the denominator of the coverages)",
+        _R,
+    ),
+    Metric(
+        "fault_steps",
+        "count",
+        "steps whose perception was not trusted (trace column `fault`: estimator error, invalid estimate, "
+        "frozen or blank frame); the loop commanded a_min there",
+        _R,
+    ),
     Metric("speed_tracking_rmse", "m/s", "rms of ego speed - v_set", _R),
     Metric(
         "perception_ms_median",
@@ -118,8 +130,35 @@ _ALL = (
     Metric("render", "bool", "images were rendered", _R, "context"),
     Metric("report_alpha", "fraction", "miscoverage of the reported interval and box", _R, "context"),
     Metric("q_report", "1", "conformal quantile q(report_alpha) of the estimator's scores", _R, "context"),
-    Metric("completed", "bool", "the episode ran to its end or to its first collision", _R, "context"),
+    Metric(
+        "completed",
+        "bool",
+        "the episode ran to its end, its first collision or an ego's end of the road (written only at the end)",
+        _R,
+        "context",
+    ),
     Metric("error", "text", "why the run failed midway (null: it did not)", _R, "context"),
+    Metric(
+        "end_reason",
+        "text",
+        "why a completed episode ended: duration, collision, ego_left_network (null: not completed)",
+        _R,
+        "context",
+    ),
+    Metric(
+        "left_network",
+        "mapping",
+        "{time_s, egos} when an ego reached the end of its route and left SUMO (the episode ends there)",
+        _R,
+        "context",
+    ),
+    Metric(
+        "perception_errors",
+        "mapping",
+        "{provider_steps, estimator_steps, first}: steps at which perception raised (null: none)",
+        _R,
+        "context",
+    ),
     # ------------------------------------------------------------------------------------------- kinematic
     Metric("stop_distance_m", "m", "the controller's d_s", _K, "context"),
     Metric("initial_gap_m", "m", "true gap at t = 0", _K, "context"),

@@ -36,7 +36,7 @@ from numpy.typing import NDArray
 
 from cosim.figures import five_panel_figure
 from cosim.loop import StepRecord
-from perception.jsonio import to_json_value, write_json
+from perception.jsonio import dumps, to_json_value, write_json
 
 METRIC_KEYS = (
     "collision",
@@ -232,8 +232,8 @@ def _parquet_table(rows: Sequence[tuple[Any, ...]], metadata: Mapping[str, Any] 
         arrays.append(pa.array(col, type=typ))
     meta = {"cosim.columns": json.dumps(list(TRACE_COLUMNS))}
     for k, v in (metadata or {}).items():
-        meta[f"cosim.{k}"] = json.dumps(_json_safe(v))
-    meta["cosim.settings"] = json.dumps(_json_safe(dict(metadata or {})))
+        meta[f"cosim.{k}"] = dumps(v, indent=None)
+    meta["cosim.settings"] = dumps(dict(metadata or {}), indent=None)
     return pa.Table.from_arrays(arrays, schema=pa.schema(fields, metadata=meta))
 
 
