@@ -1,5 +1,7 @@
 """Loop throughput: simulated seconds per wall second for one ego with rendering and oracle perception, against
-peers measured in the same run: the same loop without rendering, and bare SUMO stepping (the session alone).
+peers measured in the same run: the same loop without rendering, bare SUMO stepping (the session alone), and the
+loop as `cosim run` drives it with its run folder (SUMO's SSM / collision / replay-FCD files and the trace streamed
+to trace.csv; the streaming must not slow the loop measurably).
 
 Run with one thread on one core for the issue's figure (target: >= 50x real time):
 
@@ -10,6 +12,7 @@ from __future__ import annotations
 
 import argparse
 import statistics
+import tempfile
 import time
 from pathlib import Path
 
@@ -38,6 +41,23 @@ def loop_rate(scenario, render: bool) -> tuple[float, dict[str, float]]:
     return loop.k * scenario.step_s / wall, stages
 
 
+def run_folder_rate(scenario) -> float:
+    """The loop (rendering on) with everything `cosim run` adds while it runs: SUMO writing its files into the run
+    folder and the trace streamed row by row (flushed every simulated second)."""
+    from cosim.recording import TraceWriter
+
+    with tempfile.TemporaryDirectory(prefix="bench_runfolder_") as d:
+        with SumoSession(scenario, output_dir=Path(d)) as sim:
+            loop = build_loop(scenario, sim, settings=LoopSettings(render=True))
+            trace = TraceWriter(Path(d), parquet=False)
+            t0 = time.perf_counter()
+            while not loop.done:
+                trace.add(loop.step())
+            wall = time.perf_counter() - t0
+            trace.close()
+    return loop.k * scenario.step_s / wall
+
+
 def bare_sumo_rate(scenario) -> float:
     """The session alone: ground truth read and a constant command each step, no render, perception or MPC."""
     with SumoSession(scenario) as sim:
@@ -58,23 +78,26 @@ def main() -> None:
     ap.add_argument("--repeats", type=int, default=3, help="runs per variant; the best is reported")
     args = ap.parse_args()
     s = load_scenario(args.scenario).with_overrides(perception="oracle", controller="conformal_tube")
-    full, no_render, bare = [], [], []
+    full, no_render, bare, folder = [], [], [], []
     stages: dict[str, float] = {}
     for _ in range(args.repeats):  # interleaved, so a load spike hits every variant alike
         rate, stages = loop_rate(s, render=True)
         full.append(rate)
+        folder.append(run_folder_rate(s))
         no_render.append(loop_rate(s, render=False)[0])
         bare.append(bare_sumo_rate(s))
-    f, n, b = max(full), max(no_render), max(bare)
+    f, n, b, r = max(full), max(no_render), max(bare), max(folder)
     print(f"scenario {s.name}: {s.steps} steps of {s.step_s} s, 1 ego, oracle perception, conformal tube MPC")
     print(
         f"  loop, rendering on  : {f:8.1f} x real time   ({1e3 * s.step_s / f:.3f} ms per step)   target >= 50"
     )
+    print(f"  loop + run folder   : {r:8.1f} x real time   ({1e3 * s.step_s / r:.3f} ms per step)")
     print(f"  loop, rendering off : {n:8.1f} x real time   ({1e3 * s.step_s / n:.3f} ms per step)")
     print(f"  bare SUMO stepping  : {b:8.1f} x real time   ({1e3 * s.step_s / b:.3f} ms per step)")
     print(
         f"  ratios: full / no-render = {f / n:.2f}, full / bare SUMO = {f / b:.3f}, no-render / bare = {n / b:.3f}"
     )
+    print(f"  run folder / full = {r / f:.3f} (streaming the trace and SUMO's files; 1.0 = no cost)")
     print("  median stages (rendering on): " + ", ".join(f"{k} {v:.3f}" for k, v in stages.items()))
 
 

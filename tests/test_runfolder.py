@@ -309,7 +309,7 @@ def test_a_folder_in_use_by_a_live_run_is_refused(tmp_path: Path, capsys: pytest
     assert json.loads((out / "status.json").read_text()) == status
 
 
-@pytest.mark.parametrize("kind", ["file", "under_file", "read_only"])
+@pytest.mark.parametrize("kind", ["file", "under_file", "read_only", "read_only_parent", "read_only_mount"])
 def test_bad_out_is_refused_before_sumo_starts(
     tmp_path: Path, kind: str, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
 ) -> None:
@@ -323,25 +323,38 @@ def test_bad_out_is_refused_before_sumo_starts(
         out = afile
     elif kind == "under_file":
         out = afile / "sub" / "run"
-    else:
+    elif kind == "read_only":
         out = tmp_path / "ro"
         out.mkdir()
         out.chmod(0o555)
-        if os.access(out, os.W_OK):
-            # root writes into a 0555 folder: make creating a file there fail the way a read-only mount does
-            real_open = Path.open
+    elif kind == "read_only_parent":
+        (tmp_path / "ro").mkdir()
+        (tmp_path / "ro").chmod(0o555)
+        out = tmp_path / "ro" / "run"
+    else:
+        out = tmp_path / "ro"
+        out.mkdir()
+        # a writable mode on a read-only file system: creating a file fails (EROFS), as on a read-only mount
+        real_open = Path.open
 
-            def ro_open(self: Path, mode: str = "r", *a: Any, **k: Any) -> Any:
-                if self.parent == out and any(c in mode for c in "wxa"):
-                    raise OSError(30, "Read-only file system")
-                return real_open(self, mode, *a, **k)
+        def ro_open(self: Path, mode: str = "r", *a: Any, **k: Any) -> Any:
+            if self.parent == out and any(c in mode for c in "wxa"):
+                raise OSError(30, "Read-only file system")
+            return real_open(self, mode, *a, **k)
 
-            monkeypatch.setattr(Path, "open", ro_open)
+        monkeypatch.setattr(Path, "open", ro_open)
     src = _copy(tmp_path, "basic_follow", 1.0)
     assert main(["run", str(src), "--perception", "oracle", "--out", str(out)]) == 2
     err = capsys.readouterr().err
     assert err.startswith(f"error: --out {out}: ") and len(err.strip().splitlines()) == 1
-    assert {"file": "not a folder", "under_file": "is a file", "read_only": "not writable"}[kind] in err
+    want = {
+        "file": "not a folder",
+        "under_file": "is a file",
+        "read_only": "the folder is read-only",
+        "read_only_parent": "parent",
+        "read_only_mount": "not writable",
+    }
+    assert want[kind] in err
     assert afile.read_text() == "x"
 
 

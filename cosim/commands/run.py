@@ -27,6 +27,7 @@ from pathlib import Path
 from typing import Any
 
 from cosim.controllers import CONTROLLERS
+from cosim.errors import InputError, check_out_dir
 from cosim.providers import PROVIDERS
 from cosim.render.weather import EFFECTS
 
@@ -54,7 +55,7 @@ RUN_OUTPUTS = (
 RUN_OUTPUT_PATTERNS = ("fig8_*.png", "video_*.mp4", ".*.tmp", "*.parquet.tmp")
 
 
-class OutDirError(ValueError):
+class OutDirError(InputError):
     """The --out folder cannot take a run (a file, under a file, not writable, or in use)."""
 
 
@@ -85,13 +86,15 @@ def prepare_out_dir(out_dir: Path) -> None:
     Refused: an existing file, a path under a file, a folder where no file can be created, a folder in which a
     live process on this host is running (its status.json says "running"). Nothing of SUMO has started yet."""
     out = Path(out_dir)
-    if out.exists() and not out.is_dir():
-        raise OutDirError(f"--out {out}: exists and is not a folder")
-    parent = out
-    while not parent.exists():
-        parent = parent.parent
-    if not parent.is_dir():
-        raise OutDirError(f"--out {out}: {parent} is a file, not a folder")
+    try:
+        check_out_dir(out)  # the CLI-wide contract: not a file, not under one
+    except InputError as exc:
+        raise OutDirError(str(exc)) from None
+    # root may write into a folder whose mode forbids it: a folder nobody may write to is read-only all the same
+    existing = next(q for q in (out, *out.parents) if q.exists())
+    if not existing.stat().st_mode & 0o222:
+        where = "the folder" if existing == out else f"its parent {existing}"
+        raise OutDirError(f"--out {out}: {where} is read-only (no write permission)")
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
