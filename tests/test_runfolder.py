@@ -245,7 +245,7 @@ def test_sigterm_writes_partial_results_and_cleans_up(tmp_path: Path) -> None:
     finally:
         proc.send_signal(signal.SIGTERM)
         _, err = proc.communicate(timeout=120)
-    assert proc.returncode == 1 and b"Traceback" not in err and b"SIGTERM" in err
+    assert proc.returncode == 130 and b"Traceback" not in err and b"SIGTERM" in err
     m = json.loads((out / "metrics.json").read_text())
     assert m["completed"] is False and "SIGTERM" in m["error"] and m["steps"] >= 20
     status = json.loads((out / "status.json").read_text())

@@ -1,7 +1,8 @@
 """`cosim run SCENARIO`: one closed-loop co-simulation episode, written to a run directory (the run folder).
 
 Exit codes: 0 the episode ran (a collision is a result, recorded in metrics.json); 1 the run failed midway (what was
-recorded so far is still written) or could not be set up; 2 a bad scenario file, option, setting,
+recorded so far is still written) or could not be set up; 130 interrupted (Ctrl-C or SIGTERM; partial results
+written, as for 1); 2 a bad scenario file, option, setting,
 --out folder, or missing or corrupt ensemble weights ("error: <message>", no traceback, before SUMO starts); 3 a collision when
 --fail-on-collision is given. Tracebacks go to error.log in the run directory.
 
@@ -19,15 +20,19 @@ import dataclasses
 import datetime
 import json
 import os
+import signal
 import socket
 import sys
+import threading
 import time
 import traceback
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
 from cosim.controllers import CONTROLLERS
-from cosim.errors import InputError, check_out_dir
+from cosim.errors import EXIT_INTERRUPTED, InputError, check_out_dir
 from cosim.providers import PROVIDERS
 from cosim.render.weather import EFFECTS
 
@@ -155,6 +160,30 @@ class RunStatus:
         self._write()
 
 
+class _StopRequest:
+    signal: str | None = None
+
+
+@contextmanager
+def _stop_between_steps() -> Iterator[_StopRequest]:
+    """While the loop runs, Ctrl-C and SIGTERM end it between two steps (not inside one), so the records, the
+    streamed trace and the video all hold the same whole steps; elsewhere they interrupt as usual."""
+    stop = _StopRequest()
+    if threading.current_thread() is not threading.main_thread():
+        yield stop
+        return
+
+    def handler(signum: int, frame: Any) -> None:
+        stop.signal = signal.Signals(signum).name
+
+    previous = {sig: signal.signal(sig, handler) for sig in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        yield stop
+    finally:
+        for sig, h in previous.items():
+            signal.signal(sig, h)
+
+
 def _now() -> str:
     return datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds")
 
@@ -173,8 +202,9 @@ def register(subparsers: Any) -> None:
         "runs standalone (the egos replayed as recorded). Reusing a directory first removes the files of the\n"
         "earlier run.\n\n"
         "exit codes: 0 the episode ran (a collision is a result, recorded in metrics.json); 1 the run failed\n"
-        "midway (partial results written); 2 a bad scenario file or option; 3 a collision with\n"
-        "--fail-on-collision.",
+        "midway (partial results written); 2 a bad scenario file, option or --out folder (before SUMO\n"
+        "starts); 3 a collision with --fail-on-collision; 130 interrupted (Ctrl-C, SIGTERM: partial results\n"
+        "written).",
         epilog="examples:\n"
         "  cosim run sumo_scenarios/paper_experiment.toml --out runs/demo\n"
         "  cosim run sumo_scenarios/hard_brake.toml --perception oracle --controller sumo_acc\n"
@@ -366,15 +396,18 @@ def execute(
             )
             t0 = time.perf_counter()
             try:
-                while not loop.done:
-                    recs = loop.step()
-                    records.extend(recs)
-                    trace.add(recs)
-                    if videos and loop.last_frames is not None:
-                        left, right = loop.last_frames
-                        for i, r in enumerate(recs):
-                            videos[r.ego_id].add(left[i], right[i], r)
-                    bar.update(1)
+                with _stop_between_steps() as stop:
+                    while not loop.done and stop.signal is None:
+                        recs = loop.step()
+                        records.extend(recs)
+                        trace.add(recs)
+                        if videos and loop.last_frames is not None:
+                            left, right = loop.last_frames
+                            for i, r in enumerate(recs):
+                                videos[r.ego_id].add(left[i], right[i], r)
+                        bar.update(1)
+                if stop.signal is not None:
+                    raise KeyboardInterrupt(stop.signal)
             finally:
                 wall_s = time.perf_counter() - t0
                 bar.close()
@@ -443,7 +476,8 @@ def execute(
     except BaseException as exc:
         status.finish("failed", error=f"writing the results failed: {type(exc).__name__}: {exc}", exit_code=1)
         raise
-    code = EXIT_FAILED if error is not None else EXIT_OK
+    interrupted = error is not None and error.startswith("interrupted")
+    code = EXIT_INTERRUPTED if interrupted else EXIT_FAILED if error is not None else EXIT_OK
     if error is None and collision is not None and fail_on_collision:
         code = EXIT_COLLISION
     status.finish("completed" if completed else "failed", error=error, exit_code=code, steps=metrics["steps"])
@@ -460,7 +494,7 @@ def execute(
             f"(partial results written; traceback in {out_dir / 'error.log'})",
             file=sys.stderr,
         )
-        return EXIT_FAILED
+        return code
     if loop is not None and loop.left_network is not None:
         _say(
             f"ended at t = {loop.left_network['time_s']:.1f} s: {', '.join(loop.left_network['egos'])} "
