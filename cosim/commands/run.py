@@ -411,6 +411,8 @@ def execute(
             finally:
                 wall_s = time.perf_counter() - t0
                 bar.close()
+                if trace.rows < len(records):  # an interrupt between the two appends above
+                    trace.add(records[trace.rows :])
                 for e in loop.ego_ids:
                     try:
                         ssm[e] = {f"ssm_{k}": v for k, v in sim.ssm(e).items()}
