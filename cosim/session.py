@@ -184,7 +184,7 @@ class SumoSession:
         try:
             routes = self._write_routes(self._tmp / RUN_FILES["routes"])
             if self.output_dir is not None:
-                self._write_replay_config()
+                self._write_replay_config(self.output_dir)
             libsumo.start(self._command(routes, extra_args))
             _active = self
             self._setup()
@@ -265,14 +265,12 @@ class SumoSession:
             ids.append(self.scenario.traffic.cut_in.vehicle)
         return ids
 
-    def _write_replay_config(self) -> None:
+    def _write_replay_config(self, out: Path) -> None:
         """run.sumocfg: SUMO's own configuration that replays this run standalone (`sumo -c`, `sumo-gui -c`).
 
         Files of the run folder are referenced relative to it (SUMO resolves them against the .sumocfg), the
         network and an extra routes file by absolute path. Written at the start, so a killed run has one too."""
-        assert self.output_dir is not None
         s = self.scenario
-        out = self.output_dir
         routes = [RUN_FILES["replay_routes"]] + (
             [str(Path(s.routes).resolve())] if s.routes is not None else []
         )
