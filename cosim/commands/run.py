@@ -57,7 +57,13 @@ RUN_OUTPUTS = (
     "fcd.xml",
 )
 """Files a run writes into its folder; `fig8_<ego>.png`, `video_<ego>.mp4` and `*.tmp` leftovers too."""
-RUN_OUTPUT_PATTERNS = ("fig8_*.png", "video_*.mp4", ".*.tmp", "*.parquet.tmp")
+RUN_OUTPUT_PATTERNS = (
+    "fig8_*.png",
+    "video_*.mp4",
+    ".status.json.*.tmp",
+    ".metrics.json.*.tmp",
+    "trace.parquet.tmp",
+)
 
 
 class OutDirError(InputError):
