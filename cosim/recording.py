@@ -36,7 +36,7 @@ from numpy.typing import NDArray
 
 from cosim.figures import five_panel_figure
 from cosim.loop import StepRecord
-from perception.jsonio import to_json_value, write_json
+from perception.jsonio import dumps, to_json_value, write_json
 
 METRIC_KEYS = (
     "collision",
@@ -176,18 +176,33 @@ def _values(r: StepRecord) -> tuple[Any, ...]:
     )
 
 
-def _csv_cell(v: Any) -> str:
-    if v is None:
-        return ""
-    if isinstance(v, bool):
-        return str(int(v))
-    if isinstance(v, float):
-        return repr(v)
-    return str(v)
+def _cell_float(v: float | None) -> str:
+    return "" if v is None else repr(v)
+
+
+def _cell_bool(v: bool) -> str:
+    return "1" if v else "0"
+
+
+def _cell_str(v: Any) -> str:
+    return "" if v is None else str(v)
+
+
+_CELL = tuple(
+    str
+    if c in _INT_COLUMNS
+    else _cell_bool
+    if c in _BOOL_COLUMNS
+    else _cell_str
+    if c in _STR_COLUMNS
+    else _cell_float
+    for c in TRACE_COLUMNS
+)
+"""One formatter per column (no per-cell type dispatch: this runs in the loop for every row)."""
 
 
 def _row(r: StepRecord) -> list[str]:
-    return [_csv_cell(v) for v in _values(r)]
+    return [f(v) for f, v in zip(_CELL, _values(r))]
 
 
 def write_trace(path: Path, records: Iterable[StepRecord]) -> None:
@@ -217,8 +232,8 @@ def _parquet_table(rows: Sequence[tuple[Any, ...]], metadata: Mapping[str, Any] 
         arrays.append(pa.array(col, type=typ))
     meta = {"cosim.columns": json.dumps(list(TRACE_COLUMNS))}
     for k, v in (metadata or {}).items():
-        meta[f"cosim.{k}"] = json.dumps(_json_safe(v))
-    meta["cosim.settings"] = json.dumps(_json_safe(dict(metadata or {})))
+        meta[f"cosim.{k}"] = dumps(v, indent=None)
+    meta["cosim.settings"] = dumps(dict(metadata or {}), indent=None)
     return pa.Table.from_arrays(arrays, schema=pa.schema(fields, metadata=meta))
 
 
@@ -275,20 +290,20 @@ class TraceWriter:
         self._csv = csv.writer(self._fh)
         self._csv.writerow(TRACE_COLUMNS)
         self._fh.flush()
-        self._rows: list[tuple[Any, ...]] = []
+        # the records themselves are kept (references, no copy): trace.parquet is built from them at `close`,
+        # outside the loop
+        self._records: list[StepRecord] = []
         self._last_flush_s = -math.inf
         self.closed = False
 
     @property
     def rows(self) -> int:
-        return len(self._rows)
+        return len(self._records)
 
     def add(self, records: Sequence[StepRecord]) -> None:
         """Append one step's records; flushes when a simulated second has passed since the last flush."""
-        for r in records:
-            v = _values(r)
-            self._rows.append(v)
-            self._csv.writerow([_csv_cell(x) for x in v])
+        self._records.extend(records)
+        self._csv.writerows([_row(r) for r in records])
         if records:
             t = float(records[-1].time_s)
             if t - self._last_flush_s >= self.flush_every_s - 1e-9:
@@ -304,7 +319,7 @@ class TraceWriter:
         if metadata:
             self.metadata.update(metadata)
         if self.parquet:
-            _write_parquet_rows(self.parquet_path, self._rows, self.metadata)
+            _write_parquet_rows(self.parquet_path, [_values(r) for r in self._records], self.metadata)
 
     def __enter__(self) -> TraceWriter:
         return self
@@ -519,8 +534,9 @@ class VideoWriter:
             return int(round(x0 + (x1 - x0) * min(max(d, 0.0), self.range_m) / self.range_m))
 
         lo, hi = record.interval
-        cv2.rectangle(bar, (px(lo), 8), (px(hi), 28), (200, 140, 40), -1)
-        cv2.line(bar, (px(record.estimate.mu_m), 4), (px(record.estimate.mu_m), 32), (40, 200, 255), 2)
+        if _finite(lo) and _finite(hi) and _finite(record.estimate.mu_m):  # a fault step has no estimate
+            cv2.rectangle(bar, (px(lo), 8), (px(hi), 28), (200, 140, 40), -1)
+            cv2.line(bar, (px(record.estimate.mu_m), 4), (px(record.estimate.mu_m), 32), (40, 200, 255), 2)
         d = record.truth.headway_m
         if _finite(d):
             cv2.line(bar, (px(float(d)), 4), (px(float(d)), 32), (255, 255, 255), 1)
@@ -528,6 +544,7 @@ class VideoWriter:
         txt = (
             f"t={record.time_s:5.1f}s  d^={record.estimate.mu_m:5.1f} m  90% [{lo:5.1f}, {hi:5.1f}]  "
             f"true {truth}  a={record.command_mps2:+.1f}  {record.status}"
+            + (f" ({record.fault})" if record.fault else "")
         )
         cv2.putText(bar, txt, (10, 52), cv2.FONT_HERSHEY_SIMPLEX, 0.42, (230, 230, 230), 1, cv2.LINE_AA)
         frame = np.concatenate([img, bar], axis=0)

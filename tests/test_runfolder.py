@@ -143,8 +143,20 @@ def test_parquet_trace_matches_the_csv_and_carries_its_settings(tmp_path: Path) 
     rows = _csv_rows(out / "trace.csv")
     assert table.column_names == list(TRACE_COLUMNS) and table.num_rows == len(rows) == 20
     cols = table.to_pydict()
-    for name in ("mu_m", "box_half_dv_mps", "command_mps2", "qhat"):
-        got = [repr(v) if v is not None else "" for v in cols[name]]
+
+    def cell(v: object) -> str:
+        return (
+            ""
+            if v is None
+            else str(int(v))
+            if isinstance(v, bool)
+            else repr(v)
+            if isinstance(v, float)
+            else str(v)
+        )
+
+    for name in TRACE_COLUMNS:
+        got = [cell(v) for v in cols[name]]
         assert got == [r[name] for r in rows], name  # bit-identical floats, missing = null
     assert table.schema.field("step").type == "int64" and table.schema.field("collided").type == "bool"
     assert table.schema.field("headway_true_m").metadata == {b"unit": b"m"}
@@ -233,7 +245,7 @@ def test_sigterm_writes_partial_results_and_cleans_up(tmp_path: Path) -> None:
     finally:
         proc.send_signal(signal.SIGTERM)
         _, err = proc.communicate(timeout=120)
-    assert proc.returncode == 1 and b"Traceback" not in err and b"SIGTERM" in err
+    assert proc.returncode == 130 and b"Traceback" not in err and b"SIGTERM" in err
     m = json.loads((out / "metrics.json").read_text())
     assert m["completed"] is False and "SIGTERM" in m["error"] and m["steps"] >= 20
     status = json.loads((out / "status.json").read_text())
@@ -297,7 +309,7 @@ def test_a_folder_in_use_by_a_live_run_is_refused(tmp_path: Path, capsys: pytest
     assert json.loads((out / "status.json").read_text()) == status
 
 
-@pytest.mark.parametrize("kind", ["file", "under_file", "read_only"])
+@pytest.mark.parametrize("kind", ["file", "under_file", "read_only", "read_only_parent", "read_only_mount"])
 def test_bad_out_is_refused_before_sumo_starts(
     tmp_path: Path, kind: str, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
 ) -> None:
@@ -311,25 +323,38 @@ def test_bad_out_is_refused_before_sumo_starts(
         out = afile
     elif kind == "under_file":
         out = afile / "sub" / "run"
-    else:
+    elif kind == "read_only":
         out = tmp_path / "ro"
         out.mkdir()
         out.chmod(0o555)
-        if os.access(out, os.W_OK):
-            # root writes into a 0555 folder: make creating a file there fail the way a read-only mount does
-            real_open = Path.open
+    elif kind == "read_only_parent":
+        (tmp_path / "ro").mkdir()
+        (tmp_path / "ro").chmod(0o555)
+        out = tmp_path / "ro" / "run"
+    else:
+        out = tmp_path / "ro"
+        out.mkdir()
+        # a writable mode on a read-only file system: creating a file fails (EROFS), as on a read-only mount
+        real_open = Path.open
 
-            def ro_open(self: Path, mode: str = "r", *a: Any, **k: Any) -> Any:
-                if self.parent == out and any(c in mode for c in "wxa"):
-                    raise OSError(30, "Read-only file system")
-                return real_open(self, mode, *a, **k)
+        def ro_open(self: Path, mode: str = "r", *a: Any, **k: Any) -> Any:
+            if self.parent == out and any(c in mode for c in "wxa"):
+                raise OSError(30, "Read-only file system")
+            return real_open(self, mode, *a, **k)
 
-            monkeypatch.setattr(Path, "open", ro_open)
+        monkeypatch.setattr(Path, "open", ro_open)
     src = _copy(tmp_path, "basic_follow", 1.0)
     assert main(["run", str(src), "--perception", "oracle", "--out", str(out)]) == 2
     err = capsys.readouterr().err
     assert err.startswith(f"error: --out {out}: ") and len(err.strip().splitlines()) == 1
-    assert {"file": "not a folder", "under_file": "is a file", "read_only": "not writable"}[kind] in err
+    want = {
+        "file": "not a folder",
+        "under_file": "is a file",
+        "read_only": "the folder is read-only",
+        "read_only_parent": "parent",
+        "read_only_mount": "not writable",
+    }
+    assert want[kind] in err
     assert afile.read_text() == "x"
 
 
@@ -411,7 +436,7 @@ class _FaultyRenderer:
 
 
 @pytest.mark.slow
-def test_perception_faults_fail_safe_are_recorded_and_the_run_goes_on() -> None:
+def test_perception_faults_fail_safe_are_recorded_and_the_run_goes_on(tmp_path: Path) -> None:
     s = load_scenario(SCENARIOS / "basic_follow.toml").with_overrides(perception="ensemble")
     s = dataclasses.replace(s, duration_s=3.5)
     faults = {3: "raise", 5: "nan_var", 7: "neg_var", 9: "nan_mu"}
@@ -435,6 +460,20 @@ def test_perception_faults_fail_safe_are_recorded_and_the_run_goes_on() -> None:
             # a faulted estimate is never replayed from the lag window: every later box is finite
             assert np.all(np.isfinite(r.estimate.xbar)) and np.all(np.isfinite(r.estimate.r)), r.step
     assert provider.errors == 1 and "injected estimator failure" in (provider.first_error or "")
+    # the outputs take fault steps (no estimate) in their stride: trace, figure, metrics, video
+    from cosim.recording import VideoWriter, run_metrics, write_run
+
+    m = run_metrics(records, step_s=s.step_s, v_set_mps=20.0, wall_s=1.0, collision=None)
+    assert m["fault_steps"] == len(expect) and m["coverage_steps"] == s.steps - len(expect)
+    write_run(tmp_path, records, m, d_s_m=10.0)
+    assert (tmp_path / "fig8.png").exists() and len(_csv_rows(tmp_path / "trace.csv")) == s.steps
+    assert sum(r["fault"] != "" for r in _csv_rows(tmp_path / "trace.csv")) == len(expect)
+    assert loop.last_frames is not None
+    video = VideoWriter(tmp_path / "v.mp4", fps=10.0, camera=s.camera)
+    for r in records[2:5]:
+        video.add(loop.last_frames[0][0], loop.last_frames[1][0], r)
+    video.close()
+    assert video.frames == 3
 
 
 def test_the_lag_window_skips_faulted_estimates() -> None:
