@@ -79,6 +79,10 @@ class StepRecord:
     """Smallest time-to-collision of this ego so far (s; inf when never closing)."""
     collided: bool
     timings: StepTimings
+    stop_distance_m: float = math.nan
+    """The controller's d_s (m; NaN for a controller without one): for the open-loop check of the plan."""
+    time_gap_s: float = math.nan
+    """The controller's time gap T_s (s; NaN without one)."""
 
 
 def _finite_or_none(x: Any) -> float | None:
@@ -126,6 +130,13 @@ class CoSimLoop:
         self._truths = [session.ground_truth(e) for e in self.ego_ids]
         self._a_prev = [0.0] * len(self.ego_ids)
         self._min_ttc = [math.inf] * len(self.ego_ids)
+        self._limits = [
+            (
+                float(getattr(controllers[e].settings, "stop_distance_m", math.nan)),
+                float(getattr(controllers[e].settings, "time_gap_s", math.nan)),
+            )
+            for e in self.ego_ids
+        ]
         self.last_frames: tuple[NDArray[np.uint8], NDArray[np.uint8]] | None = None
         """The batch of stereo frames of the last step, (B, H, W, 3) each (None when not rendering)."""
 
@@ -177,8 +188,10 @@ class CoSimLoop:
                 control_us.append(0.0)
                 continue
             est = estimates[i]
+            # the lead-acceleration margin folded into the centre: the lower ends the tube uses stay exact
+            xbar_c, r_c = est.control_box()
             t0 = time.perf_counter()
-            plan = ctrl.mpc.solve(est.xbar, est.r, self._a_prev[i])
+            plan = ctrl.mpc.solve(xbar_c, r_c, self._a_prev[i])
             control_us.append((time.perf_counter() - t0) * 1e6)
             a = float(plan.command)
             self.session.apply_acceleration(e, a)
@@ -213,7 +226,7 @@ class CoSimLoop:
                     lead_in_range=d is not None and d <= range_m,
                     estimate=est,
                     interval=(est.mu_m - q * est.sigma_m, est.mu_m + q * est.sigma_m),
-                    box_half=q * est.r,
+                    box_half=q * est.r + est.margin,
                     plan=plan,
                     command_mps2=command,
                     applied_mps2=applied,
@@ -221,6 +234,8 @@ class CoSimLoop:
                     min_ttc_s=self._min_ttc[i],
                     collided=e in collided,
                     timings=StepTimings(render_ms[i], perception_ms, control_us[i], sumo_ms, step_ms),
+                    stop_distance_m=self._limits[i][0],
+                    time_gap_s=self._limits[i][1],
                 )
             )
         self._truths = new_truths
@@ -273,6 +288,8 @@ def build_loop(
             lag_s=p.lag_s,
             model=p.model,
             noisy=p.noisy,
+            box=getattr(p, "box", "windowed"),
+            box_settings=getattr(p, "box_settings", None),
         )
     mismatch_fn = getattr(provider, "camera_mismatch", None)
     if mismatch_fn is not None:

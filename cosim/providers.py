@@ -24,9 +24,10 @@ whatever its images say, which by its training convention is its `range_m`.
 from __future__ import annotations
 
 import math
+import warnings
 from collections import deque
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from statistics import NormalDist
 from typing import Any, Protocol
@@ -70,6 +71,20 @@ class Perception:
     """Box centre ``[d, dv, v]`` (m, m/s, m/s)."""
     r: NDArray[np.float64]
     """Box half-widths per unit quantile ``[sigma, sigma', 0]``."""
+    margin: NDArray[np.float64] = field(default_factory=lambda: np.zeros(3))
+    """Deterministic half-widths added to ``q r`` (the lead-acceleration margin of the dv row): the box is
+    ``xbar -+ (q r + margin)``; zero for the paper's ``two_frame`` box and the oracle."""
+    plausibility: str = "ok"
+    """``ok``; ``held`` / ``close_range``: the estimate jumped farther than physics allows and the reachable set
+    of the track is reported instead (`perception.relative_speed.HeadwayGate`); ``startup``: fewer than two frames,
+    relative speed from the physical range only."""
+
+    def control_box(self) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """(xbar, r) for a controller that knows only ``xbar -+ q r``: the centre moved down by the margin, so the
+        lower ends of d and dv (all the tube's headway rows use) are exact at every q."""
+        if not self.margin.any():
+            return self.xbar, self.r
+        return self.xbar - self.margin, self.r
 
 
 class PerceptionProvider(Protocol):
@@ -132,10 +147,156 @@ class _LaggedBox:
         return np.asarray(xbar, dtype=np.float64), np.asarray(r, dtype=np.float64)
 
 
+class _LeadAwareBox:
+    """Per-ego lead-aware box (``windowed`` or ``two_frame_lead``) with the plausibility gate and the physical clip
+    of the relative speed (perception.relative_speed)."""
+
+    def __init__(
+        self,
+        kind: str,
+        settings: Any,
+        step_s: float,
+        integration: str,
+        q_ref: float,
+        k_dv: float,
+        q_gate: float,
+    ) -> None:
+        from perception.relative_speed import HeadwayGate, WindowedRelativeSpeed
+
+        self.kind = kind
+        self.settings = settings
+        self.q_ref = q_ref
+        self.q_gate = q_gate
+        self.k_dv = k_dv
+        self.window = WindowedRelativeSpeed(settings, step_s, mode=kind, integration=integration)
+        self.gate = HeadwayGate(settings, step_s)
+
+    def perceive(self, mu: float, sigma: float, odo: Odometry) -> Perception:
+        from perception.relative_speed import clip_dv
+
+        v, q = odo.speed_mps, self.q_ref
+        if not (math.isfinite(mu) and math.isfinite(sigma)):
+            # nothing to gate or average: pass it on, the controller's fail-safe handles non-finite input
+            self.window.reset()
+            self.gate.reset()
+            nan = np.array([mu, math.nan, v])
+            return Perception(mu, sigma, nan, np.array([sigma, math.nan, 0.0]))
+        qg = self.q_gate
+        lo, hi, status = self.gate.check(mu - qg * sigma, mu + qg * sigma, v, odo.accel_mps2)
+        if status != "ok":
+            # held: report the track's reachable set; the window restarts from the next accepted frame
+            self.window.reset()
+            mu, sigma = 0.5 * (lo + hi), 0.5 * (hi - lo) / q  # the interval at q_ref is the whole set
+            vl = self.gate.v_lead or (0.0, self.settings.lead_speed_max_mps)
+            dv_lo, dv_hi = clip_dv(vl[0] - v, vl[1] - v, v, self.settings)
+            c, r_dv, m = 0.5 * (dv_lo + dv_hi), 0.0, 0.5 * (dv_hi - dv_lo)
+        else:
+            box = self.window.update(mu, sigma, v, odo.accel_mps2)
+            if box.frames < 2:
+                status = "startup"
+                vl = self.gate.v_lead
+                raw_lo, raw_hi = (-math.inf, math.inf) if vl is None else (vl[0] - v, vl[1] - v)
+                r_dv = 0.0
+            else:
+                r_dv = box.dv_scale * (self.k_dv if self.kind == "windowed" else 1.0)
+                half = q * r_dv + box.dv_margin
+                raw_lo, raw_hi = box.dv_centre - half, box.dv_centre + half
+            dv_lo, dv_hi = clip_dv(raw_lo, raw_hi, v, self.settings)
+            c = 0.5 * (dv_lo + dv_hi)
+            if (dv_lo, dv_hi) == (raw_lo, raw_hi):
+                m = box.dv_margin
+            else:  # clipped: re-expressed exactly at q_ref (the reporting quantile), margin first
+                half = 0.5 * (dv_hi - dv_lo)
+                m = min(box.dv_margin if box.frames >= 2 else half, half)
+                r_dv = (half - m) / q if q > 0 else 0.0
+        self.gate.set_lead_speed(v + c - qg * r_dv - m, v + c + qg * r_dv + m)
+        return Perception(
+            mu,
+            sigma,
+            np.array([mu, c, v], dtype=np.float64),
+            np.array([sigma, r_dv, 0.0], dtype=np.float64),
+            np.array([0.0, m, 0.0], dtype=np.float64),
+            status,
+        )
+
+
 def _lag_steps(lag_s: float, step_s: float) -> int:
     if not lag_s > 0:
         raise ValueError(f"perception.lag_s must be > 0 (got {lag_s})")
     return max(1, round(lag_s / step_s))
+
+
+BOX_REFERENCE_ALPHA = 0.1
+"""Miscoverage at which a clipped dv box is re-expressed as ``q r + margin`` and the plausibility gate compares
+intervals (the reporting level of the loop)."""
+
+
+def _box_settings(overrides: Mapping[str, Any] | None) -> Any:
+    from perception.relative_speed import BoxSettings
+
+    try:
+        return BoxSettings(**dict(overrides or {}))
+    except TypeError as exc:
+        raise ValueError(f"perception.box_settings: {exc}") from exc
+
+
+def _make_boxes(
+    box: str,
+    n_egos: int,
+    step_s: float,
+    lag_s: float,
+    integration: str,
+    settings: Any,
+    headway_scores: NDArray[np.float64],
+    dv_scores: NDArray[np.float64] | None,
+) -> list[Any]:
+    """One box builder per ego for the box named `box` (perception.relative_speed.BOX_NAMES)."""
+    from perception.conformal import conformal_quantile
+    from perception.relative_speed import BOX_NAMES, dv_scale_factor
+
+    if box == "two_frame":
+        lag = _lag_steps(lag_s, step_s)
+        return [_LaggedBox(lag, step_s, integration) for _ in range(n_egos)]
+    if box not in BOX_NAMES:
+        raise ValueError(f"unknown perception box {box!r} (valid: {', '.join(BOX_NAMES)})")
+    q_ref = float(conformal_quantile(headway_scores, BOX_REFERENCE_ALPHA))
+    k_dv = 1.0
+    if box == "windowed":
+        if dv_scores is None:
+            raise ValueError("the windowed box needs relative-speed calibration scores")
+        k_dv = dv_scale_factor(dv_scores, headway_scores)
+    else:
+        _lag_steps(lag_s, step_s)
+        settings = replace(settings, window_s=lag_s)  # the two frames lag_s apart
+    q_gate = float(conformal_quantile(headway_scores, settings.gate_alpha))
+    if not math.isfinite(q_gate):
+        q_gate = float(np.max(headway_scores))
+    return [_LeadAwareBox(box, settings, step_s, integration, q_ref, k_dv, q_gate) for _ in range(n_egos)]
+
+
+def _perceive_box(builder: Any, mu: float, sigma: float, odo: Odometry) -> Perception:
+    if isinstance(builder, _LeadAwareBox):
+        return builder.perceive(mu, sigma, odo)
+    xbar, r = builder.box(mu, sigma, odo)
+    return Perception(mu, sigma, xbar, r)
+
+
+def _simulated_dv_scores(
+    model: Any, settings: Any, step_s: float, integration: str, rng: np.random.Generator, n: int = 2000
+) -> NDArray[np.float64]:
+    """dv calibration scores of the noisy provider: its error model on random braking / accelerating windows."""
+    from perception.relative_speed import calibration_scores, simulate_calibration_windows
+
+    frames = max(1, round(settings.window_s / step_s)) + 1
+    lo, hi = model.calibration_range_m
+    w = simulate_calibration_windows(
+        n, rng, frames=frames, step_s=step_s, headway_range_m=(lo, hi), integration=integration
+    )
+    mu, sigma = model.measure(w["headway_m"].ravel(), rng)
+    shape = w["headway_m"].shape
+    return calibration_scores(
+        w, np.reshape(mu, shape), np.reshape(sigma, shape), settings, step_s, integration=integration
+    )
 
 
 @dataclass(frozen=True)
@@ -198,6 +359,8 @@ class NoisyProvider:
         overrides: Mapping[str, Any] | None = None,
         n_calibration: int = 10_000,
         integration: str = "euler",
+        box: str = "windowed",
+        box_settings: Mapping[str, Any] | None = None,
     ) -> None:
         from perception.synthetic import HeteroscedasticErrorModel
 
@@ -215,8 +378,16 @@ class NoisyProvider:
         self._rng = np.random.default_rng(run_seq)
         # the error model is calibrated up to this headway: beyond it the camera reports free road
         self.range_m = float(self.model.calibration_range_m[1])
-        lag = _lag_steps(lag_s, step_s)
-        self._boxes = [_LaggedBox(lag, step_s, integration) for _ in range(n_egos)]
+        self.box_kind = box
+        settings = _box_settings(box_settings)
+        self.dv_calibration_scores: NDArray[np.float64] | None = None
+        if box == "windowed":
+            self.dv_calibration_scores = _simulated_dv_scores(
+                self.model, settings, step_s, integration, np.random.default_rng(cal_seq.spawn(1)[0])
+            )
+        self._boxes = _make_boxes(
+            box, n_egos, step_s, lag_s, integration, settings, self.calibration_scores, self.dv_calibration_scores
+        )
 
     def perceive(
         self,
@@ -231,9 +402,7 @@ class NoisyProvider:
         mu, sigma = self.model.measure(d_true, self._rng)
         out = []
         for i, odo in enumerate(odometry):
-            m, s = float(mu[i]), float(sigma[i])
-            xbar, r = self._boxes[i].box(m, s, odo)
-            out.append(Perception(m, s, xbar, r))
+            out.append(_perceive_box(self._boxes[i], float(mu[i]), float(sigma[i]), odo))
         return out
 
 
@@ -251,6 +420,8 @@ class EnsembleProvider:
         model: Path | None = None,
         integration: str = "euler",
         torch_threads: int = 1,
+        box: str = "windowed",
+        box_settings: Mapping[str, Any] | None = None,
     ) -> None:
         import torch
 
@@ -266,8 +437,21 @@ class EnsembleProvider:
             raise ValueError(
                 f"ensemble {model or 'perception/weights'} has no calibration scores: calibrate it first"
             )
-        lag = _lag_steps(lag_s, step_s)
-        self._boxes = [_LaggedBox(lag, step_s, integration) for _ in range(n_egos)]
+        self.box_kind = box
+        settings = _box_settings(box_settings)
+        self.dv_calibration_scores = None
+        if box == "windowed":
+            from perception.ensemble.relative_speed_calibration import load_dv_calibration
+
+            try:
+                self.dv_calibration_scores = load_dv_calibration(model, settings, step_s)
+            except ValueError as exc:
+                # Prop. 2's guarantee does not need a dv calibration: the lead-aware two-frame box keeps it
+                warnings.warn(f"{exc}; using the 'two_frame_lead' box instead", stacklevel=2)
+                box = self.box_kind = "two_frame_lead"
+        self._boxes = _make_boxes(
+            box, n_egos, step_s, lag_s, integration, settings, self.calibration_scores, self.dv_calibration_scores
+        )
 
     def camera_mismatch(self, camera: Mapping[str, Any]) -> dict[str, tuple[Any, Any]]:
         """Camera fields where the rendering spec differs from the one the ensemble was trained on:
@@ -295,8 +479,7 @@ class EnsembleProvider:
         out = []
         for i, odo in enumerate(odometry):
             m, s = float(mu[i]), math.sqrt(float(var[i]))
-            xbar, r = self._boxes[i].box(m, s, odo)
-            out.append(Perception(m, s, xbar, r))
+            out.append(_perceive_box(self._boxes[i], m, s, odo))
         return out
 
 
@@ -310,15 +493,30 @@ def make_provider(
     model: Path | None = None,
     noisy: Mapping[str, Any] | None = None,
     integration: str = "euler",
+    box: str = "windowed",
+    box_settings: Mapping[str, Any] | None = None,
 ) -> PerceptionProvider:
     """Build a provider by name (``ensemble`` | ``oracle`` | ``noisy``); an unknown name lists the valid ones.
 
     `integration` is how SUMO advances positions ("euler", its default, or "ballistic"): the odometry of the box
-    must use the same rule to reconstruct the ego's travel exactly."""
+    must use the same rule to reconstruct the ego's travel exactly. `box` names the state box of the noisy and
+    ensemble providers (perception.relative_speed.BOX_NAMES; ``two_frame`` is the paper's Prop. 2 box),
+    `box_settings` overrides `perception.relative_speed.BoxSettings` fields."""
     if name == "oracle":
         return OracleProvider()
     if name == "noisy":
-        return NoisyProvider(n_egos, step_s, seed, lag_s=lag_s, overrides=noisy, integration=integration)
+        return NoisyProvider(
+            n_egos,
+            step_s,
+            seed,
+            lag_s=lag_s,
+            overrides=noisy,
+            integration=integration,
+            box=box,
+            box_settings=box_settings,
+        )
     if name == "ensemble":
-        return EnsembleProvider(n_egos, step_s, lag_s=lag_s, model=model, integration=integration)
+        return EnsembleProvider(
+            n_egos, step_s, lag_s=lag_s, model=model, integration=integration, box=box, box_settings=box_settings
+        )
     raise ValueError(f"unknown perception provider {name!r} (valid: {', '.join(PROVIDER_NAMES)})")

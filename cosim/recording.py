@@ -10,6 +10,19 @@ Conventions:
 - `interval_coverage` / `box_coverage` count only steps with a lead within the provider's range.
 - `speed_tracking_rmse` is the RMS of (ego speed - v_set) over all steps (following a slower lead counts as error).
 - `rms_jerk` is the RMS of the change of applied acceleration per SUMO step, divided by step_s (m/s^3).
+- `min_gap_after_start_m`: the smallest true gap from `START_S` (the first lag, 1 s) on; `min_gap_m` includes t = 0.
+- `contingency_steps_moving`: contingency steps while the ego moves (> `MOVING_MPS`); standing still behind a
+  stopped lead is not counted there.
+- `bound_share_at_target`: share of planned steps whose bound 1 - 2 alpha_hat is >= 1 - 2 `REPORT_ALPHA` (0.8).
+- `plan_claim_rate`: the open-loop check of the claim. For each solved step with the whole horizon ahead in the
+  trace (same lead), the ego is moved as planned (eq. (2), accelerations held plan_dt_s) against the lead's
+  *realised* motion; the claim holds when the gap stays >= d_s + T_s v at every knot i = 0..N. Compare it with
+  `plan_claim_bound_mean`, the mean bound over the same steps: the claim should hold at least that often.
+- `jerk_max_abs` (m/s^3), `time_below_service_brake_s` (applied acceleration below -3.5 m/s^2, s),
+  `steady_time_gap_s`: median gap / ego speed over steady following (lead in range, |dv| < 0.5 m/s,
+  |a| < 0.3 m/s^2, ego above 5 m/s, after `START_S`).
+- `box_coverage_lead_changing` / `_steady`: box coverage on the steps where the lead's speed changed by more than
+  `LEAD_CHANGE_MPS` over the last `START_S` (the lag window) / did not.
 - `min_ttc_s` is the smallest time-to-collision d / (v_ego - v_lead) over closing steps (null when never closing);
   SUMO's SSM device values, where the session has them, sit beside it as `ssm_min_ttc_s`, `ssm_max_drac_mps2`.
 """
@@ -46,6 +59,17 @@ METRIC_KEYS = (
     "perception_ms_median",
     "control_us_median",
     "render_ms_median",
+    "min_gap_after_start_m",
+    "contingency_steps_moving",
+    "bound_share_at_target",
+    "plan_claim_rate",
+    "plan_claim_bound_mean",
+    "plan_claim_steps",
+    "jerk_max_abs",
+    "time_below_service_brake_s",
+    "steady_time_gap_s",
+    "box_coverage_lead_changing",
+    "box_coverage_lead_steady",
 )
 """Keys that metrics.json always holds (pooled over egos; `egos` holds the same per ego)."""
 
@@ -86,9 +110,26 @@ TRACE_COLUMNS = (
     "control_us",
     "sumo_ms",
     "step_ms",
+    "plausibility",
+    "box_margin_dv_mps",
+    "stop_distance_m",
+    "time_gap_s",
+    "plan_dt_s",
+    "plan_tube_clearance_m",
 )
 
-NON_CONTINGENCY_STATUSES = frozenset({"solved", "external"})
+START_S = 1.0
+"""Start of the metrics that skip the start-up (s): one lag of frames (the paper's lag)."""
+MOVING_MPS = 0.1
+"""An ego faster than this is moving (m/s)."""
+SERVICE_BRAKE_MPS2 = -3.5
+"""Service braking limit in the spirit of ISO 15622 (m/s^2)."""
+LEAD_CHANGE_MPS = 0.5
+"""A lead whose speed changed by more than this over the lag window is 'changing' (m/s)."""
+TARGET_ALPHA = 0.1
+"""`bound_share_at_target` counts bounds >= 1 - 2 TARGET_ALPHA."""
+
+NON_CONTINGENCY_STATUSES = frozenset({"solved", "external", "standstill"})
 """Every other status is a contingency step: the MPC found no safe tube (qhat < 0) or no solution, and braked at
 a_min (`control.PlanStatus`)."""
 
@@ -136,6 +177,12 @@ def _row(r: StepRecord) -> list[str]:
         _f(r.timings.control_us),
         _f(r.timings.sumo_ms),
         _f(r.timings.step_ms),
+        getattr(est, "plausibility", "ok"),
+        _f(float(getattr(est, "margin", np.zeros(3))[1])),
+        _f(r.stop_distance_m),
+        _f(r.time_gap_s),
+        "" if plan is None else _f(getattr(plan, "dt_s", None)),
+        _f(plan_tube_clearance(r)),
     ]
 
 
@@ -170,6 +217,128 @@ def _in_box(r: StepRecord, tol: float = 1e-9) -> bool:
     t = r.truth
     x = (float(t.headway_m), float(t.relative_speed_mps), float(t.ego_speed_mps))
     return all(abs(x[j] - float(r.estimate.xbar[j])) <= float(r.box_half[j]) + tol for j in range(3))
+
+
+def plan_tube_clearance(r: StepRecord) -> float | None:
+    """min over the planned tube's knots of (lower headway edge at qhat - d_s - T_s v): >= 0 when the tube, as
+    planned, keeps the constraint (None without a solved plan or d_s)."""
+    plan = r.plan
+    if plan is None or str(getattr(plan.status, "value", plan.status)) != "solved":
+        return None
+    if not math.isfinite(r.stop_distance_m) or getattr(plan, "xbar0", None) is None:
+        return None
+    try:
+        xs, rs = plan.tube()
+    except (ValueError, AttributeError):
+        return None
+    t_s = r.time_gap_s if math.isfinite(r.time_gap_s) else 0.0
+    lo = xs[:, 0] - float(plan.qhat) * rs[:, 0] - r.stop_distance_m - t_s * xs[:, 2]
+    return float(np.min(lo))
+
+
+def _open_loop_claims(rs: Sequence[StepRecord], step_s: float) -> tuple[list[bool], list[float]]:
+    """The open-loop check of one ego's records (see the module docstring): (held per checked step, bounds)."""
+    held: list[bool] = []
+    bounds: list[float] = []
+    n = len(rs)
+    v = np.array([float(r.truth.ego_speed_mps) for r in rs])
+    # the ego's realised travel since the first record (SUMO's Euler update: x += v_next dt)
+    x = np.concatenate([[0.0], np.cumsum(v[1:] * step_s)])
+    for k, r in enumerate(rs):
+        plan = r.plan
+        if plan is None or str(getattr(plan.status, "value", plan.status)) != "solved":
+            continue
+        if not (math.isfinite(r.stop_distance_m) and _finite(r.truth.headway_m)):
+            continue
+        accel = [float(a) for a in plan.accel]
+        dt = float(getattr(plan, "dt_s", 1.0))
+        per = round(dt / step_s)
+        last = k + per * len(accel)
+        if last >= n or per < 1:
+            continue
+        lead = getattr(r.truth, "lead_id", None)
+        knots = [rs[k + per * i] for i in range(len(accel) + 1)]
+        if any(getattr(f.truth, "lead_id", None) != lead or not _finite(f.truth.headway_m) for f in knots):
+            continue  # another lead, or none: the claim was about a lead that is no longer the one ahead
+        t_s = r.time_gap_s if math.isfinite(r.time_gap_s) else 0.0
+        ok, vp, xp = True, v[k], 0.0
+        for i, fut in enumerate(knots):
+            gap = float(fut.truth.headway_m) + (x[k + per * i] - x[k]) - xp
+            ok = ok and gap >= r.stop_distance_m + t_s * vp - 1e-6
+            if i < len(accel):
+                xp += vp * dt + 0.5 * accel[i] * dt * dt
+                vp += accel[i] * dt
+        held.append(ok)
+        bounds.append(float(plan.safety_lower_bound))
+    return held, bounds
+
+
+def _lead_changing(rs: Sequence[StepRecord], step_s: float) -> list[bool | None]:
+    """Per record: the lead's speed changed by more than LEAD_CHANGE_MPS over the last START_S (None: unknown)."""
+    lag = max(1, round(START_S / step_s))
+    out: list[bool | None] = []
+    for k, r in enumerate(rs):
+        if k < lag or not r.lead_in_range:
+            out.append(None)
+            continue
+        a, b = rs[k - lag].truth, r.truth
+        if getattr(a, "lead_id", None) != getattr(b, "lead_id", None):
+            out.append(None)
+            continue
+        va, vb = float(a.lead_speed_mps), float(b.lead_speed_mps)
+        out.append(abs(vb - va) > LEAD_CHANGE_MPS if math.isfinite(va) and math.isfinite(vb) else None)
+    return out
+
+
+def _separating_metrics(
+    records: Sequence[StepRecord], by_ego: Mapping[str, list[StepRecord]], step_s: float
+) -> dict[str, Any]:
+    """The metrics of issue 8, item 7 (see the module docstring)."""
+    late = [r for r in records if r.time_s >= START_S - 1e-9 and _finite(r.truth.headway_m)]
+    bounds = [float(r.plan.safety_lower_bound) for r in records if r.plan is not None]
+    held: list[bool] = []
+    claim_bounds: list[float] = []
+    jerks: list[float] = []
+    changing: list[bool] = []
+    steady: list[bool] = []
+    for rs in by_ego.values():
+        h, b = _open_loop_claims(rs, step_s)
+        held += h
+        claim_bounds += b
+        a = np.array([r.applied_mps2 for r in rs])
+        jerks += (np.diff(a) / step_s).tolist()
+        for r, ch in zip(rs, _lead_changing(rs, step_s)):
+            if ch is None:
+                continue
+            (changing if ch else steady).append(_in_box(r))
+    gaps = [
+        float(r.truth.headway_m) / float(r.truth.ego_speed_mps)
+        for r in records
+        if r.time_s >= START_S - 1e-9
+        and r.lead_in_range
+        and _finite(r.truth.relative_speed_mps)
+        and abs(float(r.truth.relative_speed_mps)) < 0.5
+        and abs(r.applied_mps2) < 0.3
+        and float(r.truth.ego_speed_mps) > 5.0
+    ]
+    target = 1.0 - 2.0 * TARGET_ALPHA
+    return {
+        "min_gap_after_start_m": min((float(r.truth.headway_m) for r in late), default=None),
+        "contingency_steps_moving": sum(
+            r.status not in NON_CONTINGENCY_STATUSES and float(r.truth.ego_speed_mps) > MOVING_MPS
+            for r in records
+        ),
+        "bound_share_at_target": float(np.mean([b >= target - 1e-12 for b in bounds])) if bounds else None,
+        "plan_claim_rate": float(np.mean(held)) if held else None,
+        "plan_claim_bound_mean": float(np.mean(claim_bounds)) if claim_bounds else None,
+        "plan_claim_steps": len(held),
+        "jerk_max_abs": float(np.max(np.abs(jerks))) if jerks else None,
+        "time_below_service_brake_s": step_s * sum(r.applied_mps2 < SERVICE_BRAKE_MPS2 for r in records),
+        "steady_time_gap_s": float(np.median(gaps)) if gaps else None,
+        "box_coverage_lead_changing": float(np.mean(changing)) if changing else None,
+        "box_coverage_lead_changing_steps": len(changing),
+        "box_coverage_lead_steady": float(np.mean(steady)) if steady else None,
+    }
 
 
 def episode_metrics(
@@ -224,6 +393,7 @@ def episode_metrics(
         "perception_batch_ms_median": _median(list(per_step.values())),
         "control_us_median": _median([r.timings.control_us for r in records if r.plan is not None]),
         "render_ms_median": _median(render),
+        **_separating_metrics(records, by_ego, step_s),
     }
 
 

@@ -39,6 +39,9 @@ CONTROLLERS = ("conformal_tube", "fixed_alpha_tube", "nominal", "sumo_acc")
 """Controller names a scenario may choose (``sumo_acc`` is SUMO's own ACC car-following model)."""
 PROVIDERS = ("ensemble", "oracle", "noisy")
 """Perception provider names."""
+
+BOX_NAMES = ("windowed", "two_frame_lead", "two_frame")
+"""State boxes (perception.relative_speed.BOX_NAMES; kept here so the schema needs no library import)."""
 WEATHER_KINDS = ("clear", "rain", "night")
 LEAD_BEHAVIOURS = ("profile", "krauss", "eidm", "traffic")
 TRAFFIC_MODELS = ("krauss", "eidm", "idm")
@@ -283,6 +286,12 @@ class PerceptionSpec:
     noisy: dict[str, Any] = field(default_factory=dict)
     """perception.synthetic.HeteroscedasticErrorModel fields for the noisy provider (every field, file values
     over the defaults)."""
+    box: str = "windowed"
+    """State box of the noisy and ensemble providers: ``windowed`` (least-squares window, calibrated relative
+    speed, lead-acceleration margin), ``two_frame_lead`` (Prop. 2 from frames lag_s apart plus the margin) or
+    ``two_frame`` (the paper's Prop. 2 box exactly)."""
+    box_settings: dict[str, Any] = field(default_factory=dict)
+    """perception.relative_speed.BoxSettings fields (every field, file values over the defaults)."""
 
 
 @dataclass(frozen=True)
@@ -918,8 +927,16 @@ def _parse_camera(t: _Table, where: str) -> CameraSpec:
 
 
 def _parse_perception(t: _Table, base: Path, where: str) -> PerceptionSpec:
-    t.check_unknown(["provider", "lag_s", "model", "noisy"])
+    t.check_unknown(["provider", "lag_s", "model", "noisy", "box", "box_settings"])
     provider = t.string("provider", "ensemble", PROVIDERS)
+    box = t.string("box", "windowed", BOX_NAMES)
+    box_t = t.table("box_settings")
+    box_settings: dict[str, Any] = dict(box_t.data)
+    box_cls = _optional_class("perception.relative_speed", "BoxSettings")
+    if box_cls is not None and dataclasses.is_dataclass(box_cls):
+        box_settings = _filled(
+            _construct(where, "perception.box_settings", box_cls, _dataclass_overrides(box_t, box_cls))
+        )
     lag_s = t.number("lag_s", 1.0, gt=0.0, le=10.0)
     model = t.path("model", base, None)
     noisy_t = t.table("noisy")
@@ -927,7 +944,9 @@ def _parse_perception(t: _Table, base: Path, where: str) -> PerceptionSpec:
     cls = _optional_class("perception.synthetic", "HeteroscedasticErrorModel")
     if cls is not None and dataclasses.is_dataclass(cls):
         noisy = _filled(_construct(where, "perception.noisy", cls, _dataclass_overrides(noisy_t, cls)))
-    return PerceptionSpec(provider=provider, lag_s=lag_s, model=model, noisy=noisy)
+    return PerceptionSpec(
+        provider=provider, lag_s=lag_s, model=model, noisy=noisy, box=box, box_settings=box_settings
+    )
 
 
 def _parse_controller(t: _Table, where: str) -> ControllerSpec:
@@ -1157,6 +1176,7 @@ def dump_scenario(s: Scenario, path: str | Path | None = None) -> str:
     _toml_table("camera", _as_dict(s.camera), lines)
     perception = _as_dict(s.perception)
     perception["noisy"] = dict(s.perception.noisy)
+    perception["box_settings"] = dict(s.perception.box_settings)
     _toml_table("perception", perception, lines)
     controller = _as_dict(s.controller)
     controller["settings"] = {k: NONE_STR if v is None else v for k, v in s.controller.settings.items()}

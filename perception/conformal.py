@@ -38,6 +38,7 @@ __all__ = [
     "normalized_score",
     "propagate_tube",
     "state_box",
+    "state_box_lead_aware",
 ]
 
 FloatArray = NDArray[np.float64]
@@ -309,6 +310,40 @@ def state_box(
     xbar = np.array([mu, dv, v_now], dtype=np.float64)
     r = np.array([sigma, (sigma + sigma_prev) / lag, 0.0], dtype=np.float64)
     return xbar, r
+
+
+def state_box_lead_aware(
+    mu: float,
+    sigma: float,
+    mu_prev: float,
+    sigma_prev: float,
+    v_now: float,
+    accels: ArrayLike,
+    step_s: float,
+    *,
+    lead_accel_min_mps2: float,
+    lead_accel_max_mps2: float,
+    integration: str = "ballistic",
+) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """Prop. 2 extended with a bound on the lead's acceleration over the lag: (xbar, r, margin), box
+    ``xbar -+ (q r + margin)`` (docs/lead_aware_box.md).
+
+    Prop. 2's mu' measures the lead's mean speed over the lag, i.e. its speed lag/2 ago; with the lead's
+    acceleration in [b_min, b_max] the current relative speed lies in [mu' + b_min lag/2, mu' + b_max lag/2]. The
+    centre moves by (b_min + b_max) lag / 4, the dv half-width grows by the deterministic margin (b_max - b_min)
+    lag / 4 (independent of q). Coverage >= 1 - 2 alpha under the bound, as Prop. 2 under a constant lead speed;
+    b_min = b_max = 0 gives Prop. 2 exactly (margin 0).
+    """
+    if not lead_accel_min_mps2 <= 0.0 <= lead_accel_max_mps2:
+        raise ValueError(
+            f"need lead_accel_min_mps2 <= 0 <= lead_accel_max_mps2 (got {lead_accel_min_mps2!r}, "
+            f"{lead_accel_max_mps2!r})"
+        )
+    xbar, r = state_box(mu, sigma, mu_prev, sigma_prev, v_now, accels, step_s, integration=integration)
+    lag = np.asarray(accels, dtype=np.float64).size * step_s
+    xbar[1] += 0.25 * (lead_accel_min_mps2 + lead_accel_max_mps2) * lag
+    margin = np.array([0.0, 0.25 * (lead_accel_max_mps2 - lead_accel_min_mps2) * lag, 0.0])
+    return xbar, r, margin
 
 
 def kinematic_matrices(dt: float) -> tuple[FloatArray, FloatArray]:
