@@ -1,6 +1,6 @@
 """Relative-speed calibration of an ensemble: short rendered sequences with braking / accelerating leads.
 
-Calibration windows are drawn like the headway calibration data (headway 2-70 m on the highway and ring networks'
+Calibration windows are drawn like the headway calibration data (headway 2-70 m on the highway network's
 lanes, speeds 0-25 m/s), here as short trajectories (`perception.relative_speed.simulate_calibration_windows`: the
 lead's acceleration in [-4, +2] m/s^2, switching once, the ego's in [-3, +2] m/s^2). Each frame is rendered in clear
 weather and run through the ensemble; the residuals of the windowed relative speed are stored next to the weights
@@ -30,8 +30,8 @@ def render_windows(
     camera: object | None = None,
 ) -> tuple[NDArray[np.uint8], NDArray[np.uint8]]:
     """Render every frame of every window (n * frames stereo pairs, window-major) on a random lane of the
-    highway or ring network."""
-    from cosim.dataset import lane_chains, network_file
+    highway network."""
+    from cosim.dataset import LEAD_SIZE_M, lane_chains, network_file
     from cosim.render import CameraSpec, RoadGeometry, StereoRenderer, VehiclePose
 
     cam = camera if camera is not None else CameraSpec()
@@ -41,21 +41,24 @@ def render_windows(
     lefts: list[NDArray[np.uint8]] = []
     rights: list[NDArray[np.uint8]] = []
     nets = {}
-    for name in ("highway", "ring"):
+    # the highway only: on the ring's curves a lead 30-70 m ahead leaves the field of view (the headway data set
+    # keeps only visible leads there), which the short straight-line windows drawn here do not model
+    for name in ("highway",):
         path = network_file(name)
         chains, _ = lane_chains(path)
         nets[name] = (StereoRenderer(cam, RoadGeometry.from_net_file(path)), list(chains.values()))  # type: ignore[arg-type]
     for j in range(n):
-        renderer, chains = nets["ring" if rng.random() < 0.3 else "highway"]
+        renderer, chains = nets["highway"]
         chain = chains[int(rng.integers(len(chains)))]
         s_ego = float(rng.uniform(0.0, max(chain.length - 150.0, 1.0)))
         for i in range(frames):
             if i:  # the ego moves along its lane (Euler, as SUMO): the lane markings move in the view
                 s_ego += float(ego_speed[j, i]) * step_s
-            ex, ey, eyaw = chain.pose_at(s_ego)
-            ego = VehiclePose("ego", ex - 2.4 * math.cos(eyaw), ey - 2.4 * math.sin(eyaw), eyaw)
-            lx, ly, lyaw = chain.pose_at(s_ego + float(d[j, i]) + 2.4)
-            lead = VehiclePose("lead", lx, ly, lyaw, is_lead=True)
+            ex, ey, eyaw = chain.pose_at(s_ego)  # the ego's front bumper
+            half = 0.5 * LEAD_SIZE_M[0]
+            ego = VehiclePose("ego", ex - half * math.cos(eyaw), ey - half * math.sin(eyaw), eyaw, *LEAD_SIZE_M)
+            lx, ly, lyaw = chain.pose_at(s_ego + float(d[j, i]) + half)
+            lead = VehiclePose("lead", lx, ly, lyaw, *LEAD_SIZE_M, is_lead=True)
             left, right = renderer.render(ego, [lead], seed=j, frame=i)
             lefts.append(left)
             rights.append(right)
