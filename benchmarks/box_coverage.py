@@ -33,9 +33,7 @@ sys.path.insert(0, str(ROOT))
 from cosim.loop import build_loop  # noqa: E402
 from cosim.providers import (  # noqa: E402
     BOX_REFERENCE_ALPHA,
-    Odometry,
     Perception,
-    TruthView,
     _box_settings,
     _make_boxes,
     _perceive_box,
@@ -100,7 +98,8 @@ class ShadowBoxes:
         dv = getattr(base, "dv_calibration_scores", None)
         self.kinds = kinds
         self.builders = {
-            k: _make_boxes(k, 1, step_s, 1.0, "euler", _box_settings(None), base.calibration_scores, dv) for k in kinds
+            k: _make_boxes(k, 1, step_s, 1.0, "euler", _box_settings(None), base.calibration_scores, dv)
+            for k in kinds
         }
         self.last: dict[str, Perception] = {}
 
@@ -156,13 +155,18 @@ def run_episode(scn: Any, kinds: list[str]) -> dict[str, Any]:
                 for kind, est in shadow.last.items():
                     rows[kind].append((changing, in_box(est, q, t)))
         m = episode_metrics(
-            records, step_s=step_s, v_set_mps=None, wall_s=time.perf_counter() - t0,
+            records,
+            step_s=step_s,
+            v_set_mps=None,
+            wall_s=time.perf_counter() - t0,
             collision=loop.collision is not None,
         )
     return {"rows": rows, "metrics": m}
 
 
-def clustered(per_episode: list[tuple[int, int]], rng: np.random.Generator, n_boot: int = 2000) -> list[float]:
+def clustered(
+    per_episode: list[tuple[int, int]], rng: np.random.Generator, n_boot: int = 2000
+) -> list[float]:
     """Pooled coverage and its episode-clustered 95 % bootstrap interval from (covered, steps) per episode."""
     arr = np.array([e for e in per_episode if e[1] > 0], dtype=np.float64)
     if arr.size == 0:
@@ -198,7 +202,9 @@ def summarise(results: list[dict[str, Any]], seed: int) -> dict[str, Any]:
     n = sum(m["plan_claim_steps"] for m in claims)
     out["plan_claim"] = {
         "rate": sum(m["plan_claim_rate"] * m["plan_claim_steps"] for m in claims) / n if n else math.nan,
-        "bound_mean": sum(m["plan_claim_bound_mean"] * m["plan_claim_steps"] for m in claims) / n if n else math.nan,
+        "bound_mean": sum(m["plan_claim_bound_mean"] * m["plan_claim_steps"] for m in claims) / n
+        if n
+        else math.nan,
         "steps": n,
     }
     out["collisions"] = sum(bool(r["metrics"]["collision"]) for r in results)
@@ -212,7 +218,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--duration-s", type=float, default=10.0)
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--drive", default="windowed", help="box that feeds the controller")
-    ap.add_argument("--shadow", default="two_frame,two_frame_lead", help="boxes computed alongside (comma list)")
+    ap.add_argument(
+        "--shadow", default="two_frame,two_frame_lead", help="boxes computed alongside (comma list)"
+    )
     ap.add_argument("--controller", default="conformal_tube")
     ap.add_argument("--json", type=Path, default=None)
     args = ap.parse_args(argv)

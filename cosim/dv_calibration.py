@@ -18,6 +18,7 @@ import math
 import sys
 import time
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -40,13 +41,13 @@ def render_windows(
     ego_speed = windows["ego_speed_mps"]
     lefts: list[NDArray[np.uint8]] = []
     rights: list[NDArray[np.uint8]] = []
-    nets = {}
+    nets: dict[str, tuple[StereoRenderer, list[Any]]] = {}
     # the highway only: on the ring's curves a lead 30-70 m ahead leaves the field of view (the headway data set
     # keeps only visible leads there), which the short straight-line windows drawn here do not model
     for name in ("highway",):
         path = network_file(name)
-        chains, _ = lane_chains(path)
-        nets[name] = (StereoRenderer(cam, RoadGeometry.from_net_file(path)), list(chains.values()))  # type: ignore[arg-type]
+        by_lane, _ = lane_chains(path)
+        nets[name] = (StereoRenderer(cam, RoadGeometry.from_net_file(path)), list(by_lane.values()))  # type: ignore[arg-type]
     for j in range(n):
         renderer, chains = nets["highway"]
         chain = chains[int(rng.integers(len(chains)))]
@@ -56,7 +57,9 @@ def render_windows(
                 s_ego += float(ego_speed[j, i]) * step_s
             ex, ey, eyaw = chain.pose_at(s_ego)  # the ego's front bumper
             half = 0.5 * LEAD_SIZE_M[0]
-            ego = VehiclePose("ego", ex - half * math.cos(eyaw), ey - half * math.sin(eyaw), eyaw, *LEAD_SIZE_M)
+            ego = VehiclePose(
+                "ego", ex - half * math.cos(eyaw), ey - half * math.sin(eyaw), eyaw, *LEAD_SIZE_M
+            )
             lx, ly, lyaw = chain.pose_at(s_ego + float(d[j, i]) + half)
             lead = VehiclePose("lead", lx, ly, lyaw, *LEAD_SIZE_M, is_lead=True)
             left, right = renderer.render(ego, [lead], seed=j, frame=i)
@@ -80,11 +83,11 @@ def calibrate(model: Path | None, n: int, seed: int, window_s: float = 0.5, step
     w = simulate_calibration_windows(n, rng, frames=frames, step_s=step_s, headway_range_m=(2.0, 70.0))
     t0 = time.perf_counter()
     left, right = render_windows(w, rng, step_s)
-    mu = np.empty(left.shape[0])
+    mu_flat = np.empty(left.shape[0])
     var = np.empty(left.shape[0])
     for k in range(0, left.shape[0], 64):
-        mu[k : k + 64], var[k : k + 64] = ens.estimate(left[k : k + 64], right[k : k + 64])
-    mu, sigma = mu.reshape(n, frames), np.sqrt(var).reshape(n, frames)
+        mu_flat[k : k + 64], var[k : k + 64] = ens.estimate(left[k : k + 64], right[k : k + 64])
+    mu, sigma = mu_flat.reshape(n, frames), np.sqrt(var).reshape(n, frames)
     # unshifted slope: no lead-acceleration bounds (shift and margin are applied at load time)
     zero = BoxSettings(lead_accel_min_mps2=0.0, lead_accel_max_mps2=0.0, window_s=window_s)
     res, scale, lag = np.empty(n), np.empty(n), np.empty(n)

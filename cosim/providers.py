@@ -194,8 +194,8 @@ class _LeadAwareBox:
             box = self.window.update(mu, sigma, v, odo.accel_mps2)
             if box.frames < 2:
                 status = "startup"
-                vl = self.gate.v_lead
-                raw_lo, raw_hi = (-math.inf, math.inf) if vl is None else (vl[0] - v, vl[1] - v)
+                track = self.gate.v_lead
+                raw_lo, raw_hi = (-math.inf, math.inf) if track is None else (track[0] - v, track[1] - v)
                 r_dv = 0.0
             else:
                 r_dv = box.dv_scale * (self.k_dv if self.kind == "windowed" else 1.0)
@@ -386,7 +386,14 @@ class NoisyProvider:
                 self.model, settings, step_s, integration, np.random.default_rng(cal_seq.spawn(1)[0])
             )
         self._boxes = _make_boxes(
-            box, n_egos, step_s, lag_s, integration, settings, self.calibration_scores, self.dv_calibration_scores
+            box,
+            n_egos,
+            step_s,
+            lag_s,
+            integration,
+            settings,
+            self.calibration_scores,
+            self.dv_calibration_scores,
         )
 
     def perceive(
@@ -450,7 +457,14 @@ class EnsembleProvider:
                 warnings.warn(f"{exc}; using the 'two_frame_lead' box instead", stacklevel=2)
                 box = self.box_kind = "two_frame_lead"
         self._boxes = _make_boxes(
-            box, n_egos, step_s, lag_s, integration, settings, self.calibration_scores, self.dv_calibration_scores
+            box,
+            n_egos,
+            step_s,
+            lag_s,
+            integration,
+            settings,
+            self.calibration_scores,
+            self.dv_calibration_scores,
         )
 
     def camera_mismatch(self, camera: Mapping[str, Any]) -> dict[str, tuple[Any, Any]]:
@@ -517,6 +531,12 @@ def make_provider(
         )
     if name == "ensemble":
         return EnsembleProvider(
-            n_egos, step_s, lag_s=lag_s, model=model, integration=integration, box=box, box_settings=box_settings
+            n_egos,
+            step_s,
+            lag_s=lag_s,
+            model=model,
+            integration=integration,
+            box=box,
+            box_settings=box_settings,
         )
     raise ValueError(f"unknown perception provider {name!r} (valid: {', '.join(PROVIDER_NAMES)})")

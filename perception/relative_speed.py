@@ -151,7 +151,9 @@ class DvBox:
     """Frames used (1 = none yet: the box is the physical range only)."""
 
 
-def relative_speed_score(dv_true: ArrayLike, box_centre: ArrayLike, scale: ArrayLike, margin: ArrayLike) -> FloatArray:
+def relative_speed_score(
+    dv_true: ArrayLike, box_centre: ArrayLike, scale: ArrayLike, margin: ArrayLike
+) -> FloatArray:
     """Nonconformity score of the windowed relative speed: max(0, |dv - c| - m) / s (0 inside the margin)."""
     excess = np.abs(np.asarray(dv_true, np.float64) - np.asarray(box_centre, np.float64)) - np.asarray(margin)
     return np.maximum(excess, 0.0) / np.asarray(scale, np.float64)
@@ -285,9 +287,7 @@ class HeadwayGate:
     def reset(self) -> None:
         self.d, self.v_lead, self.held_steps = None, None, 0
 
-    def check(
-        self, lo: float, hi: float, speed_mps: float, accel_mps2: float
-    ) -> tuple[float, float, str]:
+    def check(self, lo: float, hi: float, speed_mps: float, accel_mps2: float) -> tuple[float, float, str]:
         """This frame's estimate interval -> (accepted interval lo, hi, status "ok" | "held" | "close_range")."""
         s, h = self.settings, self.step_s
         if self.d is not None and self.v_lead is not None:
@@ -400,5 +400,3 @@ def calibration_scores(
         )
         scores[j] = float(relative_speed_score(dv[j], box.dv_centre, max(box.dv_scale, 1e-12), box.dv_margin))
     return np.sort(scores)
-
-

@@ -48,7 +48,15 @@ def test_lead_aware_two_frame_box_is_exact_for_any_bounded_acceleration() -> Non
         d = 30.0 + np.concatenate([[0.0], np.cumsum((vl[1:] - ve[1:]) * h)])
         dv_true = vl[-1] - ve[-1]
         xbar, r, m = state_box_lead_aware(
-            d[-1], 0.0, d[0], 0.0, ve[-1], ae, h, lead_accel_min_mps2=-8.0, lead_accel_max_mps2=3.0,
+            d[-1],
+            0.0,
+            d[0],
+            0.0,
+            ve[-1],
+            ae,
+            h,
+            lead_accel_min_mps2=-8.0,
+            lead_accel_max_mps2=3.0,
             integration="euler",
         )
         assert r[1] == 0.0
@@ -133,7 +141,9 @@ def test_startup_has_no_phantom_half_widths() -> None:
     paper = make_provider("noisy", n_egos=1, step_s=0.1, seed=4, noisy={"base_scale_m": 3.0}, box="two_frame")
     e0 = paper.perceive(None, None, [Odometry(20.0, 0.0)], [TruthView(60.0, 0.0)])[0]
     assert e0.r[1] * conformal_quantile(paper.calibration_scores, 0.1) > 50.0  # what the paper's box does
-    assert halves[-1] == pytest.approx(25.0)  # sigma 4.8 m at 60 m: the slope knows nothing, physics bounds it
+    assert halves[-1] == pytest.approx(
+        25.0
+    )  # sigma 4.8 m at 60 m: the slope knows nothing, physics bounds it
     good = make_provider("noisy", n_egos=1, step_s=0.1, seed=4)
     h = [good.perceive(None, None, [Odometry(20.0, 0.0)], [TruthView(20.0, 0.0)])[0] for _ in range(8)]
     assert h[-1].r[1] * conformal_quantile(good.calibration_scores, 0.1) + h[-1].margin[1] < 10.0

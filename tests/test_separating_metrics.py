@@ -85,8 +85,10 @@ def test_lead_aware_box_in_the_loop(hard_brake_noisy: tuple[object, object]) -> 
 
 
 def test_paper_box_by_name_in_the_scenario(tmp_path: Path) -> None:
-    text = (SCENARIOS / "hard_brake.toml").read_text().replace(
-        "[weather]", '[perception]\nprovider = "noisy"\nbox = "two_frame"\n\n[weather]'
+    text = (
+        (SCENARIOS / "hard_brake.toml")
+        .read_text()
+        .replace("[weather]", '[perception]\nprovider = "noisy"\nbox = "two_frame"\n\n[weather]')
     )
     text = text.replace('network = "networks/', f'network = "{SCENARIOS}/networks/')
     p = tmp_path / "hb.toml"
@@ -97,6 +99,8 @@ def test_paper_box_by_name_in_the_scenario(tmp_path: Path) -> None:
     bad.write_text(text.replace('box = "two_frame"', 'box = "three_frame"'))
     with pytest.raises(ValueError, match=r"perception\.box"):
         load_scenario(bad)
-    bad.write_text(text.replace('box = "two_frame"', 'box = "windowed"\n[perception.box_settings]\nwindow_s = -1'))
+    bad.write_text(
+        text.replace('box = "two_frame"', 'box = "windowed"\n[perception.box_settings]\nwindow_s = -1')
+    )
     with pytest.raises(ValueError, match=r"perception\.box_settings.*window_s"):
         load_scenario(bad)

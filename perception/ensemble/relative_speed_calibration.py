@@ -72,7 +72,9 @@ def load_dv_calibration(model: Path | str | None, settings: Any, step_s: float) 
     d = _dir(model)
     path = d / DV_CALIBRATION_JSON
     if not path.is_file():
-        raise ValueError(f"{path}: no relative-speed calibration for this ensemble (box 'windowed'); {REGENERATE}")
+        raise ValueError(
+            f"{path}: no relative-speed calibration for this ensemble (box 'windowed'); {REGENERATE}"
+        )
     try:
         doc = json.loads(path.read_text())
         res = np.asarray(doc["residual_mps"], np.float64)
