@@ -10,11 +10,22 @@ Three providers sit behind one small protocol, chosen by name (`make_provider`):
 - ``noisy``: ground truth plus `perception.synthetic.HeteroscedasticErrorModel`, with that model's own calibration
   scores, seeded from the scenario seed. Like the ensemble it uses only (mu, sigma) and odometry for the box.
 
-The ensemble and noisy providers build the state box with `perception.conformal.state_box` from two estimates
-`lag_s` apart (Prop. 2, M = 2) and the accelerations the ego actually applied in between. Before `lag_s` of history
-exists the oldest estimate available stands in for the lagged one (a shorter lag, hence a wider sigma'); at the very
-first step there is no earlier estimate, so the current one stands in for an estimate one SUMO step earlier, which
-gives mu' = 0 and a wide sigma' = 2 sigma / step_s -- an honest "relative speed unknown" box.
+The ensemble and noisy providers build the state box named by the scenario's ``perception.box``
+(`perception.relative_speed`, docs/lead_aware_box.md), always ``xbar -+ (q r + margin)``:
+
+- ``windowed`` (default): least-squares relative speed over the last ``box_settings.window_s`` (0.5 s) with its own
+  split-conformal calibration (the noisy provider simulates its windows; the ensemble reads
+  relative_speed_calibration.json next to its weights, falling back to ``two_frame_lead`` with a warning when it is
+  missing or stale) and the lead-acceleration margin;
+- ``two_frame_lead``: Prop. 2 from two estimates ``lag_s`` apart plus the lead-acceleration margin;
+- ``two_frame``: the paper's Prop. 2 box exactly (`perception.conformal.state_box`, integration="euler" = SUMO's
+  default). Before `lag_s` of history exists the oldest estimate available stands in for the lagged one; at the very
+  first step the current one stands in for an estimate one SUMO step earlier (mu' = 0, sigma' = 2 sigma / step_s).
+
+The lead-aware boxes clip the relative speed to the physical range (start-up: the physical range only, status
+``startup``) and pass each estimate through the plausibility gate (`perception.relative_speed.HeadwayGate`: an
+estimate farther than physics allows is held and widened, status ``held`` / ``close_range``).
+`Perception.control_box()` gives controllers that know only ``xbar -+ q r`` the box with the lower ends exact.
 
 "Free road": when no lead is within perception range, the oracle and noisy providers report the range as the
 headway and a zero relative speed (what a camera would see: nothing closer than its range); the ensemble reports
