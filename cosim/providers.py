@@ -46,7 +46,14 @@ from typing import Any, Protocol
 import numpy as np
 from numpy.typing import NDArray
 
-PROVIDER_NAMES = ("ensemble", "oracle", "noisy")
+from perception.registry import Registry
+
+PROVIDERS: Registry[Any] = Registry("perception provider")
+"""name -> factory ``f(*, n_egos, step_s, seed, lag_s, model, noisy, integration) -> PerceptionProvider``.
+
+Entry meta (read by scenario validation without building the provider): ``n_scores(perception_spec) -> int``, the
+calibration-set size; ``camera(perception_spec) -> dict``, the camera the estimator was trained for (image-based
+providers only). Register a new provider with ``PROVIDERS.register(name, factory, n_scores=..., summary=...)``."""
 
 DEFAULT_RANGE_M = 80.0
 """Free-road headway of the oracle and noisy providers when no estimator says otherwise (m)."""
@@ -82,6 +89,8 @@ class Perception:
     """Box centre ``[d, dv, v]`` (m, m/s, m/s)."""
     r: NDArray[np.float64]
     """Box half-widths per unit quantile ``[sigma, sigma', 0]``."""
+    fault: str = ""
+    """Why this estimate must not be trusted ("" when it can): see `FAULTS`. The loop then brakes at a_min."""
     margin: NDArray[np.float64] = field(default_factory=lambda: np.zeros(3))
     """Deterministic half-widths added to ``q r`` (the lead-acceleration margin of the dv row): the box is
     ``xbar -+ (q r + margin)``; zero for the paper's ``two_frame`` box and the oracle."""
@@ -96,6 +105,26 @@ class Perception:
         if not self.margin.any():
             return self.xbar, self.r
         return self.xbar - self.margin, self.r
+
+
+FAULTS = {
+    "estimator_error": "the estimator (or the provider) raised",
+    "invalid_estimate": "non-finite headway, or a negative or non-finite variance",
+    "frozen_frame": "the camera frame is identical to the previous one while the ego moves",
+    "blank_frame": "the camera frame is uniform (no contrast)",
+}
+"""Perception faults recorded in the trace's `fault` column; each gives the fail-safe a_min for that step."""
+
+
+def invalid_estimate(mu: float, sigma: float) -> bool:
+    """A headway estimate that cannot be used: non-finite mean, or a standard deviation that is not >= 0."""
+    return not (math.isfinite(mu) and math.isfinite(sigma) and sigma >= 0.0)
+
+
+def fault_perception(speed_mps: float, fault: str) -> Perception:
+    """The record of an untrusted step: no estimate (NaN), the ego's own speed known, the fault named."""
+    nan = math.nan
+    return Perception(nan, nan, np.array([nan, nan, speed_mps]), np.array([nan, nan, 0.0]), fault)
 
 
 class PerceptionProvider(Protocol):
@@ -145,17 +174,29 @@ class _LaggedBox:
 
         if self.estimates:
             self.accels.append(odo.accel_mps2)
+        if invalid_estimate(mu, sigma):
+            # kept as a hole (NaN) so the window keeps its timing; never used as the lagged estimate later
+            self.estimates.append((math.nan, math.nan))
+            nan = math.nan
+            return np.array([nan, nan, odo.speed_mps]), np.array([nan, nan, 0.0])
         self.estimates.append((mu, sigma))
-        if len(self.estimates) == 1:
-            # first step: the current estimate stands in for one a SUMO step earlier (see module docstring)
+        # the lagged estimate: the oldest valid one in the window (a fault leaves a hole, not a stale value)
+        j = next(i for i, (m, _) in enumerate(self.estimates) if not math.isnan(m))
+        if j == len(self.estimates) - 1:
+            # no earlier valid estimate: the current one stands in for one a SUMO step earlier (module docstring)
             mu_prev, sigma_prev, accels = mu, sigma, [0.0]
         else:
-            mu_prev, sigma_prev = self.estimates[0]
-            accels = list(self.accels)
+            mu_prev, sigma_prev = self.estimates[j]
+            accels = list(self.accels)[j:]
         xbar, r = state_box(
             mu, sigma, mu_prev, sigma_prev, odo.speed_mps, accels, self.step_s, integration=self.integration
         )
         return np.asarray(xbar, dtype=np.float64), np.asarray(r, dtype=np.float64)
+
+    def reject_last(self) -> None:
+        """Turn the newest estimate into a hole (its frame was not trusted after all)."""
+        if self.estimates:
+            self.estimates[-1] = (math.nan, math.nan)
 
 
 class _LeadAwareBox:
@@ -226,9 +267,15 @@ class _LeadAwareBox:
             sigma,
             np.array([mu, c, v], dtype=np.float64),
             np.array([sigma, r_dv, 0.0], dtype=np.float64),
-            np.array([0.0, m, 0.0], dtype=np.float64),
-            status,
+            margin=np.array([0.0, m, 0.0], dtype=np.float64),
+            plausibility=status,
         )
+
+    def reject_last(self) -> None:
+        """The newest estimate was not trusted after all (e.g. a frozen frame): restart the window from the next
+        frame (its frames must be equally spaced) and forget the gate's track."""
+        self.window.reset()
+        self.gate.reset()
 
 
 def _lag_steps(lag_s: float, step_s: float) -> int:
@@ -368,7 +415,7 @@ class NoisyProvider:
         seed: int,
         lag_s: float = 1.0,
         overrides: Mapping[str, Any] | None = None,
-        n_calibration: int = 10_000,
+        n_calibration: int | None = None,
         integration: str = "euler",
         box: str = "windowed",
         box_settings: Mapping[str, Any] | None = None,
@@ -381,6 +428,7 @@ class NoisyProvider:
             raise ValueError(f"perception.noisy: {exc}") from exc
         # separate streams: the calibration scores must not depend on the number of egos or steps
         cal_seq, run_seq = np.random.SeedSequence(seed).spawn(2)
+        n_calibration = NOISY_N_CALIBRATION if n_calibration is None else n_calibration
         self.calibration_scores = np.sort(
             np.asarray(
                 self.model.calibration_scores(n_calibration, np.random.default_rng(cal_seq)), np.float64
@@ -422,6 +470,10 @@ class NoisyProvider:
         for i, odo in enumerate(odometry):
             out.append(_perceive_box(self._boxes[i], float(mu[i]), float(sigma[i]), odo))
         return out
+
+    def reject(self, ego_index: int) -> None:
+        """The loop did not trust this ego's last estimate: keep it out of the lag window."""
+        self._boxes[ego_index].reject_last()
 
 
 class EnsembleProvider:
@@ -478,6 +530,11 @@ class EnsembleProvider:
             self.dv_calibration_scores,
         )
 
+        self.errors = 0
+        """Steps at which the estimator raised (each a fault step for every ego)."""
+        self.first_error: str | None = None
+        """The first such error, for the run's metrics."""
+
     def camera_mismatch(self, camera: Mapping[str, Any]) -> dict[str, tuple[Any, Any]]:
         """Camera fields where the rendering spec differs from the one the ensemble was trained on:
         {field: (trained, rendering)}. Empty when they agree (or the ensemble records no camera)."""
@@ -500,12 +557,121 @@ class EnsembleProvider:
     ) -> list[Perception]:
         if left is None or right is None:
             raise ValueError("perception 'ensemble' needs rendered frames: run without --no-render")
-        mu, var = self.estimator.estimate(left, right)
+        n = len(odometry)
+        try:
+            mu, var = self.estimator.estimate(left, right)
+            mu = np.asarray(mu, dtype=np.float64).reshape(n)
+            var = np.asarray(var, dtype=np.float64).reshape(n)
+            faults = [""] * n
+        except Exception as exc:  # noqa: BLE001 - a failing estimator is a perception fault: fail safe, go on
+            mu, var = np.full(n, math.nan), np.full(n, math.nan)
+            faults = ["estimator_error"] * n
+            self.errors += 1
+            if self.first_error is None:
+                self.first_error = f"{type(exc).__name__}: {exc}"
         out = []
         for i, odo in enumerate(odometry):
-            m, s = float(mu[i]), math.sqrt(float(var[i]))
-            out.append(_perceive_box(self._boxes[i], m, s, odo))
+            m, v = float(mu[i]), float(var[i])
+            s = math.sqrt(v) if v >= 0.0 else math.nan  # NaN or negative variance: invalid, never sqrt'ed
+            if not faults[i] and invalid_estimate(m, s):
+                faults[i] = "invalid_estimate"
+            est = _perceive_box(self._boxes[i], m, s, odo)  # an invalid estimate leaves a hole in the window
+            out.append(fault_perception(odo.speed_mps, faults[i]) if faults[i] else est)
         return out
+
+    def reject(self, ego_index: int) -> None:
+        """The loop did not trust this ego's last estimate (e.g. a frozen frame): keep it out of the lag window."""
+        self._boxes[ego_index].reject_last()
+
+
+def _ensemble(
+    *,
+    n_egos: int,
+    step_s: float,
+    lag_s: float,
+    model: str | Path | None,
+    integration: str,
+    box: str = "windowed",
+    box_settings: Mapping[str, Any] | None = None,
+    **_: Any,
+) -> PerceptionProvider:
+    from perception.models import model_dir
+
+    return EnsembleProvider(
+        n_egos,
+        step_s,
+        lag_s=lag_s,
+        model=model_dir(model),
+        integration=integration,
+        box=box,
+        box_settings=box_settings,
+    )
+
+
+def _oracle(**_: Any) -> PerceptionProvider:
+    return OracleProvider()
+
+
+def _noisy(
+    *,
+    n_egos: int,
+    step_s: float,
+    seed: int,
+    lag_s: float,
+    noisy: Mapping[str, Any] | None,
+    integration: str,
+    box: str = "windowed",
+    box_settings: Mapping[str, Any] | None = None,
+    **_: Any,
+) -> PerceptionProvider:
+    return NoisyProvider(
+        n_egos,
+        step_s,
+        seed,
+        lag_s=lag_s,
+        overrides=noisy,
+        integration=integration,
+        box=box,
+        box_settings=box_settings,
+    )
+
+
+def _ensemble_scores(p: Any) -> int:
+    from perception.models import n_calibration
+
+    return n_calibration(p.model)
+
+
+def _ensemble_camera(p: Any) -> dict[str, Any]:
+    from perception.models import trained_camera
+
+    return trained_camera(p.model)
+
+
+PROVIDERS.register(
+    "ensemble",
+    _ensemble,
+    summary="the deep ensemble on the rendered stereo frames (perception.model picks the weights)",
+    default=True,
+    n_scores=_ensemble_scores,
+    camera=_ensemble_camera,
+)
+PROVIDERS.register(
+    "oracle",
+    _oracle,
+    summary="ground-truth headway and relative speed, lag-free, sigma 0.05 m (perfect perception)",
+    n_scores=lambda p: OracleSettings().n_calibration,
+)
+PROVIDERS.register(
+    "noisy",
+    _noisy,
+    summary="ground truth through the heteroscedastic error model of perception.synthetic",
+    n_scores=lambda p: NOISY_N_CALIBRATION,
+)
+NOISY_N_CALIBRATION = 10_000
+"""Calibration-set size of the noisy provider (its error model's scores)."""
+PROVIDER_NAMES = PROVIDERS.names()
+"""Registered names at import (kept for callers; new code reads PROVIDERS)."""
 
 
 def make_provider(
@@ -515,39 +681,28 @@ def make_provider(
     step_s: float,
     seed: int,
     lag_s: float = 1.0,
-    model: Path | None = None,
+    model: str | Path | None = None,
     noisy: Mapping[str, Any] | None = None,
     integration: str = "euler",
     box: str = "windowed",
     box_settings: Mapping[str, Any] | None = None,
 ) -> PerceptionProvider:
-    """Build a provider by name (``ensemble`` | ``oracle`` | ``noisy``); an unknown name lists the valid ones.
+    """Build a registered provider by name (`PROVIDERS`); an unknown name lists the valid ones.
 
-    `integration` is how SUMO advances positions ("euler", its default, or "ballistic"): the odometry of the box
-    must use the same rule to reconstruct the ego's travel exactly. `box` names the state box of the noisy and
-    ensemble providers (perception.relative_speed.BOX_NAMES; ``two_frame`` is the paper's Prop. 2 box),
-    `box_settings` overrides `perception.relative_speed.BoxSettings` fields."""
-    if name == "oracle":
-        return OracleProvider()
-    if name == "noisy":
-        return NoisyProvider(
-            n_egos,
-            step_s,
-            seed,
-            lag_s=lag_s,
-            overrides=noisy,
-            integration=integration,
-            box=box,
-            box_settings=box_settings,
-        )
-    if name == "ensemble":
-        return EnsembleProvider(
-            n_egos,
-            step_s,
-            lag_s=lag_s,
-            model=model,
-            integration=integration,
-            box=box,
-            box_settings=box_settings,
-        )
-    raise ValueError(f"unknown perception provider {name!r} (valid: {', '.join(PROVIDER_NAMES)})")
+    `model` is a shipped ensemble's name or an ensemble folder (None: the default model). `integration` is how
+    SUMO advances positions ("euler", its default, or "ballistic"): the odometry of the box must use the same rule
+    to reconstruct the ego's travel exactly. `box` names the state box of the noisy and ensemble providers
+    (perception.relative_speed.BOX_NAMES; ``two_frame`` is the paper's Prop. 2 box), `box_settings` overrides
+    `perception.relative_speed.BoxSettings` fields."""
+    factory = PROVIDERS.get(name)
+    return factory(
+        n_egos=n_egos,
+        step_s=step_s,
+        seed=seed,
+        lag_s=lag_s,
+        model=model,
+        noisy=noisy,
+        integration=integration,
+        box=box,
+        box_settings=box_settings,
+    )

@@ -48,6 +48,8 @@ def save_dv_calibration(
     meta: dict[str, Any] | None = None,
 ) -> Path:
     """Write the calibration windows next to the weights of `model` (None = the shipped ensemble)."""
+    from perception.jsonio import write_json
+
     d = _dir(model)
     path = d / DV_CALIBRATION_JSON
     doc = {
@@ -60,7 +62,7 @@ def save_dv_calibration(
         "scale_mps": [float(x) for x in scale_mps],
         "lag_eff_s": [float(x) for x in lag_eff_s],
     }
-    path.write_text(json.dumps(doc, indent=1) + "\n")
+    write_json(path, doc)
     return path
 
 
