@@ -256,3 +256,43 @@ def test_windowed_estimator_reacts_within_a_few_frames() -> None:
     for lo, true in lows[10:]:
         assert lo <= true + 1e-9
     assert lows[15][0] < -2.0  # the braking shows half a second after it began
+
+
+def test_close_range_never_accelerates_into_a_lost_target() -> None:
+    """Ego creeping up to a stopped lead at 1.5 m; the estimator then overestimates several-fold (as the ensemble
+    does below 2 m) or reads free road. The provider holds the track, and the real conformal tube MPC given that
+    box never commands an acceleration."""
+    from control import MPCSettings, make_controller
+
+    p = make_provider("noisy", n_egos=1, step_s=0.1, seed=5)
+    mpc = make_controller("conformal_tube", MPCSettings(), p.calibration_scores)
+    d, v = 4.0, 1.0
+    for _ in range(25):  # approach at 1 m/s down to 1.5 m
+        p.perceive(None, None, [Odometry(v, 0.0)], [TruthView(d, -v)])
+        d -= v * 0.1
+    v = 0.0
+
+    class _Over:  # fault injection: readings 3-40x too far, small sigma
+        def __init__(self, reading: float) -> None:
+            self.reading = reading
+
+        def measure(self, dd: np.ndarray, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+            return np.full_like(dd, self.reading), np.full_like(dd, 0.3)
+
+    real = p.model
+    # free road (70 m) for 3 s: never accepted (the lead cannot have driven off that far), held, no acceleration
+    p.model = _Over(70.0)  # type: ignore[assignment]
+    for _ in range(30):
+        e = p.perceive(None, None, [Odometry(v, 0.0)], [TruthView(1.5, 0.0)])[0]
+        assert e.plausibility == "close_range"
+        assert e.mu_m + 2.0 * e.sigma_m < 30.0
+        xb, r = e.control_box()
+        assert mpc.solve(xb, r, 0.0).command <= 0.0
+    # a several-fold overestimate (5 m for 1.5 m) may become physically consistent, but stays below d_s: no
+    # acceleration either
+    p.model = _Over(5.0)  # type: ignore[assignment]
+    for _ in range(30):
+        e = p.perceive(None, None, [Odometry(v, 0.0)], [TruthView(1.5, 0.0)])[0]
+        xb, r = e.control_box()
+        assert mpc.solve(xb, r, 0.0).command <= 0.0
+    p.model = real
