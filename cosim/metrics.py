@@ -159,6 +159,44 @@ _ALL = (
         _R,
         "context",
     ),
+    # ------------------------------------------------- run: metrics that separate (issue 8; docs/lead_aware_box.md)
+    Metric(
+        "min_gap_after_start_m",
+        "m",
+        "smallest true gap from t = 1 s on (one lag: min_gap_m includes t = 0)",
+        _R,
+    ),
+    Metric("contingency_steps_moving", "count", "contingency steps while the ego moves (> 0.1 m/s)", _R),
+    Metric(
+        "bound_share_at_target", "fraction", "share of planned steps whose bound 1 - 2 alpha_hat >= 0.8", _R
+    ),
+    Metric(
+        "plan_claim_rate",
+        "fraction",
+        "open-loop check: share of solved plans that, replayed as planned against the lead's realised motion, keep "
+        "the gap >= d_s + T_s v at every knot (compare with plan_claim_bound_mean)",
+        _R,
+    ),
+    Metric("plan_claim_bound_mean", "fraction", "mean reported bound over the plans the check covers", _R),
+    Metric("plan_claim_steps", "count", "solved plans with the whole horizon (same lead) in the trace", _R),
+    Metric("jerk_max_abs", "m/s^3", "largest |change of applied acceleration| / step", _R),
+    Metric("time_below_service_brake_s", "s", "time with applied acceleration below -3.5 m/s^2", _R),
+    Metric(
+        "steady_time_gap_s",
+        "s",
+        "median gap / ego speed in steady following (|dv| < 0.5 m/s, |a| < 0.3 m/s^2, v > 5 m/s, t >= 1 s)",
+        _R,
+    ),
+    Metric(
+        "box_coverage_lead_changing",
+        "fraction",
+        "box coverage on steps where the lead's speed changed by > 0.5 m/s over the last 1 s",
+        _R,
+    ),
+    Metric("box_coverage_lead_changing_steps", "count", "the steps box_coverage_lead_changing counts", _R),
+    Metric(
+        "box_coverage_lead_steady", "fraction", "box coverage on the other steps with a lead in range", _R
+    ),
     # ------------------------------------------------------------------------------------------- kinematic
     Metric("stop_distance_m", "m", "the controller's d_s", _K, "context"),
     Metric("initial_gap_m", "m", "true gap at t = 0", _K, "context"),

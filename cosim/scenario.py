@@ -367,6 +367,18 @@ class PerceptionSpec:
         metadata={"doc": "`[perception.noisy]`: `perception.synthetic.HeteroscedasticErrorModel` fields"},
     )
     """Every field of the noisy provider's error model (the file's values over the defaults)."""
+    box: str = S(
+        "windowed",
+        "state box of the noisy and ensemble providers: `windowed` (least-squares relative speed over "
+        "box_settings.window_s, calibrated, with the lead-acceleration margin), `two_frame_lead` (Prop. 2 from frames "
+        "lag_s apart plus the margin) or `two_frame` (the paper's Prop. 2 box exactly); docs/lead_aware_box.md",
+        choices=("windowed", "two_frame_lead", "two_frame"),
+    )
+    box_settings: dict[str, Any] = field(
+        default_factory=dict,
+        metadata={"doc": "`[perception.box_settings]`: `perception.relative_speed.BoxSettings` fields"},
+    )
+    """Every field of the lead-aware box's settings (the file's values over the defaults)."""
 
     @property
     def model_dir(self) -> Path:
@@ -1276,7 +1288,17 @@ def _parse_perception(t: _Table, base: Path, where: str) -> PerceptionSpec:
     cls = _optional_class("perception.synthetic", "HeteroscedasticErrorModel")
     if cls is not None and dataclasses.is_dataclass(cls):
         noisy = _filled(_construct(where, "perception.noisy", cls, _dataclass_overrides(noisy_t, cls)))
-    return PerceptionSpec(provider=provider, lag_s=lag_s, model=model, noisy=noisy)
+    box = _field(t, PerceptionSpec, "box")
+    box_t = t.table("box_settings")
+    box_settings: dict[str, Any] = dict(box_t.data)
+    box_cls = _optional_class("perception.relative_speed", "BoxSettings")
+    if box_cls is not None and dataclasses.is_dataclass(box_cls):
+        box_settings = _filled(
+            _construct(where, "perception.box_settings", box_cls, _dataclass_overrides(box_t, box_cls))
+        )
+    return PerceptionSpec(
+        provider=provider, lag_s=lag_s, model=model, noisy=noisy, box=box, box_settings=box_settings
+    )
 
 
 def _parse_model(t: _Table, base: Path) -> str | Path:
@@ -1550,6 +1572,7 @@ def dump_scenario(s: Scenario, path: str | Path | None = None) -> str:
     _toml_table("camera", _as_dict(s.camera), lines)
     perception = _as_dict(s.perception)
     perception["noisy"] = dict(s.perception.noisy)
+    perception["box_settings"] = dict(s.perception.box_settings)
     _toml_table("perception", perception, lines)
     controller = _as_dict(s.controller)
     controller["settings"] = {k: NONE_STR if v is None else v for k, v in s.controller.settings.items()}
