@@ -37,17 +37,16 @@ import piqp
 from numpy.typing import ArrayLike, NDArray
 
 from control.settings import MPCSettings
-from perception.conformal import conformal_quantile, kinematic_matrices, miscoverage, propagate_tube
+from control.plant import prediction_matrices, propagate_tube
+from perception.conformal import conformal_quantile, miscoverage
 
 __all__ = [
-    "CONTROLLER_NAMES",
     "ConformalTubeMPC",
     "Controller",
     "FixedAlphaTubeMPC",
     "NominalMPC",
     "Plan",
     "PlanStatus",
-    "make_controller",
 ]
 
 FloatArray = NDArray[np.float64]
@@ -60,7 +59,8 @@ _FLOOR_FALLBACK = "no tube at q(alpha_floor): solved again with qhat free (paper
 
 
 class PlanStatus(str, Enum):
-    """Outcome of one MPC step. Only ``SOLVED`` applies the planned acceleration; all others command a_min."""
+    """Outcome of one MPC step. Only ``SOLVED`` applies the planned acceleration; all others command a_min
+    (``STANDSTILL``: a hold at rest, max(a_min, -v / control period))."""
 
     SOLVED = "solved"
     CONTINGENCY_QHAT_NEGATIVE = "contingency_qhat_negative"
@@ -76,6 +76,9 @@ class PlanStatus(str, Enum):
     SOLVER_ERROR = "solver_error"
     INVALID_INPUT = "invalid_input"
     """Non-finite inputs or negative half-sizes."""
+    STANDSTILL = "standstill"
+    """``safe_tube`` only: the ego stands (v <= standstill_speed_mps) and no safe tube exists, e.g. behind a
+    stopped lead closer than d_s: it holds at rest. Not a contingency (the ego is not moving into danger)."""
 
 
 _SOLVED_STATUS = PlanStatus.SOLVED
@@ -110,6 +113,7 @@ class Plan:
         "dt_s",
         "floor_active",
         "solves",
+        "steps_s",
     )
 
     qhat: float
@@ -137,6 +141,9 @@ class Plan:
     (qhat free) decided."""
     solves: int
     """PIQP solves in this step: 1, or 2 when the floor QP had no solution and the paper QP was solved too."""
+    steps_s: tuple[float, ...] | None
+    """Duration of each planned step, s, when the horizon is not uniform (``safe_tube``: a short first step);
+    None: every step is ``dt_s``."""
 
     def __init__(
         self,
@@ -154,6 +161,7 @@ class Plan:
         dt_s: float = 1.0,
         floor_active: bool = False,
         solves: int = 0,
+        steps_s: tuple[float, ...] | None = None,
     ) -> None:
         self._accel = accel  # an ndarray, or a list/tuple turned into one on first read of `accel`
         self.qhat = qhat
@@ -169,6 +177,7 @@ class Plan:
         self.dt_s = dt_s
         self.floor_active = floor_active
         self.solves = solves
+        self.steps_s = steps_s
 
     @property
     def accel(self) -> FloatArray:
@@ -198,14 +207,21 @@ class Plan:
         """Centres xbars (N+1, 3) and unit half-sizes rs (N+1, 3) of the planned tube (box: xbars +- qhat rs)."""
         if self.xbar0 is None or self.r0 is None:
             raise ValueError("this plan carries no initial state (invalid input)")
-        return propagate_tube(self.xbar0, self.r0, self.accel, self.dt_s)
+        return propagate_tube(self.xbar0, self.r0, self.accel, self.dt_s if self.steps_s is None else self.steps_s)
 
 
 @runtime_checkable
 class Controller(Protocol):
-    """Anything that turns a state box into a plan."""
+    """Anything that turns a state box into a plan.
 
-    def solve(self, xbar0: ArrayLike, r0: ArrayLike, a_prev: float) -> Plan: ...
+    ``lead_accel_lo_mps2`` (keyword, optional): a lower bound on the lead's current acceleration from perception
+    (e.g. a lead-acceleration box), m/s^2. ``safe_tube`` assumes the harder of it and its own lead braking bound;
+    the paper's controllers ignore it (their tube assumes a constant lead speed, Prop. 3).
+    """
+
+    def solve(
+        self, xbar0: ArrayLike, r0: ArrayLike, a_prev: float, *, lead_accel_lo_mps2: float | None = None
+    ) -> Plan: ...
 
 
 def _sorted_scores(calibration_scores: ArrayLike | None, who: str) -> FloatArray:
@@ -230,24 +246,12 @@ class _CondensedTubeMPC:
         self.settings = s = settings
         N, dt = s.horizon_steps, s.dt_s
         self._N = N
-        A, B = kinematic_matrices(dt)
-        absA = np.abs(A)
         C = np.array([[-1.0, 0.0, s.time_gap_s], [0.0, 0.0, 1.0], [0.0, 0.0, -1.0]])
         b = np.array([-s.stop_distance_m, s.v_max_mps, -s.v_min_mps])
         self._C, self._absC, self._b = C, np.abs(C), b
 
-        # x_i = Phi_i x0 + Gam_i a, i = 0..N.
-        Phi = np.empty((N + 1, 3, 3))
-        Gam = np.zeros((N + 1, 3, N))
-        Phi[0] = np.eye(3)
-        for i in range(1, N + 1):
-            Phi[i] = A @ Phi[i - 1]
-            Gam[i] = A @ Gam[i - 1]
-            Gam[i][:, i - 1] = B
-        absPow = np.empty((N + 1, 3, 3))
-        absPow[0] = np.eye(3)
-        for i in range(1, N + 1):
-            absPow[i] = absA @ absPow[i - 1]
+        # x_i = Phi_i x0 + Gam_i a, r_i = absPow_i r0, i = 0..N (eq. (2), Prop. 3).
+        Phi, Gam, absPow = prediction_matrices([dt] * N)
 
         # Constraint rows i = 1..N stacked (3 per step): Ga a + qhat (Rq r0) <= bb - Hx x0.
         self._Ga = np.vstack([C @ Gam[i] for i in range(1, N + 1)])
@@ -490,12 +494,15 @@ class ConformalTubeMPC(_CondensedTubeMPC):
             s.dt_s,
         )
 
-    def solve(self, xbar0: ArrayLike, r0: ArrayLike, a_prev: float) -> Plan:
+    def solve(
+        self, xbar0: ArrayLike, r0: ArrayLike, a_prev: float, *, lead_accel_lo_mps2: float | None = None
+    ) -> Plan:
         """One MPC step from the state box centre xbar0 = [mu, mu', v] and half-size r0 = [sigma, sigma', 0].
 
         With ``alpha_floor`` set, the QP is first solved with qhat >= q(alpha_floor) and, only when that is
         infeasible (or the i = 0 rows already bound qhat below the floor), again with qhat free (Prop. 5);
         ``plan.floor_active`` says whether the floor held, ``plan.solves`` how many PIQP solves the step took.
+        ``lead_accel_lo_mps2`` is ignored (the paper's tube assumes a constant lead speed).
         """
         # Written with Python floats, one matmul and no helper calls on the solved path: this runs every 0.1 s
         # for every ego, and the per-call overhead of small numpy operations would otherwise rival the solve.
@@ -668,8 +675,11 @@ class _FixedQuantileMPC(_CondensedTubeMPC):
     def quantile(self) -> float:
         return self._q
 
-    def solve(self, xbar0: ArrayLike, r0: ArrayLike, a_prev: float) -> Plan:
-        """One MPC step; the tube xbar_i +- q r_i must satisfy C x <= b for i = 0..N, else contingency (a_min)."""
+    def solve(
+        self, xbar0: ArrayLike, r0: ArrayLike, a_prev: float, *, lead_accel_lo_mps2: float | None = None
+    ) -> Plan:
+        """One MPC step; the tube xbar_i +- q r_i must satisfy C x <= b for i = 0..N, else contingency (a_min).
+        ``lead_accel_lo_mps2`` is ignored (constant-lead-speed tube)."""
         t0 = time.perf_counter_ns()
         vals = self._load_inputs(xbar0, r0 if self._uses_r else _ZERO3, a_prev)
         if vals is None:
@@ -753,27 +763,3 @@ class NominalMPC(_FixedQuantileMPC):
     def __init__(self, settings: MPCSettings, calibration_scores: ArrayLike | None = None) -> None:
         scores = None if calibration_scores is None else _sorted_scores(calibration_scores, "NominalMPC")
         super().__init__(settings, 0.0, scores, uses_r=False)
-
-
-CONTROLLER_NAMES = ("conformal_tube", "fixed_alpha_tube", "nominal")
-
-
-def make_controller(
-    name: str, settings: MPCSettings, calibration_scores: ArrayLike | None = None, **kw: Any
-) -> Controller:
-    """Controller by name: "conformal_tube", "fixed_alpha_tube" (needs alpha=...), or "nominal"."""
-    if name == "conformal_tube":
-        if kw:
-            raise ValueError(f"conformal_tube takes no options, got {sorted(kw)}")
-        return ConformalTubeMPC(settings, _sorted_scores(calibration_scores, "conformal_tube"))
-    if name == "fixed_alpha_tube":
-        if set(kw) != {"alpha"}:
-            raise ValueError(f"fixed_alpha_tube needs exactly the option alpha=..., got {sorted(kw)}")
-        return FixedAlphaTubeMPC(
-            settings, _sorted_scores(calibration_scores, "fixed_alpha_tube"), kw["alpha"]
-        )
-    if name == "nominal":
-        if kw:
-            raise ValueError(f"nominal takes no options, got {sorted(kw)}")
-        return NominalMPC(settings, calibration_scores)
-    raise ValueError(f"unknown controller {name!r}; valid names: {', '.join(CONTROLLER_NAMES)}")

@@ -1,7 +1,8 @@
-"""Controllers by name: the three MPCs of `control` and SUMO's built-in ACC car-following model as a baseline.
+"""Controllers by name: the MPCs of `control` (its registry) and SUMO's built-in ACC car-following model as a
+baseline.
 
-``conformal_tube`` (default), ``fixed_alpha_tube`` and ``nominal`` are built by `control.make_controller`, one object
-per ego, so each ego's QP is set up once and only updated every step. ``sumo_acc`` is SUMO's ACC car-following model
+``safe_tube`` (default), ``conformal_tube`` (the paper's), ``fixed_alpha_tube`` and ``nominal`` are built by
+`control.make_controller`, one object per ego, so each ego's QP is set up once and only updated every step. ``sumo_acc`` is SUMO's ACC car-following model
 (Milanes & Shladover) with the same acceleration limits and time gap, seeing ground truth without delay: the SUMO
 session drives that ego itself, so the loop issues no `setAcceleration` for it and records what SUMO applied.
 """
@@ -16,16 +17,27 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-CONTROLLER_NAMES = ("conformal_tube", "fixed_alpha_tube", "nominal", "sumo_acc")
+from control.registry import CONTROLLER_NAMES as _LIB_NAMES
+from control.registry import DEFAULT_CONTROLLER
+
+CONTROLLER_NAMES = (*_LIB_NAMES, "sumo_acc")
 EXTERNAL_CONTROLLERS = frozenset({"sumo_acc"})
 """Controllers that SUMO runs itself (no acceleration is applied by the loop)."""
+__all__ = ["CONTROLLER_NAMES", "DEFAULT_CONTROLLER", "EXTERNAL_CONTROLLERS", "EgoController", "make_controllers"]
 
 
-def mpc_settings(overrides: Mapping[str, Any] | None = None) -> Any:
-    """`control.MPCSettings` defaults (the paper's) with the scenario's ``[controller.settings]`` applied on top."""
+def settings_class(name: str) -> type:
+    """The settings dataclass of a controller name (`control.MPCSettings` for ``sumo_acc``: its limits)."""
     from control import MPCSettings
+    from control.registry import settings_class as lib_settings_class
 
-    base = MPCSettings()
+    return MPCSettings if name in EXTERNAL_CONTROLLERS else lib_settings_class(name)
+
+
+def mpc_settings(overrides: Mapping[str, Any] | None = None, name: str = "conformal_tube") -> Any:
+    """The settings of controller ``name`` (its class's defaults) with the scenario's ``[controller.settings]``
+    applied on top."""
+    base = settings_class(name)()
     overrides = dict(overrides or {})
     valid = {f.name for f in dataclasses.fields(base)}
     for key in overrides:
@@ -57,7 +69,7 @@ def make_controllers(
     """One controller per ego, by name; an unknown name lists the valid ones."""
     if name not in CONTROLLER_NAMES:
         raise ValueError(f"unknown controller {name!r} (valid: {', '.join(CONTROLLER_NAMES)})")
-    s = mpc_settings(settings)
+    s = mpc_settings(settings, name)
     if name in EXTERNAL_CONTROLLERS:
         return {e: EgoController(name, None, s) for e in ego_ids}
     from control import make_controller

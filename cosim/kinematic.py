@@ -22,6 +22,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from control import MPCSettings, PlanStatus, make_controller
+from control.registry import coerce_settings
 from cosim.figures import five_panel_figure
 from perception.conformal import state_box
 from perception.synthetic import HeteroscedasticErrorModel
@@ -109,7 +110,8 @@ def run_kinematic_check(scenario: KinematicScenario | None = None, seed: int = 0
     scores = sc.errors.calibration_scores(sc.n_calibration, np.random.default_rng(cal_seq))
     rng = np.random.default_rng(run_seq)
     kw = {"alpha": sc.alpha} if sc.controller == "fixed_alpha_tube" else {}
-    ctrl = make_controller(sc.controller, sc.mpc, scores, **kw)
+    # a controller with its own settings class (safe_tube) keeps the scenario's departures from the defaults
+    ctrl = make_controller(sc.controller, coerce_settings(sc.controller, sc.mpc), scores, **kw)
 
     d, v, v_lead = sc.initial_headway_m, sc.ego_speed0_mps, sc.lead_speed0_mps
     # History before t = 0: both cars cruising at their initial speeds for one lag.

@@ -88,9 +88,10 @@ TRACE_COLUMNS = (
     "step_ms",
 )
 
-NON_CONTINGENCY_STATUSES = frozenset({"solved", "external"})
+NON_CONTINGENCY_STATUSES = frozenset({"solved", "external", "standstill"})
 """Every other status is a contingency step: the MPC found no safe tube (qhat < 0) or no solution, and braked at
-a_min (`control.PlanStatus`)."""
+a_min (`control.PlanStatus`). ``standstill`` (safe_tube: holding at rest without a safe tube, e.g. behind a stopped
+lead) is not a contingency; `standstill_steps` counts it."""
 
 
 def _f(x: Any) -> str:
@@ -218,6 +219,7 @@ def episode_metrics(
         "coverage_steps": len(in_range),
         "min_safety_lower_bound": min(bounds) if bounds else None,
         "contingency_steps": sum(r.status not in NON_CONTINGENCY_STATUSES for r in records),
+        "standstill_steps": sum(r.status == "standstill" for r in records),
         "rms_jerk": float(np.sqrt(np.mean(np.square(jerks)))) if jerks else None,
         "speed_tracking_rmse": float(np.sqrt(np.mean(np.square(speed_err)))) if speed_err else None,
         "perception_ms_median": _median([ms / egos_per_step[k] for k, ms in per_step.items()]),

@@ -35,8 +35,11 @@ if typing.TYPE_CHECKING:
 
 NONE_STR = "none"
 """How a scenario file switches an optional setting off (TOML has no null), e.g. alpha_floor = "none"."""
-CONTROLLERS = ("conformal_tube", "fixed_alpha_tube", "nominal", "sumo_acc")
-"""Controller names a scenario may choose (``sumo_acc`` is SUMO's own ACC car-following model)."""
+CONTROLLERS = ("conformal_tube", "fixed_alpha_tube", "nominal", "safe_tube", "sumo_acc")
+"""Controller names a scenario may choose (``sumo_acc`` is SUMO's own ACC car-following model); control's
+registry holds the others (tests check that the two agree)."""
+DEFAULT_CONTROLLER = "safe_tube"
+"""What a scenario that names no controller gets (`control.registry.DEFAULT_CONTROLLER`)."""
 PROVIDERS = ("ensemble", "oracle", "noisy")
 """Perception provider names."""
 WEATHER_KINDS = ("clear", "rain", "night")
@@ -287,11 +290,12 @@ class PerceptionSpec:
 
 @dataclass(frozen=True)
 class ControllerSpec:
-    name: str = "conformal_tube"
+    name: str = DEFAULT_CONTROLLER
     alpha: float | None = None
     """Miscoverage of the fixed-alpha tube MPC (required by fixed_alpha_tube only)."""
     settings: dict[str, Any] = field(default_factory=dict)
-    """control.MPCSettings fields: every field, the file's [controller.settings] over the paper's defaults."""
+    """The controller's settings fields (`control.settings_class(name)`: `control.MPCSettings` or a subclass),
+    every field, the file's [controller.settings] over that class's defaults."""
 
 
 @dataclass(frozen=True)
@@ -351,6 +355,10 @@ class Scenario:
                 )
             else:
                 s = dataclasses.replace(s, controller=dataclasses.replace(s.controller, name=controller))
+            if controller != self.controller.name:
+                s = dataclasses.replace(
+                    s, controller=_resettle(self.controller, s.controller, where)
+                )
         if perception is not None:
             _check_choice(where, "perception.provider", perception, PROVIDERS)
             s = dataclasses.replace(s, perception=dataclasses.replace(s.perception, provider=perception))
@@ -930,13 +938,38 @@ def _parse_perception(t: _Table, base: Path, where: str) -> PerceptionSpec:
     return PerceptionSpec(provider=provider, lag_s=lag_s, model=model, noisy=noisy)
 
 
+def _controller_settings_class(name: str) -> type | None:
+    """The settings dataclass of a controller (`control.settings_class`; MPCSettings for sumo_acc)."""
+    if name == "sumo_acc":
+        return _optional_class("control", "MPCSettings")
+    import importlib
+
+    try:
+        return importlib.import_module("control").settings_class(name)  # type: ignore[no-any-return]
+    except (ImportError, AttributeError):
+        return _optional_class("control", "MPCSettings")
+
+
+def _resettle(old: ControllerSpec, new: ControllerSpec, where: str) -> ControllerSpec:
+    """A controller switched by override keeps the file's departures from its old controller's defaults and
+    takes the new controller's defaults for the rest (e.g. --controller safe_tube on a paper scenario)."""
+    old_cls, new_cls = _controller_settings_class(old.name), _controller_settings_class(new.name)
+    if old_cls is None or new_cls is None or old_cls is new_cls:
+        return new
+    old_defaults = _filled(old_cls())
+    kept = {k: v for k, v in old.settings.items() if k not in old_defaults or old_defaults[k] != v}
+    kept = {k: v for k, v in kept.items() if k in {f.name for f in dataclasses.fields(new_cls)}}
+    settings = _filled(_construct(where, "controller.settings", new_cls, kept))
+    return dataclasses.replace(new, settings=settings)
+
+
 def _parse_controller(t: _Table, where: str) -> ControllerSpec:
     t.check_unknown(["name", "alpha", "settings"])
-    name = t.string("name", "conformal_tube", CONTROLLERS)
+    name = t.string("name", DEFAULT_CONTROLLER, CONTROLLERS)
     alpha = t.number("alpha", None, gt=0.0, lt=1.0)
     st = t.table("settings")
     settings: dict[str, Any] = dict(st.data)
-    cls = _optional_class("control", "MPCSettings")
+    cls = _controller_settings_class(name)
     if cls is not None and dataclasses.is_dataclass(cls):
         settings = _filled(_construct(where, "controller.settings", cls, _dataclass_overrides(st, cls)))
     return ControllerSpec(name=name, alpha=alpha, settings=settings)

@@ -1,4 +1,4 @@
-"""Split conformal prediction for headway estimates and the conformal state box / tube (paper Alg. 1, Props. 1-3).
+"""Split conformal prediction for headway estimates and the conformal state box (paper Alg. 1, Props. 1-2).
 
 Pure numpy. The score is the normalised residual |mu - d| / sigma (Prop. 1); the conformal quantile q(alpha) turns
 the ensemble's heuristic sigma into an interval with a finite-sample coverage guarantee. ``miscoverage`` is the
@@ -33,10 +33,8 @@ __all__ = [
     "conformal_quantile",
     "conformal_rank",
     "empirical_coverage",
-    "kinematic_matrices",
     "miscoverage",
     "normalized_score",
-    "propagate_tube",
     "state_box",
 ]
 
@@ -259,7 +257,7 @@ class SplitConformalCalibrator:
             raise ValueError(f"{p}: {exc}") from exc
 
 
-# ---- state box (Prop. 2) and tube (Prop. 3) -----------------------------------------------------------------------
+# ---- state box (Prop. 2); the tube over the horizon (Prop. 3) is the plant's: control.plant ---------------------
 
 
 def state_box(
@@ -309,35 +307,3 @@ def state_box(
     xbar = np.array([mu, dv, v_now], dtype=np.float64)
     r = np.array([sigma, (sigma + sigma_prev) / lag, 0.0], dtype=np.float64)
     return xbar, r
-
-
-def kinematic_matrices(dt: float) -> tuple[FloatArray, FloatArray]:
-    """A, B of the paper's eq. (2) for x = [d, dv, v] (lead at constant speed over dt)."""
-    A = np.array([[1.0, dt, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]])
-    B = np.array([-0.5 * dt * dt, -dt, dt])
-    return A, B
-
-
-def propagate_tube(
-    xbar0: ArrayLike, r0: ArrayLike, accels: ArrayLike, dt: float
-) -> tuple[FloatArray, FloatArray]:
-    """Tube of Prop. 3: xbar_{i} = A xbar_{i-1} + B a_{i-1}, r_i = |A| r_{i-1}; returns (N+1, 3) arrays.
-
-    The box at step i is xbar_i +- q r_i for the quantile q in use.
-    """
-    x = np.asarray(xbar0, dtype=np.float64)
-    r = np.asarray(r0, dtype=np.float64)
-    a = np.asarray(accels, dtype=np.float64).ravel()
-    if x.shape != (3,) or r.shape != (3,):
-        raise ValueError(f"xbar0 and r0 must have shape (3,), got {x.shape} and {r.shape}")
-    if not dt > 0.0:
-        raise ValueError(f"dt must be > 0, got {dt!r}")
-    A, B = kinematic_matrices(dt)
-    absA = np.abs(A)
-    xs = np.empty((a.size + 1, 3))
-    rs = np.empty((a.size + 1, 3))
-    xs[0], rs[0] = x, r
-    for i in range(a.size):
-        xs[i + 1] = A @ xs[i] + B * a[i]
-        rs[i + 1] = absA @ rs[i]
-    return xs, rs

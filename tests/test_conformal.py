@@ -1,5 +1,5 @@
 """Conformal layer: quantile and miscoverage against brute force, calibrator call order and persistence,
-the Prop. 2 state box against simulated kinematics, the Prop. 3 tube, the synthetic error model."""
+the Prop. 2 state box against simulated kinematics, the synthetic error model (the Prop. 3 tube: test_plant.py)."""
 
 from __future__ import annotations
 
@@ -20,7 +20,6 @@ from perception.conformal import (
     empirical_coverage,
     miscoverage,
     normalized_score,
-    propagate_tube,
     state_box,
 )
 from perception.synthetic import HeteroscedasticErrorModel
@@ -215,31 +214,6 @@ def test_state_box_validation():
         state_box(1.0, 1.0, 1.0, 1.0, 1.0, [0.0], 0.1, integration="rk4")
     xbar, _ = state_box(math.nan, 1.0, 1.0, 1.0, 1.0, [0.0], 0.1)
     assert math.isnan(xbar[0])  # propagates: the MPC fails safe on it
-
-
-# ---- tube (Prop. 3) ----------------------------------------------------------------------------------------------
-
-
-def test_propagate_tube_recursion_and_containment():
-    rng = np.random.default_rng(5)
-    dt = 1.0
-    A = np.array([[1, dt, 0], [0, 1, 0], [0, 0, 1.0]])
-    B = np.array([-0.5 * dt**2, -dt, dt])
-    for _ in range(100):
-        xbar0 = np.array([rng.uniform(5, 50), rng.uniform(-5, 5), rng.uniform(0, 20)])
-        r0 = np.array([rng.uniform(0, 2), rng.uniform(0, 2), 0.0])
-        accels = rng.uniform(-6, 6, 3)
-        xs, rs = propagate_tube(xbar0, r0, accels, dt)
-        for i in range(3):
-            np.testing.assert_allclose(xs[i + 1], A @ xs[i] + B * accels[i])
-            np.testing.assert_allclose(rs[i + 1], np.abs(A) @ rs[i])
-        # Any true state in the first box stays in every later box under the same accelerations.
-        x = xbar0 + r0 * rng.uniform(-1, 1, 3)
-        for i in range(3):
-            x = A @ x + B * accels[i]
-            assert np.all(np.abs(x - xs[i + 1]) <= rs[i + 1] + 1e-9)
-    with pytest.raises(ValueError, match="shape"):
-        propagate_tube([1.0, 2.0], [0, 0, 0], [0.0], 1.0)
 
 
 # ---- synthetic error model ---------------------------------------------------------------------------------------

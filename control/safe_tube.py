@@ -1,0 +1,507 @@
+"""The product's default controller ``safe_tube``: the conformal tube MPC of Prop. 5 with a braking-lead backup
+plan, comfort limits and a constant time gap. A departure from the paper, on purpose (docs/controller.md).
+
+One QP, set up once and updated every step, with two branches of the tube that share the first move:
+
+- **a_0**, applied for one control period T_c (the caller's step, 0.1 s): within the comfort limits
+  (``comfort_brake_mps2`` <= a_0 <= ``comfort_accel_max_mps2``) and the jerk limit |a_0 - a_prev| <= j T_c; the
+  lower limits are soft (slack at ``slack_weight`` per m/s^2), so a_0 brakes harder or faster only when no
+  comfortable first move leaves a safe tube.
+- **Nominal branch** a_1..a_N (dt each): the paper's tube and cost (the lead keeps its speed, eq. (2)) and the
+  same comfort limits, plus a constant-time-gap policy: the tube centre should keep d >= d_s + T_s v
+  (``time_gap_s``), a soft row per node whose violation costs ``gap_weight`` per m. Soft, because a gap shorter
+  than the policy (a cut-in, the start) is a reason to open it comfortably, not an emergency.
+- **Backup branch** b_1..b_N in [``backup_brake_mps2``, 0]: the same tube with a lead that brakes at ``lead_brake_mps2`` from now on
+  and then stands (it stops, it does not reverse): headway row k is tightened by the lead's shortfall e(t_k)
+  (`control.plant.lead_stop_shortfall`), evaluated at the highest lead speed the tube allows (qhat <= q_hi, known
+  before the solve), so the tightening is data and the problem stays a QP. The backup must keep d >= d_s; it is
+  never applied as such, but its existence at every step means the ego can always stop behind a lead that brakes
+  as hard as allowed (the RSS idea, with the conformal tube; docs/controller.md compares the two).
+- **Standstill** is its own status: an ego at rest (v <= ``standstill_speed_mps``) without a safe tube holds, with
+  status ``standstill``, not a contingency.
+
+Plan contract as `ConformalTubeMPC`: ``plan.accel`` is the nominal plan [a_0, a_1..a_N] with durations
+``plan.steps_s`` = (T_c, dt, ..., dt); every non-solved status commands a_min, except ``standstill``, which holds
+the ego at rest with max(a_min, -v / T_c).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from bisect import bisect_right
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import piqp
+from numpy.typing import ArrayLike, NDArray
+
+from control.plant import prediction_matrices
+from control.settings import MPCSettings
+from control.tube_mpc import _PIQP_STATUS, Plan, PlanStatus, _sorted_scores
+from perception.conformal import conformal_quantile, miscoverage
+
+__all__ = ["SafeTubeMPC", "SafeTubeSettings"]
+
+FloatArray = NDArray[np.float64]
+_INF = math.inf
+_SNAP = 1e-7
+_FLOOR_FALLBACK = "no tube at q(alpha_floor): solved again with qhat free"
+_HOLD_STATUSES = frozenset(
+    {PlanStatus.CONTINGENCY_QHAT_NEGATIVE, PlanStatus.INFEASIBLE, PlanStatus.INFEASIBLE_CURRENT_STATE}
+)
+_BACKUP_WEIGHT = 1e-3
+"""Weight of sum b_i^2 on the backup branch: only makes its optimum unique, too small to steer a_0."""
+
+
+@dataclass(frozen=True)
+class SafeTubeSettings(MPCSettings):
+    """Settings of ``safe_tube``: every `MPCSettings` field (defaults changed where noted) plus the comfort,
+    braking-lead and standstill fields. Validated on construction (ValueError names the field)."""
+
+    horizon_steps: int = 4
+    """Steps N of dt after the first control period (paper: 3). 4 s cover a stop from 20 m/s at a_min = -6 m/s^2
+    in the backup branch."""
+    time_gap_s: float = 1.5
+    """Time-gap policy T_s of the nominal branch, s (paper: 0, as a hard row): the tube centre keeps
+    d >= d_s + T_s v, softly (``gap_weight``); the hard rows stay the paper's d >= d_s + qhat sigma. Following a
+    lead below the set speed the ego settles at d_s + T_s v: 40 m = 2.0 s at 20 m/s, inside ISO 15622's
+    0.8-2.2 s."""
+    gap_weight: float = 200.0
+    """Cost per m (per node) of a tube centre closer than d_s + T_s v; a tenth of it per m^2 on top."""
+    lead_brake_mps2: float = -8.0
+    """Hardest braking of the lead in the backup branch, m/s^2 (< 0): a hard emergency stop on dry asphalt (the
+    ABS limit is about -9)."""
+    backup_brake_mps2: float = -5.0
+    """Braking of the ego in the backup branch, m/s^2 (in [a_min, 0)): less than a_min on purpose, so that the
+    backup stays feasible with a reserve (the 1 s steps of the backup only approximate a continuous stop) and the
+    ego starts braking beyond comfort while a_min still has margin, instead of jumping to a_min late."""
+    comfort_accel_max_mps2: float = 2.0
+    """Highest acceleration, m/s^2 (hard; ISO 15622: 2 m/s^2 above 20 m/s)."""
+    comfort_brake_mps2: float = -3.5
+    """Service braking limit of a_0 and the nominal branch, m/s^2 (< 0; soft: beyond it down to a_min only when
+    the safety rows need it)."""
+    jerk_max_mps3: float = 2.5
+    """Largest rate of change of the applied acceleration, m/s^3 (braking side soft, like the braking limit)."""
+    control_period_s: float = 0.1
+    """How long a_0 is applied before the next solve, s (the SUMO step): the first step of the horizon."""
+    slack_weight: float = 1.0e4
+    """Cost per m/s^2 of braking beyond the comfort limit or of exceeding the jerk limit: an exact penalty, large
+    against the reward rho qhat, so the slack is zero whenever a comfortable plan keeps the tube safe."""
+    standstill_speed_mps: float = 0.1
+    """At or below this ego speed a step without a safe tube is a standstill hold, not a contingency, m/s."""
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        for name in ("lead_brake_mps2", "comfort_brake_mps2"):
+            v = getattr(self, name)
+            if not v < 0.0:
+                raise ValueError(f"SafeTubeSettings.{name} must be < 0, got {v!r}")
+        for name in ("jerk_max_mps3", "control_period_s", "slack_weight", "gap_weight"):
+            if not getattr(self, name) > 0.0:
+                raise ValueError(f"SafeTubeSettings.{name} must be > 0, got {getattr(self, name)!r}")
+        if self.standstill_speed_mps < 0.0:
+            raise ValueError(
+                f"SafeTubeSettings.standstill_speed_mps must be >= 0, got {self.standstill_speed_mps!r}"
+            )
+        if not self.a_min_mps2 <= self.backup_brake_mps2 < 0.0:
+            raise ValueError(
+                f"SafeTubeSettings.backup_brake_mps2 must be in [a_min_mps2, 0), got {self.backup_brake_mps2!r} "
+                f"(a_min_mps2 = {self.a_min_mps2!r})"
+            )
+        if not self.a_min_mps2 <= self.comfort_brake_mps2:
+            raise ValueError(
+                "SafeTubeSettings.comfort_brake_mps2 must be >= a_min_mps2 (braking beyond comfort stops at "
+                f"a_min), got {self.comfort_brake_mps2!r} < {self.a_min_mps2!r}"
+            )
+        if not 0.0 <= self.comfort_accel_max_mps2 <= self.a_max_mps2:
+            raise ValueError(
+                "SafeTubeSettings.comfort_accel_max_mps2 must be in [0, a_max_mps2], "
+                f"got {self.comfort_accel_max_mps2!r} (a_max_mps2 = {self.a_max_mps2!r})"
+            )
+        if self.qhat_cap is None:
+            raise ValueError(
+                "SafeTubeSettings.qhat_cap must not be None: the braking-lead rows are evaluated at the largest "
+                "qhat allowed, which must be finite"
+            )
+        if self.lead_accel_min_mps2 is not None:
+            raise ValueError(
+                "SafeTubeSettings.lead_accel_min_mps2 must be None: safe_tube bounds the lead by lead_brake_mps2 "
+                f"(a lead that stops), got {self.lead_accel_min_mps2!r}"
+            )
+
+
+class SafeTubeMPC:
+    """The default controller (see the module docstring): one PIQP problem set up once, updated every step.
+
+    Decisions z = [a_0, a_1..a_N, b_1..b_N, qhat, s_brake, s_up, g_1..g_{N+1}]. Nodes k = 0..N+1 at t = 0, T_c,
+    T_c + dt, ... Rows: nominal tube rows (headway d >= d_s, v_max, v_min, each with qhat's margin) at k = 1..N+1;
+    backup headway rows (tightened by the braking lead) at k = 1..N+1 and v_min rows at k = 2..N+1; time-gap rows
+    on the nominal centre d_k - T_s v_k >= d_s - g_k; a_i + s_brake >= comfort_brake (i = 0..N);
+    a_0 - a_prev >= -j T_c - s_brake; a_0 - a_prev <= j T_c + s_up.
+
+    Example:
+        >>> import numpy as np
+        >>> scores = np.sort(np.abs(np.random.default_rng(0).standard_normal(1000)))
+        >>> mpc = SafeTubeMPC(SafeTubeSettings(), scores)
+        >>> plan = mpc.solve([40.0, 0.0, 15.0], [0.5, 0.7, 0.0], a_prev=0.0)
+        >>> plan.status.value, plan.qhat > 0, -0.25 <= plan.command <= 0.25, plan.steps_s
+        ('solved', True, True, (0.1, 1.0, 1.0, 1.0, 1.0))
+    """
+
+    def __init__(self, settings: SafeTubeSettings, calibration_scores: ArrayLike) -> None:
+        if not isinstance(settings, SafeTubeSettings):
+            raise ValueError(f"settings must be a SafeTubeSettings, got {type(settings).__name__}")
+        self.settings = s = settings
+        scores = _sorted_scores(calibration_scores, "SafeTubeMPC")
+        self.calibration_scores = scores
+        self._scores_list = scores.tolist()
+        self._n1 = float(scores.size + 1)
+        cap = float(scores[-1]) if s.qhat_cap == "max_score" else float(s.qhat_cap)  # type: ignore[arg-type]
+        self.qhat_cap = cap
+        self.floor_quantile: float | None = None
+        if s.alpha_floor is not None:
+            qf = conformal_quantile(scores, s.alpha_floor)
+            if not math.isfinite(qf):
+                raise ValueError(
+                    f"SafeTubeMPC: alpha_floor={s.alpha_floor!r} gives an infinite quantile with n={scores.size} "
+                    f"calibration scores (need n >= {math.ceil(1.0 / s.alpha_floor) - 1}, or alpha_floor=None)"
+                )
+            if qf > cap:
+                raise ValueError(
+                    f"SafeTubeMPC: qhat_cap={cap!r} is below q(alpha_floor={s.alpha_floor!r}) = {qf!r}"
+                )
+            self.floor_quantile = qf
+        self._q_floor = _INF if self.floor_quantile is None else self.floor_quantile
+        self._alpha_floor_hat = miscoverage(scores, self._q_floor)
+        self._alpha_cap_hat = miscoverage(scores, cap)
+
+        N, dt, tc = s.horizon_steps, s.dt_s, s.control_period_s
+        self._N = N
+        self.steps_s = (tc,) + (dt,) * N
+        """Durations of the planned steps, s: the control period, then N steps of dt."""
+        K = N + 1  # steps per branch; nodes 0..K
+        Phi, Gam, absPow = prediction_matrices(self.steps_s)
+        self._t = [tc + dt * i for i in range(K)]  # time of nodes 1..K
+        # Variable layout.
+        na = K  # a_0..a_N
+        ib0 = na  # b_1..b_N
+        iq = na + N
+        isb, isu = iq + 1, iq + 2
+        ig = iq + 3  # g_1..g_K: time-gap slacks per node
+        nz = ig + K
+        self._nz, self._iq, self._isb, self._isu = nz, iq, isb, isu
+        # Gam columns in z for each branch: nominal uses a_0..a_N, backup a_0, b_1..b_N.
+        sel_nom = np.zeros((K, nz))
+        sel_nom[:, :na] = np.eye(K)
+        sel_bak = np.zeros((K, nz))
+        sel_bak[0, 0] = 1.0
+        sel_bak[1:, ib0 : ib0 + N] = np.eye(N)
+        Gn = [Gam[k] @ sel_nom for k in range(K + 1)]  # (3, nz) per node
+        Gb = [Gam[k] @ sel_bak for k in range(K + 1)]
+
+        C = np.array([[-1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, 0.0, -1.0]])  # hard rows: the paper's T_s = 0
+        b = np.array([-s.stop_distance_m, s.v_max_mps, -s.v_min_mps])
+        absC = np.abs(C)
+        rows_G, rows_R, rows_H, rows_b = [], [], [], []  # G z + qhat R r0 <= b - H x0 (- e for backup headway)
+        for k in range(1, K + 1):  # nominal tube rows
+            rows_G.append(C @ Gn[k])
+            rows_R.append(absC @ absPow[k])
+            rows_H.append(C @ Phi[k])
+            rows_b.append(b)
+        cd = np.array([[-1.0, 0.0, 0.0]])  # backup headway: d >= d_s (+ qhat rd), no time gap
+        cv = np.array([[0.0, 0.0, -1.0]])  # backup v >= v_min
+        self._e_rows = []
+        for k in range(1, K + 1):
+            self._e_rows.append(sum(g.shape[0] for g in rows_G))
+            rows_G.append(cd @ Gb[k])
+            rows_R.append(np.abs(cd) @ absPow[k])
+            rows_H.append(cd @ Phi[k])
+            rows_b.append(np.array([-s.stop_distance_m]))
+            if k >= 2:  # node 1 is shared with the nominal branch
+                rows_G.append(cv @ Gb[k])
+                rows_R.append(np.abs(cv) @ absPow[k])
+                rows_H.append(cv @ Phi[k])
+                rows_b.append(np.array([-s.v_min_mps]))
+        cg = np.array([[-1.0, 0.0, s.time_gap_s]])  # time-gap policy on the tube centre, soft: - g_k
+        for k in range(1, K + 1):
+            gk = cg @ Gn[k]
+            gk[0, ig + k - 1] = -1.0
+            rows_G.append(gk)
+            rows_R.append(np.zeros((1, 3)))
+            rows_H.append(cg @ Phi[k])
+            rows_b.append(np.array([-s.stop_distance_m]))
+        Gt, Rq, Hx, bt = np.vstack(rows_G), np.vstack(rows_R), np.vstack(rows_H), np.concatenate(rows_b)
+        nt = Gt.shape[0]
+        # comfort rows: -a_i - s_brake <= -comfort_brake (i = 0..N); jerk rows on a_0
+        Gc = np.zeros((K + 2, nz))
+        Gc[:K, :K] = -np.eye(K)
+        Gc[:K, isb] = -1.0
+        Gc[K, 0], Gc[K, isb] = -1.0, -1.0  # -(a_0 - a_prev) - s_brake <= j T_c
+        Gc[K + 1, 0], Gc[K + 1, isu] = 1.0, -1.0  # a_0 - a_prev - s_up <= j T_c
+        G = np.vstack([Gt, Gc])
+        m = G.shape[0]
+        self._m, self._nt = m, nt
+        self._G = np.asfortranarray(G)
+        self._gq = self._G[:nt, iq]  # a view into G's qhat column (Fortran order: contiguous)
+
+        # Cost (nominal branch): sum_i w_i (r1 a_i^2 + r2 (a_i - a_{i-1})^2) + sum_k w_k x_k' Q x_k terms, with
+        # w = step / dt (the short first step weighs T_c / dt), - rho qhat, + slack_weight (s_b + s_u) + tiny s^2.
+        Q = np.diag([0.0, s.q1, s.q2])
+        xs = np.array([0.0, 0.0, s.v_set_mps])
+        w = np.array(self.steps_s) / dt
+        D = np.eye(K) - np.eye(K, k=-1)
+        Hn = s.r1 * np.diag(w) + s.r2 * D.T @ D
+        Kx = np.zeros((K, 3))
+        kc = np.zeros(K)
+        for k in range(1, K + 1):
+            Gk = Gam[k]
+            Hn += w[k - 1] * Gk.T @ Q @ Gk
+            Kx += 2.0 * w[k - 1] * Gk.T @ Q @ Phi[k]
+            kc -= 2.0 * w[k - 1] * Gk.T @ Q @ xs
+        P = np.zeros((nz, nz))
+        P[:K, :K] = 2.0 * Hn
+        P[ib0 : ib0 + N, ib0 : ib0 + N] = 2.0 * _BACKUP_WEIGHT * np.eye(N)
+        P[isb, isb] = P[isu, isu] = 1e-6 * s.slack_weight
+        P[ig:, ig:] = 0.2 * s.gap_weight * np.eye(K)
+        self._P = np.asfortranarray(P)
+
+        # Per-step numbers as affine maps of v = [d, dv, v, rd, rdv, rv, a_prev, 1].
+        self._v = np.zeros(8)
+        self._v[7] = 1.0
+        Mg = np.zeros((nt, 8))
+        Mg[:, 3:6] = Rq
+        Mc = np.zeros((nz, 8))
+        Mc[:K, 0:3] = Kx
+        Mc[0, 6] = -2.0 * s.r2
+        Mc[:K, 7] = kc
+        Mc[iq, 7] = -s.rho
+        Mc[isb, 7] = Mc[isu, 7] = s.slack_weight
+        Mc[ig:, 7] = s.gap_weight
+        Mh = np.zeros((m, 8))
+        Mh[:nt, 0:3] = -Hx
+        Mh[:nt, 7] = bt
+        Mh[nt : nt + K, 7] = -s.comfort_brake_mps2
+        jt = s.jerk_max_mps3 * tc
+        Mh[nt + K, 6], Mh[nt + K, 7] = -1.0, jt
+        Mh[nt + K + 1, 6], Mh[nt + K + 1, 7] = 1.0, jt
+        self._Mg, self._Mc, self._Mh = Mg, Mc, Mh
+        self._c = np.zeros(nz)
+        self._h = np.zeros(m)
+        self._xl = np.array([s.a_min_mps2] * K + [s.backup_brake_mps2] * N + [-_INF, 0.0, 0.0] + [0.0] * K)
+        slack_max = s.comfort_accel_max_mps2 - s.a_min_mps2
+        self._xu = np.array([s.comfort_accel_max_mps2] * K + [0.0] * N + [cap, slack_max, slack_max] + [_INF] * K)
+        self._fail_accel = np.full(K, s.a_min_mps2)
+        self._fail_accel.flags.writeable = False
+
+        self._solver = piqp.DenseSolver()
+        ps = self._solver.settings
+        ps.max_iter = s.solver_max_iter
+        ps.eps_abs = s.solver_eps_abs
+        ps.eps_rel = s.solver_eps_rel
+        ps.preconditioner_iter = s.solver_preconditioner_iter
+        ps.verbose = False
+        self._is_setup = False
+        self.last_shortfall_m: tuple[float, ...] = (0.0,) * K
+        """The braking lead's shortfall e(t_k) of the last solve at nodes 1..N+1 (m)."""
+        self.last_backup: tuple[float, ...] = ()
+        """The backup branch b_1..b_N of the last solved step, m/s^2 (empty when not solved)."""
+
+    # -- per step ----------------------------------------------------------------------------------------------
+    def _failsafe(
+        self,
+        status: PlanStatus,
+        detail: str,
+        t0: int,
+        x: tuple[float, float, float] | None,
+        r: tuple[float, float, float] | None,
+        it: int = 0,
+        solves: int = 0,
+    ) -> Plan:
+        s = self.settings
+        command = s.a_min_mps2
+        self.last_backup = ()
+        if x is not None and status in _HOLD_STATUSES and x[2] <= s.standstill_speed_mps:
+            # At rest with no safe tube: hold (stop exactly within one control period), not a contingency.
+            detail = f"standstill hold ({status.value}: {detail})"
+            status = PlanStatus.STANDSTILL
+            command = max(s.a_min_mps2, -x[2] / s.control_period_s)
+        return Plan(
+            accel=self._fail_accel if command == s.a_min_mps2 else np.full(self._N + 1, command),
+            qhat=math.nan,
+            alpha_hat=1.0,
+            safety_lower_bound=0.0,
+            command=command,
+            status=status,
+            solve_time_us=(time.perf_counter_ns() - t0) * 1e-3,
+            iterations=it,
+            detail=detail,
+            xbar0=x,
+            r0=r,
+            dt_s=s.dt_s,
+            solves=solves,
+            steps_s=self.steps_s,
+        )
+
+    def qp_data(self) -> dict[str, FloatArray]:
+        """Copies of the QP numbers of the last ``solve`` (min 1/2 z'Pz + c'z s.t. G z <= h_u, x_l <= z <= x_u)."""
+        return {
+            "P": self._P.copy(),
+            "c": self._c.copy(),
+            "G": self._G.copy(),
+            "h_u": self._h.copy(),
+            "x_l": self._xl.copy(),
+            "x_u": self._xu.copy(),
+        }
+
+    def solve(
+        self, xbar0: ArrayLike, r0: ArrayLike, a_prev: float, *, lead_accel_lo_mps2: float | None = None
+    ) -> Plan:
+        """One step from the box centre xbar0 = [mu, mu', v] and half-size r0 = [sigma, sigma', 0].
+
+        ``lead_accel_lo_mps2`` (optional): a lower bound on the lead's acceleration from perception (e.g. a
+        lead-acceleration box); the backup branch then assumes the harder of it and ``lead_brake_mps2``.
+        """
+        t0 = time.perf_counter_ns()
+        s = self.settings
+        v = self._v
+        try:
+            if len(xbar0) != 3 or len(r0) != 3:  # type: ignore[arg-type]
+                raise ValueError
+            v[0:3] = xbar0
+            v[3:6] = r0
+        except (TypeError, ValueError):
+            raise ValueError(
+                f"xbar0 and r0 must have shape (3,), got {np.shape(xbar0)} and {np.shape(r0)}"
+            ) from None
+        v[6] = a_prev
+        d0, dv0, v0, rd, rdv, rv, ap, _ = v.tolist()
+        if not math.isfinite(d0 + dv0 + v0 + rd + rdv + rv + ap):
+            return self._failsafe(PlanStatus.INVALID_INPUT, "non-finite xbar0, r0 or a_prev", t0, None, None)
+        x, r = (d0, dv0, v0), (rd, rdv, rv)
+        if rd < 0.0 or rdv < 0.0 or rv < 0.0:
+            return self._failsafe(PlanStatus.INVALID_INPUT, f"negative half-size r0={list(r)}", t0, x, r)
+        brake = s.lead_brake_mps2
+        if lead_accel_lo_mps2 is not None:
+            if not math.isfinite(lead_accel_lo_mps2):
+                return self._failsafe(PlanStatus.INVALID_INPUT, "non-finite lead_accel_lo_mps2", t0, x, r)
+            brake = min(brake, lead_accel_lo_mps2)
+
+        # i = 0 rows bound qhat from above (or are fixed checks), as in ConformalTubeMPC.
+        q_hi = self.qhat_cap
+        slack0 = d0 - s.stop_distance_m
+        coef = rd
+        if coef > 0.0:
+            q_hi = min(q_hi, slack0 / coef)
+        elif slack0 < 0.0:
+            return self._failsafe(
+                PlanStatus.INFEASIBLE_CURRENT_STATE, f"current headway row violated by {-slack0:.3g}", t0, x, r
+            )
+        if rv > 0.0:
+            q_hi = min(q_hi, (s.v_max_mps - v0) / rv, (v0 - s.v_min_mps) / rv)
+        elif not s.v_min_mps <= v0 <= s.v_max_mps:
+            return self._failsafe(
+                PlanStatus.INFEASIBLE_CURRENT_STATE,
+                f"current speed {v0:.4g} m/s outside [v_min, v_max] = [{s.v_min_mps:g}, {s.v_max_mps:g}]",
+                t0,
+                x,
+                r,
+            )
+
+        np.dot(self._Mg, v, out=self._gq)
+        np.dot(self._Mc, v, out=self._c)
+        h = self._h
+        np.dot(self._Mh, v, out=h)
+        # Braking lead: tighten the backup's headway rows by e(t_k) at the highest lead speed the tube allows.
+        v_lead_hi = v0 + dv0 + (q_hi if q_hi > 0.0 else 0.0) * rdv
+        e = tuple(_shortfall(v_lead_hi, brake, t) for t in self._t)
+        for row, ek in zip(self._e_rows, e):
+            h[row] -= ek
+        self.last_shortfall_m = e
+
+        xl, xu, iq = self._xl, self._xu, self._iq
+        xu[iq] = q_hi
+        floor_active = self.floor_quantile is not None and self._q_floor <= q_hi
+        lo = self._q_floor if floor_active else -_INF
+        xl[iq] = lo
+        status, it = self._run(first=True)
+        solves = 1
+        if status != piqp.PIQP_SOLVED and floor_active:
+            floor_active, lo = False, -_INF
+            xl[iq] = lo
+            st2, it2 = self._run(first=False)
+            status, it, solves = st2, it + it2, 2
+        if status != piqp.PIQP_SOLVED:
+            st = _PIQP_STATUS.get(status, PlanStatus.SOLVER_ERROR)
+            return self._failsafe(st, f"PIQP status {status.name}", t0, x, r, it, solves)
+        z = self._solver.result.x.tolist()
+        if not math.isfinite(sum(z)):
+            return self._failsafe(PlanStatus.NUMERICS, "PIQP returned non-finite x", t0, x, r, it, solves)
+        qhat = z[iq]
+        if q_hi - qhat < _SNAP * (1.0 + abs(q_hi)):
+            qhat = q_hi
+        elif qhat - lo < _SNAP * (1.0 + abs(lo)):
+            qhat = lo
+        if qhat < 0.0:
+            plan = self._failsafe(
+                PlanStatus.CONTINGENCY_QHAT_NEGATIVE, f"qhat = {qhat:.4g} < 0: no safe tube", t0, x, r, it, solves
+            )
+            if plan.status is PlanStatus.CONTINGENCY_QHAT_NEGATIVE:
+                plan.qhat = qhat
+            return plan
+        K = self._N + 1
+        a_lo, a_hi = s.a_min_mps2, s.comfort_accel_max_mps2
+        accel = [a_lo if ai < a_lo else a_hi if ai > a_hi else ai for ai in z[:K]]
+        self.last_backup = tuple(z[K:iq])
+        if qhat == self._q_floor:
+            alpha_hat = self._alpha_floor_hat
+        elif qhat == self.qhat_cap:
+            alpha_hat = self._alpha_cap_hat
+        else:
+            alpha_hat = 1.0 - bisect_right(self._scores_list, qhat) / self._n1
+        bound = 1.0 - 2.0 * alpha_hat
+        detail = "" if solves == 1 else _FLOOR_FALLBACK
+        sb, su = z[self._isb], z[self._isu]
+        if sb > 1e-6 or su > 1e-6:
+            detail = (detail + "; " if detail else "") + f"beyond comfort by {max(sb, su):.3g} m/s^2"
+        return Plan(
+            accel,
+            qhat,
+            alpha_hat,
+            bound if bound > 0.0 else 0.0,
+            accel[0],
+            PlanStatus.SOLVED,
+            (time.perf_counter_ns() - t0) * 1e-3,
+            it,
+            detail,
+            x,
+            r,
+            s.dt_s,
+            floor_active,
+            solves,
+            self.steps_s,
+        )
+
+    def _run(self, first: bool) -> tuple[Any, int]:
+        solver = self._solver
+        if not self._is_setup:
+            solver.setup(P=self._P, c=self._c, G=self._G, h_u=self._h, x_l=self._xl, x_u=self._xu)
+            self._is_setup = True
+        elif first:
+            # positional: update(P, c, A, b, G, h_l, h_u, x_l, x_u) (pybind parses keywords slower)
+            solver.update(None, self._c, None, None, self._G, None, self._h, self._xl, self._xu)
+        else:
+            solver.update(x_l=self._xl)
+        status = solver.solve()
+        return status, solver.result.info.iter
+
+
+def _shortfall(v_lead: float, brake: float, t: float) -> float:
+    """`control.plant.lead_stop_shortfall` without the argument checks (brake < 0 is validated once)."""
+    if v_lead <= 0.0:
+        v_lead = 0.0
+    b = -brake
+    if v_lead >= b * t:
+        return 0.5 * b * t * t
+    return v_lead * t - 0.5 * v_lead * v_lead / b
