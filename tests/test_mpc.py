@@ -19,6 +19,7 @@ from control import (
     NominalMPC,
     PlanStatus,
     make_controller,
+    settings_class,
 )
 
 SCORES = np.sort(np.abs(np.random.default_rng(123).standard_t(4, 2000)))
@@ -648,8 +649,8 @@ def test_make_controller():
     assert isinstance(make_controller("nominal", s), NominalMPC)
     for name in CONTROLLER_NAMES:
         kw = {"alpha": 0.1} if name == "fixed_alpha_tube" else {}
-        assert isinstance(make_controller(name, s, SCORES, **kw), Controller)
-    with pytest.raises(ValueError, match="valid names: conformal_tube, fixed_alpha_tube, nominal"):
+        assert isinstance(make_controller(name, settings_class(name)(), SCORES, **kw), Controller)
+    with pytest.raises(ValueError, match="valid names: conformal_tube, fixed_alpha_tube, nominal, safe_tube"):
         make_controller("lqr", s, SCORES)
     with pytest.raises(ValueError, match="needs calibration_scores"):
         make_controller("conformal_tube", s)
@@ -671,10 +672,10 @@ def test_docstring_examples():
 @pytest.mark.parametrize("name", CONTROLLER_NAMES)
 def test_plans_are_not_overwritten_by_later_solves(name):
     kw = {"alpha": 0.1} if name == "fixed_alpha_tube" else {}
-    mpc = make_controller(name, MPCSettings(), SCORES, **kw)
+    mpc = make_controller(name, None, SCORES, **kw)
     first = mpc.solve([40.0, 0.0, 15.0], [0.5, 0.7, 0.0], 0.0)
     kept = first.accel.copy()
-    second = mpc.solve([30.0, -2.0, 12.0], [0.5, 0.7, 0.0], 1.0)
+    second = mpc.solve([50.0, -2.0, 12.0], [0.5, 0.7, 0.0], 1.0)
     assert first.ok and second.ok and not np.allclose(second.accel, kept)
     np.testing.assert_array_equal(first.accel, kept)
 

@@ -98,7 +98,8 @@ def test_scenario_dataclasses_are_frozen_and_defaults_filled(tmp_path: Path) -> 
     with pytest.raises(dataclasses.FrozenInstanceError):
         s.seed = 3  # type: ignore[misc]
     assert s.step_s == 0.1 and s.seed == 0 and s.route == ("hw",)
-    assert s.controller.name == "conformal_tube" and s.perception.provider == "ensemble"
+    assert s.controller.name == "safe_tube" and s.perception.provider == "ensemble"  # the product's default
+    assert s.controller.settings["time_gap_s"] == 1.5  # safe_tube's own defaults, not the paper's
     assert s.lead.lane == 1  # defaults to ego[0]'s lane
     assert s.placements() == {"lead": (150.0, 1), "ego0": (pytest.approx(150.0 - 4.9 - 20.0), 1)}
 
@@ -120,7 +121,7 @@ def test_with_overrides_returns_a_validated_copy(tmp_path: Path) -> None:
         4,
     )
     assert o.weather.intensity > 0  # rain at intensity 0 would be clear weather
-    assert s.controller.name == "conformal_tube"  # the original is untouched
+    assert s.controller.name == "safe_tube"  # the original is untouched
     assert s.with_overrides(controller="fixed_alpha_tube").controller.alpha == 0.1
     with pytest.raises(
         ScenarioError, match=r"override: controller.name must be one of conformal_tube, .*\(got 'x'\)"
@@ -341,6 +342,18 @@ def test_networks_have_the_promised_geometry() -> None:
     assert ring.locate(route, 76.0) == (1, pytest.approx(76.0 - 74.99 - 0.1, abs=1e-6))
 
 
+def test_switching_controller_takes_its_defaults_and_keeps_the_files_departures() -> None:
+    paper = load_scenario(SCENARIOS / "paper_experiment.toml")
+    assert paper.controller.name == "conformal_tube" and paper.controller.settings["horizon_steps"] == 3
+    st = paper.with_overrides(controller="safe_tube")
+    assert st.controller.settings["horizon_steps"] == 4 and st.controller.settings["time_gap_s"] == 1.5
+    platoon = load_scenario(SCENARIOS / "platoon.toml")  # sets time_gap_s = 1.0 on top of the default controller
+    assert platoon.controller.name == "safe_tube" and platoon.controller.settings["time_gap_s"] == 1.0
+    back = platoon.with_overrides(controller="conformal_tube")
+    assert back.controller.settings["time_gap_s"] == 1.0 and back.controller.settings["horizon_steps"] == 3
+    assert "gap_weight" not in back.controller.settings
+
+
 def test_controller_names_match_the_loop() -> None:
     from cosim.controllers import CONTROLLER_NAMES
 
@@ -380,7 +393,7 @@ def test_committed_networks_match_a_fresh_netconvert_build() -> None:
 
 def test_optional_settings_switch_off_with_none_and_survive_dump(tmp_path: Path) -> None:
     # the paper's exact QP: no qhat cap, no safety floor; TOML has no null, so the string "none" means None
-    text = BASE + '\n[controller]\n[controller.settings]\nalpha_floor = "none"\nqhat_cap = "none"\n'
+    text = BASE + '\n[controller]\nname = "conformal_tube"\n[controller.settings]\nalpha_floor = "none"\nqhat_cap = "none"\n'
     s = load_scenario(write(tmp_path, text))
     assert s.controller.settings["alpha_floor"] is None and s.controller.settings["qhat_cap"] is None
     dump_scenario(s, tmp_path / "resolved.toml")
