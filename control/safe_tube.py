@@ -1,22 +1,24 @@
 """The product's default controller ``safe_tube``: the conformal tube MPC of Prop. 5 with a braking-lead backup
 plan, comfort limits and a constant time gap. A departure from the paper, on purpose (docs/controller.md).
 
-One QP, set up once and updated every step, with two branches of the tube that share the first move:
+One QP, set up once and updated every step:
 
 - **a_0**, applied for one control period T_c (the caller's step, 0.1 s): within the comfort limits
   (``comfort_brake_mps2`` <= a_0 <= ``comfort_accel_max_mps2``) and the jerk limit |a_0 - a_prev| <= j T_c; the
   lower limits are soft (slack at ``slack_weight`` per m/s^2), so a_0 brakes harder or faster only when no
   comfortable first move leaves a safe tube.
-- **Nominal branch** a_1..a_N (dt each): the paper's tube and cost (the lead keeps its speed, eq. (2)) and the
+- **Nominal plan** a_1..a_N (dt each): the paper's tube and cost (the lead keeps its speed, eq. (2)) and the
   same comfort limits, plus a constant-time-gap policy: the tube centre should keep d >= d_s + T_s v
   (``time_gap_s``), a soft row per node whose violation costs ``gap_weight`` per m. Soft, because a gap shorter
   than the policy (a cut-in, the start) is a reason to open it comfortably, not an emergency.
-- **Backup branch** b_1..b_N in [``backup_brake_mps2``, 0]: the same tube with a lead that brakes at ``lead_brake_mps2`` from now on
-  and then stands (it stops, it does not reverse): headway row k is tightened by the lead's shortfall e(t_k)
-  (`control.plant.lead_stop_shortfall`), evaluated at the highest lead speed the tube allows (qhat <= q_hi, known
-  before the solve), so the tightening is data and the problem stays a QP. The backup must keep d >= d_s; it is
-  never applied as such, but its existence at every step means the ego can always stop behind a lead that brakes
-  as hard as allowed (the RSS idea, with the conformal tube; docs/controller.md compares the two).
+- **Backup** (one row): after a_0 the ego must be able to brake at ``backup_brake_mps2`` to a stop at least
+  d_s (plus the tube's margin) behind a lead that brakes at ``lead_brake_mps2`` from now on and stops (it does
+  not reverse), at the worst corner of the conformal box. The stopping distances are linearised (tangent / chord:
+  conservative), so the row is data and the problem stays a QP. Never applied as such, but its feasibility at
+  every step means the ego can always stop behind a lead that brakes as hard as allowed: RSS's safe longitudinal
+  distance with response time T_c, on the conformal box (docs/controller.md derives it and compares).
+- **Safety floor** as an exact penalty (``floor_weight``): one solve, qhat below q(alpha_floor) only where no
+  tube at the floor exists; qhat < 0 is the paper's a_min contingency.
 - **Standstill** is its own status: an ego at rest (v <= ``standstill_speed_mps``) without a safe tube holds, with
   status ``standstill``, not a contingency.
 
@@ -47,12 +49,10 @@ __all__ = ["SafeTubeMPC", "SafeTubeSettings"]
 FloatArray = NDArray[np.float64]
 _INF = math.inf
 _SNAP = 1e-7
-_FLOOR_FALLBACK = "no tube at q(alpha_floor): solved again with qhat free"
+_FLOOR_FALLBACK = "no tube at q(alpha_floor): qhat below the floor (exact penalty)"
 _HOLD_STATUSES = frozenset(
     {PlanStatus.CONTINGENCY_QHAT_NEGATIVE, PlanStatus.INFEASIBLE, PlanStatus.INFEASIBLE_CURRENT_STATE}
 )
-_BACKUP_WEIGHT = 1e-3
-"""Weight of sum b_i^2 on the backup branch: only makes its optimum unique, too small to steer a_0."""
 
 
 @dataclass(frozen=True)
@@ -60,9 +60,9 @@ class SafeTubeSettings(MPCSettings):
     """Settings of ``safe_tube``: every `MPCSettings` field (defaults changed where noted) plus the comfort,
     braking-lead and standstill fields. Validated on construction (ValueError names the field)."""
 
-    horizon_steps: int = 4
-    """Steps N of dt after the first control period (paper: 3). 4 s cover a stop from 20 m/s at a_min = -6 m/s^2
-    in the backup branch."""
+    horizon_steps: int = 3
+    """Steps N of dt after the first control period (the paper's 3; the backup row covers the whole stop, so the
+    horizon need not)."""
     time_gap_s: float = 1.5
     """Time-gap policy T_s of the nominal branch, s (paper: 0, as a hard row): the tube centre keeps
     d >= d_s + T_s v, softly (``gap_weight``); the hard rows stay the paper's d >= d_s + qhat sigma. Following a
@@ -74,9 +74,9 @@ class SafeTubeSettings(MPCSettings):
     """Hardest braking of the lead in the backup branch, m/s^2 (< 0): a hard emergency stop on dry asphalt (the
     ABS limit is about -9)."""
     backup_brake_mps2: float = -5.0
-    """Braking of the ego in the backup branch, m/s^2 (in [a_min, 0)): less than a_min on purpose, so that the
-    backup stays feasible with a reserve (the 1 s steps of the backup only approximate a continuous stop) and the
-    ego starts braking beyond comfort while a_min still has margin, instead of jumping to a_min late."""
+    """Braking of the ego in the backup, m/s^2 (in [max(a_min, lead_brake), 0)): less than a_min on purpose, so
+    the ego starts braking beyond comfort while a_min still has a reserve (for perception lag and the jerk of
+    getting there) instead of jumping to a_min late."""
     comfort_accel_max_mps2: float = 2.0
     """Highest acceleration, m/s^2 (hard; ISO 15622: 2 m/s^2 above 20 m/s)."""
     comfort_brake_mps2: float = -3.5
@@ -86,6 +86,10 @@ class SafeTubeSettings(MPCSettings):
     """Largest rate of change of the applied acceleration, m/s^3 (braking side soft, like the braking limit)."""
     control_period_s: float = 0.1
     """How long a_0 is applied before the next solve, s (the SUMO step): the first step of the horizon."""
+    floor_weight: float = 1.0e5
+    """Cost per unit of qhat below the safety floor q(alpha_floor) (an exact penalty, above ``slack_weight``:
+    the QP gives up comfort before it gives up the floor). One solve replaces ConformalTubeMPC's two-stage floor:
+    qhat < floor only where no tube at the floor exists (or it would cost more than this per unit)."""
     slack_weight: float = 1.0e4
     """Cost per m/s^2 of braking beyond the comfort limit or of exceeding the jerk limit: an exact penalty, large
     against the reward rho qhat, so the slack is zero whenever a comfortable plan keeps the tube safe."""
@@ -98,18 +102,20 @@ class SafeTubeSettings(MPCSettings):
             v = getattr(self, name)
             if not v < 0.0:
                 raise ValueError(f"SafeTubeSettings.{name} must be < 0, got {v!r}")
-        for name in ("jerk_max_mps3", "control_period_s", "slack_weight", "gap_weight"):
+        for name in ("jerk_max_mps3", "control_period_s", "slack_weight", "gap_weight", "floor_weight"):
             if not getattr(self, name) > 0.0:
                 raise ValueError(f"SafeTubeSettings.{name} must be > 0, got {getattr(self, name)!r}")
         if self.standstill_speed_mps < 0.0:
             raise ValueError(
                 f"SafeTubeSettings.standstill_speed_mps must be >= 0, got {self.standstill_speed_mps!r}"
             )
-        if not self.a_min_mps2 <= self.backup_brake_mps2 < 0.0:
+        if not max(self.a_min_mps2, self.lead_brake_mps2) <= self.backup_brake_mps2 < 0.0:
             raise ValueError(
-                f"SafeTubeSettings.backup_brake_mps2 must be in [a_min_mps2, 0), got {self.backup_brake_mps2!r} "
-                f"(a_min_mps2 = {self.a_min_mps2!r})"
+                "SafeTubeSettings.backup_brake_mps2 must be in [max(a_min_mps2, lead_brake_mps2), 0) (the backup "
+                f"brakes no harder than the lead may: docs/controller.md), got {self.backup_brake_mps2!r}"
             )
+        if self.v_min_mps < 0.0:
+            raise ValueError(f"SafeTubeSettings.v_min_mps must be >= 0 (the ego does not reverse), got {self.v_min_mps!r}")
         if not self.a_min_mps2 <= self.comfort_brake_mps2:
             raise ValueError(
                 "SafeTubeSettings.comfort_brake_mps2 must be >= a_min_mps2 (braking beyond comfort stops at "
@@ -146,8 +152,8 @@ class SafeTubeMPC:
         >>> scores = np.sort(np.abs(np.random.default_rng(0).standard_normal(1000)))
         >>> mpc = SafeTubeMPC(SafeTubeSettings(), scores)
         >>> plan = mpc.solve([40.0, 0.0, 15.0], [0.5, 0.7, 0.0], a_prev=0.0)
-        >>> plan.status.value, plan.qhat > 0, -0.25 <= plan.command <= 0.25, plan.steps_s
-        ('solved', True, True, (0.1, 1.0, 1.0, 1.0, 1.0))
+        >>> plan.status.value, plan.qhat > 0, abs(plan.command) <= 0.25 + 1e-9, plan.steps_s
+        ('solved', True, True, (0.1, 1.0, 1.0, 1.0))
     """
 
     def __init__(self, settings: SafeTubeSettings, calibration_scores: ArrayLike) -> None:
@@ -174,6 +180,8 @@ class SafeTubeMPC:
                 )
             self.floor_quantile = qf
         self._q_floor = _INF if self.floor_quantile is None else self.floor_quantile
+        self._q_tangent = 0.0 if self.floor_quantile is None else max(0.0, self.floor_quantile)
+        """qhat at which the lead's stopping distance is linearised (the floor: where plans usually sit)."""
         self._alpha_floor_hat = miscoverage(scores, self._q_floor)
         self._alpha_cap_hat = miscoverage(scores, cap)
 
@@ -183,63 +191,51 @@ class SafeTubeMPC:
         """Durations of the planned steps, s: the control period, then N steps of dt."""
         K = N + 1  # steps per branch; nodes 0..K
         Phi, Gam, absPow = prediction_matrices(self.steps_s)
-        self._t = [tc + dt * i for i in range(K)]  # time of nodes 1..K
-        # Variable layout.
-        na = K  # a_0..a_N
-        ib0 = na  # b_1..b_N
-        iq = na + N
+        # Variable layout: z = [a_0..a_N, qhat, s_brake, s_up, g_2..g_K, s_q].
+        iq = K
         isb, isu = iq + 1, iq + 2
-        ig = iq + 3  # g_1..g_K: time-gap slacks per node
-        nz = ig + K
-        self._nz, self._iq, self._isb, self._isu = nz, iq, isb, isu
-        # Gam columns in z for each branch: nominal uses a_0..a_N, backup a_0, b_1..b_N.
-        sel_nom = np.zeros((K, nz))
-        sel_nom[:, :na] = np.eye(K)
-        sel_bak = np.zeros((K, nz))
-        sel_bak[0, 0] = 1.0
-        sel_bak[1:, ib0 : ib0 + N] = np.eye(N)
-        Gn = [Gam[k] @ sel_nom for k in range(K + 1)]  # (3, nz) per node
-        Gb = [Gam[k] @ sel_bak for k in range(K + 1)]
+        ig = iq + 3  # g_2..g_K: time-gap slacks per node (node 1 is one control period ahead: not a target)
+        isq = ig + N  # s_q: how far qhat lies below the floor q(alpha_floor)
+        nz = isq + 1
+        has_floor = self.floor_quantile is not None
+        self._nz, self._iq, self._isb, self._isu, self._isq = nz, iq, isb, isu, isq
+        sel = np.zeros((K, nz))
+        sel[:, :K] = np.eye(K)
+        Gn = [Gam[k] @ sel for k in range(K + 1)]  # (3, nz) per node
 
         C = np.array([[-1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, 0.0, -1.0]])  # hard rows: the paper's T_s = 0
         b = np.array([-s.stop_distance_m, s.v_max_mps, -s.v_min_mps])
         absC = np.abs(C)
-        rows_G, rows_R, rows_H, rows_b = [], [], [], []  # G z + qhat R r0 <= b - H x0 (- e for backup headway)
+        rows_G, rows_R, rows_H, rows_b = [], [], [], []  # G z + qhat R r0 <= b - H x0
         for k in range(1, K + 1):  # nominal tube rows
             rows_G.append(C @ Gn[k])
             rows_R.append(absC @ absPow[k])
             rows_H.append(C @ Phi[k])
             rows_b.append(b)
-        cd = np.array([[-1.0, 0.0, 0.0]])  # backup headway: d >= d_s (+ qhat rd), no time gap
-        cv = np.array([[0.0, 0.0, -1.0]])  # backup v >= v_min
-        self._e_rows = []
-        for k in range(1, K + 1):
-            self._e_rows.append(sum(g.shape[0] for g in rows_G))
-            rows_G.append(cd @ Gb[k])
-            rows_R.append(np.abs(cd) @ absPow[k])
-            rows_H.append(cd @ Phi[k])
-            rows_b.append(np.array([-s.stop_distance_m]))
-            if k >= 2:  # node 1 is shared with the nominal branch
-                rows_G.append(cv @ Gb[k])
-                rows_R.append(np.abs(cv) @ absPow[k])
-                rows_H.append(cv @ Phi[k])
-                rows_b.append(np.array([-s.v_min_mps]))
+        # The backup row (one): written per step from the state (`_backup_row`); a placeholder here.
+        self._row_backup = sum(g.shape[0] for g in rows_G)
+        rows_G.append(np.zeros((1, nz)))
+        rows_R.append(np.zeros((1, 3)))
+        rows_H.append(np.zeros((1, 3)))
+        rows_b.append(np.zeros(1))
         cg = np.array([[-1.0, 0.0, s.time_gap_s]])  # time-gap policy on the tube centre, soft: - g_k
-        for k in range(1, K + 1):
+        for k in range(2, K + 1):
             gk = cg @ Gn[k]
-            gk[0, ig + k - 1] = -1.0
+            gk[0, ig + k - 2] = -1.0
             rows_G.append(gk)
             rows_R.append(np.zeros((1, 3)))
             rows_H.append(cg @ Phi[k])
             rows_b.append(np.array([-s.stop_distance_m]))
         Gt, Rq, Hx, bt = np.vstack(rows_G), np.vstack(rows_R), np.vstack(rows_H), np.concatenate(rows_b)
         nt = Gt.shape[0]
-        # comfort rows: -a_i - s_brake <= -comfort_brake (i = 0..N); jerk rows on a_0
-        Gc = np.zeros((K + 2, nz))
+        # comfort rows: -a_i - s_brake <= -comfort_brake (i = 0..N); jerk rows on a_0; floor row -qhat - s_q
+        Gc = np.zeros((K + 2 + has_floor, nz))
         Gc[:K, :K] = -np.eye(K)
         Gc[:K, isb] = -1.0
         Gc[K, 0], Gc[K, isb] = -1.0, -1.0  # -(a_0 - a_prev) - s_brake <= j T_c
         Gc[K + 1, 0], Gc[K + 1, isu] = 1.0, -1.0  # a_0 - a_prev - s_up <= j T_c
+        if has_floor:
+            Gc[K + 2, iq], Gc[K + 2, isq] = -1.0, -1.0  # qhat + s_q >= q(alpha_floor)
         G = np.vstack([Gt, Gc])
         m = G.shape[0]
         self._m, self._nt = m, nt
@@ -262,9 +258,8 @@ class SafeTubeMPC:
             kc -= 2.0 * w[k - 1] * Gk.T @ Q @ xs
         P = np.zeros((nz, nz))
         P[:K, :K] = 2.0 * Hn
-        P[ib0 : ib0 + N, ib0 : ib0 + N] = 2.0 * _BACKUP_WEIGHT * np.eye(N)
         P[isb, isb] = P[isu, isu] = 1e-6 * s.slack_weight
-        P[ig:, ig:] = 0.2 * s.gap_weight * np.eye(K)
+        P[ig:isq, ig:isq] = 0.2 * s.gap_weight * np.eye(N)
         self._P = np.asfortranarray(P)
 
         # Per-step numbers as affine maps of v = [d, dv, v, rd, rdv, rv, a_prev, 1].
@@ -278,7 +273,8 @@ class SafeTubeMPC:
         Mc[:K, 7] = kc
         Mc[iq, 7] = -s.rho
         Mc[isb, 7] = Mc[isu, 7] = s.slack_weight
-        Mc[ig:, 7] = s.gap_weight
+        Mc[ig:isq, 7] = s.gap_weight
+        Mc[isq, 7] = s.floor_weight
         Mh = np.zeros((m, 8))
         Mh[:nt, 0:3] = -Hx
         Mh[:nt, 7] = bt
@@ -286,12 +282,16 @@ class SafeTubeMPC:
         jt = s.jerk_max_mps3 * tc
         Mh[nt + K, 6], Mh[nt + K, 7] = -1.0, jt
         Mh[nt + K + 1, 6], Mh[nt + K + 1, 7] = 1.0, jt
+        if has_floor:
+            Mh[nt + K + 2, 7] = -self._q_floor
         self._Mg, self._Mc, self._Mh = Mg, Mc, Mh
         self._c = np.zeros(nz)
         self._h = np.zeros(m)
-        self._xl = np.array([s.a_min_mps2] * K + [s.backup_brake_mps2] * N + [-_INF, 0.0, 0.0] + [0.0] * K)
+        self._xl = np.array([s.a_min_mps2] * K + [-_INF, 0.0, 0.0] + [0.0] * (N + 1))
         slack_max = s.comfort_accel_max_mps2 - s.a_min_mps2
-        self._xu = np.array([s.comfort_accel_max_mps2] * K + [0.0] * N + [cap, slack_max, slack_max] + [_INF] * K)
+        self._xu = np.array(
+            [s.comfort_accel_max_mps2] * K + [cap, slack_max, slack_max] + [_INF] * N + [_INF if has_floor else 0.0]
+        )
         self._fail_accel = np.full(K, s.a_min_mps2)
         self._fail_accel.flags.writeable = False
 
@@ -303,10 +303,9 @@ class SafeTubeMPC:
         ps.preconditioner_iter = s.solver_preconditioner_iter
         ps.verbose = False
         self._is_setup = False
-        self.last_shortfall_m: tuple[float, ...] = (0.0,) * K
-        """The braking lead's shortfall e(t_k) of the last solve at nodes 1..N+1 (m)."""
-        self.last_backup: tuple[float, ...] = ()
-        """The backup branch b_1..b_N of the last solved step, m/s^2 (empty when not solved)."""
+        self.last_backup_margin_m = math.nan
+        """Headway left at the end of the backup stop of the last solved plan (lead braking as hard as allowed, the
+        ego braking at backup_brake after a_0), minus d_s and the tube's margin, m (>= 0: the backup is safe)."""
 
     # -- per step ----------------------------------------------------------------------------------------------
     def _failsafe(
@@ -321,7 +320,6 @@ class SafeTubeMPC:
     ) -> Plan:
         s = self.settings
         command = s.a_min_mps2
-        self.last_backup = ()
         if x is not None and status in _HOLD_STATUSES and x[2] <= s.standstill_speed_mps:
             # At rest with no safe tube: hold (stop exactly within one control period), not a contingency.
             detail = f"standstill hold ({status.value}: {detail})"
@@ -413,25 +411,11 @@ class SafeTubeMPC:
         np.dot(self._Mc, v, out=self._c)
         h = self._h
         np.dot(self._Mh, v, out=h)
-        # Braking lead: tighten the backup's headway rows by e(t_k) at the highest lead speed the tube allows.
-        v_lead_hi = v0 + dv0 + (q_hi if q_hi > 0.0 else 0.0) * rdv
-        e = tuple(_shortfall(v_lead_hi, brake, t) for t in self._t)
-        for row, ek in zip(self._e_rows, e):
-            h[row] -= ek
-        self.last_shortfall_m = e
-
-        xl, xu, iq = self._xl, self._xu, self._iq
+        self._backup_row(d0, dv0, v0, rd, rdv, brake)
+        xu, iq = self._xu, self._iq
         xu[iq] = q_hi
-        floor_active = self.floor_quantile is not None and self._q_floor <= q_hi
-        lo = self._q_floor if floor_active else -_INF
-        xl[iq] = lo
-        status, it = self._run(first=True)
+        status, it = self._run()
         solves = 1
-        if status != piqp.PIQP_SOLVED and floor_active:
-            floor_active, lo = False, -_INF
-            xl[iq] = lo
-            st2, it2 = self._run(first=False)
-            status, it, solves = st2, it + it2, 2
         if status != piqp.PIQP_SOLVED:
             st = _PIQP_STATUS.get(status, PlanStatus.SOLVER_ERROR)
             return self._failsafe(st, f"PIQP status {status.name}", t0, x, r, it, solves)
@@ -439,10 +423,12 @@ class SafeTubeMPC:
         if not math.isfinite(sum(z)):
             return self._failsafe(PlanStatus.NUMERICS, "PIQP returned non-finite x", t0, x, r, it, solves)
         qhat = z[iq]
+        q_floor = self._q_floor
         if q_hi - qhat < _SNAP * (1.0 + abs(q_hi)):
             qhat = q_hi
-        elif qhat - lo < _SNAP * (1.0 + abs(lo)):
-            qhat = lo
+        elif abs(qhat - q_floor) < _SNAP * (1.0 + abs(q_floor)):
+            qhat = q_floor
+        floor_active = qhat >= q_floor
         if qhat < 0.0:
             plan = self._failsafe(
                 PlanStatus.CONTINGENCY_QHAT_NEGATIVE, f"qhat = {qhat:.4g} < 0: no safe tube", t0, x, r, it, solves
@@ -453,7 +439,8 @@ class SafeTubeMPC:
         K = self._N + 1
         a_lo, a_hi = s.a_min_mps2, s.comfort_accel_max_mps2
         accel = [a_lo if ai < a_lo else a_hi if ai > a_hi else ai for ai in z[:K]]
-        self.last_backup = tuple(z[K:iq])
+        G_b, h_b = self._G[self._row_backup], h[self._row_backup]
+        self.last_backup_margin_m = float(h_b - G_b @ np.asarray(z))
         if qhat == self._q_floor:
             alpha_hat = self._alpha_floor_hat
         elif qhat == self.qhat_cap:
@@ -461,7 +448,7 @@ class SafeTubeMPC:
         else:
             alpha_hat = 1.0 - bisect_right(self._scores_list, qhat) / self._n1
         bound = 1.0 - 2.0 * alpha_hat
-        detail = "" if solves == 1 else _FLOOR_FALLBACK
+        detail = "" if floor_active or self.floor_quantile is None else _FLOOR_FALLBACK
         sb, su = z[self._isb], z[self._isu]
         if sb > 1e-6 or su > 1e-6:
             detail = (detail + "; " if detail else "") + f"beyond comfort by {max(sb, su):.3g} m/s^2"
@@ -483,25 +470,52 @@ class SafeTubeMPC:
             self.steps_s,
         )
 
-    def _run(self, first: bool) -> tuple[Any, int]:
+    def _backup_row(self, d0: float, dv0: float, v0: float, rd: float, rdv: float, brake: float) -> None:
+        """Write the backup row of this state into G and h (docs/controller.md derives it).
+
+        Backup: the ego applies a_0 for T_c, then brakes at beta = backup_brake to a stop; the lead brakes at
+        b = ``brake`` from now to a stop. With |beta| <= |b| the smallest headway of that joint stop is at t = 0,
+        t = T_c or at the end, so (with the i = 0 and node-1 rows) one row suffices:
+            d - q rd + S_L(v_L - q rdv) - S_E(a_0) >= d_s,  S_L(v) = v^2 / (2|b|),
+            S_E = v0 T_c + a_0 T_c^2 / 2 + v1^2 / (2|beta|),  v1 = v0 + a_0 T_c,
+        made linear by the tangent of S_L at v_t (a lower bound) and the chord of v1^2 over v1's range (an upper
+        bound, exact to (v_hi - v_lo)^2 / (8 |beta|) = a few cm).
+        """
+        s = self.settings
+        tc, bl, be = s.control_period_s, -brake, -s.backup_brake_mps2
+        v_lc = v0 + dv0
+        q_t = self._q_tangent
+        v_t = v_lc - q_t * rdv
+        if v_t < 0.0:
+            v_t = 0.0
+        v_lo = v0 + s.a_min_mps2 * tc
+        if v_lo < 0.0:
+            v_lo = 0.0
+        v_hi = v0 + s.comfort_accel_max_mps2 * tc
+        if v_hi < v_lo:
+            v_hi = v_lo
+        row = self._row_backup
+        G = self._G
+        G[row, 0] = 0.5 * tc * tc + (v_lo + v_hi) * tc / (2.0 * be)
+        G[row, self._iq] = rd + v_t / bl * rdv
+        self._h[row] = (
+            d0
+            - s.stop_distance_m
+            + 0.5 * v_t * v_t / bl
+            + v_t / bl * (v_lc - v_t)
+            - v0 * tc
+            - ((v_lo + v_hi) * v0 - v_lo * v_hi) / (2.0 * be)
+        )
+        # node 1 (t = T_c): the lead may have braked for T_c already
+        self._h[0] -= 0.5 * bl * tc * tc
+
+    def _run(self) -> tuple[Any, int]:
         solver = self._solver
         if not self._is_setup:
             solver.setup(P=self._P, c=self._c, G=self._G, h_u=self._h, x_l=self._xl, x_u=self._xu)
             self._is_setup = True
-        elif first:
-            # positional: update(P, c, A, b, G, h_l, h_u, x_l, x_u) (pybind parses keywords slower)
-            solver.update(None, self._c, None, None, self._G, None, self._h, self._xl, self._xu)
         else:
-            solver.update(x_l=self._xl)
+            # positional: update(P, c, A, b, G, h_l, h_u, x_l, x_u) (pybind parses keywords slower)
+            solver.update(None, self._c, None, None, self._G, None, self._h, None, self._xu)
         status = solver.solve()
         return status, solver.result.info.iter
-
-
-def _shortfall(v_lead: float, brake: float, t: float) -> float:
-    """`control.plant.lead_stop_shortfall` without the argument checks (brake < 0 is validated once)."""
-    if v_lead <= 0.0:
-        v_lead = 0.0
-    b = -brake
-    if v_lead >= b * t:
-        return 0.5 * b * t * t
-    return v_lead * t - 0.5 * v_lead * v_lead / b

@@ -43,19 +43,41 @@ def lead_travel(v_lead, brake, t):
     return x
 
 
-def ref_problem(s: SafeTubeSettings, x0, r0, a_prev, q_lo, q_hi, scores):
-    """f(z), g(z) <= 0 for z = (a_0..a_N, b_1..b_N, qhat, s_brake, s_up, g_1..g_{N+1}), written from the module
+def backup_terms(s: SafeTubeSettings, x0, r0, brake=None):
+    """The documented linearisation of the backup stop (docs/controller.md): coefficients of
+    a_0 and qhat and the right-hand side of  coef_a a_0 + coef_q qhat <= rhs."""
+    d0, dv0, v0 = x0
+    rd, rdv, _ = r0
+    tc = s.control_period_s
+    b = -(s.lead_brake_mps2 if brake is None else brake)
+    be = -s.backup_brake_mps2
+    floor = conformal_floor(s)
+    v_t = max(0.0, v0 + dv0 - max(0.0, floor) * rdv)
+    v_lo = max(0.0, v0 + s.a_min_mps2 * tc)
+    v_hi = max(v_lo, v0 + s.comfort_accel_max_mps2 * tc)
+    coef_a = tc * tc / 2 + (v_lo + v_hi) * tc / (2 * be)
+    coef_q = rd + v_t / b * rdv
+    rhs = d0 - s.stop_distance_m + v_t**2 / (2 * b) + v_t / b * (v0 + dv0 - v_t) - v0 * tc
+    rhs -= ((v_lo + v_hi) * v0 - v_lo * v_hi) / (2 * be)
+    return coef_a, coef_q, rhs
+
+
+def conformal_floor(s, scores=None):
+    scores = SCORES if scores is None else scores
+    return scores[math.ceil((scores.size + 1) * (1 - s.alpha_floor)) - 1]
+
+
+def ref_problem(s: SafeTubeSettings, x0, r0, a_prev, q_hi, scores):
+    """f(z), g(z) <= 0 for z = (a_0..a_N, qhat, s_brake, s_up, g_2..g_{N+1}, s_q), written from the module
     docstring by stepping the plant: a first step of control_period_s, then N steps of dt."""
     N, dt, tc = s.horizon_steps, s.dt_s, s.control_period_s
     K = N + 1
     steps = [tc] + [dt] * N
     d0, dv0, v0 = x0
     rd, rdv, rv = r0
-    # a negative tube speed counts as a standing lead (documented: no credit for a lead that reverses)
-    v_lead_hi = max(0.0, v0 + dv0 + max(q_hi, 0.0) * rdv)
     times = np.cumsum(steps)
-    # shortfall against the constant-speed path, from the lead simulated at its highest tube speed
-    short = [v_lead_hi * t - lead_travel(v_lead_hi, s.lead_brake_mps2, t) for t in times]
+    floor = conformal_floor(s, scores)
+    coef_a, coef_q, rhs = backup_terms(s, x0, r0)
 
     def states(a):
         d, dv, v = d0, dv0, v0
@@ -69,46 +91,38 @@ def ref_problem(s: SafeTubeSettings, x0, r0, a_prev, q_lo, q_hi, scores):
 
     def split(z):
         z = np.asarray(z, dtype=float)
-        a, bk = z[:K], z[K : K + N]
-        q, sb, su = z[K + N], z[K + N + 1], z[K + N + 2]
-        return a, bk, q, sb, su, z[K + N + 3 :]
+        return z[:K], z[K], z[K + 1], z[K + 2], z[K + 3 : K + 3 + N], z[K + 3 + N]
 
     def f(z):
-        a, bk, q, sb, su, g = split(z)
+        a, q, sb, su, g, sq = split(z)
         w = np.array(steps) / dt
         prev = np.concatenate([[a_prev], a[:-1]])
         J = np.sum(s.r1 * w * a**2 + s.r2 * (a - prev) ** 2)
         J += sum(wk * (s.q1 * x[1] ** 2 + s.q2 * (x[2] - s.v_set_mps) ** 2) for wk, x in zip(w, states(a)))
-        J += 1e-3 * np.sum(bk**2)
         J += s.slack_weight * (sb + su) + 0.5e-6 * s.slack_weight * (sb * sb + su * su)
         J += s.gap_weight * np.sum(g) + 0.1 * s.gap_weight * np.sum(g * g)
-        return J - s.rho * q
+        return J - s.rho * q + s.floor_weight * sq
 
     def g(z):
-        a, bk, q, sb, su, gs = split(z)
+        a, q, sb, su, gs, sq = split(z)
         rows = []
         for k, (d, _, v) in enumerate(states(a)):
-            rd_k = rd + times[k] * rdv
-            rows.append(s.stop_distance_m + q * rd_k - d)
+            e = 0.5 * -s.lead_brake_mps2 * tc * tc if k == 0 else 0.0  # the lead braked for T_c by node 1
+            rows.append(s.stop_distance_m + q * (rd + times[k] * rdv) - (d - e))
             rows.append(v + q * rv - s.v_max_mps)
             rows.append(s.v_min_mps - v + q * rv)
-            rows.append(s.stop_distance_m + s.time_gap_s * v - d - gs[k])
-        for k, (d, _, v) in enumerate(states(np.concatenate([a[:1], bk]))):
-            rows.append(s.stop_distance_m + q * (rd + times[k] * rdv) - (d - short[k]))
-            rows.append(s.v_min_mps - v + q * rv)
+            if k >= 1:
+                rows.append(s.stop_distance_m + s.time_gap_s * v - d - gs[k - 1])
+        rows.append(coef_a * a[0] + coef_q * q - rhs)
         rows.extend(s.comfort_brake_mps2 - a - sb)
         rows.append(a_prev - s.jerk_max_mps3 * tc - a[0] - sb)
         rows.append(a[0] - a_prev - s.jerk_max_mps3 * tc - su)
         rows.extend(s.a_min_mps2 - a)
         rows.extend(a - s.comfort_accel_max_mps2)
-        rows.extend(s.backup_brake_mps2 - bk)
-        rows.extend(bk)
-        rows.extend([q - q_hi, -sb, -su, *(-gs)])
-        if q_lo > -math.inf:
-            rows.append(q_lo - q)
+        rows.extend([q - q_hi, -sb, -su, *(-gs), -sq, floor - q - sq])
         return np.array(rows)
 
-    return f, g, 2 * N + 4 + K
+    return f, g, K + 4 + N
 
 
 def affine(fun, nz):
@@ -126,15 +140,14 @@ def quadratic(f, nz):
 
 
 def q_bounds(s, x0, r0, scores):
-    """The i = 0 rows (d >= d_s, v limits) and the cap bound qhat from above; floor q(alpha_floor)."""
+    """The i = 0 rows (d >= d_s, v limits) and the cap bound qhat from above."""
     cap = scores[-1]
     d0, _, v0 = x0
     rd, _, rv = r0
     q_hi = min(cap, (d0 - s.stop_distance_m) / rd)
     if rv > 0:
         q_hi = min(q_hi, (s.v_max_mps - v0) / rv, (v0 - s.v_min_mps) / rv)
-    floor = scores[math.ceil((scores.size + 1) * (1 - s.alpha_floor)) - 1]
-    return floor, q_hi
+    return q_hi
 
 
 def random_state(rng):
@@ -152,38 +165,27 @@ def random_state(rng):
     ids=["default", "short_horizon"],
 )
 def test_safe_tube_matches_scipy_reference(s):
-    from scipy.optimize import LinearConstraint, linprog, minimize
+    from scipy.optimize import LinearConstraint, minimize
 
     rng = np.random.default_rng(3)
     mpc = SafeTubeMPC(s, SCORES)
+    N, K = s.horizon_steps, s.horizon_steps + 1
     checked, floors, slacked = 0, set(), 0
     for _ in range(40):
         x0, r0, a_prev = random_state(rng)
         plan = mpc.solve(x0, r0, a_prev)
-        floor, q_hi = q_bounds(s, x0, r0, SCORES)
+        q_hi = q_bounds(s, x0, r0, SCORES)
         if q_hi < 0:
-            assert plan.status in (PlanStatus.CONTINGENCY_QHAT_NEGATIVE, PlanStatus.STANDSTILL, PlanStatus.INFEASIBLE)
+            assert plan.status in (PlanStatus.CONTINGENCY_QHAT_NEGATIVE, PlanStatus.STANDSTILL)
             continue
-        q_lo = floor if floor <= q_hi else -math.inf
-        f, g, nz = ref_problem(s, x0, r0, a_prev, q_lo, q_hi, SCORES)
+        f, g, nz = ref_problem(s, x0, r0, a_prev, q_hi, SCORES)
         M, h = affine(g, nz)
-        lp = linprog(np.zeros(nz), A_ub=M, b_ub=h, bounds=[(None, None)] * nz, method="highs")
-        floor_held = q_lo > -math.inf and lp.status == 0
-        if not floor_held:
-            f, g, nz = ref_problem(s, x0, r0, a_prev, -math.inf, q_hi, SCORES)
-            M, h = affine(g, nz)
-        assert plan.floor_active is floor_held
-        floors.add(floor_held)
-        if plan.status is not PlanStatus.SOLVED:
-            continue
         H, gr = quadratic(f, nz)
-        N, K = s.horizon_steps, s.horizon_steps + 1
         z0 = np.zeros(nz)
         z0[:K] = s.a_min_mps2
-        z0[K : K + N] = s.backup_brake_mps2
-        z0[K + N] = -300.0
-        z0[K + N + 1 : K + N + 3] = 8.0
-        z0[K + N + 3 :] = 100.0  # braking hard, a very negative qhat, full slack: feasible where the state allows
+        z0[K] = -300.0
+        z0[K + 1 : K + 3] = 8.0
+        z0[K + 3 :] = 400.0  # braking hard, a very negative qhat, full slack: feasible
         res = minimize(
             f,
             z0,
@@ -195,18 +197,54 @@ def test_safe_tube_matches_scipy_reference(s):
         )
         assert res.success, res.message
         z = np.asarray(res.x)
+        if z[K] < 0:
+            assert plan.status in (PlanStatus.CONTINGENCY_QHAT_NEGATIVE, PlanStatus.STANDSTILL)
+            assert plan.status is PlanStatus.STANDSTILL or plan.qhat == pytest.approx(z[K], abs=2e-3)
+            continue
+        assert plan.status is PlanStatus.SOLVED
         a, jt = plan.accel, s.jerk_max_mps3 * s.control_period_s
         np.testing.assert_allclose(a, z[:K], atol=2e-3)
-        assert plan.qhat == pytest.approx(z[K + N], abs=2e-3)
-        # our whole solution (backup and slacks from the controller) is feasible and as good as the reference
+        assert plan.qhat == pytest.approx(z[K], abs=2e-3)
+        assert plan.floor_active is bool(plan.qhat >= conformal_floor(s))
+        floors.add(plan.floor_active)
+        # our whole solution (slacks from the controller) is feasible and as good as the reference
         ours = np.asarray(mpc._solver.result.x).copy()
-        ours[:K], ours[K + N] = a, plan.qhat
+        ours[:K], ours[K] = a, plan.qhat
         assert np.all(g(ours) <= 1e-5)
-        assert f(ours) <= res.fun + 1e-5 * (1.0 + abs(res.fun))  # the slack weight makes f large
-        assert mpc.last_backup == pytest.approx(tuple(ours[K : K + N]))
+        assert f(ours) <= res.fun + 1e-5 * (1.0 + abs(res.fun))  # the slack weights make f large
+        assert mpc.last_backup_margin_m >= -1e-6
         slacked += max(s.comfort_brake_mps2 - a.min(), a_prev - jt - a[0], a[0] - a_prev - jt) > 1e-3
         checked += 1
     assert checked >= 15 and floors == {True, False} and slacked >= 1
+
+
+def test_backup_row_is_conservative_against_a_simulated_joint_stop():
+    """Where the linearised backup row holds, the simulated joint stop (ego: a_0 for T_c then backup braking;
+    lead: braking as hard as allowed from now, at the box's worst corner) keeps at least d_s at every instant."""
+    s = SafeTubeSettings()
+    rng = np.random.default_rng(9)
+    held = 0
+    for _ in range(400):
+        x0 = np.array([rng.uniform(5, 80), rng.uniform(-10, 5), rng.uniform(0, 20)])
+        r0 = np.array([rng.uniform(0.02, 1.5), rng.uniform(0.02, 1.5), 0.0])
+        q = rng.uniform(0, 3)
+        a0 = rng.uniform(s.a_min_mps2, s.comfort_accel_max_mps2)
+        coef_a, coef_q, rhs = backup_terms(s, x0, r0)
+        if coef_a * a0 + coef_q * q > rhs:
+            continue
+        held += 1
+        d, vl = x0[0] - q * r0[0], max(0.0, x0[2] + x0[1] - q * r0[1])
+        ve, h = x0[2], 1e-3
+        t = 0.0
+        while ve > 0 or vl > 0:
+            ae = a0 if t < s.control_period_s else s.backup_brake_mps2
+            vl_n = max(0.0, vl + s.lead_brake_mps2 * h)
+            ve_n = max(0.0, ve + ae * h)
+            d += 0.5 * (vl + vl_n) * h - 0.5 * (ve + ve_n) * h
+            vl, ve, t = vl_n, ve_n, t + h
+            if t > s.control_period_s:  # from T_c on (the node-1 and i = 0 rows cover the first period)
+                assert d >= s.stop_distance_m - 1e-2, (x0, r0, q, a0, t, d)
+    assert held > 100
 
 
 def test_shortfall_matches_a_simulated_braking_lead_and_is_monotone():
@@ -240,13 +278,15 @@ def test_comfort_limits_hold_when_no_safety_row_needs_more():
 
 def test_emergency_brakes_beyond_comfort_down_to_a_min():
     mpc = SafeTubeMPC(SafeTubeSettings(), HALF_NORMAL)
-    # 20 m/s, 40 m behind a lead that is 6 m/s slower: a comfortable first move leaves no safe backup
-    plan = mpc.solve([40.0, -6.0, 20.0], [0.05, 0.1, 0.0], 0.0)
-    assert plan.ok and plan.command < -3.5  # faster than the jerk limit and beyond service braking
-    assert plan.accel.min() >= -6.0 - 1e-9
-    assert "beyond comfort" in plan.detail
-    # 5 m further back the comfortable move suffices
-    assert mpc.solve([45.0, -6.0, 20.0], [0.05, 0.1, 0.0], 0.0).command == pytest.approx(-0.25)
+    # 20 m/s, 36 m behind a lead 4 m/s slower: the comfortable first move (jerk-limited) leaves no safe tube
+    plan = mpc.solve([36.0, -4.0, 20.0], [0.05, 0.1, 0.0], 0.0)
+    assert plan.ok and plan.command < -2.5 * 0.1 - 0.5  # beyond the jerk limit
+    assert "beyond comfort" in plan.detail and plan.accel.min() < -3.5
+    # 4 m further back the comfortable move suffices
+    assert mpc.solve([40.0, -4.0, 20.0], [0.05, 0.1, 0.0], 0.0).command == pytest.approx(-0.25)
+    # 3 m closer not even the backup stop (ego at -5 m/s^2, lead at -8) exists: the paper's contingency, a_min
+    harsh = mpc.solve([33.0, -4.0, 20.0], [0.05, 0.1, 0.0], 0.0)
+    assert harsh.status is PlanStatus.CONTINGENCY_QHAT_NEGATIVE and harsh.command == -6.0
 
 
 def test_standstill_behind_a_stopped_lead_is_its_own_status():
@@ -266,21 +306,20 @@ def test_standstill_behind_a_stopped_lead_is_its_own_status():
 
 
 def test_lead_accel_keyword_only_tightens():
-    mpc = SafeTubeMPC(SafeTubeSettings(lead_brake_mps2=-4.0), HALF_NORMAL)
-    base = mpc.solve([45.0, 0.0, 20.0], [0.05, 0.1, 0.0], 0.0)
-    e_base = mpc.last_shortfall_m
-    harder = mpc.solve([45.0, 0.0, 20.0], [0.05, 0.1, 0.0], 0.0, lead_accel_lo_mps2=-8.0)
-    assert all(h >= b for h, b in zip(mpc.last_shortfall_m, e_base)) and mpc.last_shortfall_m != e_base
-    assert harder.command < base.command
-    softer = mpc.solve([45.0, 0.0, 20.0], [0.05, 0.1, 0.0], 0.0, lead_accel_lo_mps2=-1.0)
+    mpc = SafeTubeMPC(SafeTubeSettings(lead_brake_mps2=-5.0), HALF_NORMAL)
+    state = ([30.0, 0.0, 20.0], [0.05, 0.1, 0.0], 0.0)
+    base = mpc.solve(*state)
+    m_base = mpc.last_backup_margin_m
+    harder = mpc.solve(*state, lead_accel_lo_mps2=-9.0)
+    assert base.ok and harder.ok and mpc.last_backup_margin_m < m_base  # the lead may stop shorter
+    softer = mpc.solve(*state, lead_accel_lo_mps2=-1.0)
     assert softer.command == pytest.approx(base.command, abs=1e-6)  # a milder perceived bound changes nothing
-    assert mpc.solve([45.0, 0.0, 20.0], [0.05, 0.1, 0.0], 0.0, lead_accel_lo_mps2=math.nan).status is (
-        PlanStatus.INVALID_INPUT
-    )
+    assert mpc.last_backup_margin_m == pytest.approx(m_base, abs=1e-6)
+    assert mpc.solve(*state, lead_accel_lo_mps2=math.nan).status is PlanStatus.INVALID_INPUT
     # the paper's controllers accept and ignore it
     paper = ConformalTubeMPC(MPCSettings(), HALF_NORMAL)
-    p1 = paper.solve([45.0, 0.0, 20.0], [0.05, 0.1, 0.0], 0.0)
-    p2 = paper.solve([45.0, 0.0, 20.0], [0.05, 0.1, 0.0], 0.0, lead_accel_lo_mps2=-8.0)
+    p1 = paper.solve(*state)
+    p2 = paper.solve(*state, lead_accel_lo_mps2=-8.0)
     np.testing.assert_allclose(p1.accel, p2.accel, atol=1e-9)  # (warm start: equal to rounding)
 
 
@@ -288,6 +327,8 @@ def test_lead_accel_keyword_only_tightens():
     ("kw", "match"),
     [
         ({"lead_brake_mps2": 0.0}, "lead_brake_mps2 must be < 0"),
+        ({"lead_brake_mps2": -4.0}, "backup_brake_mps2 must be in"),
+        ({"v_min_mps": -1.0}, "v_min_mps must be >= 0"),
         ({"comfort_brake_mps2": -7.0}, "comfort_brake_mps2 must be >= a_min_mps2"),
         ({"comfort_accel_max_mps2": 7.0}, "comfort_accel_max_mps2 must be in"),
         ({"jerk_max_mps3": 0.0}, "jerk_max_mps3 must be > 0"),
@@ -315,7 +356,7 @@ def test_registry_default_and_settings_classes():
     with pytest.raises(ValueError, match="valid names: .*safe_tube"):
         settings_class("lqr")
     lifted = coerce_settings("safe_tube", MPCSettings(v_set_mps=12.0))
-    assert isinstance(lifted, SafeTubeSettings) and lifted.v_set_mps == 12.0 and lifted.horizon_steps == 4
+    assert isinstance(lifted, SafeTubeSettings) and lifted.v_set_mps == 12.0 and lifted.time_gap_s == 1.5
     # the paper's defaults are untouched by the subclass
     assert MPCSettings().horizon_steps == 3 and MPCSettings().time_gap_s == 0.0
 

@@ -346,7 +346,7 @@ def test_switching_controller_takes_its_defaults_and_keeps_the_files_departures(
     paper = load_scenario(SCENARIOS / "paper_experiment.toml")
     assert paper.controller.name == "conformal_tube" and paper.controller.settings["horizon_steps"] == 3
     st = paper.with_overrides(controller="safe_tube")
-    assert st.controller.settings["horizon_steps"] == 4 and st.controller.settings["time_gap_s"] == 1.5
+    assert st.controller.settings["time_gap_s"] == 1.5 and st.controller.settings["gap_weight"] == 200.0
     platoon = load_scenario(SCENARIOS / "platoon.toml")  # sets time_gap_s = 1.0 on top of the default controller
     assert platoon.controller.name == "safe_tube" and platoon.controller.settings["time_gap_s"] == 1.0
     back = platoon.with_overrides(controller="conformal_tube")
