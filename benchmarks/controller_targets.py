@@ -1,7 +1,8 @@
 """Issue 8's controller targets, measured with `cosim run` in SUMO: the paper's controller (conformal_tube) vs the
 default (safe_tube) vs SUMO's ACC model, with the oracle and the shipped ensemble, clear weather.
 
-Not a speed benchmark: it prints the table of docs/controller.md. Cases:
+Not a speed benchmark: it prints the table of docs/controller.md (each episode is what `cosim run SCENARIO
+--controller C --perception P` runs, here in one process). Cases:
 - emergency stops: the lead brakes at -4 / -6 / -8 m/s^2 to a stop from 15 / 20 m/s, the ego 2 s behind
   (variants of sumo_scenarios/emergency_stop.toml written to a temporary folder);
 - ``make demo``'s scenario (paper_experiment.toml): min headway after the initial recovery, rms jerk;
@@ -12,14 +13,20 @@ Not a speed benchmark: it prints the table of docs/controller.md. Cases:
 
 from __future__ import annotations
 
-import argparse
-import csv
-import json
-import math
-import subprocess
+import os
 import sys
-import tempfile
-from pathlib import Path
+
+# Run as a script, Python puts benchmarks/ first on sys.path, where benchmarks/perception.py would shadow the
+# perception package.
+if sys.path and os.path.abspath(sys.path[0] or ".") == os.path.dirname(os.path.abspath(__file__)):
+    del sys.path[0]
+
+import argparse  # noqa: E402
+import dataclasses  # noqa: E402
+import json  # noqa: E402
+import math  # noqa: E402
+import tempfile  # noqa: E402
+from pathlib import Path  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 SC = ROOT / "sumo_scenarios"
@@ -45,21 +52,22 @@ def emergency_variant(folder: Path, v0: float, brake: float) -> Path:
     return p
 
 
-def trace_stats(trace: Path, step_s: float = 0.1) -> dict[str, float]:
-    with trace.open(newline="") as fh:
-        rows = list(csv.DictReader(fh))
-    d = [float(r["headway_true_m"]) if r["headway_true_m"] else math.nan for r in rows]
-    v = [float(r["ego_speed_mps"]) for r in rows]
-    a = [float(r["applied_mps2"]) for r in rows]
-    t = [float(r["time_s"]) for r in rows]
-    st = [r["status"] for r in rows]
+def record_stats(records, step_s: float = 0.1) -> dict[str, float]:
+    """The target figures of one ego's records (`cosim.loop.StepRecord`)."""
+    d = [float(r.truth.headway_m) if r.truth.headway_m is not None else math.nan for r in records]
+    v = [float(r.truth.ego_speed_mps) for r in records]
+    a = [float(r.applied_mps2) for r in records]
+    t = [float(r.time_s) for r in records]
+    st = [r.status for r in records]
     jerk = [(a[i + 1] - a[i]) / step_s for i in range(len(a) - 1)]
     moving_cont = sum(s not in ("solved", "external", "standstill") and vi > 0.1 for s, vi in zip(st, v))
     last = [i for i, ti in enumerate(t) if ti >= t[-1] - 10.0]
     gaps = [d[i] / v[i] for i in last if v[i] > 1.0 and math.isfinite(d[i])]
+    after = [x for x, ti in zip(d, t) if ti >= 2.0 and math.isfinite(x)]
     return {
+        "collision": float(any(r.collided for r in records)),
         "final_gap_m": d[-1],
-        "min_gap_after_2s_m": min(x for x, ti in zip(d, t) if ti >= 2.0 and math.isfinite(x)),
+        "min_gap_after_2s_m": min(after) if after else math.nan,
         "rms_jerk": math.sqrt(sum(j * j for j in jerk) / len(jerk)),
         "max_abs_jerk": max(abs(j) for j in jerk),
         "time_below_-3.5_s": sum(step_s for x in a if x < -3.5 - 1e-9),
@@ -70,40 +78,81 @@ def trace_stats(trace: Path, step_s: float = 0.1) -> dict[str, float]:
     }
 
 
-def run(scenario: Path, controller: str, perception: str, out: Path) -> dict[str, float]:
-    cmd = [str(ROOT / ".venv/bin/cosim"), "run", str(scenario), "--controller", controller]
-    cmd += ["--perception", perception, "--out", str(out)]
-    p = subprocess.run(cmd, capture_output=True, text=True)
-    if p.returncode not in (0, 1):
-        raise RuntimeError(f"{' '.join(cmd)}: exit {p.returncode}: {p.stderr[-500:]}")
-    m = json.loads(next(out.rglob("metrics.json")).read_text())
-    stats = trace_stats(next(out.rglob("trace.csv")))
-    stats["collision"] = float(bool(m["collision"]))
-    return stats
+def run(scenario: Path, controller: str, perception: str) -> dict[str, float]:
+    """One `cosim run`-equivalent episode in this process (one SUMO at a time; the ensemble loads once)."""
+    from cosim.loop import run_scenario
+    from cosim.scenario import load_scenario
+
+    sc = load_scenario(scenario).with_overrides(controller=controller, perception=perception)
+    if controller == "sumo_acc":
+        # a fair baseline: SUMO's ACC with safe_tube's time gap and acceleration limit (it sees the ground truth)
+        settings = {**sc.controller.settings, "time_gap_s": 1.5, "a_max_mps2": 2.0}
+        sc = dataclasses.replace(sc, controller=dataclasses.replace(sc.controller, settings=settings))
+    ep = run_scenario(sc)
+    return record_stats(ep.records, sc.step_s)
+
+
+def shipped(perceptions: tuple[str, ...]) -> int:
+    """Every shipped scenario (as scenarios-run / ensemble-in-loop pick them) with the controller it names."""
+    from cosim.loop import run_scenario
+    from cosim.scenario import load_scenario
+
+    bad = 0
+    for f in sorted(SC.rglob("*.toml")):
+        if any(k in f.name.lower() for k in ("study", "suite", "sweep")) or "studies" in f.parts:
+            continue
+        for per in perceptions:
+            sc = load_scenario(f).with_overrides(perception=per)
+            if per == "ensemble" and sc.weather.kind != "clear":
+                continue
+            ep = run_scenario(sc)
+            by_ego: dict[str, list] = {}
+            for r in ep.records:
+                by_ego.setdefault(r.ego_id, []).append(r)
+            worst = min(
+                (record_stats(rs, sc.step_s) for rs in by_ego.values()), key=lambda m: m["min_gap_after_2s_m"]
+            )
+            bad += ep.collision is not None
+            print(
+                f"{f.name:32s} {sc.controller.name:15s} {per:9s} collision={ep.collision is not None} "
+                f"min>2s={worst['min_gap_after_2s_m']:6.2f} moving_contingency={worst['moving_contingency_steps']:.0f} "
+                f"standstill={worst['standstill_steps']:.0f} rmsJ={worst['rms_jerk']:.2f}",
+                flush=True,
+            )
+    return 1 if bad else 0
 
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--quick", action="store_true", help="oracle only, two emergency cases")
-    ap.add_argument("--out", type=Path, default=None, help="keep the run folders here")
+    ap.add_argument("--out", type=Path, default=None, help="folder for the variant scenarios and the JSON")
+    ap.add_argument("--perceptions", default=",".join(PERCEPTIONS), help="comma-separated providers")
+    ap.add_argument(
+        "--shipped",
+        action="store_true",
+        help="instead: every shipped clear-weather scenario with its own controller (collision, min gap)",
+    )
     args = ap.parse_args(argv)
+    if args.shipped:
+        return shipped(tuple(p for p in args.perceptions.split(",") if p))
     work = Path(tempfile.mkdtemp(prefix="ctl_targets_")) if args.out is None else args.out
     work.mkdir(parents=True, exist_ok=True)
     cases: list[tuple[str, Path]] = []
-    grid = [(20.0, 8.0), (15.0, 4.0)] if args.quick else [(v, b) for v in (15.0, 20.0) for b in (4.0, 6.0, 8.0)]
+    grid = (
+        [(20.0, 8.0), (15.0, 4.0)] if args.quick else [(v, b) for v in (15.0, 20.0) for b in (4.0, 6.0, 8.0)]
+    )
     for v0, b in grid:
         cases.append((f"stop {v0:g} m/s, -{b:g}", emergency_variant(work, v0, b)))
     cases.append(("make demo (paper_experiment)", SC / "paper_experiment.toml"))
     cases.append(("steady following 20 m/s", SC / "steady_following.toml"))
-    perceptions = ("oracle",) if args.quick else PERCEPTIONS
+    perceptions = ("oracle",) if args.quick else tuple(p for p in args.perceptions.split(",") if p)
     results = []
     for label, path in cases:
         for per in perceptions:
             for ctl in CONTROLLERS:
                 if ctl == "sumo_acc" and per == "ensemble":
                     continue  # SUMO's ACC sees the ground truth: one row (oracle) is its result
-                out = work / f"{path.stem}_{ctl}_{per}"
-                s = run(path, ctl, per, out)
+                s = run(path, ctl, per)
                 results.append({"case": label, "controller": ctl, "perception": per, **s})
                 print(
                     f"{label:30s} {ctl:15s} {per:9s} coll={int(s['collision'])} final={s['final_gap_m']:6.2f} "

@@ -26,6 +26,7 @@ if sys.path and os.path.abspath(sys.path[0] or ".") == os.path.dirname(os.path.a
     del sys.path[0]
 
 import argparse  # noqa: E402
+import dataclasses  # noqa: E402
 import math  # noqa: E402
 import time  # noqa: E402
 from collections.abc import Callable  # noqa: E402
@@ -34,7 +35,7 @@ from typing import Any  # noqa: E402
 import numpy as np  # noqa: E402
 import piqp  # noqa: E402
 
-from control import ConformalTubeMPC, MPCSettings  # noqa: E402
+from control import ConformalTubeMPC, MPCSettings, SafeTubeMPC, SafeTubeSettings  # noqa: E402
 from perception.synthetic import HeteroscedasticErrorModel  # noqa: E402
 
 BIG = 1e20  # stands in for infinity where a solver wants finite bounds
@@ -85,6 +86,22 @@ class Ours(Peer):
         return np.append(out.accel, out.qhat) if out.ok else np.full(4, np.nan)
 
 
+class OursVariant(Peer):
+    """Another controller (or the same with other settings) on the same states, for a same-run ratio."""
+
+    def __init__(self, name, mpc, states):
+        self.name = name
+        self.mpc = mpc
+        self.states = states
+
+    def step(self, i):
+        x, r, a = self.states[i]
+        return self.mpc.solve(x, r, a)
+
+    def solution(self, out):
+        return np.full(4, np.nan)  # a different QP: no accuracy comparison
+
+
 class BarePiqp(Peer):
     name = "bare PIQP (same calls: update + solve)"
 
@@ -95,6 +112,7 @@ class BarePiqp(Peer):
         self.s.settings.eps_rel = settings.solver_eps_rel
         self.s.settings.max_iter = settings.solver_max_iter
         self.s.settings.preconditioner_iter = settings.solver_preconditioner_iter
+        self.s.settings.preconditioner_reuse_on_update = settings.solver_preconditioner_reuse
         self.s.settings.verbose = False
         self.s.setup(**setup_kw)
 
@@ -238,7 +256,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument(
         "--peers",
         default="drake,osqp,daqp",
-        help="comma-separated optional peers (ours and bare PIQP always run)",
+        help="comma-separated optional peers (ours and bare PIQP always run): drake, osqp, daqp, and "
+        "reuse (ours with PIQP's preconditioner_reuse_on_update), safe_tube (the default controller, "
+        "same states)",
     )
     args = ap.parse_args(argv)
 
@@ -271,6 +291,17 @@ def main(argv: list[str] | None = None) -> int:
     peers: list[Peer] = [Ours(settings, scores, states), BarePiqp(settings, recorder.setup_kw, calls)]
     optional = {"drake": ("PyDrake", lambda: Drake(qps)), "osqp": ("OSQP", lambda: Osqp(qps))}
     optional["daqp"] = ("DAQP", lambda: Daqp(qps))
+    reuse_settings = dataclasses.replace(settings, solver_preconditioner_reuse=True)
+    optional["reuse"] = (
+        "ours, preconditioner reuse",
+        lambda: OursVariant(
+            "ours, preconditioner_reuse_on_update", ConformalTubeMPC(reuse_settings, scores), states
+        ),
+    )
+    optional["safe_tube"] = (
+        "safe_tube",
+        lambda: OursVariant("safe_tube (SafeTubeMPC.solve)", SafeTubeMPC(SafeTubeSettings(), scores), states),
+    )
     for key in [k.strip() for k in args.peers.split(",") if k.strip()]:
         if key not in optional:
             raise SystemExit(f"--peers: unknown peer {key!r}; valid: {', '.join(optional)}")
@@ -292,7 +323,7 @@ def main(argv: list[str] | None = None) -> int:
             dt = time.perf_counter_ns() - t0
             if i >= args.warmup:
                 times[peer.name][i - args.warmup] = dt * 1e-3
-                if solved[i] and ref[i, 3] >= 0:
+                if solved[i] and ref[i, 3] >= 0 and not isinstance(peer, OursVariant):
                     err[peer.name] = max(
                         err[peer.name], float(np.max(np.abs(peer.solution(out)[:3] - ref[i, :3])))
                     )
@@ -309,7 +340,8 @@ def main(argv: list[str] | None = None) -> int:
     print(f"{'peer':48s} {'median us':>10s} {'p99 us':>9s} {'max |a - ours|':>15s}")
     med = {k: float(np.median(v)) for k, v in times.items()}
     for k, v in times.items():
-        print(f"{k:48s} {med[k]:10.1f} {np.percentile(v, 99):9.1f} {err[k]:15.2e}")
+        e = "(other QP)" if k.startswith(("safe_tube", "ours, ")) else f"{err[k]:.2e}"
+        print(f"{k:48s} {med[k]:10.1f} {np.percentile(v, 99):9.1f} {e:>15s}")
     p99 = {k: float(np.percentile(v, 99)) for k, v in times.items()}
     ours, bare = peers[0].name, peers[1].name
     print(
@@ -324,7 +356,7 @@ def main(argv: list[str] | None = None) -> int:
     for k in med:
         if k not in (ours, bare) and not k.startswith("PyDrake"):
             print(
-                f"ratio {k.split(' ')[0]} / ours: median {med[k] / med[ours]:.2f}, p99 {p99[k] / p99[ours]:.2f}"
+                f"ratio {k.split(' (')[0]} / ours: median {med[k] / med[ours]:.2f}, p99 {p99[k] / p99[ours]:.2f}"
             )
     for note in notes:
         print("note:", note)

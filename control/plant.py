@@ -54,7 +54,10 @@ def propagate_tube(
 
 
 def _steps(dt: float | Sequence[float], n: int) -> list[float]:
-    steps = [float(dt)] * n if np.ndim(dt) == 0 else [float(x) for x in dt]  # type: ignore[union-attr]
+    if isinstance(dt, (int, float)):
+        steps = [float(dt)] * n
+    else:
+        steps = [float(x) for x in dt]
     if len(steps) != n:
         raise ValueError(f"dt must be one number or one per acceleration ({n}), got {len(steps)}")
     if not all(x > 0.0 and math.isfinite(x) for x in steps):

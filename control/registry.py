@@ -116,10 +116,13 @@ def make_controller(
     if set(options) != set(e.options):
         want = ", ".join(f"{o}=..." for o in e.options)
         raise ValueError(
-            f"{name} " + (f"needs exactly the option(s) {want}" if want else "takes no options")
+            f"{name} "
+            + (f"needs exactly the option(s) {want}" if want else "takes no options")
             + f", got {sorted(options)}"
         )
-    scores = _sorted_scores(calibration_scores, name) if e.needs_scores or calibration_scores is not None else None
+    scores = (
+        _sorted_scores(calibration_scores, name) if e.needs_scores or calibration_scores is not None else None
+    )
     return e.build(settings, scores, **options)
 
 

@@ -115,7 +115,9 @@ class SafeTubeSettings(MPCSettings):
                 f"brakes no harder than the lead may: docs/controller.md), got {self.backup_brake_mps2!r}"
             )
         if self.v_min_mps < 0.0:
-            raise ValueError(f"SafeTubeSettings.v_min_mps must be >= 0 (the ego does not reverse), got {self.v_min_mps!r}")
+            raise ValueError(
+                f"SafeTubeSettings.v_min_mps must be >= 0 (the ego does not reverse), got {self.v_min_mps!r}"
+            )
         if not self.a_min_mps2 <= self.comfort_brake_mps2:
             raise ValueError(
                 "SafeTubeSettings.comfort_brake_mps2 must be >= a_min_mps2 (braking beyond comfort stops at "
@@ -290,7 +292,10 @@ class SafeTubeMPC:
         self._xl = np.array([s.a_min_mps2] * K + [-_INF, 0.0, 0.0] + [0.0] * (N + 1))
         slack_max = s.comfort_accel_max_mps2 - s.a_min_mps2
         self._xu = np.array(
-            [s.comfort_accel_max_mps2] * K + [cap, slack_max, slack_max] + [_INF] * N + [_INF if has_floor else 0.0]
+            [s.comfort_accel_max_mps2] * K
+            + [cap, slack_max, slack_max]
+            + [_INF] * N
+            + [_INF if has_floor else 0.0]
         )
         self._fail_accel = np.full(K, s.a_min_mps2)
         self._fail_accel.flags.writeable = False
@@ -301,6 +306,7 @@ class SafeTubeMPC:
         ps.eps_abs = s.solver_eps_abs
         ps.eps_rel = s.solver_eps_rel
         ps.preconditioner_iter = s.solver_preconditioner_iter
+        ps.preconditioner_reuse_on_update = s.solver_preconditioner_reuse
         ps.verbose = False
         self._is_setup = False
         self.last_backup_margin_m = math.nan
@@ -394,7 +400,11 @@ class SafeTubeMPC:
             q_hi = min(q_hi, slack0 / coef)
         elif slack0 < 0.0:
             return self._failsafe(
-                PlanStatus.INFEASIBLE_CURRENT_STATE, f"current headway row violated by {-slack0:.3g}", t0, x, r
+                PlanStatus.INFEASIBLE_CURRENT_STATE,
+                f"current headway row violated by {-slack0:.3g}",
+                t0,
+                x,
+                r,
             )
         if rv > 0.0:
             q_hi = min(q_hi, (s.v_max_mps - v0) / rv, (v0 - s.v_min_mps) / rv)
@@ -431,7 +441,13 @@ class SafeTubeMPC:
         floor_active = qhat >= q_floor
         if qhat < 0.0:
             plan = self._failsafe(
-                PlanStatus.CONTINGENCY_QHAT_NEGATIVE, f"qhat = {qhat:.4g} < 0: no safe tube", t0, x, r, it, solves
+                PlanStatus.CONTINGENCY_QHAT_NEGATIVE,
+                f"qhat = {qhat:.4g} < 0: no safe tube",
+                t0,
+                x,
+                r,
+                it,
+                solves,
             )
             if plan.status is PlanStatus.CONTINGENCY_QHAT_NEGATIVE:
                 plan.qhat = qhat

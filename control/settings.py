@@ -76,10 +76,20 @@ class MPCSettings:
     On the QP benchmark's random walks 1 and 10 agree in every status, in qhat to 2e-6 (relative) and in a to
     ~1e-4 m/s^2 (a weakly determined direction: both differ from DAQP's active-set optimum by ~2e-4)."""
 
+    solver_preconditioner_reuse: bool = False
+    """PIQP's ``preconditioner_reuse_on_update``: keep the setup's Ruiz scaling on every ``update`` instead of
+    recomputing it (issue 10 section 5; measured in benchmarks/qp.py, see docs/controller.md)."""
+
     def __post_init__(self) -> None:
         for f in fields(self):
             v = getattr(self, f.name)
             if f.name in ("lead_accel_min_mps2", "alpha_floor", "qhat_cap") and v is None:
+                continue
+            if f.name == "solver_preconditioner_reuse":
+                if not isinstance(v, bool):
+                    raise ValueError(
+                        f"MPCSettings.solver_preconditioner_reuse must be true or false, got {v!r}"
+                    )
                 continue
             if f.name == "qhat_cap" and isinstance(v, str):
                 if v != "max_score":

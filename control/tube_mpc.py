@@ -36,8 +36,8 @@ import numpy as np
 import piqp
 from numpy.typing import ArrayLike, NDArray
 
-from control.settings import MPCSettings
 from control.plant import prediction_matrices, propagate_tube
+from control.settings import MPCSettings
 from perception.conformal import conformal_quantile, miscoverage
 
 __all__ = [
@@ -207,7 +207,9 @@ class Plan:
         """Centres xbars (N+1, 3) and unit half-sizes rs (N+1, 3) of the planned tube (box: xbars +- qhat rs)."""
         if self.xbar0 is None or self.r0 is None:
             raise ValueError("this plan carries no initial state (invalid input)")
-        return propagate_tube(self.xbar0, self.r0, self.accel, self.dt_s if self.steps_s is None else self.steps_s)
+        return propagate_tube(
+            self.xbar0, self.r0, self.accel, self.dt_s if self.steps_s is None else self.steps_s
+        )
 
 
 @runtime_checkable
@@ -326,6 +328,7 @@ class _CondensedTubeMPC:
         ps.eps_abs = s.solver_eps_abs
         ps.eps_rel = s.solver_eps_rel
         ps.preconditioner_iter = s.solver_preconditioner_iter
+        ps.preconditioner_reuse_on_update = s.solver_preconditioner_reuse
         ps.verbose = False
         self._is_setup = False
 

@@ -23,7 +23,13 @@ from control.registry import DEFAULT_CONTROLLER
 CONTROLLER_NAMES = (*_LIB_NAMES, "sumo_acc")
 EXTERNAL_CONTROLLERS = frozenset({"sumo_acc"})
 """Controllers that SUMO runs itself (no acceleration is applied by the loop)."""
-__all__ = ["CONTROLLER_NAMES", "DEFAULT_CONTROLLER", "EXTERNAL_CONTROLLERS", "EgoController", "make_controllers"]
+__all__ = [
+    "CONTROLLER_NAMES",
+    "DEFAULT_CONTROLLER",
+    "EXTERNAL_CONTROLLERS",
+    "EgoController",
+    "make_controllers",
+]
 
 
 def settings_class(name: str) -> type:

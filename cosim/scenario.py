@@ -356,9 +356,7 @@ class Scenario:
             else:
                 s = dataclasses.replace(s, controller=dataclasses.replace(s.controller, name=controller))
             if controller != self.controller.name:
-                s = dataclasses.replace(
-                    s, controller=_resettle(self.controller, s.controller, where)
-                )
+                s = dataclasses.replace(s, controller=_resettle(self.controller, s.controller, where))
         if perception is not None:
             _check_choice(where, "perception.provider", perception, PROVIDERS)
             s = dataclasses.replace(s, perception=dataclasses.replace(s.perception, provider=perception))

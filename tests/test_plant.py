@@ -40,5 +40,3 @@ def test_propagate_tube_recursion_and_containment():
             assert np.all(np.abs(x - xs[i + 1]) <= rs[i + 1] + 1e-9)
     with pytest.raises(ValueError, match="shape"):
         propagate_tube([1.0, 2.0], [0, 0, 0], [0.0], 1.0)
-
-

@@ -160,7 +160,9 @@ def random_state(rng):
     "s",
     [
         SafeTubeSettings(),
-        SafeTubeSettings(horizon_steps=3, time_gap_s=1.8, lead_brake_mps2=-5.0, v_set_mps=15.0, gap_weight=50.0),
+        SafeTubeSettings(
+            horizon_steps=3, time_gap_s=1.8, lead_brake_mps2=-5.0, v_set_mps=15.0, gap_weight=50.0
+        ),
     ],
     ids=["default", "short_horizon"],
 )
@@ -169,7 +171,7 @@ def test_safe_tube_matches_scipy_reference(s):
 
     rng = np.random.default_rng(3)
     mpc = SafeTubeMPC(s, SCORES)
-    N, K = s.horizon_steps, s.horizon_steps + 1
+    K = s.horizon_steps + 1
     checked, floors, slacked = 0, set(), 0
     for _ in range(40):
         x0, r0, a_prev = random_state(rng)
@@ -424,7 +426,9 @@ def test_steady_following_at_20_mps_lands_in_the_iso_time_gap_band():
         ds, vs, cmds, st = closed_loop(20.0, gap0, -1.0, t_brake=1e9, duration=60.0, s=s)
         gap_s = ds[-100:] / vs[-100:]
         assert np.all((gap_s >= 0.8) & (gap_s <= 2.2)), gap_s[[0, -1]]
-        assert gap_s[-1] == pytest.approx((10.0 + 1.5 * 20.0) / 20.0, abs=0.05)  # by design: (d_s + T_s v) / v
+        assert gap_s[-1] == pytest.approx(
+            (10.0 + 1.5 * 20.0) / 20.0, abs=0.05
+        )  # by design: (d_s + T_s v) / v
         assert set(st) == {"solved"}
     jerk = np.diff(cmds) / 0.1
     assert np.abs(jerk).max() <= 2.5 + 1e-6

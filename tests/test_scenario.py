@@ -347,7 +347,9 @@ def test_switching_controller_takes_its_defaults_and_keeps_the_files_departures(
     assert paper.controller.name == "conformal_tube" and paper.controller.settings["horizon_steps"] == 3
     st = paper.with_overrides(controller="safe_tube")
     assert st.controller.settings["time_gap_s"] == 1.5 and st.controller.settings["gap_weight"] == 200.0
-    platoon = load_scenario(SCENARIOS / "platoon.toml")  # sets time_gap_s = 1.0 on top of the default controller
+    platoon = load_scenario(
+        SCENARIOS / "platoon.toml"
+    )  # sets time_gap_s = 1.0 on top of the default controller
     assert platoon.controller.name == "safe_tube" and platoon.controller.settings["time_gap_s"] == 1.0
     back = platoon.with_overrides(controller="conformal_tube")
     assert back.controller.settings["time_gap_s"] == 1.0 and back.controller.settings["horizon_steps"] == 3
@@ -393,7 +395,8 @@ def test_committed_networks_match_a_fresh_netconvert_build() -> None:
 
 def test_optional_settings_switch_off_with_none_and_survive_dump(tmp_path: Path) -> None:
     # the paper's exact QP: no qhat cap, no safety floor; TOML has no null, so the string "none" means None
-    text = BASE + '\n[controller]\nname = "conformal_tube"\n[controller.settings]\nalpha_floor = "none"\nqhat_cap = "none"\n'
+    paper = '\n[controller]\nname = "conformal_tube"\n[controller.settings]\nalpha_floor = "none"\nqhat_cap = "none"\n'
+    text = BASE + paper
     s = load_scenario(write(tmp_path, text))
     assert s.controller.settings["alpha_floor"] is None and s.controller.settings["qhat_cap"] is None
     dump_scenario(s, tmp_path / "resolved.toml")
