@@ -1,16 +1,8 @@
 """Conformal tube MPC (paper Props. 4-5), the default ``safe_tube`` controller and baselines, solved with PIQP;
-the plant model of eq. (2). numpy + piqp only."""
+the plant model of eq. (2) (`control.plant`). numpy + piqp only."""
 
-from control.plant import kinematic_matrices, lead_stop_shortfall, propagate_tube
-from control.registry import (
-    CONTROLLER_NAMES,
-    CONTROLLERS,
-    DEFAULT_CONTROLLER,
-    ControllerEntry,
-    make_controller,
-    register_controller,
-    settings_class,
-)
+from control.plant import kinematic_matrices, lead_stop_shortfall, prediction_matrices, propagate_tube
+from control.registry import CONTROLLER_NAMES, CONTROLLERS, coerce_settings, make_controller, settings_class
 from control.safe_tube import SafeTubeMPC, SafeTubeSettings
 from control.settings import MPCSettings
 from control.tube_mpc import (
@@ -25,10 +17,8 @@ from control.tube_mpc import (
 __all__ = [
     "CONTROLLERS",
     "CONTROLLER_NAMES",
-    "DEFAULT_CONTROLLER",
     "ConformalTubeMPC",
     "Controller",
-    "ControllerEntry",
     "FixedAlphaTubeMPC",
     "MPCSettings",
     "NominalMPC",
@@ -36,10 +26,11 @@ __all__ = [
     "PlanStatus",
     "SafeTubeMPC",
     "SafeTubeSettings",
+    "coerce_settings",
     "kinematic_matrices",
     "lead_stop_shortfall",
     "make_controller",
+    "prediction_matrices",
     "propagate_tube",
-    "register_controller",
     "settings_class",
 ]

@@ -2,32 +2,64 @@
 
 Each subcommand module exposes `register(subparsers)`, which adds its parser and sets `func(args) -> int`.
 `main(argv)` returns the exit code, so tests call it with an argument list.
+
+Imports are lazy: `main` imports only the module of the subcommand being run (the others appear in ``cosim --help``
+by their one-line summary from `COMMANDS`), so ``cosim --help`` and a refused scenario never import torch.
+Adding a subcommand: its module in `cosim/commands/` and one line in `COMMANDS`.
+The error contract of every subcommand (`cosim.errors`): a user error prints ``error: <message>``
+on stderr and returns 2, without a traceback.
 """
 
 from __future__ import annotations
 
 import argparse
 import importlib
+import signal
 import sys
-from collections.abc import Sequence
+import threading
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
+from typing import Any
 
-COMMANDS = ("run", "scenarios", "kinematic", "train", "evaluate")
+from cosim.errors import EXIT_BAD_INPUT, EXIT_INTERRUPTED, is_user_error
+
+COMMANDS: dict[str, str] = {
+    "run": "run one scenario in closed loop and write its trace, metrics, figure (and video)",
+    "scenarios": "list the shipped scenarios (name and description)",
+    "kinematic": "closed-loop check of the conformal tube MPC on the paper's kinematic model (no SUMO)",
+    "train": "train, prune and calibrate the deep-ensemble headway estimator",
+    "evaluate": "evaluate the deep ensemble: MAE, coverage, FGSM, OOD; figures and a results table",
+}
+"""Subcommand -> one-line summary (the module cosim.commands.<name> holds its parser)."""
 
 
-def build_parser() -> argparse.ArgumentParser:
+def build_parser(only: str | None = None, *, lazy: bool = False) -> argparse.ArgumentParser:
+    """The full parser; with ``lazy=True`` only ``only``'s module is imported, the rest are summary stubs."""
     parser = argparse.ArgumentParser(
         prog="cosim",
         description="Camera-based ACC under perception uncertainty: SUMO co-simulation, deep-ensemble perception "
         "with conformal calibration, conformal tube MPC.",
     )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
-    for name in COMMANDS:
-        importlib.import_module(f"cosim.commands.{name}").register(sub)
+    for name, summary in COMMANDS.items():
+        if not lazy or name == only:
+            importlib.import_module(f"cosim.commands.{name}").register(sub)
+        else:
+            sub.add_parser(name, help=summary, add_help=False)
     return parser
 
 
+def _command_of(argv: Sequence[str]) -> str | None:
+    """The subcommand named in argv (the first word that is not an option), if any."""
+    for a in argv:
+        if not a.startswith("-"):
+            return a if a in COMMANDS else None
+    return None
+
+
 def main(argv: Sequence[str] | None = None) -> int:
-    parser = build_parser()
+    argv = list(sys.argv[1:] if argv is None else argv)
+    parser = build_parser(_command_of(argv), lazy=True)
     try:
         args = parser.parse_args(argv)
     except SystemExit as exc:  # --help (0) and usage errors (2) return their code instead of exiting
@@ -35,7 +67,35 @@ def main(argv: Sequence[str] | None = None) -> int:
     if getattr(args, "func", None) is None:
         parser.print_help(sys.stderr)
         return 2
-    return int(args.func(args))
+    with _sigterm_as_interrupt():
+        try:
+            return int(args.func(args))
+        except KeyboardInterrupt:
+            print("error: interrupted", file=sys.stderr)
+            return EXIT_INTERRUPTED
+        except Exception as exc:
+            if not is_user_error(exc):
+                raise  # a bug: keep its traceback
+            print(f"error: {exc}", file=sys.stderr)
+            return EXIT_BAD_INPUT
+
+
+@contextmanager
+def _sigterm_as_interrupt() -> Iterator[None]:
+    """SIGTERM raises KeyboardInterrupt("SIGTERM"), as Ctrl-C does: partial results are written and temporary
+    folders removed by the same `finally` blocks (the default SIGTERM action kills without running them)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def handler(signum: int, frame: Any) -> None:
+        raise KeyboardInterrupt("SIGTERM")
+
+    previous = signal.signal(signal.SIGTERM, handler)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
 
 
 if __name__ == "__main__":

@@ -1,8 +1,7 @@
-"""Controllers by name: the MPCs of `control` (its registry) and SUMO's built-in ACC car-following model as a
-baseline.
+"""Controllers by name: the MPCs of `control` and SUMO's built-in ACC car-following model as a baseline.
 
-``safe_tube`` (default), ``conformal_tube`` (the paper's), ``fixed_alpha_tube`` and ``nominal`` are built by
-`control.make_controller`, one object per ego, so each ego's QP is set up once and only updated every step. ``sumo_acc`` is SUMO's ACC car-following model
+``safe_tube`` (default), ``conformal_tube`` (the paper's), ``fixed_alpha_tube`` and ``nominal`` are built from
+`control.CONTROLLERS`, one object per ego, so each ego's QP is set up once and only updated every step. ``sumo_acc`` is SUMO's ACC car-following model
 (Milanes & Shladover) with the same acceleration limits and time gap, seeing ground truth without delay: the SUMO
 session drives that ego itself, so the loop issues no `setAcceleration` for it and records what SUMO applied.
 """
@@ -17,32 +16,31 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from control.registry import CONTROLLER_NAMES as _LIB_NAMES
-from control.registry import DEFAULT_CONTROLLER
+from control.registry import CONTROLLERS, settings_class
+from control.settings import MPCSettings
 
-CONTROLLER_NAMES = (*_LIB_NAMES, "sumo_acc")
-EXTERNAL_CONTROLLERS = frozenset({"sumo_acc"})
+
+def _sumo_acc(settings: Any, calibration_scores: Any = None, **kw: Any) -> Any:
+    raise ValueError("sumo_acc is SUMO's own car-following model: the SUMO session runs it")
+
+
+CONTROLLERS.register(
+    "sumo_acc",
+    _sumo_acc,
+    summary="SUMO's ACC car-following model with the MPC's limits, on ground truth (baseline)",
+    external=True,
+    options=(),
+    settings=MPCSettings,
+)
+CONTROLLER_NAMES = CONTROLLERS.names()
+"""Names registered at import (kept for callers; new code reads control.CONTROLLERS)."""
+EXTERNAL_CONTROLLERS = frozenset(n for n in CONTROLLERS if CONTROLLERS.entry(n).meta.get("external"))
 """Controllers that SUMO runs itself (no acceleration is applied by the loop)."""
-__all__ = [
-    "CONTROLLER_NAMES",
-    "DEFAULT_CONTROLLER",
-    "EXTERNAL_CONTROLLERS",
-    "EgoController",
-    "make_controllers",
-]
-
-
-def settings_class(name: str) -> type:
-    """The settings dataclass of a controller name (`control.MPCSettings` for ``sumo_acc``: its limits)."""
-    from control import MPCSettings
-    from control.registry import settings_class as lib_settings_class
-
-    return MPCSettings if name in EXTERNAL_CONTROLLERS else lib_settings_class(name)
 
 
 def mpc_settings(overrides: Mapping[str, Any] | None = None, name: str = "conformal_tube") -> Any:
-    """The settings of controller ``name`` (its class's defaults) with the scenario's ``[controller.settings]``
-    applied on top."""
+    """Controller ``name``'s settings class (`control.settings_class`: `control.MPCSettings` for the paper's, a
+    subclass for safe_tube) with the scenario's ``[controller.settings]`` applied on top of its defaults."""
     base = settings_class(name)()
     overrides = dict(overrides or {})
     valid = {f.name for f in dataclasses.fields(base)}
@@ -73,14 +71,11 @@ def make_controllers(
     alpha: float | None = None,
 ) -> dict[str, EgoController]:
     """One controller per ego, by name; an unknown name lists the valid ones."""
-    if name not in CONTROLLER_NAMES:
-        raise ValueError(f"unknown controller {name!r} (valid: {', '.join(CONTROLLER_NAMES)})")
+    entry = CONTROLLERS.entry(name)
     s = mpc_settings(settings, name)
-    if name in EXTERNAL_CONTROLLERS:
+    if entry.meta.get("external"):
         return {e: EgoController(name, None, s) for e in ego_ids}
-    from control import make_controller
-
     kw: dict[str, Any] = {}
-    if name == "fixed_alpha_tube" and alpha is not None:
+    if "alpha" in entry.meta.get("options", ()) and alpha is not None:
         kw["alpha"] = alpha
-    return {e: EgoController(name, make_controller(name, s, calibration_scores, **kw), s) for e in ego_ids}
+    return {e: EgoController(name, entry.obj(s, calibration_scores, **kw), s) for e in ego_ids}

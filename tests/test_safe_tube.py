@@ -11,7 +11,6 @@ import pytest
 
 from control import (
     CONTROLLERS,
-    DEFAULT_CONTROLLER,
     ConformalTubeMPC,
     Controller,
     MPCSettings,
@@ -347,7 +346,7 @@ def test_settings_validation_names_the_field(kw, match):
 
 
 def test_registry_default_and_settings_classes():
-    assert DEFAULT_CONTROLLER == "safe_tube" and DEFAULT_CONTROLLER in CONTROLLERS
+    assert CONTROLLERS.default == "safe_tube"
     assert settings_class("safe_tube") is SafeTubeSettings and settings_class("conformal_tube") is MPCSettings
     mpc = make_controller("safe_tube", None, SCORES)
     assert isinstance(mpc, SafeTubeMPC) and isinstance(mpc, Controller)
@@ -355,7 +354,7 @@ def test_registry_default_and_settings_classes():
         make_controller("safe_tube", MPCSettings(), SCORES)
     with pytest.raises(ValueError, match="takes no options"):
         make_controller("safe_tube", None, SCORES, alpha=0.1)
-    with pytest.raises(ValueError, match="valid names: .*safe_tube"):
+    with pytest.raises(ValueError, match=r"valid: .*safe_tube"):
         settings_class("lqr")
     lifted = coerce_settings("safe_tube", MPCSettings(v_set_mps=12.0))
     assert isinstance(lifted, SafeTubeSettings) and lifted.v_set_mps == 12.0 and lifted.time_gap_s == 1.5
