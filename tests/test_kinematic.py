@@ -88,7 +88,7 @@ def test_cli_writes_figure_and_metrics(tmp_path, capsys, saved_figures):
     assert metrics["scenario"]["mpc"]["stop_distance_m"] == 10.0
     # The figure draws this run: five panels, (a) the true headway and the estimate, (d) the ego's command,
     # (e) the bound, each equal to the same run's trace (the run is deterministic given the seed).
-    res = run_kinematic_check(seed=1)
+    res = run_kinematic_check(KinematicScenario(controller=args.controller), seed=1)  # the CLI's default
     tr = res.trace
     axes = saved_figures.panels("fig8.png")
     assert len(axes) == 5 and [a.get_title(loc="left") for a in axes] == ["(a)", "(b)", "(c)", "(d)", "(e)"]
