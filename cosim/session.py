@@ -447,7 +447,7 @@ class SumoSession:
         lines = ["<routes>"]
         car = f'length="{VEHICLE_LENGTH_M}" width="{VEHICLE_WIDTH_M}" height="{VEHICLE_HEIGHT_M}"'
         ego_v = max(MAX_ROUTE_SPEED_MPS, max(e.speed_mps for e in s.egos))
-        m = _mpc_settings(s.controller.settings)
+        m = _mpc_settings(s.controller.settings, s.controller.name)
         # speed mode 32 lets setAcceleration exceed these; they matter to the others: SUMO's lane-change model
         # judges a gap in front of an ego by the ego's decel, so it must be the controller's real limit
         lines.append(
@@ -787,14 +787,14 @@ def _imperfection(model: str, sigma: float) -> str:
     return ""
 
 
-def _mpc_settings(overrides: dict[str, Any]) -> dict[str, Any]:
-    """`control.MPCSettings` with the scenario's overrides, as a plain dict: the one source of the MPC defaults
-    (the route writer must not repeat them)."""
+def _mpc_settings(overrides: dict[str, Any], name: str = "conformal_tube") -> dict[str, Any]:
+    """Controller ``name``'s settings (`control.MPCSettings` or its subclass for safe_tube) with the scenario's
+    overrides, as a plain dict: the one source of the MPC defaults (the route writer must not repeat them)."""
     import dataclasses
 
-    from control import MPCSettings
+    from cosim.controllers import settings_class
 
-    return dataclasses.asdict(dataclasses.replace(MPCSettings(), **overrides))
+    return dataclasses.asdict(dataclasses.replace(settings_class(name)(), **overrides))
 
 
 def _interp(ts: Sequence[float], vs: Sequence[float], t: float) -> float:
