@@ -1,16 +1,17 @@
-"""Conformal tube MPC (paper Props. 4-5) and baselines, solved with PIQP. numpy + piqp only."""
+"""Conformal tube MPC (paper Props. 4-5), the default ``safe_tube`` controller and baselines, solved with PIQP;
+the plant model of eq. (2) (`control.plant`). numpy + piqp only."""
 
-from control.registry import CONTROLLERS
+from control.plant import kinematic_matrices, lead_stop_shortfall, prediction_matrices, propagate_tube
+from control.registry import CONTROLLER_NAMES, CONTROLLERS, coerce_settings, make_controller, settings_class
+from control.safe_tube import SafeTubeMPC, SafeTubeSettings
 from control.settings import MPCSettings
 from control.tube_mpc import (
-    CONTROLLER_NAMES,
     ConformalTubeMPC,
     Controller,
     FixedAlphaTubeMPC,
     NominalMPC,
     Plan,
     PlanStatus,
-    make_controller,
 )
 
 __all__ = [
@@ -23,5 +24,13 @@ __all__ = [
     "NominalMPC",
     "Plan",
     "PlanStatus",
+    "SafeTubeMPC",
+    "SafeTubeSettings",
+    "coerce_settings",
+    "kinematic_matrices",
+    "lead_stop_shortfall",
     "make_controller",
+    "prediction_matrices",
+    "propagate_tube",
+    "settings_class",
 ]

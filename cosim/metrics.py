@@ -68,6 +68,12 @@ _ALL = (
     Metric("seed", "count", "random seed of the episode", _B, "context"),
     # ------------------------------------------------------------------------------------------------- run
     Metric(
+        "standstill_steps",
+        "count",
+        "steps with status `standstill` (safe_tube holding at rest without a safe tube; not contingencies)",
+        _R,
+    ),
+    Metric(
         "min_ttc_s",
         "s",
         "smallest time to collision gap / closing speed over closing steps (inf: never "

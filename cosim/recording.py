@@ -141,7 +141,8 @@ TARGET_ALPHA = 0.1
 
 NON_CONTINGENCY_STATUSES = frozenset({"solved", "external", "standstill"})
 """Every other status is a contingency step: the MPC found no safe tube (qhat < 0) or no solution, and braked at
-a_min (`control.PlanStatus`)."""
+a_min (`control.PlanStatus`). ``standstill`` (safe_tube: holding at rest without a safe tube, e.g. behind a stopped
+lead) is not a contingency; `standstill_steps` counts it."""
 
 
 _INT_COLUMNS = frozenset({"step"})
@@ -559,6 +560,7 @@ def episode_metrics(
         "coverage_steps": len(in_range),
         "min_safety_lower_bound": min(bounds) if bounds else None,
         "contingency_steps": sum(r.status not in NON_CONTINGENCY_STATUSES for r in records),
+        "standstill_steps": sum(r.status == "standstill" for r in records),
         "fault_steps": sum(bool(r.fault) for r in records),
         "rms_jerk": float(np.sqrt(np.mean(np.square(jerks)))) if jerks else None,
         "speed_tracking_rmse": float(np.sqrt(np.mean(np.square(speed_err)))) if speed_err else None,

@@ -407,9 +407,13 @@ class ControllerSpec:
     )
     settings: dict[str, Any] = field(
         default_factory=dict,
-        metadata={"doc": "`[controller.settings]`: `control.MPCSettings` fields (every field, resolved)"},
+        metadata={
+            "doc": "`[controller.settings]`: the controller's settings fields (`control.settings_class(name)`: "
+            "`control.MPCSettings`, `control.SafeTubeSettings` for safe_tube; every field, resolved)"
+        },
     )
-    """control.MPCSettings fields: every field, the file's [controller.settings] over the paper's defaults."""
+    """The controller's settings fields (`control.settings_class(name)`), every field: the file's
+    [controller.settings] over that class's defaults."""
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -480,6 +484,8 @@ class Scenario:
                 )
             else:
                 s = dataclasses.replace(s, controller=dataclasses.replace(s.controller, name=controller))
+            if controller != self.controller.name:
+                s = dataclasses.replace(s, controller=_resettle(self.controller, s.controller, where))
         if perception is not None:
             _check_choice(where, "perception.provider", perception, providers().names())
             s = dataclasses.replace(s, perception=dataclasses.replace(s.perception, provider=perception))
@@ -1317,13 +1323,36 @@ def _parse_model(t: _Table, base: Path) -> str | Path:
     return p
 
 
+def _controller_settings_class(name: str) -> type | None:
+    """The settings dataclass of a registered controller (entry meta ``settings``; MPCSettings otherwise)."""
+    cls = controllers().entry(name).meta.get("settings")
+    return cls if isinstance(cls, type) else _optional_class("control", "MPCSettings")
+
+
+def _resettle(old: ControllerSpec, new: ControllerSpec, where: str) -> ControllerSpec:
+    """A controller switched by override keeps the file's departures from its old controller's defaults and
+    takes the new controller's defaults for the rest (e.g. --controller safe_tube on a paper scenario)."""
+    old_cls, new_cls = _controller_settings_class(old.name), _controller_settings_class(new.name)
+    if old_cls is None or new_cls is None or old_cls is new_cls:
+        return new
+    old_defaults = _filled(old_cls())
+    new_names = {f.name for f in dataclasses.fields(new_cls)}
+    kept = {
+        k: v
+        for k, v in old.settings.items()
+        if k in new_names and (k not in old_defaults or old_defaults[k] != v)
+    }
+    settings = _filled(_construct(where, "controller.settings", new_cls, kept))
+    return dataclasses.replace(new, settings=settings)
+
+
 def _parse_controller(t: _Table, where: str) -> ControllerSpec:
     t.check_unknown(_keys(ControllerSpec))
     name = _field(t, ControllerSpec, "name", controllers().default)
     alpha = _field(t, ControllerSpec, "alpha")
     st = t.table("settings")
     settings: dict[str, Any] = dict(st.data)
-    cls = _optional_class("control", "MPCSettings")
+    cls = _controller_settings_class(name)
     if cls is not None and dataclasses.is_dataclass(cls):
         settings = _filled(_construct(where, "controller.settings", cls, _dataclass_overrides(st, cls)))
     return ControllerSpec(name=name, alpha=alpha, settings=settings)
