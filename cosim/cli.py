@@ -11,7 +11,7 @@ import importlib
 import sys
 from collections.abc import Sequence
 
-COMMANDS = ("run", "scenarios", "kinematic", "train", "evaluate")
+COMMANDS = ("run", "scenarios", "kinematic", "train", "evaluate", "study", "report", "regress")
 
 
 def build_parser() -> argparse.ArgumentParser:

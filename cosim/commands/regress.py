@@ -1,0 +1,81 @@
+"""`cosim regress SUITE.toml [--update]`: run a regression suite and compare it with its stored references.
+
+Exit codes: 0 every case within tolerance (or --update wrote the references); 1 some case or metric out of
+tolerance (a table: case, metric, reference, now) or a case that failed to run; 2 a bad suite file or option.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+
+def register(subparsers: Any) -> None:
+    from cosim.study.executors import default_workers
+
+    p = subparsers.add_parser(
+        "regress",
+        help="run a regression suite (scenario x controller x perception x seed) against stored references",
+        description="Run every case of a suite file (sumo_scenarios/suites/*.toml) and compare its metrics with\n"
+        "<suite stem>.reference.json beside it, within the suite's per-metric tolerances (abs + rel |ref|;\n"
+        "timing metrics are never compared). --update rewrites the references from this run instead.\n\n"
+        "exit codes: 0 all within tolerance (or references updated); 1 out of tolerance, with a table of\n"
+        "case, metric, reference and now; 2 a bad suite file or option.",
+        epilog="examples:\n"
+        "  cosim regress sumo_scenarios/suites/regression.toml\n"
+        "  cosim regress sumo_scenarios/suites/regression.toml --update   # after a deliberate change",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    p.add_argument("suite", metavar="SUITE", type=Path, help="suite file (TOML)")
+    p.add_argument("--update", action="store_true", help="rewrite the reference file from this run")
+    p.add_argument(
+        "--workers",
+        metavar="N",
+        type=int,
+        default=None,
+        help=f"parallel cases (default: the core count, here {default_workers()})",
+    )
+    p.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
+    p.set_defaults(func=regress_command)
+
+
+def regress_command(args: argparse.Namespace) -> int:
+    from cosim.study.executors import default_workers
+    from cosim.study.suite import SuiteError, compare, format_table, load_suite, read_reference, run_suite
+    from cosim.study.suite import write_reference
+
+    workers = args.workers if args.workers is not None else default_workers()
+    if workers < 1:
+        print(f"error: --workers must be >= 1 (got {workers})", file=sys.stderr)
+        return 2
+    try:
+        suite = load_suite(args.suite)
+        reference = None if args.update else read_reference(suite.reference_path)
+    except SuiteError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    t0 = time.perf_counter()
+    now = run_suite(suite, workers, progress=not args.no_progress)
+    wall = time.perf_counter() - t0
+    failed = {c: m["error"] for c, m in now.items() if "error" in m}
+    if args.update:
+        if failed:
+            for c, e in failed.items():
+                print(f"error: case {c} failed: {e}", file=sys.stderr)
+            print("error: references not written (a case failed to run)", file=sys.stderr)
+            return 1
+        write_reference(suite.reference_path, now)
+        print(f"{suite.name}: {len(now)} cases in {wall:.0f} s; references written to {suite.reference_path}")
+        return 0
+    assert reference is not None
+    diffs = compare(suite, reference, now)
+    if diffs:
+        cases = len({d.case for d in diffs})
+        print(format_table(diffs))
+        print(f"{suite.name}: {cases} of {len(now)} cases out of tolerance ({len(diffs)} metrics) in {wall:.0f} s")
+        return 1
+    print(f"{suite.name}: {len(now)} cases within tolerance in {wall:.0f} s")
+    return 0

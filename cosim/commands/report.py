@@ -1,0 +1,38 @@
+"""`cosim report DIR`: rebuild a study's summary.json, report.md and figures from its results.parquet."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import Any
+
+
+def register(subparsers: Any) -> None:
+    p = subparsers.add_parser(
+        "report",
+        help="rebuild a study's report (report.md, summary.json, figures) from its results.parquet",
+        description="Rebuild DIR/report.md, DIR/summary.json and DIR/figures/ from DIR/results.parquet (and\n"
+        "DIR/sampler.json for a cross-entropy study). Nothing is run.\n\n"
+        "exit codes: 0 written; 2 DIR holds no results.parquet or it cannot be read.",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    p.add_argument("dir", metavar="DIR", type=Path, help="a study folder written by `cosim study`")
+    p.set_defaults(func=report_command)
+
+
+def report_command(args: argparse.Namespace) -> int:
+    from cosim.study.report import rebuild
+    from cosim.study.results import RESULTS_FILE
+
+    path = args.dir / RESULTS_FILE
+    if not path.is_file():
+        print(f"error: {path}: no such file (is {args.dir} a study folder?)", file=sys.stderr)
+        return 2
+    try:
+        summary = rebuild(args.dir)
+    except (OSError, ValueError, KeyError) as exc:
+        print(f"error: {path}: cannot rebuild the report ({type(exc).__name__}: {exc})", file=sys.stderr)
+        return 2
+    print(f"{summary['study']}: {summary['episodes']} episodes; report: {args.dir / 'report.md'}")
+    return 0

@@ -1,0 +1,108 @@
+"""`cosim study STUDY.toml --out DIR`: run a safety study (episodes in parallel), resumable, with a report.
+
+Exit codes: 0 the study finished (failed episodes are results, listed in the report); 1 it could not finish (e.g.
+the Ray cluster went away: what finished is kept, rerun the same command to go on); 2 a bad study file, scenario
+point or option ("error: <message>", no traceback).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import Any
+
+EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
+
+
+def register(subparsers: Any) -> None:
+    from cosim.study.executors import ENGINES, default_workers
+
+    p = subparsers.add_parser(
+        "study",
+        help="run a safety study: base scenario x controllers x perceptions x weathers x seeds x axes",
+        description="Run every episode of a study file (see sumo_scenarios/README.md, 'Study files') and write\n"
+        "results.parquet (one row per episode and ego), summary.json and report.md with figures to DIR.\n"
+        "Each episode's resolved scenario is kept under DIR/episodes/<id>/scenario.toml: `cosim run` on it\n"
+        "reruns the episode alone with the same metrics. Finished episodes are never run twice: rerunning\n"
+        "the same command (or --resume) after an interruption, even kill -9, runs only the rest.\n\n"
+        "exit codes: 0 finished (episodes that raised are recorded with their error); 1 could not finish\n"
+        "(finished episodes are kept); 2 a bad study file or option.",
+        epilog="examples:\n"
+        "  cosim study sumo_scenarios/studies/braking_lead.toml --out runs/braking\n"
+        "  cosim study sumo_scenarios/studies/braking_lead.toml --out runs/braking --resume\n"
+        "  cosim study STUDY.toml --out DIR --engine ray --ray-address ray://head:10001\n"
+        "  cosim report runs/braking          # rebuild report.md from results.parquet",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    p.add_argument("study", metavar="STUDY", type=Path, help="study file (TOML), e.g. sumo_scenarios/studies/*.toml")
+    p.add_argument("--out", metavar="DIR", type=Path, required=True, help="study folder for results and report")
+    p.add_argument(
+        "--workers",
+        metavar="N",
+        type=int,
+        default=None,
+        help=f"parallel episodes (processes, one SUMO and one torch thread each; default: the core count, "
+        f"here {default_workers()})",
+    )
+    p.add_argument(
+        "--engine",
+        choices=ENGINES,
+        default="local",
+        help="local: a spawn process pool on this machine (default); ray: Ray tasks (a local Ray instance, or "
+        "the cluster at --ray-address)",
+    )
+    p.add_argument("--ray-address", metavar="ADDR", default=None, help="Ray cluster address (with --engine ray)")
+    p.add_argument(
+        "--resume",
+        action="store_true",
+        help="go on with a study folder that already holds finished episodes (the default behaviour too: "
+        "finished episodes are always skipped; --resume only says so)",
+    )
+    p.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
+    p.set_defaults(func=study_command)
+
+
+def _error(msg: str) -> int:
+    print(f"error: {msg}", file=sys.stderr)
+    return EXIT_BAD_INPUT
+
+
+def study_command(args: argparse.Namespace) -> int:
+    from cosim.study.executors import default_workers
+    from cosim.study.runner import run_study
+    from cosim.study.spec import StudyError, load_study
+
+    workers = args.workers if args.workers is not None else default_workers()
+    if workers < 1:
+        return _error(f"--workers must be >= 1 (got {workers})")
+    if args.ray_address and args.engine != "ray":
+        return _error("--ray-address needs --engine ray")
+    if args.out.exists() and not args.out.is_dir():
+        return _error(f"--out {args.out} is a file, not a folder")
+    try:
+        spec = load_study(args.study)
+    except StudyError as exc:
+        return _error(str(exc))
+    try:
+        outcome = run_study(
+            spec,
+            args.out,
+            workers=workers,
+            engine=args.engine,
+            address=args.ray_address,
+            progress=not args.no_progress,
+        )
+    except StudyError as exc:
+        return _error(str(exc))
+    except (RuntimeError, OSError, ConnectionError) as exc:
+        print(f"error: study stopped: {exc} (finished episodes are kept: rerun the same command)", file=sys.stderr)
+        return EXIT_FAILED
+    skipped = outcome.episodes - outcome.ran
+    print(
+        f"{spec.name}: {outcome.episodes} episodes ({outcome.ran} run now, {skipped} already done, "
+        f"{outcome.failed} failed now) in {outcome.wall_s:.1f} s"
+    )
+    print(f"results: {args.out / 'results.parquet'}")
+    print(f"report:  {args.out / 'report.md'}")
+    return EXIT_OK

@@ -1,0 +1,141 @@
+"""One study episode: a resolved scenario file in, metrics.json-equivalent metrics out, written atomically.
+
+The episode knows nothing of the study: it is what `cosim run SCENARIO --no-progress` computes (same loop, same
+`cosim.recording.run_metrics`, same extras), without the trace and figure files, so a resolved scenario rerun alone
+gives the same metrics. An episode that raises is returned (and stored) with status "failed" and its error.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import sys
+import time
+import traceback
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+RESULT_FILE = "result.json"
+RUNNING_FILE = "running.json"
+
+
+@dataclass(frozen=True)
+class Task:
+    """What a worker needs: the episode id, its resolved scenario file and the folder for its result."""
+
+    episode_id: str
+    scenario_path: str
+    out_dir: str
+    render: bool = True
+    attempt: int = 1
+
+
+def init_worker() -> None:
+    """One torch (and BLAS) thread per worker process: the workers are the parallelism.
+
+    torch is not imported here (an oracle episode never needs it, and it costs seconds per worker); the ensemble
+    provider sets one torch thread itself when it loads, and OMP_NUM_THREADS covers the BLAS pools.
+    """
+    os.environ.setdefault("OMP_NUM_THREADS", "1")
+    torch = sys.modules.get("torch")
+    if torch is not None:
+        torch.set_num_threads(1)
+
+
+def atomic_write_json(path: Path, obj: Any) -> None:
+    """Write JSON so that a reader (or a kill -9) sees the old file or the new one, never half of one."""
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    with open(tmp, "w") as fh:
+        json.dump(_json_safe(obj), fh, indent=1, allow_nan=False)
+        fh.write("\n")
+        fh.flush()
+        os.fsync(fh.fileno())
+    os.replace(tmp, path)
+
+
+def _json_safe(x: Any) -> Any:
+    if isinstance(x, dict):
+        return {str(k): _json_safe(v) for k, v in x.items()}
+    if isinstance(x, list | tuple):
+        return [_json_safe(v) for v in x]
+    if isinstance(x, float) and not math.isfinite(x):
+        return None
+    return x
+
+
+def episode_metrics(scenario: Any, *, render: bool = True) -> dict[str, Any]:
+    """Run one scenario in closed loop and return its metrics (the dict `cosim run` writes to metrics.json)."""
+    from cosim.loop import LoopSettings, build_loop
+    from cosim.recording import run_metrics
+    from cosim.session import SumoSession
+
+    t_start = time.perf_counter()
+    records: list[Any] = []
+    ssm: dict[str, dict[str, Any]] = {}
+    with SumoSession(scenario) as sim:
+        loop = build_loop(scenario, sim, settings=LoopSettings(render=render))
+        t0 = time.perf_counter()
+        while not loop.done:
+            records.extend(loop.step())
+        wall_s = time.perf_counter() - t0
+        for e in loop.ego_ids:
+            try:
+                ssm[e] = {f"ssm_{k}": v for k, v in sim.ssm(e).items()}
+            except Exception:  # noqa: BLE001 - SSM values are extras, as in `cosim run`
+                ssm[e] = {}
+    settings = next(iter(loop.controllers.values())).settings if loop.controllers else None
+    return run_metrics(
+        records,
+        step_s=scenario.step_s,
+        v_set_mps=getattr(settings, "v_set_mps", None),
+        wall_s=wall_s,
+        collision=loop.collision,
+        per_ego_extra=ssm,
+        extra={
+            "scenario": scenario.name,
+            "controller": scenario.controller.name,
+            "perception": scenario.perception.provider,
+            "weather": getattr(scenario.weather, "kind", None),
+            "seed": scenario.seed,
+            "egos_n": len(loop.ego_ids),
+            "render": render,
+            "report_alpha": loop.settings.report_alpha,
+            "q_report": loop.q_report,
+            "completed": loop.k >= loop.n_steps or loop.collision is not None,
+            "error": None,
+            "total_wall_s": time.perf_counter() - t_start,
+        },
+    )
+
+
+def run_task(task: Task) -> dict[str, Any]:
+    """Worker entry point: run the episode, write result.json atomically, return the result."""
+    init_worker()
+    out = Path(task.out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    # a marker with the worker's pid: which episode a process is on (a killed worker's episode is retried)
+    atomic_write_json(out / RUNNING_FILE, {"pid": os.getpid(), "attempt": task.attempt, "started": time.time()})
+    t0 = time.perf_counter()
+    result: dict[str, Any] = {"episode_id": task.episode_id, "attempt": task.attempt}
+    try:
+        from cosim.scenario import load_scenario
+
+        metrics = episode_metrics(load_scenario(task.scenario_path), render=task.render)
+        result.update(status="ok", error=None, metrics=metrics)
+    except Exception as exc:  # noqa: BLE001 - an episode that raises is a recorded result; the study goes on
+        result.update(
+            status="failed",
+            error=f"{type(exc).__name__}: {exc}",
+            traceback=traceback.format_exc(),
+            metrics=None,
+        )
+        print(f"episode {task.episode_id} failed: {type(exc).__name__}: {exc}", file=sys.stderr)
+    result["episode_wall_s"] = time.perf_counter() - t0
+    atomic_write_json(out / RESULT_FILE, result)
+    try:
+        (out / RUNNING_FILE).unlink()
+    except FileNotFoundError:  # pragma: no cover
+        pass
+    return result

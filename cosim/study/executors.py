@@ -1,0 +1,195 @@
+"""Executors: run episode tasks in parallel behind one interface (a local spawn pool, or Ray).
+
+``executor.run(tasks, on_done)`` runs every task and calls ``on_done(task, result)`` in the calling process as each
+ends, in completion order. Workers are separate processes (libsumo runs one simulation per process), each with one
+torch thread. A worker that dies (killed, out of memory) loses only its episode, which is run again, up to
+`max_attempts` times; after that it is recorded as failed.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import time
+from pathlib import Path
+from collections.abc import Callable, Sequence
+from typing import Any, Protocol
+
+from cosim.study.episode import RESULT_FILE, RUNNING_FILE, Task, init_worker, run_task
+
+OnDone = Callable[[Task, dict[str, Any]], None]
+ENGINES = ("local", "ray")
+MAX_ATTEMPTS = 3
+
+
+class Executor(Protocol):
+    workers: int
+
+    def run(self, tasks: Sequence[Task], on_done: OnDone) -> None: ...
+
+    def close(self) -> None: ...
+
+
+def default_workers() -> int:
+    """The core count this process may use."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # pragma: no cover - not on Linux
+        return max(1, os.cpu_count() or 1)
+
+
+def _died(task: Task, why: str) -> dict[str, Any]:
+    return {
+        "episode_id": task.episode_id,
+        "attempt": task.attempt,
+        "status": "failed",
+        "error": f"worker died {task.attempt} times ({why})",
+        "metrics": None,
+    }
+
+
+def _written_result(task: Task) -> dict[str, Any] | None:
+    p = Path(task.out_dir) / RESULT_FILE
+    try:
+        return dict(json.loads(p.read_text()))
+    except (OSError, ValueError):
+        return None
+
+
+class LocalPool:
+    """A `spawn` process pool of `workers` processes; rebuilt when a worker dies, its tasks retried."""
+
+    def __init__(self, workers: int, max_attempts: int = MAX_ATTEMPTS) -> None:
+        if workers < 1:
+            raise ValueError(f"workers must be >= 1 (got {workers})")
+        self.workers = workers
+        self.max_attempts = max_attempts
+        self._pool: Any = None
+
+    def _start(self) -> Any:
+        import multiprocessing as mp
+        from concurrent.futures import ProcessPoolExecutor
+
+        os.environ.setdefault("OMP_NUM_THREADS", "1")  # inherited by the spawned workers before torch loads
+        return ProcessPoolExecutor(self.workers, mp_context=mp.get_context("spawn"), initializer=init_worker)
+
+    def run(self, tasks: Sequence[Task], on_done: OnDone) -> None:
+        from concurrent.futures import FIRST_COMPLETED, wait
+        from concurrent.futures.process import BrokenProcessPool
+        from dataclasses import replace
+
+        todo = list(tasks)
+        while todo:
+            if self._pool is None:
+                self._pool = self._start()
+            futures = {self._pool.submit(run_task, t): t for t in todo}
+            todo = []
+            broken = False
+            pending = set(futures)
+            while pending:
+                finished, pending = wait(pending, return_when=FIRST_COMPLETED)
+                for f in finished:
+                    t = futures[f]
+                    try:
+                        result = f.result()
+                    except BrokenProcessPool as exc:
+                        broken = True
+                        done = _written_result(t)
+                        if done is not None:  # it finished just before another worker died
+                            on_done(t, done)
+                        elif not (Path(t.out_dir) / RUNNING_FILE).exists():  # never started: no attempt used
+                            todo.append(t)
+                        elif t.attempt >= self.max_attempts:
+                            on_done(t, _died(t, str(exc) or "process pool broken"))
+                        else:
+                            todo.append(replace(t, attempt=t.attempt + 1))
+                        continue
+                    except Exception as exc:  # noqa: BLE001 - run_task records its own errors; this is pickling etc.
+                        result = {
+                            "episode_id": t.episode_id,
+                            "attempt": t.attempt,
+                            "status": "failed",
+                            "error": f"{type(exc).__name__}: {exc}",
+                            "metrics": None,
+                        }
+                    on_done(t, result)
+            if broken:
+                # every task of a broken pool fails with it: those that never started go again as they were,
+                # those that were running (a running.json, no result.json) use up an attempt
+                for t in todo:
+                    (Path(t.out_dir) / RUNNING_FILE).unlink(missing_ok=True)
+                self._pool.shutdown(wait=False, cancel_futures=True)
+                self._pool = None
+
+    def close(self) -> None:
+        if self._pool is not None:
+            self._pool.shutdown(wait=True, cancel_futures=True)
+            self._pool = None
+
+
+class RayExecutor:
+    """Ray tasks (one CPU each): a local instance with `workers` CPUs, or a cluster at `address`."""
+
+    def __init__(self, workers: int, address: str | None = None, max_attempts: int = MAX_ATTEMPTS) -> None:
+        try:
+            import ray
+        except ImportError:
+            raise RuntimeError(
+                "--engine ray needs Ray: pip install 'conformal-acc[cluster]' (or: pip install ray)"
+            ) from None
+        self.ray = ray
+        self.workers = workers
+        self.max_attempts = max_attempts
+        self._own = not ray.is_initialized()
+        if self._own:
+            # the workers inherit the environment: one BLAS thread each, like the local pool's
+            env = {"env_vars": {"OMP_NUM_THREADS": "1"}}
+            if address:
+                ray.init(address=address, runtime_env=env, log_to_driver=False)
+            else:
+                ray.init(
+                    num_cpus=workers,
+                    include_dashboard=False,
+                    runtime_env=env,
+                    log_to_driver=False,
+                    configure_logging=False,
+                )
+        self._remote = ray.remote(num_cpus=1, max_retries=max_attempts - 1)(run_task)
+
+    def run(self, tasks: Sequence[Task], on_done: OnDone) -> None:
+        ray = self.ray
+        refs = {self._remote.remote(t): t for t in tasks}
+        pending = list(refs)
+        while pending:
+            ready, pending = ray.wait(pending, num_returns=1)
+            for ref in ready:
+                t = refs[ref]
+                try:
+                    result = ray.get(ref)
+                except Exception as exc:  # noqa: BLE001 - worker died beyond its retries, or a Ray error
+                    result = _died(t, f"{type(exc).__name__}: {str(exc)[:200]}")
+                on_done(t, result)
+
+    def close(self) -> None:
+        if self._own and self.ray.is_initialized():
+            self.ray.shutdown()
+
+
+def make_executor(engine: str, workers: int, address: str | None = None) -> Executor:
+    if engine == "local":
+        if address:
+            raise ValueError("--ray-address needs --engine ray")
+        return LocalPool(workers)
+    if engine == "ray":
+        return RayExecutor(workers, address)
+    raise ValueError(f"unknown engine {engine!r} (valid: {', '.join(ENGINES)})")
+
+
+def wait_for(predicate: Callable[[], bool], timeout_s: float, poll_s: float = 0.1) -> bool:
+    """Poll until predicate() is true (tests and the benchmark)."""
+    end = time.monotonic() + timeout_s
+    while time.monotonic() < end:
+        if predicate():
+            return True
+        time.sleep(poll_s)
+    return predicate()

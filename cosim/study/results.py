@@ -1,0 +1,107 @@
+"""The results table: one row per episode and ego, written to results.parquet (pyarrow) atomically.
+
+Columns: ``episode_id``, each axis under its dotted key, ``controller``, ``perception``, ``weather``, ``seed``,
+``ego_id``, every per-ego metric of metrics.json, ``status`` (ok | failed), ``error``, ``scenario_file`` (the
+resolved scenario, relative to the study folder), ``d_s_m``, ``below_ds`` (min gap < d_s), ``robustness`` (the
+episode's, pooled over egos: lower = worse, -inf for a collision) and, for coverage, ``interval_covered`` /
+``box_covered`` (covered steps) beside ``coverage_steps``. The study's name, axes and factors sit in the table's
+schema metadata under ``cosim.study``, so `cosim report` needs nothing but the parquet file.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+RESULTS_FILE = "results.parquet"
+META_KEY = b"cosim.study"
+FACTOR_COLUMNS = ("controller", "perception", "weather", "seed")
+
+
+def robustness(metrics: Mapping[str, Any] | None, d_s_m: float, spec: str) -> float:
+    """The falsification objective of one episode (pooled over egos); NaN when the episode failed to run."""
+    if metrics is None:
+        return math.nan
+    if metrics.get("collision"):
+        return -math.inf
+    name, _, tail = spec.partition(" - ")
+    v = metrics.get(name.strip())
+    if v is None:
+        return math.inf  # e.g. never closing on anything: nothing to falsify
+    return float(v) - (d_s_m if tail.strip() == "d_s" else 0.0)
+
+
+def _scalar(v: Any) -> Any:
+    if isinstance(v, bool) or isinstance(v, str) or v is None:
+        return v
+    if isinstance(v, int | float):
+        return float(v)
+    return None  # nested (collision_info, ...): not a column
+
+
+def episode_rows(
+    episode: Mapping[str, Any],
+    result: Mapping[str, Any] | None,
+    *,
+    robustness_spec: str,
+) -> list[dict[str, Any]]:
+    """The rows of one episode: `episode` is its spec row (id, axes, factors, scenario_file, d_s_m)."""
+    base = dict(episode)
+    d_s = float(base["d_s_m"])
+    status = result.get("status", "failed") if result is not None else "missing"
+    metrics = result.get("metrics") if result is not None else None
+    base.update(
+        status=status,
+        error=(result or {}).get("error"),
+        attempt=(result or {}).get("attempt"),
+        episode_wall_s=_scalar((result or {}).get("episode_wall_s")),
+        robustness=robustness(metrics, d_s, robustness_spec),
+    )
+    if not metrics:
+        return [dict(base, ego_id=None)]
+    info = metrics.get("collision_info") or {}
+    base["collision_time_s"] = _scalar(info.get("time_s"))
+    rows = []
+    for ego, m in (metrics.get("egos") or {}).items():
+        row = dict(base, ego_id=ego)
+        for k, v in m.items():
+            s = _scalar(v)
+            if s is not None or k not in row:
+                row[k] = s
+        gap = m.get("min_gap_m")
+        row["below_ds"] = bool(m.get("collision")) or (gap is not None and float(gap) < d_s)
+        n = m.get("coverage_steps") or 0
+        for cov, col in (("interval_coverage", "interval_covered"), ("box_coverage", "box_covered")):
+            c = m.get(cov)
+            row[col] = float(round(float(c) * n)) if c is not None else None
+        rows.append(row)
+    return rows or [dict(base, ego_id=None)]
+
+
+def write_table(path: Path, rows: Sequence[Mapping[str, Any]], meta: Mapping[str, Any]) -> None:
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    columns: dict[str, None] = {}
+    for r in rows:
+        columns.update(dict.fromkeys(r))
+    full = [{c: r.get(c) for c in columns} for r in rows]
+    table = pa.Table.from_pylist(full) if full else pa.table({})
+    table = table.replace_schema_metadata({META_KEY: json.dumps(meta, default=str).encode()})
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    pq.write_table(table, tmp)
+    os.replace(tmp, path)
+
+
+def read_table(path: Path) -> tuple[list[dict[str, Any]], dict[str, Any]]:
+    """Rows and the study metadata of a results.parquet."""
+    import pyarrow.parquet as pq
+
+    table = pq.read_table(path)
+    raw = (table.schema.metadata or {}).get(META_KEY)
+    meta = json.loads(raw) if raw else {}
+    return table.to_pylist(), meta

@@ -1,0 +1,231 @@
+"""Run a study: enumerate episodes, skip the finished ones, run the rest on an executor, write the outputs.
+
+The study folder::
+
+    study.json                     the study's name and fingerprint (another study file is refused here)
+    episodes/<id>/scenario.toml    the resolved scenario: `cosim run` reruns the episode alone
+    episodes/<id>/episode.json     its factors and axis values
+    episodes/<id>/result.json      written atomically by the worker when the episode ends (ok or failed)
+    results.parquet, summary.json, report.md, figures/
+
+A finished episode is one with a result.json; rerunning the same command (or --resume) runs only the others and
+starts no worker when there are none. kill -9 of the whole study loses at most the episodes in flight.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import sys
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from cosim.study.episode import RESULT_FILE, Task, atomic_write_json
+from cosim.study.results import FACTOR_COLUMNS, RESULTS_FILE, episode_rows, write_table
+from cosim.study.samplers import make_sampler
+from cosim.study.spec import EpisodeSpec, Factors, StudyError, StudySpec
+
+STUDY_FILE = "study.json"
+SUMMARY_FILE = "summary.json"
+SAMPLER_FILE = "sampler.json"
+
+
+@dataclass
+class StudyOutcome:
+    out_dir: Path
+    episodes: int
+    ran: int
+    failed: int
+    wall_s: float
+    rows: list[dict[str, Any]] = field(default_factory=list)
+    sampler: dict[str, Any] = field(default_factory=dict)
+
+
+def _read_result(ep_dir: Path) -> dict[str, Any] | None:
+    try:
+        return dict(json.loads((ep_dir / RESULT_FILE).read_text()))
+    except (OSError, ValueError):
+        return None  # absent, or torn by a kill before os.replace (cannot happen, but then: run it again)
+
+
+def _check_folder(spec: StudySpec, out: Path) -> None:
+    p = out / STUDY_FILE
+    mine = {"name": spec.name, "fingerprint": spec.fingerprint(), "study_file": str(spec.path)}
+    if p.exists():
+        try:
+            theirs = json.loads(p.read_text())
+        except ValueError:
+            theirs = {}
+        if theirs.get("fingerprint") != mine["fingerprint"]:
+            raise StudyError(
+                f"{spec.path}: --out {out} holds another study ({theirs.get('study_file', '?')}, fingerprint "
+                f"{theirs.get('fingerprint')}): choose a fresh folder (got {mine['fingerprint']})"
+            )
+        return
+    out.mkdir(parents=True, exist_ok=True)
+    atomic_write_json(p, mine)
+
+
+class _Progress:
+    def __init__(self, total: int, done: int, enabled: bool) -> None:
+        from tqdm import tqdm
+
+        self.failures = 0
+        self.bar = tqdm(
+            total=total,
+            initial=done,
+            desc="episodes",
+            unit="ep",
+            file=sys.stderr,
+            disable=not enabled,
+            mininterval=0.5,
+            smoothing=0.1,
+        )
+        self.bar.set_postfix(failures=0)
+
+    def update(self, ok: bool) -> None:
+        if not ok:
+            self.failures += 1
+            self.bar.set_postfix(failures=self.failures)
+        self.bar.update(1)
+
+    def close(self) -> None:
+        self.bar.close()
+
+
+def run_study(
+    spec: StudySpec,
+    out: Path,
+    *,
+    workers: int,
+    engine: str = "local",
+    address: str | None = None,
+    progress: bool = True,
+    report: bool = True,
+) -> StudyOutcome:
+    """Run (or finish) a study in `out`; returns the outcome. Raises StudyError for a bad point or folder."""
+    from cosim.study.executors import Executor, make_executor
+
+    t0 = time.perf_counter()
+    out = Path(out)
+    _check_folder(spec, out)
+    combos = spec.combinations()
+    samplers = {c: make_sampler(spec.axes, spec.sampler) for c in combos}
+    budget = spec.sampler.samples if spec.sampler.kind == "cross_entropy" else None
+    executor: Executor | None = None
+    order: list[EpisodeSpec] = []
+    results: dict[str, dict[str, Any]] = {}
+    ran = failed = 0
+    bar: _Progress | None = None
+    try:
+        while True:
+            batch: list[tuple[Factors, list[dict[str, float]], list[EpisodeSpec]]] = []
+            for c in combos:
+                points = samplers[c].ask()
+                if points:
+                    batch.append((c, points, [spec.episode(c, p) for p in points]))
+            if not batch:
+                break
+            tasks: list[Task] = []
+            for _, _, eps in batch:
+                for ep in eps:
+                    order.append(ep)
+                    d = out / "episodes" / ep.id
+                    r = _read_result(d)
+                    if r is not None:
+                        results[ep.id] = r
+                        continue
+                    d.mkdir(parents=True, exist_ok=True)
+                    if not (d / "scenario.toml").exists():
+                        _write_text_atomic(d / "scenario.toml", ep.scenario_toml)
+                    atomic_write_json(d / "episode.json", _episode_row(ep))
+                    tasks.append(Task(ep.id, str(d / "scenario.toml"), str(d), render=spec.render))
+            if bar is None:
+                total = budget * len(combos) if budget is not None else len(order)
+                bar = _Progress(total, len(order) - len(tasks), progress and bool(tasks))
+            if tasks:
+                if executor is None:  # started only when something is left to run
+                    executor = make_executor(engine, workers, address)
+
+                def on_done(task: Task, result: dict[str, Any]) -> None:
+                    nonlocal ran, failed
+                    results[task.episode_id] = result
+                    d = Path(task.out_dir)
+                    if not (d / RESULT_FILE).exists():  # a worker that died for good writes nothing itself
+                        atomic_write_json(d / RESULT_FILE, result)
+                    ran += 1
+                    ok = result.get("status") == "ok"
+                    failed += not ok
+                    assert bar is not None
+                    bar.update(ok)
+
+                executor.run(tasks, on_done)
+            for c, points, eps in batch:
+                samplers[c].tell(points, [_robustness(spec, ep, results.get(ep.id)) for ep in eps])
+    finally:
+        if bar is not None:
+            bar.close()
+        if executor is not None:
+            executor.close()
+    rows = [
+        row
+        for ep in order
+        for row in episode_rows(_episode_row(ep), results.get(ep.id), robustness_spec=spec.sampler.robustness)
+    ]
+    sampler_info = {c.key(): s.summary() for c, s in samplers.items() if s.summary()}
+    outcome = StudyOutcome(out, len(order), ran, failed, time.perf_counter() - t0, rows, sampler_info)
+    if ran or not (out / RESULTS_FILE).exists() or not (out / "report.md").exists():
+        write_table(out / RESULTS_FILE, rows, study_meta(spec))
+        if sampler_info:
+            atomic_write_json(out / SAMPLER_FILE, sampler_info)
+        if report:
+            from cosim.study.report import write_report
+
+            write_report(out, rows, study_meta(spec), sampler_info)
+    return outcome
+
+
+def study_meta(spec: StudySpec) -> dict[str, Any]:
+    return {
+        "name": spec.name,
+        "description": spec.description,
+        "study_file": str(spec.path),
+        "scenario": str(spec.scenario),
+        "axes": [a.key for a in spec.axes],
+        "factors": list(FACTOR_COLUMNS),
+        "sampler": spec.sampler.__dict__,
+        "fingerprint": spec.fingerprint(),
+        "report_alpha": 0.1,
+    }
+
+
+def _episode_row(ep: EpisodeSpec) -> dict[str, Any]:
+    row = ep.row()
+    row["scenario_file"] = f"episodes/{ep.id}/scenario.toml"
+    row["d_s_m"] = ep.d_s_m
+    return row
+
+
+def _robustness(spec: StudySpec, ep: EpisodeSpec, result: dict[str, Any] | None) -> float:
+    from cosim.study.results import robustness
+
+    r = robustness((result or {}).get("metrics"), ep.d_s_m, spec.sampler.robustness)
+    return math.inf if math.isnan(r) else r  # an episode that raised tells the search nothing
+
+
+def _write_text_atomic(path: Path, text: str) -> None:
+    import os
+
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    tmp.write_text(text, encoding="utf-8")
+    os.replace(tmp, path)
+
+
+def episodes_of(spec: StudySpec) -> Sequence[EpisodeSpec]:
+    """The episodes of a fixed design (grid / random / sobol), without running anything."""
+    if spec.sampler.kind == "cross_entropy":
+        raise ValueError("a cross_entropy study's episodes depend on its results")
+    return [spec.episode(c, p) for c in spec.combinations() for p in make_sampler(spec.axes, spec.sampler).ask()]

@@ -1,0 +1,482 @@
+"""The study file: a base scenario, factors (controllers, perceptions, weathers, seeds), axes and a sampler.
+
+Errors are :class:`StudyError` worded ``"<study file>: <dotted.key> <what is wrong> (got <value>)"``. An axis is any
+numeric key of the base scenario by its dotted path (``ego[0].gap_m``, ``lead.manoeuvre.decel_mps2``); every
+episode's scenario is built by writing the axis values into the base file's TOML tables and validating the result
+with the scenario parser, so a value the scenario refuses is refused before anything runs.
+
+    >>> spec = load_study("sumo_scenarios/studies/braking_lead.toml")   # doctest: +SKIP
+    >>> [e.id for e in spec.episodes(spec.sampler_points())][:1]         # doctest: +SKIP
+    ['3f0c5e0a9b1d2c47']
+"""
+
+from __future__ import annotations
+
+import copy
+import hashlib
+import itertools
+import json
+import math
+import re
+import sys
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+if sys.version_info >= (3, 11):
+    import tomllib
+else:  # pragma: no cover - python 3.10 ships no tomllib
+    import tomli as tomllib
+
+STUDY_KEYS = (
+    "name",
+    "description",
+    "scenario",
+    "controllers",
+    "perceptions",
+    "weathers",
+    "seeds",
+    "render",
+    "sampler",
+    "axes",
+)
+SAMPLER_KEYS = ("kind", "samples", "seed", "elite_fraction", "batch", "robustness", "smoothing")
+DEFAULT_ROBUSTNESS = "min_gap_m - d_s"
+"""Falsification objective: the smallest headway minus the controller's stop distance; a collision is -inf."""
+
+_SEGMENT = re.compile(r"^([A-Za-z_][A-Za-z0-9_]*)(?:\[(\d+)\])?$")
+
+
+class StudyError(ValueError):
+    """A study file is invalid; the message names the file and the dotted key."""
+
+
+@dataclass(frozen=True)
+class Axis:
+    """One scenario key varied by the study: a list of values, or a range [low, high] (grid: `levels` points)."""
+
+    key: str
+    values: tuple[float, ...] | None = None
+    low: float | None = None
+    high: float | None = None
+    levels: int | None = None
+    integer: bool = False
+    """Values are rounded to integers (a list or range written with integers only)."""
+
+    def grid_values(self) -> tuple[float, ...]:
+        if self.values is not None:
+            return self.values
+        assert self.low is not None and self.high is not None and self.levels is not None  # checked at load
+        if self.levels == 1:
+            return (self.cast((self.low + self.high) / 2.0),)
+        step = (self.high - self.low) / (self.levels - 1)
+        return tuple(self.cast(self.low + i * step) for i in range(self.levels))
+
+    def from_unit(self, u: float) -> float:
+        """A point of [0, 1) mapped onto the axis: uniform over a range, or an index into the list."""
+        if self.values is not None:
+            return self.values[min(int(u * len(self.values)), len(self.values) - 1)]
+        assert self.low is not None and self.high is not None
+        return self.cast(self.low + u * (self.high - self.low))
+
+    def cast(self, v: float) -> float:
+        return float(int(round(v))) if self.integer else float(v)
+
+
+@dataclass(frozen=True)
+class SamplerSpec:
+    kind: str = "grid"
+    samples: int = 0
+    """random / sobol: points per factor combination; cross_entropy: episode budget per factor combination."""
+    seed: int = 0
+    elite_fraction: float = 0.2
+    """cross_entropy: share of each round's episodes (lowest robustness) the sampling distribution is refit to."""
+    batch: int = 8
+    """cross_entropy: episodes per round."""
+    robustness: str = DEFAULT_ROBUSTNESS
+    """cross_entropy: a metric (lower = worse), optionally ``- d_s``; a collision is always the lowest."""
+    smoothing: float = 0.7
+    """cross_entropy: weight of the refit over the previous distribution (1 = no smoothing)."""
+
+
+@dataclass(frozen=True)
+class Factors:
+    """One factor combination: the named choices every point of the axes is run with."""
+
+    controller: str
+    perception: str
+    weather: str
+    seed: int
+
+    def key(self) -> str:
+        return f"{self.controller}/{self.perception}/{self.weather}/seed{self.seed}"
+
+
+@dataclass(frozen=True)
+class EpisodeSpec:
+    """One episode: the factor combination, the axis values and the resolved scenario (TOML text)."""
+
+    id: str
+    factors: Factors
+    point: Mapping[str, float]
+    scenario_toml: str
+    d_s_m: float
+    """The controller's stop distance (m): the margin of `rate below d_s` and of the default robustness."""
+
+    def row(self) -> dict[str, Any]:
+        f = self.factors
+        out: dict[str, Any] = {"episode_id": self.id}
+        out.update(self.point)
+        out.update(controller=f.controller, perception=f.perception, weather=f.weather, seed=f.seed)
+        return out
+
+
+@dataclass(frozen=True)
+class StudySpec:
+    name: str
+    description: str
+    path: Path
+    scenario: Path
+    base: Mapping[str, Any] = field(repr=False)
+    """The base scenario's TOML tables (axis values are written into a copy per episode)."""
+    controllers: tuple[str, ...]
+    perceptions: tuple[str, ...]
+    weathers: tuple[str, ...]
+    seeds: tuple[int, ...]
+    render: bool
+    sampler: SamplerSpec
+    axes: tuple[Axis, ...]
+
+    def combinations(self) -> list[Factors]:
+        return [
+            Factors(c, p, w, s)
+            for c, p, w, s in itertools.product(self.controllers, self.perceptions, self.weathers, self.seeds)
+        ]
+
+    def fingerprint(self) -> str:
+        """What makes two study files the same study (the output folder of one refuses the other)."""
+        blob = json.dumps(
+            {
+                "scenario": str(self.scenario),
+                "base": self.base,
+                "factors": [self.controllers, self.perceptions, self.weathers, self.seeds],
+                "render": self.render,
+                "sampler": self.sampler.__dict__,
+                "axes": [a.__dict__ for a in self.axes],
+            },
+            sort_keys=True,
+            default=str,
+        )
+        return hashlib.sha256(blob.encode()).hexdigest()[:16]
+
+    def episode(self, factors: Factors, point: Mapping[str, float]) -> EpisodeSpec:
+        """The resolved scenario of one point; raises StudyError naming the axis when the scenario refuses it."""
+        from cosim.scenario import ScenarioError, dump_scenario, parse_scenario
+
+        data = copy.deepcopy(dict(self.base))
+        ints = {a.key for a in self.axes if a.integer}
+        for key, v in point.items():
+            as_int = float(v).is_integer() and (key in ints or _is_int_key(self.base, key))
+            _set_dotted(data, key, int(v) if as_int else float(v))
+        shown = ", ".join(f"{k} = {v:g}" for k, v in point.items())
+        where = f"{self.path} (scenario {self.scenario.name}{' with ' + shown if shown else ''})"
+        try:
+            s = parse_scenario(data, self.scenario, where=where)
+            s = s.with_overrides(
+                controller=factors.controller,
+                perception=factors.perception,
+                weather=factors.weather,
+                seed=factors.seed,
+            )
+        except ScenarioError as exc:
+            raise StudyError(str(exc)) from None
+        if not self.render and s.perception.provider == "ensemble":
+            raise StudyError(f"{self.path}: render = false cannot run perception 'ensemble' (got render = false)")
+        text = dump_scenario(s)
+        body = text.split("\n", 1)[1]  # the first line names the file it came from: not part of the identity
+        ident = json.dumps({"scenario": body, "factors": factors.__dict__, "point": dict(point)}, sort_keys=True)
+        d_s = float(s.controller.settings.get("stop_distance_m", 10.0) or 10.0)
+        return EpisodeSpec(
+            id=hashlib.sha256(ident.encode()).hexdigest()[:16],
+            factors=factors,
+            point=dict(point),
+            scenario_toml=text,
+            d_s_m=d_s,
+        )
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# Dotted keys into TOML tables
+# ----------------------------------------------------------------------------------------------------------------
+
+
+def _segments(key: str) -> list[tuple[str, int | None]]:
+    out: list[tuple[str, int | None]] = []
+    for seg in key.split("."):
+        m = _SEGMENT.match(seg)
+        if m is None:
+            raise ValueError(f"bad segment {seg!r}")
+        out.append((m.group(1), int(m.group(2)) if m.group(2) is not None else None))
+    return out
+
+
+def _set_dotted(data: dict[str, Any], key: str, value: Any) -> None:
+    """Write `value` at a dotted key (``ego[0].gap_m``), creating tables on the way."""
+    node: Any = data
+    segs = _segments(key)
+    for i, (name, idx) in enumerate(segs):
+        last = i == len(segs) - 1
+        if idx is None:
+            if last:
+                node[name] = value
+                return
+            node = node.setdefault(name, {})
+            if not isinstance(node, dict):
+                raise ValueError(f"{name} is not a table")
+        else:
+            seq = node.get(name)
+            if isinstance(seq, dict):
+                seq = node[name] = [seq]
+            if not isinstance(seq, list) or idx >= len(seq):
+                raise ValueError(f"{name}[{idx}] does not exist in the base scenario")
+            if last:
+                seq[idx] = value
+                return
+            node = seq[idx]
+
+
+def _get_dotted(data: Mapping[str, Any], key: str) -> Any:
+    node: Any = data
+    for name, idx in _segments(key):
+        if not isinstance(node, Mapping) or name not in node:
+            return None
+        node = node[name]
+        if idx is not None:
+            if isinstance(node, Mapping):
+                node = [node]
+            if not isinstance(node, list) or idx >= len(node):
+                return None
+            node = node[idx]
+    return node
+
+
+def _is_int_key(base: Mapping[str, Any], key: str) -> bool:
+    v = _get_dotted(base, key)
+    return isinstance(v, int) and not isinstance(v, bool)
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# Reading the study file
+# ----------------------------------------------------------------------------------------------------------------
+
+
+def _fmt(v: object) -> str:
+    if isinstance(v, str):
+        return repr(v)
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    return str(v)
+
+
+def _is_num(v: object) -> bool:
+    return isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(float(v))
+
+
+def load_study(path: str | Path) -> StudySpec:
+    """Read and validate a study file; every episode's scenario is checked by the caller (`StudySpec.episode`)."""
+    where = str(path)
+    p = Path(path)
+    if not p.is_file():
+        raise StudyError(f"{where}: no such study file")
+    try:
+        data = tomllib.loads(p.read_text(encoding="utf-8"))
+    except tomllib.TOMLDecodeError as exc:
+        raise StudyError(f"{where}: invalid TOML: {exc}") from None
+    except UnicodeDecodeError as exc:
+        raise StudyError(f"{where}: invalid TOML: not UTF-8 text ({exc})") from None
+    return parse_study(data, p.resolve(), where=where)
+
+
+def parse_study(data: Mapping[str, Any], path: Path, where: str | None = None) -> StudySpec:
+    from cosim.scenario import CONTROLLERS, PROVIDERS, WEATHER_KINDS
+
+    where = str(path) if where is None else where
+
+    def fail(key: str, what: str, got: object) -> StudyError:
+        return StudyError(f"{where}: {key} {what} (got {_fmt(got)})")
+
+    for k in data:
+        if k not in STUDY_KEYS:
+            raise StudyError(f"{where}: unknown key '{k}' (valid: {', '.join(STUDY_KEYS)})")
+    name = data.get("name", path.name.removesuffix(".toml"))
+    if not isinstance(name, str) or not name:
+        raise fail("name", "must be a non-empty string", name)
+    description = data.get("description", "")
+    if not isinstance(description, str):
+        raise fail("description", "must be a string", description)
+    if "scenario" not in data:
+        raise StudyError(f"{where}: scenario is required (the base scenario file, relative to the study file)")
+    sc = data["scenario"]
+    if not isinstance(sc, str):
+        raise fail("scenario", "must be a path (string)", sc)
+    scenario = (path.parent / Path(sc).expanduser()).resolve()
+    if not scenario.is_file():
+        raise fail("scenario", "file does not exist", str(scenario))
+    try:
+        base = tomllib.loads(scenario.read_text(encoding="utf-8"))
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
+        raise fail("scenario", f"is not valid TOML ({exc})", str(scenario)) from None
+    # the base alone must be a valid scenario: its own errors name its own file
+    from cosim.scenario import ScenarioError, parse_scenario
+
+    try:
+        base_s = parse_scenario(base, scenario)
+    except ScenarioError as exc:
+        raise StudyError(f"{where}: scenario {scenario.name} is invalid: {exc}") from None
+
+    def names(key: str, choices: Sequence[str], default: str) -> tuple[str, ...]:
+        v = data.get(key, [default])
+        if isinstance(v, str):
+            v = [v]
+        if not isinstance(v, list) or not v:
+            raise fail(key, "must be a non-empty list of names", v)
+        for i, x in enumerate(v):
+            if x not in choices:
+                raise fail(f"{key}[{i}]", f"must be one of {', '.join(choices)}", x)
+        if len(set(v)) != len(v):
+            raise fail(key, "lists a name twice", v)
+        return tuple(v)
+
+    controllers = names("controllers", CONTROLLERS, base_s.controller.name)
+    perceptions = names("perceptions", PROVIDERS, base_s.perception.provider)
+    weathers = names("weathers", WEATHER_KINDS, str(getattr(base_s.weather, "kind", "clear")))
+    if "fixed_alpha_tube" in controllers and base_s.controller.alpha is None:
+        pass  # with_overrides gives it alpha 0.1, as `cosim run --controller fixed_alpha_tube` does
+    seeds_raw = data.get("seeds", [base_s.seed])
+    if isinstance(seeds_raw, int) and not isinstance(seeds_raw, bool):
+        seeds_raw = [seeds_raw]
+    if (
+        not isinstance(seeds_raw, list)
+        or not seeds_raw
+        or any(isinstance(s, bool) or not isinstance(s, int) or not 0 <= s < 2**31 for s in seeds_raw)
+    ):
+        raise fail("seeds", "must be a non-empty list of integers in [0, 2^31)", seeds_raw)
+    if len(set(seeds_raw)) != len(seeds_raw):
+        raise fail("seeds", "lists a seed twice", seeds_raw)
+    render = data.get("render", True)
+    if not isinstance(render, bool):
+        raise fail("render", "must be true or false", render)
+    if not render and "ensemble" in perceptions:
+        raise fail("render", "must be true when perceptions include 'ensemble' (it needs the images)", render)
+
+    sampler = _parse_sampler(data.get("sampler", {}), fail, where)
+    axes_raw = data.get("axes", {})
+    if not isinstance(axes_raw, Mapping):
+        raise fail("axes", "must be a table of dotted scenario keys", axes_raw)
+    axes = tuple(_parse_axis(k, v, sampler.kind, fail) for k, v in axes_raw.items())
+    if sampler.kind in ("random", "sobol", "cross_entropy") and not axes:
+        raise fail("axes", f"needs at least one axis for sampler.kind = {sampler.kind!r}", {})
+    spec = StudySpec(
+        name=name,
+        description=description,
+        path=path,
+        scenario=scenario,
+        base=base,
+        controllers=controllers,
+        perceptions=perceptions,
+        weathers=weathers,
+        seeds=tuple(seeds_raw),
+        render=render,
+        sampler=sampler,
+        axes=axes,
+    )
+    # each axis must name a numeric key the scenario accepts: try its first value on the first combination
+    first = spec.combinations()[0]
+    for a in axes:
+        try:
+            _segments(a.key)
+            probe = a.grid_values()[0] if a.values is not None or a.levels else a.from_unit(0.5)
+            spec.episode(first, {a.key: probe})
+        except ValueError as exc:
+            if isinstance(exc, StudyError) and "unknown key" not in str(exc):
+                raise
+            raise fail(f'axes."{a.key}"', f"is not a numeric key of scenario {scenario.name} ({exc})", a.key) from None
+        current = _get_dotted(base, a.key)
+        if current is not None and not _is_num(current):
+            raise fail(f'axes."{a.key}"', f"names a non-numeric scenario key of {scenario.name}", current)
+    return spec
+
+
+def _parse_sampler(raw: Any, fail: Any, where: str) -> SamplerSpec:
+    from cosim.study.samplers import SAMPLERS
+
+    if not isinstance(raw, Mapping):
+        raise fail("sampler", "must be a table", raw)
+    for k in raw:
+        if k not in SAMPLER_KEYS:
+            raise StudyError(f"{where}: unknown key 'sampler.{k}' (valid: {', '.join(SAMPLER_KEYS)})")
+    kind = raw.get("kind", "grid")
+    if kind not in SAMPLERS:
+        raise fail("sampler.kind", f"must be one of {', '.join(SAMPLERS)}", kind)
+    samples = raw.get("samples", 0)
+    if isinstance(samples, bool) or not isinstance(samples, int) or samples < 0:
+        raise fail("sampler.samples", "must be an integer >= 0", samples)
+    if kind in ("random", "sobol", "cross_entropy") and samples < 1:
+        raise fail("sampler.samples", f"must be >= 1 for kind = {kind!r}", samples)
+    seed = raw.get("seed", 0)
+    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
+        raise fail("sampler.seed", "must be an integer >= 0", seed)
+    elite = raw.get("elite_fraction", 0.2)
+    if not _is_num(elite) or not 0.0 < float(elite) < 1.0:
+        raise fail("sampler.elite_fraction", "must be in (0, 1)", elite)
+    batch = raw.get("batch", 8)
+    if isinstance(batch, bool) or not isinstance(batch, int) or batch < 2:
+        raise fail("sampler.batch", "must be an integer >= 2", batch)
+    smoothing = raw.get("smoothing", 0.7)
+    if not _is_num(smoothing) or not 0.0 < float(smoothing) <= 1.0:
+        raise fail("sampler.smoothing", "must be in (0, 1]", smoothing)
+    robustness = raw.get("robustness", DEFAULT_ROBUSTNESS)
+    if not isinstance(robustness, str) or not re.fullmatch(r"[a-z_0-9]+( - d_s)?", robustness.strip()):
+        raise fail("sampler.robustness", "must be a metric name, optionally followed by ' - d_s'", robustness)
+    return SamplerSpec(
+        kind=kind,
+        samples=samples,
+        seed=seed,
+        elite_fraction=float(elite),
+        batch=batch,
+        robustness=robustness.strip(),
+        smoothing=float(smoothing),
+    )
+
+
+def _parse_axis(key: str, raw: Any, kind: str, fail: Any) -> Axis:
+    k = f'axes."{key}"'
+    try:
+        _segments(key)
+    except ValueError:
+        raise fail(k, "is not a dotted scenario key such as ego[0].gap_m", key) from None
+    if isinstance(raw, list):
+        if not raw or not all(_is_num(x) for x in raw):
+            raise fail(k, "must be a non-empty list of numbers", raw)
+        if len(set(raw)) != len(raw):
+            raise fail(k, "lists a value twice", raw)
+        integer = all(isinstance(x, int) for x in raw)
+        return Axis(key, values=tuple(float(x) for x in raw), integer=integer)
+    if isinstance(raw, Mapping):
+        for sub in raw:
+            if sub not in ("low", "high", "levels"):
+                raise fail(k, "range takes low, high and (grid) levels only", sub)
+        low, high = raw.get("low"), raw.get("high")
+        if not _is_num(low) or not _is_num(high) or not float(low) < float(high):
+            raise fail(k, "range needs numbers low < high", dict(raw))
+        levels = raw.get("levels")
+        if levels is not None and (isinstance(levels, bool) or not isinstance(levels, int) or levels < 1):
+            raise fail(f"{k}.levels", "must be an integer >= 1", levels)
+        if kind == "grid" and levels is None:
+            raise fail(k, "is a range: a grid needs levels = K (or give a list of values)", dict(raw))
+        integer = isinstance(low, int) and isinstance(high, int)
+        return Axis(key, low=float(low), high=float(high), levels=levels, integer=integer)
+    if _is_num(raw):
+        return Axis(key, values=(float(raw),), integer=isinstance(raw, int))
+    raise fail(k, "must be a list of values or a range { low, high }", raw)

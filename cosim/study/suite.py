@@ -1,0 +1,318 @@
+"""Regression suites (`cosim regress`): cases (scenario x controller x perception x seed) against stored references.
+
+A suite file (TOML)::
+
+    name = "regression"
+    [tolerances]                       # |now - ref| <= abs + rel |ref| per metric; `default` for the others
+    default = { abs = 1e-6, rel = 1e-6 }
+    min_gap_m = { abs = 0.05, rel = 0.01 }
+    [[case]]
+    scenario = "../*.toml"             # a file or a glob, relative to the suite file
+    controllers = ["default", "sumo_acc"]   # "default": the scenario's own
+    perceptions = ["default"]
+    seeds = []                         # empty: the scenario's seed
+    duration_s = 8.0                   # optional: cut the scenario short (kept fast enough for make test)
+
+References live beside it in ``<stem>.reference.json``: case id -> metric -> value. Timing metrics (wall times,
+real-time factor, medians of milliseconds or microseconds) are never compared. A metric that is null in both is
+equal; null in one only is a difference.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import glob
+import json
+import math
+import sys
+import tempfile
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+if sys.version_info >= (3, 11):
+    import tomllib
+else:  # pragma: no cover - python 3.10 ships no tomllib
+    import tomli as tomllib
+
+SUITE_KEYS = ("name", "description", "tolerances", "case")
+CASE_KEYS = ("scenario", "controllers", "perceptions", "seeds", "duration_s", "render")
+TIMING_SUFFIXES = ("_ms", "_us", "_ms_median", "_us_median", "wall_s")
+TIMING_METRICS = frozenset({"wall_s", "total_wall_s", "realtime_factor", "episode_wall_s"})
+NOT_COMPARED = frozenset({"error", "render", "scenario"})
+
+
+class SuiteError(ValueError):
+    """A suite file is invalid; the message names the file and the key."""
+
+
+@dataclass(frozen=True)
+class Tolerance:
+    abs: float
+    rel: float
+
+    def ok(self, ref: Any, now: Any) -> bool:
+        if ref is None or now is None:
+            return ref is None and now is None
+        if isinstance(ref, bool) or isinstance(now, bool) or isinstance(ref, str) or isinstance(now, str):
+            return ref == now
+        r, n = float(ref), float(now)
+        if math.isinf(r) or math.isinf(n):
+            return r == n
+        return abs(n - r) <= self.abs + self.rel * abs(r)
+
+
+@dataclass(frozen=True)
+class Case:
+    id: str
+    scenario: Path
+    controller: str | None
+    perception: str | None
+    seed: int | None
+    duration_s: float | None
+    render: bool
+
+
+@dataclass(frozen=True)
+class Suite:
+    name: str
+    path: Path
+    tolerances: Mapping[str, Tolerance]
+    cases: tuple[Case, ...]
+
+    @property
+    def reference_path(self) -> Path:
+        return self.path.with_name(f"{self.path.stem}.reference.json")
+
+    def tolerance(self, metric: str) -> Tolerance:
+        return self.tolerances.get(metric) or self.tolerances["default"]
+
+
+def is_timing(metric: str) -> bool:
+    return metric in TIMING_METRICS or metric.endswith(TIMING_SUFFIXES)
+
+
+def load_suite(path: str | Path) -> Suite:
+    where = str(path)
+    p = Path(path)
+    if not p.is_file():
+        raise SuiteError(f"{where}: no such suite file")
+    try:
+        data = tomllib.loads(p.read_text(encoding="utf-8"))
+    except tomllib.TOMLDecodeError as exc:
+        raise SuiteError(f"{where}: invalid TOML: {exc}") from None
+    except UnicodeDecodeError as exc:
+        raise SuiteError(f"{where}: invalid TOML: not UTF-8 text ({exc})") from None
+    p = p.resolve()
+
+    def fail(key: str, what: str, got: object) -> SuiteError:
+        return SuiteError(f"{where}: {key} {what} (got {got!r})")
+
+    for k in data:
+        if k not in SUITE_KEYS:
+            raise SuiteError(f"{where}: unknown key '{k}' (valid: {', '.join(SUITE_KEYS)})")
+    name = data.get("name", p.stem)
+    if not isinstance(name, str):
+        raise fail("name", "must be a string", name)
+    tol_raw = data.get("tolerances", {})
+    if not isinstance(tol_raw, Mapping):
+        raise fail("tolerances", "must be a table", tol_raw)
+    tolerances: dict[str, Tolerance] = {"default": Tolerance(1e-6, 1e-6)}
+    for metric, t in tol_raw.items():
+        key = f"tolerances.{metric}"
+        if not isinstance(t, Mapping) or set(t) - {"abs", "rel"} or not t:
+            raise fail(key, "must be a table { abs = ..., rel = ... }", t)
+        vals = {}
+        for part in ("abs", "rel"):
+            v = t.get(part, 0.0)
+            if isinstance(v, bool) or not isinstance(v, int | float) or not 0 <= v < math.inf:
+                raise fail(f"{key}.{part}", "must be a number >= 0", v)
+            vals[part] = float(v)
+        if is_timing(metric):
+            raise fail(key, "is a timing metric: timing metrics are never compared", metric)
+        tolerances[metric] = Tolerance(vals["abs"], vals["rel"])
+    cases_raw = data.get("case")
+    if not isinstance(cases_raw, list) or not cases_raw:
+        raise fail("case", "must be one or more [[case]] tables", cases_raw)
+    from cosim.scenario import CONTROLLERS, PROVIDERS, ScenarioError, load_scenario
+
+    cases: dict[str, Case] = {}
+    for i, c in enumerate(cases_raw):
+        ck = f"case[{i}]"
+        if not isinstance(c, Mapping):
+            raise fail(ck, "must be a table", c)
+        for k in c:
+            if k not in CASE_KEYS:
+                raise SuiteError(f"{where}: unknown key '{ck}.{k}' (valid: {', '.join(CASE_KEYS)})")
+        pattern = c.get("scenario")
+        if not isinstance(pattern, str):
+            raise fail(f"{ck}.scenario", "must be a scenario file or glob (string)", pattern)
+        full = str(Path(pattern) if Path(pattern).is_absolute() else p.parent / pattern)
+        files = sorted(Path(f).resolve() for f in glob.glob(full))
+        if not files:
+            raise fail(f"{ck}.scenario", "matches no file", pattern)
+
+        def names(key: str, choices: Sequence[str], ck: str = ck, c: Mapping[str, Any] = c) -> list[str | None]:
+            v = c.get(key, ["default"])
+            if not isinstance(v, list) or not v:
+                raise fail(f"{ck}.{key}", "must be a non-empty list of names", v)
+            for j, x in enumerate(v):
+                if x != "default" and x not in choices:
+                    raise fail(f"{ck}.{key}[{j}]", f"must be default or one of {', '.join(choices)}", x)
+            return [None if x == "default" else x for x in v]
+
+        ctrls = names("controllers", CONTROLLERS)
+        percs = names("perceptions", PROVIDERS)
+        seeds = c.get("seeds", [])
+        if not isinstance(seeds, list) or any(isinstance(s, bool) or not isinstance(s, int) or s < 0 for s in seeds):
+            raise fail(f"{ck}.seeds", "must be a list of integers >= 0", seeds)
+        dur = c.get("duration_s")
+        if dur is not None and (isinstance(dur, bool) or not isinstance(dur, int | float) or not dur > 0):
+            raise fail(f"{ck}.duration_s", "must be a number > 0", dur)
+        render = c.get("render", True)
+        if not isinstance(render, bool):
+            raise fail(f"{ck}.render", "must be true or false", render)
+        for f in files:
+            try:
+                s = load_scenario(f)
+            except ScenarioError as exc:
+                raise SuiteError(f"{where}: {ck}.scenario: {exc}") from None
+            for ctrl in ctrls:
+                for perc in percs:
+                    for seed in seeds or [None]:
+                        cid = (
+                            f"{f.stem}/{ctrl or s.controller.name}/{perc or s.perception.provider}/"
+                            f"seed{seed if seed is not None else s.seed}"
+                        )
+                        if cid in cases:
+                            continue  # two globs that meet: one case
+                        cases[cid] = Case(
+                            cid, f, ctrl, perc, seed, float(dur) if dur is not None else None, render
+                        )
+    return Suite(name=name, path=p, tolerances=tolerances, cases=tuple(cases.values()))
+
+
+def resolved_case(case: Case) -> Any:
+    from cosim.scenario import load_scenario
+
+    s = load_scenario(case.scenario)
+    kw = {k: v for k, v in (("controller", case.controller), ("perception", case.perception), ("seed", case.seed))}
+    s = s.with_overrides(**{k: v for k, v in kw.items() if v is not None})
+    if case.duration_s is not None and case.duration_s < s.duration_s:
+        s = dataclasses.replace(s, duration_s=case.duration_s)
+    return s
+
+
+def comparable(metrics: Mapping[str, Any]) -> dict[str, Any]:
+    """The metrics a suite compares: scalar, non-timing (per-ego breakdowns flattened as egos.<id>.<metric>)."""
+    out: dict[str, Any] = {}
+
+    def add(prefix: str, m: Mapping[str, Any]) -> None:
+        for k, v in m.items():
+            if k in NOT_COMPARED or is_timing(k):
+                continue
+            if isinstance(v, bool | int | float | str) or v is None:
+                out[prefix + k] = v
+
+    add("", metrics)
+    egos = metrics.get("egos") or {}
+    if len(egos) > 1:
+        for e, m in egos.items():
+            add(f"egos.{e}.", m)
+    return out
+
+
+def run_suite(suite: Suite, workers: int, progress: bool = False) -> dict[str, dict[str, Any]]:
+    """Run every case (in parallel on the local pool); case id -> comparable metrics (or {'error': ...})."""
+    from cosim.scenario import dump_scenario
+    from cosim.study.episode import Task
+    from cosim.study.executors import LocalPool
+
+    out: dict[str, dict[str, Any]] = {}
+    with tempfile.TemporaryDirectory(prefix="cosim-regress-") as tmp:
+        tasks = []
+        by_dir: dict[str, str] = {}
+        for i, case in enumerate(suite.cases):
+            d = Path(tmp) / f"case{i:03d}"
+            d.mkdir()
+            dump_scenario(resolved_case(case), d / "scenario.toml")
+            tasks.append(Task(case.id, str(d / "scenario.toml"), str(d), render=case.render))
+            by_dir[str(d)] = case.id
+        from tqdm import tqdm
+
+        bar = tqdm(total=len(tasks), desc="cases", unit="case", file=sys.stderr, disable=not progress, leave=False)
+
+        def on_done(task: Task, result: dict[str, Any]) -> None:
+            m = result.get("metrics")
+            out[task.episode_id] = comparable(m) if m else {"error": result.get("error") or "failed"}
+            bar.update(1)
+
+        pool = LocalPool(max(1, min(workers, len(tasks))))
+        try:
+            pool.run(tasks, on_done)
+        finally:
+            pool.close()
+            bar.close()
+    return {c.id: out[c.id] for c in suite.cases}
+
+
+@dataclass(frozen=True)
+class Difference:
+    case: str
+    metric: str
+    reference: Any
+    now: Any
+
+
+def compare(suite: Suite, reference: Mapping[str, Mapping[str, Any]], now: Mapping[str, Mapping[str, Any]]) -> list[Difference]:
+    diffs: list[Difference] = []
+    for case, m in now.items():
+        if "error" in m:
+            diffs.append(Difference(case, "error", None, m["error"]))
+            continue
+        ref = reference.get(case)
+        if ref is None:
+            diffs.append(Difference(case, "(case)", "missing: run --update", "ran"))
+            continue
+        for metric in sorted(set(ref) | set(m)):
+            r, n = ref.get(metric), m.get(metric)
+            if metric not in ref or metric not in m:
+                # a metric added or removed by a code change is a difference only where it holds a value
+                if (r if metric in ref else n) is None:
+                    continue
+            if not suite.tolerance(metric).ok(r, n):
+                diffs.append(Difference(case, metric, r, n))
+    for case in reference:
+        if case not in now:
+            diffs.append(Difference(case, "(case)", "present", "not in the suite any more: run --update"))
+    return diffs
+
+
+def write_reference(path: Path, now: Mapping[str, Mapping[str, Any]]) -> None:
+    from cosim.study.episode import atomic_write_json
+
+    atomic_write_json(path, {case: dict(sorted(m.items())) for case, m in sorted(now.items())})
+
+
+def read_reference(path: Path) -> dict[str, dict[str, Any]]:
+    try:
+        data = json.loads(path.read_text())
+    except FileNotFoundError:
+        raise SuiteError(f"{path}: no reference file (create it with --update)") from None
+    except ValueError as exc:
+        raise SuiteError(f"{path}: not valid JSON ({exc})") from None
+    if not isinstance(data, dict) or not all(isinstance(v, dict) for v in data.values()):
+        raise SuiteError(f"{path}: must map case id -> metric -> value (got {type(data).__name__})")
+    return data
+
+
+def format_table(diffs: Sequence[Difference]) -> str:
+    def s(v: Any) -> str:
+        if isinstance(v, float):
+            return f"{v:.6g}"
+        return str(v)
+
+    rows = [("case", "metric", "reference", "now")] + [(d.case, d.metric, s(d.reference), s(d.now)) for d in diffs]
+    widths = [max(len(r[i]) for r in rows) for i in range(4)]
+    return "\n".join("  ".join(c.ljust(w) for c, w in zip(r, widths)).rstrip() for r in rows)
