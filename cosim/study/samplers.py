@@ -155,18 +155,23 @@ class CrossEntropySampler:
         k = max(2, math.ceil(self.spec.elite_fraction * self.spec.batch))
         order = np.argsort(np.array(self.seen_r), kind="stable")[:k]
         elite = np.array([self.seen_u[i] for i in order])
+        # rank weights (best first, as CMA-ES's); the spread is widened 1.5x and floored so that a few elite
+        # points do not collapse the search before it reaches a boundary of the box (where failures often are)
+        weights = np.log(len(order) + 0.5) - np.log(np.arange(1, len(order) + 1))
+        weights /= weights.sum()
         w = self.spec.smoothing
         for j, a in enumerate(self.axes):
             p = self.probs[j]
             if p is not None:
                 assert a.values is not None
                 idx = np.minimum((elite[:, j] * len(p)).astype(int), len(p) - 1)
-                freq = np.bincount(idx, minlength=len(p)) / len(idx)
+                freq = np.bincount(idx, weights=weights, minlength=len(p))
+                freq = 0.9 * freq + 0.1 / len(p)  # every value keeps some chance
                 self.probs[j] = w * freq + (1 - w) * p
             else:
                 prev_sd = self.sd[j] if math.isfinite(self.sd[j]) else 1.0 / math.sqrt(12.0)
-                self.mean[j] = w * float(elite[:, j].mean()) + (1 - w) * self.mean[j]
-                self.sd[j] = max(0.02, w * float(elite[:, j].std()) + (1 - w) * prev_sd)
+                self.mean[j] = w * float(weights @ elite[:, j]) + (1 - w) * self.mean[j]
+                self.sd[j] = max(0.05, w * 1.5 * float(elite[:, j].std()) + (1 - w) * prev_sd)
 
     def summary(self) -> dict[str, Any]:
         region: dict[str, Any] = {}

@@ -90,13 +90,14 @@ class SamplerSpec:
     samples: int = 0
     """random / sobol: points per factor combination; cross_entropy: episode budget per factor combination."""
     seed: int = 0
-    elite_fraction: float = 0.2
-    """cross_entropy: share of each round's episodes (lowest robustness) the sampling distribution is refit to."""
+    elite_fraction: float = 0.3
+    """cross_entropy: the sampling distribution is refit to the elite_fraction * batch lowest-robustness episodes
+    seen so far."""
     batch: int = 8
     """cross_entropy: episodes per round."""
     robustness: str = DEFAULT_ROBUSTNESS
     """cross_entropy: a metric (lower = worse), optionally ``- d_s``; a collision is always the lowest."""
-    smoothing: float = 0.7
+    smoothing: float = 1.0
     """cross_entropy: weight of the refit over the previous distribution (1 = no smoothing)."""
 
 
@@ -427,13 +428,13 @@ def _parse_sampler(raw: Any, fail: Any, where: str) -> SamplerSpec:
     seed = raw.get("seed", 0)
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
         raise fail("sampler.seed", "must be an integer >= 0", seed)
-    elite = raw.get("elite_fraction", 0.2)
+    elite = raw.get("elite_fraction", 0.3)
     if not _is_num(elite) or not 0.0 < float(elite) < 1.0:
         raise fail("sampler.elite_fraction", "must be in (0, 1)", elite)
     batch = raw.get("batch", 8)
     if isinstance(batch, bool) or not isinstance(batch, int) or batch < 2:
         raise fail("sampler.batch", "must be an integer >= 2", batch)
-    smoothing = raw.get("smoothing", 0.7)
+    smoothing = raw.get("smoothing", 1.0)
     if not _is_num(smoothing) or not 0.0 < float(smoothing) <= 1.0:
         raise fail("sampler.smoothing", "must be in (0, 1]", smoothing)
     robustness = raw.get("robustness", DEFAULT_ROBUSTNESS)

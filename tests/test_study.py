@@ -1,0 +1,297 @@
+"""`cosim study`: the study file's validation, the samplers, and real studies on the local pool and on Ray
+(equal results), resumed after kill -9, with a killed worker's episode retried and a raising episode recorded."""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import re
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pyarrow.parquet as pq
+import pytest
+
+from cosim.cli import main
+from cosim.study.samplers import CrossEntropySampler, make_sampler
+from cosim.study.spec import Axis, SamplerSpec, StudyError, load_study
+
+ROOT = Path(__file__).resolve().parent.parent
+SCENARIOS = ROOT / "sumo_scenarios"
+
+
+def _base(tmp: Path, duration_s: float = 6.0) -> Path:
+    """hard_brake, short, with absolute network path (the lead brakes at t = 5 s in the shipped file)."""
+    text = (SCENARIOS / "hard_brake.toml").read_text()
+    text = re.sub(r"^duration_s = .*$", f"duration_s = {duration_s}", text, count=1, flags=re.M)
+    text = re.sub(r'^network = "(.*)"$', lambda m: f'network = "{SCENARIOS / m.group(1)}"', text, flags=re.M)
+    text = text.replace("profile = [[0.0, 20.0], [5.0, 20.0], [7.5, 0.0], [15.0, 0.0]]", "profile = "
+                        "[[0.0, 20.0], [1.0, 20.0], [3.5, 0.0], [15.0, 0.0]]")
+    p = tmp / "base.toml"
+    p.write_text(text)
+    return p
+
+
+def _study(tmp: Path, body: str, *, duration_s: float = 6.0, name: str = "study.toml") -> Path:
+    _base(tmp, duration_s)
+    p = tmp / name
+    p.write_text('name = "t"\nscenario = "base.toml"\n' + body)
+    return p
+
+
+GRID = """controllers = ["conformal_tube", "nominal"]
+perceptions = ["oracle"]
+seeds = [0]
+render = false
+[sampler]
+kind = "grid"
+[axes]
+"ego[0].gap_m" = [30.0, 50.0]
+"lead.max_decel_mps2" = [4.0, 8.0]
+"""
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# The study file
+# ----------------------------------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("body", "message"),
+    [
+        ("bogus = 1\n", r"unknown key 'bogus'"),
+        ('controllers = ["mpc9"]\n', r"controllers\[0\] must be one of .* \(got 'mpc9'\)"),
+        ("seeds = [-1]\n", r"seeds must be a non-empty list of integers"),
+        ('[sampler]\nkind = "lhs"\n', r"sampler.kind must be one of grid, random, sobol, cross_entropy \(got 'lhs'\)"),
+        ('[sampler]\nkind = "random"\n[axes]\n"ego[0].gap_m" = {low = 20.0, high = 40.0}\n',
+         r"sampler.samples must be >= 1 for kind = 'random'"),
+        ('[axes]\n"ego[0].gap_m" = {low = 20.0, high = 40.0}\n', r'axes."ego\[0\].gap_m" is a range: a grid needs levels'),
+        ('[axes]\n"ego[0].gap_mm" = [20.0]\n', r'axes."ego\[0\].gap_mm" is not a numeric key of scenario base.toml'),
+        ('[axes]\n"ego[3].gap_m" = [20.0]\n', r'axes."ego\[3\].gap_m" is not a numeric key'),
+        ('[axes]\n"ego[0].gap_m" = [20.0, -5.0]\n', None),  # refused when that episode is built (see below)
+        ('[axes]\n"ego[0].gap_m" = [1e6]\n', r"ego\[0\] puts the front bumper off the route"),
+        ('[axes]\n"ego[0].gap_m" = {low = 5.0, high = 1.0, levels = 2}\n', r"range needs numbers low < high"),
+        ('render = false\nperceptions = ["ensemble"]\n', r"render must be true when perceptions include 'ensemble'"),
+    ],
+)
+def test_bad_study_files_name_the_file_and_key(tmp_path: Path, body: str, message: str | None) -> None:
+    p = _study(tmp_path, body)
+    if message is None:
+        spec = load_study(p)
+        combo = spec.combinations()[0]
+        with pytest.raises(StudyError, match=r"ego\[0\].gap_m = -5\): ego\[0\].gap_m must be >= 0 \(got -5\)"):
+            spec.episode(combo, {"ego[0].gap_m": -5.0})
+        return
+    with pytest.raises(StudyError, match=message) as info:
+        load_study(p)
+    assert str(info.value).startswith(str(p))
+
+
+def test_cli_bad_study_exits_2_without_traceback(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    p = _study(tmp_path, 'controllers = ["mpc9"]\n')
+    assert main(["study", str(p), "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith(f"error: {p}: controllers[0]") and "Traceback" not in err
+    assert not (tmp_path / "o").exists()
+
+
+def test_episode_ids_are_stable_and_distinct(tmp_path: Path) -> None:
+    spec = load_study(_study(tmp_path, GRID))
+    from cosim.study.runner import episodes_of
+
+    a = [e.id for e in episodes_of(spec)]
+    b = [e.id for e in episodes_of(load_study(tmp_path / "study.toml"))]
+    assert a == b and len(set(a)) == 8
+    # the id depends on the resolved scenario: another base duration is another episode
+    spec2 = load_study(_study(tmp_path / ".." / tmp_path.name, GRID, duration_s=7.0))
+    assert not set(a) & {e.id for e in episodes_of(spec2)}
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# Samplers
+# ----------------------------------------------------------------------------------------------------------------
+
+
+def test_grid_random_sobol_points() -> None:
+    axes = [Axis("a", values=(1.0, 2.0, 3.0)), Axis("b", low=0.0, high=10.0, levels=3)]
+    grid = make_sampler(axes, SamplerSpec(kind="grid")).ask()
+    assert len(grid) == 9 and {p["b"] for p in grid} == {0.0, 5.0, 10.0}
+    for kind in ("random", "sobol"):
+        s = make_sampler(axes, SamplerSpec(kind=kind, samples=16, seed=3))
+        pts = s.ask()
+        assert len(pts) == 16 and s.ask() == []
+        assert all(p["a"] in (1.0, 2.0, 3.0) and 0.0 <= p["b"] <= 10.0 for p in pts)
+        assert pts == make_sampler(axes, SamplerSpec(kind=kind, samples=16, seed=3)).ask()  # seeded
+    # Sobol covers the range evenly: every tenth of b holds some of 16 points... at least 8 of 10
+    sob = make_sampler([Axis("b", low=0.0, high=1.0)], SamplerSpec(kind="sobol", samples=16)).ask()
+    assert len({int(p["b"] * 10) for p in sob}) >= 8
+
+
+def _first_failure(sampler, f) -> int | None:
+    n = 0
+    while pts := sampler.ask():
+        rob = [f(p) for p in pts]
+        for r in rob:
+            n += 1
+            if r < 0:
+                return n
+        sampler.tell(pts, rob)
+    return None
+
+
+def test_cross_entropy_finds_a_small_failing_corner_faster_than_random() -> None:
+    """A failing corner of 0.5 % of the box (x < 0.07, y > 0.93, as small gaps and hard braking): CE's median
+    episodes-to-first-failure over 21 seeds is at least 3x lower than random sampling's."""
+    axes = [Axis("x", low=0.0, high=1.0), Axis("y", low=0.0, high=1.0)]
+
+    def f(p: dict[str, float]) -> float:
+        return max(p["x"] - 0.07, 0.93 - p["y"])
+
+    ce, rnd = [], []
+    for seed in range(21):
+        spec = SamplerSpec(kind="cross_entropy", samples=1000, seed=seed, batch=8)
+        ce.append(_first_failure(CrossEntropySampler(axes, spec), f) or 10**6)
+        rnd.append(_first_failure(make_sampler(axes, SamplerSpec(kind="random", samples=1000, seed=seed)), f) or 10**6)
+    ce.sort()
+    rnd.sort()
+    assert 3 * ce[10] <= rnd[10], (ce, rnd)
+    s = CrossEntropySampler(axes, SamplerSpec(kind="cross_entropy", samples=60, seed=0, batch=10))
+    _ = _first_failure(s, lambda p: 1.0)  # never fails: the summary says so
+    assert s.summary()["failures"] == 0 and s.summary()["episodes_to_first_failure"] is None
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# Real studies (SUMO, oracle perception, no rendering: seconds per episode)
+# ----------------------------------------------------------------------------------------------------------------
+
+
+def _rows(out: Path) -> list[dict]:
+    return pq.read_table(out / "results.parquet").to_pylist()
+
+
+def _cosim(*args: str) -> list[str]:
+    return [sys.executable, "-c", "import sys; from cosim.cli import main; sys.exit(main(sys.argv[1:]))", *args]
+
+
+@pytest.mark.slow
+def test_study_on_the_local_pool_and_on_ray_give_equal_results(tmp_path: Path) -> None:
+    p = _study(tmp_path, GRID)
+    assert main(["study", str(p), "--out", str(tmp_path / "local"), "--workers", "2", "--no-progress"]) == 0
+    rows = _rows(tmp_path / "local")
+    assert len(rows) == 8 and all(r["status"] == "ok" for r in rows)
+    cells = {(r["ego[0].gap_m"], r["lead.max_decel_mps2"], r["controller"]) for r in rows}
+    assert len(cells) == 8
+    for col in ("episode_id", "controller", "perception", "weather", "seed", "ego_id", "collision", "min_gap_m",
+                "interval_coverage", "status", "error", "scenario_file"):
+        assert col in rows[0]
+    # closer start and harder braking end closer, for both controllers (a sanity check of the axes' effect)
+    g = {(r["ego[0].gap_m"], r["lead.max_decel_mps2"], r["controller"]): r["min_gap_m"] for r in rows}
+    for c in ("conformal_tube", "nominal"):
+        assert g[(30.0, 8.0, c)] < g[(50.0, 8.0, c)] and g[(30.0, 8.0, c)] < g[(30.0, 4.0, c)]
+    # one episode rerun alone with `cosim run` gives the same metrics
+    r = rows[0]
+    run_out = tmp_path / "rerun"
+    assert main(["run", str(tmp_path / "local" / r["scenario_file"]), "--out", str(run_out), "--no-progress",
+                 "--no-render"]) == 0
+    m = json.loads((run_out / "metrics.json").read_text())
+    assert m["min_gap_m"] == r["min_gap_m"] and m["contingency_steps"] == r["contingency_steps"]
+    # the same study on a local Ray instance
+    pytest.importorskip("ray")
+    assert main(["study", str(p), "--out", str(tmp_path / "ray"), "--engine", "ray", "--workers", "2",
+                 "--no-progress"]) == 0
+    ray_rows = {x["episode_id"]: x for x in _rows(tmp_path / "ray")}
+    assert set(ray_rows) == {x["episode_id"] for x in rows}
+    for x in rows:
+        y = ray_rows[x["episode_id"]]
+        for k in ("min_gap_m", "min_ttc_s", "collision", "contingency_steps", "rms_jerk", "box_coverage"):
+            assert x[k] == y[k], (k, x[k], y[k])
+    # the report is rebuilt from results.parquet alone
+    (tmp_path / "local" / "report.md").unlink()
+    assert main(["report", str(tmp_path / "local")]) == 0
+    text = (tmp_path / "local" / "report.md").read_text()
+    assert "Clopper-Pearson" in text and "figures/min_gap_cdf.png" in text
+    assert (tmp_path / "local" / "figures" / "heatmap_min_gap.png").is_file()
+
+
+def _wait(pred, timeout_s: float) -> bool:
+    end = time.monotonic() + timeout_s
+    while time.monotonic() < end:
+        if pred():
+            return True
+        time.sleep(0.1)
+    return False
+
+
+@pytest.mark.slow
+def test_resume_after_kill_9_runs_every_episode_once(tmp_path: Path) -> None:
+    p = _study(tmp_path, GRID.replace("[30.0, 50.0]", "[30.0, 40.0, 50.0]"), duration_s=10.0)  # 12 episodes
+    out = tmp_path / "out"
+    cmd = _cosim("study", str(p), "--out", str(out), "--workers", "2", "--no-progress")
+    proc = subprocess.Popen(cmd, start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        done = lambda: list(out.glob("episodes/*/result.json"))  # noqa: E731
+        assert _wait(lambda: len(done()) >= 2, 240), "no episode finished"
+        os.killpg(proc.pid, signal.SIGKILL)  # the whole study: parent and workers
+        proc.wait()
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGKILL)
+    before = {f.parent.name: f.stat().st_mtime_ns for f in done()}
+    assert 2 <= len(before) < 12
+    assert main(["study", str(p), "--out", str(out), "--workers", "2", "--resume", "--no-progress"]) == 0
+    rows = _rows(out)
+    assert len(rows) == 12 and len({r["episode_id"] for r in rows}) == 12
+    assert all(r["status"] == "ok" for r in rows)
+    after = {f.parent.name: f.stat().st_mtime_ns for f in out.glob("episodes/*/result.json")}
+    assert all(after[k] == v for k, v in before.items())  # finished episodes were not run again
+    # a finished study: nothing runs, no worker starts
+    t0 = time.perf_counter()
+    assert main(["study", str(p), "--out", str(out), "--workers", "2", "--no-progress"]) == 0
+    assert time.perf_counter() - t0 < 5.0
+    assert {f.parent.name: f.stat().st_mtime_ns for f in out.glob("episodes/*/result.json")} == after
+
+
+@pytest.mark.slow
+def test_a_killed_worker_is_retried_and_a_raising_episode_is_recorded(tmp_path: Path) -> None:
+    # an ensemble folder without weights passes validation (it exists) and raises when the episode loads it
+    (tmp_path / "no_weights").mkdir()
+    body = GRID.replace("render = false\n", "")
+    p = _study(tmp_path, body, duration_s=12.0)
+    bad = tmp_path / "bad.toml"
+    bad.write_text(
+        (tmp_path / "base.toml").read_text()
+        + f'\n[perception]\nprovider = "ensemble"\nmodel = "{tmp_path / "no_weights"}"\n'
+    )
+    p.write_text(p.read_text().replace('scenario = "base.toml"', 'scenario = "bad.toml"').replace(
+        'perceptions = ["oracle"]', 'perceptions = ["oracle", "ensemble"]'))
+    p.write_text(p.read_text().replace('"ego[0].gap_m" = [30.0, 50.0]', '"ego[0].gap_m" = [30.0]'))
+    out = tmp_path / "out"
+    proc = subprocess.Popen(_cosim("study", str(p), "--out", str(out), "--workers", "2", "--no-progress"),
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    try:
+        running = lambda: [  # noqa: E731
+            f for f in out.glob("episodes/*/running.json")
+            if json.loads(f.read_text() or "{}").get("pid") and "oracle" in (f.parent / "scenario.toml").read_text()
+        ]
+        assert _wait(lambda: bool(running()), 240), "no oracle episode started"
+        victim = running()[0]
+        os.kill(json.loads(victim.read_text())["pid"], signal.SIGKILL)
+        _, err = proc.communicate(timeout=600)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert proc.returncode == 0, err[-2000:]
+    rows = {r["episode_id"]: r for r in _rows(out)}
+    assert len(rows) == 4
+    killed = rows[victim.parent.name]
+    assert killed["status"] == "ok" and killed["attempt"] == 2
+    failed = [r for r in rows.values() if r["perception"] == "ensemble"]
+    assert len(failed) == 2 and all(r["status"] == "failed" and r["error"] for r in failed)
+    assert all(r["status"] == "ok" for r in rows.values() if r["perception"] == "oracle")
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["failed"] == 2 and len(summary["errors"]) == 2
+    assert math.isnan(failed[0]["robustness"]) or failed[0]["robustness"] is None
