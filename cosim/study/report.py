@@ -275,7 +275,7 @@ def write_report(
         "## Coverage",
         "",
         f"Steps with a lead in range, pooled per cell; 95 % interval clustered by episode (ratio estimator, "
-        f"between-episode variance; design effect = its variance over the per-step binomial one). Guarantees: "
+        f"delete-one-episode jackknife on the logit scale; design effect = the cluster variance over the per-step binomial one). Guarantees: "
         f"interval >= {1 - alpha:g}, box (Prop. 2) >= {1 - 2 * alpha:g}.",
         "",
         "| controller | perception | weather | interval coverage [95 % CI] | design effect | episodes >= "

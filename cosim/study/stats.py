@@ -1,8 +1,8 @@
 """Intervals for study reports: Clopper-Pearson for episode rates, an episode-clustered interval for coverage.
 
 Steps within one closed-loop episode are strongly correlated (design effects of 2.6-70x were measured), so a
-coverage pooled over steps gets its interval from the ratio estimator's cluster (linearisation) variance with the
-episode as the cluster, not from a per-step binomial. Both are checked by simulation in tests/statistical.
+coverage pooled over steps gets its interval from the episodes (a delete-one-episode jackknife of the ratio
+estimator, on the logit scale), not from a per-step binomial. Both are checked by simulation in tests/statistical.
 """
 
 from __future__ import annotations
@@ -40,11 +40,16 @@ class ClusteredRate:
 
 
 def clustered_rate(hits: Sequence[float], trials: Sequence[float], confidence: float = 0.95) -> ClusteredRate:
-    """Ratio estimate sum(hits) / sum(trials) with an interval from the between-cluster variance.
+    """Ratio estimate sum(hits) / sum(trials) with an interval that treats the episode (cluster) as the unit.
 
-    Var(R) ~ m / (m - 1) * sum((y_i - R n_i)^2) / (sum n_i)^2 (linearisation of the ratio estimator), with a t
-    quantile on m - 1 degrees of freedom; clusters with no trials are dropped. Clipped to [0, 1].
+    The interval is a delete-one-episode jackknife on the logit scale with a t quantile on m - 1 degrees of
+    freedom: the plain linearised (sandwich) interval undercovered to 87-92 % near 0.9 with 10-40 skewed episodes
+    in simulation, this one holds 93-95 % (tests/statistical/test_study_stats.py). When every step (or none) is
+    covered the logit is infinite: the Clopper-Pearson interval over episodes is used instead (conservative).
+    Clusters with no trials are dropped. The design effect is the linearised cluster variance over the per-step
+    binomial one.
     """
+    import numpy as np
     from scipy.stats import t as student_t
 
     pairs = [(float(y), float(n)) for y, n in zip(hits, trials) if n > 0]
@@ -52,14 +57,27 @@ def clustered_rate(hits: Sequence[float], trials: Sequence[float], confidence: f
     total = sum(n for _, n in pairs)
     if m == 0 or total <= 0:
         return ClusteredRate(math.nan, 0.0, 1.0, m, 0, math.nan)
-    r = sum(y for y, _ in pairs) / total
+    y = np.array([p[0] for p in pairs])
+    n = np.array([p[1] for p in pairs])
+    r = float(y.sum() / total)
     if m == 1:
         return ClusteredRate(r, 0.0, 1.0, 1, int(total), math.nan)
-    var = m / (m - 1) * sum((y - r * n) ** 2 for y, n in pairs) / total**2
-    half = float(student_t.ppf(0.5 + confidence / 2, m - 1)) * math.sqrt(var)
+    var = m / (m - 1) * float(((y - r * n) ** 2).sum()) / total**2
     binom = r * (1 - r) / total
     deff = var / binom if binom > 0 else math.nan
-    return ClusteredRate(r, max(0.0, r - half), min(1.0, r + half), m, int(total), deff)
+    if r <= 0.0 or r >= 1.0:
+        k = m if r >= 1.0 else 0
+        lo, hi = clopper_pearson(k, m, confidence)
+        return ClusteredRate(r, lo if r >= 1.0 else 0.0, 1.0 if r >= 1.0 else hi, m, int(total), deff)
+    loo = (y.sum() - y) / np.maximum(total - n, 1e-300)
+    loo = np.clip(loo, 1e-12, 1 - 1e-12)
+    logits = np.log(loo / (1 - loo))
+    se = math.sqrt((m - 1) / m * float(((logits - logits.mean()) ** 2).sum()))
+    q = float(student_t.ppf(0.5 + confidence / 2, m - 1))
+    centre = math.log(r / (1 - r))
+    lo = 1.0 / (1.0 + math.exp(-(centre - q * se)))
+    hi = 1.0 / (1.0 + math.exp(-(centre + q * se)))
+    return ClusteredRate(r, lo, hi, m, int(total), deff)
 
 
 def ecdf(values: Sequence[float]) -> tuple[list[float], list[float]]:
