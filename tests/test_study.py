@@ -260,7 +260,7 @@ def test_a_killed_worker_is_retried_and_a_raising_episode_is_recorded(tmp_path: 
     # an ensemble folder without weights passes validation (it exists) and raises when the episode loads it
     (tmp_path / "no_weights").mkdir()
     body = GRID.replace("render = false\n", "")
-    p = _study(tmp_path, body, duration_s=12.0)
+    p = _study(tmp_path, body, duration_s=40.0)  # long enough to catch an oracle episode running
     bad = tmp_path / "bad.toml"
     bad.write_text(
         (tmp_path / "base.toml").read_text()
@@ -268,18 +268,26 @@ def test_a_killed_worker_is_retried_and_a_raising_episode_is_recorded(tmp_path: 
     )
     p.write_text(p.read_text().replace('scenario = "base.toml"', 'scenario = "bad.toml"').replace(
         'perceptions = ["oracle"]', 'perceptions = ["oracle", "ensemble"]'))
-    p.write_text(p.read_text().replace('"ego[0].gap_m" = [30.0, 50.0]', '"ego[0].gap_m" = [30.0]'))
+    p.write_text(p.read_text().replace('"ego[0].gap_m" = [30.0, 50.0]', '"ego[0].gap_m" = [30.0]').replace(
+        'controllers = ["conformal_tube", "nominal"]', 'controllers = ["conformal_tube"]'))  # 2 oracle, 2 failing
     out = tmp_path / "out"
     proc = subprocess.Popen(_cosim("study", str(p), "--out", str(out), "--workers", "2", "--no-progress"),
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     try:
-        running = lambda: [  # noqa: E731
-            f for f in out.glob("episodes/*/running.json")
-            if json.loads(f.read_text() or "{}").get("pid") and "oracle" in (f.parent / "scenario.toml").read_text()
-        ]
-        assert _wait(lambda: bool(running()), 240), "no oracle episode started"
-        victim = running()[0]
-        os.kill(json.loads(victim.read_text())["pid"], signal.SIGKILL)
+        def running() -> list[tuple[Path, int]]:
+            found = []
+            for f in out.glob("episodes/*/running.json"):
+                try:
+                    pid = json.loads(f.read_text())["pid"]
+                    if 'provider = "oracle"' in (f.parent / "scenario.toml").read_text():
+                        found.append((f, pid))
+                except (OSError, ValueError, KeyError):
+                    continue  # written or removed just now
+            return found
+
+        assert _wait(lambda: bool(running()), 300), "no oracle episode started"
+        victim, pid = running()[0]
+        os.kill(pid, signal.SIGKILL)
         _, err = proc.communicate(timeout=600)
     finally:
         if proc.poll() is None:

@@ -1,0 +1,122 @@
+"""Study throughput and falsification, as ratios against peers measured in the same run.
+
+1. Episodes per hour on the shipped braking study with oracle perception (rendering on): 2 workers vs 1 on the local
+   pool (target >= 1.8x), and Ray on a local instance vs the local pool, both 2 workers (target overhead <= 15 %).
+2. Cross-entropy falsification vs random sampling on braking_lead_falsify.toml: episodes until the first one with
+   min gap < d_s, median over 5 sampler seeds (target: >= 3x fewer). Both are asked in batches of the same size
+   and stop at the first failure, counted in the order the points were drawn.
+
+    OMP_NUM_THREADS=1 .venv/bin/python benchmarks/study.py [--part throughput|falsify|all] [--budget 96]
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import statistics
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from cosim.study.episode import Task
+from cosim.study.executors import LocalPool, make_executor
+from cosim.study.results import robustness
+from cosim.study.runner import run_study
+from cosim.study.samplers import make_sampler
+from cosim.study.spec import SamplerSpec, load_study, parse_study
+
+ROOT = Path(__file__).resolve().parent.parent
+STUDIES = ROOT / "sumo_scenarios" / "studies"
+
+
+def _oracle_braking(tmp: Path):
+    """The shipped braking study with oracle perception (one weather: the oracle does not see the images)."""
+    import tomllib
+
+    data = tomllib.loads((STUDIES / "braking_lead.toml").read_text())
+    data["perceptions"] = ["oracle"]
+    data["weathers"] = ["clear"]
+    return parse_study(data, STUDIES / "braking_lead.toml")
+
+
+def throughput(tmp: Path) -> None:
+    spec = _oracle_braking(tmp)
+    n = len(spec.combinations()) * math.prod(len(a.grid_values()) for a in spec.axes)
+    times: dict[str, float] = {}
+    for label, engine, workers in (("local x1", "local", 1), ("local x2", "local", 2), ("ray x2", "ray", 2)):
+        out = tmp / label.replace(" ", "_")
+        t0 = time.perf_counter()
+        o = run_study(spec, out, workers=workers, engine=engine, progress=False, report=False)
+        times[label] = time.perf_counter() - t0
+        assert o.ran == n and o.failed == 0, (label, o.ran, o.failed)
+        print(f"{label:9s}: {n} episodes in {times[label]:6.1f} s = {3600 * n / times[label]:7.0f} episodes/h")
+    print(f"speed-up 2 workers / 1 worker: {times['local x1'] / times['local x2']:.2f}x (target >= 1.8)")
+    print(f"Ray overhead vs the local pool (2 workers): {times['ray x2'] / times['local x2'] - 1:+.1%} (target <= 15 %)")
+
+
+def first_failure(spec, kind: str, seed: int, budget: int, executor, tmp: Path) -> int | None:
+    sampler = make_sampler(
+        spec.axes, SamplerSpec(kind=kind, samples=budget, seed=seed, batch=spec.sampler.batch)
+    )
+    combo = spec.combinations()[0]
+    n = 0
+    pending = [] if kind == "cross_entropy" else sampler.ask()
+    while True:
+        if kind == "cross_entropy":
+            pts = sampler.ask()
+        else:  # the same batch size as the cross-entropy rounds: both stop at the first failing batch
+            pts, pending = pending[: spec.sampler.batch], pending[spec.sampler.batch :]
+        if not pts:
+            return None
+        eps = [spec.episode(combo, p) for p in pts]
+        tasks = []
+        for ep in eps:
+            d = tmp / f"{kind}{seed}" / ep.id
+            d.mkdir(parents=True, exist_ok=True)
+            (d / "scenario.toml").write_text(ep.scenario_toml)
+            tasks.append(Task(ep.id, str(d / "scenario.toml"), str(d), render=spec.render))
+        res: dict[str, dict] = {}
+        executor.run(tasks, lambda t, r: res.__setitem__(t.episode_id, r))
+        rob = [robustness(res[ep.id].get("metrics"), ep.d_s_m, spec.sampler.robustness) for ep in eps]
+        for r in rob:
+            n += 1
+            if r < 0:
+                return n
+        sampler.tell(pts, [math.inf if math.isnan(r) else r for r in rob])
+
+
+def falsify(tmp: Path, budget: int, workers: int) -> None:
+    spec = load_study(STUDIES / "braking_lead_falsify.toml")
+    pool = LocalPool(workers)
+    found: dict[str, list[float]] = {"cross_entropy": [], "random": []}
+    try:
+        for seed in range(5):
+            for kind in found:
+                k = first_failure(spec, kind, seed, budget, pool, tmp)
+                found[kind].append(k if k is not None else math.inf)
+                print(f"seed {seed} {kind:13s}: first failure after {k if k is not None else f'> {budget}'} episodes")
+                sys.stdout.flush()
+    finally:
+        pool.close()
+    ce, rnd = statistics.median(found["cross_entropy"]), statistics.median(found["random"])
+    print(f"median episodes to the first min gap < d_s: cross-entropy {ce}, random {rnd}: {rnd / ce:.2f}x fewer "
+          "(target >= 3)")
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--part", choices=("throughput", "falsify", "all"), default="all")
+    ap.add_argument("--budget", type=int, default=96, help="episode budget per falsification run")
+    ap.add_argument("--workers", type=int, default=2)
+    a = ap.parse_args()
+    _ = make_executor  # the same executors `cosim study` uses
+    with tempfile.TemporaryDirectory(prefix="bench-study-") as t:
+        if a.part in ("throughput", "all"):
+            throughput(Path(t))
+        if a.part in ("falsify", "all"):
+            falsify(Path(t), a.budget, a.workers)
+
+
+if __name__ == "__main__":
+    main()
