@@ -257,8 +257,9 @@ def test_resume_after_kill_9_runs_every_episode_once(tmp_path: Path) -> None:
 
 @pytest.mark.slow
 def test_a_killed_worker_is_retried_and_a_raising_episode_is_recorded(tmp_path: Path) -> None:
-    # an ensemble folder without weights passes validation (it exists) and raises when the episode loads it
+    # an ensemble folder with an empty model card passes validation and raises when the episode loads it
     (tmp_path / "no_weights").mkdir()
+    (tmp_path / "no_weights" / "model_card.json").write_text("{}")
     body = GRID.replace("render = false\n", "")
     p = _study(tmp_path, body, duration_s=40.0)  # long enough to catch an oracle episode running
     bad = tmp_path / "bad.toml"
