@@ -268,8 +268,34 @@ class SumoSession:
             target = c.ego or self.ego_ids[0]
             front = placed[target][0] + c.ahead_m + VEHICLE_LENGTH_M
             out.append(_Vehicle(c.vehicle, "cutter_t", front, c.from_lane, self._cutter_speed()))
-        out += self._plan_traffic(out)
+        out += self._equip(self._plan_traffic(out))
         return out
+
+    def _equip(self, traffic: list[_Vehicle]) -> list[_Vehicle]:
+        """traffic.equipped_fraction: that share of the background vehicles (cars only) become egos ``eq<k>``
+        (camera + the scenario's controller; eq0 the furthest ahead), each following whoever is ahead of it."""
+        f = self.scenario.traffic.equipped_fraction
+        if f <= 0.0 or not traffic:
+            return traffic
+        cars = [i for i, v in enumerate(traffic) if v.type == "bg_car"]
+        n = min(len(cars), int(round(f * len(traffic))))
+        rng = np.random.default_rng([self.scenario.seed, 1])  # its own stream: the placement stays the same
+        chosen = sorted((cars[int(i)] for i in rng.choice(len(cars), size=n, replace=False)),
+                        key=lambda i: -traffic[i].front_m)
+        ego_type = "ego_acc_t" if self.sumo_acc else "ego_t"
+        out = list(traffic)
+        for k, i in enumerate(chosen):
+            v = traffic[i]
+            out[i] = _Vehicle(f"eq{k}", ego_type, v.front_m, v.lane, v.speed_mps)
+            self.ego_ids.append(f"eq{k}")
+        return out
+
+    def vehicle_states(self) -> dict[str, tuple[float, float]]:
+        """(route coordinate of the front bumper m, unwrapped on a loop; speed m/s) of every vehicle now: the
+        start position plus the distance driven (traffic metrics: flow across a point, mean speed)."""
+        v = self._ts.vehicle
+        start = {x.id: x.front_m for x in self._vehicles}
+        return {vid: (start.get(vid, 0.0) + v.getDistance(vid), v.getSpeed(vid)) for vid in v.getIDList()}
 
     def _plan_traffic(self, fixed: list[_Vehicle]) -> list[_Vehicle]:
         """Background vehicles from the seed: lanes round-robin, positions random or even, clear of the egos."""

@@ -2,7 +2,8 @@
 
 The episode knows nothing of the study: it is what `cosim run SCENARIO --no-progress` computes (same loop, same
 `cosim.recording.run_metrics`, same extras), without the trace and figure files, so a resolved scenario rerun alone
-gives the same metrics. An episode that raises is returned (and stored) with status "failed" and its error.
+gives the same metrics; with background traffic or several egos it adds the traffic metrics of
+`cosim.study.traffic` (mean speed, flow, string stability). An episode that raises is returned (and stored) with status "failed" and its error.
 """
 
 from __future__ import annotations
@@ -74,11 +75,18 @@ def episode_metrics(scenario: Any, *, render: bool = True) -> dict[str, Any]:
     t_start = time.perf_counter()
     records: list[Any] = []
     ssm: dict[str, dict[str, Any]] = {}
+    from cosim.study.traffic import TrafficMonitor, string_stability
+
+    traffic: TrafficMonitor | None = None
     with SumoSession(scenario) as sim:
         loop = build_loop(scenario, sim, settings=LoopSettings(render=render))
+        if scenario.traffic.vehicles > 0:
+            traffic = TrafficMonitor(scenario.net.edges[scenario.route[0]].lanes, scenario.step_s)
         t0 = time.perf_counter()
         while not loop.done:
             records.extend(loop.step())
+            if traffic is not None:
+                traffic.sample(sim.vehicle_states())
         wall_s = time.perf_counter() - t0
         for e in loop.ego_ids:
             try:
@@ -106,6 +114,9 @@ def episode_metrics(scenario: Any, *, render: bool = True) -> dict[str, Any]:
             "completed": loop.k >= loop.n_steps or loop.collision is not None,
             "error": None,
             "total_wall_s": time.perf_counter() - t_start,
+            # beyond `cosim run`'s metrics.json: traffic-scale metrics (None without background traffic)
+            **(traffic.metrics() if traffic is not None else {}),
+            **(string_stability(records) if len(loop.ego_ids) > 1 else {}),
         },
     )
 

@@ -65,6 +65,11 @@ def episode_rows(
         return [dict(base, ego_id=None)]
     info = metrics.get("collision_info") or {}
     base["collision_time_s"] = _scalar(info.get("time_s"))
+    from cosim.study.traffic import TRAFFIC_KEYS
+
+    for k in TRAFFIC_KEYS:  # episode-level: the same on every ego row of the episode
+        if k in metrics:
+            base[k] = _scalar(metrics[k])
     rows = []
     for ego, m in (metrics.get("egos") or {}).items():
         row = dict(base, ego_id=ego)
