@@ -75,6 +75,7 @@ def episode_metrics(scenario: Any, *, render: bool = True) -> dict[str, Any]:
     t_start = time.perf_counter()
     records: list[Any] = []
     ssm: dict[str, dict[str, Any]] = {}
+    from cosim.commands.run import _perception_errors
     from cosim.study.traffic import TrafficMonitor, string_stability
 
     traffic: TrafficMonitor | None = None
@@ -111,7 +112,10 @@ def episode_metrics(scenario: Any, *, render: bool = True) -> dict[str, Any]:
             "render": render,
             "report_alpha": loop.settings.report_alpha,
             "q_report": loop.q_report,
-            "completed": loop.k >= loop.n_steps or loop.collision is not None,
+            "end_reason": getattr(loop, "end_reason", None),
+            "left_network": getattr(loop, "left_network", None),
+            "perception_errors": _perception_errors(loop),
+            "completed": bool(loop.done),
             "error": None,
             "total_wall_s": time.perf_counter() - t_start,
             # beyond `cosim run`'s metrics.json: traffic-scale metrics (None without background traffic)

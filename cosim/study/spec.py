@@ -300,7 +300,9 @@ def load_study(path: str | Path) -> StudySpec:
 
 
 def parse_study(data: Mapping[str, Any], path: Path, where: str | None = None) -> StudySpec:
-    from cosim.scenario import CONTROLLERS, PROVIDERS, WEATHER_KINDS
+    from cosim.scenario import controllers, providers, weather_kinds
+
+    CONTROLLERS, PROVIDERS, WEATHER_KINDS = controllers().names(), providers().names(), weather_kinds()
 
     where = str(path) if where is None else where
 

@@ -135,7 +135,9 @@ def load_suite(path: str | Path) -> Suite:
     cases_raw = data.get("case")
     if not isinstance(cases_raw, list) or not cases_raw:
         raise fail("case", "must be one or more [[case]] tables", cases_raw)
-    from cosim.scenario import CONTROLLERS, PROVIDERS, ScenarioError, load_scenario
+    from cosim.scenario import ScenarioError, controllers, load_scenario, providers
+
+    CONTROLLERS, PROVIDERS = controllers().names(), providers().names()
 
     cases: dict[str, Case] = {}
     for i, c in enumerate(cases_raw):
