@@ -104,6 +104,31 @@ def summarize(rows: Sequence[Mapping[str, Any]], meta: Mapping[str, Any]) -> dic
             }
         out_cells.append(cell)
     ok_eps = [e for e in eps if e.get("status") == "ok"]
+    by_axis = []
+    for ax in meta.get("axes", []):
+        values = sorted({e.get(ax) for e in ok_eps if e.get(ax) is not None})
+        if not 1 < len(values) <= 12:
+            continue
+        for c in sorted({str(e["controller"]) for e in ok_eps}):
+            for v in values:
+                es = [e for e in ok_eps if e["controller"] == c and e.get(ax) == v]
+                n = len(es)
+                k = sum(bool(e["collision"]) for e in es)
+                b = sum(bool(e["below_ds"]) for e in es)
+                entry: dict[str, Any] = {
+                    "axis": ax,
+                    "value": v,
+                    "controller": c,
+                    "episodes": n,
+                    "collisions": k,
+                    "collision_ci95": list(clopper_pearson(k, n)),
+                    "below_ds": b,
+                    "below_ds_ci95": list(clopper_pearson(b, n)),
+                    "min_gap_m_median": _median([e["min_gap_m"] for e in es]),
+                }
+                for t in TRAFFIC_SUMMARY:
+                    entry[t] = _mean([e.get(t) for e in es])
+                by_axis.append(entry)
     worst = sorted(
         ok_eps,
         key=lambda e: (e.get("robustness") if e.get("robustness") is not None else math.inf, e["episode_id"]),
@@ -119,6 +144,7 @@ def summarize(rows: Sequence[Mapping[str, Any]], meta: Mapping[str, Any]) -> dic
         "below_ds": sum(bool(e["below_ds"]) for e in ok_eps),
         "report_alpha": alpha,
         "cells": out_cells,
+        "by_axis": by_axis,
         "worst": [_brief(e, meta) for e in worst],
         "errors": [
             {"episode_id": e["episode_id"], "error": e.get("error"), "scenario_file": e.get("scenario_file")}
@@ -126,6 +152,26 @@ def summarize(rows: Sequence[Mapping[str, Any]], meta: Mapping[str, Any]) -> dic
             if e.get("status") != "ok"
         ],
     }
+
+
+TRAFFIC_SUMMARY = ("traffic_mean_speed_mps", "traffic_flow_vph", "string_gain_median", "string_gain_max")
+
+
+def _finite_values(xs: Sequence[Any]) -> list[float]:
+    return [float(x) for x in xs if x is not None and math.isfinite(float(x))]
+
+
+def _mean(xs: Sequence[Any]) -> float | None:
+    v = _finite_values(xs)
+    return sum(v) / len(v) if v else None
+
+
+def _median(xs: Sequence[Any]) -> float | None:
+    v = sorted(_finite_values(xs))
+    if not v:
+        return None
+    mid = len(v) // 2
+    return v[mid] if len(v) % 2 else (v[mid - 1] + v[mid]) / 2
 
 
 def _brief(e: Mapping[str, Any], meta: Mapping[str, Any]) -> dict[str, Any]:
@@ -269,6 +315,40 @@ def write_report(
             f"{c['collision_ci95'][1]:.3f}] | {c['below_ds']} | {_fmt(c['below_ds_rate'], '.3f')} "
             f"[{c['below_ds_ci95'][0]:.3f}, {c['below_ds_ci95'][1]:.3f}] | {_fmt(c['min_gap_m_min'])} |"
         )
+    if summary["by_axis"]:
+        traffic = any(r.get("traffic_mean_speed_mps") is not None for r in summary["by_axis"])
+        lines += [
+            "",
+            "## Safety per axis value",
+            "",
+            "Episodes pooled over the other axes and factors; Clopper-Pearson 95 % intervals."
+            + (
+                " Traffic: mean speed of all vehicles, flow across the median start position (all lanes), string "
+                "gain = speed std of an ego over its ego leader's (median / max over such pairs; < 1: disturbances "
+                "shrink down the string)."
+                if traffic
+                else ""
+            ),
+            "",
+            "| axis | value | controller | episodes | collision rate [95 % CI] | min gap < d_s [95 % CI] | median min gap (m) "
+            + ("| mean speed (m/s) | flow (veh/h) | string gain median | string gain max " if traffic else "")
+            + "|",
+            "| --- | ---: | --- | ---: | --- | --- | ---: " + ("| ---: | ---: | ---: | ---: " if traffic else "") + "|",
+        ]
+        for r in summary["by_axis"]:
+            n = r["episodes"]
+            row = (
+                f"| `{r['axis']}` | {r['value']:g} | {r['controller']} | {n} | "
+                f"{r['collisions'] / n if n else 0:.3f} [{r['collision_ci95'][0]:.3f}, {r['collision_ci95'][1]:.3f}] | "
+                f"{r['below_ds'] / n if n else 0:.3f} [{r['below_ds_ci95'][0]:.3f}, {r['below_ds_ci95'][1]:.3f}] | "
+                f"{_fmt(r['min_gap_m_median'])} "
+            )
+            if traffic:
+                row += (
+                    f"| {_fmt(r['traffic_mean_speed_mps'])} | {_fmt(r['traffic_flow_vph'], '.0f')} | "
+                    f"{_fmt(r['string_gain_median'])} | {_fmt(r['string_gain_max'])} "
+                )
+            lines.append(row + "|")
     alpha = summary["report_alpha"]
     lines += [
         "",
