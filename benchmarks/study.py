@@ -50,9 +50,13 @@ def throughput(tmp: Path) -> None:
         o = run_study(spec, out, workers=workers, engine=engine, progress=False, report=False)
         times[label] = time.perf_counter() - t0
         assert o.ran == n and o.failed == 0, (label, o.ran, o.failed)
-        print(f"{label:9s}: {n} episodes in {times[label]:6.1f} s = {3600 * n / times[label]:7.0f} episodes/h")
+        print(
+            f"{label:9s}: {n} episodes in {times[label]:6.1f} s = {3600 * n / times[label]:7.0f} episodes/h"
+        )
     print(f"speed-up 2 workers / 1 worker: {times['local x1'] / times['local x2']:.2f}x (target >= 1.8)")
-    print(f"Ray overhead vs the local pool (2 workers): {times['ray x2'] / times['local x2'] - 1:+.1%} (target <= 15 %)")
+    print(
+        f"Ray overhead vs the local pool (2 workers): {times['ray x2'] / times['local x2'] - 1:+.1%} (target <= 15 %)"
+    )
 
 
 def first_failure(spec, kind: str, seed: int, budget: int, executor, tmp: Path) -> int | None:
@@ -77,7 +81,7 @@ def first_failure(spec, kind: str, seed: int, budget: int, executor, tmp: Path) 
             (d / "scenario.toml").write_text(ep.scenario_toml)
             tasks.append(Task(ep.id, str(d / "scenario.toml"), str(d), render=spec.render))
         res: dict[str, dict] = {}
-        executor.run(tasks, lambda t, r: res.__setitem__(t.episode_id, r))
+        executor.run(tasks, lambda t, r, res=res: res.__setitem__(t.episode_id, r))
         rob = [robustness(res[ep.id].get("metrics"), ep.d_s_m, spec.sampler.robustness) for ep in eps]
         for r in rob:
             n += 1
@@ -95,13 +99,17 @@ def falsify(tmp: Path, budget: int, workers: int) -> None:
             for kind in found:
                 k = first_failure(spec, kind, seed, budget, pool, tmp)
                 found[kind].append(k if k is not None else math.inf)
-                print(f"seed {seed} {kind:13s}: first failure after {k if k is not None else f'> {budget}'} episodes")
+                print(
+                    f"seed {seed} {kind:13s}: first failure after {k if k is not None else f'> {budget}'} episodes"
+                )
                 sys.stdout.flush()
     finally:
         pool.close()
     ce, rnd = statistics.median(found["cross_entropy"]), statistics.median(found["random"])
-    print(f"median episodes to the first min gap < d_s: cross-entropy {ce}, random {rnd}: {rnd / ce:.2f}x fewer "
-          "(target >= 3)")
+    print(
+        f"median episodes to the first min gap < d_s: cross-entropy {ce}, random {rnd}: {rnd / ce:.2f}x fewer "
+        "(target >= 3)"
+    )
 
 
 def main() -> None:

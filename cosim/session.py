@@ -378,8 +378,10 @@ class SumoSession:
         cars = [i for i, v in enumerate(traffic) if v.type == "bg_car"]
         n = min(len(cars), int(round(f * len(traffic))))
         rng = np.random.default_rng([self.scenario.seed, 1])  # its own stream: the placement stays the same
-        chosen = sorted((cars[int(i)] for i in rng.choice(len(cars), size=n, replace=False)),
-                        key=lambda i: -traffic[i].front_m)
+        chosen = sorted(
+            (cars[int(i)] for i in rng.choice(len(cars), size=n, replace=False)),
+            key=lambda i: -traffic[i].front_m,
+        )
         ego_type = "ego_acc_t" if self.sumo_acc else "ego_t"
         out = list(traffic)
         for k, i in enumerate(chosen):

@@ -10,7 +10,15 @@ import pytest
 
 from cosim.cli import main
 from cosim.scenario import shipped_scenarios
-from cosim.study.suite import SuiteError, Tolerance, compare, comparable, format_table, load_suite, read_reference
+from cosim.study.suite import (
+    SuiteError,
+    Tolerance,
+    comparable,
+    compare,
+    format_table,
+    load_suite,
+    read_reference,
+)
 
 ROOT = Path(__file__).resolve().parent.parent
 SUITE = ROOT / "sumo_scenarios" / "suites" / "regression.toml"
@@ -28,12 +36,22 @@ def _suite(tmp: Path, body: str) -> Path:
         ("bogus = 1\n", r"unknown key 'bogus'"),
         ("", r"case must be one or more \[\[case\]\] tables"),
         ('[[case]]\nscenario = "nothing*.toml"\n', r"case\[0\].scenario matches no file"),
-        (f'[[case]]\nscenario = "{SUITE.parent.parent}/hard_brake.toml"\ncontrollers = ["mpc9"]\n',
-         r"case\[0\].controllers\[0\] must be default or one of"),
-        (f'[[case]]\nscenario = "{SUITE.parent.parent}/hard_brake.toml"\nduration_s = -1\n',
-         r"case\[0\].duration_s must be a number > 0"),
-        ('[tolerances]\nmin_gap_m = { abs = -1 }\n[[case]]\nscenario = "x"\n', r"tolerances.min_gap_m.abs must be"),
-        ('[tolerances]\nwall_s = { abs = 1 }\n[[case]]\nscenario = "x"\n', r"tolerances.wall_s is a timing metric"),
+        (
+            f'[[case]]\nscenario = "{SUITE.parent.parent}/hard_brake.toml"\ncontrollers = ["mpc9"]\n',
+            r"case\[0\].controllers\[0\] must be default or one of",
+        ),
+        (
+            f'[[case]]\nscenario = "{SUITE.parent.parent}/hard_brake.toml"\nduration_s = -1\n',
+            r"case\[0\].duration_s must be a number > 0",
+        ),
+        (
+            '[tolerances]\nmin_gap_m = { abs = -1 }\n[[case]]\nscenario = "x"\n',
+            r"tolerances.min_gap_m.abs must be",
+        ),
+        (
+            '[tolerances]\nwall_s = { abs = 1 }\n[[case]]\nscenario = "x"\n',
+            r"tolerances.wall_s is a timing metric",
+        ),
     ],
 )
 def test_bad_suite_files_name_the_file_and_key(tmp_path: Path, body: str, message: str) -> None:
@@ -58,9 +76,14 @@ def test_shipped_suite_covers_every_shipped_scenario_with_its_own_controller_and
     ids = {c.id for c in suite.cases}
     for f in shipped_scenarios():
         assert any(i.startswith(f"{f.stem}/") and "/sumo_acc/" in i for i in ids), f.stem
-        assert any(i.startswith(f"{f.stem}/") and "/sumo_acc/" not in i for i in ids) or "sumo_acc" in f.read_text()
+        assert (
+            any(i.startswith(f"{f.stem}/") and "/sumo_acc/" not in i for i in ids)
+            or "sumo_acc" in f.read_text()
+        )
     ref = read_reference(suite.reference_path)
-    assert set(ref) == ids, "references out of date: run cosim regress sumo_scenarios/suites/regression.toml --update"
+    assert set(ref) == ids, (
+        "references out of date: run cosim regress sumo_scenarios/suites/regression.toml --update"
+    )
     assert all(not any(re.search(r"(_ms|_us|wall_s|realtime)", m) for m in v) for v in ref.values())
 
 
@@ -68,8 +91,16 @@ def test_compare_uses_abs_plus_rel_tolerance_and_skips_timing() -> None:
     t = Tolerance(0.1, 0.01)
     assert t.ok(10.0, 10.19) and not t.ok(10.0, 10.21)
     assert t.ok(None, None) and not t.ok(None, 1.0) and t.ok(True, True) and not t.ok(True, False)
-    m = comparable({"min_gap_m": 5.0, "wall_s": 3.0, "render_ms_median": 1.0, "realtime_factor": 9.0, "steps": 60,
-                    "egos": {"a": {"min_gap_m": 5.0}}})
+    m = comparable(
+        {
+            "min_gap_m": 5.0,
+            "wall_s": 3.0,
+            "render_ms_median": 1.0,
+            "realtime_factor": 9.0,
+            "steps": 60,
+            "egos": {"a": {"min_gap_m": 5.0}},
+        }
+    )
     assert m == {"min_gap_m": 5.0, "steps": 60}
     suite = load_suite(SUITE)
     ref = {"c": {"min_gap_m": 5.0, "steps": 60}}
@@ -81,15 +112,22 @@ def test_compare_uses_abs_plus_rel_tolerance_and_skips_timing() -> None:
 
 
 @pytest.mark.slow
-def test_shipped_suite_passes_and_a_moved_reference_fails(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    assert main(["regress", str(SUITE), "--workers", "2", "--no-progress"]) == 0, capsys.readouterr().out[-3000:]
+def test_shipped_suite_passes_and_a_moved_reference_fails(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert main(["regress", str(SUITE), "--workers", "2", "--no-progress"]) == 0, capsys.readouterr().out[
+        -3000:
+    ]
     # a moved reference, on a one-case copy of the suite (fast): exit 1 and a table naming the metric
     suite = load_suite(SUITE)
     ref = read_reference(suite.reference_path)
     case = next(c for c in suite.cases if c.id.startswith("hard_brake/sumo_acc/"))
     p = tmp_path / "one.toml"
-    p.write_text(SUITE.read_text().replace('scenario = "../*.toml"', f'scenario = "{case.scenario}"').replace(
-        'controllers = ["default", "sumo_acc"]', 'controllers = ["sumo_acc"]'))
+    p.write_text(
+        SUITE.read_text()
+        .replace('scenario = "../*.toml"', f'scenario = "{case.scenario}"')
+        .replace('controllers = ["default", "sumo_acc"]', 'controllers = ["sumo_acc"]')
+    )
     moved = dict(ref[case.id])
     moved["min_gap_m"] = moved["min_gap_m"] * 1.5 + 5.0
     (tmp_path / "one.reference.json").write_text(json.dumps({case.id: moved}))

@@ -29,8 +29,10 @@ def _base(tmp: Path, duration_s: float = 6.0) -> Path:
     text = (SCENARIOS / "hard_brake.toml").read_text()
     text = re.sub(r"^duration_s = .*$", f"duration_s = {duration_s}", text, count=1, flags=re.M)
     text = re.sub(r'^network = "(.*)"$', lambda m: f'network = "{SCENARIOS / m.group(1)}"', text, flags=re.M)
-    text = text.replace("profile = [[0.0, 20.0], [5.0, 20.0], [7.5, 0.0], [15.0, 0.0]]", "profile = "
-                        "[[0.0, 20.0], [1.0, 20.0], [3.5, 0.0], [15.0, 0.0]]")
+    text = text.replace(
+        "profile = [[0.0, 20.0], [5.0, 20.0], [7.5, 0.0], [15.0, 0.0]]",
+        "profile = [[0.0, 20.0], [1.0, 20.0], [3.5, 0.0], [15.0, 0.0]]",
+    )
     p = tmp / "base.toml"
     p.write_text(text)
     return p
@@ -66,16 +68,30 @@ kind = "grid"
         ("bogus = 1\n", r"unknown key 'bogus'"),
         ('controllers = ["mpc9"]\n', r"controllers\[0\] must be one of .* \(got 'mpc9'\)"),
         ("seeds = [-1]\n", r"seeds must be a non-empty list of integers"),
-        ('[sampler]\nkind = "lhs"\n', r"sampler.kind must be one of grid, random, sobol, cross_entropy \(got 'lhs'\)"),
-        ('[sampler]\nkind = "random"\n[axes]\n"ego[0].gap_m" = {low = 20.0, high = 40.0}\n',
-         r"sampler.samples must be >= 1 for kind = 'random'"),
-        ('[axes]\n"ego[0].gap_m" = {low = 20.0, high = 40.0}\n', r'axes."ego\[0\].gap_m" is a range: a grid needs levels'),
-        ('[axes]\n"ego[0].gap_mm" = [20.0]\n', r'axes."ego\[0\].gap_mm" is not a numeric key of scenario base.toml'),
+        (
+            '[sampler]\nkind = "lhs"\n',
+            r"sampler.kind must be one of grid, random, sobol, cross_entropy \(got 'lhs'\)",
+        ),
+        (
+            '[sampler]\nkind = "random"\n[axes]\n"ego[0].gap_m" = {low = 20.0, high = 40.0}\n',
+            r"sampler.samples must be >= 1 for kind = 'random'",
+        ),
+        (
+            '[axes]\n"ego[0].gap_m" = {low = 20.0, high = 40.0}\n',
+            r'axes."ego\[0\].gap_m" is a range: a grid needs levels',
+        ),
+        (
+            '[axes]\n"ego[0].gap_mm" = [20.0]\n',
+            r'axes."ego\[0\].gap_mm" is not a numeric key of scenario base.toml',
+        ),
         ('[axes]\n"ego[3].gap_m" = [20.0]\n', r'axes."ego\[3\].gap_m" is not a numeric key'),
         ('[axes]\n"ego[0].gap_m" = [20.0, -5.0]\n', None),  # refused when that episode is built (see below)
         ('[axes]\n"ego[0].gap_m" = [1e6]\n', r"ego\[0\] puts the front bumper off the route"),
         ('[axes]\n"ego[0].gap_m" = {low = 5.0, high = 1.0, levels = 2}\n', r"range needs numbers low < high"),
-        ('render = false\nperceptions = ["ensemble"]\n', r"render must be true when perceptions include 'ensemble'"),
+        (
+            'render = false\nperceptions = ["ensemble"]\n',
+            r"render must be true when perceptions include 'ensemble'",
+        ),
     ],
 )
 def test_bad_study_files_name_the_file_and_key(tmp_path: Path, body: str, message: str | None) -> None:
@@ -83,7 +99,9 @@ def test_bad_study_files_name_the_file_and_key(tmp_path: Path, body: str, messag
     if message is None:
         spec = load_study(p)
         combo = spec.combinations()[0]
-        with pytest.raises(StudyError, match=r"ego\[0\].gap_m = -5\): ego\[0\].gap_m must be >= 0 \(got -5\)"):
+        with pytest.raises(
+            StudyError, match=r"ego\[0\].gap_m = -5\): ego\[0\].gap_m must be >= 0 \(got -5\)"
+        ):
             spec.episode(combo, {"ego[0].gap_m": -5.0})
         return
     with pytest.raises(StudyError, match=message) as info:
@@ -155,7 +173,10 @@ def test_cross_entropy_finds_a_small_failing_corner_faster_than_random() -> None
     for seed in range(21):
         spec = SamplerSpec(kind="cross_entropy", samples=1000, seed=seed, batch=8)
         ce.append(_first_failure(CrossEntropySampler(axes, spec), f) or 10**6)
-        rnd.append(_first_failure(make_sampler(axes, SamplerSpec(kind="random", samples=1000, seed=seed)), f) or 10**6)
+        rnd.append(
+            _first_failure(make_sampler(axes, SamplerSpec(kind="random", samples=1000, seed=seed)), f)
+            or 10**6
+        )
     ce.sort()
     rnd.sort()
     assert 3 * ce[10] <= rnd[10], (ce, rnd)
@@ -174,7 +195,12 @@ def _rows(out: Path) -> list[dict]:
 
 
 def _cosim(*args: str) -> list[str]:
-    return [sys.executable, "-c", "import sys; from cosim.cli import main; sys.exit(main(sys.argv[1:]))", *args]
+    return [
+        sys.executable,
+        "-c",
+        "import sys; from cosim.cli import main; sys.exit(main(sys.argv[1:]))",
+        *args,
+    ]
 
 
 @pytest.mark.slow
@@ -185,8 +211,20 @@ def test_study_on_the_local_pool_and_on_ray_give_equal_results(tmp_path: Path) -
     assert len(rows) == 8 and all(r["status"] == "ok" for r in rows)
     cells = {(r["ego[0].gap_m"], r["lead.max_decel_mps2"], r["controller"]) for r in rows}
     assert len(cells) == 8
-    for col in ("episode_id", "controller", "perception", "weather", "seed", "ego_id", "collision", "min_gap_m",
-                "interval_coverage", "status", "error", "scenario_file"):
+    for col in (
+        "episode_id",
+        "controller",
+        "perception",
+        "weather",
+        "seed",
+        "ego_id",
+        "collision",
+        "min_gap_m",
+        "interval_coverage",
+        "status",
+        "error",
+        "scenario_file",
+    ):
         assert col in rows[0]
     # closer start and harder braking end closer, for both controllers (a sanity check of the axes' effect)
     g = {(r["ego[0].gap_m"], r["lead.max_decel_mps2"], r["controller"]): r["min_gap_m"] for r in rows}
@@ -195,14 +233,39 @@ def test_study_on_the_local_pool_and_on_ray_give_equal_results(tmp_path: Path) -
     # one episode rerun alone with `cosim run` gives the same metrics
     r = rows[0]
     run_out = tmp_path / "rerun"
-    assert main(["run", str(tmp_path / "local" / r["scenario_file"]), "--out", str(run_out), "--no-progress",
-                 "--no-render"]) == 0
+    assert (
+        main(
+            [
+                "run",
+                str(tmp_path / "local" / r["scenario_file"]),
+                "--out",
+                str(run_out),
+                "--no-progress",
+                "--no-render",
+            ]
+        )
+        == 0
+    )
     m = json.loads((run_out / "metrics.json").read_text())
     assert m["min_gap_m"] == r["min_gap_m"] and m["contingency_steps"] == r["contingency_steps"]
     # the same study on a local Ray instance
     pytest.importorskip("ray")
-    assert main(["study", str(p), "--out", str(tmp_path / "ray"), "--engine", "ray", "--workers", "2",
-                 "--no-progress"]) == 0
+    assert (
+        main(
+            [
+                "study",
+                str(p),
+                "--out",
+                str(tmp_path / "ray"),
+                "--engine",
+                "ray",
+                "--workers",
+                "2",
+                "--no-progress",
+            ]
+        )
+        == 0
+    )
     ray_rows = {x["episode_id"]: x for x in _rows(tmp_path / "ray")}
     assert set(ray_rows) == {x["episode_id"] for x in rows}
     for x in rows:
@@ -267,14 +330,25 @@ def test_a_killed_worker_is_retried_and_a_raising_episode_is_recorded(tmp_path: 
         (tmp_path / "base.toml").read_text()
         + f'\n[perception]\nprovider = "ensemble"\nmodel = "{tmp_path / "no_weights"}"\n'
     )
-    p.write_text(p.read_text().replace('scenario = "base.toml"', 'scenario = "bad.toml"').replace(
-        'perceptions = ["oracle"]', 'perceptions = ["oracle", "ensemble"]'))
-    p.write_text(p.read_text().replace('"ego[0].gap_m" = [30.0, 50.0]', '"ego[0].gap_m" = [30.0]').replace(
-        'controllers = ["conformal_tube", "nominal"]', 'controllers = ["conformal_tube"]'))  # 2 oracle, 2 failing
+    p.write_text(
+        p.read_text()
+        .replace('scenario = "base.toml"', 'scenario = "bad.toml"')
+        .replace('perceptions = ["oracle"]', 'perceptions = ["oracle", "ensemble"]')
+    )
+    p.write_text(
+        p.read_text()
+        .replace('"ego[0].gap_m" = [30.0, 50.0]', '"ego[0].gap_m" = [30.0]')
+        .replace('controllers = ["conformal_tube", "nominal"]', 'controllers = ["conformal_tube"]')
+    )  # 2 oracle, 2 failing
     out = tmp_path / "out"
-    proc = subprocess.Popen(_cosim("study", str(p), "--out", str(out), "--workers", "2", "--no-progress"),
-                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    proc = subprocess.Popen(
+        _cosim("study", str(p), "--out", str(out), "--workers", "2", "--no-progress"),
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
     try:
+
         def running() -> list[tuple[Path, int]]:
             found = []
             for f in out.glob("episodes/*/running.json"):

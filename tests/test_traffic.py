@@ -34,7 +34,9 @@ def test_flow_counts_crossings_of_the_median_start_position() -> None:
     mon.sample({"a": (10.0, 10.0), "b": (20.0, 10.0), "c": (30.0, 10.0)})  # a crosses (b starts on the point)
     m = mon.metrics()
     assert m["traffic_mean_speed_mps"] == 10.0
-    assert m["traffic_flow_vph"] == pytest.approx(1 / (2 / 3600)) and m["traffic_flow_vph_per_lane"] == pytest.approx(900)
+    assert m["traffic_flow_vph"] == pytest.approx(1 / (2 / 3600)) and m[
+        "traffic_flow_vph_per_lane"
+    ] == pytest.approx(900)
 
 
 @pytest.mark.slow
@@ -50,6 +52,7 @@ def test_equipped_fraction_turns_background_cars_into_controlled_egos() -> None:
     assert len(eq) == 10 and m["egos_n"] == 11  # 25 % of 40, plus ego0
     assert m["traffic_mean_speed_mps"] > 5.0 and m["traffic_flow_vph"] is not None
     assert "string_pairs" in m
-    none = episode_metrics(dataclasses.replace(s, traffic=dataclasses.replace(s.traffic, equipped_fraction=0.0)),
-                           render=False)
+    none = episode_metrics(
+        dataclasses.replace(s, traffic=dataclasses.replace(s.traffic, equipped_fraction=0.0)), render=False
+    )
     assert none["egos_n"] == 1

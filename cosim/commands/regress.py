@@ -44,8 +44,15 @@ def register(subparsers: Any) -> None:
 
 def regress_command(args: argparse.Namespace) -> int:
     from cosim.study.executors import default_workers
-    from cosim.study.suite import SuiteError, compare, format_table, load_suite, read_reference, run_suite
-    from cosim.study.suite import write_reference
+    from cosim.study.suite import (
+        SuiteError,
+        compare,
+        format_table,
+        load_suite,
+        read_reference,
+        run_suite,
+        write_reference,
+    )
 
     workers = args.workers if args.workers is not None else default_workers()
     if workers < 1:
@@ -75,7 +82,9 @@ def regress_command(args: argparse.Namespace) -> int:
     if diffs:
         cases = len({d.case for d in diffs})
         print(format_table(diffs))
-        print(f"{suite.name}: {cases} of {len(now)} cases out of tolerance ({len(diffs)} metrics) in {wall:.0f} s")
+        print(
+            f"{suite.name}: {cases} of {len(now)} cases out of tolerance ({len(diffs)} metrics) in {wall:.0f} s"
+        )
         return 1
     print(f"{suite.name}: {len(now)} cases within tolerance in {wall:.0f} s")
     return 0

@@ -35,8 +35,12 @@ def register(subparsers: Any) -> None:
         "  cosim report runs/braking          # rebuild report.md from results.parquet",
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    p.add_argument("study", metavar="STUDY", type=Path, help="study file (TOML), e.g. sumo_scenarios/studies/*.toml")
-    p.add_argument("--out", metavar="DIR", type=Path, required=True, help="study folder for results and report")
+    p.add_argument(
+        "study", metavar="STUDY", type=Path, help="study file (TOML), e.g. sumo_scenarios/studies/*.toml"
+    )
+    p.add_argument(
+        "--out", metavar="DIR", type=Path, required=True, help="study folder for results and report"
+    )
     p.add_argument(
         "--workers",
         metavar="N",
@@ -52,7 +56,9 @@ def register(subparsers: Any) -> None:
         help="local: a spawn process pool on this machine (default); ray: Ray tasks (a local Ray instance, or "
         "the cluster at --ray-address)",
     )
-    p.add_argument("--ray-address", metavar="ADDR", default=None, help="Ray cluster address (with --engine ray)")
+    p.add_argument(
+        "--ray-address", metavar="ADDR", default=None, help="Ray cluster address (with --engine ray)"
+    )
     p.add_argument(
         "--resume",
         action="store_true",
@@ -96,7 +102,10 @@ def study_command(args: argparse.Namespace) -> int:
     except StudyError as exc:
         return _error(str(exc))
     except (RuntimeError, OSError, ConnectionError) as exc:
-        print(f"error: study stopped: {exc} (finished episodes are kept: rerun the same command)", file=sys.stderr)
+        print(
+            f"error: study stopped: {exc} (finished episodes are kept: rerun the same command)",
+            file=sys.stderr,
+        )
         return EXIT_FAILED
     skipped = outcome.episodes - outcome.ran
     print(

@@ -131,7 +131,9 @@ def run_task(task: Task) -> dict[str, Any]:
     out = Path(task.out_dir)
     out.mkdir(parents=True, exist_ok=True)
     # a marker with the worker's pid: which episode a process is on (a killed worker's episode is retried)
-    atomic_write_json(out / RUNNING_FILE, {"pid": os.getpid(), "attempt": task.attempt, "started": time.time()})
+    atomic_write_json(
+        out / RUNNING_FILE, {"pid": os.getpid(), "attempt": task.attempt, "started": time.time()}
+    )
     t0 = time.perf_counter()
     result: dict[str, Any] = {"episode_id": task.episode_id, "attempt": task.attempt}
     try:

@@ -11,8 +11,8 @@ from __future__ import annotations
 import json
 import os
 import time
-from pathlib import Path
 from collections.abc import Callable, Sequence
+from pathlib import Path
 from typing import Any, Protocol
 
 from cosim.study.episode import RESULT_FILE, RUNNING_FILE, Task, init_worker, run_task

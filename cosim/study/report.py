@@ -106,19 +106,19 @@ def summarize(rows: Sequence[Mapping[str, Any]], meta: Mapping[str, Any]) -> dic
     ok_eps = [e for e in eps if e.get("status") == "ok"]
     by_axis = []
     for ax in meta.get("axes", []):
-        values = sorted({e.get(ax) for e in ok_eps if e.get(ax) is not None})
+        values = sorted({float(e[ax]) for e in ok_eps if e.get(ax) is not None})
         if not 1 < len(values) <= 12:
             continue
-        for c in sorted({str(e["controller"]) for e in ok_eps}):
+        for ctrl in sorted({str(e["controller"]) for e in ok_eps}):
             for v in values:
-                es = [e for e in ok_eps if e["controller"] == c and e.get(ax) == v]
+                es = [e for e in ok_eps if e["controller"] == ctrl and e.get(ax) == v]
                 n = len(es)
                 k = sum(bool(e["collision"]) for e in es)
                 b = sum(bool(e["below_ds"]) for e in es)
                 entry: dict[str, Any] = {
                     "axis": ax,
                     "value": v,
-                    "controller": c,
+                    "controller": ctrl,
                     "episodes": n,
                     "collisions": k,
                     "collision_ci95": list(clopper_pearson(k, n)),
@@ -249,7 +249,10 @@ def _figures(out: Path, rows: Sequence[Mapping[str, Any]], meta: Mapping[str, An
                         gaps = [
                             e["min_gap_m"]
                             for e in eps
-                            if e["controller"] == c and e[ax1] == x and e[ax2] == y and e["min_gap_m"] is not None
+                            if e["controller"] == c
+                            and e[ax1] == x
+                            and e[ax2] == y
+                            and e["min_gap_m"] is not None
                         ]
                         if gaps:
                             grid[b, a] = float(np.mean(gaps))
@@ -333,7 +336,9 @@ def write_report(
             "| axis | value | controller | episodes | collision rate [95 % CI] | min gap < d_s [95 % CI] | median min gap (m) "
             + ("| mean speed (m/s) | flow (veh/h) | string gain median | string gain max " if traffic else "")
             + "|",
-            "| --- | ---: | --- | ---: | --- | --- | ---: " + ("| ---: | ---: | ---: | ---: " if traffic else "") + "|",
+            "| --- | ---: | --- | ---: | --- | --- | ---: "
+            + ("| ---: | ---: | ---: | ---: " if traffic else "")
+            + "|",
         ]
         for r in summary["by_axis"]:
             n = r["episodes"]

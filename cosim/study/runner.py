@@ -150,7 +150,7 @@ def run_study(
                 if executor is None:  # started only when something is left to run
                     executor = make_executor(engine, workers, address)
 
-                def on_done(task: Task, result: dict[str, Any]) -> None:
+                def on_done(task: Task, result: dict[str, Any], progress_bar: _Progress = bar) -> None:
                     nonlocal ran, failed
                     results[task.episode_id] = result
                     d = Path(task.out_dir)
@@ -159,8 +159,7 @@ def run_study(
                     ran += 1
                     ok = result.get("status") == "ok"
                     failed += not ok
-                    assert bar is not None
-                    bar.update(ok)
+                    progress_bar.update(ok)
 
                 executor.run(tasks, on_done)
             for c, points, eps in batch:
@@ -228,4 +227,6 @@ def episodes_of(spec: StudySpec) -> Sequence[EpisodeSpec]:
     """The episodes of a fixed design (grid / random / sobol), without running anything."""
     if spec.sampler.kind == "cross_entropy":
         raise ValueError("a cross_entropy study's episodes depend on its results")
-    return [spec.episode(c, p) for c in spec.combinations() for p in make_sampler(spec.axes, spec.sampler).ask()]
+    return [
+        spec.episode(c, p) for c in spec.combinations() for p in make_sampler(spec.axes, spec.sampler).ask()
+    ]

@@ -124,7 +124,7 @@ class CrossEntropySampler:
 
     def _draw(self) -> np.ndarray:
         u = np.empty(len(self.axes))
-        for j, a in enumerate(self.axes):
+        for j in range(len(self.axes)):
             p = self.probs[j]
             if p is not None:
                 k = int(self.rng.choice(len(p), p=p))
@@ -165,7 +165,7 @@ class CrossEntropySampler:
             if p is not None:
                 assert a.values is not None
                 idx = np.minimum((elite[:, j] * len(p)).astype(int), len(p) - 1)
-                freq = np.bincount(idx, weights=weights, minlength=len(p))
+                freq = np.asarray(np.bincount(idx, weights=weights, minlength=len(p)), dtype=float)
                 freq = 0.9 * freq + 0.1 / len(p)  # every value keeps some chance
                 self.probs[j] = w * freq + (1 - w) * p
             else:
@@ -178,9 +178,10 @@ class CrossEntropySampler:
         fails = [u for u, r in zip(self.seen_u, self.seen_r) if r < 0]
         for j, a in enumerate(self.axes):
             entry: dict[str, Any] = {}
-            if self.probs[j] is not None:
+            probs = self.probs[j]
+            if probs is not None:
                 assert a.values is not None
-                entry["probabilities"] = {f"{v:g}": float(p) for v, p in zip(a.values, self.probs[j])}
+                entry["probabilities"] = {f"{v:g}": float(p) for v, p in zip(a.values, probs)}
             else:
                 assert a.low is not None and a.high is not None
                 span = a.high - a.low

@@ -193,10 +193,14 @@ class StudySpec:
         except ScenarioError as exc:
             raise StudyError(str(exc)) from None
         if not self.render and s.perception.provider == "ensemble":
-            raise StudyError(f"{self.path}: render = false cannot run perception 'ensemble' (got render = false)")
+            raise StudyError(
+                f"{self.path}: render = false cannot run perception 'ensemble' (got render = false)"
+            )
         text = dump_scenario(s)
         body = text.split("\n", 1)[1]  # the first line names the file it came from: not part of the identity
-        ident = json.dumps({"scenario": body, "factors": factors.__dict__, "point": dict(point)}, sort_keys=True)
+        ident = json.dumps(
+            {"scenario": body, "factors": factors.__dict__, "point": dict(point)}, sort_keys=True
+        )
         d_s = float(s.controller.settings.get("stop_distance_m", 10.0) or 10.0)
         return EpisodeSpec(
             id=hashlib.sha256(ident.encode()).hexdigest()[:16],
@@ -300,9 +304,12 @@ def load_study(path: str | Path) -> StudySpec:
 
 
 def parse_study(data: Mapping[str, Any], path: Path, where: str | None = None) -> StudySpec:
-    from cosim.scenario import controllers, providers, weather_kinds
+    from cosim.scenario import controllers as controller_registry
+    from cosim.scenario import providers as provider_registry
+    from cosim.scenario import weather_kinds
 
-    CONTROLLERS, PROVIDERS, WEATHER_KINDS = controllers().names(), providers().names(), weather_kinds()
+    CONTROLLERS = controller_registry().names()
+    PROVIDERS, WEATHER_KINDS = provider_registry().names(), weather_kinds()
 
     where = str(path) if where is None else where
 
@@ -319,7 +326,9 @@ def parse_study(data: Mapping[str, Any], path: Path, where: str | None = None) -
     if not isinstance(description, str):
         raise fail("description", "must be a string", description)
     if "scenario" not in data:
-        raise StudyError(f"{where}: scenario is required (the base scenario file, relative to the study file)")
+        raise StudyError(
+            f"{where}: scenario is required (the base scenario file, relative to the study file)"
+        )
     sc = data["scenario"]
     if not isinstance(sc, str):
         raise fail("scenario", "must be a path (string)", sc)
@@ -404,7 +413,9 @@ def parse_study(data: Mapping[str, Any], path: Path, where: str | None = None) -
         except ValueError as exc:
             if isinstance(exc, StudyError) and "unknown key" not in str(exc):
                 raise
-            raise fail(f'axes."{a.key}"', f"is not a numeric key of scenario {scenario.name} ({exc})", a.key) from None
+            raise fail(
+                f'axes."{a.key}"', f"is not a numeric key of scenario {scenario.name} ({exc})", a.key
+            ) from None
         current = _get_dotted(base, a.key)
         if current is not None and not _is_num(current):
             raise fail(f'axes."{a.key}"', f"names a non-numeric scenario key of {scenario.name}", current)
@@ -430,13 +441,13 @@ def _parse_sampler(raw: Any, fail: Any, where: str) -> SamplerSpec:
     seed = raw.get("seed", 0)
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
         raise fail("sampler.seed", "must be an integer >= 0", seed)
-    elite = raw.get("elite_fraction", 0.3)
+    elite: Any = raw.get("elite_fraction", 0.3)
     if not _is_num(elite) or not 0.0 < float(elite) < 1.0:
         raise fail("sampler.elite_fraction", "must be in (0, 1)", elite)
     batch = raw.get("batch", 8)
     if isinstance(batch, bool) or not isinstance(batch, int) or batch < 2:
         raise fail("sampler.batch", "must be an integer >= 2", batch)
-    smoothing = raw.get("smoothing", 1.0)
+    smoothing: Any = raw.get("smoothing", 1.0)
     if not _is_num(smoothing) or not 0.0 < float(smoothing) <= 1.0:
         raise fail("sampler.smoothing", "must be in (0, 1]", smoothing)
     robustness = raw.get("robustness", DEFAULT_ROBUSTNESS)
@@ -470,7 +481,8 @@ def _parse_axis(key: str, raw: Any, kind: str, fail: Any) -> Axis:
         for sub in raw:
             if sub not in ("low", "high", "levels"):
                 raise fail(k, "range takes low, high and (grid) levels only", sub)
-        low, high = raw.get("low"), raw.get("high")
+        low: Any = raw.get("low")
+        high: Any = raw.get("high")
         if not _is_num(low) or not _is_num(high) or not float(low) < float(high):
             raise fail(k, "range needs numbers low < high", dict(raw))
         levels = raw.get("levels")

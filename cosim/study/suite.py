@@ -155,7 +155,9 @@ def load_suite(path: str | Path) -> Suite:
         if not files:
             raise fail(f"{ck}.scenario", "matches no file", pattern)
 
-        def names(key: str, choices: Sequence[str], ck: str = ck, c: Mapping[str, Any] = c) -> list[str | None]:
+        def names(
+            key: str, choices: Sequence[str], ck: str = ck, c: Mapping[str, Any] = c
+        ) -> list[str | None]:
             v = c.get(key, ["default"])
             if not isinstance(v, list) or not v:
                 raise fail(f"{ck}.{key}", "must be a non-empty list of names", v)
@@ -167,7 +169,9 @@ def load_suite(path: str | Path) -> Suite:
         ctrls = names("controllers", CONTROLLERS)
         percs = names("perceptions", PROVIDERS)
         seeds = c.get("seeds", [])
-        if not isinstance(seeds, list) or any(isinstance(s, bool) or not isinstance(s, int) or s < 0 for s in seeds):
+        if not isinstance(seeds, list) or any(
+            isinstance(s, bool) or not isinstance(s, int) or s < 0 for s in seeds
+        ):
             raise fail(f"{ck}.seeds", "must be a list of integers >= 0", seeds)
         dur = c.get("duration_s")
         if dur is not None and (isinstance(dur, bool) or not isinstance(dur, int | float) or not dur > 0):
@@ -199,8 +203,7 @@ def resolved_case(case: Case) -> Any:
     from cosim.scenario import load_scenario
 
     s = load_scenario(case.scenario)
-    kw = {k: v for k, v in (("controller", case.controller), ("perception", case.perception), ("seed", case.seed))}
-    s = s.with_overrides(**{k: v for k, v in kw.items() if v is not None})
+    s = s.with_overrides(controller=case.controller, perception=case.perception, seed=case.seed)
     if case.duration_s is not None and case.duration_s < s.duration_s:
         s = dataclasses.replace(s, duration_s=case.duration_s)
     return s
@@ -243,7 +246,9 @@ def run_suite(suite: Suite, workers: int, progress: bool = False) -> dict[str, d
             by_dir[str(d)] = case.id
         from tqdm import tqdm
 
-        bar = tqdm(total=len(tasks), desc="cases", unit="case", file=sys.stderr, disable=not progress, leave=False)
+        bar = tqdm(
+            total=len(tasks), desc="cases", unit="case", file=sys.stderr, disable=not progress, leave=False
+        )
 
         def on_done(task: Task, result: dict[str, Any]) -> None:
             m = result.get("metrics")
@@ -267,7 +272,9 @@ class Difference:
     now: Any
 
 
-def compare(suite: Suite, reference: Mapping[str, Mapping[str, Any]], now: Mapping[str, Mapping[str, Any]]) -> list[Difference]:
+def compare(
+    suite: Suite, reference: Mapping[str, Mapping[str, Any]], now: Mapping[str, Mapping[str, Any]]
+) -> list[Difference]:
     diffs: list[Difference] = []
     for case, m in now.items():
         if "error" in m:
@@ -315,6 +322,8 @@ def format_table(diffs: Sequence[Difference]) -> str:
             return f"{v:.6g}"
         return str(v)
 
-    rows = [("case", "metric", "reference", "now")] + [(d.case, d.metric, s(d.reference), s(d.now)) for d in diffs]
+    rows = [("case", "metric", "reference", "now")] + [
+        (d.case, d.metric, s(d.reference), s(d.now)) for d in diffs
+    ]
     widths = [max(len(r[i]) for r in rows) for i in range(4)]
     return "\n".join("  ".join(c.ljust(w) for c, w in zip(r, widths)).rstrip() for r in rows)
