@@ -30,18 +30,21 @@ ROOT = Path(__file__).resolve().parent.parent
 STUDIES = ROOT / "sumo_scenarios" / "studies"
 
 
-def _oracle_braking(tmp: Path):
-    """The shipped braking study with oracle perception (one weather: the oracle does not see the images)."""
+def _oracle_braking(tmp: Path, small: bool):
+    """The shipped braking study with oracle perception (one weather: the oracle does not see the images);
+    `small`: its corners only (2 gaps x 2 decelerations x 2 controllers)."""
     import tomllib
 
     data = tomllib.loads((STUDIES / "braking_lead.toml").read_text())
     data["perceptions"] = ["oracle"]
     data["weathers"] = ["clear"]
+    if small:
+        data["axes"] = {k: [v[0], v[-1]] for k, v in data["axes"].items()}
     return parse_study(data, STUDIES / "braking_lead.toml")
 
 
-def throughput(tmp: Path) -> None:
-    spec = _oracle_braking(tmp)
+def throughput(tmp: Path, small: bool = False) -> None:
+    spec = _oracle_braking(tmp, small)
     n = len(spec.combinations()) * math.prod(len(a.grid_values()) for a in spec.axes)
     times: dict[str, float] = {}
     for label, engine, workers in (("local x1", "local", 1), ("local x2", "local", 2), ("ray x2", "ray", 2)):
@@ -117,11 +120,14 @@ def main() -> None:
     ap.add_argument("--part", choices=("throughput", "falsify", "all"), default="all")
     ap.add_argument("--budget", type=int, default=96, help="episode budget per falsification run")
     ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument(
+        "--small", action="store_true", help="throughput on the study's corners only (8 episodes)"
+    )
     a = ap.parse_args()
     _ = make_executor  # the same executors `cosim study` uses
     with tempfile.TemporaryDirectory(prefix="bench-study-") as t:
         if a.part in ("throughput", "all"):
-            throughput(Path(t))
+            throughput(Path(t), a.small)
         if a.part in ("falsify", "all"):
             falsify(Path(t), a.budget, a.workers)
 
