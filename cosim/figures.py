@@ -2,8 +2,9 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -65,4 +66,44 @@ def five_panel_figure(
     if title:
         fig.suptitle(title, fontsize=10)
     fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def egos_summary_figure(
+    path: Path, records: Sequence[Any], *, title: str = "", d_s_m: float | None = None
+) -> None:
+    """One figure for many egos: every ego's speed and headway over time, and each ego's min gap."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    by_ego: dict[str, list[Any]] = {}
+    for r in records:
+        by_ego.setdefault(r.ego_id, []).append(r)
+    fig, axs = plt.subplots(3, 1, figsize=(8, 8))
+    gaps = []
+    for rs in by_ego.values():
+        t = np.array([r.time_s for r in rs])
+        v = np.array([float(r.truth.ego_speed_mps) for r in rs])
+        d = np.array([float(r.truth.headway_m) for r in rs])
+        d[~np.isfinite(d)] = np.nan
+        axs[0].plot(t, v, lw=0.6, alpha=0.6)
+        axs[1].plot(t, d, lw=0.6, alpha=0.6)
+        gaps.append(np.nanmin(d) if np.isfinite(d).any() else np.nan)
+    if d_s_m is not None:
+        axs[1].axhline(d_s_m, color="k", ls=":", lw=1, label=f"d_s = {d_s_m:g} m")
+        axs[2].axhline(d_s_m, color="k", ls=":", lw=1)
+        axs[1].legend(fontsize=8)
+    axs[0].set_ylabel("ego speed (m/s)")
+    axs[1].set_ylabel("headway (m)")
+    axs[1].set_xlabel("time (s)")
+    axs[2].bar(range(len(gaps)), gaps, color="tab:blue")
+    axs[2].set_xlabel(f"ego (in order: {len(gaps)} egos)")
+    axs[2].set_ylabel("min gap (m)")
+    axs[0].set_title(f"{title}: {len(by_ego)} egos" if title else f"{len(by_ego)} egos")
+    for ax in axs:
+        ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
     plt.close(fig)

@@ -545,6 +545,11 @@ class VideoWriter:
             self._writer = None
 
 
+FIGURE_EGOS = 4
+"""`write_run` draws a five-panel figure per ego up to this many egos (beyond: ego 0 and egos.png) unless
+all_figures is set (`cosim run --all-figures`)."""
+
+
 def write_run(
     out_dir: Path,
     records: Sequence[StepRecord],
@@ -553,6 +558,7 @@ def write_run(
     figure: bool = True,
     title: str = "",
     d_s_m: float | None = None,
+    all_figures: bool = False,
     trace: TraceWriter | None = None,
     trace_metadata: Mapping[str, Any] | None = None,
 ) -> dict[str, Path]:
@@ -572,6 +578,13 @@ def write_run(
     try:
         if figure and records:
             egos = list(dict.fromkeys(r.ego_id for r in records))
+            if len(egos) > FIGURE_EGOS and not all_figures:
+                # 200 egos took 211 s of PNG writing: the first ego's panels and one figure of them all
+                from cosim.figures import egos_summary_figure
+
+                paths["egos_figure"] = out_dir / "egos.png"
+                egos_summary_figure(paths["egos_figure"], records, title=title, d_s_m=d_s_m)
+                egos = egos[:1]
             for i, ego in enumerate(egos):
                 p = out_dir / ("fig8.png" if i == 0 else f"fig8_{ego}.png")
                 write_figure(

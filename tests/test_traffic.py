@@ -56,3 +56,22 @@ def test_equipped_fraction_turns_background_cars_into_controlled_egos() -> None:
         dataclasses.replace(s, traffic=dataclasses.replace(s.traffic, equipped_fraction=0.0)), render=False
     )
     assert none["egos_n"] == 1
+
+
+@pytest.mark.slow
+def test_cosim_run_with_many_egos_writes_one_summary_figure(tmp_path: Path) -> None:
+    from cosim.cli import main
+
+    text = (
+        BASE.read_text()
+        .replace("duration_s = 40.0", "duration_s = 2.0")
+        .replace("vehicles = 150", "vehicles = 24")
+    )
+    text = text.replace("equipped_fraction = 0.1", "equipped_fraction = 0.25").replace(
+        'network = "../networks/', f'network = "{ROOT}/sumo_scenarios/networks/'
+    )
+    p = tmp_path / "many.toml"
+    p.write_text(text)
+    assert main(["run", str(p), "--out", str(tmp_path / "o"), "--no-render", "--no-progress"]) == 0
+    pngs = sorted(f.name for f in (tmp_path / "o").glob("*.png"))
+    assert pngs == ["egos.png", "fig8.png"], pngs  # 7 egos: ego 0's panels and one figure of them all

@@ -235,6 +235,12 @@ def register(subparsers: Any) -> None:
         help="also write SUMO's floating car data of every vehicle (fcd.xml; the egos and the scripted lead "
         "are always recorded in replay.fcd.xml for run.sumocfg)",
     )
+    p.add_argument(
+        "--all-figures",
+        action="store_true",
+        help="a five-panel figure for every ego (default: for every ego up to 4 egos; beyond that fig8.png "
+        "for the first ego and one summary figure, egos.png, of all of them)",
+    )
     p.add_argument("--fail-on-collision", action="store_true", help="exit with code 3 if an ego collides")
     p.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
     p.set_defaults(func=run_command)
@@ -289,6 +295,7 @@ def run_command(args: argparse.Namespace) -> int:
         fail_on_collision=args.fail_on_collision,
         fcd=args.fcd,
         status=status,
+        all_figures=args.all_figures,
     )
 
 
@@ -315,6 +322,7 @@ def execute(
     fail_on_collision: bool = False,
     fcd: bool = False,
     status: RunStatus | None = None,
+    all_figures: bool = False,
 ) -> int:
     """Run the episode and write its outputs (also when it fails midway); returns the exit code.
 
@@ -436,6 +444,7 @@ def execute(
             metrics,
             title=scenario.name,
             d_s_m=d_s,
+            all_figures=all_figures,
             trace=trace,
             trace_metadata={"completed": completed, "end_reason": metrics["end_reason"], "error": error},
         )
