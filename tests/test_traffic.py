@@ -64,7 +64,7 @@ def test_cosim_run_with_many_egos_writes_one_summary_figure(tmp_path: Path) -> N
 
     text = (
         BASE.read_text()
-        .replace("duration_s = 40.0", "duration_s = 2.0")
+        .replace("duration_s = 30.0", "duration_s = 2.0")
         .replace("vehicles = 150", "vehicles = 24")
     )
     text = text.replace("equipped_fraction = 0.1", "equipped_fraction = 0.25").replace(
