@@ -131,7 +131,11 @@ def summarize(rows: Sequence[Mapping[str, Any]], meta: Mapping[str, Any]) -> dic
                 by_axis.append(entry)
     worst = sorted(
         ok_eps,
-        key=lambda e: (e.get("robustness") if e.get("robustness") is not None else math.inf, e["episode_id"]),
+        key=lambda e: (
+            e.get("robustness") if e.get("robustness") is not None else math.inf,
+            e["min_gap_m"] if e["min_gap_m"] is not None else math.inf,
+            e["episode_id"],
+        ),
     )[:WORST_N]
     return {
         "study": meta.get("name"),
@@ -242,6 +246,9 @@ def _figures(out: Path, rows: Sequence[Mapping[str, Any]], meta: Mapping[str, An
             import numpy as np
 
             fig, axs = plt.subplots(1, len(controllers), figsize=(4.2 * len(controllers), 3.6), squeeze=False)
+            top = max(
+                (e["min_gap_m"] for e in eps if e["min_gap_m"] is not None), default=1.0
+            )  # one colour scale
             for i, c in enumerate(controllers):
                 grid = np.full((len(v2), len(v1)), np.nan)
                 for a, x in enumerate(v1):
@@ -257,7 +264,7 @@ def _figures(out: Path, rows: Sequence[Mapping[str, Any]], meta: Mapping[str, An
                         if gaps:
                             grid[b, a] = float(np.mean(gaps))
                 ax = axs[0, i]
-                im = ax.imshow(grid, origin="lower", aspect="auto", cmap="RdYlGn", vmin=0.0)
+                im = ax.imshow(grid, origin="lower", aspect="auto", cmap="RdYlGn", vmin=0.0, vmax=top)
                 ax.set_xticks(range(len(v1)), [f"{x:g}" for x in v1], fontsize=7)
                 ax.set_yticks(range(len(v2)), [f"{y:g}" for y in v2], fontsize=7)
                 ax.set_xlabel(ax1)
