@@ -19,14 +19,18 @@ import tempfile
 import time
 from pathlib import Path
 
-from cosim.study.episode import Task
-from cosim.study.executors import LocalPool, make_executor
-from cosim.study.results import robustness
-from cosim.study.runner import run_study
-from cosim.study.samplers import make_sampler
-from cosim.study.spec import SamplerSpec, load_study, parse_study
-
 ROOT = Path(__file__).resolve().parent.parent
+# run as a script, benchmarks/ comes first on sys.path and benchmarks/perception.py would shadow the package
+sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != ROOT / "benchmarks"]
+sys.path.insert(0, str(ROOT))
+
+from cosim.study.episode import Task  # noqa: E402
+from cosim.study.executors import LocalPool, make_executor  # noqa: E402
+from cosim.study.results import robustness  # noqa: E402
+from cosim.study.runner import run_study  # noqa: E402
+from cosim.study.samplers import make_sampler  # noqa: E402
+from cosim.study.spec import SamplerSpec, load_study, parse_study  # noqa: E402
+
 STUDIES = ROOT / "sumo_scenarios" / "studies"
 
 

@@ -43,6 +43,12 @@ def init_worker() -> None:
     torch = sys.modules.get("torch")
     if torch is not None:
         torch.set_num_threads(1)
+    try:  # OpenCV's own pool (resize, blur in the renderer) would start one thread per core in every worker
+        import cv2
+
+        cv2.setNumThreads(1)
+    except ImportError:  # pragma: no cover - opencv is a dependency
+        pass
 
 
 def atomic_write_json(path: Path, obj: Any) -> None:
@@ -135,7 +141,12 @@ def run_task(task: Task) -> dict[str, Any]:
         out / RUNNING_FILE, {"pid": os.getpid(), "attempt": task.attempt, "started": time.time()}
     )
     t0 = time.perf_counter()
-    result: dict[str, Any] = {"episode_id": task.episode_id, "attempt": task.attempt}
+    result: dict[str, Any] = {
+        "episode_id": task.episode_id,
+        "attempt": task.attempt,
+        "pid": os.getpid(),
+        "started_unix_s": time.time(),
+    }
     try:
         from cosim.scenario import load_scenario
 
