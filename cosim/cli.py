@@ -29,6 +29,9 @@ COMMANDS: dict[str, str] = {
     "kinematic": "closed-loop check of the conformal tube MPC on the paper's kinematic model (no SUMO)",
     "train": "train, prune and calibrate the deep-ensemble headway estimator",
     "evaluate": "evaluate the deep ensemble: MAE, coverage, FGSM, OOD; figures and a results table",
+    "study": "run a safety study: base scenario x controllers x perceptions x weathers x seeds x axes",
+    "report": "rebuild a study's report (report.md, summary.json, figures) from its results.parquet",
+    "regress": "run a regression suite (scenario x controller x perception x seed) against stored references",
 }
 """Subcommand -> one-line summary (the module cosim.commands.<name> holds its parser)."""
 
