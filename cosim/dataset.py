@@ -15,15 +15,38 @@ How a scene is made (and why):
    ``range_m`` ahead and the label is ``range_m``. That is the defined "free road" answer: labels saturate at
    ``range_m`` (70 m by default), and the estimator reports about ``range_m`` when no lead is within range.
 
-Only records are stored (poses, sizes, vehicle ids, labels, seeds) as plain arrays in .npz files (never pickle);
-images are rendered on demand, deterministically from the per-scene seed. Splits drawn with different seeds are
-independent draws from the same distribution (exchangeable, the paper's Remark 2).
+Domain randomisation (all off in the default ``SceneSettings``, which draws the paper ensemble's data exactly as
+before; :data:`ALL_CONDITIONS` turns it on). Every extra draw comes from a second random stream, so the default
+settings draw the same records as they always did:
+
+4. Weather per scene: a kind (clear, rain, night, rain at night) and an intensity over [0, 1] (quantised to
+   0.05 so that rendering can reuse one renderer per weather).
+5. Road geometry beyond the two shipped networks: SUMO's ``netgenerate`` builds polygonal rings (``--spider``,
+   curves of 150-600 m radius, 1-3 lanes, both directions) and junction grids (``--grid``, blocks of 80-250 m)
+   on demand; their names encode the generator's parameters ("curve-r150-l2", "grid-b120-l2-n4"), so a record
+   set stays self-contained and a network file is regenerated where it is missing.
+6. The lead's size and livery: cars, vans and trucks with their size ranges, body colours from the traffic palette
+   or the paper's lead colour; the "unseen" lead style (cosim.render) stays out of the training families.
+7. Occluding neighbours: a vehicle placed in the next lane between the ego and the lead.
+8. Headways from ``min_headway_m`` (0.5 m in ALL_CONDITIONS) to free road.
+
+Only records are stored (poses, sizes, vehicle ids, labels, seeds, weather, livery) as plain arrays in .npz files
+(never pickle); images are rendered on demand, deterministically from the per-scene seed. Splits drawn with
+different seeds are independent draws from the same distribution (exchangeable, the paper's Remark 2).
+
+Why not ``cosim.session.SumoSession``: a session runs a ``Scenario`` (egos, a scripted lead, a fixed network) at
+0.1 s; here one SUMO run samples poses of many unequipped vehicles at 0.5 s on networks made on the fly, with no
+ego to control. The start options that matter (seeded, headless, no teleports) are the same.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
+import os
+import re
+import subprocess
 import tempfile
 from collections.abc import Sequence
 from dataclasses import asdict, dataclass, field
@@ -41,7 +64,20 @@ MAX_OTHERS = 32
 LEAD_SIZE_M = (VEHICLE_LENGTH_M, VEHICLE_WIDTH_M, VEHICLE_HEIGHT_M)
 """Length, width, height of the lead: fixed, as the paper fixes its lead model (a mid-size sedan)."""
 POSE_COLS = ("x", "y", "yaw_rad", "length_m", "width_m", "height_m")
-FORMAT_VERSION = 1
+FORMAT_VERSION = 2
+"""2: per-scene weather, lead kind and livery (version 1 files load as clear weather, the paper's lead)."""
+GENERATED_DIR = Path(os.environ.get("COSIM_NETWORK_CACHE", Path(tempfile.gettempdir()) / "cosim_networks"))
+"""Where generated networks are written (built on demand from their names; COSIM_NETWORK_CACHE overrides)."""
+SCENE_WEATHER_KINDS = ("clear", "rain", "night", "rain_night")
+LEAD_KINDS = ("paper", "car", "van", "truck")
+"""Lead families: "paper" = the paper's fixed lead (size LEAD_SIZE_M, the training colour)."""
+LEAD_SIZE_RANGES_M = {
+    "car": ((3.8, 5.0), (1.65, 1.95), (1.35, 1.65)),
+    "van": ((5.0, 6.8), (1.9, 2.2), (1.9, 2.7)),
+    "truck": ((8.0, 14.0), (2.4, 2.6), (3.2, 4.0)),
+}
+"""(length, width, height) ranges in metres per lead kind (uniform draws)."""
+INTENSITY_STEP = 0.05
 
 
 @dataclass(frozen=True)
@@ -70,18 +106,72 @@ class SceneSettings:
     """Vehicles farther than this from the ego are not recorded."""
     hfov_deg: float = 45.0
     """Camera field of view used to keep the placed lead visible on curves."""
+    weather_mix: tuple[tuple[str, float], ...] = (("clear", 1.0),)
+    """(kind, weight) pairs of the per-scene weather; kinds in SCENE_WEATHER_KINDS."""
+    intensity_range: tuple[float, float] = (0.0, 1.0)
+    """Weather intensity drawn uniformly in this range (quantised to INTENSITY_STEP); clear ignores it."""
+    curve_fraction: float = 0.0
+    """Share of SUMO runs on a generated polygonal ring (curves down to ``min_curve_radius_m``)."""
+    grid_fraction: float = 0.0
+    """Share of SUMO runs on a generated junction grid."""
+    min_curve_radius_m: float = 150.0
+    max_curve_radius_m: float = 600.0
+    network_variants: int = 12
+    """Generated networks per family in one ``generate_scenes`` call (parameters drawn from its seed)."""
+    lead_mix: tuple[tuple[str, float], ...] = (("paper", 1.0),)
+    """(kind, weight) pairs of the lead family; kinds in LEAD_KINDS."""
+    occluder_fraction: float = 0.0
+    """Share of lead scenes with an extra vehicle placed in the next lane between the ego and the lead."""
 
     def __post_init__(self) -> None:
+        # Stored settings come back from JSON as lists: keep them hashable and comparable.
+        for key in ("weather_mix", "lead_mix"):
+            object.__setattr__(self, key, tuple((str(k), float(w)) for k, w in getattr(self, key)))
+        object.__setattr__(self, "intensity_range", tuple(float(v) for v in self.intensity_range))
+        for key, valid in (("weather_mix", SCENE_WEATHER_KINDS), ("lead_mix", LEAD_KINDS)):
+            mix = getattr(self, key)
+            bad = [k for k, w in mix if k not in valid or not w >= 0]
+            if not mix or bad or sum(w for _, w in mix) <= 0:
+                raise ValueError(
+                    f"SceneSettings.{key} needs (kind, weight >= 0) pairs with kinds in {valid} and a positive "
+                    f"total (got {mix})"
+                )
+        lo, hi = self.intensity_range
+        if not 0.0 <= lo <= hi <= 1.0:
+            raise ValueError(f"SceneSettings.intensity_range must satisfy 0 <= lo <= hi <= 1 (got {(lo, hi)})")
+        if not 50.0 <= self.min_curve_radius_m <= self.max_curve_radius_m:
+            raise ValueError(
+                "SceneSettings: need 50 <= min_curve_radius_m <= max_curve_radius_m "
+                f"(got {self.min_curve_radius_m}, {self.max_curve_radius_m})"
+            )
+        if self.curve_fraction + self.grid_fraction > 1.0:
+            raise ValueError(
+                "SceneSettings: curve_fraction + grid_fraction must be <= 1 "
+                f"(got {self.curve_fraction} + {self.grid_fraction})"
+            )
         if not 0 < self.min_headway_m < self.range_m:
             raise ValueError(
                 f"SceneSettings: need 0 < min_headway_m < range_m (got {self.min_headway_m}, {self.range_m})"
             )
-        for key in ("free_fraction", "ring_fraction"):
+        for key in ("free_fraction", "ring_fraction", "curve_fraction", "grid_fraction", "occluder_fraction"):
             if not 0.0 <= getattr(self, key) <= 1.0:
                 raise ValueError(f"SceneSettings.{key} must be in [0, 1] (got {getattr(self, key)})")
-        for key in ("scenes_per_run", "egos_per_sample"):
+        for key in ("scenes_per_run", "egos_per_sample", "network_variants"):
             if getattr(self, key) < 1:
                 raise ValueError(f"SceneSettings.{key} must be >= 1 (got {getattr(self, key)})")
+
+
+ALL_CONDITIONS = SceneSettings(
+    min_headway_m=0.5,
+    free_fraction=0.1,
+    ring_fraction=0.3,
+    weather_mix=(("clear", 0.3), ("rain", 0.25), ("night", 0.25), ("rain_night", 0.2)),
+    curve_fraction=0.25,
+    grid_fraction=0.2,
+    lead_mix=(("paper", 0.15), ("car", 0.5), ("van", 0.2), ("truck", 0.15)),
+    occluder_fraction=0.25,
+)
+"""The all-conditions ensemble's scene distribution: every randomisation on (weights are per scene / per run)."""
 
 
 @dataclass
@@ -109,8 +199,24 @@ class SceneSet:
     """(n, MAX_OTHERS, 6) poses of other vehicles (NaN padding)."""
     others_vid: NDArray[np.str_]
     others_n: NDArray[np.int64]
+    weather_kind: NDArray[np.str_] = field(default_factory=lambda: np.array([], dtype="<U10"))
+    """(n,) weather kind per scene (SCENE_WEATHER_KINDS)."""
+    weather_intensity: NDArray[np.float64] = field(default_factory=lambda: np.array([], dtype=np.float64))
+    """(n,) weather intensity per scene in [0, 1]."""
+    lead_kind: NDArray[np.str_] = field(default_factory=lambda: np.array([], dtype="<U8"))
+    """(n,) lead family per scene (LEAD_KINDS; drawn for free-road scenes too, where no lead is placed)."""
+    lead_rgb: NDArray[np.float64] = field(default_factory=lambda: np.zeros((0, 3)))
+    """(n, 3) lead body colour (NaN = the renderer's training lead colour)."""
     settings: SceneSettings = field(default_factory=SceneSettings)
     base_seed: int = 0
+
+    def __post_init__(self) -> None:
+        n = len(self.headway_m)
+        if len(self.weather_kind) != n:  # records made before per-scene weather: clear, the paper's lead
+            self.weather_kind = np.full(n, "clear", dtype="<U10")
+            self.weather_intensity = np.zeros(n)
+            self.lead_kind = np.full(n, "paper", dtype="<U8")
+            self.lead_rgb = np.full((n, 3), np.nan)
 
     def __len__(self) -> int:
         return len(self.headway_m)
@@ -131,12 +237,14 @@ class SceneSet:
     def load(cls, path: str | Path) -> SceneSet:
         with np.load(path, allow_pickle=False) as z:
             meta = json.loads(str(z["meta"]))
-            if meta.get("format") != FORMAT_VERSION:
-                raise ValueError(f"{path}: scene-set format {meta.get('format')!r} is not {FORMAT_VERSION}")
-            missing = [k for k in _ARRAY_FIELDS if k not in z]
+            version = meta.get("format")
+            if version not in (1, FORMAT_VERSION):
+                raise ValueError(f"{path}: scene-set format {version!r} is not 1 or {FORMAT_VERSION}")
+            fields = _ARRAY_FIELDS if version == FORMAT_VERSION else _ARRAY_FIELDS_V1
+            missing = [k for k in fields if k not in z]
             if missing:
                 raise ValueError(f"{path}: scene set lacks arrays {missing}")
-            arrays = {k: z[k] for k in _ARRAY_FIELDS}
+            arrays = {k: z[k] for k in fields}
         return cls(**arrays, settings=SceneSettings(**meta["settings"]), base_seed=int(meta["base_seed"]))
 
     def poses(self, i: int, lead_style: str = "training") -> tuple[Any, list[Any]]:
@@ -158,8 +266,19 @@ class SceneSet:
         ego = pose(str(self.ego_vid[i]), self.ego[i])
         others = [pose(str(self.others_vid[i, k]), self.others[i, k]) for k in range(int(self.others_n[i]))]
         if self.has_lead[i]:
-            others.append(pose("lead", self.lead[i], is_lead=True))
+            lead = pose("lead", self.lead[i], is_lead=True)
+            rgb = self.lead_rgb[i]
+            if np.all(np.isfinite(rgb)):
+                lead = dataclasses.replace(lead, rgb=(float(rgb[0]), float(rgb[1]), float(rgb[2])))
+            others.append(lead)
         return ego, others
+
+    def weather(self, i: int) -> Any:
+        """The cosim.render WeatherSpec of scene ``i``."""
+        from cosim.render import WeatherSpec
+
+        kind = str(self.weather_kind[i])
+        return WeatherSpec(kind, float(self.weather_intensity[i]) if kind != "clear" else 0.0)
 
     def render(
         self,
@@ -170,35 +289,45 @@ class SceneSet:
     ) -> tuple[NDArray[np.uint8], NDArray[np.uint8]]:
         """Render every scene: (left, right) uint8 arrays (n, H, W, 3), deterministic per scene seed.
 
-        ``weather`` a cosim.render.WeatherSpec (None = clear), ``lead_style`` "training" (the fixed lead
+        ``weather`` a cosim.render.WeatherSpec for every scene (None = each scene's own weather), ``lead_style`` "training" (the fixed lead
         appearance) or "unseen" (an appearance never shown in training), ``camera`` a CameraSpec or its dict
         (None = CameraSpec()). ``progress(done, total)`` is called every 500 scenes.
         """
         from cosim.render import CameraSpec, RoadGeometry, StereoRenderer, WeatherSpec
+        from cosim.render.weather import make_effect
 
         if lead_style not in ("training", "unseen"):
             raise ValueError(f"lead_style must be 'training' or 'unseen' (got {lead_style!r})")
         cam = (
             CameraSpec() if camera is None else (CameraSpec(**camera) if isinstance(camera, dict) else camera)
         )
-        wx = WeatherSpec() if weather is None else weather
         n = len(self)
         left = np.empty((n, cam.height_px, cam.width_px, 3), dtype=np.uint8)
         right = np.empty_like(left)
-        renderers: dict[str, Any] = {}
-        for i in range(n):
-            net = str(self.network[i])
-            if net not in renderers:
-                road = RoadGeometry.from_net_file(network_file(net))
-                renderers[net] = StereoRenderer(cam, road, wx, lead_style=lead_style)
-            ego, others = self.poses(i)
-            left[i], right[i] = renderers[net].render(ego, others, seed=int(self.seed[i]), frame=0)
-            if progress is not None and (i + 1) % 500 == 0:
-                progress(i + 1, n)
+        roads: dict[str, Any] = {}
+        effects: dict[Any, Any] = {}
+        specs = [weather if weather is not None else self.weather(i) for i in range(n)]
+        keys = [(str(self.network[i]), specs[i].kind, float(specs[i].intensity)) for i in range(n)]
+        # One renderer per (network, weather): scenes are rendered grouped by it, in a fixed order.
+        done = 0
+        for key in sorted(set(keys)):
+            net = key[0]
+            if net not in roads:
+                roads[net] = RoadGeometry.from_net_file(network_file(net))
+            spec = WeatherSpec(key[1], key[2])
+            if spec not in effects:
+                effects[spec] = make_effect(spec, cam)
+            renderer = StereoRenderer(cam, roads[net], spec, lead_style=lead_style, effect=effects[spec])
+            for i in (j for j in range(n) if keys[j] == key):
+                ego, others = self.poses(i)
+                left[i], right[i] = renderer.render(ego, others, seed=int(self.seed[i]), frame=0)
+                done += 1
+                if progress is not None and done % 500 == 0:
+                    progress(done, n)
         return left, right
 
 
-_ARRAY_FIELDS = (
+_ARRAY_FIELDS_V1 = (
     "network",
     "seed",
     "run_seed",
@@ -213,14 +342,81 @@ _ARRAY_FIELDS = (
     "others_vid",
     "others_n",
 )
+_ARRAY_FIELDS = (*_ARRAY_FIELDS_V1, "weather_kind", "weather_intensity", "lead_kind", "lead_rgb")
+
+
+_CURVE_RE = re.compile(r"^curve-r(\d+)-l(\d)$")
+_GRID_RE = re.compile(r"^grid-b(\d+)-l(\d)-n(\d)$")
 
 
 def network_file(name: str) -> Path:
+    """The .net.xml of a shipped network, or of a generated one (built with netgenerate if not there yet)."""
     path = NETWORKS_DIR / f"{name}.net.xml"
-    if not path.is_file():
+    if path.is_file():
+        return path
+    args = _netgenerate_args(name)
+    if args is None:
         valid = sorted(p.name.removesuffix(".net.xml") for p in NETWORKS_DIR.glob("*.net.xml"))
-        raise ValueError(f"unknown network {name!r}; valid: {valid}")
-    return path
+        raise ValueError(
+            f"unknown network {name!r}; valid: {valid} or a generated one (curve-r<R>-l<L>, grid-b<B>-l<L>-n<N>)"
+        )
+    out = GENERATED_DIR / f"{name}.net.xml"
+    if not out.is_file():
+        GENERATED_DIR.mkdir(parents=True, exist_ok=True)
+        tmp = out.with_name(f".{name}.{os.getpid()}.net.xml")  # rename: a concurrent reader never sees half
+        cmd = [_netgenerate(), *args, "--no-turnarounds", "true", "--default.lanewidth", "3.5", "-o", str(tmp)]
+        res = subprocess.run(cmd, capture_output=True, text=True, check=False)
+        if res.returncode != 0 or not tmp.is_file():
+            raise RuntimeError(f"netgenerate failed for network {name!r}: {res.stderr.strip()[-500:]}")
+        tmp.replace(out)
+    return out
+
+
+def curve_network_name(radius_m: float, lanes: int) -> str:
+    return f"curve-r{int(round(radius_m))}-l{int(lanes)}"
+
+
+def grid_network_name(block_m: float, lanes: int, n: int) -> str:
+    return f"grid-b{int(round(block_m))}-l{int(lanes)}-n{int(n)}"
+
+
+def _netgenerate_args(name: str) -> list[str] | None:
+    m = _CURVE_RE.match(name)
+    if m:
+        radius, lanes = int(m.group(1)), int(m.group(2))
+        # Polygon sides of about 30 m (a 15-m chord deviates 0.2 m from the arc at R = 150 m).
+        arms = max(12, math.ceil(math.pi / math.asin(min(1.0, 15.0 / radius))))
+        return [
+            "--spider",
+            "--spider.arm-number",
+            str(arms),
+            "--spider.circle-number",
+            "1",
+            "--spider.space-radius",
+            str(radius),
+            "--spider.omit-center",
+            "true",
+            "-L",
+            str(lanes),
+            "--default.speed",
+            "27.8",
+        ]
+    m = _GRID_RE.match(name)
+    if m:
+        block, lanes, n = int(m.group(1)), int(m.group(2)), int(m.group(3))
+        return ["--grid", "--grid.number", str(n), "--grid.length", str(block), "-L", str(lanes)]
+    return None
+
+
+def _netgenerate() -> str:
+    import shutil
+    import sys
+
+    here = Path(sys.executable).parent / "netgenerate"
+    found = str(here) if here.is_file() else shutil.which("netgenerate")
+    if found is None:
+        raise RuntimeError("netgenerate not found (it ships with the eclipse-sumo package, in the venv's bin)")
+    return found
 
 
 class LaneChain:
@@ -236,6 +432,9 @@ class LaneChain:
         s0 = 0.0
         for lid, shape, sumo_len in zip(lane_ids, shapes, lengths):
             seg = np.linalg.norm(np.diff(shape, axis=0), axis=1).sum()
+            if pts and not np.allclose(shape[0], pts[-1][-1]):
+                # A gap between lanes (a junction's internal lane): the chain's straight link counts in s.
+                s0 += float(np.linalg.norm(shape[0] - pts[-1][-1]))
             self.offset[lid] = (s0, float(seg) / max(sumo_len, 1e-9))
             pts.append(shape if not pts else shape[1:] if np.allclose(shape[0], pts[-1][-1]) else shape)
             s0 += float(seg)
@@ -321,7 +520,9 @@ def _route_file(path: Path, network: str, rng: np.random.Generator, duration_s: 
     ).format(sigma=f"{rng.uniform(0.1, 0.7):.3f}", lcg=f"{rng.uniform(0.5, 2.0):.3f}")
     shares = rng.dirichlet([6.0, 2.0, 1.0])
     body = []
-    if network == "ring":
+    if network.startswith(("curve-", "grid-")):
+        body = _generated_traffic(network, rng, duration_s, shares)
+    elif network == "ring":
         n = int(rng.integers(5, 31))
         for j in range(4):  # one closed route per start edge, long enough for any run
             edges = " ".join(f"ring{(j + i) % 4}" for i in range(400))
@@ -348,6 +549,67 @@ def _route_file(path: Path, network: str, rng: np.random.Generator, duration_s: 
     )
 
 
+def _generated_traffic(
+    network: str, rng: np.random.Generator, duration_s: float, shares: NDArray[np.float64]
+) -> list[str]:
+    """Flows on a generated network: loops both ways round a curve; random origin-destination flows on a grid."""
+    import sumolib
+
+    net = sumolib.net.readNet(str(network_file(network)), withInternal=False)
+    edges = [e for e in net.getEdges(withInternal=False)]
+    body: list[str] = []
+    kinds = ("car", "van", "truck")
+    if network.startswith("curve-"):
+        chains, _ = lane_chains(network_file(network))
+        loops = []
+        for lid, chain in sorted(chains.items()):
+            if lid.endswith("_0") and chain.closed:
+                loop_edges = [i.rsplit("_", 1)[0] for i in chain.offset]
+                if loop_edges[0] == lid.rsplit("_", 1)[0] and loop_edges not in loops:
+                    loops.append(loop_edges)
+        loops = loops[:2]  # one per direction
+        length = sum(net.getEdge(e).getLength() for e in loops[0])
+        per_km = rng.uniform(5.0, 40.0) * len(net.getEdge(loops[0][0]).getLanes())
+        for j, loop_edges in enumerate(loops):
+            reps = int(math.ceil(40_000.0 / length))
+            body.append(f'<route id="loop{j}" edges="{" ".join(loop_edges * reps)}"/>')
+            n = max(1, int(round(per_km * length / 1000.0)))
+            for kind, share in zip(kinds, shares):
+                m = int(round(n * share))
+                if m:
+                    body.append(
+                        f'<flow id="f{j}_{kind}" type="{kind}" route="loop{j}" begin="0" end="40" number="{m}"'
+                        ' departLane="random" departSpeed="random" departPos="random"/>'
+                    )
+    else:
+        vph = rng.uniform(100.0, 600.0)
+        for j in range(12):
+            a, b = rng.choice(len(edges), size=2, replace=False)
+            kind = kinds[int(rng.choice(3, p=shares))]
+            body.append(
+                f'<flow id="od{j}" type="{kind}" begin="0" end="{duration_s:.0f}" from="{edges[a].getID()}"'
+                f' to="{edges[b].getID()}" vehsPerHour="{vph:.1f}" departLane="random" departSpeed="random"/>'
+            )
+    return body
+
+
+def _network_pool(st: SceneSettings, dr: np.random.Generator) -> dict[str, list[str]]:
+    """Generated network names per family for one generate_scenes call (parameters from its own stream)."""
+    pool: dict[str, list[str]] = {"curve": [], "grid": []}
+    for _ in range(st.network_variants):
+        radius = 10.0 * round(dr.uniform(st.min_curve_radius_m, st.max_curve_radius_m) / 10.0)
+        pool["curve"].append(curve_network_name(radius, int(dr.integers(1, 4))))
+        pool["grid"].append(
+            grid_network_name(10.0 * round(dr.uniform(80.0, 250.0) / 10.0), int(dr.integers(1, 3)), int(dr.integers(3, 6)))
+        )
+    return pool
+
+
+def _pick(mix: tuple[tuple[str, float], ...], dr: np.random.Generator) -> str:
+    w = np.array([m[1] for m in mix])
+    return mix[int(dr.choice(len(mix), p=w / w.sum()))][0]
+
+
 def generate_scenes(
     n: int,
     seed: int,
@@ -364,12 +626,21 @@ def generate_scenes(
     for net in networks:
         network_file(net)
     rng = np.random.default_rng([seed, 0x5CE7E])
+    dr = np.random.default_rng([seed, 0xD0A1])  # domain randomisation: its own stream (see the module doc)
+    generated = st.curve_fraction + st.grid_fraction > 0
+    pool = _network_pool(st, dr) if generated else {}
     chains = {net: lane_chains(network_file(net)) for net in networks}
     rows: list[dict[str, Any]] = []
     with tempfile.TemporaryDirectory(prefix="cosim_scenes_") as tmp:
         run = 0
         while len(rows) < n:
-            if "ring" in networks and "highway" in networks:
+            u = dr.random() if generated else 1.0
+            if u < st.curve_fraction + st.grid_fraction:
+                family = "curve" if u < st.curve_fraction else "grid"
+                net = pool[family][int(dr.integers(len(pool[family])))]
+                if net not in chains:
+                    chains[net] = lane_chains(network_file(net))
+            elif "ring" in networks and "highway" in networks:
                 net = "ring" if rng.random() < st.ring_fraction else "highway"
             else:
                 net = networks[int(rng.integers(len(networks)))]
@@ -403,7 +674,7 @@ def generate_scenes(
                 ]
             )
             try:
-                rows.extend(_sample_run(libsumo, net, chains[net], st, rng, run_seed, want, duration))
+                rows.extend(_sample_run(libsumo, net, chains[net], st, rng, run_seed, want, duration, dr))
             finally:
                 libsumo.close()
             run += 1
@@ -437,7 +708,11 @@ def _vehicle_rows(
 
 
 def _max_visible_headway(
-    chain: LaneChain, s_front: float, ego_pose: NDArray[np.float64], st: SceneSettings
+    chain: LaneChain,
+    s_front: float,
+    ego_pose: NDArray[np.float64],
+    st: SceneSettings,
+    lead_length_m: float = LEAD_SIZE_M[0],
 ) -> float:
     """Largest headway (up to range_m) at which the lead's centre stays inside the camera's field of view."""
     half = math.radians(st.hfov_deg) / 2.0 - math.radians(2.0)
@@ -445,7 +720,7 @@ def _max_visible_headway(
     fy = ego_pose[1] + 0.5 * ego_pose[3] * math.sin(ego_pose[2])
     best = st.min_headway_m
     for d in np.arange(st.min_headway_m, st.range_m + 1e-9, 1.0):
-        x, y, _ = chain.pose_at(s_front + d + 0.5 * LEAD_SIZE_M[0])
+        x, y, _ = chain.pose_at(s_front + d + 0.5 * lead_length_m)
         bearing = math.atan2(y - fy, x - fx) - ego_pose[2]
         bearing = (bearing + math.pi) % (2 * math.pi) - math.pi
         if abs(bearing) > half:
@@ -463,6 +738,7 @@ def _sample_run(
     run_seed: int,
     want: int,
     duration: float,
+    dr: np.random.Generator,
 ) -> list[dict[str, Any]]:
     chains, widths = chain_info
     out: list[dict[str, Any]] = []
@@ -478,6 +754,13 @@ def _sample_run(
         cand = [k for k, lane in enumerate(lanes) if lane in chains]
         if net == "highway":  # the lane must continue far enough for a lead at range_m
             cand = [k for k in cand if chains[lanes[k]].length - lane_pos[k] > st.range_m + 20.0]
+        elif net.startswith("grid-"):  # room for a lead before the lane ends at a junction
+            cand = [
+                k
+                for k in cand
+                if chains[lanes[k]].closed
+                or chains[lanes[k]].length - chains[lanes[k]].s_of(lanes[k], lane_pos[k]) > 20.0
+            ]
         if not cand:
             continue
         picks = rng.choice(cand, size=min(st.egos_per_sample, len(cand)), replace=False)
@@ -485,7 +768,9 @@ def _sample_run(
             if len(out) >= want:
                 break
             out.append(
-                _make_scene(k, ids, poses, lanes, lane_pos, speeds, chains, widths, net, st, rng, run_seed, t)
+                _make_scene(
+                    k, ids, poses, lanes, lane_pos, speeds, chains, widths, net, st, rng, run_seed, t, dr
+                )
             )
     return out
 
@@ -504,17 +789,37 @@ def _make_scene(
     rng: np.random.Generator,
     run_seed: int,
     t: float,
+    dr: np.random.Generator,
 ) -> dict[str, Any]:
+    from cosim.render.renderer import vehicle_rgb
+
     chain = chains[lanes[k]]
     ego = poses[k]
     s_front = chain.s_of(lanes[k], lane_pos[k])
+    # Domain randomisation, all from the second stream: weather, lead family, size, livery, occluder.
+    w_kind = _pick(st.weather_mix, dr)
+    w_int = INTENSITY_STEP * round(float(dr.uniform(*st.intensity_range)) / INTENSITY_STEP)
+    lead_kind = _pick(st.lead_mix, dr)
+    lead_size = (
+        LEAD_SIZE_M
+        if lead_kind == "paper"
+        else tuple(float(dr.uniform(lo, hi)) for lo, hi in LEAD_SIZE_RANGES_M[lead_kind])
+    )
+    lead_rgb = (
+        np.full(3, np.nan)
+        if lead_kind == "paper" or dr.random() < 0.15
+        else np.array(vehicle_rgb(f"livery{int(dr.integers(1 << 30))}"))
+    )
+    occlude = bool(dr.random() < st.occluder_fraction)
     has_lead = bool(rng.random() >= st.free_fraction)
-    d_max = _max_visible_headway(chain, s_front, ego, st) if chain.closed else st.range_m
+    d_max = _max_visible_headway(chain, s_front, ego, st, lead_size[0]) if chain.closed else st.range_m
+    if not chain.closed:  # an open lane (grid): the lead stays on it, before the junction
+        d_max = min(d_max, chain.length - s_front - lead_size[0] - 0.5)
     d = float(rng.uniform(st.min_headway_m, max(d_max, st.min_headway_m + 1e-3))) if has_lead else st.range_m
     lead = np.full(6, np.nan)
     if has_lead:
-        lx, ly, lyaw = chain.pose_at(s_front + d + 0.5 * LEAD_SIZE_M[0])
-        lead[:] = (lx, ly, lyaw, *LEAD_SIZE_M)
+        lx, ly, lyaw = chain.pose_at(s_front + d + 0.5 * lead_size[0])
+        lead[:] = (lx, ly, lyaw, *lead_size)
     # Keep the others ahead of the ego within view, minus those in its lane up to the lead (or up to range_m).
     keep = []
     others_mask = np.ones(len(ids), dtype=bool)
@@ -531,11 +836,31 @@ def _make_scene(
             ds = ds % chain.length
         half_lane = 0.5 * widths[lanes[k]]
         in_lane = lat < half_lane + 0.5 * poses[idx, 4] - 0.3
-        clear_to = d + LEAD_SIZE_M[0] + 2.0 if has_lead else st.range_m + 5.0
+        clear_to = d + lead_size[0] + 2.0 if has_lead else st.range_m + 5.0
         blocked = in_lane & (ds + 0.5 * poses[idx, 3] > -ego[3]) & (ds - 0.5 * poses[idx, 3] < clear_to)
+        if not chain.closed:
+            # Past the end of an open lane (a grid junction) the projection says nothing: clear the corridor
+            # straight ahead too, so that nothing the camera sees in line with the ego is closer than the label.
+            lat_ego = rel[idx] @ np.array([-math.sin(ego[2]), math.cos(ego[2])])
+            corridor = np.abs(lat_ego) < half_lane + 0.5 * poses[idx, 4]
+            blocked |= corridor & (fwd[idx] > 0.0) & (fwd[idx] - 0.5 * poses[idx, 3] < clear_to)
         keep = [int(i) for i, b in zip(idx, blocked) if not b]
-        keep.sort(key=lambda i: dist[i])
-        keep = keep[:MAX_OTHERS]
+    others = poses[keep].copy()
+    others_vid = [ids[i] for i in keep]
+    if occlude and has_lead and d > 8.0:
+        # A neighbour in the next lane (or on the shoulder of a one-lane road) between the ego and the lead.
+        kind = _pick((("car", 0.6), ("van", 0.25), ("truck", 0.15)), dr)
+        size = tuple(float(dr.uniform(lo, hi)) for lo, hi in LEAD_SIZE_RANGES_M[kind])
+        s_occ = s_front + float(dr.uniform(0.2, 0.9)) * d + 0.5 * size[0]
+        ox, oy, oyaw = chain.pose_at(s_occ)
+        side = 1.0 if dr.random() < 0.5 else -1.0
+        off = side * max(3.2, widths[lanes[k]])
+        occ = np.array([ox - off * math.sin(oyaw), oy + off * math.cos(oyaw), oyaw, *size])
+        gap = np.linalg.norm(others[:, :2] - occ[:2], axis=1) if len(others) else np.zeros(0)
+        free = gap > 0.5 * (others[:, 3] + size[0]) + 1.0 if len(others) else np.zeros(0, dtype=bool)
+        others = np.vstack([others[free], occ[None]])
+        others_vid = [v for v, f in zip(others_vid, free) if f] + [f"occ{int(dr.integers(1 << 30))}"]
+    order = np.argsort(np.linalg.norm(others[:, :2] - ego[:2], axis=1), kind="stable")[:MAX_OTHERS]
     return {
         "network": net,
         "seed": int(rng.integers(0, 2**31 - 1)),
@@ -547,8 +872,12 @@ def _make_scene(
         "has_lead": has_lead,
         "lead": lead,
         "headway_m": d,
-        "others": poses[keep].copy(),
-        "others_vid": [ids[i] for i in keep],
+        "others": others[order].reshape(-1, 6),
+        "others_vid": [others_vid[i] for i in order],
+        "weather_kind": w_kind,
+        "weather_intensity": 0.0 if w_kind == "clear" else float(w_int),
+        "lead_kind": lead_kind,
+        "lead_rgb": lead_rgb if has_lead else np.full(3, np.nan),
     }
 
 
@@ -563,7 +892,7 @@ def _to_sceneset(rows: list[dict[str, Any]], st: SceneSettings, seed: int) -> Sc
         others_vid[i, :m] = r["others_vid"]
         others_n[i] = m
     return SceneSet(
-        network=np.array([r["network"] for r in rows], dtype="<U16"),
+        network=np.array([r["network"] for r in rows], dtype="<U24"),
         seed=np.array([r["seed"] for r in rows], dtype=np.int64),
         run_seed=np.array([r["run_seed"] for r in rows], dtype=np.int64),
         time_s=np.array([r["time_s"] for r in rows], dtype=np.float64),
@@ -576,6 +905,10 @@ def _to_sceneset(rows: list[dict[str, Any]], st: SceneSettings, seed: int) -> Sc
         others=others,
         others_vid=others_vid,
         others_n=others_n,
+        weather_kind=np.array([r["weather_kind"] for r in rows], dtype="<U10"),
+        weather_intensity=np.array([r["weather_intensity"] for r in rows], dtype=np.float64),
+        lead_kind=np.array([r["lead_kind"] for r in rows], dtype="<U8"),
+        lead_rgb=np.array([r["lead_rgb"] for r in rows], dtype=np.float64).reshape(n, 3),
         settings=st,
         base_seed=seed,
     )

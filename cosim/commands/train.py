@@ -29,7 +29,17 @@ def register(subparsers: Any) -> None:
         description=__doc__,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    p.add_argument("--profile", default="quick", help="training profile: quick | full (default: quick)")
+    p.add_argument(
+        "--profile",
+        default="quick",
+        help="training profile: quick | full (the paper ensemble) | all_conditions (default: quick)",
+    )
+    p.add_argument(
+        "--time-budget-min",
+        type=float,
+        default=None,
+        help="wall-clock budget per path in minutes (the schedule anneals to it; default: the profile's)",
+    )
     p.add_argument("--out", default=None, help=f"output folder (default: {DEFAULT_OUT}_<profile>)")
     p.add_argument("--resume", action="store_true", help="continue from the checkpoints in OUT/checkpoints")
     p.add_argument("--seed", type=int, default=0, help="seed of scenes, initial weights and shuffling")
@@ -40,6 +50,12 @@ def register(subparsers: Any) -> None:
         help="override how the pair is fed to each path",
     )
     p.add_argument("--threads", type=int, default=None, help="torch threads (default: the profile's, 2)")
+    p.add_argument(
+        "--scenes",
+        choices=("paper", "all_conditions"),
+        default=None,
+        help="scene distribution (default: the profile's; all_conditions adds the Mondrian calibration)",
+    )
     p.add_argument("--no-progress", action="store_true", help="no progress bars (logs only)")
     p.add_argument(
         "--ship", action="store_true", help="copy the result into perception/weights (the shipped ensemble)"
@@ -62,6 +78,13 @@ def run(args: argparse.Namespace) -> int:
             print(f"cosim train: --threads must be >= 1 (got {args.threads})")
             return 2
         profile = dataclasses.replace(profile, threads=args.threads)
+    if args.scenes is not None:
+        profile = dataclasses.replace(profile, scenes=args.scenes)
+    if args.time_budget_min is not None:
+        if not args.time_budget_min > 0:
+            print(f"cosim train: --time-budget-min must be > 0 (got {args.time_budget_min})")
+            return 2
+        profile = dataclasses.replace(profile, time_budget_s=60.0 * args.time_budget_min)
     out = Path(args.out if args.out is not None else f"{DEFAULT_OUT}_{profile.name}")
     train_profile(profile, out, seed=args.seed, resume=args.resume, show_progress=not args.no_progress)
     if args.ship:
@@ -96,14 +119,17 @@ def train_profile(
     import torch
     from tqdm import tqdm
 
-    from cosim.dataset import SceneSettings, split_seed, standard_splits
+    from cosim.dataset import ALL_CONDITIONS, SceneSettings, split_seed, standard_splits
     from cosim.render import CameraSpec
     from perception.ensemble import StereoSplit, fit_ensemble
     from perception.ensemble.train import model_card_markdown
 
     torch.set_num_threads(profile.threads)
     t0 = time.perf_counter()
-    settings = SceneSettings(range_m=profile.range_m)
+    if profile.scenes == "all_conditions":
+        settings = dataclasses.replace(ALL_CONDITIONS, range_m=profile.range_m)
+    else:
+        settings = SceneSettings(range_m=profile.range_m)
     camera = CameraSpec()
     print(f"[cosim train] profile {profile.name}: drawing scenes from SUMO", flush=True)
     sizes = {"train": profile.n_train, "cal": profile.n_cal, "test": profile.n_test}
@@ -141,7 +167,11 @@ def train_profile(
             "generator": "cosim.dataset.generate_scenes",
             "settings": dataclasses.asdict(settings),
             "splits": {k: {"n": v, "seed": split_seed(seed, k)} for k, v in sizes.items()},
-            "conditions": "in distribution: clear weather, the fixed training lead appearance",
+            "conditions": "in distribution: clear weather, the fixed training lead appearance"
+            if profile.scenes == "paper"
+            else "domain-randomised (cosim.dataset.ALL_CONDITIONS): clear / rain / night / rain at night at "
+            "intensities 0-1, highway, ring, generated curves (R 150-600 m) and junction grids, cars / vans / "
+            "trucks in varied liveries, occluding neighbours, headways 0.5 m to free road",
             "free_road": f"no lead within range is labelled range_m = {settings.range_m} m",
         },
         "camera": dataclasses.asdict(camera),
@@ -163,6 +193,23 @@ def train_profile(
     )
     for b in bars.values():
         b.close()
+    if profile.scenes == "all_conditions":
+        # Condition groups read from the images; split conformal within each group (perception.mondrian).
+        from perception.ensemble import load_ensemble
+        from perception.mondrian import fit_condition_calibration, save_mondrian
+
+        t_m = time.perf_counter()
+        clf, mcal, info = fit_condition_calibration(
+            load_ensemble(out / "weights"),
+            data["train"].left,
+            scenes["train"].weather_kind,
+            data["cal"].left,
+            data["cal"].right,
+            data["cal"].headway_m,
+        )
+        info["fit_s"] = time.perf_counter() - t_m
+        save_mondrian(out / "weights", clf, mcal, info)
+        print(f"[cosim train] Mondrian groups: {info['calibration_group_sizes']}", flush=True)
     wall = time.perf_counter() - t0
     doc = json.loads((out / "weights" / "model_card.json").read_text())
     doc["wall_s_total"] = wall  # the card is not in its own checksum list, so it may be rewritten

@@ -120,8 +120,15 @@ class VehiclePose:
     width_m: float = 1.8
     height_m: float = 1.5
     is_lead: bool = False
+    rgb: tuple[float, float, float] | None = None
+    """Body colour (RGB 0..255); None = the renderer's default (the training lead colour for the lead, a hash of
+    ``vid`` for traffic). Scene generators set it to vary the lead's livery; the "unseen" lead style ignores it."""
 
     def __post_init__(self) -> None:
+        if self.rgb is not None and (
+            len(self.rgb) != 3 or not all(0.0 <= float(c) <= 255.0 for c in self.rgb)
+        ):
+            raise ValueError(f"VehiclePose.rgb must be 3 values in [0, 255] (got {self.rgb!r}, vid={self.vid!r})")
         for name in ("x", "y", "yaw_rad"):
             if not math.isfinite(getattr(self, name)):
                 raise ValueError(

@@ -178,6 +178,7 @@ class StereoRenderer:
         road: RoadGeometry | None = None,
         weather: WeatherSpec | None = None,
         lead_style: str = "training",
+        effect: WeatherEffect | None = None,
     ) -> None:
         if lead_style not in LEAD_STYLES:
             raise ValueError(f"lead_style must be one of {LEAD_STYLES} (got {lead_style!r})")
@@ -185,7 +186,10 @@ class StereoRenderer:
         self.road = road if road is not None else RoadGeometry.from_lanes([])
         self.weather = weather or WeatherSpec("clear")
         self.lead_style = lead_style
-        self.effect: WeatherEffect = make_effect(self.weather, self.camera)
+        if effect is not None and (effect.spec != self.weather or effect.camera != self.camera):
+            raise ValueError("StereoRenderer: the effect given was built for another weather or camera")
+        # An effect may be shared by renderers of several roads (its textures cost 30-80 ms to build).
+        self.effect: WeatherEffect = effect if effect is not None else make_effect(self.weather, self.camera)
         cam = self.camera
         self._f = focal_px(cam)
         self._cx, self._cy = cam.cx_px, cam.cy_px
@@ -377,8 +381,10 @@ class StereoRenderer:
 
     # ------------------------------------------------------------------------------------------- vehicles
     def _colour(self, pose: VehiclePose) -> NDArray[np.float64]:
-        if pose.is_lead:
+        if pose.is_lead and (pose.rgb is None or self.lead_style == "unseen"):
             return self._lead_rgb
+        if pose.rgb is not None:
+            return np.array(pose.rgb, dtype=np.float64)
         rgb = self._rgb_cache.get(pose.vid)
         if rgb is None:
             rgb = vehicle_rgb(pose.vid)

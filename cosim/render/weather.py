@@ -19,18 +19,18 @@ from cosim.render.camera import CameraSpec, focal_px
 
 __all__ = ["WeatherSpec", "Palette", "WeatherEffect", "make_effect", "WEATHER_KINDS"]
 
-WEATHER_KINDS = ("clear", "rain", "night")
+WEATHER_KINDS = ("clear", "rain", "night", "rain_night")
 
 RGB = tuple[float, float, float]
 
 
 @dataclass(frozen=True)
 class WeatherSpec:
-    """Weather of a scene: ``kind`` in {"clear", "rain", "night"}, ``intensity`` in [0, 1].
+    """Weather of a scene: ``kind`` in {"clear", "rain", "night", "rain_night"}, ``intensity`` in [0, 1].
 
     Rain: 0 = a light drizzle, 1 = a downpour (streaks, blur, contrast loss, drops on the lens).
     Night: 0 = dusk, 1 = a dark road lit only by the ego's headlights (plus sensor noise).
-    Clear ignores the intensity.
+    Rain at night (``rain_night``): both at the same intensity, under a dark haze. Clear ignores the intensity.
     """
 
     kind: str = "clear"
@@ -157,6 +157,8 @@ class RainEffect(WeatherEffect):
     kind = "rain"
     palette = RAIN_PALETTE
     haze_rgb: RGB = (168.0, 172.0, 180.0)
+    haze_level = 150.0
+    """Grey level the contrast loss pulls the image toward."""
     n_textures = 24
 
     def __init__(self, spec: WeatherSpec, camera: CameraSpec) -> None:
@@ -220,7 +222,7 @@ class RainEffect(WeatherEffect):
         out = cast(NDArray[np.uint8], cv2.GaussianBlur(img, (0, 0), self.blur_sigma_px))
         # Loss of contrast toward the haze level.
         out = cast(
-            NDArray[np.uint8], cv2.addWeighted(out, self.contrast, out, 0.0, (1.0 - self.contrast) * 150.0)
+            NDArray[np.uint8], cv2.addWeighted(out, self.contrast, out, 0.0, (1.0 - self.contrast) * self.haze_level)
         )
         idx, dy = int(rng.integers(self.n_textures)), int(rng.integers(h))
         cv2.add(out, self._streaks[idx, dy : dy + h], dst=out)
@@ -361,10 +363,53 @@ class NightEffect(WeatherEffect):
         return img
 
 
+class _DarkRain(RainEffect):
+    """Rain's fog, blur and streaks under a night sky: the haze is dark, not grey."""
+
+    haze_rgb: RGB = (26.0, 28.0, 36.0)
+    haze_level = 30.0
+
+
+class RainNightEffect(NightEffect):
+    """Rain at night: the night's lighting, then rain's fog, blur, streaks and drops, then glow and noise."""
+
+    kind = "rain_night"
+
+    def __init__(self, spec: WeatherSpec, camera: CameraSpec) -> None:
+        super().__init__(spec, camera)
+        self._rain = _DarkRain(spec, camera)
+
+    def after_road(self, img: NDArray[np.uint8], side: int) -> None:
+        super().after_road(img, side)
+        self._rain.after_road(img, side)
+
+    def vehicle_colours(
+        self, rgb: NDArray[np.float64], depth_m: NDArray[np.float64], lateral_m: NDArray[np.float64]
+    ) -> NDArray[np.float64]:
+        return self._rain.vehicle_colours(super().vehicle_colours(rgb, depth_m, lateral_m), depth_m, lateral_m)
+
+    def post(
+        self,
+        img: NDArray[np.uint8],
+        seed: int,
+        frame: int,
+        side: int,
+        lights: list[tuple[float, float, float]],
+    ) -> NDArray[np.uint8]:
+        wet = self._rain.post(img, seed, frame, side, [])
+        return super().post(np.ascontiguousarray(wet), seed, frame, side, lights)
+
+
+_EFFECTS: dict[str, type[WeatherEffect]] = {
+    "clear": WeatherEffect,
+    "rain": RainEffect,
+    "night": NightEffect,
+    "rain_night": RainNightEffect,
+}
+
+
 def make_effect(spec: WeatherSpec, camera: CameraSpec) -> WeatherEffect:
     """The effect object for a weather spec."""
-    if spec.kind == "clear":
-        return WeatherEffect(spec, camera)
-    if spec.kind == "rain":
-        return RainEffect(spec, camera)
-    return NightEffect(spec, camera)
+    if spec.kind not in _EFFECTS:
+        raise ValueError(f"unknown weather kind {spec.kind!r}; valid: {sorted(_EFFECTS)}")
+    return _EFFECTS[spec.kind](spec, camera)

@@ -72,6 +72,14 @@ class TrainProfile:
     barrier while the other is descheduled and ran 10-20x slower than one thread in our measurements."""
     workers: int = 3
     """Paths trained at the same time, one process each (1 = in this process)."""
+    scenes: str = "paper"
+    """Scene distribution the integrator draws the data from: "paper" (clear weather, the paper's fixed lead, the
+    two shipped networks) or "all_conditions" (cosim.dataset.ALL_CONDITIONS: domain-randomised)."""
+    time_budget_s: float | None = None
+    """Wall-clock budget of each path's training, seconds (None: train every epoch). With a budget the schedule
+    runs on max(step fraction, time fraction): the learning rate decays to zero and the path stops when the
+    budget is spent, so a budgeted run always ends with annealed weights (``epochs`` become upper bounds).
+    Budgeted runs are not bit-reproducible (how far a path gets depends on the machine's load)."""
 
     def __post_init__(self) -> None:
         if len(self.paths) != len(self.epochs):
@@ -85,6 +93,10 @@ class TrainProfile:
             raise ValueError(f"TrainProfile.epochs must all be >= 1 (got {self.epochs})")
         if not self.lr > 0:
             raise ValueError(f"TrainProfile.lr must be > 0 (got {self.lr})")
+        if self.scenes not in ("paper", "all_conditions"):
+            raise ValueError(f"TrainProfile.scenes must be 'paper' or 'all_conditions' (got {self.scenes!r})")
+        if self.time_budget_s is not None and not self.time_budget_s > 0:
+            raise ValueError(f"TrainProfile.time_budget_s must be > 0 or None (got {self.time_budget_s})")
 
     def with_stereo(self, stereo: str) -> TrainProfile:
         return replace(self, paths=tuple(replace(p, stereo=stereo) for p in self.paths))
@@ -129,6 +141,18 @@ PROFILES: dict[str, TrainProfile] = {
         paths=_FULL_PATHS,
         epochs=(10, 12, 8),
     ),
+    # The all-conditions ensemble: the full profile's paths on domain-randomised scenes, time-boxed so that it
+    # fits a shared 2-core machine (epochs are upper bounds; the budget anneals and stops each path).
+    "all_conditions": TrainProfile(
+        name="all_conditions",
+        n_train=24_000,
+        n_cal=10_000,
+        n_test=4_000,
+        paths=_FULL_PATHS,
+        epochs=(12, 14, 10),
+        scenes="all_conditions",
+        time_budget_s=2700.0,
+    ),
 }
 
 
@@ -163,10 +187,11 @@ class FitResult:
     report: dict[str, Any] = field(default_factory=dict)
 
 
-def _lr_at(step: int, total: int, profile: TrainProfile) -> float:
+def _lr_at(step: int, total: int, profile: TrainProfile, time_frac: float = 0.0) -> float:
+    """Linear warm-up, then cosine decay over max(step fraction, ``time_frac``) (the latter with a budget)."""
     if step < profile.warmup_steps:
         return profile.lr * (step + 1) / profile.warmup_steps
-    frac = (step - profile.warmup_steps) / max(1, total - profile.warmup_steps)
+    frac = max((step - profile.warmup_steps) / max(1, total - profile.warmup_steps), time_frac)
     return profile.lr * 0.5 * (1.0 + math.cos(math.pi * min(1.0, frac)))
 
 
@@ -194,6 +219,7 @@ def train_path(
     opt = torch.optim.AdamW(path.parameters(), lr=profile.lr, weight_decay=profile.weight_decay)
     history: list[dict[str, float]] = []
     start_epoch = 0
+    elapsed0 = 0.0  # training seconds already spent (resumed runs), counted against the time budget
     ckpt = None if work_dir is None else _ckpt_path(Path(work_dir), index, path.spec.name)
     if ckpt is not None:
         ckpt.parent.mkdir(parents=True, exist_ok=True)
@@ -203,11 +229,20 @@ def train_path(
         opt.load_state_dict(state["opt"])
         start_epoch = int(state["epoch"])
         history = [dict(h) for h in state["history"]]
+        elapsed0 = float(state.get("elapsed_s", sum(h["wall_s"] for h in history)))
     n = len(data)
     steps_per_epoch = math.ceil(n / profile.batch_size)
     total_steps = steps_per_epoch * epochs
     y_all = torch.from_numpy(np.minimum(data.headway_m, profile.range_m) / profile.range_m).float()
     stage = f"train {path.spec.name}"
+    budget = profile.time_budget_s
+    t_run = time.perf_counter()
+    mse_frac = profile.mse_warmup_epochs / epochs
+
+    def time_frac() -> float:
+        return 0.0 if budget is None else (elapsed0 + time.perf_counter() - t_run) / budget
+
+    out_of_time = False
     for epoch in range(start_epoch, epochs):
         t0 = time.perf_counter()
         gen = np.random.default_rng([seed, index, epoch])
@@ -215,14 +250,18 @@ def train_path(
         sum_loss, sum_abs, count = 0.0, 0.0, 0
         for b in range(steps_per_epoch):
             step = epoch * steps_per_epoch + b
+            tf = time_frac()
+            if tf >= 1.0:
+                out_of_time = True
+                break
             for g in opt.param_groups:
-                g["lr"] = _lr_at(step, total_steps, profile)
+                g["lr"] = _lr_at(step, total_steps, profile, tf)
             idx = np.sort(perm[b * profile.batch_size : (b + 1) * profile.batch_size])
             left = to_input(data.left[idx], spec)
             right = to_input(data.right[idx], spec)
             y = y_all[idx]
             mu, var = path(left, right)
-            if step < profile.mse_warmup_epochs * steps_per_epoch:
+            if step < profile.mse_warmup_epochs * steps_per_epoch and tf < mse_frac:
                 loss = torch.mean((mu - y) ** 2)
             else:
                 loss = gaussian_nll(mu, var, y)
@@ -240,21 +279,32 @@ def train_path(
                     total_steps,
                     {"epoch": epoch + 1, "loss": sum_loss / count, "mae_m": sum_abs / count},
                 )
-        history.append(
-            {
-                "epoch": float(epoch + 1),
-                "loss": sum_loss / count,
-                "train_mae_m": sum_abs / count,
-                "wall_s": time.perf_counter() - t0,
-            }
-        )
+        if count:
+            history.append(
+                {
+                    "epoch": epoch + count / n,  # fractional when the time budget ended it
+                    "loss": sum_loss / count,
+                    "train_mae_m": sum_abs / count,
+                    "wall_s": time.perf_counter() - t0,
+                }
+            )
         if ckpt is not None:  # write then rename: an interruption never leaves a torn checkpoint
             tmp = ckpt.with_suffix(".tmp")
             torch.save(
-                {"model": path.state_dict(), "opt": opt.state_dict(), "epoch": epoch + 1, "history": history},
+                {
+                    "model": path.state_dict(),
+                    "opt": opt.state_dict(),
+                    # Out of time: the path is finished (its schedule has annealed), a resume does not go on.
+                    "epoch": epochs if out_of_time else epoch + 1,
+                    "history": history,
+                    "elapsed_s": elapsed0 + time.perf_counter() - t_run,
+                    "stopped_by_budget": out_of_time,
+                },
                 tmp,
             )
             tmp.replace(ckpt)
+        if out_of_time:
+            break
     path.eval()
     return history
 
