@@ -122,6 +122,10 @@ class SceneSettings:
     """(kind, weight) pairs of the lead family; kinds in LEAD_KINDS."""
     occluder_fraction: float = 0.0
     """Share of lead scenes with an extra vehicle placed in the next lane between the ego and the lead."""
+    split_chunk: int = 0
+    """0: a standard split is one draw from its seed. > 0: it is drawn in chunks of this many scenes, chunk k
+    from seed ``chunk_seed(split_seed, k)``, so that processes can draw (and render) the chunks in parallel; the
+    records do not depend on how many processes drew them."""
 
     def __post_init__(self) -> None:
         # Stored settings come back from JSON as lists: keep them hashable and comparable.
@@ -156,6 +160,8 @@ class SceneSettings:
         for key in ("free_fraction", "ring_fraction", "curve_fraction", "grid_fraction", "occluder_fraction"):
             if not 0.0 <= getattr(self, key) <= 1.0:
                 raise ValueError(f"SceneSettings.{key} must be in [0, 1] (got {getattr(self, key)})")
+        if self.split_chunk < 0:
+            raise ValueError(f"SceneSettings.split_chunk must be >= 0 (got {self.split_chunk})")
         for key in ("scenes_per_run", "egos_per_sample", "network_variants"):
             if getattr(self, key) < 1:
                 raise ValueError(f"SceneSettings.{key} must be >= 1 (got {getattr(self, key)})")
@@ -170,6 +176,10 @@ ALL_CONDITIONS = SceneSettings(
     grid_fraction=0.2,
     lead_mix=(("paper", 0.15), ("car", 0.5), ("van", 0.2), ("truck", 0.15)),
     occluder_fraction=0.25,
+    scenes_per_run=40,
+    egos_per_sample=4,
+    network_variants=4,
+    split_chunk=2000,
 )
 """The all-conditions ensemble's scene distribution: every randomisation on (weights are per scene / per run)."""
 
@@ -925,18 +935,40 @@ def split_seed(seed: int, split: str) -> int:
     return 1000 * int(seed) + 1 + SPLITS.index(split)
 
 
+def chunk_seed(s_seed: int, k: int) -> int:
+    """Seed of chunk ``k`` of a split drawn in chunks (SceneSettings.split_chunk)."""
+    return 100_000 + 1000 * int(s_seed) + int(k)
+
+
+def concatenate(parts: Sequence[SceneSet], base_seed: int) -> SceneSet:
+    """One SceneSet from several drawn with the same settings (rows in order)."""
+    if not parts:
+        raise ValueError("concatenate: no scene sets")
+    arrays = {k: np.concatenate([getattr(p, k) for p in parts]) for k in _ARRAY_FIELDS}
+    return SceneSet(**arrays, settings=parts[0].settings, base_seed=base_seed)
+
+
+def _draw_chunk(job: tuple[int, int, SceneSettings]) -> SceneSet:
+    n, seed, st = job
+    return generate_scenes(n, seed, st)
+
+
 def standard_splits(
     sizes: dict[str, int],
     seed: int,
     settings: SceneSettings | None = None,
     cache_dir: str | Path | None = None,
+    workers: int = 1,
 ) -> dict[str, SceneSet]:
     """Scene sets for the splits in ``sizes`` (e.g. a TrainProfile's n_train/n_cal/n_test).
 
     With ``cache_dir`` a split already saved there (same size, seed and settings) is loaded instead of redrawn.
+    With ``settings.split_chunk`` the chunks of every split are drawn by ``workers`` spawned processes (one SUMO
+    each); the records are the same for any number of workers.
     """
     out: dict[str, SceneSet] = {}
     st = SceneSettings() if settings is None else settings
+    todo: dict[str, int] = {}
     for split, n in sizes.items():
         s_seed = split_seed(seed, split)
         cached = None if cache_dir is None else Path(cache_dir) / f"scenes_{split}.npz"
@@ -945,9 +977,53 @@ def standard_splits(
             if len(sc) == n and sc.base_seed == s_seed and sc.settings == st:
                 out[split] = sc
                 continue
-        sc = generate_scenes(n, s_seed, st)
-        if cached is not None:
+        todo[split] = n
+    if st.split_chunk > 0 and todo:
+        jobs = [
+            (min(st.split_chunk, n - k * st.split_chunk), chunk_seed(split_seed(seed, split), k), st)
+            for split, n in todo.items()
+            for k in range(math.ceil(n / st.split_chunk))
+        ]
+        if workers > 1:
+            import multiprocessing as mp
+
+            with mp.get_context("spawn").Pool(min(workers, len(jobs))) as pool:
+                parts = pool.map(_draw_chunk, jobs, chunksize=1)
+        else:
+            parts = [_draw_chunk(j) for j in jobs]
+        pos = 0
+        for split, n in todo.items():
+            k = math.ceil(n / st.split_chunk)
+            out[split] = concatenate(parts[pos : pos + k], split_seed(seed, split))
+            pos += k
+    else:
+        for split, n in todo.items():
+            out[split] = generate_scenes(n, split_seed(seed, split), st)
+    for split in todo:
+        if cache_dir is not None:
+            cached = Path(cache_dir) / f"scenes_{split}.npz"
             cached.parent.mkdir(parents=True, exist_ok=True)
-            sc.save(cached)
-        out[split] = sc
-    return out
+            out[split].save(cached)
+    return {split: out[split] for split in sizes}
+
+
+def _render_chunk(job: tuple[str, int, int, Any]) -> tuple[NDArray[np.uint8], NDArray[np.uint8]]:
+    path, lo, hi, camera = job
+    return SceneSet.load(path).subset(slice(lo, hi)).render(camera=camera)
+
+
+def render_parallel(
+    scenes: SceneSet, camera: Any = None, workers: int = 1, work_dir: str | Path | None = None, chunk: int = 1000
+) -> tuple[NDArray[np.uint8], NDArray[np.uint8]]:
+    """``scenes.render(camera=camera)`` (each scene's own weather) by ``workers`` spawned processes; same images."""
+    if workers <= 1 or len(scenes) <= chunk:
+        return scenes.render(camera=camera)
+    import multiprocessing as mp
+
+    with tempfile.TemporaryDirectory(dir=work_dir, prefix="render_") as tmp:
+        path = scenes.save(Path(tmp) / "scenes.npz")
+        cam = dataclasses.asdict(camera) if dataclasses.is_dataclass(camera) else camera
+        jobs = [(str(path), lo, min(lo + chunk, len(scenes)), cam) for lo in range(0, len(scenes), chunk)]
+        with mp.get_context("spawn").Pool(min(workers, len(jobs))) as pool:
+            parts = pool.map(_render_chunk, jobs, chunksize=1)
+    return np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts])

@@ -255,11 +255,13 @@ class EnsembleProvider:
         import torch
 
         from perception.ensemble import load_ensemble
+        from perception.mondrian import wrap_if_mondrian
 
         # One thread: a batch of a few stereo pairs gains nothing from more, and on a loaded machine OpenMP
         # spin-waiting made two threads 10-20x slower (measured); studies parallelise over processes instead.
         torch.set_num_threads(torch_threads)
-        self.estimator = load_ensemble(model)
+        # A model with a Mondrian calibration (mondrian.json) scales each frame's sigma by its condition group.
+        self.estimator = wrap_if_mondrian(load_ensemble(model), model)
         self.calibration_scores = np.sort(np.asarray(self.estimator.calibration_scores, dtype=np.float64))
         self.range_m = float(self.estimator.range_m)
         if self.calibration_scores.size == 0:

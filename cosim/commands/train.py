@@ -56,6 +56,18 @@ def register(subparsers: Any) -> None:
         default=None,
         help="scene distribution (default: the profile's; all_conditions adds the Mondrian calibration)",
     )
+    p.add_argument(
+        "--train-until",
+        default=None,
+        metavar="HH:MM",
+        help="UTC wall-clock time by which path training must end (sets the time budget when it starts)",
+    )
+    p.add_argument(
+        "--prep-workers",
+        type=int,
+        default=1,
+        help="processes drawing and rendering scenes (chunked splits, e.g. all_conditions; default 1)",
+    )
     p.add_argument("--no-progress", action="store_true", help="no progress bars (logs only)")
     p.add_argument(
         "--ship", action="store_true", help="copy the result into perception/weights (the shipped ensemble)"
@@ -78,6 +90,22 @@ def run(args: argparse.Namespace) -> int:
             print(f"cosim train: --threads must be >= 1 (got {args.threads})")
             return 2
         profile = dataclasses.replace(profile, threads=args.threads)
+    deadline = None
+    if args.train_until is not None:
+        import datetime as dt
+
+        try:
+            hh, mm = (int(v) for v in args.train_until.split(":"))
+            now = dt.datetime.now(dt.timezone.utc)
+            deadline = now.replace(hour=hh, minute=mm, second=0, microsecond=0)
+        except ValueError:
+            print(f"cosim train: --train-until must be HH:MM in UTC (got {args.train_until!r})")
+            return 2
+        if deadline <= now:
+            deadline += dt.timedelta(days=1)
+    if args.prep_workers < 1:
+        print(f"cosim train: --prep-workers must be >= 1 (got {args.prep_workers})")
+        return 2
     if args.scenes is not None:
         profile = dataclasses.replace(profile, scenes=args.scenes)
     if args.time_budget_min is not None:
@@ -86,7 +114,15 @@ def run(args: argparse.Namespace) -> int:
             return 2
         profile = dataclasses.replace(profile, time_budget_s=60.0 * args.time_budget_min)
     out = Path(args.out if args.out is not None else f"{DEFAULT_OUT}_{profile.name}")
-    train_profile(profile, out, seed=args.seed, resume=args.resume, show_progress=not args.no_progress)
+    train_profile(
+        profile,
+        out,
+        seed=args.seed,
+        resume=args.resume,
+        show_progress=not args.no_progress,
+        prep_workers=args.prep_workers,
+        deadline=None if deadline is None else deadline.timestamp(),
+    )
     if args.ship:
         dest = ship(out / "weights")
         print(f"[cosim train] shipped to {dest}")
@@ -113,13 +149,19 @@ def ship(weights_dir: Path) -> Path:
 
 
 def train_profile(
-    profile: Any, out: Path, seed: int = 0, resume: bool = False, show_progress: bool = True
+    profile: Any,
+    out: Path,
+    seed: int = 0,
+    resume: bool = False,
+    show_progress: bool = True,
+    prep_workers: int = 1,
+    deadline: float | None = None,
 ) -> dict[str, Any]:
     """The whole recipe for one profile; returns the model card written to out/weights/model_card.json."""
     import torch
     from tqdm import tqdm
 
-    from cosim.dataset import ALL_CONDITIONS, SceneSettings, split_seed, standard_splits
+    from cosim.dataset import ALL_CONDITIONS, SceneSettings, render_parallel, split_seed, standard_splits
     from cosim.render import CameraSpec
     from perception.ensemble import StereoSplit, fit_ensemble
     from perception.ensemble.train import model_card_markdown
@@ -133,13 +175,16 @@ def train_profile(
     camera = CameraSpec()
     print(f"[cosim train] profile {profile.name}: drawing scenes from SUMO", flush=True)
     sizes = {"train": profile.n_train, "cal": profile.n_cal, "test": profile.n_test}
-    scenes = standard_splits(sizes, seed, settings, cache_dir=out / "scenes")
+    scenes = standard_splits(sizes, seed, settings, cache_dir=out / "scenes", workers=prep_workers)
     t_scenes = time.perf_counter() - t0
     data = {}
     for name, sc in scenes.items():
-        bar = tqdm(total=len(sc), desc=f"render {name}", unit="pair", disable=not show_progress, leave=False)
-        left, right = sc.render(camera=camera, progress=lambda done, total, b=bar: b.update(done - b.n))
-        bar.close()
+        if prep_workers > 1:
+            left, right = render_parallel(sc, camera=camera, workers=prep_workers, work_dir=out)
+        else:
+            bar = tqdm(total=len(sc), desc=f"render {name}", unit="pair", disable=not show_progress, leave=False)
+            left, right = sc.render(camera=camera, progress=lambda done, total, b=bar: b.update(done - b.n))
+            bar.close()
         data[name] = StereoSplit(left, right, sc.headway_m.copy())
     t_render = time.perf_counter() - t0 - t_scenes
     print(f"[cosim train] scenes {t_scenes:.1f} s, rendering {t_render:.1f} s", flush=True)
@@ -178,6 +223,13 @@ def train_profile(
         "host": {"python": platform.python_version(), "torch": torch.__version__, "threads": profile.threads},
         "timings_prep_s": {"scenes": t_scenes, "render": t_render},
     }
+    if deadline is not None:  # the budget is what is left until the deadline once the data are ready
+        budget = deadline - time.time()
+        if budget < 60.0:
+            raise RuntimeError(f"cosim train: only {budget:.0f} s left before --train-until; nothing trained")
+        profile = dataclasses.replace(profile, time_budget_s=budget)
+        card["training_deadline_budget_s"] = budget
+        print(f"[cosim train] time budget per path: {budget:.0f} s", flush=True)
     res = fit_ensemble(
         profile,
         data["train"],

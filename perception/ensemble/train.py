@@ -72,6 +72,9 @@ class TrainProfile:
     barrier while the other is descheduled and ran 10-20x slower than one thread in our measurements."""
     workers: int = 3
     """Paths trained at the same time, one process each (1 = in this process)."""
+    prune_train_max: int | None = None
+    """Fine-tune the pruned heads on at most this many training samples (a seeded random subset; None = all):
+    the embeddings and fine-tuning epochs cost in proportion."""
     scenes: str = "paper"
     """Scene distribution the integrator draws the data from: "paper" (clear weather, the paper's fixed lead, the
     two shipped networks) or "all_conditions" (cosim.dataset.ALL_CONDITIONS: domain-randomised)."""
@@ -145,13 +148,15 @@ PROFILES: dict[str, TrainProfile] = {
     # fits a shared 2-core machine (epochs are upper bounds; the budget anneals and stops each path).
     "all_conditions": TrainProfile(
         name="all_conditions",
-        n_train=24_000,
-        n_cal=10_000,
-        n_test=4_000,
+        n_train=12_000,
+        n_cal=6_000,
+        n_test=2_000,
         paths=_FULL_PATHS,
         epochs=(12, 14, 10),
+        finetune_epochs=2,
+        prune_train_max=6_000,
         scenes="all_conditions",
-        time_budget_s=2700.0,
+        time_budget_s=2400.0,
     ),
 }
 
@@ -540,9 +545,13 @@ def fit_ensemble(
     t0 = time.perf_counter()
     ens.eval()
     dense_test = evaluate_split(ens, test)
-    y_train = torch.from_numpy(np.minimum(train.headway_m, profile.range_m) / profile.range_m).float()
+    prune_train = train
+    if profile.prune_train_max is not None and profile.prune_train_max < len(train):
+        pick = np.sort(np.random.default_rng([seed, 0x9F]).choice(len(train), profile.prune_train_max, False))
+        prune_train = StereoSplit(train.left[pick], train.right[pick], train.headway_m[pick])
+    y_train = torch.from_numpy(np.minimum(prune_train.headway_m, profile.range_m) / profile.range_m).float()
     names = ens.path_names
-    train_z = {n: embeddings(p, train, spec) for n, p in zip(names, ens.path_modules)}
+    train_z = {n: embeddings(p, prune_train, spec) for n, p in zip(names, ens.path_modules)}
     test_z = {n: embeddings(p, test, spec) for n, p in zip(names, ens.path_modules)}
     heads = {n: p.head for n, p in zip(names, ens.path_modules)}
     dense_heads = [{k: v.clone() for k, v in p.head.state_dict().items()} for p in ens.path_modules]
