@@ -308,7 +308,7 @@ def test_ring_road_curves_in_the_image() -> None:
 SCENE = [lead_at(18.0), VehiclePose("v1", 40.0, 3.5, 0.0), VehiclePose("v2", 70.0, -3.5, 0.0)]
 
 
-@pytest.mark.parametrize("kind", ["rain", "night"])
+@pytest.mark.parametrize("kind", ["rain", "night", "rain_night"])
 def test_weather_is_deterministic_per_seed_and_frame(kind: str) -> None:
     road = RoadGeometry.straight(origin=(-100.0, 5.25))
     r = StereoRenderer(CAM, road, WeatherSpec(kind, 0.8))
@@ -368,3 +368,43 @@ def test_road_geometry_validation_names_the_input() -> None:
     ring = RoadGeometry.ring(40.0, n_lanes=2, lane_width_m=3.5)
     r = np.hypot(ring.surface_quads[..., 0], ring.surface_quads[..., 1])
     np.testing.assert_allclose([r.min(), r.max()], [40.0 - 3.5 - 1.75, 40.0 + 1.75], atol=0.02)
+
+
+def test_rain_at_night_is_dark_blurred_and_keeps_lit_tail_lights() -> None:
+    road = RoadGeometry.straight(origin=(-100.0, 5.25))
+    imgs = {
+        kind: StereoRenderer(CAM, road, WeatherSpec(kind, 0.9)).render(EGO, SCENE, seed=0, frame=0)[0]
+        for kind in ("night", "rain_night")
+    }
+    g = {k: v.astype(float).mean(axis=2) for k, v in imgs.items()}
+    assert g["rain_night"].mean() < 80.0  # still night
+    edges = {k: np.abs(np.diff(v, axis=1)).mean() for k, v in g.items()}
+    assert edges["rain_night"] != edges["night"]
+    assert np.abs(g["rain_night"] - g["night"]).mean() > 3.0  # rain visibly changes the night image
+    wet = imgs["rain_night"].astype(int)
+    assert np.any((wet[..., 0] > 150) & (wet[..., 1] < 120))  # lit tail lights survive the rain
+    from types import SimpleNamespace
+
+    from cosim.render.weather import make_effect
+
+    with pytest.raises(ValueError, match="unknown weather kind 'fog'"):  # no silent fallback to night
+        make_effect(SimpleNamespace(kind="fog", intensity=0.5), CAM)  # type: ignore[arg-type]
+
+
+def test_lead_livery_colours_the_lead_and_unseen_style_overrides_it() -> None:
+    train = StereoRenderer(CAM, EMPTY)
+    red = (200.0, 30.0, 30.0)
+    plain, _ = train.render(EGO, [VehiclePose("lead", 32.2, 0.0, 0.0, is_lead=True)])
+    livery, _ = train.render(EGO, [VehiclePose("lead", 32.2, 0.0, 0.0, is_lead=True, rgb=red)])
+    rear = livery[37:39, 64:70].reshape(-1, 3).astype(float).mean(axis=0)
+    assert rear[0] > 2 * rear[2] and np.abs(livery.astype(int) - plain.astype(int)).sum() > 1000
+    unseen = StereoRenderer(CAM, EMPTY, lead_style="unseen")
+    a, _ = unseen.render(EGO, [VehiclePose("lead", 32.2, 0.0, 0.0, is_lead=True, rgb=red)])
+    b, _ = unseen.render(EGO, [VehiclePose("lead", 32.2, 0.0, 0.0, is_lead=True)])
+    np.testing.assert_array_equal(a, b)  # the OOD lead keeps its own look
+    truck, _ = train.render(
+        EGO, [VehiclePose("lead", 36.0, 0.0, 0.0, length_m=12.0, width_m=2.5, height_m=3.8, is_lead=True)]
+    )
+    assert (np.abs(truck.astype(int) - plain.astype(int)).sum(axis=2) > 30).sum() > 40  # a bigger rear face
+    with pytest.raises(ValueError, match="rgb"):
+        VehiclePose("x", 0.0, 0.0, 0.0, rgb=(300.0, 0.0, 0.0))
