@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import time
+
 import json
 from dataclasses import replace
 
@@ -229,6 +231,31 @@ def test_training_resumes_exactly_from_an_epoch_checkpoint(tmp_path) -> None:
     assert [h["loss"] for h in h_res] == pytest.approx([h["loss"] for h in h_full], rel=1e-5)
     for p, q in zip(full.parameters(), resumed.parameters()):
         torch.testing.assert_close(p, q, rtol=1e-5, atol=1e-6)
+
+
+def test_time_budget_anneals_and_stops_a_path_and_the_budget_file_overrides_it(tmp_path) -> None:
+    from perception.ensemble.train import BUDGET_FILE, _lr_at
+
+    rng = np.random.default_rng(8)
+    left, right = _images(rng, 32)
+    data = StereoSplit(left, right, rng.uniform(2, 70, 32))
+    spec = EnsembleSpec(paths=TINY[:1])
+    prof = replace(get_profile("quick"), paths=TINY[:1], epochs=(500,), batch_size=16, time_budget_s=3600.0)
+    # the schedule runs on max(step fraction, time fraction): at the end of the budget the rate is zero
+    assert _lr_at(50, 10_000, prof, time_frac=1.0) == pytest.approx(0.0, abs=1e-12)
+    assert _lr_at(50, 10_000, prof, time_frac=0.5) == pytest.approx(0.5 * prof.lr, rel=0.02)
+    work = tmp_path / "w"
+    work.mkdir()
+    (work / BUDGET_FILE).write_text("1.5\n")  # a running training given less time than its profile said
+    torch.manual_seed(0)
+    path = DeepEnsemble(spec).path_modules[0]
+    t0 = time.perf_counter()
+    hist = train_path(path, 0, data, spec, prof, 500, seed=1, work_dir=work)
+    assert time.perf_counter() - t0 < 60.0 and len(hist) < 500
+    state = torch.load(work / "ckpt_path0_mobilenet_v2.pt", weights_only=True)
+    assert state["stopped_by_budget"] and state["epoch"] == 500 and state["elapsed_s"] >= 1.5
+    with pytest.raises(ValueError, match="time_budget_s"):
+        replace(prof, time_budget_s=0.0)
 
 
 def test_fit_ensemble_end_to_end_on_random_images(tmp_path) -> None:

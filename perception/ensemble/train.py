@@ -192,6 +192,11 @@ class FitResult:
     report: dict[str, Any] = field(default_factory=dict)
 
 
+BUDGET_FILE = "time_budget_s.txt"
+"""In a training's checkpoint folder: seconds that override the profile's time budget of every path, re-read
+every 20 s by a budgeted run (write a larger number to let a running training go on, a smaller one to stop it)."""
+
+
 def _lr_at(step: int, total: int, profile: TrainProfile, time_frac: float = 0.0) -> float:
     """Linear warm-up, then cosine decay over max(step fraction, ``time_frac``) (the latter with a budget)."""
     if step < profile.warmup_steps:
@@ -240,12 +245,21 @@ def train_path(
     total_steps = steps_per_epoch * epochs
     y_all = torch.from_numpy(np.minimum(data.headway_m, profile.range_m) / profile.range_m).float()
     stage = f"train {path.spec.name}"
-    budget = profile.time_budget_s
+    budget = [profile.time_budget_s]
+    budget_file = None if work_dir is None else Path(work_dir) / BUDGET_FILE
+    checked = [0.0]
     t_run = time.perf_counter()
     mse_frac = profile.mse_warmup_epochs / epochs
 
     def time_frac() -> float:
-        return 0.0 if budget is None else (elapsed0 + time.perf_counter() - t_run) / budget
+        now = time.perf_counter()
+        if budget[0] is not None and budget_file is not None and now - checked[0] > 20.0:
+            checked[0] = now  # a running budgeted training can be given more or less time (BUDGET_FILE)
+            try:
+                budget[0] = max(1.0, float(budget_file.read_text().strip()))
+            except (OSError, ValueError):
+                pass
+        return 0.0 if budget[0] is None else (elapsed0 + now - t_run) / budget[0]
 
     out_of_time = False
     for epoch in range(start_epoch, epochs):
