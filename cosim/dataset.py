@@ -142,7 +142,9 @@ class SceneSettings:
                 )
         lo, hi = self.intensity_range
         if not 0.0 <= lo <= hi <= 1.0:
-            raise ValueError(f"SceneSettings.intensity_range must satisfy 0 <= lo <= hi <= 1 (got {(lo, hi)})")
+            raise ValueError(
+                f"SceneSettings.intensity_range must satisfy 0 <= lo <= hi <= 1 (got {(lo, hi)})"
+            )
         if not 50.0 <= self.min_curve_radius_m <= self.max_curve_radius_m:
             raise ValueError(
                 "SceneSettings: need 50 <= min_curve_radius_m <= max_curve_radius_m "
@@ -374,7 +376,16 @@ def network_file(name: str) -> Path:
     if not out.is_file():
         GENERATED_DIR.mkdir(parents=True, exist_ok=True)
         tmp = out.with_name(f".{name}.{os.getpid()}.net.xml")  # rename: a concurrent reader never sees half
-        cmd = [_netgenerate(), *args, "--no-turnarounds", "true", "--default.lanewidth", "3.5", "-o", str(tmp)]
+        cmd = [
+            _netgenerate(),
+            *args,
+            "--no-turnarounds",
+            "true",
+            "--default.lanewidth",
+            "3.5",
+            "-o",
+            str(tmp),
+        ]
         res = subprocess.run(cmd, capture_output=True, text=True, check=False)
         if res.returncode != 0 or not tmp.is_file():
             raise RuntimeError(f"netgenerate failed for network {name!r}: {res.stderr.strip()[-500:]}")
@@ -425,7 +436,9 @@ def _netgenerate() -> str:
     here = Path(sys.executable).parent / "netgenerate"
     found = str(here) if here.is_file() else shutil.which("netgenerate")
     if found is None:
-        raise RuntimeError("netgenerate not found (it ships with the eclipse-sumo package, in the venv's bin)")
+        raise RuntimeError(
+            "netgenerate not found (it ships with the eclipse-sumo package, in the venv's bin)"
+        )
     return found
 
 
@@ -610,7 +623,9 @@ def _network_pool(st: SceneSettings, dr: np.random.Generator) -> dict[str, list[
         radius = 10.0 * round(dr.uniform(st.min_curve_radius_m, st.max_curve_radius_m) / 10.0)
         pool["curve"].append(curve_network_name(radius, int(dr.integers(1, 4))))
         pool["grid"].append(
-            grid_network_name(10.0 * round(dr.uniform(80.0, 250.0) / 10.0), int(dr.integers(1, 3)), int(dr.integers(3, 6)))
+            grid_network_name(
+                10.0 * round(dr.uniform(80.0, 250.0) / 10.0), int(dr.integers(1, 3)), int(dr.integers(3, 6))
+            )
         )
     return pool
 
@@ -1013,7 +1028,11 @@ def _render_chunk(job: tuple[str, int, int, Any]) -> tuple[NDArray[np.uint8], ND
 
 
 def render_parallel(
-    scenes: SceneSet, camera: Any = None, workers: int = 1, work_dir: str | Path | None = None, chunk: int = 1000
+    scenes: SceneSet,
+    camera: Any = None,
+    workers: int = 1,
+    work_dir: str | Path | None = None,
+    chunk: int = 1000,
 ) -> tuple[NDArray[np.uint8], NDArray[np.uint8]]:
     """``scenes.render(camera=camera)`` (each scene's own weather) by ``workers`` spawned processes; same images."""
     if workers <= 1 or len(scenes) <= chunk:

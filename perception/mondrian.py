@@ -135,7 +135,9 @@ class ConditionClassifier:
             raise ValueError(f"ConditionClassifier.fit: labels {unknown} are not among classes {names}")
         f = np.asarray(features, dtype=np.float64)
         if f.ndim != 2 or len(f) != len(y_names):
-            raise ValueError(f"ConditionClassifier.fit: features {f.shape} and {len(y_names)} labels disagree")
+            raise ValueError(
+                f"ConditionClassifier.fit: features {f.shape} and {len(y_names)} labels disagree"
+            )
         mean, scale = f.mean(axis=0), f.std(axis=0) + 1e-9
         z = np.hstack([(f - mean) / scale, np.ones((len(f), 1))])
         y = np.zeros((len(f), len(names)))
@@ -154,7 +156,9 @@ class ConditionClassifier:
     def predict(self, features: NDArray[np.float64]) -> NDArray[np.str_]:
         return np.asarray(self.classes)[np.argmax(self.proba(features), axis=1)]
 
-    def predict_images(self, left: NDArray[np.uint8], right: NDArray[np.uint8] | None = None) -> NDArray[np.str_]:
+    def predict_images(
+        self, left: NDArray[np.uint8], right: NDArray[np.uint8] | None = None
+    ) -> NDArray[np.str_]:
         return self.predict(image_features(left, right))
 
     def to_dict(self) -> dict[str, Any]:
@@ -169,7 +173,9 @@ class ConditionClassifier:
     @classmethod
     def from_dict(cls, d: dict[str, Any], where: str = "classifier") -> ConditionClassifier:
         if list(d.get("features", [])) != list(FEATURE_NAMES):
-            raise ValueError(f"{where}: features {d.get('features')} are not this version's {list(FEATURE_NAMES)}")
+            raise ValueError(
+                f"{where}: features {d.get('features')} are not this version's {list(FEATURE_NAMES)}"
+            )
         w = np.asarray(d["weights"], dtype=np.float64)
         if w.shape != (len(FEATURE_NAMES) + 1, len(d["classes"])):
             raise ValueError(f"{where}: weights shape {w.shape} does not fit the features and classes")
@@ -282,7 +288,9 @@ def group_coverage(
             row["pooled"] = {}
             for lvl in levels:
                 q = float(conformal_quantile(np.sort(pooled_scores), 1.0 - lvl))
-                row["pooled"][f"{lvl:.2f}"] = float(np.mean(err[sel] <= q * sigma[sel])) if n else float("nan")
+                row["pooled"][f"{lvl:.2f}"] = (
+                    float(np.mean(err[sel] <= q * sigma[sel])) if n else float("nan")
+                )
         out[name] = row
     return out
 
@@ -362,7 +370,10 @@ def fit_condition_calibration(
 
 
 def save_mondrian(
-    weights_dir: str | Path, classifier: ConditionClassifier, calibration: MondrianCalibration, info: Any = None
+    weights_dir: str | Path,
+    classifier: ConditionClassifier,
+    calibration: MondrianCalibration,
+    info: Any = None,
 ) -> Path:
     """Write mondrian.json into a weights folder and list it (sha256) in its model_card.json if there is one."""
     import hashlib

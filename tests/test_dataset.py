@@ -183,7 +183,11 @@ def test_version_1_records_load_as_clear_weather(tmp_path, scenes: SceneSet) -> 
     from cosim.dataset import _ARRAY_FIELDS_V1
 
     meta = {"format": 1, "settings": {"range_m": 70.0}, "base_seed": 5}
-    np.savez(tmp_path / "v1.npz", meta=np.array(json.dumps(meta)), **{k: getattr(scenes, k) for k in _ARRAY_FIELDS_V1})
+    np.savez(
+        tmp_path / "v1.npz",
+        meta=np.array(json.dumps(meta)),
+        **{k: getattr(scenes, k) for k in _ARRAY_FIELDS_V1},
+    )
     old = SceneSet.load(tmp_path / "v1.npz")
     assert set(old.weather_kind.tolist()) == {"clear"} and len(old.lead_rgb) == len(scenes)
 

@@ -46,7 +46,9 @@ def test_mondrian_covers_every_group_where_pooled_calibration_does_not() -> None
             for name in SCALES:
                 sel = g_test == name
                 q = cal.quantile(1 - level, name)
-                t = coverage_test(int(np.sum(s_test[sel] <= q)), int(sel.sum()), int(np.sum(g_cal == name)), level)
+                t = coverage_test(
+                    int(np.sum(s_test[sel] <= q)), int(sel.sum()), int(np.sum(g_cal == name)), level
+                )
                 assert min(t.p_low, t.p_high) > 0.01 / (2 * 180), (name, level, t)
                 qp = conformal_quantile(cal.pooled, 1 - level)
                 worst_pooled = max(worst_pooled, abs(np.mean(s_test[sel] <= qp) - level))

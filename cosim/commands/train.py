@@ -182,7 +182,9 @@ def train_profile(
         if prep_workers > 1:
             left, right = render_parallel(sc, camera=camera, workers=prep_workers, work_dir=out)
         else:
-            bar = tqdm(total=len(sc), desc=f"render {name}", unit="pair", disable=not show_progress, leave=False)
+            bar = tqdm(
+                total=len(sc), desc=f"render {name}", unit="pair", disable=not show_progress, leave=False
+            )
             left, right = sc.render(camera=camera, progress=lambda done, total, b=bar: b.update(done - b.n))
             bar.close()
         data[name] = StereoSplit(left, right, sc.headway_m.copy())

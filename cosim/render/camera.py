@@ -128,7 +128,9 @@ class VehiclePose:
         if self.rgb is not None and (
             len(self.rgb) != 3 or not all(0.0 <= float(c) <= 255.0 for c in self.rgb)
         ):
-            raise ValueError(f"VehiclePose.rgb must be 3 values in [0, 255] (got {self.rgb!r}, vid={self.vid!r})")
+            raise ValueError(
+                f"VehiclePose.rgb must be 3 values in [0, 255] (got {self.rgb!r}, vid={self.vid!r})"
+            )
         for name in ("x", "y", "yaw_rad"):
             if not math.isfinite(getattr(self, name)):
                 raise ValueError(

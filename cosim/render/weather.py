@@ -222,7 +222,8 @@ class RainEffect(WeatherEffect):
         out = cast(NDArray[np.uint8], cv2.GaussianBlur(img, (0, 0), self.blur_sigma_px))
         # Loss of contrast toward the haze level.
         out = cast(
-            NDArray[np.uint8], cv2.addWeighted(out, self.contrast, out, 0.0, (1.0 - self.contrast) * self.haze_level)
+            NDArray[np.uint8],
+            cv2.addWeighted(out, self.contrast, out, 0.0, (1.0 - self.contrast) * self.haze_level),
         )
         idx, dy = int(rng.integers(self.n_textures)), int(rng.integers(h))
         cv2.add(out, self._streaks[idx, dy : dy + h], dst=out)
@@ -386,7 +387,9 @@ class RainNightEffect(NightEffect):
     def vehicle_colours(
         self, rgb: NDArray[np.float64], depth_m: NDArray[np.float64], lateral_m: NDArray[np.float64]
     ) -> NDArray[np.float64]:
-        return self._rain.vehicle_colours(super().vehicle_colours(rgb, depth_m, lateral_m), depth_m, lateral_m)
+        return self._rain.vehicle_colours(
+            super().vehicle_colours(rgb, depth_m, lateral_m), depth_m, lateral_m
+        )
 
     def post(
         self,
