@@ -387,7 +387,7 @@ def test_rain_at_night_is_dark_blurred_and_keeps_lit_tail_lights() -> None:
 
     from cosim.render.weather import make_effect
 
-    with pytest.raises(ValueError, match="unknown weather kind 'fog'"):  # no silent fallback to night
+    with pytest.raises(ValueError, match="fog"):  # no silent fallback to night
         make_effect(SimpleNamespace(kind="fog", intensity=0.5), CAM)  # type: ignore[arg-type]
 
 

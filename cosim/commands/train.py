@@ -13,11 +13,13 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
-import json
 import platform
 import time
 from pathlib import Path
 from typing import Any
+
+from cosim.errors import InputError, check_out_dir
+from perception.jsonio import read_json, write_json
 
 DEFAULT_OUT = "runs/train"
 
@@ -81,14 +83,12 @@ def run(args: argparse.Namespace) -> int:
     try:
         profile = get_profile(args.profile)
     except ValueError as exc:
-        print(f"cosim train: {exc}")
-        return 2
+        raise InputError(f"--profile: {exc}") from exc
     if args.stereo is not None:
         profile = profile.with_stereo(args.stereo)
     if args.threads is not None:
         if args.threads < 1:
-            print(f"cosim train: --threads must be >= 1 (got {args.threads})")
-            return 2
+            raise InputError(f"--threads must be >= 1 (got {args.threads})")
         profile = dataclasses.replace(profile, threads=args.threads)
     deadline = None
     if args.train_until is not None:
@@ -99,21 +99,21 @@ def run(args: argparse.Namespace) -> int:
             now = dt.datetime.now(dt.timezone.utc)
             deadline = now.replace(hour=hh, minute=mm, second=0, microsecond=0)
         except ValueError:
-            print(f"cosim train: --train-until must be HH:MM in UTC (got {args.train_until!r})")
-            return 2
+            raise InputError(f"--train-until must be HH:MM in UTC (got {args.train_until!r})") from None
         if deadline <= now:
             deadline += dt.timedelta(days=1)
     if args.prep_workers < 1:
-        print(f"cosim train: --prep-workers must be >= 1 (got {args.prep_workers})")
-        return 2
+        raise InputError(f"--prep-workers must be >= 1 (got {args.prep_workers})")
     if args.scenes is not None:
         profile = dataclasses.replace(profile, scenes=args.scenes)
     if args.time_budget_min is not None:
         if not args.time_budget_min > 0:
-            print(f"cosim train: --time-budget-min must be > 0 (got {args.time_budget_min})")
-            return 2
+            raise InputError(f"--time-budget-min must be > 0 (got {args.time_budget_min})")
         profile = dataclasses.replace(profile, time_budget_s=60.0 * args.time_budget_min)
     out = Path(args.out if args.out is not None else f"{DEFAULT_OUT}_{profile.name}")
+    check_out_dir(out)
+    if args.seed < 0:
+        raise InputError(f"--seed must be >= 0 (got {args.seed})")
     train_profile(
         profile,
         out,
@@ -265,9 +265,9 @@ def train_profile(
         save_mondrian(out / "weights", clf, mcal, info)
         print(f"[cosim train] Mondrian groups: {info['calibration_group_sizes']}", flush=True)
     wall = time.perf_counter() - t0
-    doc = json.loads((out / "weights" / "model_card.json").read_text())
+    doc = read_json(out / "weights" / "model_card.json")
     doc["wall_s_total"] = wall  # the card is not in its own checksum list, so it may be rewritten
-    (out / "weights" / "model_card.json").write_text(json.dumps(doc, indent=2) + "\n")
+    write_json(out / "weights" / "model_card.json", doc)
     (out / "weights" / "model_card.md").write_text(model_card_markdown(doc, wall_s=wall))
     ens = res.report["test_pruned"]["ensemble"]
     cov = res.report["test_pruned"].get("coverage", {})
