@@ -30,6 +30,12 @@ MODELS.register(
     summary="the paper's clear-weather ensemble (MobileNetV2, MobileNetV3, EfficientNet paths)",
     default=True,
 )
+MODELS.register(
+    "all_conditions",
+    WEIGHTS_ROOT / "weights" / "all_conditions",
+    summary="domain-randomised ensemble (clear / rain / night / rain at night, curves, grids, varied leads) with "
+    "a Mondrian (condition-group) calibration; not yet the default: see its model card",
+)
 
 
 def model_dir(model: str | Path | None) -> Path:

@@ -186,6 +186,12 @@ def run_evaluation(
     for key, *_ in evals:
         results["ood" + key] = {}
     sub_groups = scene_groups(sub, pruned.range_m)
+    from perception.mondrian import group_coverage, load_mondrian
+
+    # A model with a Mondrian calibration: coverage per condition group (read from the images) per condition.
+    mondrian = load_mondrian(model_dir) if model_dir is not None else None
+    if mondrian is not None:
+        results["mondrian_groups"] = {}
     for name, kind, intensity, style in ood_conditions(settings.ood_intensities):
         wx = WeatherSpec(kind, intensity) if kind != "clear" else None
         if name == "clear":
@@ -201,6 +207,17 @@ def run_evaluation(
             results["ood" + key][name] = metrics
             mu, var = ev.mixture(mp, vp)
             views[key].append(ConditionView(name, d_sub, mu, np.sqrt(var), left[ex_k], metrics["ensemble"]))
+            if mondrian is not None and key == "":
+                clf, mcal = mondrian
+                results["mondrian_groups"][name] = group_coverage(
+                    mu,
+                    np.sqrt(var),
+                    np.minimum(d_sub, pruned.range_m),
+                    clf.predict_images(left),
+                    mcal,
+                    levels,
+                    pooled_scores=sc,
+                )
 
     stage_s["ood"], t_stage = time.perf_counter() - t_stage, time.perf_counter()
     # FGSM on both images, clean calibration kept (the loop would not know it is attacked).

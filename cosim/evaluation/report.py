@@ -199,4 +199,19 @@ def results_markdown(results: dict[str, Any]) -> str:
     if "stage_wall_s" in results:
         stages = ", ".join(f"{k} {v:.0f} s" for k, v in results["stage_wall_s"].items())
         out.append(f"Evaluation wall time {results.get('wall_s', float('nan')):.0f} s ({stages}).\n")
+    mg = results.get("mondrian_groups")
+    if mg:
+        out.append("\n## Mondrian (condition-group) coverage per condition\n")
+        out.append(
+            "Groups are the condition classifier's reading of each image; pooled = one calibration set.\n"
+        )
+        out.append("| condition | group | n | Mondrian 0.8 / 0.9 / 0.95 | pooled 0.8 / 0.9 / 0.95 |")
+        out.append("|---|---|---|---|---|")
+        for cond, groups in mg.items():
+            for g, row in groups.items():
+                if not row["n"]:
+                    continue
+                m = " / ".join(f"{v:.3f}" for v in row["mondrian"].values())
+                p = " / ".join(f"{v:.3f}" for v in row.get("pooled", {}).values())
+                out.append(f"| {cond} | {g} | {row['n']} | {m} | {p} |")
     return "\n".join(out)
