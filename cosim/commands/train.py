@@ -72,7 +72,10 @@ def register(subparsers: Any) -> None:
     )
     p.add_argument("--no-progress", action="store_true", help="no progress bars (logs only)")
     p.add_argument(
-        "--ship", action="store_true", help="copy the result into perception/weights (the shipped ensemble)"
+        "--ship",
+        action="store_true",
+        help="copy the result into perception/weights (the paper's ensemble), or perception/weights/all_conditions "
+        "for that profile",
     )
     p.set_defaults(func=run)
 
@@ -124,28 +127,32 @@ def run(args: argparse.Namespace) -> int:
         deadline=None if deadline is None else deadline.timestamp(),
     )
     if args.ship:
-        dest = ship(out / "weights")
+        dest = ship(out / "weights", None if profile.name != "all_conditions" else "all_conditions")
         print(f"[cosim train] shipped to {dest}")
     return 0
 
 
-def ship(weights_dir: Path) -> Path:
-    """Replace the shipped ensemble (perception/weights) by the one in ``weights_dir`` (checksums verified)."""
+def ship(weights_dir: Path, name: str | None = None) -> Path:
+    """Replace a shipped ensemble by the one in ``weights_dir`` (checksums verified): the paper's
+    (perception/weights) without ``name``, else perception/weights/<name> (e.g. "all_conditions")."""
     import shutil
 
     from perception.ensemble.io import CARD_JSON, SHIPPED_DIR, verify_checksums
 
+    dest = SHIPPED_DIR if name is None else SHIPPED_DIR / name
     doc = verify_checksums(weights_dir)
     names = [*doc["files"], CARD_JSON, "model_card.md"]
-    SHIPPED_DIR.mkdir(parents=True, exist_ok=True)
-    for old in SHIPPED_DIR.iterdir():
-        if old.is_file() and (old.suffix in (".pt", ".npy") or old.name in (CARD_JSON, "model_card.md")):
+    dest.mkdir(parents=True, exist_ok=True)
+    for old in dest.iterdir():
+        if old.is_file() and (
+            old.suffix in (".pt", ".npy") or old.name in (CARD_JSON, "model_card.md", "mondrian.json")
+        ):
             old.unlink()
-    for name in names:
-        if (weights_dir / name).is_file():
-            shutil.copy2(weights_dir / name, SHIPPED_DIR / name)
-    verify_checksums(SHIPPED_DIR)
-    return SHIPPED_DIR
+    for fname in names:
+        if (weights_dir / fname).is_file():
+            shutil.copy2(weights_dir / fname, dest / fname)
+    verify_checksums(dest)
+    return dest
 
 
 def train_profile(

@@ -1,0 +1,78 @@
+"""Closed-loop checks of issue 9 for one ensemble: interval coverage at 0.9 in rain 0.3, night 0.5, on a curve
+and a junction grid; collisions in hard_brake_rain and paper_experiment_rain / _night. One process per run.
+
+    OMP_NUM_THREADS=1 .venv/bin/python benchmarks/closed_loop_conditions.py --model all_conditions --out runs/cl
+
+Writes OUT/summary.json and prints one line per run (the metrics of `cosim run`).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import re
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+SCEN = ROOT / "sumo_scenarios"
+# (run name, scenario file, weather kind or None, intensity or None)
+RUNS = (
+    ("rain_0.3", "paper_experiment_rain.toml", "rain", 0.3),
+    ("night_0.5", "paper_experiment_night.toml", "night", 0.5),
+    ("curve", "curve_follow.toml", None, None),
+    ("grid", "grid_follow.toml", None, None),
+    ("hard_brake_rain", "hard_brake_rain.toml", None, None),
+    ("paper_experiment_rain", "paper_experiment_rain.toml", None, None),
+    ("paper_experiment_night", "paper_experiment_night.toml", None, None),
+)
+
+
+def scenario_copy(src: Path, dest: Path, model: str, kind: str | None, intensity: float | None) -> Path:
+    """The scenario with the model set (and the weather changed), paths made absolute."""
+    text = src.read_text()
+    text = re.sub(r'^network = "(.*)"', lambda m: f'network = "{(src.parent / m.group(1)).resolve()}"', text, flags=re.M)
+    if kind is not None:
+        text = re.sub(r'(\[weather\][^\[]*?)kind = "[a-z_]+"', rf'\1kind = "{kind}"', text, flags=re.S)
+        text = re.sub(r"(\[weather\][^\[]*?)intensity = [0-9.]+", rf"\g<1>intensity = {intensity}", text, flags=re.S)
+    if "[perception]" in text:
+        text = re.sub(r"(\[perception\]\n)", rf'\1model = "{model}"\n', text)
+        text = re.sub(r'(\[perception\]\nmodel = "[^"]*"\n)((?:.*\n)*?)model = "[^"]*"\n', r"\1\2", text)
+    else:
+        text += f'\n[perception]\nmodel = "{model}"\n'
+    dest.write_text(text)
+    return dest
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--model", default="all_conditions")
+    p.add_argument("--out", default="runs/closed_loop_conditions")
+    p.add_argument("--jobs", type=int, default=4)
+    p.add_argument("--only", default="", help="comma-separated run names (default: all)")
+    args = p.parse_args(argv)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    runs = [r for r in RUNS if not args.only or r[0] in args.only.split(",")]
+
+    def one(run: tuple[str, str, str | None, float | None]) -> dict:
+        name, fname, kind, inten = run
+        scen = scenario_copy(SCEN / fname, out / f"{name}.toml", args.model, kind, inten)
+        cmd = [sys.executable, "-m", "cosim.cli", "run", str(scen), "--out", str(out / name), "--no-progress"]
+        res = subprocess.run(cmd, capture_output=True, text=True, check=False)
+        metrics_file = out / name / "metrics.json"
+        metrics = json.loads(metrics_file.read_text()) if metrics_file.is_file() else {}
+        line = (res.stdout.strip().splitlines() or [res.stderr.strip()[-300:]])[0]
+        print(f"{name}: {line}", flush=True)
+        return {"name": name, "returncode": res.returncode, "summary": line, "metrics": metrics}
+
+    with ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
+        results = list(pool.map(one, runs))
+    (out / "summary.json").write_text(json.dumps(results, indent=2, default=str) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
