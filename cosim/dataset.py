@@ -1041,7 +1041,7 @@ def render_parallel(
 
     with tempfile.TemporaryDirectory(dir=work_dir, prefix="render_") as tmp:
         path = scenes.save(Path(tmp) / "scenes.npz")
-        cam = dataclasses.asdict(camera) if dataclasses.is_dataclass(camera) else camera
+        cam = camera if camera is None or isinstance(camera, dict) else dataclasses.asdict(camera)
         jobs = [(str(path), lo, min(lo + chunk, len(scenes)), cam) for lo in range(0, len(scenes), chunk)]
         with mp.get_context("spawn").Pool(min(workers, len(jobs))) as pool:
             parts = pool.map(_render_chunk, jobs, chunksize=1)

@@ -216,7 +216,7 @@ def train_profile(
         if info:
             b.set_postfix({k: f"{v:.3g}" for k, v in info.items()}, refresh=False)
 
-    card = {
+    card: dict[str, Any] = {
         "data": {
             "generator": "cosim.dataset.generate_scenes",
             "settings": dataclasses.asdict(settings),
