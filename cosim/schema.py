@@ -98,6 +98,8 @@ def _type_text(tp: Any, md: Any) -> str:
 
     if typing.get_origin(tp) in (tuple, list):
         name = "list"
+    elif typing.get_origin(tp) is dict or tp is dict:
+        name = "table"
     else:
         args = [a for a in typing.get_args(tp) if a is not type(None)] or [tp]
         name = " or ".join(one(a) for a in args)
