@@ -33,10 +33,14 @@ RUNS = (
 def scenario_copy(src: Path, dest: Path, model: str, kind: str | None, intensity: float | None) -> Path:
     """The scenario with the model set (and the weather changed), paths made absolute."""
     text = src.read_text()
-    text = re.sub(r'^network = "(.*)"', lambda m: f'network = "{(src.parent / m.group(1)).resolve()}"', text, flags=re.M)
+    text = re.sub(
+        r'^network = "(.*)"', lambda m: f'network = "{(src.parent / m.group(1)).resolve()}"', text, flags=re.M
+    )
     if kind is not None:
         text = re.sub(r'(\[weather\][^\[]*?)kind = "[a-z_]+"', rf'\1kind = "{kind}"', text, flags=re.S)
-        text = re.sub(r"(\[weather\][^\[]*?)intensity = [0-9.]+", rf"\g<1>intensity = {intensity}", text, flags=re.S)
+        text = re.sub(
+            r"(\[weather\][^\[]*?)intensity = [0-9.]+", rf"\g<1>intensity = {intensity}", text, flags=re.S
+        )
     if "[perception]" in text:
         text = re.sub(r"(\[perception\]\n)", rf'\1model = "{model}"\n', text)
         text = re.sub(r'(\[perception\]\nmodel = "[^"]*"\n)((?:.*\n)*?)model = "[^"]*"\n', r"\1\2", text)
