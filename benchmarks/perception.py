@@ -1,8 +1,12 @@
-"""Perception speed: ensemble latency for one stereo pair on one core, batched throughput on two threads, and the
+"""Perception speed: the served ensemble (ONNX Runtime, the loop's default) side by side with eager torch in one
+run -- latency for one stereo pair on one thread (target <= 5 ms median) and throughput at batch 50 on two threads
+(target >= 3x eager torch's pairs/s) -- then the older figures (ensemble vs its cheapest single path) and the
 stereo-feeding comparison (stacked vs siamese at equal CPU time).
 
-    OMP_NUM_THREADS=1 .venv/bin/python benchmarks/perception.py                 # latency + throughput
+    OMP_NUM_THREADS=1 .venv/bin/python benchmarks/perception.py                 # served vs eager, latency + throughput
     OMP_NUM_THREADS=1 .venv/bin/python benchmarks/perception.py --stereo 240    # + feeding comparison, 240 CPU-s each
+
+Served and eager calls are interleaved (A, B, A, B, ...) so that a load change on the shared machine hits both.
 
 Every figure is printed with a peer measured in the same run (a single path), as a ratio, because the machine
 is shared and absolute times drift. The ensemble measured is the shipped one (perception/weights) when present,
@@ -48,6 +52,52 @@ def _median_ms(fn: Any, reps: int, warmup: int = 20) -> float:
         fn()
         ts.append(time.perf_counter() - t0)
     return 1000.0 * statistics.median(ts)
+
+
+def _interleaved_ms(fns: dict[str, Any], reps: int, warmup: int = 5) -> dict[str, float]:
+    """Median ms per call of each fn, calls interleaved so that both see the same machine load."""
+    for _ in range(warmup):
+        for fn in fns.values():
+            fn()
+    ts: dict[str, list[float]] = {k: [] for k in fns}
+    for _ in range(reps):
+        for k, fn in fns.items():
+            t0 = time.perf_counter()
+            fn()
+            ts[k].append(time.perf_counter() - t0)
+    return {k: 1000.0 * statistics.median(v) for k, v in ts.items()}
+
+
+def served_vs_eager(reps: int, batch: int, precision: str = "fp32") -> dict[str, Any]:
+    """The served ensemble against eager torch: batch 1 on one thread, batch `batch` on two threads."""
+    from perception.ensemble.serving import ServedEnsemble, ServeSettings
+
+    ens, what = _ensemble()
+    h, w = ens.spec.image_hw
+    rng = np.random.default_rng(0)
+    left = rng.integers(0, 256, (batch, h, w, 3), dtype=np.uint8)
+    right = rng.integers(0, 256, (batch, h, w, 3), dtype=np.uint8)
+    one = ServedEnsemble.from_ensemble(ens, ServeSettings(precision=precision, threads=1, big_batch_threads=1))
+    two = ServedEnsemble.from_ensemble(ens, ServeSettings(precision=precision, threads=2, big_batch_threads=2))
+    res: dict[str, Any] = {"ensemble": what, "precision": precision, "batch": batch}
+    torch.set_num_threads(1)
+    b1 = _interleaved_ms(
+        {"torch": lambda: ens.estimate(left[:1], right[:1]), "onnx": lambda: one.estimate(left[:1], right[:1])},
+        reps,
+    )
+    res["b1_ms_torch_1thread"], res["b1_ms_onnx_1thread"] = b1["torch"], b1["onnx"]
+    res["b1_speedup"] = b1["torch"] / b1["onnx"]
+    torch.set_num_threads(2)
+    bb = _interleaved_ms(
+        {"torch": lambda: ens.estimate(left, right), "onnx": lambda: two.estimate(left, right)},
+        max(5, reps // 10),
+        warmup=2,
+    )
+    torch.set_num_threads(1)
+    res["pairs_per_s_torch_2threads"] = batch / (bb["torch"] / 1000.0)
+    res["pairs_per_s_onnx_2threads"] = batch / (bb["onnx"] / 1000.0)
+    res["batch_speedup"] = bb["torch"] / bb["onnx"]
+    return res
 
 
 def latency_and_throughput(reps: int, batch: int) -> dict[str, Any]:
@@ -136,8 +186,26 @@ def main(argv: list[str] | None = None) -> int:
     )
     ap.add_argument("--stereo-train", type=int, default=8000, help="training scenes of the comparison")
     ap.add_argument("--json", type=Path, default=None, help="also write the figures to this JSON file")
+    ap.add_argument("--served-batch", type=int, default=50, help="batch of the served-vs-eager throughput")
+    ap.add_argument("--precision", default="fp32", choices=("fp32",), help="served precision")
+    ap.add_argument("--skip-old", action="store_true", help="only the served-vs-eager figures")
     args = ap.parse_args(argv)
+    sv = served_vs_eager(args.reps, args.served_batch, args.precision)
+    print(
+        f"served ({sv['precision']}, ONNX Runtime) vs eager torch, one pair, 1 thread: "
+        f"{sv['b1_ms_onnx_1thread']:.2f} ms vs {sv['b1_ms_torch_1thread']:.2f} ms median "
+        f"({sv['b1_speedup']:.2f}x faster; target <= 5 ms)  [{sv['ensemble']}]"
+    )
+    print(
+        f"served vs eager, batch {sv['batch']}, 2 threads: {sv['pairs_per_s_onnx_2threads']:.0f} vs "
+        f"{sv['pairs_per_s_torch_2threads']:.0f} pairs/s ({sv['batch_speedup']:.2f}x; target >= 3x)"
+    )
+    if args.skip_old:
+        if args.json is not None:
+            args.json.write_text(json.dumps({"served": sv}, indent=2) + "\n")
+        return 0
     res = latency_and_throughput(args.reps, args.batch)
+    res["served"] = sv
     print(
         f"latency, one pair, 1 thread: ensemble {res['latency_ms_ensemble']:.2f} ms "
         f"(target <= 10), single path {res['latency_ms_single_path']:.2f} ms, "

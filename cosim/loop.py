@@ -28,6 +28,35 @@ REPORT_ALPHA = 0.1
 
 
 @dataclass(frozen=True)
+class OODFallback:
+    """What an ego does while its perception's OOD monitor alarms (documented in docs/ood.md).
+
+    From the first alarm until `hold_s` after the last one, the ego (1) raises a take-over request (the
+    ``takeover_request`` trace column: the driver is asked to take over), (2) tracks a lower set speed
+    (`v_set_factor` times its own) and (3) keeps a longer time gap, raised in `time_gap_levels_s` steps only as
+    far as the current estimated gap already allows (a jump to 2 s at a short gap would make the tube infeasible
+    and brake at a_min in a live lane). It never stops on its own: the controller keeps following the lead.
+    """
+
+    v_set_factor: float = 0.75
+    """Fallback set speed as a fraction of the ego's own (0, 1]."""
+    time_gap_levels_s: tuple[float, ...] = (1.0, 1.5, 2.0)
+    """Fallback time gaps (s), ascending; the largest that the estimated gap satisfies is used (never below
+    the ego's own time gap)."""
+    hold_s: float = 2.0
+    """The fallback holds this long after the last alarm (no chatter on single frames)."""
+
+    def __post_init__(self) -> None:
+        if not 0.0 < self.v_set_factor <= 1.0:
+            raise ValueError(f"OODFallback.v_set_factor must be in (0, 1] (got {self.v_set_factor})")
+        lv = tuple(float(x) for x in self.time_gap_levels_s)
+        if not lv or any(x < 0 for x in lv) or list(lv) != sorted(lv):
+            raise ValueError(f"OODFallback.time_gap_levels_s must be ascending and >= 0 (got {lv})")
+        if not self.hold_s >= 0.0:
+            raise ValueError(f"OODFallback.hold_s must be >= 0 (got {self.hold_s})")
+
+
+@dataclass(frozen=True)
 class LoopSettings:
     """How the loop runs (the scenario says what runs)."""
 
@@ -39,6 +68,9 @@ class LoopSettings:
     """Vehicles within this distance of an ego are handed to its renderer (m)."""
     stop_on_collision: bool = True
     """End the episode at the first collision involving an ego."""
+    ood_fallback: OODFallback | None = OODFallback()
+    """Fallback on an OOD alarm (None: alarms are recorded and the take-over requested, the controller
+    unchanged)."""
 
 
 @dataclass(frozen=True)
@@ -79,6 +111,12 @@ class StepRecord:
     """Smallest time-to-collision of this ego so far (s; inf when never closing)."""
     collided: bool
     timings: StepTimings
+    ood_score: float = math.nan
+    """The perception OOD monitor's score of this ego's frame (NaN without a monitor)."""
+    ood_alarm: bool = False
+    """The frame was flagged out of distribution."""
+    takeover_request: bool = False
+    """The OOD fallback was active this step (take-over requested; `OODFallback`)."""
 
 
 def _finite_or_none(x: Any) -> float | None:
@@ -126,6 +164,13 @@ class CoSimLoop:
         self._truths = [session.ground_truth(e) for e in self.ego_ids]
         self._a_prev = [0.0] * len(self.ego_ids)
         self._min_ttc = [math.inf] * len(self.ego_ids)
+        fb = self.settings.ood_fallback
+        self._hold_steps = 0 if fb is None else round(fb.hold_s / self.step_s)
+        self._fallback_until = [-1] * len(self.ego_ids)
+        self._fallback_ctrls: dict[tuple[str, float], EgoController] = {}
+        self.fallback_factory: Callable[[str, float, float], EgoController] | None = None
+        """(ego, time_gap_s, v_set_mps) -> controller used while the OOD fallback is active (set by
+        `build_loop`; None: the ego's own controller keeps running)."""
         self.last_frames: tuple[NDArray[np.uint8], NDArray[np.uint8]] | None = None
         """The batch of stereo frames of the last step, (B, H, W, 3) each (None when not rendering)."""
 
@@ -148,6 +193,24 @@ class CoSimLoop:
         left, right = np.stack(lefts), np.stack(rights)
         self.last_frames = (left, right)
         return left, right, ms
+
+    def _fallback(self, ego: str, ctrl: EgoController, est: Perception) -> EgoController:
+        """The ego's OOD-fallback controller for this step (built on first use per time-gap level)."""
+        fb = self.settings.ood_fallback
+        if fb is None or self.fallback_factory is None:
+            return ctrl
+        own = ctrl.settings
+        t_own = float(getattr(own, "time_gap_s", 0.0))
+        d_s = float(getattr(own, "stop_distance_m", 0.0))
+        v = max(float(est.xbar[2]), 0.1)
+        # the longest time gap the estimated gap already satisfies: opens the gap without an a_min jolt
+        t_ok = (float(est.mu_m) - d_s) / v
+        tg = max([t_own, *(x for x in fb.time_gap_levels_s if x <= t_ok)])
+        v_set = fb.v_set_factor * float(getattr(own, "v_set_mps", 20.0))
+        key = (ego, tg)
+        if key not in self._fallback_ctrls:
+            self._fallback_ctrls[key] = self.fallback_factory(ego, tg, v_set)
+        return self._fallback_ctrls[key]
 
     def step(self) -> list[StepRecord]:
         """Advance one SUMO step for all egos; returns their records (same order as `ego_ids`)."""
@@ -177,6 +240,10 @@ class CoSimLoop:
                 control_us.append(0.0)
                 continue
             est = estimates[i]
+            if est.ood_alarm:
+                self._fallback_until[i] = self.k + self._hold_steps
+            if self.k <= self._fallback_until[i]:
+                ctrl = self._fallback(e, ctrl, est)
             t0 = time.perf_counter()
             plan = ctrl.mpc.solve(est.xbar, est.r, self._a_prev[i])
             control_us.append((time.perf_counter() - t0) * 1e6)
@@ -221,6 +288,9 @@ class CoSimLoop:
                     min_ttc_s=self._min_ttc[i],
                     collided=e in collided,
                     timings=StepTimings(render_ms[i], perception_ms, control_us[i], sumo_ms, step_ms),
+                    ood_score=est.ood_score,
+                    ood_alarm=est.ood_alarm,
+                    takeover_request=self.k <= self._fallback_until[i],
                 )
             )
         self._truths = new_truths
@@ -273,6 +343,7 @@ def build_loop(
             lag_s=p.lag_s,
             model=p.model,
             noisy=p.noisy,
+            backend=getattr(p, "backend", "onnx"),
         )
     mismatch_fn = getattr(provider, "camera_mismatch", None)
     if mismatch_fn is not None:
@@ -291,7 +362,7 @@ def build_loop(
         from cosim.render import StereoRenderer
 
         renderer = StereoRenderer(scenario.camera, session.road, scenario.weather)
-    return CoSimLoop(
+    loop = CoSimLoop(
         session,
         provider,
         controllers,
@@ -301,6 +372,18 @@ def build_loop(
         renderer=renderer,
         settings=settings,
     )
+    if settings.ood_fallback is not None and getattr(provider, "ood_monitor", None) is not None:
+        scores = provider.calibration_scores
+
+        def fallback(ego: str, time_gap_s: float, v_set_mps: float) -> EgoController:
+            over = {**c.settings, "time_gap_s": time_gap_s, "v_set_mps": v_set_mps}
+            return make_controllers(c.name, [ego], scores, over, c.alpha)[ego]
+
+        # build one now so that a controller that cannot take the fallback settings fails before the run
+        if ego_ids and not controllers[ego_ids[0]].external:
+            fallback(ego_ids[0], max(settings.ood_fallback.time_gap_levels_s), 10.0)
+        loop.fallback_factory = fallback
+    return loop
 
 
 @dataclass

@@ -70,6 +70,10 @@ class Perception:
     """Box centre ``[d, dv, v]`` (m, m/s, m/s)."""
     r: NDArray[np.float64]
     """Box half-widths per unit quantile ``[sigma, sigma', 0]``."""
+    ood_score: float = math.nan
+    """The OOD monitor's score of this frame (`perception.ood`; NaN when the provider has no monitor)."""
+    ood_alarm: bool = False
+    """The score exceeded the monitor's calibrated threshold: the frame looks out of distribution."""
 
 
 class PerceptionProvider(Protocol):
@@ -238,7 +242,13 @@ class NoisyProvider:
 
 
 class EnsembleProvider:
-    """The deep ensemble on the batch of stereo frames; box from estimates lag_s apart plus odometry."""
+    """The deep ensemble on the batch of stereo frames; box from estimates lag_s apart plus odometry.
+
+    Served through ONNX Runtime by default (`perception.ensemble.serving`, ``backend="torch"``: eager torch),
+    one call per step for all egos. When the model's weights directory holds a calibrated OOD monitor
+    (`perception.ood.OOD_FILE`) every frame gets its score and alarm (`Perception.ood_score` / `ood_alarm`);
+    without one, `ood_monitor` is None and the loop reports no OOD figures (never a silent "in distribution").
+    """
 
     name = "ensemble"
     uses_frames = True
@@ -251,21 +261,29 @@ class EnsembleProvider:
         model: Path | None = None,
         integration: str = "euler",
         torch_threads: int = 1,
+        backend: str = "onnx",
     ) -> None:
         import torch
 
         from perception.ensemble import load_ensemble
+        from perception.ensemble.io import SHIPPED_DIR
+        from perception.ensemble.serving import ServeSettings, serve
+        from perception.ood import load_monitor
 
         # One thread: a batch of a few stereo pairs gains nothing from more, and on a loaded machine OpenMP
         # spin-waiting made two threads 10-20x slower (measured); studies parallelise over processes instead.
+        # The served model uses 2 non-spinning intra-op threads only from serving.BIG_BATCH egos on.
         torch.set_num_threads(torch_threads)
-        self.estimator = load_ensemble(model)
+        self.ensemble = load_ensemble(model)
+        self.backend = backend
+        self.estimator = serve(self.ensemble, backend, ServeSettings(threads=torch_threads))
         self.calibration_scores = np.sort(np.asarray(self.estimator.calibration_scores, dtype=np.float64))
         self.range_m = float(self.estimator.range_m)
         if self.calibration_scores.size == 0:
             raise ValueError(
                 f"ensemble {model or 'perception/weights'} has no calibration scores: calibrate it first"
             )
+        self.ood_monitor = load_monitor(SHIPPED_DIR if model is None else model)
         lag = _lag_steps(lag_s, step_s)
         self._boxes = [_LaggedBox(lag, step_s, integration) for _ in range(n_egos)]
 
@@ -282,6 +300,23 @@ class EnsembleProvider:
                 out[k] = (v, have)
         return out
 
+    def _infer(
+        self, left: NDArray[np.uint8], right: NDArray[np.uint8]
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float32] | None]:
+        from perception.ensemble.models import mixture
+        from perception.ensemble.serving import ServedEnsemble, torch_run
+
+        want_z = self.ood_monitor is not None
+        if isinstance(self.estimator, ServedEnsemble):
+            mus, vars_, z = self.estimator.run(left, right)
+        elif want_z:
+            mus, vars_, z = torch_run(self.ensemble, left, right)
+        else:
+            mus, vars_ = self.estimator.predict_paths(left, right)
+            z = None
+        mu, var = mixture(mus, vars_)
+        return mu, var, z
+
     def perceive(
         self,
         left: NDArray[np.uint8] | None,
@@ -291,12 +326,18 @@ class EnsembleProvider:
     ) -> list[Perception]:
         if left is None or right is None:
             raise ValueError("perception 'ensemble' needs rendered frames: run without --no-render")
-        mu, var = self.estimator.estimate(left, right)
+        mu, var, z = self._infer(left, right)
+        n = len(odometry)
+        if self.ood_monitor is not None and z is not None:
+            scores = self.ood_monitor.score(z)
+            alarms = scores > self.ood_monitor.threshold
+        else:
+            scores, alarms = np.full(n, math.nan), np.zeros(n, dtype=bool)
         out = []
         for i, odo in enumerate(odometry):
             m, s = float(mu[i]), math.sqrt(float(var[i]))
             xbar, r = self._boxes[i].box(m, s, odo)
-            out.append(Perception(m, s, xbar, r))
+            out.append(Perception(m, s, xbar, r, float(scores[i]), bool(alarms[i])))
         return out
 
 
@@ -310,6 +351,7 @@ def make_provider(
     model: Path | None = None,
     noisy: Mapping[str, Any] | None = None,
     integration: str = "euler",
+    backend: str = "onnx",
 ) -> PerceptionProvider:
     """Build a provider by name (``ensemble`` | ``oracle`` | ``noisy``); an unknown name lists the valid ones.
 
@@ -320,5 +362,7 @@ def make_provider(
     if name == "noisy":
         return NoisyProvider(n_egos, step_s, seed, lag_s=lag_s, overrides=noisy, integration=integration)
     if name == "ensemble":
-        return EnsembleProvider(n_egos, step_s, lag_s=lag_s, model=model, integration=integration)
+        return EnsembleProvider(
+            n_egos, step_s, lag_s=lag_s, model=model, integration=integration, backend=backend
+        )
     raise ValueError(f"unknown perception provider {name!r} (valid: {', '.join(PROVIDER_NAMES)})")

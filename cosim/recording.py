@@ -10,6 +10,9 @@ Conventions:
 - `interval_coverage` / `box_coverage` count only steps with a lead within the provider's range.
 - `speed_tracking_rmse` is the RMS of (ego speed - v_set) over all steps (following a slower lead counts as error).
 - `rms_jerk` is the RMS of the change of applied acceleration per SUMO step, divided by step_s (m/s^3).
+- `ood_alarm_rate` is the share of scored steps (ego-steps whose frame the perception's OOD monitor scored) with
+  an alarm; null when the perception has no monitor. `takeover_steps` counts ego-steps under the OOD fallback
+  (take-over requested), `takeover_requests` the separate requests (onsets).
 - `min_ttc_s` is the smallest time-to-collision d / (v_ego - v_lead) over closing steps (null when never closing);
   SUMO's SSM device values, where the session has them, sit beside it as `ssm_min_ttc_s`, `ssm_max_drac_mps2`.
 """
@@ -46,6 +49,7 @@ METRIC_KEYS = (
     "perception_ms_median",
     "control_us_median",
     "render_ms_median",
+    "ood_alarm_rate",
 )
 """Keys that metrics.json always holds (pooled over egos; `egos` holds the same per ego)."""
 
@@ -81,6 +85,9 @@ TRACE_COLUMNS = (
     "status",
     "min_ttc_s",
     "collided",
+    "ood",
+    "ood_score",
+    "takeover_request",
     "render_ms",
     "perception_ms",
     "control_us",
@@ -131,6 +138,9 @@ def _row(r: StepRecord) -> list[str]:
         r.status,
         _f(r.min_ttc_s),
         str(int(r.collided)),
+        str(int(r.ood_alarm)),
+        _f(r.ood_score),
+        str(int(r.takeover_request)),
         _f(r.timings.render_ms),
         _f(r.timings.perception_ms),
         _f(r.timings.control_us),
@@ -204,6 +214,9 @@ def episode_metrics(
     egos_per_step: dict[int, int] = {}
     for r in records:
         egos_per_step[r.step] = egos_per_step.get(r.step, 0) + 1
+    # OOD: only steps whose frame was scored count (no monitor: the rate is null, never a silent 0)
+    scored = [r for r in records if _finite(r.ood_score)]
+    takeover = {e: [r.takeover_request for r in rs] for e, rs in by_ego.items()}
     return {
         "collision": bool(collision),
         "min_gap_m": min(gaps) if gaps else None,
@@ -224,6 +237,12 @@ def episode_metrics(
         "perception_batch_ms_median": _median(list(per_step.values())),
         "control_us_median": _median([r.timings.control_us for r in records if r.plan is not None]),
         "render_ms_median": _median(render),
+        "ood_alarm_rate": float(np.mean([r.ood_alarm for r in scored])) if scored else None,
+        "ood_score_median": _median([float(r.ood_score) for r in scored]),
+        "takeover_steps": sum(r.takeover_request for r in records),
+        "takeover_requests": sum(
+            int(on and (j == 0 or not seq[j - 1])) for seq in takeover.values() for j, on in enumerate(seq)
+        ),
     }
 
 

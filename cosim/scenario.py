@@ -279,7 +279,10 @@ class PerceptionSpec:
     lag_s: float = 1.0
     """Frames this far apart give the relative-speed interval (Prop. 2)."""
     model: Path | None = None
-    """Ensemble directory (default: the shipped one in perception/weights)."""
+    """Ensemble directory (default: the shipped one in perception/weights); a scenario may also name a
+    registered model (``"paper"``: the paper's clear-only ensemble, `perception.model_names`)."""
+    backend: str = "onnx"
+    """Ensemble inference: ``onnx`` (ONNX Runtime, exported from the weights at first use) or ``torch`` (eager)."""
     noisy: dict[str, Any] = field(default_factory=dict)
     """perception.synthetic.HeteroscedasticErrorModel fields for the noisy provider (every field, file values
     over the defaults)."""
@@ -918,16 +921,23 @@ def _parse_camera(t: _Table, where: str) -> CameraSpec:
 
 
 def _parse_perception(t: _Table, base: Path, where: str) -> PerceptionSpec:
-    t.check_unknown(["provider", "lag_s", "model", "noisy"])
+    t.check_unknown(["provider", "lag_s", "model", "backend", "noisy"])
     provider = t.string("provider", "ensemble", PROVIDERS)
     lag_s = t.number("lag_s", 1.0, gt=0.0, le=10.0)
-    model = t.path("model", base, None)
+    from perception.model_names import NAMED_MODELS
+
+    raw_model = t.raw("model", None)
+    # a registered name ("paper") or a weights directory relative to the scenario file
+    model = NAMED_MODELS[raw_model] if isinstance(raw_model, str) and raw_model in NAMED_MODELS else None
+    if model is None:
+        model = t.path("model", base, None)
+    backend = t.string("backend", "onnx", ("onnx", "torch"))
     noisy_t = t.table("noisy")
     noisy: dict[str, Any] = dict(noisy_t.data)
     cls = _optional_class("perception.synthetic", "HeteroscedasticErrorModel")
     if cls is not None and dataclasses.is_dataclass(cls):
         noisy = _filled(_construct(where, "perception.noisy", cls, _dataclass_overrides(noisy_t, cls)))
-    return PerceptionSpec(provider=provider, lag_s=lag_s, model=model, noisy=noisy)
+    return PerceptionSpec(provider=provider, lag_s=lag_s, model=model, backend=backend, noisy=noisy)
 
 
 def _parse_controller(t: _Table, where: str) -> ControllerSpec:

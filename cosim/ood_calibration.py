@@ -1,0 +1,165 @@
+"""Fit and calibrate a model's OOD monitor (`perception.ood`) on freshly drawn in-distribution scenes, store it
+next to the weights, and measure its alarm rates on held-out in-distribution scenes and on shifted conditions.
+
+    OMP_NUM_THREADS=1 .venv/bin/python -m cosim.ood_calibration                    # the shipped (paper) model
+    OMP_NUM_THREADS=1 .venv/bin/python -m cosim.ood_calibration --model DIR --weathers clear rain:0.3 night:0.3
+
+In-distribution means the model's training conditions: `--weathers` lists them (``kind`` or ``kind:intensity``;
+scenes are rendered round-robin over the list) and `--lead-style` the lead appearance. The scene seeds are
+`cosim.dataset.split_seed(--seed, ...)` with a base seed no training split uses (default 7), so fit,
+calibration and test scenes come from different SUMO runs than training and than each other.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+
+def _weather(token: str) -> Any:
+    from cosim.render import WeatherSpec
+
+    kind, _, inten = token.partition(":")
+    return WeatherSpec(kind=kind, intensity=float(inten) if inten else 0.7)
+
+
+def render_conditions(
+    scenes: Any, weathers: Sequence[Any], lead_style: str = "training"
+) -> tuple[NDArray[np.uint8], NDArray[np.uint8]]:
+    """Render scene i in weathers[i % len(weathers)] (None or a WeatherSpec)."""
+    n = len(scenes)
+    left = np.empty((n, *scenes_hw(scenes), 3), np.uint8)
+    right = np.empty_like(left)
+    for j, w in enumerate(weathers):
+        idx = np.arange(j, n, len(weathers))
+        if len(idx) == 0:
+            continue
+        sub = scenes.subset(idx)
+        lj, rj = sub.render(weather=None if w is None or w.kind == "clear" else w, lead_style=lead_style)
+        left[idx], right[idx] = lj, rj
+    return left, right
+
+
+def scenes_hw(scenes: Any) -> tuple[int, int]:
+    from cosim.render import CameraSpec
+
+    cam = CameraSpec()
+    return cam.height_px, cam.width_px
+
+
+def embeddings(served: Any, left: NDArray[np.uint8], right: NDArray[np.uint8]) -> NDArray[np.float32]:
+    _, _, z = served.run(left, right)
+    return np.asarray(z)
+
+
+def calibrate(
+    model: Path | None,
+    *,
+    n_fit: int,
+    n_cal: int,
+    n_test: int,
+    seed: int,
+    weathers: Sequence[str],
+    lead_style: str,
+    shifted: Sequence[str],
+    settings: Any = None,
+    save: bool = True,
+) -> dict[str, Any]:
+    from cosim.dataset import generate_scenes, split_seed
+    from perception.ensemble import load_ensemble
+    from perception.ensemble.io import SHIPPED_DIR
+    from perception.ensemble.serving import ServedEnsemble
+    from perception.ood import OOD_FILE, OODMonitor, OODSettings
+
+    t0 = time.perf_counter()
+    ens = load_ensemble(model)
+    served = ServedEnsemble.from_ensemble(ens)
+    in_w = [_weather(w) for w in weathers]
+    sets = {}
+    scenes = {}
+    for split, n in (("train", n_fit), ("cal", n_cal), ("test", n_test)):
+        scenes[split] = sc = generate_scenes(n, split_seed(seed, split))
+        sets[split] = embeddings(served, *render_conditions(sc, in_w, lead_style))
+        print(f"{split}: {n} scenes embedded ({time.perf_counter() - t0:.0f} s)", file=sys.stderr)
+    mon = OODMonitor(settings or OODSettings()).fit(sets["train"]).calibrate(sets["cal"])
+    res: dict[str, Any] = {
+        "model": str(model or SHIPPED_DIR),
+        "in_distribution": {"weathers": list(weathers), "lead_style": lead_style},
+        "settings": dict(mon.settings.__dict__),
+        "n_fit": n_fit,
+        "n_cal": n_cal,
+        "threshold": mon.threshold,
+        "false_alarm_bound": mon.false_alarm_bound(),
+        "alarm_rate": {"in_distribution_test": float(mon.alarm(sets["test"]).mean())},
+    }
+    test_scenes = scenes["test"]
+    for token in shifted:
+        if token == "unseen_lead":
+            l, r = render_conditions(test_scenes, in_w, "unseen")
+        else:
+            l, r = render_conditions(test_scenes, [_weather(token)], lead_style)
+        res["alarm_rate"][token] = float(mon.alarm(embeddings(served, l, r)).mean())
+    mon.info = {k: v for k, v in res.items() if k != "settings"}
+    if save:
+        out = Path(model or SHIPPED_DIR) / OOD_FILE
+        mon.save(out)
+        res["saved"] = str(out)
+    res["wall_s"] = time.perf_counter() - t0
+    return res
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--model", type=Path, default=None, help="weights directory (default: the shipped one)")
+    ap.add_argument("--n-fit", type=int, default=3000, help="scenes that fit the density model")
+    ap.add_argument("--n-cal", type=int, default=3000, help="scenes that set the threshold")
+    ap.add_argument("--n-test", type=int, default=1000, help="held-out scenes for the measured rates")
+    ap.add_argument("--seed", type=int, default=7, help="base scene seed (training uses 0)")
+    ap.add_argument("--weathers", nargs="+", default=["clear"], help="in-distribution conditions")
+    ap.add_argument("--lead-style", default="training", choices=("training", "unseen"))
+    ap.add_argument(
+        "--shifted",
+        nargs="*",
+        default=["rain:0.7", "night:0.8", "rain:0.3", "night:0.3", "unseen_lead"],
+        help="shifted conditions whose alarm rate is measured",
+    )
+    ap.add_argument("--false-alarm-rate", type=float, default=None, help="target (default OODSettings')")
+    ap.add_argument("--no-save", action="store_true", help="measure only")
+    ap.add_argument("--json", type=Path, default=None, help="also write the results here")
+    args = ap.parse_args(argv)
+    from perception.ood import OODSettings
+
+    st = OODSettings() if args.false_alarm_rate is None else OODSettings(false_alarm_rate=args.false_alarm_rate)
+    try:
+        res = calibrate(
+            args.model,
+            n_fit=args.n_fit,
+            n_cal=args.n_cal,
+            n_test=args.n_test,
+            seed=args.seed,
+            weathers=args.weathers,
+            lead_style=args.lead_style,
+            shifted=args.shifted,
+            settings=st,
+            save=not args.no_save,
+        )
+    except (ValueError, OSError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    text = json.dumps(res, indent=2)
+    print(text)
+    if args.json is not None:
+        args.json.write_text(text + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

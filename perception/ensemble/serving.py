@@ -1,0 +1,315 @@
+"""Serve a DeepEnsemble through ONNX Runtime (CPU): the loop's default inference backend.
+
+Eager torch pays a per-operator dispatch cost that dominates at batch 1 (10-16 ms per stereo pair on one core
+here); the same graph exported to ONNX and run by onnxruntime's CPU provider costs a fraction of that, with the
+same outputs up to float rounding (tests/test_serving.py pins the difference).
+
+The exported graph takes the uint8 NHWC batches the renderer produces and does the normalisation itself, so
+the served call is one `session.run` per step for all egos. It returns the per-path means and variances in
+metres (the eq. 7 mixture is taken in float64 numpy, as in `DeepEnsemble.estimate`) and the concatenated path
+embeddings z (what `perception.ood` reads).
+
+Precision: fp32 (see `PRECISIONS` for why int8 is not offered).
+
+Exports are cached (``$CONFORMAL_ACC_CACHE`` or ``~/.cache/conformal-acc``) under a key made of the weights'
+model-card digest, the precision and the exporter versions, written atomically with a sha256 sidecar that is
+checked at load (a corrupt cache entry is exported again, never trusted).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import tempfile
+from collections.abc import Iterator
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+from numpy.typing import NDArray
+from torch import nn
+
+from perception.ensemble.models import DeepEnsemble, EnsembleSpec, mixture
+
+BACKENDS = ("onnx", "torch")
+"""Inference backends: ``onnx`` (ONNX Runtime, the default) and ``torch`` (eager, the reference)."""
+PRECISIONS = ("fp32",)
+"""Served precisions. int8 (static QDQ, per-channel, MinMax) was tried and failed the accuracy gate: MAE
+0.40 -> 2.36 m on 100 clear test scenes (gate: +0.05 m per bin); bf16 has no CPU kernels for these ops in
+onnxruntime 1.32. So fp32 only."""
+OPSET = 17
+CACHE_ENV = "CONFORMAL_ACC_CACHE"
+BIG_BATCH = 8
+"""From this batch size on, the served model runs on `ServeSettings.big_batch_threads` intra-op threads."""
+
+
+@dataclass(frozen=True)
+class ServeSettings:
+    """How the ensemble is served."""
+
+    precision: str = "fp32"
+    """One of `PRECISIONS`."""
+    threads: int = 1
+    """Intra-op threads for small batches (one ego): more threads only add synchronisation at batch 1."""
+    big_batch_threads: int = 2
+    """Intra-op threads from `BIG_BATCH` pairs on (dozens of egos in one step); 1 = always one thread."""
+    cache_dir: Path | None = None
+    """Where exports are kept (None: ``$CONFORMAL_ACC_CACHE`` or ``~/.cache/conformal-acc``)."""
+
+    def __post_init__(self) -> None:
+        if self.precision not in PRECISIONS:
+            raise ValueError(f"ServeSettings.precision must be one of {PRECISIONS} (got {self.precision!r})")
+        for name in ("threads", "big_batch_threads"):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, int) or v < 1:
+                raise ValueError(f"ServeSettings.{name} must be an integer >= 1 (got {v!r})")
+
+
+def default_cache_dir() -> Path:
+    env = os.environ.get(CACHE_ENV)
+    return Path(env) if env else Path.home() / ".cache" / "conformal-acc"
+
+
+class _Graph(nn.Module):
+    """uint8 NHWC pair -> per-path (mu (B, m) m, var (B, m) m^2, z (B, sum embed)): what gets exported."""
+
+    def __init__(self, ens: DeepEnsemble) -> None:
+        super().__init__()
+        self.ens = ens
+        s = ens.spec
+        self.offset = 255.0 * s.pixel_mean
+        self.scale = 1.0 / (255.0 * s.pixel_std)
+        self.range_m = s.range_m
+
+    def forward(self, left: torch.Tensor, right: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        lt = (left.permute(0, 3, 1, 2).float() - self.offset) * self.scale
+        rt = (right.permute(0, 3, 1, 2).float() - self.offset) * self.scale
+        mus, vars_, zs = [], [], []
+        for path in self.ens.path_modules:
+            z = path.embedding(lt, rt)
+            mu, var = path.head(z)
+            mus.append(mu)
+            vars_.append(var)
+            zs.append(z)
+        r = self.range_m
+        return torch.stack(mus, dim=1) * r, torch.stack(vars_, dim=1) * (r * r), torch.cat(zs, dim=1)
+
+
+def export_onnx(ens: DeepEnsemble, path: Path) -> None:
+    """Export the ensemble (eval mode, folded or not) with a dynamic batch axis (opset 17, TorchScript exporter:
+    the dynamo exporter of torch 2.x failed on these graphs when it was tried)."""
+    h, w = ens.spec.image_hw
+    g = _Graph(ens).eval()
+    x = torch.zeros(2, h, w, 3, dtype=torch.uint8)
+    batch = {0: "batch"}
+    with torch.no_grad():
+        torch.onnx.export(
+            g,
+            (x, x),
+            str(path),
+            input_names=["left", "right"],
+            output_names=["mu", "var", "z"],
+            dynamic_axes={"left": batch, "right": batch, "mu": batch, "var": batch, "z": batch},
+            opset_version=OPSET,
+            dynamo=False,
+        )
+
+
+def _sha256(path: Path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for chunk in iter(lambda: fh.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()
+
+
+def weights_digest(ens: DeepEnsemble) -> str:
+    """Digest of the ensemble's parameters and spec (identifies an export without trusting file names)."""
+    h = hashlib.sha256(json.dumps(ens.spec.to_dict(), sort_keys=True).encode())
+    h.update(b"folded" if ens.folded else b"unfolded")
+    for k, v in ens.state_dict().items():
+        h.update(k.encode())
+        h.update(v.detach().cpu().contiguous().numpy().tobytes())
+    return h.hexdigest()
+
+
+def cache_key(ens: DeepEnsemble, precision: str) -> str:
+    import onnx
+
+    meta = f"{weights_digest(ens)}|{precision}|opset{OPSET}|torch{torch.__version__}|onnx{onnx.__version__}"
+    return hashlib.sha256(meta.encode()).hexdigest()[:24]
+
+
+def cached_export(
+    ens: DeepEnsemble,
+    precision: str = "fp32",
+    cache_dir: Path | None = None,
+) -> Path:
+    """Path of the ONNX export of `ens` at `precision`, exported on first use (atomic write, sha256 sidecar)."""
+    if precision not in PRECISIONS:
+        raise ValueError(f"precision must be one of {PRECISIONS} (got {precision!r})")
+    root = Path(cache_dir) if cache_dir is not None else default_cache_dir()
+    root.mkdir(parents=True, exist_ok=True)
+    key = cache_key(ens, precision)
+    target = root / f"ensemble_{precision}_{key}.onnx"
+    sidecar = target.with_suffix(".sha256")
+    if target.is_file() and sidecar.is_file() and sidecar.read_text().strip() == _sha256(target):
+        return target
+    with tempfile.TemporaryDirectory(dir=root) as tmp:
+        out = Path(tmp) / "fp32.onnx"
+        export_onnx(ens, out)
+        digest = _sha256(out)
+        os.replace(out, target)
+    tmp_side = sidecar.with_suffix(f".tmp{os.getpid()}")
+    tmp_side.write_text(digest + "\n")
+    os.replace(tmp_side, sidecar)
+    return target
+
+
+def _session(path: Path, threads: int) -> Any:
+    import onnxruntime as ort
+
+    so = ort.SessionOptions()
+    so.intra_op_num_threads = threads
+    so.inter_op_num_threads = 1
+    so.execution_mode = ort.ExecutionMode.ORT_SEQUENTIAL
+    so.graph_optimization_level = ort.GraphOptimizationLevel.ORT_ENABLE_ALL
+    # no spin-waiting: on a shared, loaded machine spinning worker threads starve everything else (the same
+    # effect made two torch threads 10-20x slower in the loop)
+    so.add_session_config_entry("session.intra_op.allow_spinning", "0")
+    so.log_severity_level = 3
+    return ort.InferenceSession(str(path), sess_options=so, providers=["CPUExecutionProvider"])
+
+
+class ServedEnsemble:
+    """A DeepEnsemble served by ONNX Runtime; implements perception.estimator.HeadwayEstimator.
+
+    >>> from perception.ensemble import load_ensemble                     # doctest: +SKIP
+    >>> served = ServedEnsemble.from_ensemble(load_ensemble())            # doctest: +SKIP
+    >>> mu, var = served.estimate(left_u8, right_u8)                      # doctest: +SKIP
+    """
+
+    backend = "onnx"
+
+    def __init__(
+        self,
+        onnx_path: Path,
+        spec: EnsembleSpec,
+        calibration_scores: NDArray[np.float64],
+        settings: ServeSettings | None = None,
+    ) -> None:
+        self.settings = settings or ServeSettings()
+        self.onnx_path = Path(onnx_path)
+        self.spec = spec
+        self.calibration_scores: NDArray[np.float64] = np.sort(np.asarray(calibration_scores, np.float64))
+        self._small = _session(self.onnx_path, self.settings.threads)
+        big = self.settings.big_batch_threads
+        self._big = self._small if big == self.settings.threads else _session(self.onnx_path, big)
+        self.last_embedding: NDArray[np.float32] | None = None
+        """Path embeddings z (B, sum embed_dim) of the last call (`perception.ood` reads them)."""
+
+    @classmethod
+    def from_ensemble(
+        cls,
+        ens: DeepEnsemble,
+        settings: ServeSettings | None = None,
+    ) -> ServedEnsemble:
+        """Export (or reuse the cached export of) `ens` and serve it, with the ensemble's calibration scores."""
+        settings = settings or ServeSettings()
+        path = cached_export(ens, settings.precision, settings.cache_dir)
+        return cls(path, ens.spec, ens.calibration_scores, settings)
+
+    @property
+    def range_m(self) -> float:
+        return self.spec.range_m
+
+    @property
+    def camera(self) -> dict[str, Any]:
+        return dict(self.spec.camera)
+
+    @property
+    def path_names(self) -> list[str]:
+        return [p.name for p in self.spec.paths]
+
+    def set_calibration_scores(self, scores: NDArray[np.float64]) -> None:
+        scores = np.asarray(scores, dtype=np.float64)
+        if scores.ndim != 1 or not np.all(np.isfinite(scores)):
+            raise ValueError(f"calibration scores must be a finite 1-D array (got shape {scores.shape})")
+        self.calibration_scores = np.sort(scores)
+
+    def _check(self, name: str, a: NDArray[np.uint8]) -> NDArray[np.uint8]:
+        h, w = self.spec.image_hw
+        a = np.asarray(a)
+        if a.dtype != np.uint8 or a.ndim != 4 or a.shape[1:] != (h, w, 3):
+            raise ValueError(f"{name} batch must be uint8 of shape (B, {h}, {w}, 3) (got {a.dtype} {a.shape})")
+        return np.ascontiguousarray(a)
+
+    def run(
+        self, left_u8: NDArray[np.uint8], right_u8: NDArray[np.uint8], batch_size: int = 256
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float32]]:
+        """Per-path (mu (B, m), var (B, m)) float64 in metres / m^2 and the embeddings z (B, E) float32."""
+        left, right = self._check("left", left_u8), self._check("right", right_u8)
+        if len(left) != len(right):
+            raise ValueError(f"left and right batch sizes differ ({len(left)} vs {len(right)})")
+        sess = self._big if len(left) >= BIG_BATCH else self._small
+        mus, vars_, zs = [], [], []
+        for s in range(0, max(len(left), 1), batch_size):
+            mu, var, z = sess.run(None, {"left": left[s : s + batch_size], "right": right[s : s + batch_size]})
+            mus.append(mu)
+            vars_.append(var)
+            zs.append(z)
+        z_all = np.concatenate(zs).astype(np.float32, copy=False)
+        self.last_embedding = z_all
+        return np.concatenate(mus).astype(np.float64), np.concatenate(vars_).astype(np.float64), z_all
+
+    def predict_paths(
+        self, left_u8: NDArray[np.uint8], right_u8: NDArray[np.uint8], batch_size: int = 256
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        mu, var, _ = self.run(left_u8, right_u8, batch_size)
+        return mu, var
+
+    def estimate(
+        self, left_u8: NDArray[np.uint8], right_u8: NDArray[np.uint8]
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """Eq. 7 mixture (mu (B,), var (B,)) in metres and m^2."""
+        mus, vars_ = self.predict_paths(left_u8, right_u8)
+        return mixture(mus, vars_)
+
+    def scores(
+        self, left_u8: NDArray[np.uint8], right_u8: NDArray[np.uint8], headway_m: NDArray[np.float64]
+    ) -> NDArray[np.float64]:
+        """Normalised nonconformity scores |mu - d| / sigma of the served mixture, unsorted."""
+        mu, var = self.estimate(left_u8, right_u8)
+        return np.abs(mu - np.asarray(headway_m, dtype=np.float64)) / np.sqrt(var)
+
+
+def serve(
+    ens: DeepEnsemble, backend: str = "onnx", settings: ServeSettings | None = None
+) -> DeepEnsemble | ServedEnsemble:
+    """The estimator for a backend name (``onnx`` | ``torch``); an unknown name lists the valid ones."""
+    if backend == "torch":
+        return ens
+    if backend == "onnx":
+        return ServedEnsemble.from_ensemble(ens, settings)
+    raise ValueError(f"unknown inference backend {backend!r} (valid: {', '.join(BACKENDS)})")
+
+
+def torch_run(
+    ens: DeepEnsemble, left_u8: NDArray[np.uint8], right_u8: NDArray[np.uint8], batch_size: int = 256
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float32]]:
+    """Eager counterpart of `ServedEnsemble.run`: per-path (mu, var) in metres / m^2 and the embeddings z,
+    from one pass of each path (the head reads the z it returns)."""
+    mus, vars_, zs = [], [], []
+    r = ens.spec.range_m
+    with torch.inference_mode():
+        for s in range(0, len(left_u8), batch_size):
+            lt, rt = ens.preprocess(left_u8[s : s + batch_size], right_u8[s : s + batch_size])
+            zp = [p.embedding(lt, rt) for p in ens.path_modules]
+            heads = [p.head(z) for p, z in zip(ens.path_modules, zp)]
+            mus.append((torch.stack([h[0] for h in heads], dim=1) * r).double().numpy())
+            vars_.append((torch.stack([h[1] for h in heads], dim=1) * (r * r)).double().numpy())
+            zs.append(torch.cat(zp, dim=1).numpy())
+    return np.concatenate(mus), np.concatenate(vars_), np.concatenate(zs).astype(np.float32, copy=False)
