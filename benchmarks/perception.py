@@ -55,17 +55,23 @@ def _median_ms(fn: Any, reps: int, warmup: int = 20) -> float:
 
 
 def _interleaved_ms(fns: dict[str, Any], reps: int, warmup: int = 5) -> dict[str, float]:
-    """Median ms per call of each fn, calls interleaved so that both see the same machine load."""
+    """Median wall ms per call of each fn (key), and median CPU ms of this process (key + "_cpu"), calls
+    interleaved so that both see the same machine load. On a loaded machine the wall time includes waiting for
+    a core; the CPU time is close to what a quiet machine's wall time would be (one thread)."""
     for _ in range(warmup):
         for fn in fns.values():
             fn()
     ts: dict[str, list[float]] = {k: [] for k in fns}
+    cs: dict[str, list[float]] = {k: [] for k in fns}
     for _ in range(reps):
         for k, fn in fns.items():
-            t0 = time.perf_counter()
+            c0, t0 = time.process_time(), time.perf_counter()
             fn()
             ts[k].append(time.perf_counter() - t0)
-    return {k: 1000.0 * statistics.median(v) for k, v in ts.items()}
+            cs[k].append(time.process_time() - c0)
+    out = {k: 1000.0 * statistics.median(v) for k, v in ts.items()}
+    out.update({f"{k}_cpu": 1000.0 * statistics.median(v) for k, v in cs.items()})
+    return out
 
 
 def served_vs_eager(reps: int, batch: int, precision: str = "fp32") -> dict[str, Any]:
@@ -86,6 +92,7 @@ def served_vs_eager(reps: int, batch: int, precision: str = "fp32") -> dict[str,
         reps,
     )
     res["b1_ms_torch_1thread"], res["b1_ms_onnx_1thread"] = b1["torch"], b1["onnx"]
+    res["b1_cpu_ms_torch"], res["b1_cpu_ms_onnx"] = b1["torch_cpu"], b1["onnx_cpu"]
     res["b1_speedup"] = b1["torch"] / b1["onnx"]
     torch.set_num_threads(2)
     bb = _interleaved_ms(
@@ -194,7 +201,8 @@ def main(argv: list[str] | None = None) -> int:
     print(
         f"served ({sv['precision']}, ONNX Runtime) vs eager torch, one pair, 1 thread: "
         f"{sv['b1_ms_onnx_1thread']:.2f} ms vs {sv['b1_ms_torch_1thread']:.2f} ms median "
-        f"({sv['b1_speedup']:.2f}x faster; target <= 5 ms)  [{sv['ensemble']}]"
+        f"({sv['b1_speedup']:.2f}x faster; target <= 5 ms); CPU time {sv['b1_cpu_ms_onnx']:.2f} vs "
+        f"{sv['b1_cpu_ms_torch']:.2f} ms  [{sv['ensemble']}]"
     )
     print(
         f"served vs eager, batch {sv['batch']}, 2 threads: {sv['pairs_per_s_onnx_2threads']:.0f} vs "

@@ -39,7 +39,7 @@ def run_once(path: Path, duration_s: float, peer: str | None = None) -> dict[str
         loop = build_loop(s, sim)
         steps: list[dict[str, float]] = []
         collided = False
-        t_all = time.perf_counter()
+        t_all, c_all = time.perf_counter(), time.process_time()
         while not loop.done:
             t0 = time.perf_counter()
             recs = loop.step()
@@ -56,6 +56,7 @@ def run_once(path: Path, duration_s: float, peer: str | None = None) -> dict[str
             )
             collided = collided or any(r.collided for r in recs)
         wall_s = time.perf_counter() - t_all
+        cpu_s = time.process_time() - c_all
     sim_s = len(steps) * s.step_s
     med = {k: statistics.median(st[k] for st in steps) for k in steps[0]}
     med["other_ms"] = med["step_ms"] - sum(med[k] for k in ("render_ms", "perception_ms", "control_ms", "sumo_ms"))
@@ -63,6 +64,9 @@ def run_once(path: Path, duration_s: float, peer: str | None = None) -> dict[str
         "egos": len(s.egos),
         "steps": len(steps),
         "realtime_factor": sim_s / wall_s,
+        # CPU seconds of this process (all its threads) per simulated second: on a quiet 2-core machine the
+        # wall-clock factor lies between sim_s / cpu_s (one busy core) and 2 sim_s / cpu_s (both)
+        "cpu_realtime_factor": sim_s / cpu_s,
         "median_ms": med,
         "collision": collided,
         "perception": "oracle" if peer == "oracle" else f"ensemble ({s.perception.backend})",
@@ -82,7 +86,8 @@ def main(argv: list[str] | None = None) -> int:
     for k, r in res.items():
         m = r["median_ms"]
         print(
-            f"{k:7s} {r['egos']} egos, {r['perception']}: {r['realtime_factor']:.2f}x real time; median step "
+            f"{k:7s} {r['egos']} egos, {r['perception']}: {r['realtime_factor']:.2f}x real time "
+            f"(CPU-time factor {r['cpu_realtime_factor']:.2f}x); median step "
             f"{m['step_ms']:.1f} ms = render {m['render_ms']:.1f} + perception {m['perception_ms']:.1f} + MPC "
             f"{m['control_ms']:.1f} + SUMO {m['sumo_ms']:.1f} + scene queries/other {m['other_ms']:.1f}; "
             f"collision {r['collision']}"

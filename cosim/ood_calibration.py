@@ -55,9 +55,14 @@ def scenes_hw(scenes: Any) -> tuple[int, int]:
     return cam.height_px, cam.width_px
 
 
-def embeddings(served: Any, left: NDArray[np.uint8], right: NDArray[np.uint8]) -> NDArray[np.float32]:
+def features(
+    served: Any, left: NDArray[np.uint8], right: NDArray[np.uint8]
+) -> tuple[NDArray[np.float32], NDArray[np.float64]]:
+    """What the monitor reads: the served model's embeddings and the image statistics."""
+    from perception.ood import image_features
+
     _, _, z = served.run(left, right)
-    return np.asarray(z)
+    return np.asarray(z), image_features(left, right)
 
 
 def calibrate(
@@ -87,18 +92,18 @@ def calibrate(
     scenes = {}
     for split, n in (("train", n_fit), ("cal", n_cal), ("test", n_test)):
         scenes[split] = sc = generate_scenes(n, split_seed(seed, split))
-        sets[split] = embeddings(served, *render_conditions(sc, in_w, lead_style))
+        sets[split] = features(served, *render_conditions(sc, in_w, lead_style))
         print(f"{split}: {n} scenes embedded ({time.perf_counter() - t0:.0f} s)", file=sys.stderr)
-    mon = OODMonitor(settings or OODSettings()).fit(sets["train"]).calibrate(sets["cal"])
+    mon = OODMonitor(settings or OODSettings()).fit(*sets["train"]).calibrate(*sets["cal"])
     res: dict[str, Any] = {
         "model": str(model or SHIPPED_DIR),
         "in_distribution": {"weathers": list(weathers), "lead_style": lead_style},
         "settings": dict(mon.settings.__dict__),
         "n_fit": n_fit,
         "n_cal": n_cal,
-        "threshold": mon.threshold,
+        "thresholds": {"embedding": mon.thresholds[0], "image": mon.thresholds[1]},
         "false_alarm_bound": mon.false_alarm_bound(),
-        "alarm_rate": {"in_distribution_test": float(mon.alarm(sets["test"]).mean())},
+        "alarm_rate": {"in_distribution_test": float(mon.alarm(*sets["test"]).mean())},
     }
     test_scenes = scenes["test"]
     for token in shifted:
@@ -106,7 +111,7 @@ def calibrate(
             l, r = render_conditions(test_scenes, in_w, "unseen")
         else:
             l, r = render_conditions(test_scenes, [_weather(token)], lead_style)
-        res["alarm_rate"][token] = float(mon.alarm(embeddings(served, l, r)).mean())
+        res["alarm_rate"][token] = float(mon.alarm(*features(served, l, r)).mean())
     mon.info = {k: v for k, v in res.items() if k != "settings"}
     if save:
         out = Path(model or SHIPPED_DIR) / OOD_FILE

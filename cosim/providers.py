@@ -329,7 +329,9 @@ class EnsembleProvider:
         mu, var, z = self._infer(left, right)
         n = len(odometry)
         if self.ood_monitor is not None and z is not None:
-            scores = self.ood_monitor.score(z)
+            from perception.ood import image_features
+
+            scores = self.ood_monitor.score(z, image_features(left, right))
             alarms = scores > self.ood_monitor.threshold
         else:
             scores, alarms = np.full(n, math.nan), np.zeros(n, dtype=bool)

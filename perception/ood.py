@@ -1,27 +1,36 @@
-"""A calibrated out-of-distribution monitor on the ensemble's path embeddings, with a stated false-alarm rate.
+"""A calibrated out-of-distribution monitor with a stated false-alarm rate: two density scores, one on the
+ensemble's path embeddings and one on image statistics, each with a split-conformal threshold.
 
-Score: a density model of the in-distribution embeddings z (the concatenated path embeddings the heads read,
-`ServedEnsemble.run` / `serving.torch_run`): PCA to `OODSettings.components` directions, then
+Scores (each a Gaussian density model of in-distribution data, about 1 on in-distribution frames):
 
-    score(z) = (Mahalanobis^2 in the kept directions) / k + (squared residual outside them) / mean residual,
+- embedding: the concatenated path embeddings z the heads read (`ServedEnsemble.run` / `serving.torch_run`),
+  PCA to `OODSettings.components` directions; score = Mahalanobis^2 in them / k + squared residual outside
+  them / its mean. Catches what changes the network's internal representation (an unseen lead, a new effect).
+- image: `image_features` (per-channel mean and spread, top/bottom brightness, gradient energy of both images, on
+  a 4x subsampled grid); score = Mahalanobis^2 / dim. Catches global changes of the picture (rain, night, fog)
+  sharply: measured on the paper model's clear-only data, rain and night at intensity 0.3 already score beyond
+  every clear calibration frame.
 
-each term about 1 on in-distribution frames. A frame whose embedding lies far from everything the ensemble was
-trained on (rain, night, fog, an unseen lead for a clear-only model) scores high, whatever the headway it reads.
+Thresholds: split-conformal on a separate in-distribution calibration set. Each score gets half the budget,
+``threshold`` = the ceil((n + 1)(1 - far / 2)) / n empirical quantile of its calibration scores, so for a new
+exchangeable in-distribution frame P(either score above its threshold) <= far (the stated false-alarm rate
+`OODSettings.false_alarm_rate`, union bound). Fit and calibration sets must be disjoint (the fit set's own scores
+are optimistically small). The reported score is max(score_z / threshold_z, score_img / threshold_img): > 1 is
+an alarm.
 
-Threshold: split-conformal on a separate in-distribution calibration set: ``threshold`` is the
-ceil((n + 1)(1 - far)) / n empirical quantile of its scores, so for a new exchangeable in-distribution frame
-P(score > threshold) <= far (the stated false-alarm rate `OODSettings.false_alarm_rate`). Fit and calibration
-sets must be disjoint (the fit set's own scores are optimistically small).
-
-The monitor is per model: thresholds live next to the weights (`OOD_FILE` in the weights directory, .npz,
-no pickle), written by ``python -m cosim.ood_calibration`` which draws and renders the in-distribution scenes.
+The monitor is per model: it lives next to the weights (`OOD_FILE` in the weights directory, .npz, no pickle),
+written by ``python -m cosim.ood_calibration``, which draws and renders the in-distribution scenes.
 
 >>> import numpy as np
 >>> rng = np.random.default_rng(0)
->>> mon = OODMonitor(OODSettings(components=4, false_alarm_rate=0.01)).fit(rng.normal(size=(500, 8)))
->>> mon = mon.calibrate(rng.normal(size=(500, 8)))
->>> bool(mon.alarm(rng.normal(size=(1, 8)) + 10.0)[0])
-True
+>>> def frames(n, shade=0):
+...     img = np.clip(rng.normal(120, 30, (n, 16, 32, 3)) - shade, 0, 255).astype(np.uint8)
+...     return img, img
+>>> def data(n, shift=0.0, shade=0):
+...     return rng.normal(size=(n, 8)) + shift, image_features(*frames(n, shade))
+>>> mon = OODMonitor(OODSettings(components=4, false_alarm_rate=0.01)).fit(*data(500)).calibrate(*data(500))
+>>> bool(mon.alarm(*data(1, shade=60))[0]), bool(mon.alarm(*data(1, shift=10.0))[0])
+(True, True)
 """
 
 from __future__ import annotations
@@ -37,7 +46,9 @@ from numpy.typing import NDArray
 
 OOD_FILE = "ood_monitor.npz"
 """File name of a model's calibrated monitor, in its weights directory."""
-FORMAT_VERSION = 1
+FORMAT_VERSION = 2
+IMAGE_FEATURES = 20
+"""Length of `image_features` per stereo pair."""
 
 
 class OODNotReadyError(RuntimeError):
@@ -49,10 +60,10 @@ class OODSettings:
     """How the monitor is built."""
 
     components: int = 32
-    """PCA directions kept for the Mahalanobis term (the rest enters as the residual energy)."""
+    """PCA directions kept for the embedding's Mahalanobis term (the rest enters as the residual energy)."""
     false_alarm_rate: float = 0.002
-    """Target P(alarm) on in-distribution frames; the threshold is its split-conformal quantile. Kept well
-    below the 1 % budget because closed-loop frames are correlated and not exactly the calibration scenes."""
+    """Target P(alarm) on in-distribution frames, split over the two scores. Kept well below the issue's 1 %
+    because closed-loop frames are correlated and not exactly the calibration scenes."""
     ridge: float = 1e-6
     """Added to the kept eigenvalues (relative to the largest) so that a flat direction cannot divide by ~0."""
 
@@ -65,118 +76,197 @@ class OODSettings:
             raise ValueError(f"OODSettings.ridge must be >= 0 (got {self.ridge!r})")
 
 
+def image_features(left: NDArray[np.uint8], right: NDArray[np.uint8]) -> NDArray[np.float64]:
+    """(B, IMAGE_FEATURES) statistics of uint8 stereo batches (B, H, W, 3): per image, per-channel mean and
+    standard deviation, mean grey of the top and bottom halves, mean |horizontal| and |vertical| grey gradient;
+    on every 4th pixel (cheap: about 20 us per pair)."""
+    out = []
+    for img in (left, right):
+        a = np.asarray(img)
+        if a.dtype != np.uint8 or a.ndim != 4 or a.shape[-1] != 3:
+            raise ValueError(f"image_features: need uint8 (B, H, W, 3) batches (got {a.dtype} {a.shape})")
+        x = a[:, ::4, ::4].astype(np.float32) * (1.0 / 255.0)
+        g = x.mean(axis=-1)
+        h = g.shape[1] // 2
+        out += [
+            x.mean(axis=(1, 2)),
+            x.std(axis=(1, 2)),
+            g[:, :h].mean(axis=(1, 2))[:, None],
+            g[:, h:].mean(axis=(1, 2))[:, None],
+            np.abs(np.diff(g, axis=2)).mean(axis=(1, 2))[:, None],
+            np.abs(np.diff(g, axis=1)).mean(axis=(1, 2))[:, None],
+        ]
+    return np.concatenate(out, axis=1).astype(np.float64)
+
+
+class _Density:
+    """Gaussian density score: PCA-Mahalanobis in k directions (+ residual energy when k < dim), ~1 in
+    distribution. Parameters are rounded to float32 at fit so that a saved and loaded copy scores identically."""
+
+    def __init__(self, k: int, ridge: float) -> None:
+        self.k = k
+        self.ridge = ridge
+        self.mean: NDArray[np.float64] | None = None
+        self.basis: NDArray[np.float64] | None = None
+        self.eigvals: NDArray[np.float64] | None = None
+        self.residual_mean = 0.0
+
+    def fit(self, x: NDArray[np.float64], what: str) -> None:
+        k = min(self.k, x.shape[1])
+        if len(x) <= k:
+            raise ValueError(f"OODMonitor.fit needs more than {k} samples of the {what} (got {len(x)})")
+        self.mean = x.mean(axis=0).astype(np.float32).astype(np.float64)
+        xc = x - self.mean
+        # SVD of the centred data: right singular vectors are the covariance's eigenvectors
+        _, s, vt = np.linalg.svd(xc, full_matrices=False)
+        ev = s**2 / (len(x) - 1)
+        self.basis = vt[:k].T.astype(np.float32).astype(np.float64)
+        self.eigvals = ev[:k] + self.ridge * max(float(ev[0]), 1e-30)
+        self.residual_mean = 0.0
+        if k < x.shape[1]:
+            self.residual_mean = float(max(self._residual(xc).mean(), 1e-12))
+
+    def _residual(self, xc: NDArray[np.float64]) -> NDArray[np.float64]:
+        assert self.basis is not None
+        p = xc @ self.basis
+        return np.maximum((xc * xc).sum(axis=1) - (p * p).sum(axis=1), 0.0)
+
+    def score(self, x: NDArray[np.float64]) -> NDArray[np.float64]:
+        assert self.mean is not None and self.basis is not None and self.eigvals is not None
+        xc = x - self.mean
+        p = xc @ self.basis
+        s = (p * p / self.eigvals).sum(axis=1) / len(self.eigvals)
+        if self.residual_mean > 0:
+            s = s + self._residual(xc) / self.residual_mean
+        return s
+
+    def arrays(self, prefix: str) -> dict[str, NDArray[Any]]:
+        assert self.mean is not None and self.basis is not None and self.eigvals is not None
+        return {
+            f"{prefix}_mean": self.mean.astype(np.float32),
+            f"{prefix}_basis": self.basis.astype(np.float32),
+            f"{prefix}_eigvals": self.eigvals,
+            f"{prefix}_residual_mean": np.array(self.residual_mean),
+        }
+
+    @classmethod
+    def from_arrays(cls, f: Any, prefix: str, ridge: float) -> _Density:
+        basis = np.asarray(f[f"{prefix}_basis"], dtype=np.float64)
+        d = cls(basis.shape[1], ridge)
+        d.mean = np.asarray(f[f"{prefix}_mean"], dtype=np.float64)
+        d.basis = basis
+        d.eigvals = np.asarray(f[f"{prefix}_eigvals"], dtype=np.float64)
+        d.residual_mean = float(f[f"{prefix}_residual_mean"])
+        return d
+
+
 class OODMonitor:
-    """Embedding density score with a split-conformal threshold. Call order: `fit`, `calibrate`, then
-    `score` / `alarm`; out of order raises `OODNotReadyError`."""
+    """Embedding and image-statistics density scores with split-conformal thresholds. Call order: `fit`,
+    `calibrate`, then `score` / `alarm`; out of order raises `OODNotReadyError`."""
 
     def __init__(self, settings: OODSettings | None = None) -> None:
         self.settings = settings or OODSettings()
-        self.mean: NDArray[np.float64] | None = None
-        self.basis: NDArray[np.float64] | None = None
-        """(E, k) orthonormal PCA directions."""
-        self.eigvals: NDArray[np.float64] | None = None
-        self.residual_mean: float = math.nan
-        self.threshold: float = math.nan
+        self._z = _Density(self.settings.components, self.settings.ridge)
+        self._img = _Density(IMAGE_FEATURES, self.settings.ridge)
+        self.thresholds: tuple[float, float] = (math.nan, math.nan)
+        """(embedding, image) thresholds."""
         self.calibration_scores: NDArray[np.float64] = np.zeros(0)
-        """Sorted scores of the calibration set."""
+        """Sorted combined scores max(s_z / t_z, s_img / t_img) of the calibration set (alarm: > 1)."""
         self.info: dict[str, Any] = {}
         """Free-form provenance (what data fitted and calibrated it), saved with the monitor."""
 
+    threshold = 1.0
+    """The combined score's alarm threshold (each part is normalised by its own)."""
+
     @property
     def fitted(self) -> bool:
-        return self.mean is not None
+        return self._z.mean is not None
 
     @property
     def calibrated(self) -> bool:
-        return math.isfinite(self.threshold)
+        return all(math.isfinite(t) for t in self.thresholds)
 
-    def fit(self, z: NDArray[Any]) -> OODMonitor:
-        """Fit the density model on in-distribution embeddings (n, E), n > components."""
-        z = self._as_2d(z, "fit")
-        k = self.settings.components
-        if len(z) <= k or z.shape[1] < k:
-            raise ValueError(f"OODMonitor.fit needs more than {k} samples of dim >= {k} (got {z.shape})")
-        # stored as float32: round now so that the saved monitor scores exactly as the calibrated one
-        self.mean = z.mean(axis=0).astype(np.float32).astype(np.float64)
-        x = z - self.mean
-        # SVD of the centred data: right singular vectors are the covariance's eigenvectors
-        _, s, vt = np.linalg.svd(x, full_matrices=False)
-        ev = s**2 / (len(z) - 1)
-        self.basis = vt[:k].T.astype(np.float32).astype(np.float64)
-        self.eigvals = ev[:k] + self.settings.ridge * ev[0]
-        res = self._residual(x)
-        self.residual_mean = float(max(res.mean(), 1e-12))
-        self.threshold = math.nan
-        return self
-
-    def _as_2d(self, z: NDArray[Any], what: str) -> NDArray[np.float64]:
+    def _check(self, z: NDArray[Any], img: NDArray[Any], what: str) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         a = np.asarray(z, dtype=np.float64)
+        b = np.asarray(img, dtype=np.float64)
         if a.ndim != 2 or not np.all(np.isfinite(a)):
             raise ValueError(f"OODMonitor.{what}: embeddings must be a finite (n, E) array (got {a.shape})")
-        if self.mean is not None and a.shape[1] != self.mean.shape[0]:
+        if b.ndim != 2 or b.shape != (len(a), IMAGE_FEATURES) or not np.all(np.isfinite(b)):
             raise ValueError(
-                f"OODMonitor.{what}: embedding dim {a.shape[1]} differs from the fitted {self.mean.shape[0]}"
+                f"OODMonitor.{what}: image features must be a finite ({len(a)}, {IMAGE_FEATURES}) array "
+                f"(got {b.shape}; use perception.ood.image_features)"
             )
-        return a
-
-    def _residual(self, x: NDArray[np.float64]) -> NDArray[np.float64]:
-        assert self.basis is not None
-        proj = x @ self.basis
-        return np.maximum((x * x).sum(axis=1) - (proj * proj).sum(axis=1), 0.0)
-
-    def score(self, z: NDArray[Any]) -> NDArray[np.float64]:
-        """OOD score per row of z (n, E): about 1 in distribution, large far from it."""
-        if self.mean is None or self.basis is None or self.eigvals is None:
-            raise OODNotReadyError("OODMonitor: call fit before score")
-        x = self._as_2d(z, "score") - self.mean
-        proj = x @ self.basis
-        maha = (proj * proj / self.eigvals).sum(axis=1) / len(self.eigvals)
-        return maha + self._residual(x) / self.residual_mean
-
-    def calibrate(self, z: NDArray[Any]) -> OODMonitor:
-        """Set the threshold from in-distribution embeddings disjoint from the fit set."""
-        scores = np.sort(self.score(z))
-        n = len(scores)
-        rank = math.ceil((n + 1) * (1.0 - self.settings.false_alarm_rate))
-        if rank > n:
+        if self._z.mean is not None and a.shape[1] != self._z.mean.shape[0]:
             raise ValueError(
-                f"OODMonitor.calibrate: {n} samples cannot certify a false-alarm rate of "
-                f"{self.settings.false_alarm_rate} (need >= {math.ceil(1 / self.settings.false_alarm_rate) - 1})"
+                f"OODMonitor.{what}: embedding dim {a.shape[1]} differs from the fitted {self._z.mean.shape[0]}"
             )
-        self.calibration_scores = scores
-        self.threshold = float(scores[rank - 1])
+        return a, b
+
+    def fit(self, z: NDArray[Any], img: NDArray[Any]) -> OODMonitor:
+        """Fit both density models on in-distribution embeddings (n, E) and image features (n, IMAGE_FEATURES)."""
+        a, b = self._check(z, img, "fit")
+        self._z.fit(a, "embeddings")
+        self._img.fit(b, "image features")
+        self.thresholds = (math.nan, math.nan)
         return self
 
-    def alarm(self, z: NDArray[Any]) -> NDArray[np.bool_]:
+    def part_scores(self, z: NDArray[Any], img: NDArray[Any]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """The two raw scores (embedding, image) per frame."""
+        if not self.fitted:
+            raise OODNotReadyError("OODMonitor: call fit before score")
+        a, b = self._check(z, img, "score")
+        return self._z.score(a), self._img.score(b)
+
+    def calibrate(self, z: NDArray[Any], img: NDArray[Any]) -> OODMonitor:
+        """Set both thresholds from in-distribution data disjoint from the fit set (far / 2 each)."""
+        sz, si = self.part_scores(z, img)
+        n = len(sz)
+        rank = math.ceil((n + 1) * (1.0 - 0.5 * self.settings.false_alarm_rate))
+        if rank > n:
+            need = math.ceil(2.0 / self.settings.false_alarm_rate) - 1
+            raise ValueError(
+                f"OODMonitor.calibrate: {n} samples cannot certify a false-alarm rate of "
+                f"{self.settings.false_alarm_rate} (need >= {need})"
+            )
+        self.thresholds = (float(np.sort(sz)[rank - 1]), float(np.sort(si)[rank - 1]))
+        self.calibration_scores = np.sort(np.maximum(sz / self.thresholds[0], si / self.thresholds[1]))
+        return self
+
+    def score(self, z: NDArray[Any], img: NDArray[Any]) -> NDArray[np.float64]:
+        """Combined OOD score per frame: max of the two scores over their thresholds (> 1: alarm)."""
+        if not self.calibrated:
+            raise OODNotReadyError("OODMonitor: call calibrate before score")
+        sz, si = self.part_scores(z, img)
+        return np.maximum(sz / self.thresholds[0], si / self.thresholds[1])
+
+    def alarm(self, z: NDArray[Any], img: NDArray[Any]) -> NDArray[np.bool_]:
         if not self.calibrated:
             raise OODNotReadyError("OODMonitor: call calibrate before alarm")
-        return self.score(z) > self.threshold
+        return self.score(z, img) > self.threshold
 
     def false_alarm_bound(self) -> float:
-        """The certified false-alarm rate of the threshold: 1 - rank / (n + 1) (<= the settings' rate)."""
+        """The certified false-alarm rate: sum over the two scores of 1 - rank / (n + 1) (<= the settings')."""
         n = len(self.calibration_scores)
-        rank = int(np.searchsorted(self.calibration_scores, self.threshold, side="right"))
-        return 1.0 - rank / (n + 1)
+        rank = math.ceil((n + 1) * (1.0 - 0.5 * self.settings.false_alarm_rate))
+        return 2.0 * (1.0 - rank / (n + 1))
 
     def save(self, path: str | Path) -> Path:
-        if not self.calibrated or self.mean is None or self.basis is None or self.eigvals is None:
+        if not self.calibrated:
             raise OODNotReadyError("OODMonitor: calibrate before save")
         path = Path(path)
         meta = {
             "format": FORMAT_VERSION,
             "settings": asdict(self.settings),
-            "threshold": self.threshold,
-            "residual_mean": self.residual_mean,
+            "thresholds": list(self.thresholds),
             "info": self.info,
         }
         with open(path, "wb") as fh:
             np.savez_compressed(
                 fh,
                 meta=np.array(json.dumps(meta)),
-                mean=self.mean.astype(np.float32),
-                basis=self.basis.astype(np.float32),
-                eigvals=self.eigvals,
                 calibration_scores=self.calibration_scores,
+                **self._z.arrays("z"),
+                **self._img.arrays("img"),
             )
         return path
 
@@ -186,18 +276,16 @@ class OODMonitor:
         try:
             with np.load(path, allow_pickle=False) as f:
                 meta = json.loads(str(f["meta"]))
-                arrays = {k: f[k] for k in ("mean", "basis", "eigvals", "calibration_scores")}
-        except (OSError, ValueError, KeyError) as exc:
+                if meta.get("format") != FORMAT_VERSION:
+                    raise ValueError(f"format {meta.get('format')!r} is not the supported {FORMAT_VERSION}")
+                mon = cls(OODSettings(**meta["settings"]))
+                mon._z = _Density.from_arrays(f, "z", mon.settings.ridge)
+                mon._img = _Density.from_arrays(f, "img", mon.settings.ridge)
+                mon.calibration_scores = np.asarray(f["calibration_scores"], dtype=np.float64)
+        except (OSError, ValueError, KeyError, TypeError) as exc:
             raise ValueError(f"{path}: not a valid OOD monitor file ({exc})") from exc
-        if meta.get("format") != FORMAT_VERSION:
-            raise ValueError(f"{path}: format {meta.get('format')!r} is not the supported {FORMAT_VERSION}")
-        mon = cls(OODSettings(**meta["settings"]))
-        mon.mean = arrays["mean"].astype(np.float64)
-        mon.basis = arrays["basis"].astype(np.float64)
-        mon.eigvals = arrays["eigvals"].astype(np.float64)
-        mon.calibration_scores = arrays["calibration_scores"].astype(np.float64)
-        mon.residual_mean = float(meta["residual_mean"])
-        mon.threshold = float(meta["threshold"])
+        t = meta["thresholds"]
+        mon.thresholds = (float(t[0]), float(t[1]))
         mon.info = dict(meta.get("info", {}))
         return mon
 

@@ -1,23 +1,35 @@
 """The OOD monitor: its split-conformal false-alarm guarantee (statistical), detection of a shift, call order,
-save/load, and the shipped model's monitor on rendered frames."""
+save/load, image features, and the shipped model's monitor on rendered frames."""
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 
 import numpy as np
 import pytest
 from scipy import stats
 
-from perception.ood import OOD_FILE, OODMonitor, OODNotReadyError, OODSettings, load_monitor
+from perception.ood import (
+    IMAGE_FEATURES,
+    OOD_FILE,
+    OODMonitor,
+    OODNotReadyError,
+    OODSettings,
+    image_features,
+    load_monitor,
+)
 
 
-def _data(rng: np.random.Generator, n: int, dim: int = 24) -> np.ndarray:
-    # correlated, anisotropic in-distribution embeddings (like a network's features: a few strong directions)
+def _gauss(rng: np.random.Generator, n: int, dim: int, seed: int) -> np.ndarray:
+    # correlated, anisotropic in-distribution features (like a network's: a few strong directions)
     a = np.linspace(3.0, 0.1, dim)
-    mix = np.linalg.qr(np.random.default_rng(99).normal(size=(dim, dim)))[0]
+    mix = np.linalg.qr(np.random.default_rng(seed).normal(size=(dim, dim)))[0]
     return (rng.normal(size=(n, dim)) * a) @ mix + 0.5
+
+
+def _data(rng: np.random.Generator, n: int, dim: int = 24) -> tuple[np.ndarray, np.ndarray]:
+    """(embeddings, image features) of n in-distribution frames."""
+    return _gauss(rng, n, dim, 99), _gauss(rng, n, IMAGE_FEATURES, 98)
 
 
 def test_false_alarm_rate_holds_over_repeated_splits() -> None:
@@ -29,48 +41,68 @@ def test_false_alarm_rate_holds_over_repeated_splits() -> None:
     rates = []
     for _ in range(reps):
         mon = OODMonitor(OODSettings(components=6, false_alarm_rate=far))
-        mon.fit(_data(rng, 500)).calibrate(_data(rng, n_cal))
+        mon.fit(*_data(rng, 500)).calibrate(*_data(rng, n_cal))
         assert mon.false_alarm_bound() <= far
-        rates.append(float(mon.alarm(_data(rng, n_test)).mean()))
-    # conformal: E[rate] = 1 - rank / (n + 1) <= far; the rank rounding makes it at least far - 1 / (n + 1)
+        rates.append(float(mon.alarm(*_data(rng, n_test)).mean()))
+    # split conformal per score at far / 2, union bound: E[rate] <= far; the two scores of independent features
+    # alarm on nearly disjoint frames, so the rate is close to far (not needlessly conservative)
     total = reps * n_test
     hits = round(np.mean(rates) * total)
     p_high = stats.binomtest(hits, total, far, alternative="greater").pvalue
     assert p_high > 1e-3, f"false-alarm rate {np.mean(rates):.4f} above {far}"
-    assert np.mean(rates) > far - 1.0 / (n_cal + 1) - 0.006
+    assert np.mean(rates) > far - 2.0 / (n_cal + 1) - 0.006
 
 
 def test_shifted_data_is_flagged_and_in_distribution_is_not() -> None:
     rng = np.random.default_rng(2)
     mon = OODMonitor(OODSettings(components=6, false_alarm_rate=0.01))
-    mon.fit(_data(rng, 1000)).calibrate(_data(rng, 1000))
-    shifted = _data(rng, 500)
-    shifted[:, :12] *= 0.2  # a condition that kills half the features (e.g. a dark image)
-    assert mon.alarm(shifted).mean() > 0.95
-    assert mon.alarm(_data(rng, 5000)).mean() < 0.02
-    # the score is about 1 in distribution (both terms normalised)
-    assert 0.5 < float(np.median(mon.score(_data(rng, 500)))) < 1.5
+    mon.fit(*_data(rng, 1000)).calibrate(*_data(rng, 1000))
+    z, img = _data(rng, 500)
+    assert mon.alarm(z, img + 1.0).mean() > 0.95  # the picture changed (e.g. darker, blurred)
+    # the embedding moved (a representation the training never produced): a shift of 3 per feature, about 1.3
+    # standard deviations of the widest feature, 30 of the narrowest
+    assert mon.alarm(z + 3.0, img).mean() > 0.95
+    assert mon.alarm(z + 1.0, img).mean() < mon.alarm(z + 2.0, img).mean()  # grows with the shift
+    assert mon.alarm(*_data(rng, 5000)).mean() < 0.02
+    # normalised raw scores: the image one about 1 in distribution, the embedding one (two terms) about 2
+    sz, si = mon.part_scores(*_data(rng, 500))
+    assert 1.0 < float(np.median(sz)) < 3.0 and 0.5 < float(np.median(si)) < 1.5
+
+
+def test_image_features_see_brightness_and_contrast() -> None:
+    rng = np.random.default_rng(4)
+    img = rng.integers(60, 200, (3, 64, 128, 3), dtype=np.uint8)
+    f = image_features(img, img)
+    assert f.shape == (3, IMAGE_FEATURES)
+    dark = image_features(img // 4, img // 4)
+    assert np.all(dark[:, :3] < f[:, :3])  # channel means
+    flat = np.full_like(img, 128)
+    assert np.all(image_features(flat, flat)[:, 3:6] < 1e-4)  # no spread (float32 rounding only)
+    with pytest.raises(ValueError, match="uint8"):
+        image_features(img.astype(np.float32), img)  # type: ignore[arg-type]
 
 
 def test_call_order_and_bad_input_raise_clearly(tmp_path: Path) -> None:
+    rng = np.random.default_rng(0)
     mon = OODMonitor(OODSettings(components=4))
+    z, img = _data(rng, 100, dim=8)
     with pytest.raises(OODNotReadyError, match="call fit before score"):
-        mon.score(np.zeros((2, 8)))
+        mon.part_scores(z, img)
     with pytest.raises(ValueError, match="needs more than 4 samples"):
-        mon.fit(np.zeros((3, 8)))
-    mon.fit(np.random.default_rng(0).normal(size=(100, 8)))
+        mon.fit(z[:3], img[:3])
+    mon.fit(z, img)
     with pytest.raises(OODNotReadyError, match="call calibrate before alarm"):
-        mon.alarm(np.zeros((2, 8)))
+        mon.alarm(z, img)
     with pytest.raises(OODNotReadyError, match="calibrate before save"):
         mon.save(tmp_path / "m.npz")
     with pytest.raises(ValueError, match="embedding dim 5 differs from the fitted 8"):
-        mon.score(np.zeros((2, 5)))
+        mon.part_scores(z[:, :5], img)
     with pytest.raises(ValueError, match="finite"):
-        mon.score(np.full((2, 8), np.nan))
+        mon.part_scores(np.full((2, 8), np.nan), img[:2])
+    with pytest.raises(ValueError, match=r"image features must be a finite \(2, 20\) array"):
+        mon.part_scores(z[:2], img[:2, :5])
     with pytest.raises(ValueError, match="cannot certify a false-alarm rate of 0.002"):
-        OODMonitor(OODSettings(components=4, false_alarm_rate=0.002)).fit(np.ones((100, 8)) + np.eye(100, 8)).calibrate(
-            np.zeros((50, 8))
-        )
+        OODMonitor(OODSettings(components=4, false_alarm_rate=0.002)).fit(z, img).calibrate(z[:50], img[:50])
     for bad in ({"components": 0}, {"false_alarm_rate": 0.0}, {"false_alarm_rate": 1.5}, {"ridge": -1.0}):
         with pytest.raises(ValueError, match="OODSettings"):
             OODSettings(**bad)  # type: ignore[arg-type]
@@ -78,14 +110,15 @@ def test_call_order_and_bad_input_raise_clearly(tmp_path: Path) -> None:
 
 def test_save_load_round_trip(tmp_path: Path) -> None:
     rng = np.random.default_rng(3)
-    mon = OODMonitor(OODSettings(components=5, false_alarm_rate=0.05)).fit(_data(rng, 300)).calibrate(_data(rng, 300))
+    mon = OODMonitor(OODSettings(components=5, false_alarm_rate=0.05))
+    mon.fit(*_data(rng, 300)).calibrate(*_data(rng, 300))
     mon.info = {"what": "test"}
     p = mon.save(tmp_path / OOD_FILE)
     back = load_monitor(tmp_path)
     assert back is not None and back.info == {"what": "test"}
-    z = _data(rng, 200)
-    np.testing.assert_array_equal(back.score(z), mon.score(z))
-    assert back.threshold == mon.threshold and back.settings == mon.settings
+    z, img = _data(rng, 200)
+    np.testing.assert_array_equal(back.score(z, img), mon.score(z, img))
+    assert back.thresholds == mon.thresholds and back.settings == mon.settings
     assert load_monitor(tmp_path / "nowhere") is None
     p.write_bytes(b"not an npz")
     with pytest.raises(ValueError, match="not a valid OOD monitor file"):
@@ -104,12 +137,13 @@ def test_shipped_monitor_on_rendered_frames() -> None:
 
     mon = load_monitor(SHIPPED_DIR)
     assert mon is not None, f"no {OOD_FILE} in {SHIPPED_DIR}: run python -m cosim.ood_calibration"
-    assert mon.settings.false_alarm_rate <= 0.01 and math.isfinite(mon.threshold)
+    assert mon.settings.false_alarm_rate <= 0.01 and mon.calibrated
     served = ServedEnsemble.from_ensemble(load_ensemble())
     scenes = generate_scenes(300, seed=424242)  # a seed no split and no calibration used
     rates = {}
     for name, w in (("clear", None), ("night", WeatherSpec("night", 0.8)), ("rain", WeatherSpec("rain", 0.7))):
-        _, _, z = served.run(*scenes.render(weather=w))
-        rates[name] = float(mon.alarm(z).mean())
+        left, right = scenes.render(weather=w)
+        _, _, z = served.run(left, right)
+        rates[name] = float(mon.alarm(z, image_features(left, right)).mean())
     assert rates["clear"] <= 0.02, rates
     assert rates["night"] >= 0.95 and rates["rain"] >= 0.95, rates

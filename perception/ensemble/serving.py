@@ -22,6 +22,7 @@ import hashlib
 import json
 import os
 import tempfile
+import warnings
 from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
@@ -105,7 +106,9 @@ def export_onnx(ens: DeepEnsemble, path: Path) -> None:
     g = _Graph(ens).eval()
     x = torch.zeros(2, h, w, 3, dtype=torch.uint8)
     batch = {0: "batch"}
-    with torch.no_grad():
+    with torch.no_grad(), warnings.catch_warnings():
+        # the TorchScript exporter is deprecated in torch 2.9+, but it is the one that exports these graphs
+        warnings.simplefilter("ignore", DeprecationWarning)
         torch.onnx.export(
             g,
             (x, x),
