@@ -1,0 +1,83 @@
+"""The OOD monitor in the closed loop (real SUMO, renderer, served ensemble, PIQP): the trace's `ood` columns and
+`ood_alarm_rate`, and the documented fallback on alarm (take-over request, lower set speed, a longer time gap
+raised only as far as the gap allows, never a stop in a live lane)."""
+
+from __future__ import annotations
+
+import csv
+import dataclasses
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from cosim.loop import LoopSettings, OODFallback, build_loop
+from cosim.recording import METRIC_KEYS, TRACE_COLUMNS, run_metrics, write_run
+from cosim.render import WeatherSpec
+from cosim.scenario import load_scenario
+from cosim.session import SumoSession
+
+SCENARIOS = Path(__file__).resolve().parent.parent / "sumo_scenarios"
+
+
+def _run(scenario, steps: int, settings: LoopSettings | None = None, force_alarm: bool = False):
+    with SumoSession(scenario) as sim:
+        loop = build_loop(scenario, sim, settings=settings)
+        mon = loop.provider.ood_monitor  # type: ignore[attr-defined]
+        assert mon is not None, "the shipped model has no OOD monitor next to its weights"
+        if force_alarm:  # fault injection: every frame alarms
+            mon.thresholds = (1e-12, 1e-12)
+        recs = []
+        for _ in range(steps):
+            recs.extend(loop.step())
+        return loop, recs
+
+
+def test_trace_and_metrics_report_the_monitor(tmp_path: Path) -> None:
+    s = dataclasses.replace(load_scenario(SCENARIOS / "basic_follow.toml"), duration_s=3.0)
+    loop, recs = _run(s, 30)
+    assert "ood_alarm_rate" in METRIC_KEYS
+    for col in ("ood", "ood_score", "takeover_request"):
+        assert col in TRACE_COLUMNS
+    assert all(np.isfinite(r.ood_score) and r.ood_score >= 0 for r in recs)
+    m = run_metrics(recs, step_s=s.step_s, v_set_mps=20.0, wall_s=1.0, collision=None)
+    assert m["ood_alarm_rate"] == pytest.approx(np.mean([r.ood_alarm for r in recs]))
+    assert m["ood_alarm_rate"] <= 0.05  # clear, in distribution (the full-length check: /work/shared/checks)
+    write_run(tmp_path, recs, m, figure=False)
+    rows = list(csv.DictReader(open(tmp_path / "trace.csv")))
+    assert {r["ood"] for r in rows} <= {"0", "1"} and all(float(r["ood_score"]) >= 0 for r in rows)
+    assert json.loads((tmp_path / "metrics.json").read_text())["ood_alarm_rate"] == m["ood_alarm_rate"]
+
+
+def test_alarm_switches_to_the_fallback_and_never_stops() -> None:
+    base = dataclasses.replace(load_scenario(SCENARIOS / "basic_follow.toml"), duration_s=8.0)
+    loop, recs = _run(base, 80, force_alarm=True)
+    fb = OODFallback()
+    assert all(r.ood_alarm and r.takeover_request for r in recs)
+    # fallback controllers were built, with a lower set speed and time gaps from the documented levels
+    assert loop._fallback_ctrls, "the fallback was never used"
+    for (_, tg), ctrl in loop._fallback_ctrls.items():
+        assert tg in (0.0, *fb.time_gap_levels_s)
+        assert ctrl.settings.v_set_mps == pytest.approx(fb.v_set_factor * 20.0)
+        assert ctrl.settings.time_gap_s == tg
+    # never a stop in a live lane, no collision, and the gap stays above d_s
+    assert min(float(r.truth.ego_speed_mps) for r in recs) > 5.0
+    assert not any(r.collided for r in recs)
+    assert min(float(r.truth.headway_m) for r in recs) >= 10.0
+    # against the same run without the fallback: the fallback ego keeps a longer gap
+    plain_loop, plain = _run(base, 80, settings=LoopSettings(ood_fallback=None), force_alarm=True)
+    # no fallback: the alarm and the take-over request are still recorded, the controller is the ego's own
+    assert all(r.ood_alarm and r.takeover_request for r in plain)
+    assert not plain_loop._fallback_ctrls
+    assert recs[-1].truth.headway_m > plain[-1].truth.headway_m + 1.0
+
+
+@pytest.mark.slow
+def test_paper_model_alarms_at_night_and_falls_back() -> None:
+    s = load_scenario(SCENARIOS / "basic_follow.toml")
+    s = dataclasses.replace(s, duration_s=6.0, weather=WeatherSpec("night", 0.8))
+    _, recs = _run(s, 60)
+    assert np.mean([r.ood_alarm for r in recs]) >= 0.95
+    assert np.mean([r.takeover_request for r in recs]) >= 0.95
+    assert min(float(r.truth.ego_speed_mps) for r in recs) > 5.0
