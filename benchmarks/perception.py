@@ -83,12 +83,19 @@ def served_vs_eager(reps: int, batch: int, precision: str = "fp32") -> dict[str,
     rng = np.random.default_rng(0)
     left = rng.integers(0, 256, (batch, h, w, 3), dtype=np.uint8)
     right = rng.integers(0, 256, (batch, h, w, 3), dtype=np.uint8)
-    one = ServedEnsemble.from_ensemble(ens, ServeSettings(precision=precision, threads=1, big_batch_threads=1))
-    two = ServedEnsemble.from_ensemble(ens, ServeSettings(precision=precision, threads=2, big_batch_threads=2))
+    one = ServedEnsemble.from_ensemble(
+        ens, ServeSettings(precision=precision, threads=1, big_batch_threads=1)
+    )
+    two = ServedEnsemble.from_ensemble(
+        ens, ServeSettings(precision=precision, threads=2, big_batch_threads=2)
+    )
     res: dict[str, Any] = {"ensemble": what, "precision": precision, "batch": batch}
     torch.set_num_threads(1)
     b1 = _interleaved_ms(
-        {"torch": lambda: ens.estimate(left[:1], right[:1]), "onnx": lambda: one.estimate(left[:1], right[:1])},
+        {
+            "torch": lambda: ens.estimate(left[:1], right[:1]),
+            "onnx": lambda: one.estimate(left[:1], right[:1]),
+        },
         reps,
     )
     res["b1_ms_torch_1thread"], res["b1_ms_onnx_1thread"] = b1["torch"], b1["onnx"]

@@ -59,7 +59,9 @@ def run_once(path: Path, duration_s: float, peer: str | None = None) -> dict[str
         cpu_s = time.process_time() - c_all
     sim_s = len(steps) * s.step_s
     med = {k: statistics.median(st[k] for st in steps) for k in steps[0]}
-    med["other_ms"] = med["step_ms"] - sum(med[k] for k in ("render_ms", "perception_ms", "control_ms", "sumo_ms"))
+    med["other_ms"] = med["step_ms"] - sum(
+        med[k] for k in ("render_ms", "perception_ms", "control_ms", "sumo_ms")
+    )
     return {
         "egos": len(s.egos),
         "steps": len(steps),

@@ -108,10 +108,10 @@ def calibrate(
     test_scenes = scenes["test"]
     for token in shifted:
         if token == "unseen_lead":
-            l, r = render_conditions(test_scenes, in_w, "unseen")
+            frames = render_conditions(test_scenes, in_w, "unseen")
         else:
-            l, r = render_conditions(test_scenes, [_weather(token)], lead_style)
-        res["alarm_rate"][token] = float(mon.alarm(*features(served, l, r)).mean())
+            frames = render_conditions(test_scenes, [_weather(token)], lead_style)
+        res["alarm_rate"][token] = float(mon.alarm(*features(served, *frames)).mean())
     mon.info = {k: v for k, v in res.items() if k != "settings"}
     if save:
         out = Path(model or SHIPPED_DIR) / OOD_FILE
@@ -142,7 +142,11 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     from perception.ood import OODSettings
 
-    st = OODSettings() if args.false_alarm_rate is None else OODSettings(false_alarm_rate=args.false_alarm_rate)
+    st = (
+        OODSettings()
+        if args.false_alarm_rate is None
+        else OODSettings(false_alarm_rate=args.false_alarm_rate)
+    )
     try:
         res = calibrate(
             args.model,

@@ -71,7 +71,9 @@ class OODSettings:
         if isinstance(self.components, bool) or not isinstance(self.components, int) or self.components < 1:
             raise ValueError(f"OODSettings.components must be an integer >= 1 (got {self.components!r})")
         if not 0.0 < self.false_alarm_rate < 1.0:
-            raise ValueError(f"OODSettings.false_alarm_rate must be in (0, 1) (got {self.false_alarm_rate!r})")
+            raise ValueError(
+                f"OODSettings.false_alarm_rate must be in (0, 1) (got {self.false_alarm_rate!r})"
+            )
         if not self.ridge >= 0.0:
             raise ValueError(f"OODSettings.ridge must be >= 0 (got {self.ridge!r})")
 
@@ -186,7 +188,9 @@ class OODMonitor:
     def calibrated(self) -> bool:
         return all(math.isfinite(t) for t in self.thresholds)
 
-    def _check(self, z: NDArray[Any], img: NDArray[Any], what: str) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    def _check(
+        self, z: NDArray[Any], img: NDArray[Any], what: str
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         a = np.asarray(z, dtype=np.float64)
         b = np.asarray(img, dtype=np.float64)
         if a.ndim != 2 or not np.all(np.isfinite(a)):
@@ -210,7 +214,9 @@ class OODMonitor:
         self.thresholds = (math.nan, math.nan)
         return self
 
-    def part_scores(self, z: NDArray[Any], img: NDArray[Any]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    def part_scores(
+        self, z: NDArray[Any], img: NDArray[Any]
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """The two raw scores (embedding, image) per frame."""
         if not self.fitted:
             raise OODNotReadyError("OODMonitor: call fit before score")
@@ -260,14 +266,14 @@ class OODMonitor:
             "thresholds": list(self.thresholds),
             "info": self.info,
         }
+        arrays: dict[str, Any] = {
+            "meta": np.array(json.dumps(meta)),
+            "calibration_scores": self.calibration_scores,
+            **self._z.arrays("z"),
+            **self._img.arrays("img"),
+        }
         with open(path, "wb") as fh:
-            np.savez_compressed(
-                fh,
-                meta=np.array(json.dumps(meta)),
-                calibration_scores=self.calibration_scores,
-                **self._z.arrays("z"),
-                **self._img.arrays("img"),
-            )
+            np.savez_compressed(fh, **arrays)
         return path
 
     @classmethod

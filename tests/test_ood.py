@@ -141,7 +141,11 @@ def test_shipped_monitor_on_rendered_frames() -> None:
     served = ServedEnsemble.from_ensemble(load_ensemble())
     scenes = generate_scenes(300, seed=424242)  # a seed no split and no calibration used
     rates = {}
-    for name, w in (("clear", None), ("night", WeatherSpec("night", 0.8)), ("rain", WeatherSpec("rain", 0.7))):
+    for name, w in (
+        ("clear", None),
+        ("night", WeatherSpec("night", 0.8)),
+        ("rain", WeatherSpec("rain", 0.7)),
+    ):
         left, right = scenes.render(weather=w)
         _, _, z = served.run(left, right)
         rates[name] = float(mon.alarm(z, image_features(left, right)).mean())

@@ -23,7 +23,6 @@ import json
 import os
 import tempfile
 import warnings
-from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -85,7 +84,9 @@ class _Graph(nn.Module):
         self.scale = 1.0 / (255.0 * s.pixel_std)
         self.range_m = s.range_m
 
-    def forward(self, left: torch.Tensor, right: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    def forward(
+        self, left: torch.Tensor, right: torch.Tensor
+    ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         lt = (left.permute(0, 3, 1, 2).float() - self.offset) * self.scale
         rt = (right.permute(0, 3, 1, 2).float() - self.offset) * self.scale
         mus, vars_, zs = [], [], []
@@ -247,7 +248,9 @@ class ServedEnsemble:
         h, w = self.spec.image_hw
         a = np.asarray(a)
         if a.dtype != np.uint8 or a.ndim != 4 or a.shape[1:] != (h, w, 3):
-            raise ValueError(f"{name} batch must be uint8 of shape (B, {h}, {w}, 3) (got {a.dtype} {a.shape})")
+            raise ValueError(
+                f"{name} batch must be uint8 of shape (B, {h}, {w}, 3) (got {a.dtype} {a.shape})"
+            )
         return np.ascontiguousarray(a)
 
     def run(
@@ -260,7 +263,9 @@ class ServedEnsemble:
         sess = self._big if len(left) >= BIG_BATCH else self._small
         mus, vars_, zs = [], [], []
         for s in range(0, max(len(left), 1), batch_size):
-            mu, var, z = sess.run(None, {"left": left[s : s + batch_size], "right": right[s : s + batch_size]})
+            mu, var, z = sess.run(
+                None, {"left": left[s : s + batch_size], "right": right[s : s + batch_size]}
+            )
             mus.append(mu)
             vars_.append(var)
             zs.append(z)
