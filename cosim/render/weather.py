@@ -364,9 +364,70 @@ class NightEffect(WeatherEffect):
         return img
 
 
+class FogEffect(WeatherEffect):
+    """Fog in daylight: everything fades toward a bright grey with distance (visibility 300 m at intensity 0 down
+    to 30 m at 1), the sky is the fog itself, a slight loss of contrast; no streaks, no noise, deterministic.
+
+    Added for the OOD monitor's targets (issue 9): a condition outside the training families of both shipped
+    ensembles (neither is trained on fog)."""
+
+    kind = "fog"
+    fog_rgb: RGB = (206.0, 209.0, 213.0)
+
+    def __init__(self, spec: WeatherSpec, camera: CameraSpec) -> None:
+        super().__init__(spec, camera)
+        k = self.intensity
+        h, w = camera.height_px, camera.width_px
+        self.visibility_m = 300.0 - 270.0 * k
+        depth = _ground_depth_m(camera)
+        # extinction 3 / visibility (Koschmieder: 5 % contrast left at the visibility); the sky is all fog
+        alpha_rows = np.where(
+            np.isfinite(depth),
+            1.0 - np.exp(-3.0 * np.where(np.isfinite(depth), depth, 0.0) / self.visibility_m),
+            0.97,
+        )
+        alpha = np.broadcast_to(np.clip(alpha_rows, 0.0, 0.97)[:, None, None], (h, w, 3))
+        self._keep = np.rint(255.0 * (1.0 - alpha)).astype(np.uint8)
+        self._fog = np.rint(alpha * np.array(self.fog_rgb)).astype(np.uint8)
+        bg = self.background[0].copy()
+        self._apply(bg)
+        self.background = (bg, bg)
+        self.contrast = 1.0 - 0.25 * k
+
+    def _apply(self, img: NDArray[np.uint8]) -> None:
+        cv2.multiply(img, self._keep, dst=img, scale=1.0 / 255.0)
+        cv2.add(img, self._fog, dst=img)
+
+    def after_road(self, img: NDArray[np.uint8], side: int) -> None:
+        self._apply(img)
+
+    def vehicle_colours(
+        self, rgb: NDArray[np.float64], depth_m: NDArray[np.float64], lateral_m: NDArray[np.float64]
+    ) -> NDArray[np.float64]:
+        a = np.clip(1.0 - np.exp(-3.0 * np.maximum(depth_m, 0.0) / self.visibility_m), 0.0, 0.97)[
+            :, None, None
+        ]
+        return (1.0 - a) * rgb + a * np.array(self.fog_rgb)
+
+    def post(
+        self,
+        img: NDArray[np.uint8],
+        seed: int,
+        frame: int,
+        side: int,
+        lights: list[tuple[float, float, float]],
+    ) -> NDArray[np.uint8]:
+        return cast(
+            NDArray[np.uint8], cv2.addWeighted(img, self.contrast, img, 0.0, (1.0 - self.contrast) * 200.0)
+        )
+
+
 EFFECTS.register("clear", WeatherEffect, summary="daylight, dry: no effect", default=True)
 EFFECTS.register(
     "rain", RainEffect, summary="streaks, blur, contrast loss and drops on the lens; intensity 0-1"
+)
+EFFECTS.register(
+    "fog", FogEffect, summary="daylight fog: visibility 300 m (0) down to 30 m (1), the sky is fog; no noise"
 )
 EFFECTS.register(
     "night", NightEffect, summary="dusk (0) to a dark road lit by the headlights (1), sensor noise"
