@@ -5,7 +5,13 @@ next to the weights, and measure its alarm rates on held-out in-distribution sce
     OMP_NUM_THREADS=1 .venv/bin/python -m cosim.ood_calibration --model DIR --weathers clear rain:0.3 night:0.3
 
 In-distribution means the model's training conditions: `--weathers` lists them (``kind`` or ``kind:intensity``;
-scenes are rendered round-robin over the list) and `--lead-style` the lead appearance. The scene seeds are
+scenes are rendered round-robin over the list) and `--lead-style` the lead appearance; or, for a model trained on
+`cosim.dataset.ALL_CONDITIONS` scenes, ``--scenes all_conditions`` draws from that distribution and renders each
+scene in its own drawn weather (then `--weathers` is ignored):
+
+    OMP_NUM_THREADS=1 .venv/bin/python -m cosim.ood_calibration --model DIR --scenes all_conditions \
+        --shifted fog:0.5 fog:0.8 unseen_lead
+ The scene seeds are
 `cosim.dataset.split_seed(--seed, ...)` with a base seed no training split uses (default 7), so fit,
 calibration and test scenes come from different SUMO runs than training and than each other.
 """
@@ -75,6 +81,7 @@ def calibrate(
     weathers: Sequence[str],
     lead_style: str,
     shifted: Sequence[str],
+    scenes_kind: str = "default",
     settings: Any = None,
     save: bool = True,
 ) -> dict[str, Any]:
@@ -87,17 +94,33 @@ def calibrate(
     t0 = time.perf_counter()
     ens = load_ensemble(model)
     served = ServedEnsemble.from_ensemble(ens)
-    in_w = [_weather(w) for w in weathers]
+    scene_settings: Any = None
+    in_w: list[Any] = [_weather(w) for w in weathers]
+    if scenes_kind == "all_conditions":
+        import cosim.dataset as ds
+
+        scene_settings = getattr(ds, "ALL_CONDITIONS", None)
+        if scene_settings is None:
+            raise ValueError(
+                "--scenes all_conditions: this cosim.dataset has no ALL_CONDITIONS scene settings"
+            )
+        in_w = [None]  # each scene's own drawn weather
+    elif scenes_kind != "default":
+        raise ValueError(f"--scenes must be default or all_conditions (got {scenes_kind!r})")
     sets = {}
     scenes = {}
     for split, n in (("train", n_fit), ("cal", n_cal), ("test", n_test)):
-        scenes[split] = sc = generate_scenes(n, split_seed(seed, split))
+        scenes[split] = sc = generate_scenes(n, split_seed(seed, split), scene_settings)
         sets[split] = features(served, *render_conditions(sc, in_w, lead_style))
         print(f"{split}: {n} scenes embedded ({time.perf_counter() - t0:.0f} s)", file=sys.stderr)
     mon = OODMonitor(settings or OODSettings()).fit(*sets["train"]).calibrate(*sets["cal"])
     res: dict[str, Any] = {
         "model": str(model or SHIPPED_DIR),
-        "in_distribution": {"weathers": list(weathers), "lead_style": lead_style},
+        "in_distribution": {
+            "scenes": scenes_kind,
+            "weathers": list(weathers) if scenes_kind == "default" else "per scene",
+            "lead_style": lead_style,
+        },
         "settings": dict(mon.settings.__dict__),
         "n_fit": n_fit,
         "n_cal": n_cal,
@@ -131,6 +154,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--weathers", nargs="+", default=["clear"], help="in-distribution conditions")
     ap.add_argument("--lead-style", default="training", choices=("training", "unseen"))
     ap.add_argument(
+        "--scenes", default="default", choices=("default", "all_conditions"), help="scene distribution drawn"
+    )
+    ap.add_argument(
         "--shifted",
         nargs="*",
         default=["rain:0.7", "night:0.8", "rain:0.3", "night:0.3", "unseen_lead"],
@@ -157,6 +183,7 @@ def main(argv: list[str] | None = None) -> int:
             weathers=args.weathers,
             lead_style=args.lead_style,
             shifted=args.shifted,
+            scenes_kind=args.scenes,
             settings=st,
             save=not args.no_save,
         )
