@@ -156,7 +156,14 @@ def cached_export(
     if precision not in PRECISIONS:
         raise ValueError(f"precision must be one of {PRECISIONS} (got {precision!r})")
     root = Path(cache_dir) if cache_dir is not None else default_cache_dir()
-    root.mkdir(parents=True, exist_ok=True)
+    try:
+        root.mkdir(parents=True, exist_ok=True)
+    except OSError:
+        if cache_dir is not None:
+            raise
+        # no writable home (a container, a CI runner): the export still works, cached per machine boot
+        root = Path(tempfile.gettempdir()) / "conformal-acc"
+        root.mkdir(parents=True, exist_ok=True)
     key = cache_key(ens, precision)
     target = root / f"ensemble_{precision}_{key}.onnx"
     sidecar = target.with_suffix(".sha256")
