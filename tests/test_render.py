@@ -97,7 +97,7 @@ def test_camera_spec_validation(kwargs: dict[str, float], match: str) -> None:
 
 def test_weather_and_renderer_validation() -> None:
     with pytest.raises(ValueError, match="kind"):
-        WeatherSpec("fog")
+        WeatherSpec("hail")
     with pytest.raises(ValueError, match="intensity"):
         WeatherSpec("rain", 1.5)
     with pytest.raises(ValueError, match="lead_style"):
