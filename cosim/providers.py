@@ -106,6 +106,11 @@ class Perception:
             return self.xbar, self.r
         return self.xbar - self.margin, self.r
 
+    ood_score: float = math.nan
+    """The OOD monitor's score of this frame (`perception.ood`; > 1 is an alarm; NaN without a monitor)."""
+    ood_alarm: bool = False
+    """The score exceeded the monitor's calibrated threshold: the frame looks out of distribution."""
+
 
 FAULTS = {
     "estimator_error": "the estimator (or the provider) raised",
@@ -477,7 +482,13 @@ class NoisyProvider:
 
 
 class EnsembleProvider:
-    """The deep ensemble on the batch of stereo frames; box from estimates lag_s apart plus odometry."""
+    """The deep ensemble on the batch of stereo frames; box from estimates lag_s apart plus odometry.
+
+    Served through ONNX Runtime by default (`perception.ensemble.serving`, ``backend="torch"``: eager torch),
+    one call per step for all egos. When the model's weights directory holds a calibrated OOD monitor
+    (`perception.ood.OOD_FILE`) every frame gets its score and alarm (`Perception.ood_score` / `ood_alarm`);
+    without one, `ood_monitor` is None and the loop reports no OOD figures (never a silent "in distribution").
+    """
 
     name = "ensemble"
     uses_frames = True
@@ -492,23 +503,35 @@ class EnsembleProvider:
         torch_threads: int = 1,
         box: str = "windowed",
         box_settings: Mapping[str, Any] | None = None,
+        backend: str = "onnx",
     ) -> None:
         import torch
 
         from perception.ensemble import load_ensemble
+        from perception.ensemble.io import SHIPPED_DIR
+        from perception.ensemble.serving import ServeSettings, serve
         from perception.mondrian import wrap_if_mondrian
+        from perception.ood import load_monitor
 
         # One thread: a batch of a few stereo pairs gains nothing from more, and on a loaded machine OpenMP
         # spin-waiting made two threads 10-20x slower (measured); studies parallelise over processes instead.
+        # The served model uses 2 non-spinning intra-op threads only from serving.BIG_BATCH egos on.
         torch.set_num_threads(torch_threads)
-        # A model with a Mondrian calibration (mondrian.json) scales each frame's sigma by its condition group.
-        self.estimator = wrap_if_mondrian(load_ensemble(model), model)
-        self.calibration_scores = np.sort(np.asarray(self.estimator.calibration_scores, dtype=np.float64))
+        self.ensemble = load_ensemble(model)
+        self.backend = backend
+        self.estimator = serve(self.ensemble, backend, ServeSettings(threads=torch_threads))
+        # A model with a Mondrian calibration (mondrian.json) scales each frame's sigma by its condition group
+        # (applied in `_infer` after the served pass, so the OOD monitor still sees the embeddings).
+        mondrian = wrap_if_mondrian(self.estimator, model)
+        self.mondrian: Any = None if mondrian is self.estimator else mondrian
+        calibrated = self.estimator if self.mondrian is None else self.mondrian
+        self.calibration_scores = np.sort(np.asarray(calibrated.calibration_scores, dtype=np.float64))
         self.range_m = float(self.estimator.range_m)
         if self.calibration_scores.size == 0:
             raise ValueError(
                 f"ensemble {model or 'perception/weights'} has no calibration scores: calibrate it first"
             )
+        self.ood_monitor = load_monitor(SHIPPED_DIR if model is None else model)
         self.box_kind = box
         settings = _box_settings(box_settings)
         self.dv_calibration_scores = None
@@ -550,6 +573,32 @@ class EnsembleProvider:
                 out[k] = (v, have)
         return out
 
+    def _infer(
+        self, left: NDArray[np.uint8], right: NDArray[np.uint8]
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float32] | None]:
+        """Mixture (mu, var) and, for the served or the eager shipped ensemble, the path embeddings z (one pass).
+        Any other estimator put in `estimator` (a wrapper, a test's fault injector) is called through the
+        HeadwayEstimator protocol; it has no embeddings, so its frames are not scored."""
+        from perception.ensemble.models import mixture
+        from perception.ensemble.serving import ServedEnsemble, torch_run
+
+        if isinstance(self.estimator, ServedEnsemble):
+            mus, vars_, z = self.estimator.run(left, right)
+        elif self.estimator is self.ensemble and self.ood_monitor is not None:
+            mus, vars_, z = torch_run(self.ensemble, left, right)
+        else:
+            m = self.mondrian
+            est = m if m is not None and m.base is self.estimator else self.estimator
+            mu, var = est.estimate(left, right)
+            return np.asarray(mu, np.float64), np.asarray(var, np.float64), None
+        mu, var = mixture(mus, vars_)
+        if self.mondrian is not None:
+            c = np.array(
+                [self.mondrian._scales[g] for g in self.mondrian.groups(left, right)], dtype=np.float64
+            )
+            var = np.asarray(var) * c**2
+        return mu, var, z
+
     def perceive(
         self,
         left: NDArray[np.uint8] | None,
@@ -560,11 +609,17 @@ class EnsembleProvider:
         if left is None or right is None:
             raise ValueError("perception 'ensemble' needs rendered frames: run without --no-render")
         n = len(odometry)
+        scores, alarms = np.full(n, math.nan), np.zeros(n, dtype=bool)
         try:
-            mu, var = self.estimator.estimate(left, right)
+            mu, var, z = self._infer(left, right)
             mu = np.asarray(mu, dtype=np.float64).reshape(n)
             var = np.asarray(var, dtype=np.float64).reshape(n)
             faults = [""] * n
+            if self.ood_monitor is not None and z is not None:
+                from perception.ood import image_features
+
+                scores = self.ood_monitor.score(z, image_features(left, right))
+                alarms = scores > self.ood_monitor.threshold
         except Exception as exc:  # noqa: BLE001 - a failing estimator is a perception fault: fail safe, go on
             mu, var = np.full(n, math.nan), np.full(n, math.nan)
             faults = ["estimator_error"] * n
@@ -578,7 +633,10 @@ class EnsembleProvider:
             if not faults[i] and invalid_estimate(m, s):
                 faults[i] = "invalid_estimate"
             est = _perceive_box(self._boxes[i], m, s, odo)  # an invalid estimate leaves a hole in the window
-            out.append(fault_perception(odo.speed_mps, faults[i]) if faults[i] else est)
+            if faults[i]:
+                out.append(fault_perception(odo.speed_mps, faults[i]))
+            else:
+                out.append(replace(est, ood_score=float(scores[i]), ood_alarm=bool(alarms[i])))
         return out
 
     def reject(self, ego_index: int) -> None:
@@ -595,6 +653,7 @@ def _ensemble(
     integration: str,
     box: str = "windowed",
     box_settings: Mapping[str, Any] | None = None,
+    backend: str = "onnx",
     **_: Any,
 ) -> PerceptionProvider:
     from perception.models import model_dir
@@ -607,6 +666,7 @@ def _ensemble(
         integration=integration,
         box=box,
         box_settings=box_settings,
+        backend=backend,
     )
 
 
@@ -688,6 +748,7 @@ def make_provider(
     integration: str = "euler",
     box: str = "windowed",
     box_settings: Mapping[str, Any] | None = None,
+    backend: str = "onnx",
 ) -> PerceptionProvider:
     """Build a registered provider by name (`PROVIDERS`); an unknown name lists the valid ones.
 
@@ -707,4 +768,5 @@ def make_provider(
         integration=integration,
         box=box,
         box_settings=box_settings,
+        backend=backend,
     )

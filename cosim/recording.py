@@ -30,6 +30,9 @@ Conventions:
   |a| < 0.3 m/s^2, ego above 5 m/s, after `START_S`).
 - `box_coverage_lead_changing` / `_steady`: box coverage on the steps where the lead's speed changed by more than
   `LEAD_CHANGE_MPS` over the last `START_S` (the lag window) / did not.
+- `ood_alarm_rate` is the share of scored steps (ego-steps whose frame the perception's OOD monitor scored) with
+  an alarm; null when the perception has no monitor. `takeover_steps` counts ego-steps under the OOD fallback
+  (take-over requested), `takeover_requests` the separate requests (onsets).
 - `min_ttc_s` is the smallest time-to-collision d / (v_ego - v_lead) over closing steps (null when never closing);
   SUMO's SSM device values, where the session has them, sit beside it as `ssm_min_ttc_s`, `ssm_max_drac_mps2`.
 """
@@ -79,6 +82,7 @@ METRIC_KEYS = (
     "steady_time_gap_s",
     "box_coverage_lead_changing",
     "box_coverage_lead_steady",
+    "ood_alarm_rate",
 )
 """Keys that metrics.json always holds (pooled over egos; `egos` holds the same per ego)."""
 
@@ -114,6 +118,9 @@ TRACE_COLUMNS = (
     "status",
     "min_ttc_s",
     "collided",
+    "ood",
+    "ood_score",
+    "takeover_request",
     "fault",
     "render_ms",
     "perception_ms",
@@ -146,7 +153,7 @@ lead) is not a contingency; `standstill_steps` counts it."""
 
 
 _INT_COLUMNS = frozenset({"step"})
-_BOOL_COLUMNS = frozenset({"lead_in_range", "collided"})
+_BOOL_COLUMNS = frozenset({"lead_in_range", "collided", "ood", "takeover_request"})
 _STR_COLUMNS = frozenset({"ego_id", "lead_id", "status", "fault", "plausibility"})
 TRACE_UNITS = {
     c: u
@@ -209,6 +216,9 @@ def _values(r: StepRecord) -> tuple[Any, ...]:
         r.status,
         _num(r.min_ttc_s),
         bool(r.collided),
+        bool(r.ood_alarm),
+        _num(r.ood_score),
+        bool(r.takeover_request),
         r.fault,
         _num(r.timings.render_ms),
         _num(r.timings.perception_ms),
@@ -546,6 +556,9 @@ def episode_metrics(
     egos_per_step: dict[int, int] = {}
     for r in records:
         egos_per_step[r.step] = egos_per_step.get(r.step, 0) + 1
+    # OOD: only steps whose frame was scored count (no monitor: the rate is null, never a silent 0)
+    scored = [r for r in records if _finite(r.ood_score)]
+    takeover = {e: [r.takeover_request for r in rs] for e, rs in by_ego.items()}
     return {
         "collision": bool(collision),
         "min_gap_m": min(gaps) if gaps else None,
@@ -569,6 +582,12 @@ def episode_metrics(
         "control_us_median": _median([r.timings.control_us for r in records if r.plan is not None]),
         "render_ms_median": _median(render),
         **_separating_metrics(records, by_ego, step_s),
+        "ood_alarm_rate": float(np.mean([r.ood_alarm for r in scored])) if scored else None,
+        "ood_score_median": _median([float(r.ood_score) for r in scored]),
+        "takeover_steps": sum(r.takeover_request for r in records),
+        "takeover_requests": sum(
+            int(on and (j == 0 or not seq[j - 1])) for seq in takeover.values() for j, on in enumerate(seq)
+        ),
     }
 
 

@@ -362,6 +362,11 @@ class PerceptionSpec:
         "a shipped ensemble by name (`perception.models.MODELS`) or an ensemble folder (`cosim train`'s OUT/weights)",
         default_doc="the registry's default",
     )
+    backend: str = S(
+        "onnx",
+        "ensemble inference: ONNX Runtime (exported from the weights at first use, cached) or eager torch",
+        choices=("onnx", "torch"),
+    )
     noisy: dict[str, Any] = field(
         default_factory=dict,
         metadata={"doc": "`[perception.noisy]`: `perception.synthetic.HeteroscedasticErrorModel` fields"},
@@ -1289,6 +1294,7 @@ def _parse_perception(t: _Table, base: Path, where: str) -> PerceptionSpec:
     provider = _field(t, PerceptionSpec, "provider", providers().default)
     lag_s = _field(t, PerceptionSpec, "lag_s")
     model = _parse_model(t, base)
+    backend = _field(t, PerceptionSpec, "backend")
     noisy_t = t.table("noisy")
     noisy: dict[str, Any] = dict(noisy_t.data)
     cls = _optional_class("perception.synthetic", "HeteroscedasticErrorModel")
@@ -1303,7 +1309,13 @@ def _parse_perception(t: _Table, base: Path, where: str) -> PerceptionSpec:
             _construct(where, "perception.box_settings", box_cls, _dataclass_overrides(box_t, box_cls))
         )
     return PerceptionSpec(
-        provider=provider, lag_s=lag_s, model=model, noisy=noisy, box=box, box_settings=box_settings
+        provider=provider,
+        lag_s=lag_s,
+        model=model,
+        backend=backend,
+        noisy=noisy,
+        box=box,
+        box_settings=box_settings,
     )
 
 
