@@ -135,6 +135,10 @@ class StepRecord:
     fault: str = ""
     """Why perception was not trusted at this step ("" when it was; `cosim.providers.FAULTS`): the loop then
     commanded the fail-safe a_min (status "fault") instead of solving the MPC."""
+    stop_distance_m: float = math.nan
+    """The controller's d_s (m; NaN for a controller without one): for the open-loop check of the plan."""
+    time_gap_s: float = math.nan
+    """The controller's time gap T_s (s; NaN without one)."""
 
 
 def _finite_or_none(x: Any) -> float | None:
@@ -183,6 +187,14 @@ class CoSimLoop:
         self.last_frames_checked: tuple[NDArray[np.uint8], NDArray[np.uint8]] | None = None
         self._a_prev = [0.0] * len(self.ego_ids)
         self._min_ttc = [math.inf] * len(self.ego_ids)
+        self._limits = [
+            (
+                float(getattr(controllers[e].settings, "stop_distance_m", math.nan)),
+                float(getattr(controllers[e].settings, "time_gap_s", math.nan)),
+            )
+            for e in self.ego_ids
+        ]
+
         fb = self.settings.ood_fallback
         self._hold_steps = 0 if fb is None else round(fb.hold_s / self.step_s)
         self._fallback_until = [-1] * len(self.ego_ids)
@@ -335,12 +347,15 @@ class CoSimLoop:
                 commands.append(a)
                 control_us.append(0.0)
                 continue
+            # the lead-acceleration margin folded into the centre: the lower ends the tube uses stay exact
+            xbar_c, r_c = est.control_box()
+
             if est.ood_alarm:
                 self._fallback_until[i] = self.k + self._hold_steps
             if self.k <= self._fallback_until[i]:
                 ctrl = self._fallback(e, ctrl, est)
             t0 = time.perf_counter()
-            plan = ctrl.mpc.solve(est.xbar, est.r, self._a_prev[i])
+            plan = ctrl.mpc.solve(xbar_c, r_c, self._a_prev[i])
             control_us.append((time.perf_counter() - t0) * 1e6)
             a = float(plan.command)
             self.session.apply_acceleration(e, a)
@@ -379,7 +394,7 @@ class CoSimLoop:
                     lead_in_range=d is not None and d <= range_m,
                     estimate=est,
                     interval=(est.mu_m - q * est.sigma_m, est.mu_m + q * est.sigma_m),
-                    box_half=q * est.r,
+                    box_half=q * est.r + est.margin,
                     plan=plan,
                     command_mps2=command,
                     applied_mps2=applied,
@@ -395,6 +410,8 @@ class CoSimLoop:
                     ood_alarm=est.ood_alarm,
                     takeover_request=self.k <= self._fallback_until[i],
                     fault=est.fault,
+                    stop_distance_m=self._limits[i][0],
+                    time_gap_s=self._limits[i][1],
                 )
             )
         self._truths = new_truths
@@ -456,6 +473,8 @@ def build_loop(
             lag_s=p.lag_s,
             model=p.model,
             noisy=p.noisy,
+            box=getattr(p, "box", "windowed"),
+            box_settings=getattr(p, "box_settings", None),
             backend=getattr(p, "backend", "onnx"),
         )
     mismatch_fn = getattr(provider, "camera_mismatch", None)

@@ -184,7 +184,7 @@ class SumoSession:
         try:
             routes = self._write_routes(self._tmp / RUN_FILES["routes"])
             if self.output_dir is not None:
-                self._write_replay_config()
+                self._write_replay_config(self.output_dir)
             libsumo.start(self._command(routes, extra_args))
             _active = self
             self._setup()
@@ -265,14 +265,12 @@ class SumoSession:
             ids.append(self.scenario.traffic.cut_in.vehicle)
         return ids
 
-    def _write_replay_config(self) -> None:
+    def _write_replay_config(self, out: Path) -> None:
         """run.sumocfg: SUMO's own configuration that replays this run standalone (`sumo -c`, `sumo-gui -c`).
 
         Files of the run folder are referenced relative to it (SUMO resolves them against the .sumocfg), the
         network and an extra routes file by absolute path. Written at the start, so a killed run has one too."""
-        assert self.output_dir is not None
         s = self.scenario
-        out = self.output_dir
         routes = [RUN_FILES["replay_routes"]] + (
             [str(Path(s.routes).resolve())] if s.routes is not None else []
         )
@@ -366,8 +364,36 @@ class SumoSession:
             target = c.ego or self.ego_ids[0]
             front = placed[target][0] + c.ahead_m + VEHICLE_LENGTH_M
             out.append(_Vehicle(c.vehicle, "cutter_t", front, c.from_lane, self._cutter_speed()))
-        out += self._plan_traffic(out)
+        out += self._equip(self._plan_traffic(out))
         return out
+
+    def _equip(self, traffic: list[_Vehicle]) -> list[_Vehicle]:
+        """traffic.equipped_fraction: that share of the background vehicles (cars only) become egos ``eq<k>``
+        (camera + the scenario's controller; eq0 the furthest ahead), each following whoever is ahead of it."""
+        f = self.scenario.traffic.equipped_fraction
+        if f <= 0.0 or not traffic:
+            return traffic
+        cars = [i for i, v in enumerate(traffic) if v.type == "bg_car"]
+        n = min(len(cars), int(round(f * len(traffic))))
+        rng = np.random.default_rng([self.scenario.seed, 1])  # its own stream: the placement stays the same
+        chosen = sorted(
+            (cars[int(i)] for i in rng.choice(len(cars), size=n, replace=False)),
+            key=lambda i: -traffic[i].front_m,
+        )
+        ego_type = "ego_acc_t" if self.sumo_acc else "ego_t"
+        out = list(traffic)
+        for k, i in enumerate(chosen):
+            v = traffic[i]
+            out[i] = _Vehicle(f"eq{k}", ego_type, v.front_m, v.lane, v.speed_mps)
+            self.ego_ids.append(f"eq{k}")
+        return out
+
+    def vehicle_states(self) -> dict[str, tuple[float, float]]:
+        """(route coordinate of the front bumper m, unwrapped on a loop; speed m/s) of every vehicle now: the
+        start position plus the distance driven (traffic metrics: flow across a point, mean speed)."""
+        v = self._ts.vehicle
+        start = {x.id: x.front_m for x in self._vehicles}
+        return {vid: (start.get(vid, 0.0) + v.getDistance(vid), v.getSpeed(vid)) for vid in v.getIDList()}
 
     def _plan_traffic(self, fixed: list[_Vehicle]) -> list[_Vehicle]:
         """Background vehicles from the seed: lanes round-robin, positions random or even, clear of the egos."""
@@ -447,7 +473,7 @@ class SumoSession:
         lines = ["<routes>"]
         car = f'length="{VEHICLE_LENGTH_M}" width="{VEHICLE_WIDTH_M}" height="{VEHICLE_HEIGHT_M}"'
         ego_v = max(MAX_ROUTE_SPEED_MPS, max(e.speed_mps for e in s.egos))
-        m = _mpc_settings(s.controller.settings)
+        m = _mpc_settings(s.controller.settings, s.controller.name)
         # speed mode 32 lets setAcceleration exceed these; they matter to the others: SUMO's lane-change model
         # judges a gap in front of an ego by the ego's decel, so it must be the controller's real limit
         lines.append(
@@ -787,14 +813,14 @@ def _imperfection(model: str, sigma: float) -> str:
     return ""
 
 
-def _mpc_settings(overrides: dict[str, Any]) -> dict[str, Any]:
-    """`control.MPCSettings` with the scenario's overrides, as a plain dict: the one source of the MPC defaults
-    (the route writer must not repeat them)."""
+def _mpc_settings(overrides: dict[str, Any], name: str = "conformal_tube") -> dict[str, Any]:
+    """Controller ``name``'s settings (`control.MPCSettings` or its subclass for safe_tube) with the scenario's
+    overrides, as a plain dict: the one source of the MPC defaults (the route writer must not repeat them)."""
     import dataclasses
 
-    from control import MPCSettings
+    from cosim.controllers import settings_class
 
-    return dataclasses.asdict(dataclasses.replace(MPCSettings(), **overrides))
+    return dataclasses.asdict(dataclasses.replace(settings_class(name)(), **overrides))
 
 
 def _interp(ts: Sequence[float], vs: Sequence[float], t: float) -> float:
