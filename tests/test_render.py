@@ -387,8 +387,8 @@ def test_rain_at_night_is_dark_blurred_and_keeps_lit_tail_lights() -> None:
 
     from cosim.render.weather import make_effect
 
-    with pytest.raises(ValueError, match="fog"):  # no silent fallback to night
-        make_effect(SimpleNamespace(kind="fog", intensity=0.5), CAM)  # type: ignore[arg-type]
+    with pytest.raises(ValueError, match="hail"):  # no silent fallback to night
+        make_effect(SimpleNamespace(kind="hail", intensity=0.5), CAM)  # type: ignore[arg-type]
 
 
 def test_lead_livery_colours_the_lead_and_unseen_style_overrides_it() -> None:

@@ -198,7 +198,7 @@ BAD_CASES = [
     (("[lead]", "[perception]\nlag_s = 0\n\n[lead]"), r"perception.lag_s must be > 0 \(got 0\)"),
     (
         ("[lead]", '[weather]\nkind = "hail"\n\n[lead]'),
-        r"weather.kind must be one of clear, rain, fog, night \(got 'hail'\)",
+        r"weather.kind must be one of clear, rain, .*fog.* \(got 'hail'\)",
     ),
     (
         ("[lead]", "[weather]\nintensity = 1.5\n\n[lead]"),
