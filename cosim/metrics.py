@@ -203,6 +203,16 @@ _ALL = (
     Metric(
         "box_coverage_lead_steady", "fraction", "box coverage on the other steps with a lead in range", _R
     ),
+    # ------------------------------------------------------------------------------------------- OOD monitor
+    Metric(
+        "ood_alarm_rate",
+        "fraction",
+        "share of ego-steps whose frame the OOD monitor flagged (`perception.ood`; null: no monitor scored them)",
+        _R,
+    ),
+    Metric("ood_score_median", "x", "median OOD score (> 1 is an alarm; null without a monitor)", _R),
+    Metric("takeover_steps", "count", "ego-steps under the OOD fallback (take-over requested)", _R),
+    Metric("takeover_requests", "count", "separate take-over requests (onsets of the OOD fallback)", _R),
     # ------------------------------------------------------------------------------------------- kinematic
     Metric("stop_distance_m", "m", "the controller's d_s", _K, "context"),
     Metric("initial_gap_m", "m", "true gap at t = 0", _K, "context"),
