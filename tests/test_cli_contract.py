@@ -83,6 +83,9 @@ def test_train_refuses_a_bad_profile_on_stderr(tmp_path: Path, capsys: pytest.Ca
     )
     assert "quick" in err  # the valid profiles are listed
     _refused(["train", "--threads", "0", "--out", str(tmp_path / "t")], capsys, "--threads")
+    _refused(["train", "--prep-workers", "0", "--out", str(tmp_path / "t")], capsys, "--prep-workers")
+    _refused(["train", "--time-budget-min", "0", "--out", str(tmp_path / "t")], capsys, "--time-budget-min")
+    _refused(["train", "--train-until", "25:99", "--out", str(tmp_path / "t")], capsys, "--train-until")
     assert not (tmp_path / "t").exists()
 
 
