@@ -1,7 +1,7 @@
-"""Controllers by name: the three MPCs of `control` and SUMO's built-in ACC car-following model as a baseline.
+"""Controllers by name: the MPCs of `control` and SUMO's built-in ACC car-following model as a baseline.
 
-``conformal_tube`` (default), ``fixed_alpha_tube`` and ``nominal`` are built by `control.make_controller`, one object
-per ego, so each ego's QP is set up once and only updated every step. ``sumo_acc`` is SUMO's ACC car-following model
+``safe_tube`` (default), ``conformal_tube`` (the paper's), ``fixed_alpha_tube`` and ``nominal`` are built from
+`control.CONTROLLERS`, one object per ego, so each ego's QP is set up once and only updated every step. ``sumo_acc`` is SUMO's ACC car-following model
 (Milanes & Shladover) with the same acceleration limits and time gap, seeing ground truth without delay: the SUMO
 session drives that ego itself, so the loop issues no `setAcceleration` for it and records what SUMO applied.
 """
@@ -16,7 +16,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from control.registry import CONTROLLERS
+from control.registry import CONTROLLERS, settings_class
+from control.settings import MPCSettings
 
 
 def _sumo_acc(settings: Any, calibration_scores: Any = None, **kw: Any) -> Any:
@@ -29,6 +30,7 @@ CONTROLLERS.register(
     summary="SUMO's ACC car-following model with the MPC's limits, on ground truth (baseline)",
     external=True,
     options=(),
+    settings=MPCSettings,
 )
 CONTROLLER_NAMES = CONTROLLERS.names()
 """Names registered at import (kept for callers; new code reads control.CONTROLLERS)."""
@@ -36,11 +38,10 @@ EXTERNAL_CONTROLLERS = frozenset(n for n in CONTROLLERS if CONTROLLERS.entry(n).
 """Controllers that SUMO runs itself (no acceleration is applied by the loop)."""
 
 
-def mpc_settings(overrides: Mapping[str, Any] | None = None) -> Any:
-    """`control.MPCSettings` defaults (the paper's) with the scenario's ``[controller.settings]`` applied on top."""
-    from control import MPCSettings
-
-    base = MPCSettings()
+def mpc_settings(overrides: Mapping[str, Any] | None = None, name: str = "conformal_tube") -> Any:
+    """Controller ``name``'s settings class (`control.settings_class`: `control.MPCSettings` for the paper's, a
+    subclass for safe_tube) with the scenario's ``[controller.settings]`` applied on top of its defaults."""
+    base = settings_class(name)()
     overrides = dict(overrides or {})
     valid = {f.name for f in dataclasses.fields(base)}
     for key in overrides:
@@ -71,7 +72,7 @@ def make_controllers(
 ) -> dict[str, EgoController]:
     """One controller per ego, by name; an unknown name lists the valid ones."""
     entry = CONTROLLERS.entry(name)
-    s = mpc_settings(settings)
+    s = mpc_settings(settings, name)
     if entry.meta.get("external"):
         return {e: EgoController(name, None, s) for e in ego_ids}
     kw: dict[str, Any] = {}

@@ -68,6 +68,12 @@ _ALL = (
     Metric("seed", "count", "random seed of the episode", _B, "context"),
     # ------------------------------------------------------------------------------------------------- run
     Metric(
+        "standstill_steps",
+        "count",
+        "steps with status `standstill` (safe_tube holding at rest without a safe tube; not contingencies)",
+        _R,
+    ),
+    Metric(
         "min_ttc_s",
         "s",
         "smallest time to collision gap / closing speed over closing steps (inf: never "
@@ -91,7 +97,19 @@ _ALL = (
         "share of steps with a lead in range whose true state lies in the Prop. 2 state box",
         _R,
     ),
-    Metric("coverage_steps", "count", "steps with a lead in range (the denominator of the coverages)", _R),
+    Metric(
+        "coverage_steps",
+        "count",
+        "steps with a lead in range and no perception fault (the denominator of the coverages)",
+        _R,
+    ),
+    Metric(
+        "fault_steps",
+        "count",
+        "steps whose perception was not trusted (trace column `fault`: estimator error, invalid estimate, "
+        "frozen or blank frame); the loop commanded a_min there",
+        _R,
+    ),
     Metric("speed_tracking_rmse", "m/s", "rms of ego speed - v_set", _R),
     Metric(
         "perception_ms_median",
@@ -118,25 +136,83 @@ _ALL = (
     Metric("render", "bool", "images were rendered", _R, "context"),
     Metric("report_alpha", "fraction", "miscoverage of the reported interval and box", _R, "context"),
     Metric("q_report", "1", "conformal quantile q(report_alpha) of the estimator's scores", _R, "context"),
-    Metric("completed", "bool", "the episode ran to its end or to its first collision", _R, "context"),
+    Metric(
+        "completed",
+        "bool",
+        "the episode ran to its end, its first collision or an ego's end of the road (written only at the end)",
+        _R,
+        "context",
+    ),
+    Metric("error", "text", "why the run failed midway (null: it did not)", _R, "context"),
     Metric(
         "end_reason",
         "text",
-        "why the episode ended: duration, collision, or an ego that left the network",
+        "why a completed episode ended: duration, collision, ego_left_network (null: not completed)",
         _R,
         "context",
     ),
     Metric(
-        "left_network", "mapping", "time and egos that left the network (null when none did)", _R, "context"
+        "left_network",
+        "mapping",
+        "{time_s, egos} when an ego reached the end of its route and left SUMO (the episode ends there)",
+        _R,
+        "context",
     ),
-    Metric("perception_errors", "mapping", "estimator exceptions per ego, counted (null when none)", _R),
     Metric(
-        "fault_steps",
-        "count",
-        "steps whose estimate was not trusted (estimator error, invalid variance, frozen or blank frame): a_min",
+        "perception_errors",
+        "mapping",
+        "{provider_steps, estimator_steps, first}: steps at which perception raised (null: none)",
+        _R,
+        "context",
+    ),
+    # ------------------------------------------------- run: metrics that separate (issue 8; docs/lead_aware_box.md)
+    Metric(
+        "min_gap_after_start_m",
+        "m",
+        "smallest true gap from t = 1 s on (one lag: min_gap_m includes t = 0)",
         _R,
     ),
-    Metric("error", "text", "why the run failed midway (null: it did not)", _R, "context"),
+    Metric("contingency_steps_moving", "count", "contingency steps while the ego moves (> 0.1 m/s)", _R),
+    Metric(
+        "bound_share_at_target", "fraction", "share of planned steps whose bound 1 - 2 alpha_hat >= 0.8", _R
+    ),
+    Metric(
+        "plan_claim_rate",
+        "fraction",
+        "open-loop check: share of solved plans that, replayed as planned against the lead's realised motion, keep "
+        "the gap >= d_s + T_s v at every knot (compare with plan_claim_bound_mean)",
+        _R,
+    ),
+    Metric("plan_claim_bound_mean", "fraction", "mean reported bound over the plans the check covers", _R),
+    Metric("plan_claim_steps", "count", "solved plans with the whole horizon (same lead) in the trace", _R),
+    Metric("jerk_max_abs", "m/s^3", "largest |change of applied acceleration| / step", _R),
+    Metric("time_below_service_brake_s", "s", "time with applied acceleration below -3.5 m/s^2", _R),
+    Metric(
+        "steady_time_gap_s",
+        "s",
+        "median gap / ego speed in steady following (|dv| < 0.5 m/s, |a| < 0.3 m/s^2, v > 5 m/s, t >= 1 s)",
+        _R,
+    ),
+    Metric(
+        "box_coverage_lead_changing",
+        "fraction",
+        "box coverage on steps where the lead's speed changed by > 0.5 m/s over the last 1 s",
+        _R,
+    ),
+    Metric("box_coverage_lead_changing_steps", "count", "the steps box_coverage_lead_changing counts", _R),
+    Metric(
+        "box_coverage_lead_steady", "fraction", "box coverage on the other steps with a lead in range", _R
+    ),
+    # ------------------------------------------------------------------------------------------- OOD monitor
+    Metric(
+        "ood_alarm_rate",
+        "fraction",
+        "share of ego-steps whose frame the OOD monitor flagged (`perception.ood`; null: no monitor scored them)",
+        _R,
+    ),
+    Metric("ood_score_median", "x", "median OOD score (> 1 is an alarm; null without a monitor)", _R),
+    Metric("takeover_steps", "count", "ego-steps under the OOD fallback (take-over requested)", _R),
+    Metric("takeover_requests", "count", "separate take-over requests (onsets of the OOD fallback)", _R),
     # ------------------------------------------------------------------------------------------- kinematic
     Metric("stop_distance_m", "m", "the controller's d_s", _K, "context"),
     Metric("initial_gap_m", "m", "true gap at t = 0", _K, "context"),

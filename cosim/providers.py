@@ -10,11 +10,22 @@ Three providers sit behind one small protocol, chosen by name (`make_provider`):
 - ``noisy``: ground truth plus `perception.synthetic.HeteroscedasticErrorModel`, with that model's own calibration
   scores, seeded from the scenario seed. Like the ensemble it uses only (mu, sigma) and odometry for the box.
 
-The ensemble and noisy providers build the state box with `perception.conformal.state_box` from two estimates
-`lag_s` apart (Prop. 2, M = 2) and the accelerations the ego actually applied in between. Before `lag_s` of history
-exists the oldest estimate available stands in for the lagged one (a shorter lag, hence a wider sigma'); at the very
-first step there is no earlier estimate, so the current one stands in for an estimate one SUMO step earlier, which
-gives mu' = 0 and a wide sigma' = 2 sigma / step_s -- an honest "relative speed unknown" box.
+The ensemble and noisy providers build the state box named by the scenario's ``perception.box``
+(`perception.relative_speed`, docs/lead_aware_box.md), always ``xbar -+ (q r + margin)``:
+
+- ``windowed`` (default): least-squares relative speed over the last ``box_settings.window_s`` (0.5 s) with its own
+  split-conformal calibration (the noisy provider simulates its windows; the ensemble reads
+  relative_speed_calibration.json next to its weights, falling back to ``two_frame_lead`` with a warning when it is
+  missing or stale) and the lead-acceleration margin;
+- ``two_frame_lead``: Prop. 2 from two estimates ``lag_s`` apart plus the lead-acceleration margin;
+- ``two_frame``: the paper's Prop. 2 box exactly (`perception.conformal.state_box`, integration="euler" = SUMO's
+  default). Before `lag_s` of history exists the oldest estimate available stands in for the lagged one; at the very
+  first step the current one stands in for an estimate one SUMO step earlier (mu' = 0, sigma' = 2 sigma / step_s).
+
+The lead-aware boxes clip the relative speed to the physical range (start-up: the physical range only, status
+``startup``) and pass each estimate through the plausibility gate (`perception.relative_speed.HeadwayGate`: an
+estimate farther than physics allows is held and widened, status ``held`` / ``close_range``).
+`Perception.control_box()` gives controllers that know only ``xbar -+ q r`` the box with the lower ends exact.
 
 "Free road": when no lead is within perception range, the oracle and noisy providers report the range as the
 headway and a zero relative speed (what a camera would see: nothing closer than its range); the ensemble reports
@@ -24,9 +35,10 @@ whatever its images say, which by its training convention is its `range_m`.
 from __future__ import annotations
 
 import math
+import warnings
 from collections import deque
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from statistics import NormalDist
 from typing import Any, Protocol
@@ -79,6 +91,25 @@ class Perception:
     """Box half-widths per unit quantile ``[sigma, sigma', 0]``."""
     fault: str = ""
     """Why this estimate must not be trusted ("" when it can): see `FAULTS`. The loop then brakes at a_min."""
+    margin: NDArray[np.float64] = field(default_factory=lambda: np.zeros(3))
+    """Deterministic half-widths added to ``q r`` (the lead-acceleration margin of the dv row): the box is
+    ``xbar -+ (q r + margin)``; zero for the paper's ``two_frame`` box and the oracle."""
+    plausibility: str = "ok"
+    """``ok``; ``held`` / ``close_range``: the estimate jumped farther than physics allows and the reachable set
+    of the track is reported instead (`perception.relative_speed.HeadwayGate`); ``startup``: fewer than two frames,
+    relative speed from the physical range only."""
+
+    def control_box(self) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """(xbar, r) for a controller that knows only ``xbar -+ q r``: the centre moved down by the margin, so the
+        lower ends of d and dv (all the tube's headway rows use) are exact at every q."""
+        if not self.margin.any():
+            return self.xbar, self.r
+        return self.xbar - self.margin, self.r
+
+    ood_score: float = math.nan
+    """The OOD monitor's score of this frame (`perception.ood`; > 1 is an alarm; NaN without a monitor)."""
+    ood_alarm: bool = False
+    """The score exceeded the monitor's calibrated threshold: the frame looks out of distribution."""
 
 
 FAULTS = {
@@ -173,10 +204,162 @@ class _LaggedBox:
             self.estimates[-1] = (math.nan, math.nan)
 
 
+class _LeadAwareBox:
+    """Per-ego lead-aware box (``windowed`` or ``two_frame_lead``) with the plausibility gate and the physical clip
+    of the relative speed (perception.relative_speed)."""
+
+    def __init__(
+        self,
+        kind: str,
+        settings: Any,
+        step_s: float,
+        integration: str,
+        q_ref: float,
+        k_dv: float,
+        q_gate: float,
+    ) -> None:
+        from perception.relative_speed import HeadwayGate, WindowedRelativeSpeed
+
+        self.kind = kind
+        self.settings = settings
+        self.q_ref = q_ref
+        self.q_gate = q_gate
+        self.k_dv = k_dv
+        self.window = WindowedRelativeSpeed(settings, step_s, mode=kind, integration=integration)
+        self.gate = HeadwayGate(settings, step_s)
+
+    def perceive(self, mu: float, sigma: float, odo: Odometry) -> Perception:
+        from perception.relative_speed import clip_dv
+
+        v, q = odo.speed_mps, self.q_ref
+        if not (math.isfinite(mu) and math.isfinite(sigma)):
+            # nothing to gate or average: pass it on, the controller's fail-safe handles non-finite input
+            self.window.reset()
+            self.gate.reset()
+            nan = np.array([mu, math.nan, v])
+            return Perception(mu, sigma, nan, np.array([sigma, math.nan, 0.0]))
+        qg = self.q_gate
+        lo, hi, status = self.gate.check(mu - qg * sigma, mu + qg * sigma, v, odo.accel_mps2)
+        if status != "ok":
+            # held: report the track's reachable set; the window restarts from the next accepted frame
+            self.window.reset()
+            mu, sigma = 0.5 * (lo + hi), 0.5 * (hi - lo) / q  # the interval at q_ref is the whole set
+            vl = self.gate.v_lead or (0.0, self.settings.lead_speed_max_mps)
+            dv_lo, dv_hi = clip_dv(vl[0] - v, vl[1] - v, v, self.settings)
+            c, r_dv, m = 0.5 * (dv_lo + dv_hi), 0.0, 0.5 * (dv_hi - dv_lo)
+        else:
+            box = self.window.update(mu, sigma, v, odo.accel_mps2)
+            if box.frames < 2:
+                status = "startup"
+                track = self.gate.v_lead
+                raw_lo, raw_hi = (-math.inf, math.inf) if track is None else (track[0] - v, track[1] - v)
+                r_dv = 0.0
+            else:
+                r_dv = box.dv_scale * (self.k_dv if self.kind == "windowed" else 1.0)
+                half = q * r_dv + box.dv_margin
+                raw_lo, raw_hi = box.dv_centre - half, box.dv_centre + half
+            dv_lo, dv_hi = clip_dv(raw_lo, raw_hi, v, self.settings)
+            c = 0.5 * (dv_lo + dv_hi)
+            if (dv_lo, dv_hi) == (raw_lo, raw_hi):
+                m = box.dv_margin
+            else:  # clipped: re-expressed exactly at q_ref (the reporting quantile), margin first
+                half = 0.5 * (dv_hi - dv_lo)
+                m = min(box.dv_margin if box.frames >= 2 else half, half)
+                r_dv = (half - m) / q if q > 0 else 0.0
+        self.gate.set_lead_speed(v + c - qg * r_dv - m, v + c + qg * r_dv + m)
+        return Perception(
+            mu,
+            sigma,
+            np.array([mu, c, v], dtype=np.float64),
+            np.array([sigma, r_dv, 0.0], dtype=np.float64),
+            margin=np.array([0.0, m, 0.0], dtype=np.float64),
+            plausibility=status,
+        )
+
+    def reject_last(self) -> None:
+        """The newest estimate was not trusted after all (e.g. a frozen frame): restart the window from the next
+        frame (its frames must be equally spaced) and forget the gate's track."""
+        self.window.reset()
+        self.gate.reset()
+
+
 def _lag_steps(lag_s: float, step_s: float) -> int:
     if not lag_s > 0:
         raise ValueError(f"perception.lag_s must be > 0 (got {lag_s})")
     return max(1, round(lag_s / step_s))
+
+
+BOX_REFERENCE_ALPHA = 0.1
+"""Miscoverage at which a clipped dv box is re-expressed as ``q r + margin`` and the plausibility gate compares
+intervals (the reporting level of the loop)."""
+
+
+def _box_settings(overrides: Mapping[str, Any] | None) -> Any:
+    from perception.relative_speed import BoxSettings
+
+    try:
+        return BoxSettings(**dict(overrides or {}))
+    except TypeError as exc:
+        raise ValueError(f"perception.box_settings: {exc}") from exc
+
+
+def _make_boxes(
+    box: str,
+    n_egos: int,
+    step_s: float,
+    lag_s: float,
+    integration: str,
+    settings: Any,
+    headway_scores: NDArray[np.float64],
+    dv_scores: NDArray[np.float64] | None,
+) -> list[Any]:
+    """One box builder per ego for the box named `box` (perception.relative_speed.BOX_NAMES)."""
+    from perception.conformal import conformal_quantile
+    from perception.relative_speed import BOX_NAMES, dv_scale_factor
+
+    if box == "two_frame":
+        lag = _lag_steps(lag_s, step_s)
+        return [_LaggedBox(lag, step_s, integration) for _ in range(n_egos)]
+    if box not in BOX_NAMES:
+        raise ValueError(f"unknown perception box {box!r} (valid: {', '.join(BOX_NAMES)})")
+    q_ref = float(conformal_quantile(headway_scores, BOX_REFERENCE_ALPHA))
+    k_dv = 1.0
+    if box == "windowed":
+        if dv_scores is None:
+            raise ValueError("the windowed box needs relative-speed calibration scores")
+        k_dv = dv_scale_factor(dv_scores, headway_scores)
+    else:
+        _lag_steps(lag_s, step_s)
+        settings = replace(settings, window_s=lag_s)  # the two frames lag_s apart
+    q_gate = float(conformal_quantile(headway_scores, settings.gate_alpha))
+    if not math.isfinite(q_gate):
+        q_gate = float(np.max(headway_scores))
+    return [_LeadAwareBox(box, settings, step_s, integration, q_ref, k_dv, q_gate) for _ in range(n_egos)]
+
+
+def _perceive_box(builder: Any, mu: float, sigma: float, odo: Odometry) -> Perception:
+    if isinstance(builder, _LeadAwareBox):
+        return builder.perceive(mu, sigma, odo)
+    xbar, r = builder.box(mu, sigma, odo)
+    return Perception(mu, sigma, xbar, r)
+
+
+def _simulated_dv_scores(
+    model: Any, settings: Any, step_s: float, integration: str, rng: np.random.Generator, n: int = 2000
+) -> NDArray[np.float64]:
+    """dv calibration scores of the noisy provider: its error model on random braking / accelerating windows."""
+    from perception.relative_speed import calibration_scores, simulate_calibration_windows
+
+    frames = max(1, round(settings.window_s / step_s)) + 1
+    lo, hi = model.calibration_range_m
+    w = simulate_calibration_windows(
+        n, rng, frames=frames, step_s=step_s, headway_range_m=(lo, hi), integration=integration
+    )
+    mu, sigma = model.measure(w["headway_m"].ravel(), rng)
+    shape = w["headway_m"].shape
+    return calibration_scores(
+        w, np.reshape(mu, shape), np.reshape(sigma, shape), settings, step_s, integration=integration
+    )
 
 
 @dataclass(frozen=True)
@@ -239,6 +422,8 @@ class NoisyProvider:
         overrides: Mapping[str, Any] | None = None,
         n_calibration: int | None = None,
         integration: str = "euler",
+        box: str = "windowed",
+        box_settings: Mapping[str, Any] | None = None,
     ) -> None:
         from perception.synthetic import HeteroscedasticErrorModel
 
@@ -257,8 +442,23 @@ class NoisyProvider:
         self._rng = np.random.default_rng(run_seq)
         # the error model is calibrated up to this headway: beyond it the camera reports free road
         self.range_m = float(self.model.calibration_range_m[1])
-        lag = _lag_steps(lag_s, step_s)
-        self._boxes = [_LaggedBox(lag, step_s, integration) for _ in range(n_egos)]
+        self.box_kind = box
+        settings = _box_settings(box_settings)
+        self.dv_calibration_scores: NDArray[np.float64] | None = None
+        if box == "windowed":
+            self.dv_calibration_scores = _simulated_dv_scores(
+                self.model, settings, step_s, integration, np.random.default_rng(cal_seq.spawn(1)[0])
+            )
+        self._boxes = _make_boxes(
+            box,
+            n_egos,
+            step_s,
+            lag_s,
+            integration,
+            settings,
+            self.calibration_scores,
+            self.dv_calibration_scores,
+        )
 
     def perceive(
         self,
@@ -273,9 +473,7 @@ class NoisyProvider:
         mu, sigma = self.model.measure(d_true, self._rng)
         out = []
         for i, odo in enumerate(odometry):
-            m, s = float(mu[i]), float(sigma[i])
-            xbar, r = self._boxes[i].box(m, s, odo)
-            out.append(Perception(m, s, xbar, r))
+            out.append(_perceive_box(self._boxes[i], float(mu[i]), float(sigma[i]), odo))
         return out
 
     def reject(self, ego_index: int) -> None:
@@ -284,7 +482,13 @@ class NoisyProvider:
 
 
 class EnsembleProvider:
-    """The deep ensemble on the batch of stereo frames; box from estimates lag_s apart plus odometry."""
+    """The deep ensemble on the batch of stereo frames; box from estimates lag_s apart plus odometry.
+
+    Served through ONNX Runtime by default (`perception.ensemble.serving`, ``backend="torch"``: eager torch),
+    one call per step for all egos. When the model's weights directory holds a calibrated OOD monitor
+    (`perception.ood.OOD_FILE`) every frame gets its score and alarm (`Perception.ood_score` / `ood_alarm`);
+    without one, `ood_monitor` is None and the loop reports no OOD figures (never a silent "in distribution").
+    """
 
     name = "ensemble"
     uses_frames = True
@@ -297,25 +501,60 @@ class EnsembleProvider:
         model: Path | None = None,
         integration: str = "euler",
         torch_threads: int = 1,
+        box: str = "windowed",
+        box_settings: Mapping[str, Any] | None = None,
+        backend: str = "onnx",
     ) -> None:
         import torch
 
         from perception.ensemble import load_ensemble
+        from perception.ensemble.io import SHIPPED_DIR
+        from perception.ensemble.serving import ServeSettings, serve
         from perception.mondrian import wrap_if_mondrian
+        from perception.ood import load_monitor
 
         # One thread: a batch of a few stereo pairs gains nothing from more, and on a loaded machine OpenMP
         # spin-waiting made two threads 10-20x slower (measured); studies parallelise over processes instead.
+        # The served model uses 2 non-spinning intra-op threads only from serving.BIG_BATCH egos on.
         torch.set_num_threads(torch_threads)
-        # A model with a Mondrian calibration (mondrian.json) scales each frame's sigma by its condition group.
-        self.estimator = wrap_if_mondrian(load_ensemble(model), model)
-        self.calibration_scores = np.sort(np.asarray(self.estimator.calibration_scores, dtype=np.float64))
+        self.ensemble = load_ensemble(model)
+        self.backend = backend
+        self.estimator = serve(self.ensemble, backend, ServeSettings(threads=torch_threads))
+        # A model with a Mondrian calibration (mondrian.json) scales each frame's sigma by its condition group
+        # (applied in `_infer` after the served pass, so the OOD monitor still sees the embeddings).
+        mondrian = wrap_if_mondrian(self.estimator, model)
+        self.mondrian: Any = None if mondrian is self.estimator else mondrian
+        calibrated = self.estimator if self.mondrian is None else self.mondrian
+        self.calibration_scores = np.sort(np.asarray(calibrated.calibration_scores, dtype=np.float64))
         self.range_m = float(self.estimator.range_m)
         if self.calibration_scores.size == 0:
             raise ValueError(
                 f"ensemble {model or 'perception/weights'} has no calibration scores: calibrate it first"
             )
-        lag = _lag_steps(lag_s, step_s)
-        self._boxes = [_LaggedBox(lag, step_s, integration) for _ in range(n_egos)]
+        self.ood_monitor = load_monitor(SHIPPED_DIR if model is None else model)
+        self.box_kind = box
+        settings = _box_settings(box_settings)
+        self.dv_calibration_scores = None
+        if box == "windowed":
+            from perception.ensemble.relative_speed_calibration import load_dv_calibration
+
+            try:
+                self.dv_calibration_scores = load_dv_calibration(model, settings, step_s)
+            except ValueError as exc:
+                # Prop. 2's guarantee does not need a dv calibration: the lead-aware two-frame box keeps it
+                warnings.warn(f"{exc}; using the 'two_frame_lead' box instead", stacklevel=2)
+                box = self.box_kind = "two_frame_lead"
+        self._boxes = _make_boxes(
+            box,
+            n_egos,
+            step_s,
+            lag_s,
+            integration,
+            settings,
+            self.calibration_scores,
+            self.dv_calibration_scores,
+        )
+
         self.errors = 0
         """Steps at which the estimator raised (each a fault step for every ego)."""
         self.first_error: str | None = None
@@ -334,6 +573,32 @@ class EnsembleProvider:
                 out[k] = (v, have)
         return out
 
+    def _infer(
+        self, left: NDArray[np.uint8], right: NDArray[np.uint8]
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float32] | None]:
+        """Mixture (mu, var) and, for the served or the eager shipped ensemble, the path embeddings z (one pass).
+        Any other estimator put in `estimator` (a wrapper, a test's fault injector) is called through the
+        HeadwayEstimator protocol; it has no embeddings, so its frames are not scored."""
+        from perception.ensemble.models import mixture
+        from perception.ensemble.serving import ServedEnsemble, torch_run
+
+        if isinstance(self.estimator, ServedEnsemble):
+            mus, vars_, z = self.estimator.run(left, right)
+        elif self.estimator is self.ensemble and self.ood_monitor is not None:
+            mus, vars_, z = torch_run(self.ensemble, left, right)
+        else:
+            m = self.mondrian
+            est = m if m is not None and m.base is self.estimator else self.estimator
+            mu, var = est.estimate(left, right)
+            return np.asarray(mu, np.float64), np.asarray(var, np.float64), None
+        mu, var = mixture(mus, vars_)
+        if self.mondrian is not None:
+            c = np.array(
+                [self.mondrian._scales[g] for g in self.mondrian.groups(left, right)], dtype=np.float64
+            )
+            var = np.asarray(var) * c**2
+        return mu, var, z
+
     def perceive(
         self,
         left: NDArray[np.uint8] | None,
@@ -344,11 +609,17 @@ class EnsembleProvider:
         if left is None or right is None:
             raise ValueError("perception 'ensemble' needs rendered frames: run without --no-render")
         n = len(odometry)
+        scores, alarms = np.full(n, math.nan), np.zeros(n, dtype=bool)
         try:
-            mu, var = self.estimator.estimate(left, right)
+            mu, var, z = self._infer(left, right)
             mu = np.asarray(mu, dtype=np.float64).reshape(n)
             var = np.asarray(var, dtype=np.float64).reshape(n)
             faults = [""] * n
+            if self.ood_monitor is not None and z is not None:
+                from perception.ood import image_features
+
+                scores = self.ood_monitor.score(z, image_features(left, right))
+                alarms = scores > self.ood_monitor.threshold
         except Exception as exc:  # noqa: BLE001 - a failing estimator is a perception fault: fail safe, go on
             mu, var = np.full(n, math.nan), np.full(n, math.nan)
             faults = ["estimator_error"] * n
@@ -361,8 +632,11 @@ class EnsembleProvider:
             s = math.sqrt(v) if v >= 0.0 else math.nan  # NaN or negative variance: invalid, never sqrt'ed
             if not faults[i] and invalid_estimate(m, s):
                 faults[i] = "invalid_estimate"
-            xbar, r = self._boxes[i].box(m, s, odo)  # an invalid estimate leaves a hole in the lag window
-            out.append(fault_perception(odo.speed_mps, faults[i]) if faults[i] else Perception(m, s, xbar, r))
+            est = _perceive_box(self._boxes[i], m, s, odo)  # an invalid estimate leaves a hole in the window
+            if faults[i]:
+                out.append(fault_perception(odo.speed_mps, faults[i]))
+            else:
+                out.append(replace(est, ood_score=float(scores[i]), ood_alarm=bool(alarms[i])))
         return out
 
     def reject(self, ego_index: int) -> None:
@@ -371,11 +645,29 @@ class EnsembleProvider:
 
 
 def _ensemble(
-    *, n_egos: int, step_s: float, lag_s: float, model: str | Path | None, integration: str, **_: Any
+    *,
+    n_egos: int,
+    step_s: float,
+    lag_s: float,
+    model: str | Path | None,
+    integration: str,
+    box: str = "windowed",
+    box_settings: Mapping[str, Any] | None = None,
+    backend: str = "onnx",
+    **_: Any,
 ) -> PerceptionProvider:
     from perception.models import model_dir
 
-    return EnsembleProvider(n_egos, step_s, lag_s=lag_s, model=model_dir(model), integration=integration)
+    return EnsembleProvider(
+        n_egos,
+        step_s,
+        lag_s=lag_s,
+        model=model_dir(model),
+        integration=integration,
+        box=box,
+        box_settings=box_settings,
+        backend=backend,
+    )
 
 
 def _oracle(**_: Any) -> PerceptionProvider:
@@ -390,9 +682,20 @@ def _noisy(
     lag_s: float,
     noisy: Mapping[str, Any] | None,
     integration: str,
+    box: str = "windowed",
+    box_settings: Mapping[str, Any] | None = None,
     **_: Any,
 ) -> PerceptionProvider:
-    return NoisyProvider(n_egos, step_s, seed, lag_s=lag_s, overrides=noisy, integration=integration)
+    return NoisyProvider(
+        n_egos,
+        step_s,
+        seed,
+        lag_s=lag_s,
+        overrides=noisy,
+        integration=integration,
+        box=box,
+        box_settings=box_settings,
+    )
 
 
 def _ensemble_scores(p: Any) -> int:
@@ -443,12 +746,17 @@ def make_provider(
     model: str | Path | None = None,
     noisy: Mapping[str, Any] | None = None,
     integration: str = "euler",
+    box: str = "windowed",
+    box_settings: Mapping[str, Any] | None = None,
+    backend: str = "onnx",
 ) -> PerceptionProvider:
     """Build a registered provider by name (`PROVIDERS`); an unknown name lists the valid ones.
 
     `model` is a shipped ensemble's name or an ensemble folder (None: the default model). `integration` is how
     SUMO advances positions ("euler", its default, or "ballistic"): the odometry of the box must use the same rule
-    to reconstruct the ego's travel exactly."""
+    to reconstruct the ego's travel exactly. `box` names the state box of the noisy and ensemble providers
+    (perception.relative_speed.BOX_NAMES; ``two_frame`` is the paper's Prop. 2 box), `box_settings` overrides
+    `perception.relative_speed.BoxSettings` fields."""
     factory = PROVIDERS.get(name)
     return factory(
         n_egos=n_egos,
@@ -458,4 +766,7 @@ def make_provider(
         model=model,
         noisy=noisy,
         integration=integration,
+        box=box,
+        box_settings=box_settings,
+        backend=backend,
     )
