@@ -78,14 +78,14 @@ def test_make_effect_refuses_an_unknown_weather_kind() -> None:
     from cosim.render import CameraSpec, WeatherSpec
     from cosim.render.weather import EFFECTS, NightEffect, make_effect
 
-    assert EFFECTS.names() == ("clear", "rain", "fog", "night")
+    assert EFFECTS.names() == ("clear", "rain", "night", "rain_night", "fog")
     assert isinstance(make_effect(WeatherSpec("night", 0.5), CameraSpec()), NightEffect)
     with pytest.raises(ValueError, match=r"WeatherSpec.kind must be one of"):
         WeatherSpec("hail", 0.5)
     spec = WeatherSpec("rain", 0.5)
     object.__setattr__(spec, "kind", "hail")  # bypass the spec's own check: make_effect must not render night
     with pytest.raises(
-        UnknownNameError, match=r"unknown weather kind 'hail' \(valid: clear, rain, fog, night\)"
+        UnknownNameError, match=r"unknown weather kind 'hail' \(valid: clear, rain, night, rain_night, fog\)"
     ):
         make_effect(spec, CameraSpec())
 

@@ -97,7 +97,7 @@ def test_camera_spec_validation(kwargs: dict[str, float], match: str) -> None:
 
 def test_weather_and_renderer_validation() -> None:
     with pytest.raises(ValueError, match="kind"):
-        WeatherSpec("fog")
+        WeatherSpec("hail")
     with pytest.raises(ValueError, match="intensity"):
         WeatherSpec("rain", 1.5)
     with pytest.raises(ValueError, match="lead_style"):
@@ -387,8 +387,8 @@ def test_rain_at_night_is_dark_blurred_and_keeps_lit_tail_lights() -> None:
 
     from cosim.render.weather import make_effect
 
-    with pytest.raises(ValueError, match="fog"):  # no silent fallback to night
-        make_effect(SimpleNamespace(kind="fog", intensity=0.5), CAM)  # type: ignore[arg-type]
+    with pytest.raises(ValueError, match="hail"):  # no silent fallback to night
+        make_effect(SimpleNamespace(kind="hail", intensity=0.5), CAM)  # type: ignore[arg-type]
 
 
 def test_lead_livery_colours_the_lead_and_unseen_style_overrides_it() -> None:

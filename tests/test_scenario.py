@@ -197,8 +197,8 @@ BAD_CASES = [
     ),
     (("[lead]", "[perception]\nlag_s = 0\n\n[lead]"), r"perception.lag_s must be > 0 \(got 0\)"),
     (
-        ("[lead]", '[weather]\nkind = "fog"\n\n[lead]'),
-        r"weather.kind must be one of clear, rain, night \(got 'fog'\)",
+        ("[lead]", '[weather]\nkind = "hail"\n\n[lead]'),
+        r"weather.kind must be one of clear, rain, .*fog.* \(got 'hail'\)",
     ),
     (
         ("[lead]", "[weather]\nintensity = 1.5\n\n[lead]"),
