@@ -221,8 +221,11 @@ class SumoSession:
             "true",
             "--duration-log.disable",
             "true",
-            "--device.ssm.explicit",
-            ",".join(self.ego_ids),
+            # which vehicles carry the SSM (egos) and FCD (replayed) devices is a vehicle parameter in the routes
+            # file: libsumo keeps the first run's --device.*.explicit list for every later start in the process
+            # (measured: a second in-process run silently equipped the first run's ids)
+            "--device.ssm.probability",
+            "0",
             "--device.ssm.measures",
             "TTC DRAC",
             "--device.ssm.range",
@@ -240,7 +243,7 @@ class SumoSession:
             else:
                 # only the vehicles driven from outside: what the standalone replay needs, cheap to write
                 cmd += ["--fcd-output", str(self.output_dir / RUN_FILES["replay_fcd"])]
-                cmd += ["--device.fcd.explicit", ",".join(self.replayed_ids)]
+                cmd += ["--device.fcd.probability", "0"]  # the replayed vehicles: has.fcd.device in the routes
         return cmd + list(extra_args)
 
     def _behaviour_args(self) -> list[str]:
@@ -531,6 +534,8 @@ class SumoSession:
             f'height="{TRUCK_HEIGHT_M}" {common} maxSpeed="25"/>'
         )
         replayed = set(self.replayed_ids)
+        egos = set(self.ego_ids)
+        fcd_param = self.output_dir is not None and not self.fcd
         # fcd-replay reads its trajectories before the route files: the types go to an additional file
         type_lines = ["<additional>", *lines[1:], "</additional>"]
         replay_lines = ["<routes>"]
@@ -540,11 +545,15 @@ class SumoSession:
                 f'  <vehicle id={quoteattr(v.id)} type="{v.type}" depart="0" departPos="{pos:.6f}" '
                 f'departLane="{v.lane}" departSpeed="{v.speed_mps:.6f}" insertionChecks="none">',
                 f'    <route edges="{" ".join(edges)}"/>',
-                "  </vehicle>",
             ]
-            lines += vehicle
+            devices = []
+            if v.id in egos:
+                devices.append('    <param key="has.ssm.device" value="true"/>')
+            if fcd_param and v.id in replayed:
+                devices.append('    <param key="has.fcd.device" value="true"/>')
+            lines += [*vehicle, *devices, "  </vehicle>"]
             if v.id not in replayed:
-                replay_lines += vehicle
+                replay_lines += [*vehicle, "  </vehicle>"]
         lines.append("</routes>")
         path.write_text("\n".join(lines) + "\n")
         if self.output_dir is not None:
