@@ -243,7 +243,8 @@ class SumoSession:
             else:
                 # only the vehicles driven from outside: what the standalone replay needs, cheap to write
                 cmd += ["--fcd-output", str(self.output_dir / RUN_FILES["replay_fcd"])]
-                cmd += ["--device.fcd.probability", "0"]  # the replayed vehicles: has.fcd.device in the routes
+                # the replayed vehicles carry has.fcd.device in the routes file
+                cmd += ["--device.fcd.probability", "0"]
         return cmd + list(extra_args)
 
     def _behaviour_args(self) -> list[str]:
