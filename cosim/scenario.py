@@ -362,11 +362,28 @@ class PerceptionSpec:
         "a shipped ensemble by name (`perception.models.MODELS`) or an ensemble folder (`cosim train`'s OUT/weights)",
         default_doc="the registry's default",
     )
+    backend: str = S(
+        "onnx",
+        "ensemble inference: ONNX Runtime (exported from the weights at first use, cached) or eager torch",
+        choices=("onnx", "torch"),
+    )
     noisy: dict[str, Any] = field(
         default_factory=dict,
         metadata={"doc": "`[perception.noisy]`: `perception.synthetic.HeteroscedasticErrorModel` fields"},
     )
     """Every field of the noisy provider's error model (the file's values over the defaults)."""
+    box: str = S(
+        "windowed",
+        "state box of the noisy and ensemble providers: `windowed` (least-squares relative speed over "
+        "box_settings.window_s, calibrated, with the lead-acceleration margin), `two_frame_lead` (Prop. 2 from frames "
+        "lag_s apart plus the margin) or `two_frame` (the paper's Prop. 2 box exactly); docs/lead_aware_box.md",
+        choices=("windowed", "two_frame_lead", "two_frame"),
+    )
+    box_settings: dict[str, Any] = field(
+        default_factory=dict,
+        metadata={"doc": "`[perception.box_settings]`: `perception.relative_speed.BoxSettings` fields"},
+    )
+    """Every field of the lead-aware box's settings (the file's values over the defaults)."""
 
     @property
     def model_dir(self) -> Path:
@@ -395,9 +412,13 @@ class ControllerSpec:
     )
     settings: dict[str, Any] = field(
         default_factory=dict,
-        metadata={"doc": "`[controller.settings]`: `control.MPCSettings` fields (every field, resolved)"},
+        metadata={
+            "doc": "`[controller.settings]`: the controller's settings fields (`control.settings_class(name)`: "
+            "`control.MPCSettings`, `control.SafeTubeSettings` for safe_tube; every field, resolved)"
+        },
     )
-    """control.MPCSettings fields: every field, the file's [controller.settings] over the paper's defaults."""
+    """The controller's settings fields (`control.settings_class(name)`), every field: the file's
+    [controller.settings] over that class's defaults."""
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -468,6 +489,8 @@ class Scenario:
                 )
             else:
                 s = dataclasses.replace(s, controller=dataclasses.replace(s.controller, name=controller))
+            if controller != self.controller.name:
+                s = dataclasses.replace(s, controller=_resettle(self.controller, s.controller, where))
         if perception is not None:
             _check_choice(where, "perception.provider", perception, providers().names())
             s = dataclasses.replace(s, perception=dataclasses.replace(s.perception, provider=perception))
@@ -924,26 +947,37 @@ def _check_models(s: Scenario, where: str) -> None:
             )
 
 
-ROUTE_TYPE_NUMBERS = (
-    "accel",
-    "decel",
-    "emergencyDecel",
-    "apparentDecel",
-    "sigma",
-    "tau",
-    "length",
-    "width",
-    "height",
-    "minGap",
-    "maxSpeed",
-    "speedFactor",
-    "speedDev",
-    "actionStepLength",
-    "desiredMaxSpeed",
-    "minGapLat",
-    "maxSpeedLat",
-)
-"""vType attributes that must be numbers (SUMO aborts on them after start otherwise)."""
+ROUTE_TYPE_NUMBERS: dict[str, tuple[float, bool, float]] = {
+    # attribute: (lower bound, lower bound allowed, upper bound), as SUMO checks them when it loads a vType
+    "accel": (0.0, False, math.inf),
+    "decel": (0.0, False, math.inf),
+    "emergencyDecel": (0.0, False, math.inf),
+    "apparentDecel": (0.0, False, math.inf),
+    "tau": (0.0, False, math.inf),
+    "sigma": (0.0, True, 1.0),
+    "length": (0.0, False, math.inf),
+    "width": (0.0, False, math.inf),
+    "height": (0.0, False, math.inf),
+    "minGap": (0.0, True, math.inf),
+    "maxSpeed": (0.0, False, math.inf),
+    "desiredMaxSpeed": (0.0, False, math.inf),
+    "speedDev": (0.0, True, math.inf),
+    "actionStepLength": (0.0, True, math.inf),
+    "minGapLat": (0.0, True, math.inf),
+    "maxSpeedLat": (0.0, False, math.inf),
+}
+"""vType attributes that must be numbers in these ranges (SUMO aborts on them after start otherwise)."""
+SUMO_CAR_FOLLOW_MODELS = (
+    "Krauss", "KraussOrig1", "KraussPS", "KraussX", "EIDM", "IDM", "IDMM", "ACC", "CACC", "Wiedemann", "W99",
+    "BKerner", "Daniel1", "PWagner2009", "SmartSK", "Rail", "CC",
+)  # fmt: skip
+SUMO_LANE_CHANGE_MODELS = ("LC2013", "SL2015", "DK2008", "default")
+SUMO_VEHICLE_CLASSES = (
+    "ignoring", "private", "emergency", "authority", "army", "vip", "pedestrian", "passenger", "hov", "taxi", "bus",
+    "coach", "delivery", "truck", "trailer", "tram", "rail_urban", "rail", "rail_electric", "rail_fast",
+    "motorcycle", "moped", "bicycle", "evehicle", "ship", "container", "cable_car", "subway", "aircraft",
+    "wheelchair", "scooter", "drone", "custom1", "custom2",
+)  # fmt: skip
 OWN_TYPES = ("ego_t", "ego_acc_t", "lead_t", "cutter_t", "bg_car", "bg_truck", "DEFAULT_VEHTYPE")
 
 
@@ -975,7 +1009,7 @@ def _check_routes_file(s: Scenario, where: str) -> None:
             raise fail(f"has a vType with an invalid id {tid!r}")
         if tid in OWN_TYPES:
             raise fail(f"defines vType {tid!r}, a type the simulation defines itself")
-        for a in ROUTE_TYPE_NUMBERS:
+        for a, (lo, lo_ok, hi) in ROUTE_TYPE_NUMBERS.items():
             v = vt.get(a)
             if v is None:
                 continue
@@ -983,12 +1017,27 @@ def _check_routes_file(s: Scenario, where: str) -> None:
                 x = float(v)
             except ValueError:
                 raise fail(f"vType {tid!r} attribute {a} must be a number, not {v!r}") from None
-            if (
-                not math.isfinite(x)
-                or (x < 0 and a != "speedDev")
-                or (x <= 0 and a in ("length", "accel", "decel"))
-            ):
-                raise fail(f"vType {tid!r} attribute {a} is out of range ({v})")
+            if not math.isfinite(x) or x < lo or (x == lo and not lo_ok) or x > hi:
+                shown_range = f"{'[' if lo_ok else '('}{lo:g}, {hi:g}]"
+                raise fail(f"vType {tid!r} attribute {a} must be in {shown_range}, not {v}")
+        sf = vt.get("speedFactor")
+        if sf is not None and not sf.startswith(("norm(", "normc(")):
+            try:
+                ok = float(sf) > 0
+            except ValueError:
+                ok = False
+            if not ok:
+                raise fail(
+                    f"vType {tid!r} attribute speedFactor must be a number > 0 or norm(...), not {sf!r}"
+                )
+        for a, known in (
+            ("carFollowModel", SUMO_CAR_FOLLOW_MODELS),
+            ("laneChangeModel", SUMO_LANE_CHANGE_MODELS),
+            ("vClass", SUMO_VEHICLE_CLASSES),
+        ):
+            v = vt.get(a)
+            if v is not None and v not in known:
+                raise fail(f"vType {tid!r} attribute {a} {v!r} is not one SUMO knows")
         types.add(tid)
     for tag in ("vehicle", "trip", "flow"):
         for el in root.iter(tag):
@@ -1245,12 +1294,29 @@ def _parse_perception(t: _Table, base: Path, where: str) -> PerceptionSpec:
     provider = _field(t, PerceptionSpec, "provider", providers().default)
     lag_s = _field(t, PerceptionSpec, "lag_s")
     model = _parse_model(t, base)
+    backend = _field(t, PerceptionSpec, "backend")
     noisy_t = t.table("noisy")
     noisy: dict[str, Any] = dict(noisy_t.data)
     cls = _optional_class("perception.synthetic", "HeteroscedasticErrorModel")
     if cls is not None and dataclasses.is_dataclass(cls):
         noisy = _filled(_construct(where, "perception.noisy", cls, _dataclass_overrides(noisy_t, cls)))
-    return PerceptionSpec(provider=provider, lag_s=lag_s, model=model, noisy=noisy)
+    box = _field(t, PerceptionSpec, "box")
+    box_t = t.table("box_settings")
+    box_settings: dict[str, Any] = dict(box_t.data)
+    box_cls = _optional_class("perception.relative_speed", "BoxSettings")
+    if box_cls is not None and dataclasses.is_dataclass(box_cls):
+        box_settings = _filled(
+            _construct(where, "perception.box_settings", box_cls, _dataclass_overrides(box_t, box_cls))
+        )
+    return PerceptionSpec(
+        provider=provider,
+        lag_s=lag_s,
+        model=model,
+        backend=backend,
+        noisy=noisy,
+        box=box,
+        box_settings=box_settings,
+    )
 
 
 def _parse_model(t: _Table, base: Path) -> str | Path:
@@ -1269,13 +1335,36 @@ def _parse_model(t: _Table, base: Path) -> str | Path:
     return p
 
 
+def _controller_settings_class(name: str) -> type | None:
+    """The settings dataclass of a registered controller (entry meta ``settings``; MPCSettings otherwise)."""
+    cls = controllers().entry(name).meta.get("settings")
+    return cls if isinstance(cls, type) else _optional_class("control", "MPCSettings")
+
+
+def _resettle(old: ControllerSpec, new: ControllerSpec, where: str) -> ControllerSpec:
+    """A controller switched by override keeps the file's departures from its old controller's defaults and
+    takes the new controller's defaults for the rest (e.g. --controller safe_tube on a paper scenario)."""
+    old_cls, new_cls = _controller_settings_class(old.name), _controller_settings_class(new.name)
+    if old_cls is None or new_cls is None or old_cls is new_cls:
+        return new
+    old_defaults = _filled(old_cls())
+    new_names = {f.name for f in dataclasses.fields(new_cls)}
+    kept = {
+        k: v
+        for k, v in old.settings.items()
+        if k in new_names and (k not in old_defaults or old_defaults[k] != v)
+    }
+    settings = _filled(_construct(where, "controller.settings", new_cls, kept))
+    return dataclasses.replace(new, settings=settings)
+
+
 def _parse_controller(t: _Table, where: str) -> ControllerSpec:
     t.check_unknown(_keys(ControllerSpec))
     name = _field(t, ControllerSpec, "name", controllers().default)
     alpha = _field(t, ControllerSpec, "alpha")
     st = t.table("settings")
     settings: dict[str, Any] = dict(st.data)
-    cls = _optional_class("control", "MPCSettings")
+    cls = _controller_settings_class(name)
     if cls is not None and dataclasses.is_dataclass(cls):
         settings = _filled(_construct(where, "controller.settings", cls, _dataclass_overrides(st, cls)))
     return ControllerSpec(name=name, alpha=alpha, settings=settings)
@@ -1524,6 +1613,7 @@ def dump_scenario(s: Scenario, path: str | Path | None = None) -> str:
     _toml_table("camera", _as_dict(s.camera), lines)
     perception = _as_dict(s.perception)
     perception["noisy"] = dict(s.perception.noisy)
+    perception["box_settings"] = dict(s.perception.box_settings)
     _toml_table("perception", perception, lines)
     controller = _as_dict(s.controller)
     controller["settings"] = {k: NONE_STR if v is None else v for k, v in s.controller.settings.items()}

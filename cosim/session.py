@@ -184,7 +184,7 @@ class SumoSession:
         try:
             routes = self._write_routes(self._tmp / RUN_FILES["routes"])
             if self.output_dir is not None:
-                self._write_replay_config()
+                self._write_replay_config(self.output_dir)
             libsumo.start(self._command(routes, extra_args))
             _active = self
             self._setup()
@@ -265,14 +265,12 @@ class SumoSession:
             ids.append(self.scenario.traffic.cut_in.vehicle)
         return ids
 
-    def _write_replay_config(self) -> None:
+    def _write_replay_config(self, out: Path) -> None:
         """run.sumocfg: SUMO's own configuration that replays this run standalone (`sumo -c`, `sumo-gui -c`).
 
         Files of the run folder are referenced relative to it (SUMO resolves them against the .sumocfg), the
         network and an extra routes file by absolute path. Written at the start, so a killed run has one too."""
-        assert self.output_dir is not None
         s = self.scenario
-        out = self.output_dir
         routes = [RUN_FILES["replay_routes"]] + (
             [str(Path(s.routes).resolve())] if s.routes is not None else []
         )
@@ -475,7 +473,7 @@ class SumoSession:
         lines = ["<routes>"]
         car = f'length="{VEHICLE_LENGTH_M}" width="{VEHICLE_WIDTH_M}" height="{VEHICLE_HEIGHT_M}"'
         ego_v = max(MAX_ROUTE_SPEED_MPS, max(e.speed_mps for e in s.egos))
-        m = _mpc_settings(s.controller.settings)
+        m = _mpc_settings(s.controller.settings, s.controller.name)
         # speed mode 32 lets setAcceleration exceed these; they matter to the others: SUMO's lane-change model
         # judges a gap in front of an ego by the ego's decel, so it must be the controller's real limit
         lines.append(
@@ -815,14 +813,14 @@ def _imperfection(model: str, sigma: float) -> str:
     return ""
 
 
-def _mpc_settings(overrides: dict[str, Any]) -> dict[str, Any]:
-    """`control.MPCSettings` with the scenario's overrides, as a plain dict: the one source of the MPC defaults
-    (the route writer must not repeat them)."""
+def _mpc_settings(overrides: dict[str, Any], name: str = "conformal_tube") -> dict[str, Any]:
+    """Controller ``name``'s settings (`control.MPCSettings` or its subclass for safe_tube) with the scenario's
+    overrides, as a plain dict: the one source of the MPC defaults (the route writer must not repeat them)."""
     import dataclasses
 
-    from control import MPCSettings
+    from cosim.controllers import settings_class
 
-    return dataclasses.asdict(dataclasses.replace(MPCSettings(), **overrides))
+    return dataclasses.asdict(dataclasses.replace(settings_class(name)(), **overrides))
 
 
 def _interp(ts: Sequence[float], vs: Sequence[float], t: float) -> float:

@@ -1,4 +1,4 @@
-"""Split conformal prediction for headway estimates and the conformal state box / tube (paper Alg. 1, Props. 1-3).
+"""Split conformal prediction for headway estimates and the conformal state box (paper Alg. 1, Props. 1-2).
 
 Pure numpy. The score is the normalised residual |mu - d| / sigma (Prop. 1); the conformal quantile q(alpha) turns
 the ensemble's heuristic sigma into an interval with a finite-sample coverage guarantee. ``miscoverage`` is the
@@ -36,11 +36,10 @@ __all__ = [
     "conformal_quantile",
     "conformal_rank",
     "empirical_coverage",
-    "kinematic_matrices",
     "miscoverage",
     "normalized_score",
-    "propagate_tube",
     "state_box",
+    "state_box_lead_aware",
 ]
 
 FloatArray = NDArray[np.float64]
@@ -311,7 +310,7 @@ class SplitConformalCalibrator:
             raise ValueError(f"{p}: {exc}") from exc
 
 
-# ---- state box (Prop. 2) and tube (Prop. 3) -----------------------------------------------------------------------
+# ---- state box (Prop. 2); the tube over the horizon (Prop. 3) is the plant's: control.plant ---------------------
 
 
 def state_box(
@@ -363,33 +362,35 @@ def state_box(
     return xbar, r
 
 
-def kinematic_matrices(dt: float) -> tuple[FloatArray, FloatArray]:
-    """A, B of the paper's eq. (2) for x = [d, dv, v] (lead at constant speed over dt)."""
-    A = np.array([[1.0, dt, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]])
-    B = np.array([-0.5 * dt * dt, -dt, dt])
-    return A, B
+def state_box_lead_aware(
+    mu: float,
+    sigma: float,
+    mu_prev: float,
+    sigma_prev: float,
+    v_now: float,
+    accels: ArrayLike,
+    step_s: float,
+    *,
+    lead_accel_min_mps2: float,
+    lead_accel_max_mps2: float,
+    integration: str = "ballistic",
+) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """Prop. 2 extended with a bound on the lead's acceleration over the lag: (xbar, r, margin), box
+    ``xbar -+ (q r + margin)`` (docs/lead_aware_box.md).
 
-
-def propagate_tube(
-    xbar0: ArrayLike, r0: ArrayLike, accels: ArrayLike, dt: float
-) -> tuple[FloatArray, FloatArray]:
-    """Tube of Prop. 3: xbar_{i} = A xbar_{i-1} + B a_{i-1}, r_i = |A| r_{i-1}; returns (N+1, 3) arrays.
-
-    The box at step i is xbar_i +- q r_i for the quantile q in use.
+    Prop. 2's mu' measures the lead's mean speed over the lag, i.e. its speed lag/2 ago; with the lead's
+    acceleration in [b_min, b_max] the current relative speed lies in [mu' + b_min lag/2, mu' + b_max lag/2]. The
+    centre moves by (b_min + b_max) lag / 4, the dv half-width grows by the deterministic margin (b_max - b_min)
+    lag / 4 (independent of q). Coverage >= 1 - 2 alpha under the bound, as Prop. 2 under a constant lead speed;
+    b_min = b_max = 0 gives Prop. 2 exactly (margin 0).
     """
-    x = np.asarray(xbar0, dtype=np.float64)
-    r = np.asarray(r0, dtype=np.float64)
-    a = np.asarray(accels, dtype=np.float64).ravel()
-    if x.shape != (3,) or r.shape != (3,):
-        raise ValueError(f"xbar0 and r0 must have shape (3,), got {x.shape} and {r.shape}")
-    if not dt > 0.0:
-        raise ValueError(f"dt must be > 0, got {dt!r}")
-    A, B = kinematic_matrices(dt)
-    absA = np.abs(A)
-    xs = np.empty((a.size + 1, 3))
-    rs = np.empty((a.size + 1, 3))
-    xs[0], rs[0] = x, r
-    for i in range(a.size):
-        xs[i + 1] = A @ xs[i] + B * a[i]
-        rs[i + 1] = absA @ rs[i]
-    return xs, rs
+    if not lead_accel_min_mps2 <= 0.0 <= lead_accel_max_mps2:
+        raise ValueError(
+            f"need lead_accel_min_mps2 <= 0 <= lead_accel_max_mps2 (got {lead_accel_min_mps2!r}, "
+            f"{lead_accel_max_mps2!r})"
+        )
+    xbar, r = state_box(mu, sigma, mu_prev, sigma_prev, v_now, accels, step_s, integration=integration)
+    lag = np.asarray(accels, dtype=np.float64).size * step_s
+    xbar[1] += 0.25 * (lead_accel_min_mps2 + lead_accel_max_mps2) * lag
+    margin = np.array([0.0, 0.25 * (lead_accel_max_mps2 - lead_accel_min_mps2) * lag, 0.0])
+    return xbar, r, margin
