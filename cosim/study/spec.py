@@ -5,7 +5,7 @@ numeric key of the base scenario by its dotted path (``ego[0].gap_m``, ``lead.ma
 episode's scenario is built by writing the axis values into the base file's TOML tables and validating the result
 with the scenario parser, so a value the scenario refuses is refused before anything runs.
 
-    >>> spec = load_study("sumo_scenarios/studies/braking_lead.toml")   # doctest: +SKIP
+    >>> spec = load_study("sumo_scenarios/studies/braking_lead_study.toml")   # doctest: +SKIP
     >>> [e.id for e in spec.episodes(spec.sampler_points())][:1]         # doctest: +SKIP
     ['3f0c5e0a9b1d2c47']
 """
