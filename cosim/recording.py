@@ -17,6 +17,22 @@ Conventions:
   (status `fault`, a contingency step).
 - `speed_tracking_rmse` is the RMS of (ego speed - v_set) over all steps (following a slower lead counts as error).
 - `rms_jerk` is the RMS of the change of applied acceleration per SUMO step, divided by step_s (m/s^3).
+- `min_gap_after_start_m`: the smallest true gap from `START_S` (the first lag, 1 s) on; `min_gap_m` includes t = 0.
+- `contingency_steps_moving`: contingency steps while the ego moves (> `MOVING_MPS`); standing still behind a
+  stopped lead is not counted there.
+- `bound_share_at_target`: share of planned steps whose bound 1 - 2 alpha_hat is >= 1 - 2 `REPORT_ALPHA` (0.8).
+- `plan_claim_rate`: the open-loop check of the claim. For each solved step with the whole horizon ahead in the
+  trace (same lead), the ego is moved as planned (eq. (2), accelerations held plan_dt_s) against the lead's
+  *realised* motion; the claim holds when the gap stays >= d_s + T_s v at every knot i = 0..N. Compare it with
+  `plan_claim_bound_mean`, the mean bound over the same steps: the claim should hold at least that often.
+- `jerk_max_abs` (m/s^3), `time_below_service_brake_s` (applied acceleration below -3.5 m/s^2, s),
+  `steady_time_gap_s`: median gap / ego speed over steady following (lead in range, |dv| < 0.5 m/s,
+  |a| < 0.3 m/s^2, ego above 5 m/s, after `START_S`).
+- `box_coverage_lead_changing` / `_steady`: box coverage on the steps where the lead's speed changed by more than
+  `LEAD_CHANGE_MPS` over the last `START_S` (the lag window) / did not.
+- `ood_alarm_rate` is the share of scored steps (ego-steps whose frame the perception's OOD monitor scored) with
+  an alarm; null when the perception has no monitor. `takeover_steps` counts ego-steps under the OOD fallback
+  (take-over requested), `takeover_requests` the separate requests (onsets).
 - `min_ttc_s` is the smallest time-to-collision d / (v_ego - v_lead) over closing steps (null when never closing);
   SUMO's SSM device values, where the session has them, sit beside it as `ssm_min_ttc_s`, `ssm_max_drac_mps2`.
 """
@@ -36,7 +52,7 @@ from numpy.typing import NDArray
 
 from cosim.figures import five_panel_figure
 from cosim.loop import StepRecord
-from perception.jsonio import to_json_value, write_json
+from perception.jsonio import dumps, to_json_value, write_json
 
 METRIC_KEYS = (
     "collision",
@@ -55,6 +71,18 @@ METRIC_KEYS = (
     "perception_ms_median",
     "control_us_median",
     "render_ms_median",
+    "min_gap_after_start_m",
+    "contingency_steps_moving",
+    "bound_share_at_target",
+    "plan_claim_rate",
+    "plan_claim_bound_mean",
+    "plan_claim_steps",
+    "jerk_max_abs",
+    "time_below_service_brake_s",
+    "steady_time_gap_s",
+    "box_coverage_lead_changing",
+    "box_coverage_lead_steady",
+    "ood_alarm_rate",
 )
 """Keys that metrics.json always holds (pooled over egos; `egos` holds the same per ego)."""
 
@@ -90,13 +118,33 @@ TRACE_COLUMNS = (
     "status",
     "min_ttc_s",
     "collided",
+    "ood",
+    "ood_score",
+    "takeover_request",
     "fault",
     "render_ms",
     "perception_ms",
     "control_us",
     "sumo_ms",
     "step_ms",
+    "plausibility",
+    "box_margin_dv_mps",
+    "stop_distance_m",
+    "time_gap_s",
+    "plan_dt_s",
+    "plan_tube_clearance_m",
 )
+
+START_S = 1.0
+"""Start of the metrics that skip the start-up (s): one lag of frames (the paper's lag)."""
+MOVING_MPS = 0.1
+"""An ego faster than this is moving (m/s)."""
+SERVICE_BRAKE_MPS2 = -3.5
+"""Service braking limit in the spirit of ISO 15622 (m/s^2)."""
+LEAD_CHANGE_MPS = 0.5
+"""A lead whose speed changed by more than this over the lag window is 'changing' (m/s)."""
+TARGET_ALPHA = 0.1
+"""`bound_share_at_target` counts bounds >= 1 - 2 TARGET_ALPHA."""
 
 NON_CONTINGENCY_STATUSES = frozenset({"solved", "external", "standstill"})
 """Every other status is a contingency step: the MPC found no safe tube (qhat < 0) or no solution, and braked at
@@ -105,8 +153,8 @@ lead) is not a contingency; `standstill_steps` counts it."""
 
 
 _INT_COLUMNS = frozenset({"step"})
-_BOOL_COLUMNS = frozenset({"lead_in_range", "collided"})
-_STR_COLUMNS = frozenset({"ego_id", "lead_id", "status", "fault"})
+_BOOL_COLUMNS = frozenset({"lead_in_range", "collided", "ood", "takeover_request"})
+_STR_COLUMNS = frozenset({"ego_id", "lead_id", "status", "fault", "plausibility"})
 TRACE_UNITS = {
     c: u
     for c in TRACE_COLUMNS
@@ -168,27 +216,51 @@ def _values(r: StepRecord) -> tuple[Any, ...]:
         r.status,
         _num(r.min_ttc_s),
         bool(r.collided),
+        bool(r.ood_alarm),
+        _num(r.ood_score),
+        bool(r.takeover_request),
         r.fault,
         _num(r.timings.render_ms),
         _num(r.timings.perception_ms),
         _num(r.timings.control_us),
         _num(r.timings.sumo_ms),
         _num(r.timings.step_ms),
+        str(getattr(est, "plausibility", "ok")),
+        _num(float(getattr(est, "margin", np.zeros(3))[1])),
+        _num(r.stop_distance_m),
+        _num(r.time_gap_s),
+        None if plan is None else _num(getattr(plan, "dt_s", None)),
+        _num(plan_tube_clearance(r)),
     )
 
 
-def _csv_cell(v: Any) -> str:
-    if v is None:
-        return ""
-    if isinstance(v, bool):
-        return str(int(v))
-    if isinstance(v, float):
-        return repr(v)
-    return str(v)
+def _cell_float(v: float | None) -> str:
+    return "" if v is None else repr(v)
+
+
+def _cell_bool(v: bool) -> str:
+    return "1" if v else "0"
+
+
+def _cell_str(v: Any) -> str:
+    return "" if v is None else str(v)
+
+
+_CELL = tuple(
+    str
+    if c in _INT_COLUMNS
+    else _cell_bool
+    if c in _BOOL_COLUMNS
+    else _cell_str
+    if c in _STR_COLUMNS
+    else _cell_float
+    for c in TRACE_COLUMNS
+)
+"""One formatter per column (no per-cell type dispatch: this runs in the loop for every row)."""
 
 
 def _row(r: StepRecord) -> list[str]:
-    return [_csv_cell(v) for v in _values(r)]
+    return [f(v) for f, v in zip(_CELL, _values(r))]
 
 
 def write_trace(path: Path, records: Iterable[StepRecord]) -> None:
@@ -218,8 +290,8 @@ def _parquet_table(rows: Sequence[tuple[Any, ...]], metadata: Mapping[str, Any] 
         arrays.append(pa.array(col, type=typ))
     meta = {"cosim.columns": json.dumps(list(TRACE_COLUMNS))}
     for k, v in (metadata or {}).items():
-        meta[f"cosim.{k}"] = json.dumps(_json_safe(v))
-    meta["cosim.settings"] = json.dumps(_json_safe(dict(metadata or {})))
+        meta[f"cosim.{k}"] = dumps(v, indent=None)
+    meta["cosim.settings"] = dumps(dict(metadata or {}), indent=None)
     return pa.Table.from_arrays(arrays, schema=pa.schema(fields, metadata=meta))
 
 
@@ -276,20 +348,20 @@ class TraceWriter:
         self._csv = csv.writer(self._fh)
         self._csv.writerow(TRACE_COLUMNS)
         self._fh.flush()
-        self._rows: list[tuple[Any, ...]] = []
+        # the records themselves are kept (references, no copy): trace.parquet is built from them at `close`,
+        # outside the loop
+        self._records: list[StepRecord] = []
         self._last_flush_s = -math.inf
         self.closed = False
 
     @property
     def rows(self) -> int:
-        return len(self._rows)
+        return len(self._records)
 
     def add(self, records: Sequence[StepRecord]) -> None:
         """Append one step's records; flushes when a simulated second has passed since the last flush."""
-        for r in records:
-            v = _values(r)
-            self._rows.append(v)
-            self._csv.writerow([_csv_cell(x) for x in v])
+        self._records.extend(records)
+        self._csv.writerows([_row(r) for r in records])
         if records:
             t = float(records[-1].time_s)
             if t - self._last_flush_s >= self.flush_every_s - 1e-9:
@@ -305,7 +377,7 @@ class TraceWriter:
         if metadata:
             self.metadata.update(metadata)
         if self.parquet:
-            _write_parquet_rows(self.parquet_path, self._rows, self.metadata)
+            _write_parquet_rows(self.parquet_path, [_values(r) for r in self._records], self.metadata)
 
     def __enter__(self) -> TraceWriter:
         return self
@@ -327,6 +399,128 @@ def _in_box(r: StepRecord, tol: float = 1e-9) -> bool:
     t = r.truth
     x = (float(t.headway_m), float(t.relative_speed_mps), float(t.ego_speed_mps))
     return all(abs(x[j] - float(r.estimate.xbar[j])) <= float(r.box_half[j]) + tol for j in range(3))
+
+
+def plan_tube_clearance(r: StepRecord) -> float | None:
+    """min over the planned tube's knots of (lower headway edge at qhat - d_s - T_s v): >= 0 when the tube, as
+    planned, keeps the constraint (None without a solved plan or d_s)."""
+    plan = r.plan
+    if plan is None or str(getattr(plan.status, "value", plan.status)) != "solved":
+        return None
+    if not math.isfinite(r.stop_distance_m) or getattr(plan, "xbar0", None) is None:
+        return None
+    try:
+        xs, rs = plan.tube()
+    except (ValueError, AttributeError):
+        return None
+    t_s = r.time_gap_s if math.isfinite(r.time_gap_s) else 0.0
+    lo = xs[:, 0] - float(plan.qhat) * rs[:, 0] - r.stop_distance_m - t_s * xs[:, 2]
+    return float(np.min(lo))
+
+
+def _open_loop_claims(rs: Sequence[StepRecord], step_s: float) -> tuple[list[bool], list[float]]:
+    """The open-loop check of one ego's records (see the module docstring): (held per checked step, bounds)."""
+    held: list[bool] = []
+    bounds: list[float] = []
+    n = len(rs)
+    v = np.array([float(r.truth.ego_speed_mps) for r in rs])
+    # the ego's realised travel since the first record (SUMO's Euler update: x += v_next dt)
+    x = np.concatenate([[0.0], np.cumsum(v[1:] * step_s)])
+    for k, r in enumerate(rs):
+        plan = r.plan
+        if plan is None or str(getattr(plan.status, "value", plan.status)) != "solved":
+            continue
+        if not (math.isfinite(r.stop_distance_m) and _finite(r.truth.headway_m)):
+            continue
+        accel = [float(a) for a in plan.accel]
+        dt = float(getattr(plan, "dt_s", 1.0))
+        per = round(dt / step_s)
+        last = k + per * len(accel)
+        if last >= n or per < 1:
+            continue
+        lead = getattr(r.truth, "lead_id", None)
+        knots = [rs[k + per * i] for i in range(len(accel) + 1)]
+        if any(getattr(f.truth, "lead_id", None) != lead or not _finite(f.truth.headway_m) for f in knots):
+            continue  # another lead, or none: the claim was about a lead that is no longer the one ahead
+        t_s = r.time_gap_s if math.isfinite(r.time_gap_s) else 0.0
+        ok, vp, xp = True, v[k], 0.0
+        for i, fut in enumerate(knots):
+            gap = float(fut.truth.headway_m) + (x[k + per * i] - x[k]) - xp
+            ok = ok and gap >= r.stop_distance_m + t_s * vp - 1e-6
+            if i < len(accel):
+                xp += vp * dt + 0.5 * accel[i] * dt * dt
+                vp += accel[i] * dt
+        held.append(ok)
+        bounds.append(float(plan.safety_lower_bound))
+    return held, bounds
+
+
+def _lead_changing(rs: Sequence[StepRecord], step_s: float) -> list[bool | None]:
+    """Per record: the lead's speed changed by more than LEAD_CHANGE_MPS over the last START_S (None: unknown)."""
+    lag = max(1, round(START_S / step_s))
+    out: list[bool | None] = []
+    for k, r in enumerate(rs):
+        if k < lag or not r.lead_in_range:
+            out.append(None)
+            continue
+        a, b = rs[k - lag].truth, r.truth
+        if getattr(a, "lead_id", None) != getattr(b, "lead_id", None):
+            out.append(None)
+            continue
+        va, vb = float(a.lead_speed_mps), float(b.lead_speed_mps)
+        out.append(abs(vb - va) > LEAD_CHANGE_MPS if math.isfinite(va) and math.isfinite(vb) else None)
+    return out
+
+
+def _separating_metrics(
+    records: Sequence[StepRecord], by_ego: Mapping[str, list[StepRecord]], step_s: float
+) -> dict[str, Any]:
+    """The metrics of issue 8, item 7 (see the module docstring)."""
+    late = [r for r in records if r.time_s >= START_S - 1e-9 and _finite(r.truth.headway_m)]
+    bounds = [float(r.plan.safety_lower_bound) for r in records if r.plan is not None]
+    held: list[bool] = []
+    claim_bounds: list[float] = []
+    jerks: list[float] = []
+    changing: list[bool] = []
+    steady: list[bool] = []
+    for rs in by_ego.values():
+        h, b = _open_loop_claims(rs, step_s)
+        held += h
+        claim_bounds += b
+        a = np.array([r.applied_mps2 for r in rs])
+        jerks += (np.diff(a) / step_s).tolist()
+        for r, ch in zip(rs, _lead_changing(rs, step_s)):
+            if ch is None:
+                continue
+            (changing if ch else steady).append(_in_box(r))
+    gaps = [
+        float(r.truth.headway_m) / float(r.truth.ego_speed_mps)
+        for r in records
+        if r.time_s >= START_S - 1e-9
+        and r.lead_in_range
+        and _finite(r.truth.relative_speed_mps)
+        and abs(float(r.truth.relative_speed_mps)) < 0.5
+        and abs(r.applied_mps2) < 0.3
+        and float(r.truth.ego_speed_mps) > 5.0
+    ]
+    target = 1.0 - 2.0 * TARGET_ALPHA
+    return {
+        "min_gap_after_start_m": min((float(r.truth.headway_m) for r in late), default=None),
+        "contingency_steps_moving": sum(
+            r.status not in NON_CONTINGENCY_STATUSES and float(r.truth.ego_speed_mps) > MOVING_MPS
+            for r in records
+        ),
+        "bound_share_at_target": float(np.mean([b >= target - 1e-12 for b in bounds])) if bounds else None,
+        "plan_claim_rate": float(np.mean(held)) if held else None,
+        "plan_claim_bound_mean": float(np.mean(claim_bounds)) if claim_bounds else None,
+        "plan_claim_steps": len(held),
+        "jerk_max_abs": float(np.max(np.abs(jerks))) if jerks else None,
+        "time_below_service_brake_s": step_s * sum(r.applied_mps2 < SERVICE_BRAKE_MPS2 for r in records),
+        "steady_time_gap_s": float(np.median(gaps)) if gaps else None,
+        "box_coverage_lead_changing": float(np.mean(changing)) if changing else None,
+        "box_coverage_lead_changing_steps": len(changing),
+        "box_coverage_lead_steady": float(np.mean(steady)) if steady else None,
+    }
 
 
 def episode_metrics(
@@ -362,6 +556,9 @@ def episode_metrics(
     egos_per_step: dict[int, int] = {}
     for r in records:
         egos_per_step[r.step] = egos_per_step.get(r.step, 0) + 1
+    # OOD: only steps whose frame was scored count (no monitor: the rate is null, never a silent 0)
+    scored = [r for r in records if _finite(r.ood_score)]
+    takeover = {e: [r.takeover_request for r in rs] for e, rs in by_ego.items()}
     return {
         "collision": bool(collision),
         "min_gap_m": min(gaps) if gaps else None,
@@ -384,6 +581,13 @@ def episode_metrics(
         "perception_batch_ms_median": _median(list(per_step.values())),
         "control_us_median": _median([r.timings.control_us for r in records if r.plan is not None]),
         "render_ms_median": _median(render),
+        **_separating_metrics(records, by_ego, step_s),
+        "ood_alarm_rate": float(np.mean([r.ood_alarm for r in scored])) if scored else None,
+        "ood_score_median": _median([float(r.ood_score) for r in scored]),
+        "takeover_steps": sum(r.takeover_request for r in records),
+        "takeover_requests": sum(
+            int(on and (j == 0 or not seq[j - 1])) for seq in takeover.values() for j, on in enumerate(seq)
+        ),
     }
 
 
@@ -521,8 +725,9 @@ class VideoWriter:
             return int(round(x0 + (x1 - x0) * min(max(d, 0.0), self.range_m) / self.range_m))
 
         lo, hi = record.interval
-        cv2.rectangle(bar, (px(lo), 8), (px(hi), 28), (200, 140, 40), -1)
-        cv2.line(bar, (px(record.estimate.mu_m), 4), (px(record.estimate.mu_m), 32), (40, 200, 255), 2)
+        if _finite(lo) and _finite(hi) and _finite(record.estimate.mu_m):  # a fault step has no estimate
+            cv2.rectangle(bar, (px(lo), 8), (px(hi), 28), (200, 140, 40), -1)
+            cv2.line(bar, (px(record.estimate.mu_m), 4), (px(record.estimate.mu_m), 32), (40, 200, 255), 2)
         d = record.truth.headway_m
         if _finite(d):
             cv2.line(bar, (px(float(d)), 4), (px(float(d)), 32), (255, 255, 255), 1)
@@ -530,6 +735,7 @@ class VideoWriter:
         txt = (
             f"t={record.time_s:5.1f}s  d^={record.estimate.mu_m:5.1f} m  90% [{lo:5.1f}, {hi:5.1f}]  "
             f"true {truth}  a={record.command_mps2:+.1f}  {record.status}"
+            + (f" ({record.fault})" if record.fault else "")
         )
         cv2.putText(bar, txt, (10, 52), cv2.FONT_HERSHEY_SIMPLEX, 0.42, (230, 230, 230), 1, cv2.LINE_AA)
         frame = np.concatenate([img, bar], axis=0)
@@ -547,6 +753,11 @@ class VideoWriter:
             self._writer = None
 
 
+FIGURE_EGOS = 4
+"""`write_run` draws a five-panel figure per ego up to this many egos (beyond: ego 0 and egos.png) unless
+all_figures is set (`cosim run --all-figures`)."""
+
+
 def write_run(
     out_dir: Path,
     records: Sequence[StepRecord],
@@ -555,6 +766,7 @@ def write_run(
     figure: bool = True,
     title: str = "",
     d_s_m: float | None = None,
+    all_figures: bool = False,
     trace: TraceWriter | None = None,
     trace_metadata: Mapping[str, Any] | None = None,
 ) -> dict[str, Path]:
@@ -574,6 +786,13 @@ def write_run(
     try:
         if figure and records:
             egos = list(dict.fromkeys(r.ego_id for r in records))
+            if len(egos) > FIGURE_EGOS and not all_figures:
+                # 200 egos took 211 s of PNG writing: the first ego's panels and one figure of them all
+                from cosim.figures import egos_summary_figure
+
+                paths["egos_figure"] = out_dir / "egos.png"
+                egos_summary_figure(paths["egos_figure"], records, title=title, d_s_m=d_s_m)
+                egos = egos[:1]
             for i, ego in enumerate(egos):
                 p = out_dir / ("fig8.png" if i == 0 else f"fig8_{ego}.png")
                 write_figure(

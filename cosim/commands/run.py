@@ -1,7 +1,8 @@
 """`cosim run SCENARIO`: one closed-loop co-simulation episode, written to a run directory (the run folder).
 
 Exit codes: 0 the episode ran (a collision is a result, recorded in metrics.json); 1 the run failed midway (what was
-recorded so far is still written) or could not be set up; 2 a bad scenario file, option, setting,
+recorded so far is still written) or could not be set up; 130 interrupted (Ctrl-C or SIGTERM; partial results
+written, as for 1); 2 a bad scenario file, option, setting,
 --out folder, or missing or corrupt ensemble weights ("error: <message>", no traceback, before SUMO starts); 3 a collision when
 --fail-on-collision is given. Tracebacks go to error.log in the run directory.
 
@@ -19,14 +20,19 @@ import dataclasses
 import datetime
 import json
 import os
+import signal
 import socket
 import sys
+import threading
 import time
 import traceback
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
 from cosim.controllers import CONTROLLERS
+from cosim.errors import EXIT_INTERRUPTED, InputError, check_out_dir
 from cosim.providers import PROVIDERS
 from cosim.render.weather import EFFECTS
 
@@ -51,10 +57,16 @@ RUN_OUTPUTS = (
     "fcd.xml",
 )
 """Files a run writes into its folder; `fig8_<ego>.png`, `video_<ego>.mp4` and `*.tmp` leftovers too."""
-RUN_OUTPUT_PATTERNS = ("fig8_*.png", "video_*.mp4", ".*.tmp", "*.parquet.tmp")
+RUN_OUTPUT_PATTERNS = (
+    "fig8_*.png",
+    "video_*.mp4",
+    ".status.json.*.tmp",
+    ".metrics.json.*.tmp",
+    "trace.parquet.tmp",
+)
 
 
-class OutDirError(ValueError):
+class OutDirError(InputError):
     """The --out folder cannot take a run (a file, under a file, not writable, or in use)."""
 
 
@@ -85,13 +97,15 @@ def prepare_out_dir(out_dir: Path) -> None:
     Refused: an existing file, a path under a file, a folder where no file can be created, a folder in which a
     live process on this host is running (its status.json says "running"). Nothing of SUMO has started yet."""
     out = Path(out_dir)
-    if out.exists() and not out.is_dir():
-        raise OutDirError(f"--out {out}: exists and is not a folder")
-    parent = out
-    while not parent.exists():
-        parent = parent.parent
-    if not parent.is_dir():
-        raise OutDirError(f"--out {out}: is under {parent}, which is a file")
+    try:
+        check_out_dir(out)  # the CLI-wide contract: not a file, not under one
+    except InputError as exc:
+        raise OutDirError(str(exc)) from None
+    # root may write into a folder whose mode forbids it: a folder nobody may write to is read-only all the same
+    existing = next(q for q in (out, *out.parents) if q.exists())
+    if not existing.stat().st_mode & 0o222:
+        where = "the folder" if existing == out else f"its parent {existing}"
+        raise OutDirError(f"--out {out}: {where} is read-only (no write permission)")
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
@@ -152,6 +166,30 @@ class RunStatus:
         self._write()
 
 
+class _StopRequest:
+    signal: str | None = None
+
+
+@contextmanager
+def _stop_between_steps() -> Iterator[_StopRequest]:
+    """While the loop runs, Ctrl-C and SIGTERM end it between two steps (not inside one), so the records, the
+    streamed trace and the video all hold the same whole steps; elsewhere they interrupt as usual."""
+    stop = _StopRequest()
+    if threading.current_thread() is not threading.main_thread():
+        yield stop
+        return
+
+    def handler(signum: int, frame: Any) -> None:
+        stop.signal = signal.Signals(signum).name
+
+    previous = {sig: signal.signal(sig, handler) for sig in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        yield stop
+    finally:
+        for sig, h in previous.items():
+            signal.signal(sig, h)
+
+
 def _now() -> str:
     return datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds")
 
@@ -170,8 +208,9 @@ def register(subparsers: Any) -> None:
         "runs standalone (the egos replayed as recorded). Reusing a directory first removes the files of the\n"
         "earlier run.\n\n"
         "exit codes: 0 the episode ran (a collision is a result, recorded in metrics.json); 1 the run failed\n"
-        "midway (partial results written); 2 a bad scenario file or option; 3 a collision with\n"
-        "--fail-on-collision.",
+        "midway (partial results written); 2 a bad scenario file, option or --out folder (before SUMO\n"
+        "starts); 3 a collision with --fail-on-collision; 130 interrupted (Ctrl-C, SIGTERM: partial results\n"
+        "written).",
         epilog="examples:\n"
         "  cosim run sumo_scenarios/paper_experiment.toml --out runs/demo\n"
         "  cosim run sumo_scenarios/hard_brake.toml --perception oracle --controller sumo_acc\n"
@@ -235,6 +274,12 @@ def register(subparsers: Any) -> None:
         help="also write SUMO's floating car data of every vehicle (fcd.xml; the egos and the scripted lead "
         "are always recorded in replay.fcd.xml for run.sumocfg)",
     )
+    p.add_argument(
+        "--all-figures",
+        action="store_true",
+        help="a five-panel figure for every ego (default: for every ego up to 4 egos; beyond that fig8.png "
+        "for the first ego and one summary figure, egos.png, of all of them)",
+    )
     p.add_argument("--fail-on-collision", action="store_true", help="exit with code 3 if an ego collides")
     p.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
     p.set_defaults(func=run_command)
@@ -289,6 +334,7 @@ def run_command(args: argparse.Namespace) -> int:
         fail_on_collision=args.fail_on_collision,
         fcd=args.fcd,
         status=status,
+        all_figures=args.all_figures,
     )
 
 
@@ -315,6 +361,7 @@ def execute(
     fail_on_collision: bool = False,
     fcd: bool = False,
     status: RunStatus | None = None,
+    all_figures: bool = False,
 ) -> int:
     """Run the episode and write its outputs (also when it fails midway); returns the exit code.
 
@@ -363,15 +410,18 @@ def execute(
             )
             t0 = time.perf_counter()
             try:
-                while not loop.done:
-                    recs = loop.step()
-                    records.extend(recs)
-                    trace.add(recs)
-                    if videos and loop.last_frames is not None:
-                        left, right = loop.last_frames
-                        for i, r in enumerate(recs):
-                            videos[r.ego_id].add(left[i], right[i], r)
-                    bar.update(1)
+                with _stop_between_steps() as stop:
+                    while not loop.done and stop.signal is None:
+                        recs = loop.step()
+                        records.extend(recs)
+                        trace.add(recs)
+                        if videos and loop.last_frames is not None:
+                            left, right = loop.last_frames
+                            for i, r in enumerate(recs):
+                                videos[r.ego_id].add(left[i], right[i], r)
+                        bar.update(1)
+                if stop.signal is not None:
+                    raise KeyboardInterrupt(stop.signal)
             finally:
                 wall_s = time.perf_counter() - t0
                 bar.close()
@@ -436,13 +486,15 @@ def execute(
             metrics,
             title=scenario.name,
             d_s_m=d_s,
+            all_figures=all_figures,
             trace=trace,
             trace_metadata={"completed": completed, "end_reason": metrics["end_reason"], "error": error},
         )
     except BaseException as exc:
         status.finish("failed", error=f"writing the results failed: {type(exc).__name__}: {exc}", exit_code=1)
         raise
-    code = EXIT_FAILED if error is not None else EXIT_OK
+    interrupted = error is not None and error.startswith("interrupted")
+    code = EXIT_INTERRUPTED if interrupted else EXIT_FAILED if error is not None else EXIT_OK
     if error is None and collision is not None and fail_on_collision:
         code = EXIT_COLLISION
     status.finish("completed" if completed else "failed", error=error, exit_code=code, steps=metrics["steps"])
@@ -459,7 +511,7 @@ def execute(
             f"(partial results written; traceback in {out_dir / 'error.log'})",
             file=sys.stderr,
         )
-        return EXIT_FAILED
+        return code
     if loop is not None and loop.left_network is not None:
         _say(
             f"ended at t = {loop.left_network['time_s']:.1f} s: {', '.join(loop.left_network['egos'])} "
