@@ -13,7 +13,7 @@ $(STAMP): pyproject.toml
 	touch $(STAMP)
 
 demo: $(STAMP)
-	$(BIN)/cosim run sumo_scenarios/paper_experiment.toml --out runs/demo
+	$(BIN)/cosim run sumo_scenarios/paper_experiment.toml --controller safe_tube --out runs/demo
 
 lint: $(STAMP)
 	$(BIN)/ruff check .
