@@ -8,8 +8,6 @@ gives the same metrics; with background traffic or several egos it adds the traf
 
 from __future__ import annotations
 
-import json
-import math
 import os
 import sys
 import time
@@ -17,6 +15,8 @@ import traceback
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
+
+from perception.jsonio import write_json
 
 RESULT_FILE = "result.json"
 RUNNING_FILE = "running.json"
@@ -49,27 +49,6 @@ def init_worker() -> None:
         cv2.setNumThreads(1)
     except ImportError:  # pragma: no cover - opencv is a dependency
         pass
-
-
-def atomic_write_json(path: Path, obj: Any) -> None:
-    """Write JSON so that a reader (or a kill -9) sees the old file or the new one, never half of one."""
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    with open(tmp, "w") as fh:
-        json.dump(_json_safe(obj), fh, indent=1, allow_nan=False)
-        fh.write("\n")
-        fh.flush()
-        os.fsync(fh.fileno())
-    os.replace(tmp, path)
-
-
-def _json_safe(x: Any) -> Any:
-    if isinstance(x, dict):
-        return {str(k): _json_safe(v) for k, v in x.items()}
-    if isinstance(x, list | tuple):
-        return [_json_safe(v) for v in x]
-    if isinstance(x, float) and not math.isfinite(x):
-        return None
-    return x
 
 
 def episode_metrics(scenario: Any, *, render: bool = True) -> dict[str, Any]:
@@ -137,9 +116,7 @@ def run_task(task: Task) -> dict[str, Any]:
     out = Path(task.out_dir)
     out.mkdir(parents=True, exist_ok=True)
     # a marker with the worker's pid: which episode a process is on (a killed worker's episode is retried)
-    atomic_write_json(
-        out / RUNNING_FILE, {"pid": os.getpid(), "attempt": task.attempt, "started": time.time()}
-    )
+    write_json(out / RUNNING_FILE, {"pid": os.getpid(), "attempt": task.attempt, "started": time.time()})
     t0 = time.perf_counter()
     result: dict[str, Any] = {
         "episode_id": task.episode_id,
@@ -161,7 +138,7 @@ def run_task(task: Task) -> dict[str, Any]:
         )
         print(f"episode {task.episode_id} failed: {type(exc).__name__}: {exc}", file=sys.stderr)
     result["episode_wall_s"] = time.perf_counter() - t0
-    atomic_write_json(out / RESULT_FILE, result)
+    write_json(out / RESULT_FILE, result)
     try:
         (out / RUNNING_FILE).unlink()
     except FileNotFoundError:  # pragma: no cover

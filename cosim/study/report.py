@@ -289,19 +289,19 @@ def write_report(
     sampler: Mapping[str, Any] | None = None,
 ) -> dict[str, Any]:
     """summary.json, report.md and figures/ in `out`; returns the summary."""
-    from cosim.study.episode import atomic_write_json
+    from perception.jsonio import write_json
 
     out = Path(out)
     summary = summarize(rows, meta)
     if sampler:
         summary["sampler"] = dict(sampler)
-    atomic_write_json(out / SUMMARY_FILE, summary)
+    write_json(out / SUMMARY_FILE, summary)
     figs = _figures(out, rows, meta)
     lines = [f"# Study `{meta.get('name')}`", ""]
     if meta.get("description"):
         lines += [str(meta["description"]), ""]
     lines += [
-        f"Study file `{meta.get('study_file')}`, base scenario `{meta.get('scenario')}`; axes: "
+        f"Study file `{_shown(meta.get('study_file'))}`, base scenario `{_shown(meta.get('scenario'))}`; axes: "
         + (", ".join(f"`{a}`" for a in meta.get("axes", [])) or "none")
         + f"; sampler `{(meta.get('sampler') or {}).get('kind')}`.",
         "",
@@ -458,3 +458,14 @@ def rebuild(out: Path) -> dict[str, Any]:
     sampler_path = Path(out) / "sampler.json"
     sampler = json.loads(sampler_path.read_text()) if sampler_path.exists() else None
     return write_report(Path(out), rows, meta, sampler)
+
+
+def _shown(path: Any) -> Any:
+    """A path as the report shows it: relative to the working directory when under it (no machine paths in
+    reports that get committed), else as given."""
+    if not path:
+        return path
+    try:
+        return str(Path(path).resolve().relative_to(Path.cwd().resolve()))
+    except ValueError:
+        return str(path)

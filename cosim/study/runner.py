@@ -23,10 +23,11 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from cosim.study.episode import RESULT_FILE, Task, atomic_write_json
+from cosim.study.episode import RESULT_FILE, Task
 from cosim.study.results import FACTOR_COLUMNS, RESULTS_FILE, episode_rows, write_table
 from cosim.study.samplers import make_sampler
 from cosim.study.spec import EpisodeSpec, Factors, StudyError, StudySpec
+from perception.jsonio import write_json
 
 STUDY_FILE = "study.json"
 SUMMARY_FILE = "summary.json"
@@ -66,7 +67,7 @@ def _check_folder(spec: StudySpec, out: Path) -> None:
             )
         return
     out.mkdir(parents=True, exist_ok=True)
-    atomic_write_json(p, mine)
+    write_json(p, mine)
 
 
 class _Progress:
@@ -141,7 +142,7 @@ def run_study(
                     d.mkdir(parents=True, exist_ok=True)
                     if not (d / "scenario.toml").exists():
                         _write_text_atomic(d / "scenario.toml", ep.scenario_toml)
-                    atomic_write_json(d / "episode.json", _episode_row(ep))
+                    write_json(d / "episode.json", _episode_row(ep))
                     tasks.append(Task(ep.id, str(d / "scenario.toml"), str(d), render=spec.render))
             if bar is None:
                 total = budget * len(combos) if budget is not None else len(order)
@@ -155,7 +156,7 @@ def run_study(
                     results[task.episode_id] = result
                     d = Path(task.out_dir)
                     if not (d / RESULT_FILE).exists():  # a worker that died for good writes nothing itself
-                        atomic_write_json(d / RESULT_FILE, result)
+                        write_json(d / RESULT_FILE, result)
                     ran += 1
                     ok = result.get("status") == "ok"
                     failed += not ok
@@ -179,7 +180,7 @@ def run_study(
     if ran or not (out / RESULTS_FILE).exists() or not (out / "report.md").exists():
         write_table(out / RESULTS_FILE, rows, study_meta(spec))
         if sampler_info:
-            atomic_write_json(out / SAMPLER_FILE, sampler_info)
+            write_json(out / SAMPLER_FILE, sampler_info)
         if report:
             from cosim.study.report import write_report
 

@@ -299,9 +299,9 @@ def compare(
 
 
 def write_reference(path: Path, now: Mapping[str, Mapping[str, Any]]) -> None:
-    from cosim.study.episode import atomic_write_json
+    from perception.jsonio import write_json
 
-    atomic_write_json(path, {case: dict(sorted(m.items())) for case, m in sorted(now.items())})
+    write_json(path, {case: dict(sorted(m.items())) for case, m in sorted(now.items())})
 
 
 def read_reference(path: Path) -> dict[str, dict[str, Any]]:
