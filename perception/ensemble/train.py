@@ -148,15 +148,15 @@ PROFILES: dict[str, TrainProfile] = {
     # fits a shared 2-core machine (epochs are upper bounds; the budget anneals and stops each path).
     "all_conditions": TrainProfile(
         name="all_conditions",
-        n_train=12_000,
-        n_cal=6_000,
-        n_test=2_000,
+        n_train=24_000,
+        n_cal=8_000,
+        n_test=3_000,
         paths=_FULL_PATHS,
-        epochs=(12, 14, 10),
+        epochs=(30, 30, 24),
         finetune_epochs=2,
-        prune_train_max=6_000,
+        prune_train_max=8_000,
         scenes="all_conditions",
-        time_budget_s=2400.0,
+        time_budget_s=2700.0,
     ),
 }
 
