@@ -18,7 +18,6 @@ with a lead in range after the first second:
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import sys
 import time
@@ -43,6 +42,7 @@ from cosim.recording import LEAD_CHANGE_MPS, START_S, episode_metrics  # noqa: E
 from cosim.scenario import parse_scenario  # noqa: E402
 from cosim.session import SumoSession  # noqa: E402
 from perception.conformal import conformal_quantile  # noqa: E402
+from perception.jsonio import dumps, write_json  # noqa: E402
 
 
 def random_scenario(i: int, seed: int, perception: str, box: str, controller: str, duration_s: float) -> Any:
@@ -235,9 +235,9 @@ def main(argv: list[str] | None = None) -> int:
     summary = summarise(results, args.seed)
     summary["args"] = {k: (str(v) if isinstance(v, Path) else v) for k, v in vars(args).items()}
     summary["wall_s"] = round(time.perf_counter() - t0, 1)
-    print(json.dumps(summary, indent=1))
+    print(dumps(summary, indent=1), end="")
     if args.json is not None:
-        args.json.write_text(json.dumps(summary, indent=1) + "\n")
+        write_json(args.json, summary, indent=1)
     return 0
 
 

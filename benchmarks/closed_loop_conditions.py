@@ -9,7 +9,6 @@ Writes OUT/summary.json and prints one line per run (the metrics of `cosim run`)
 from __future__ import annotations
 
 import argparse
-import json
 import re
 import subprocess
 import sys
@@ -17,6 +16,11 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
+# run as a script, benchmarks/ comes first on sys.path, where benchmarks/perception.py shadows the package
+sys.path.insert(0, str(ROOT))
+
+from perception.jsonio import read_json, write_json  # noqa: E402
+
 SCEN = ROOT / "sumo_scenarios"
 # (run name, scenario file, weather kind or None, intensity or None)
 RUNS = (
@@ -67,14 +71,14 @@ def main(argv: list[str] | None = None) -> int:
         cmd = [sys.executable, "-m", "cosim.cli", "run", str(scen), "--out", str(out / name), "--no-progress"]
         res = subprocess.run(cmd, capture_output=True, text=True, check=False)
         metrics_file = out / name / "metrics.json"
-        metrics = json.loads(metrics_file.read_text()) if metrics_file.is_file() else {}
+        metrics = read_json(metrics_file) if metrics_file.is_file() else {}
         line = (res.stdout.strip().splitlines() or [res.stderr.strip()[-300:]])[0]
         print(f"{name}: {line}", flush=True)
         return {"name": name, "returncode": res.returncode, "summary": line, "metrics": metrics}
 
     with ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
         results = list(pool.map(one, runs))
-    (out / "summary.json").write_text(json.dumps(results, indent=2, default=str) + "\n")
+    write_json(out / "summary.json", results)
     return 0
 
 

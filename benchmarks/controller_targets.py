@@ -23,10 +23,11 @@ if sys.path and os.path.abspath(sys.path[0] or ".") == os.path.dirname(os.path.a
 
 import argparse  # noqa: E402
 import dataclasses  # noqa: E402
-import json  # noqa: E402
 import math  # noqa: E402
 import tempfile  # noqa: E402
 from pathlib import Path  # noqa: E402
+
+from perception.jsonio import write_json  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 SC = ROOT / "sumo_scenarios"
@@ -162,7 +163,7 @@ def main(argv: list[str] | None = None) -> int:
                     f"gap10s={s['time_gap_last10s_s']:5.2f}",
                     flush=True,
                 )
-    (work / "controller_targets.json").write_text(json.dumps(results, indent=1))
+    write_json(work / "controller_targets.json", results, indent=1)
     print(f"results: {work / 'controller_targets.json'}")
     return 0
 

@@ -16,7 +16,6 @@ otherwise the full profile's architecture with random weights (same cost).
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import statistics
 import sys
@@ -32,6 +31,7 @@ sys.path.insert(0, str(ROOT))
 
 from perception.ensemble import DeepEnsemble, EnsembleSpec, PathSpec, get_profile, load_ensemble  # noqa: E402
 from perception.ensemble.io import SHIPPED_DIR  # noqa: E402
+from perception.jsonio import write_json  # noqa: E402
 
 
 def _ensemble() -> tuple[DeepEnsemble, str]:
@@ -217,7 +217,7 @@ def main(argv: list[str] | None = None) -> int:
     )
     if args.skip_old:
         if args.json is not None:
-            args.json.write_text(json.dumps({"served": sv}, indent=2) + "\n")
+            write_json(args.json, {"served": sv})
         return 0
     res = latency_and_throughput(args.reps, args.batch)
     res["served"] = sv
@@ -247,7 +247,7 @@ def main(argv: list[str] | None = None) -> int:
             f"{cmp['mae_ratio_siamese_to_stacked']:.2f}"
         )
     if args.json is not None:
-        args.json.write_text(json.dumps(res, indent=2) + "\n")
+        write_json(args.json, res)
     return 0
 
 

@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
-import json
 import statistics
 import sys
 import time
@@ -22,6 +21,8 @@ from typing import Any
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
+
+from perception.jsonio import write_json  # noqa: E402
 
 
 def run_once(path: Path, duration_s: float, peer: str | None = None) -> dict[str, Any]:
@@ -100,7 +101,7 @@ def main(argv: list[str] | None = None) -> int:
             f"{res['default']['realtime_factor'] / res['peer']['realtime_factor']:.2f}"
         )
     if args.json is not None:
-        args.json.write_text(json.dumps(res, indent=2) + "\n")
+        write_json(args.json, res)
     return 0
 
 

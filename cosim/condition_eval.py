@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
-import json
 import sys
 import time
 from collections.abc import Sequence
@@ -21,6 +20,8 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
+
+from perception.jsonio import write_json
 
 LEVELS = (0.8, 0.9, 0.95)
 TARGET_BINS_M = ((2.0, 20.0), (20.0, 40.0), (40.0, 60.0))
@@ -234,7 +235,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 2
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    (out / "conditions.json").write_text(json.dumps(res, indent=2) + "\n")
+    write_json(out / "conditions.json", res)
     (out / "conditions.md").write_text(markdown(res))
     print(f"[condition_eval] wrote {out / 'conditions.md'}")
     return 0

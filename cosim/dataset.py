@@ -34,9 +34,11 @@ Only records are stored (poses, sizes, vehicle ids, labels, seeds, weather, live
 (never pickle); images are rendered on demand, deterministically from the per-scene seed. Splits drawn with
 different seeds are independent draws from the same distribution (exchangeable, the paper's Remark 2).
 
-Why not ``cosim.session.SumoSession``: a session runs a ``Scenario`` (egos, a scripted lead, a fixed network) at
-0.1 s; here one SUMO run samples poses of many unequipped vehicles at 0.5 s on networks made on the fly, with no
-ego to control. The start options that matter (seeded, headless, no teleports) are the same.
+SUMO runs through ``cosim.session.SumoProcess``, the part of the session that owns this process's one libsumo
+simulation and its base options (network, routes, seed, step, headless): a full ``SumoSession`` runs a ``Scenario``
+(egos, a scripted lead, a fixed network) at 0.1 s, while here one SUMO run samples poses of many unequipped vehicles
+at 0.5 s on networks made on the fly, with no ego to control. A scene generator and a session cannot overlap in one
+process: the second to start gets a ``SessionError``.
 """
 
 from __future__ import annotations
@@ -57,6 +59,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from cosim.scenario import VEHICLE_HEIGHT_M, VEHICLE_LENGTH_M, VEHICLE_WIDTH_M
+from perception.jsonio import dumps
 
 NETWORKS_DIR = Path(__file__).resolve().parent.parent / "sumo_scenarios" / "networks"
 MAX_OTHERS = 32
@@ -241,7 +244,7 @@ class SceneSet:
         path = Path(path)
         meta = {"format": FORMAT_VERSION, "settings": asdict(self.settings), "base_seed": self.base_seed}
         np.savez_compressed(
-            path, meta=np.array(json.dumps(meta)), **{k: getattr(self, k) for k in _ARRAY_FIELDS}
+            path, meta=np.array(dumps(meta, indent=None)), **{k: getattr(self, k) for k in _ARRAY_FIELDS}
         )
         return path if path.suffix == ".npz" else path.with_suffix(path.suffix + ".npz")
 
@@ -643,7 +646,7 @@ def generate_scenes(
     progress: Any = None,
 ) -> SceneSet:
     """Draw ``n`` scene records from SUMO runs (see the module docstring), deterministically from ``seed``."""
-    import libsumo
+    from cosim.session import SumoProcess
 
     st = SceneSettings() if settings is None else settings
     if n < 1:
@@ -675,33 +678,14 @@ def generate_scenes(
             duration = st.warmup_s + st.sample_interval_s * (n_samples + 2)
             route = Path(tmp) / f"run{run}.rou.xml"
             _route_file(route, net, rng, duration + 10)
-            libsumo.start(
-                [
-                    "sumo",
-                    "-n",
-                    str(network_file(net)),
-                    "-r",
-                    str(route),
-                    "--seed",
-                    str(run_seed),
-                    "--step-length",
-                    str(st.sumo_step_s),
-                    "--no-step-log",
-                    "true",
-                    "--no-warnings",
-                    "true",
-                    "--collision.action",
-                    "none",
-                    "--begin",
-                    "0",
-                    "--end",
-                    str(duration + 10),
-                ]
-            )
-            try:
-                rows.extend(_sample_run(libsumo, net, chains[net], st, rng, run_seed, want, duration, dr))
-            finally:
-                libsumo.close()
+            with SumoProcess(
+                network_file(net),
+                [route],
+                seed=run_seed,
+                step_s=st.sumo_step_s,
+                options=["--collision.action", "none", "--begin", "0", "--end", str(duration + 10)],
+            ) as sumo:
+                rows.extend(_sample_run(sumo.traci, net, chains[net], st, rng, run_seed, want, duration, dr))
             run += 1
             if progress is not None:
                 progress(min(len(rows), n), n)

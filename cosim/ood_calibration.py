@@ -19,7 +19,6 @@ calibration and test scenes come from different SUMO runs than training and than
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 import time
 from collections.abc import Sequence
@@ -28,6 +27,8 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
+
+from perception.jsonio import dumps, write_json
 
 
 def _weather(token: str) -> Any:
@@ -190,10 +191,9 @@ def main(argv: list[str] | None = None) -> int:
     except (ValueError, OSError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
-    text = json.dumps(res, indent=2)
-    print(text)
+    print(dumps(res), end="")
     if args.json is not None:
-        args.json.write_text(text + "\n")
+        write_json(args.json, res)
     return 0
 
 

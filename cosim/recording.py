@@ -288,7 +288,7 @@ def _parquet_table(rows: Sequence[tuple[Any, ...]], metadata: Mapping[str, Any] 
         unit = TRACE_UNITS.get(name)
         fields.append(pa.field(name, typ, metadata={"unit": unit} if unit else None))
         arrays.append(pa.array(col, type=typ))
-    meta = {"cosim.columns": json.dumps(list(TRACE_COLUMNS))}
+    meta = {"cosim.columns": dumps(list(TRACE_COLUMNS), indent=None)}
     for k, v in (metadata or {}).items():
         meta[f"cosim.{k}"] = dumps(v, indent=None)
     meta["cosim.settings"] = dumps(dict(metadata or {}), indent=None)

@@ -96,7 +96,8 @@ class _Vehicle:
     speed_mps: float
 
 
-_active: SumoSession | None = None
+_active: SumoProcess | None = None
+"""The libsumo simulation open in this process (libsumo runs one at a time)."""
 
 
 def sumo_tool(name: str) -> str:
@@ -118,6 +119,77 @@ def sumo_tool(name: str) -> str:
 def sumo_binary() -> str:
     """The `sumo` binary of the eclipse-sumo package."""
     return sumo_tool("sumo")
+
+
+class SumoProcess:
+    """This process's one libsumo simulation: started with the house's base options, closed exactly once.
+
+    libsumo runs one simulation per process, so every in-process SUMO run goes through this class: `SumoSession`
+    (a scenario stepped by the co-simulation loop) and `cosim.dataset` (poses sampled from traffic on generated
+    networks). Base options: the network, the route files, the seed, the step, no step log and no warnings; the
+    caller adds what its run needs (collision handling, outputs, begin/end). ``traci`` is the libsumo module to
+    drive it with.
+    """
+
+    def __init__(
+        self,
+        net: str | os.PathLike[str],
+        routes: Sequence[str | os.PathLike[str]],
+        *,
+        seed: int,
+        step_s: float,
+        options: Sequence[str] = (),
+    ) -> None:
+        global _active
+        require_free_process()
+        import libsumo
+
+        self.traci: Any = libsumo
+        self.command = [
+            sumo_binary(),
+            "--net-file",
+            str(net),
+            "--route-files",
+            ",".join(str(r) for r in routes),
+            "--seed",
+            str(int(seed)),
+            "--step-length",
+            repr(float(step_s)),
+            "--no-step-log",
+            "true",
+            "--no-warnings",
+            "true",
+            *options,
+        ]
+        self._closed = False
+        libsumo.start(self.command)
+        _active = self
+
+    def close(self) -> None:
+        """End the simulation (safe to call twice)."""
+        global _active
+        if self._closed:
+            return
+        self._closed = True
+        if _active is self:
+            try:
+                self.traci.close()
+            finally:
+                _active = None
+
+    def __enter__(self) -> SumoProcess:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+def require_free_process() -> None:
+    """Raise `SessionError` when a libsumo simulation is already open in this process."""
+    if _active is not None:
+        raise SessionError(
+            "another SUMO simulation is open in this process (libsumo runs one): close it first"
+        )
 
 
 class SumoSession:
@@ -145,11 +217,7 @@ class SumoSession:
         output_dir: Path | None = None,
         fcd: bool = False,
     ) -> None:
-        global _active
-        if _active is not None:
-            raise SessionError(
-                "another SumoSession is open in this process (libsumo runs one): close it first"
-            )
+        require_free_process()  # before any file is written
         self.scenario = scenario
         self.step_s = scenario.step_s
         self.sumo_acc = scenario.controller.name == "sumo_acc" if sumo_acc is None else bool(sumo_acc)
@@ -177,16 +245,21 @@ class SumoSession:
         )
         self._owns_tmp = self.output_dir is None
         self._closed = False
-        import libsumo
-
-        self._ts = libsumo
+        self._process: SumoProcess | None = None
         self._t0 = 0.0
         try:
             routes = self._write_routes(self._tmp / RUN_FILES["routes"])
             if self.output_dir is not None:
                 self._write_replay_config(self.output_dir)
-            libsumo.start(self._command(routes, extra_args))
-            _active = self
+            route_files = [routes] + ([scenario.routes] if scenario.routes is not None else [])
+            self._process = SumoProcess(
+                scenario.network,
+                route_files,
+                seed=scenario.seed,
+                step_s=scenario.step_s,
+                options=self._options(extra_args),
+            )
+            self._ts = self._process.traci
             self._setup()
         except BaseException:
             self.close()
@@ -194,19 +267,9 @@ class SumoSession:
 
     # ------------------------------------------------------------------ set-up
 
-    def _command(self, routes: Path, extra_args: Sequence[str]) -> list[str]:
-        s = self.scenario
-        route_files = [str(routes)] + ([str(s.routes)] if s.routes is not None else [])
+    def _options(self, extra_args: Sequence[str]) -> list[str]:
+        """SUMO options of a scenario run beyond `SumoProcess`'s base ones."""
         cmd = [
-            sumo_binary(),
-            "--net-file",
-            str(s.network),
-            "--route-files",
-            ",".join(route_files),
-            "--seed",
-            str(s.seed),
-            "--step-length",
-            repr(s.step_s),
             "--collision.action",
             "warn",
             "--collision.mingap-factor",
@@ -215,10 +278,6 @@ class SumoSession:
             "true",
             "--time-to-teleport",
             "-1",  # a stop-and-go jam must stay a jam, not be teleported away
-            "--no-step-log",
-            "true",
-            "--no-warnings",
-            "true",
             "--duration-log.disable",
             "true",
             # which vehicles carry the SSM (egos) and FCD (replayed) devices is a vehicle parameter in the routes
@@ -772,15 +831,11 @@ class SumoSession:
 
     def close(self) -> None:
         """End the simulation and remove its temporary files (safe to call twice)."""
-        global _active
         if self._closed:
             return
         self._closed = True
-        if _active is self:
-            try:
-                self._ts.close()
-            finally:
-                _active = None
+        if self._process is not None:
+            self._process.close()
         if self._owns_tmp:
             shutil.rmtree(self._tmp, ignore_errors=True)
         elif self.fcd and self.output_dir is not None:

@@ -10,8 +10,9 @@ import libsumo
 import numpy as np
 import pytest
 
+from cosim.dataset import generate_scenes, network_file
 from cosim.scenario import VEHICLE_LENGTH_M, Scenario, ScenarioError, load_scenario
-from cosim.session import SessionError, SumoSession
+from cosim.session import SessionError, SumoProcess, SumoSession
 
 ROOT = Path(__file__).resolve().parent.parent
 SCEN = ROOT / "sumo_scenarios"
@@ -295,14 +296,23 @@ def test_an_ego_missing_after_the_first_step_is_an_error(monkeypatch: pytest.Mon
 def test_one_session_per_process_and_close_is_idempotent() -> None:
     sim = SumoSession(scenario("basic_follow"))
     try:
-        with pytest.raises(SessionError, match="another SumoSession is open"):
+        with pytest.raises(SessionError, match="another SUMO simulation is open"):
             SumoSession(scenario("basic_follow"))
+        # the scene generator starts SUMO through the same process guard (cosim.session.SumoProcess)
+        with pytest.raises(SessionError, match="another SUMO simulation is open"):
+            generate_scenes(4, seed=0)
     finally:
         sim.close()
     sim.close()
     with SumoSession(scenario("ring_stop_and_go")) as sim2:
         assert sim2.ego_ids == ["ego0"]
         assert len(libsumo.vehicle.getIDList()) == 26
+    # and the other way round: a session cannot start while the generator's SUMO run is open
+    with SumoProcess(network_file("highway"), [], seed=0, step_s=0.5) as proc:
+        assert proc.command[:3] == [proc.command[0], "--net-file", str(network_file("highway"))]
+        with pytest.raises(SessionError, match="another SUMO simulation is open"):
+            SumoSession(scenario("basic_follow"))
+    assert len(generate_scenes(4, seed=0).headway_m) == 4  # both closed: the generator runs
 
 
 def test_apply_acceleration_validates() -> None:
