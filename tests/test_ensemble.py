@@ -330,7 +330,7 @@ def test_train_command_refuses_bad_arguments(capsys) -> None:
 
 def test_ship_copies_verified_weights(tmp_path, monkeypatch, tiny_ensemble: DeepEnsemble) -> None:
     import perception.ensemble.io as io
-    from cosim.commands.train import ship
+    from cosim.training import ship
 
     save_ensemble(tiny_ensemble, tmp_path / "w")
     (tmp_path / "w" / "model_card.md").write_text("# card\n")

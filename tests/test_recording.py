@@ -144,7 +144,7 @@ def test_figure_and_video(tmp_path: Path, episode: Episode, scenario, saved_figu
 
 
 def test_partial_results_are_written_when_a_run_fails(tmp_path: Path, scenario, monkeypatch) -> None:
-    from cosim.commands.run import EXIT_FAILED, execute
+    from cosim.runfolder import EXIT_FAILED, execute
     from cosim.session import SumoSession
 
     real_step = SumoSession.step

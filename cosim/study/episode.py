@@ -60,7 +60,7 @@ def episode_metrics(scenario: Any, *, render: bool = True) -> dict[str, Any]:
     t_start = time.perf_counter()
     records: list[Any] = []
     ssm: dict[str, dict[str, Any]] = {}
-    from cosim.commands.run import _perception_errors
+    from cosim.runfolder import perception_errors
     from cosim.study.traffic import TrafficMonitor, string_stability
 
     traffic: TrafficMonitor | None = None
@@ -99,7 +99,7 @@ def episode_metrics(scenario: Any, *, render: bool = True) -> dict[str, Any]:
             "q_report": loop.q_report,
             "end_reason": getattr(loop, "end_reason", None),
             "left_network": getattr(loop, "left_network", None),
-            "perception_errors": _perception_errors(loop),
+            "perception_errors": perception_errors(loop),
             "completed": bool(loop.done),
             "error": None,
             "total_wall_s": time.perf_counter() - t_start,
