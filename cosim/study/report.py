@@ -15,6 +15,7 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
+from cosim.study.results import shown_path
 from cosim.study.stats import clopper_pearson, clustered_rate, ecdf
 
 REPORT_FILE = "report.md"
@@ -301,7 +302,7 @@ def write_report(
     if meta.get("description"):
         lines += [str(meta["description"]), ""]
     lines += [
-        f"Study file `{_shown(meta.get('study_file'))}`, base scenario `{_shown(meta.get('scenario'))}`; axes: "
+        f"Study file `{shown_path(meta.get('study_file'))}`, base scenario `{shown_path(meta.get('scenario'))}`; axes: "
         + (", ".join(f"`{a}`" for a in meta.get("axes", [])) or "none")
         + f"; sampler `{(meta.get('sampler') or {}).get('kind')}`.",
         "",
@@ -458,14 +459,3 @@ def rebuild(out: Path) -> dict[str, Any]:
     sampler_path = Path(out) / "sampler.json"
     sampler = json.loads(sampler_path.read_text()) if sampler_path.exists() else None
     return write_report(Path(out), rows, meta, sampler)
-
-
-def _shown(path: Any) -> Any:
-    """A path as the report shows it: relative to the working directory when under it (no machine paths in
-    reports that get committed), else as given."""
-    if not path:
-        return path
-    try:
-        return str(Path(path).resolve().relative_to(Path.cwd().resolve()))
-    except ValueError:
-        return str(path)

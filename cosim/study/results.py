@@ -110,3 +110,14 @@ def read_table(path: Path) -> tuple[list[dict[str, Any]], dict[str, Any]]:
     raw = (table.schema.metadata or {}).get(META_KEY)
     meta = json.loads(raw) if raw else {}
     return table.to_pylist(), meta
+
+
+def shown_path(path: Any) -> Any:
+    """A path as study outputs record it: relative to the working directory when under it (no machine paths in
+    results and reports that get committed), else as given."""
+    if not path:
+        return path
+    try:
+        return str(Path(path).resolve().relative_to(Path.cwd().resolve()))
+    except ValueError:
+        return str(path)

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import sys
 import time
 from collections.abc import Sequence
@@ -24,7 +25,7 @@ from pathlib import Path
 from typing import Any
 
 from cosim.study.episode import RESULT_FILE, Task
-from cosim.study.results import FACTOR_COLUMNS, RESULTS_FILE, episode_rows, write_table
+from cosim.study.results import FACTOR_COLUMNS, RESULTS_FILE, episode_rows, shown_path, write_table
 from cosim.study.samplers import make_sampler
 from cosim.study.spec import EpisodeSpec, Factors, StudyError, StudySpec
 from perception.jsonio import write_json
@@ -150,6 +151,8 @@ def run_study(
             if tasks:
                 if executor is None:  # started only when something is left to run
                     executor = make_executor(engine, workers, address)
+                    if report:
+                        _prewarm_report_imports()
 
                 def on_done(task: Task, result: dict[str, Any], progress_bar: _Progress = bar) -> None:
                     nonlocal ran, failed
@@ -188,12 +191,37 @@ def run_study(
     return outcome
 
 
+def _prewarm_report_imports() -> None:
+    """Import what the report needs (matplotlib, scipy.special, pyarrow: about 1.5 s) in a low-priority thread while
+    the workers run the episodes, so that the serial tail after the last episode is only the report's own work.
+    The main thread only waits on the workers meanwhile; Python's import lock makes a later import wait for this
+    one instead of doing it twice."""
+    import threading
+
+    def work() -> None:
+        try:
+            os.setpriority(os.PRIO_PROCESS, threading.get_native_id(), 19)  # Linux: per-thread nice
+        except (AttributeError, OSError):
+            pass
+        try:
+            import matplotlib
+
+            matplotlib.use("Agg")
+            import matplotlib.pyplot  # noqa: F401
+            import pyarrow.parquet  # noqa: F401
+            import scipy.special  # noqa: F401
+        except Exception:  # noqa: BLE001 - a failed prewarm only means the report imports them itself
+            pass
+
+    threading.Thread(target=work, name="report-imports", daemon=True).start()
+
+
 def study_meta(spec: StudySpec) -> dict[str, Any]:
     return {
         "name": spec.name,
         "description": spec.description,
-        "study_file": str(spec.path),
-        "scenario": str(spec.scenario),
+        "study_file": shown_path(spec.path),
+        "scenario": shown_path(spec.scenario),
         "axes": [a.key for a in spec.axes],
         "factors": list(FACTOR_COLUMNS),
         "sampler": spec.sampler.__dict__,

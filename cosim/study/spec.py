@@ -17,6 +17,7 @@ import hashlib
 import itertools
 import json
 import math
+import os
 import re
 import sys
 from collections.abc import Mapping, Sequence
@@ -159,7 +160,9 @@ class StudySpec:
         """What makes two study files the same study (the output folder of one refuses the other)."""
         blob = json.dumps(
             {
-                "scenario": str(self.scenario),
+                # the base scenario as the study file names it (its content is "base"): a study folder moved to
+                # another checkout or machine keeps its fingerprint
+                "scenario": os.path.relpath(self.scenario, self.path.parent),
                 "base": self.base,
                 "factors": [self.controllers, self.perceptions, self.weathers, self.seeds],
                 "render": self.render,

@@ -14,15 +14,17 @@ from dataclasses import dataclass
 
 def clopper_pearson(k: int, n: int, confidence: float = 0.95) -> tuple[float, float]:
     """Exact (conservative) binomial interval for k successes in n trials; (0, 1) when n = 0."""
-    from scipy.stats import beta
+    # scipy.special, not scipy.stats: the same inverse regularised incomplete beta (beta.ppf calls it), without
+    # scipy.stats' ~2 s import, which was the largest fixed cost of a small study's report
+    from scipy.special import betaincinv
 
     if not 0 <= k <= n:
         raise ValueError(f"need 0 <= k <= n (got k={k}, n={n})")
     if n == 0:
         return 0.0, 1.0
     a = 1.0 - confidence
-    lo = 0.0 if k == 0 else float(beta.ppf(a / 2, k, n - k + 1))
-    hi = 1.0 if k == n else float(beta.ppf(1 - a / 2, k + 1, n - k))
+    lo = 0.0 if k == 0 else float(betaincinv(k, n - k + 1, a / 2))
+    hi = 1.0 if k == n else float(betaincinv(k + 1, n - k, 1 - a / 2))
     return lo, hi
 
 
@@ -50,7 +52,7 @@ def clustered_rate(hits: Sequence[float], trials: Sequence[float], confidence: f
     binomial one.
     """
     import numpy as np
-    from scipy.stats import t as student_t
+    from scipy.special import stdtrit  # Student t quantile (scipy.stats.t.ppf without its import cost)
 
     pairs = [(float(y), float(n)) for y, n in zip(hits, trials) if n > 0]
     m = len(pairs)
@@ -73,7 +75,7 @@ def clustered_rate(hits: Sequence[float], trials: Sequence[float], confidence: f
     loo = np.clip(loo, 1e-12, 1 - 1e-12)
     logits = np.log(loo / (1 - loo))
     se = math.sqrt((m - 1) / m * float(((logits - logits.mean()) ** 2).sum()))
-    q = float(student_t.ppf(0.5 + confidence / 2, m - 1))
+    q = float(stdtrit(m - 1, 0.5 + confidence / 2))
     centre = math.log(r / (1 - r))
     lo = 1.0 / (1.0 + math.exp(-(centre - q * se)))
     hi = 1.0 / (1.0 + math.exp(-(centre + q * se)))
