@@ -43,7 +43,12 @@ class OODFallback:
     ``takeover_request`` trace column: the driver is asked to take over), (2) tracks a lower set speed
     (`v_set_factor` times its own) and (3) keeps a longer time gap, raised in `time_gap_levels_s` steps only as
     far as the current estimated gap already allows (a jump to 2 s at a short gap would make the tube infeasible
-    and brake at a_min in a live lane). It never stops on its own: the controller keeps following the lead.
+    and brake at a_min in a live lane). (4) When the request has stood for `driver_takeover_s`, the driver takes
+    over (a modelled attentive driver: SUMO's car-following model of the ego's vehicle type, with SUMO's safety
+    checks on, sees the road itself) until the request ends; the ``driver`` trace column and the
+    ``driver_steps`` metric show every step the vehicle was not driven by the controller. Without it, a perception
+    whose estimate is unusable (e.g. the paper's clear-only ensemble at night: sigma ~15 m) leaves the safe
+    controller no choice but braking to a stop in a live lane.
     """
 
     v_set_factor: float = 0.75
@@ -53,6 +58,11 @@ class OODFallback:
     the ego's own time gap)."""
     hold_s: float = 2.0
     """The fallback holds this long after the last alarm (no chatter on single frames)."""
+    driver_takeover_s: float | None = 2.0
+    """Take-over time: the driver drives from this long after the request began until it ends (s; None: no
+    driver model, the fallback controller drives on). 2 s is at the short end of measured take-over times
+    (about 2-3.5 s for prepared drivers in driving-simulator studies, e.g. Gold et al. 2013, Eriksson and
+    Stanton 2017): the controller brakes as it must in the meantime."""
 
     def __post_init__(self) -> None:
         if not 0.0 < self.v_set_factor <= 1.0:
@@ -62,6 +72,8 @@ class OODFallback:
             raise ValueError(f"OODFallback.time_gap_levels_s must be ascending and >= 0 (got {lv})")
         if not self.hold_s >= 0.0:
             raise ValueError(f"OODFallback.hold_s must be >= 0 (got {self.hold_s})")
+        if self.driver_takeover_s is not None and not self.driver_takeover_s >= 0.0:
+            raise ValueError(f"OODFallback.driver_takeover_s must be >= 0 or None (got {self.driver_takeover_s})")
 
 
 @dataclass(frozen=True)
@@ -132,6 +144,8 @@ class StepRecord:
     """The frame was flagged out of distribution."""
     takeover_request: bool = False
     """The OOD fallback was active this step (take-over requested; `OODFallback`)."""
+    driver: bool = False
+    """The driver drove this step (the take-over completed; `OODFallback.driver_takeover_s`): no plan."""
     fault: str = ""
     """Why perception was not trusted at this step ("" when it was; `cosim.providers.FAULTS`): the loop then
     commanded the fail-safe a_min (status "fault") instead of solving the MPC."""
@@ -198,6 +212,12 @@ class CoSimLoop:
         fb = self.settings.ood_fallback
         self._hold_steps = 0 if fb is None else round(fb.hold_s / self.step_s)
         self._fallback_until = [-1] * len(self.ego_ids)
+        self._request_since = [-1] * len(self.ego_ids)
+        """Step at which each ego's current take-over request began (-1: none)."""
+        self._driver_steps = (
+            None if fb is None or fb.driver_takeover_s is None else round(fb.driver_takeover_s / self.step_s)
+        )
+        self._driving = [False] * len(self.ego_ids)
         self._fallback_ctrls: dict[tuple[str, float], EgoController] = {}
         self.fallback_factory: Callable[[str, float, float], EgoController] | None = None
         """(ego, time_gap_s, v_set_mps) -> controller used while the OOD fallback is active (set by
@@ -352,7 +372,26 @@ class CoSimLoop:
 
             if est.ood_alarm:
                 self._fallback_until[i] = self.k + self._hold_steps
-            if self.k <= self._fallback_until[i]:
+            requested = self.k <= self._fallback_until[i]
+            if requested and self._request_since[i] < 0:
+                self._request_since[i] = self.k
+            elif not requested:
+                self._request_since[i] = -1
+            driver = (
+                requested
+                and self._driver_steps is not None
+                and self.k - self._request_since[i] >= self._driver_steps
+                and hasattr(self.session, "set_driver")
+            )
+            if driver != self._driving[i]:
+                self.session.set_driver(e, driver)
+                self._driving[i] = driver
+            if driver:
+                plans.append(None)
+                commands.append(math.nan)
+                control_us.append(0.0)
+                continue
+            if requested:
                 ctrl = self._fallback(e, ctrl, est)
             t0 = time.perf_counter()
             plan = ctrl.mpc.solve(xbar_c, r_c, self._a_prev[i])
@@ -379,7 +418,8 @@ class CoSimLoop:
         for i, e in enumerate(self.ego_ids):
             t, est, plan = truths[i], estimates[i], plans[i]
             applied = float(new_truths[i].ego_accel_mps2)
-            command = applied if self.controllers[e].external else commands[i]
+            driven = self._driving[i] and not self.controllers[e].external
+            command = applied if self.controllers[e].external or driven else commands[i]
             self._a_prev[i] = command
             d = _finite_or_none(t.headway_m)
             closing = float(t.ego_speed_mps) - float(t.lead_speed_mps) if d is not None else 0.0
@@ -400,6 +440,8 @@ class CoSimLoop:
                     applied_mps2=applied,
                     status="fault"
                     if est.fault and not self.controllers[e].external
+                    else "driver"
+                    if driven
                     else "external"
                     if plan is None
                     else str(getattr(plan.status, "value", plan.status)),
@@ -409,6 +451,7 @@ class CoSimLoop:
                     ood_score=est.ood_score,
                     ood_alarm=est.ood_alarm,
                     takeover_request=self.k <= self._fallback_until[i],
+                    driver=driven,
                     fault=est.fault,
                     stop_distance_m=self._limits[i][0],
                     time_gap_s=self._limits[i][1],

@@ -213,6 +213,12 @@ _ALL = (
     Metric("ood_score_median", "x", "median OOD score (> 1 is an alarm; null without a monitor)", _R),
     Metric("takeover_steps", "count", "ego-steps under the OOD fallback (take-over requested)", _R),
     Metric("takeover_requests", "count", "separate take-over requests (onsets of the OOD fallback)", _R),
+    Metric(
+        "driver_steps",
+        "count",
+        "ego-steps driven by the driver after a take-over request stood for the take-over time (no plan)",
+        _R,
+    ),
     # ------------------------------------------------------------------------------------------- kinematic
     Metric("stop_distance_m", "m", "the controller's d_s", _K, "context"),
     Metric("initial_gap_m", "m", "true gap at t = 0", _K, "context"),

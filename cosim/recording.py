@@ -32,7 +32,8 @@ Conventions:
   `LEAD_CHANGE_MPS` over the last `START_S` (the lag window) / did not.
 - `ood_alarm_rate` is the share of scored steps (ego-steps whose frame the perception's OOD monitor scored) with
   an alarm; null when the perception has no monitor. `takeover_steps` counts ego-steps under the OOD fallback
-  (take-over requested), `takeover_requests` the separate requests (onsets).
+  (take-over requested), `takeover_requests` the separate requests (onsets), `driver_steps` the ego-steps the
+  driver drove once a request had stood for the take-over time (`cosim.loop.OODFallback.driver_takeover_s`).
 - `min_ttc_s` is the smallest time-to-collision d / (v_ego - v_lead) over closing steps (null when never closing);
   SUMO's SSM device values, where the session has them, sit beside it as `ssm_min_ttc_s`, `ssm_max_drac_mps2`.
 """
@@ -121,6 +122,7 @@ TRACE_COLUMNS = (
     "ood",
     "ood_score",
     "takeover_request",
+    "driver",
     "fault",
     "render_ms",
     "perception_ms",
@@ -146,14 +148,15 @@ LEAD_CHANGE_MPS = 0.5
 TARGET_ALPHA = 0.1
 """`bound_share_at_target` counts bounds >= 1 - 2 TARGET_ALPHA."""
 
-NON_CONTINGENCY_STATUSES = frozenset({"solved", "external", "standstill"})
+NON_CONTINGENCY_STATUSES = frozenset({"solved", "external", "standstill", "driver"})
 """Every other status is a contingency step: the MPC found no safe tube (qhat < 0) or no solution, and braked at
 a_min (`control.PlanStatus`). ``standstill`` (safe_tube: holding at rest without a safe tube, e.g. behind a stopped
-lead) is not a contingency; `standstill_steps` counts it."""
+lead) is not a contingency; `standstill_steps` counts it. ``driver``: the driver drove after a take-over request
+(`cosim.loop.OODFallback`); `driver_steps` counts it."""
 
 
 _INT_COLUMNS = frozenset({"step"})
-_BOOL_COLUMNS = frozenset({"lead_in_range", "collided", "ood", "takeover_request"})
+_BOOL_COLUMNS = frozenset({"lead_in_range", "collided", "ood", "takeover_request", "driver"})
 _STR_COLUMNS = frozenset({"ego_id", "lead_id", "status", "fault", "plausibility"})
 TRACE_UNITS = {
     c: u
@@ -219,6 +222,7 @@ def _values(r: StepRecord) -> tuple[Any, ...]:
         bool(r.ood_alarm),
         _num(r.ood_score),
         bool(r.takeover_request),
+        bool(getattr(r, "driver", False)),
         r.fault,
         _num(r.timings.render_ms),
         _num(r.timings.perception_ms),
@@ -585,6 +589,7 @@ def episode_metrics(
         "ood_alarm_rate": float(np.mean([r.ood_alarm for r in scored])) if scored else None,
         "ood_score_median": _median([float(r.ood_score) for r in scored]),
         "takeover_steps": sum(r.takeover_request for r in records),
+        "driver_steps": sum(bool(getattr(r, "driver", False)) for r in records),
         "takeover_requests": sum(
             int(on and (j == 0 or not seq[j - 1])) for seq in takeover.values() for j, on in enumerate(seq)
         ),

@@ -44,6 +44,8 @@ if TYPE_CHECKING:
 
 EGO_SPEED_MODE = 32
 """All of SUMO's speed checks off (safe speed, accel/decel limits, right of way): the controller decides."""
+DRIVER_SPEED_MODE = 31
+"""SUMO's default speed checks: the driver model (`SumoSession.set_driver`) keeps a safe speed itself."""
 TRUTH_RANGE_M = 250.0
 """Leader search distance for the ground truth; no leader within it means headway = +inf."""
 MAX_ROUTE_SPEED_MPS = 40.0
@@ -229,6 +231,8 @@ class SumoSession:
         self._loop = self._net.is_loop(scenario.route)
         self._vehicles = self._plan_vehicles()  # may raise ScenarioError: before SUMO starts
         self._commands: dict[str, float] = {}
+        self._driven: set[str] = set()
+        """Egos the driver drives (`set_driver`): no acceleration is applied to them."""
         self._collisions: list[Any] = []
         self._collided: set[str] = set()
         self._dims: dict[str, tuple[float, float, float]] = {}
@@ -735,6 +739,20 @@ class SumoSession:
             raise ValueError(f"acceleration for {ego_id!r} must be finite (got {accel_mps2!r})")
         self._commands[ego_id] = a
 
+    def set_driver(self, ego_id: str, on: bool) -> None:
+        """Hand the ego to the driver (``on``: SUMO's car-following model of its type drives it, with SUMO's
+        safety checks) or back to the controller (its accelerations are applied again, checks off)."""
+        if ego_id not in self.ego_ids:
+            raise ValueError(f"unknown ego {ego_id!r} (egos: {', '.join(self.ego_ids)})")
+        if self.sumo_acc or ego_id in self._arrived:
+            return
+        if on:
+            self._driven.add(ego_id)
+            self._ts.vehicle.setSpeedMode(ego_id, DRIVER_SPEED_MODE)
+        else:
+            self._driven.discard(ego_id)
+            self._ts.vehicle.setSpeedMode(ego_id, EGO_SPEED_MODE)
+
     def _lead_step(self, t_next: float) -> None:
         """Scripted lead: the profile speed at the end of the coming step, within its accel / decel caps."""
         lead = self.scenario.lead
@@ -778,6 +796,8 @@ class SumoSession:
         self._cut_in_step(t_now)
         if not self.sumo_acc:
             for e, a in self._commands.items():
+                if e in self._driven:
+                    continue
                 try:
                     ts.vehicle.setAcceleration(e, a, self.step_s)
                 except ts.TraCIException:

@@ -21,6 +21,11 @@ from cosim.session import SumoSession
 SCENARIOS = Path(__file__).resolve().parent.parent / "sumo_scenarios"
 
 
+def _paper_model(scenario):
+    """The scenario with the paper's clear-only ensemble (out of distribution at night)."""
+    return dataclasses.replace(scenario, perception=dataclasses.replace(scenario.perception, model="paper"))
+
+
 def _run(scenario, steps: int, settings: LoopSettings | None = None, force_alarm: bool = False):
     with SumoSession(scenario) as sim:
         loop = build_loop(scenario, sim, settings=settings)
@@ -52,8 +57,8 @@ def test_trace_and_metrics_report_the_monitor(tmp_path: Path) -> None:
 
 def test_alarm_switches_to_the_fallback_and_never_stops() -> None:
     base = dataclasses.replace(load_scenario(SCENARIOS / "basic_follow.toml"), duration_s=8.0)
-    loop, recs = _run(base, 80, force_alarm=True)
-    fb = OODFallback()
+    fb = OODFallback(driver_takeover_s=None)  # the fallback controller itself, no driver taking over
+    loop, recs = _run(base, 80, settings=LoopSettings(ood_fallback=fb), force_alarm=True)
     assert all(r.ood_alarm and r.takeover_request for r in recs)
     # fallback controllers were built, with a lower set speed and time gaps from the documented levels
     assert loop._fallback_ctrls, "the fallback was never used"
@@ -74,16 +79,30 @@ def test_alarm_switches_to_the_fallback_and_never_stops() -> None:
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(
-    strict=True,
-    reason="known gap (issue 9): with the paper model at night 0.8 the alarms and the take-over request hold, but "
-    "the intervals widen to sigma ~15 m and both safe_tube and conformal_tube brake the ego to a stop in the live "
-    "lane within 4 s; the fallback cannot correct a wrong estimate",
-)
 def test_paper_model_alarms_at_night_and_falls_back() -> None:
-    s = load_scenario(SCENARIOS / "basic_follow.toml")
-    s = dataclasses.replace(s, duration_s=6.0, weather=WeatherSpec("night", 0.8))
-    _, recs = _run(s, 60)
+    # the paper's clear-only model at night 0.8: the monitor alarms, the take-over is requested, the controller
+    # brakes on the unusable interval until the driver takes over (OODFallback.driver_takeover_s), and the ego
+    # never stops in the live lane
+    s = _paper_model(load_scenario(SCENARIOS / "basic_follow.toml"))
+    s = dataclasses.replace(s, duration_s=8.0, weather=WeatherSpec("night", 0.8))
+    _, recs = _run(s, 80)
     assert np.mean([r.ood_alarm for r in recs]) >= 0.95
     assert np.mean([r.takeover_request for r in recs]) >= 0.95
+    takeover_s = OODFallback().driver_takeover_s
+    assert takeover_s is not None
+    takeover_steps = round(takeover_s / s.step_s)
+    driven = [r.driver for r in recs]
+    assert not any(driven[:takeover_steps]) and all(driven[takeover_steps + 1 :])
+    assert all(r.plan is None and r.status == "driver" for r in recs if r.driver)
     assert min(float(r.truth.ego_speed_mps) for r in recs) > 5.0
+    assert not any(r.collided for r in recs)
+
+
+@pytest.mark.slow
+def test_without_a_driver_model_the_fallback_controller_stays_in_charge() -> None:
+    s = _paper_model(load_scenario(SCENARIOS / "basic_follow.toml"))
+    s = dataclasses.replace(s, duration_s=3.0, weather=WeatherSpec("night", 0.8))
+    _, recs = _run(s, 30, settings=LoopSettings(ood_fallback=OODFallback(driver_takeover_s=None)))
+    assert np.mean([r.takeover_request for r in recs]) >= 0.95
+    assert not any(r.driver for r in recs)
+    assert all(r.plan is not None for r in recs)
