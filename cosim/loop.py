@@ -73,7 +73,9 @@ class OODFallback:
         if not self.hold_s >= 0.0:
             raise ValueError(f"OODFallback.hold_s must be >= 0 (got {self.hold_s})")
         if self.driver_takeover_s is not None and not self.driver_takeover_s >= 0.0:
-            raise ValueError(f"OODFallback.driver_takeover_s must be >= 0 or None (got {self.driver_takeover_s})")
+            raise ValueError(
+                f"OODFallback.driver_takeover_s must be >= 0 or None (got {self.driver_takeover_s})"
+            )
 
 
 @dataclass(frozen=True)
