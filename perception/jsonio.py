@@ -72,6 +72,8 @@ def write_json(path: str | os.PathLike[str], x: Any, *, indent: int | None = 2) 
     text = dumps(x, indent=indent)
     fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=p.parent)
     try:
+        # mkstemp makes the file private (0600); a results file gets the mode open() would give it
+        os.fchmod(fd, 0o666 & ~_UMASK)
         with os.fdopen(fd, "w", encoding="utf-8") as fh:
             fh.write(text)
         os.replace(tmp, p)
@@ -79,6 +81,15 @@ def write_json(path: str | os.PathLike[str], x: Any, *, indent: int | None = 2) 
         Path(tmp).unlink(missing_ok=True)
         raise
     return p
+
+
+def _read_umask() -> int:
+    mask = os.umask(0)  # the only portable way to read it: once, at import (not thread-safe later)
+    os.umask(mask)
+    return mask
+
+
+_UMASK = _read_umask()
 
 
 def _reject_constant(name: str) -> Any:

@@ -76,3 +76,13 @@ def test_read_json_is_strict_and_names_the_file(tmp_path: Path) -> None:
     p.write_text("{")
     with pytest.raises(ValueError, match=r"bad\.json: "):
         read_json(p)
+
+
+def test_written_files_get_the_usual_mode_not_mkstemps_private_one(tmp_path) -> None:
+    import os
+    import stat
+
+    p = write_json(tmp_path / "m.json", {"a": 1})
+    mask = os.umask(0)
+    os.umask(mask)
+    assert stat.S_IMODE(p.stat().st_mode) == 0o666 & ~mask
