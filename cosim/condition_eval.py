@@ -67,6 +67,14 @@ def _model_dir(model: str | Path | None) -> Path:
         return Path(str(model))
 
 
+def _shown(path: Path) -> str:
+    """The folder relative to the working directory when under it (no machine paths in committed docs)."""
+    try:
+        return str(path.resolve().relative_to(Path.cwd().resolve()))
+    except ValueError:
+        return str(path)
+
+
 def _predict(est: Any, left: NDArray[np.uint8], right: NDArray[np.uint8], batch: int = 256) -> Any:
     mus, vars_ = [], []
     for i in range(0, len(left), batch):
@@ -145,7 +153,7 @@ def evaluate_conditions(
     t0 = time.perf_counter()
     scenes = generate_scenes(n, seed=seed, settings=settings)
     out: dict[str, Any] = {
-        "model": str(folder),
+        "model": _shown(folder),
         "mondrian": hasattr(est, "calibration"),
         "n_scenes": n,
         "seed": seed,
