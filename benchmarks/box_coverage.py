@@ -9,7 +9,8 @@ with a lead in range after the first second:
 - coverage on the steps where the lead's speed changed by > 0.5 m/s over the last 1 s, and on the others;
 - the share of episodes whose own coverage (all such steps) is >= 0.8;
 - episode-clustered 95 % bootstrap intervals (whole episodes resampled: steps within one are correlated);
-- for the driving box: the open-loop claim rate against the mean reported bound (cosim.recording).
+- for the driving box: the open-loop claim rate against the mean reported bound (cosim.recording), pooled with an
+  episode-clustered 95 % interval, and their paired difference; with safe_tube also the backup claim.
 
     OMP_NUM_THREADS=1 .venv/bin/python benchmarks/box_coverage.py --perception noisy --episodes 100
     OMP_NUM_THREADS=1 .venv/bin/python benchmarks/box_coverage.py --perception ensemble --episodes 100 --json out.json
@@ -165,7 +166,7 @@ def run_episode(scn: Any, kinds: list[str]) -> dict[str, Any]:
 
 
 def clustered(
-    per_episode: list[tuple[int, int]], rng: np.random.Generator, n_boot: int = 2000
+    per_episode: list[tuple[float, int]], rng: np.random.Generator, n_boot: int = 2000
 ) -> list[float]:
     """Pooled coverage and its episode-clustered 95 % bootstrap interval from (covered, steps) per episode."""
     arr = np.array([e for e in per_episode if e[1] > 0], dtype=np.float64)
@@ -175,6 +176,20 @@ def clustered(
     idx = rng.integers(0, len(arr), (n_boot, len(arr)))
     boot = arr[idx, 0].sum(axis=1) / arr[idx, 1].sum(axis=1)
     return [float(pooled), float(np.quantile(boot, 0.025)), float(np.quantile(boot, 0.975))]
+
+
+def clustered_difference(
+    a: list[tuple[float, int]], b: list[tuple[float, int]], rng: np.random.Generator, n_boot: int = 2000
+) -> list[float]:
+    """Pooled a-rate minus b-rate over the same episodes (same steps), with an episode-clustered 95 % bootstrap
+    interval (the two are paired: both resampled by the same episodes)."""
+    if not a:
+        return [math.nan, math.nan, math.nan]
+    x = np.array([[ha, hb, n] for (ha, n), (hb, _) in zip(a, b)], dtype=np.float64)
+    est = (x[:, 0].sum() - x[:, 1].sum()) / x[:, 2].sum()
+    idx = rng.integers(0, len(x), (n_boot, len(x)))
+    boot = (x[idx, 0].sum(axis=1) - x[idx, 1].sum(axis=1)) / x[idx, 2].sum(axis=1)
+    return [float(est), float(np.quantile(boot, 0.025)), float(np.quantile(boot, 0.975))]
 
 
 def summarise(results: list[dict[str, Any]], seed: int) -> dict[str, Any]:
@@ -200,13 +215,39 @@ def summarise(results: list[dict[str, Any]], seed: int) -> dict[str, Any]:
         }
     claims = [r["metrics"] for r in results if r["metrics"]["plan_claim_steps"]]
     n = sum(m["plan_claim_steps"] for m in claims)
+    # per episode (held, steps) and (sum of bounds, steps): pooled rates with episode-clustered intervals
+    held = [(round(m["plan_claim_rate"] * m["plan_claim_steps"]), m["plan_claim_steps"]) for m in claims]
+    bsum = [(m["plan_claim_bound_mean"] * m["plan_claim_steps"], m["plan_claim_steps"]) for m in claims]
+    diff = clustered_difference(held, bsum, rng)
     out["plan_claim"] = {
-        "rate": sum(m["plan_claim_rate"] * m["plan_claim_steps"] for m in claims) / n if n else math.nan,
-        "bound_mean": sum(m["plan_claim_bound_mean"] * m["plan_claim_steps"] for m in claims) / n
-        if n
-        else math.nan,
+        "rate": clustered(held, rng),
+        "bound_mean": clustered(bsum, rng),
+        "rate_minus_bound": diff,
         "steps": n,
+        "episodes": len(claims),
+        "episodes_rate_ge_bound": float(
+            np.mean([m["plan_claim_rate"] >= m["plan_claim_bound_mean"] for m in claims])
+        )
+        if claims
+        else math.nan,
     }
+    backups = [r["metrics"] for r in results if r["metrics"].get("backup_claim_steps")]
+    if backups:
+        bh = [
+            (round(m["backup_claim_rate"] * m["backup_claim_steps"]), m["backup_claim_steps"])
+            for m in backups
+        ]
+        bb = [
+            (m["backup_claim_bound_mean"] * m["backup_claim_steps"], m["backup_claim_steps"]) for m in backups
+        ]
+        out["backup_claim"] = {
+            "rate": clustered(bh, rng),
+            "bound_mean": clustered(bb, rng),
+            "rate_minus_bound": clustered_difference(bh, bb, rng),
+            "steps": sum(n for _, n in bh),
+            "episodes": len(backups),
+        }
+    out["live_lane_stop_max_s"] = max(float(r["metrics"]["live_lane_stop_max_s"]) for r in results)
     out["collisions"] = sum(bool(r["metrics"]["collision"]) for r in results)
     return out
 

@@ -484,6 +484,8 @@ class SafeTubeMPC:
             floor_active,
             solves,
             self.steps_s,
+            0.0,  # the bound is about the hard rows d >= d_s + qhat sigma (T_s = 0); the time gap is soft
+            s.backup_brake_mps2,
         )
 
     def _backup_row(self, d0: float, dv0: float, v0: float, rd: float, rdv: float, brake: float) -> None:

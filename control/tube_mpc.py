@@ -114,6 +114,8 @@ class Plan:
         "floor_active",
         "solves",
         "steps_s",
+        "claim_time_gap_s",
+        "backup_brake_mps2",
     )
 
     qhat: float
@@ -144,6 +146,14 @@ class Plan:
     steps_s: tuple[float, ...] | None
     """Duration of each planned step, s, when the horizon is not uniform (``safe_tube``: a short first step);
     None: every step is ``dt_s``."""
+    claim_time_gap_s: float | None
+    """T_s of the hard headway rows d >= d_s + T_s v that the bound 1 - 2 alpha_hat is about, s (``safe_tube``:
+    0, the paper's rows; its 1.5 s time gap is a soft policy, not claimed); None: the controller's
+    ``settings.time_gap_s`` (the paper's controllers, where the time gap is a hard row)."""
+    backup_brake_mps2: float | None
+    """``safe_tube``: the backup the bound also covers (a_0 for the first step, then braking at this rate to a stop
+    keeps d >= d_s behind any lead braking no harder than ``lead_brake_mps2``, on the box at qhat), m/s^2; None:
+    the plan claims no backup (the paper's controllers)."""
 
     def __init__(
         self,
@@ -162,6 +172,8 @@ class Plan:
         floor_active: bool = False,
         solves: int = 0,
         steps_s: tuple[float, ...] | None = None,
+        claim_time_gap_s: float | None = None,
+        backup_brake_mps2: float | None = None,
     ) -> None:
         self._accel = accel  # an ndarray, or a list/tuple turned into one on first read of `accel`
         self.qhat = qhat
@@ -178,6 +190,8 @@ class Plan:
         self.floor_active = floor_active
         self.solves = solves
         self.steps_s = steps_s
+        self.claim_time_gap_s = claim_time_gap_s
+        self.backup_brake_mps2 = backup_brake_mps2
 
     @property
     def accel(self) -> FloatArray:

@@ -180,11 +180,38 @@ _ALL = (
         "plan_claim_rate",
         "fraction",
         "open-loop check: share of solved plans that, replayed as planned against the lead's realised motion, keep "
-        "the gap >= d_s + T_s v at every knot (compare with plan_claim_bound_mean)",
+        "the gap >= d_s + T_s v at every knot, T_s of the hard rows the bound is about (safe_tube: 0); compare with "
+        "plan_claim_bound_mean",
         _R,
     ),
     Metric("plan_claim_bound_mean", "fraction", "mean reported bound over the plans the check covers", _R),
     Metric("plan_claim_steps", "count", "solved plans with the whole horizon (same lead) in the trace", _R),
+    Metric(
+        "backup_claim_rate",
+        "fraction",
+        "safe_tube: share of solved plans whose backup (a_0 for the control period, then backup_brake to a stop), "
+        "replayed against the lead's realised motion, keeps the gap >= d_s throughout (null: no backup)",
+        _R,
+    ),
+    Metric(
+        "backup_claim_bound_mean",
+        "fraction",
+        "mean reported bound over the plans the backup check covers",
+        _R,
+    ),
+    Metric(
+        "backup_claim_steps",
+        "count",
+        "solved safe_tube plans whose backup stop (same lead) is in the trace",
+        _R,
+    ),
+    Metric(
+        "live_lane_stop_max_s",
+        "s",
+        "longest time the ego spent below 1 m/s while the lead drove above 5 m/s or no lead was in range (a stop "
+        "in a live lane; target <= 5 s)",
+        _R,
+    ),
     Metric("jerk_max_abs", "m/s^3", "largest |change of applied acceleration| / step", _R),
     Metric("time_below_service_brake_s", "s", "time with applied acceleration below -3.5 m/s^2", _R),
     Metric(

@@ -23,8 +23,19 @@ Conventions:
 - `bound_share_at_target`: share of planned steps whose bound 1 - 2 alpha_hat is >= 1 - 2 `REPORT_ALPHA` (0.8).
 - `plan_claim_rate`: the open-loop check of the claim. For each solved step with the whole horizon ahead in the
   trace (same lead), the ego is moved as planned (eq. (2), accelerations held plan_dt_s) against the lead's
-  *realised* motion; the claim holds when the gap stays >= d_s + T_s v at every knot i = 0..N. Compare it with
-  `plan_claim_bound_mean`, the mean bound over the same steps: the claim should hold at least that often.
+  *realised* motion (each planned acceleration held its step, `plan.steps_s` or plan_dt_s); the claim holds when
+  the gap stays >= d_s + T_s v at every knot i = 0..N, with the T_s of the hard rows the bound is about
+  (`Plan.claim_time_gap_s`: 0 for safe_tube, whose 1.5 s time gap is soft). Compare it with
+  `plan_claim_bound_mean`, the mean bound over the same steps. Prop. 5's bound assumes the lead keeps its speed
+  over the horizon (eq. (2)), so a lead that brakes within the horizon can break the claim without any
+  miscoverage: the rate is a check of the model, not only of the box.
+- `backup_claim_rate`: the check of what safe_tube's bound covers whatever the lead does (braking no harder than
+  `lead_brake_mps2`): from each solved step with the whole stop in the trace (same lead), the ego applies a_0
+  for the control period, then brakes at `Plan.backup_brake_mps2` to a stop, against the lead's realised
+  motion; it holds when the gap stays >= d_s at every SUMO step. `backup_claim_bound_mean`: the mean bound over
+  those steps; both null for controllers without a backup.
+- `live_lane_stop_max_s`: the longest stretch, s, with the ego below `LIVE_STOP_MPS` (1 m/s) while the lead
+  drives above `LIVE_LEAD_MPS` (5 m/s) or no lead is in range (issue 8: no stop in a live lane; target <= 5 s).
 - `jerk_max_abs` (m/s^3), `time_below_service_brake_s` (applied acceleration below -3.5 m/s^2, s),
   `steady_time_gap_s`: median gap / ego speed over steady following (lead in range, |dv| < 0.5 m/s,
   |a| < 0.3 m/s^2, ego above 5 m/s, after `START_S`).
@@ -77,6 +88,10 @@ METRIC_KEYS = (
     "plan_claim_rate",
     "plan_claim_bound_mean",
     "plan_claim_steps",
+    "backup_claim_rate",
+    "backup_claim_bound_mean",
+    "backup_claim_steps",
+    "live_lane_stop_max_s",
     "jerk_max_abs",
     "time_below_service_brake_s",
     "steady_time_gap_s",
@@ -141,6 +156,10 @@ MOVING_MPS = 0.1
 """An ego faster than this is moving (m/s)."""
 SERVICE_BRAKE_MPS2 = -3.5
 """Service braking limit in the spirit of ISO 15622 (m/s^2)."""
+LIVE_STOP_MPS = 1.0
+"""Below this ego speed, m/s, with the lead driving on (or none in range), the ego stands in a live lane."""
+LIVE_LEAD_MPS = 5.0
+"""A lead above this speed, m/s, is driving: an ego standing behind it blocks a live lane."""
 LEAD_CHANGE_MPS = 0.5
 """A lead whose speed changed by more than this over the lag window is 'changing' (m/s)."""
 TARGET_ALPHA = 0.1
@@ -413,9 +432,18 @@ def plan_tube_clearance(r: StepRecord) -> float | None:
         xs, rs = plan.tube()
     except (ValueError, AttributeError):
         return None
-    t_s = r.time_gap_s if math.isfinite(r.time_gap_s) else 0.0
+    t_s = _claim_time_gap(r)
     lo = xs[:, 0] - float(plan.qhat) * rs[:, 0] - r.stop_distance_m - t_s * xs[:, 2]
     return float(np.min(lo))
+
+
+def _claim_time_gap(r: StepRecord) -> float:
+    """T_s of the hard headway rows the plan's bound is about: the plan's own (safe_tube: 0, its time gap is a
+    soft policy), else the controller's time gap."""
+    t_s = getattr(r.plan, "claim_time_gap_s", None)
+    if t_s is None:
+        t_s = r.time_gap_s
+    return float(t_s) if math.isfinite(t_s) else 0.0
 
 
 def _open_loop_claims(rs: Sequence[StepRecord], step_s: float) -> tuple[list[bool], list[float]]:
@@ -433,26 +461,89 @@ def _open_loop_claims(rs: Sequence[StepRecord], step_s: float) -> tuple[list[boo
         if not (math.isfinite(r.stop_distance_m) and _finite(r.truth.headway_m)):
             continue
         accel = [float(a) for a in plan.accel]
-        dt = float(getattr(plan, "dt_s", 1.0))
-        per = round(dt / step_s)
-        last = k + per * len(accel)
-        if last >= n or per < 1:
+        steps = getattr(plan, "steps_s", None)  # safe_tube: a short first step (the control period)
+        durations = [float(getattr(plan, "dt_s", 1.0))] * len(accel) if steps is None else list(steps)
+        # knot i of the plan lies offs[i] records ahead (durations are whole multiples of the SUMO step)
+        offs = [0]
+        for d in durations:
+            offs.append(offs[-1] + round(d / step_s))
+        if k + offs[-1] >= n or len(durations) != len(accel) or any(b <= a for a, b in zip(offs, offs[1:])):
             continue
         lead = getattr(r.truth, "lead_id", None)
-        knots = [rs[k + per * i] for i in range(len(accel) + 1)]
+        knots = [rs[k + o] for o in offs]
         if any(getattr(f.truth, "lead_id", None) != lead or not _finite(f.truth.headway_m) for f in knots):
             continue  # another lead, or none: the claim was about a lead that is no longer the one ahead
-        t_s = r.time_gap_s if math.isfinite(r.time_gap_s) else 0.0
+        t_s = _claim_time_gap(r)
         ok, vp, xp = True, v[k], 0.0
         for i, fut in enumerate(knots):
-            gap = float(fut.truth.headway_m) + (x[k + per * i] - x[k]) - xp
+            gap = float(fut.truth.headway_m) + (x[k + offs[i]] - x[k]) - xp
             ok = ok and gap >= r.stop_distance_m + t_s * vp - 1e-6
             if i < len(accel):
+                dt = durations[i]
                 xp += vp * dt + 0.5 * accel[i] * dt * dt
                 vp += accel[i] * dt
         held.append(ok)
         bounds.append(float(plan.safety_lower_bound))
     return held, bounds
+
+
+def _backup_claims(rs: Sequence[StepRecord], step_s: float) -> tuple[list[bool], list[float]]:
+    """The open-loop check of safe_tube's backup (see the module docstring): (held per checked step, bounds)."""
+    held: list[bool] = []
+    bounds: list[float] = []
+    n = len(rs)
+    v = np.array([float(r.truth.ego_speed_mps) for r in rs])
+    x = np.concatenate([[0.0], np.cumsum(v[1:] * step_s)])
+    for k, r in enumerate(rs):
+        plan = r.plan
+        beta = getattr(plan, "backup_brake_mps2", None)
+        if beta is None or str(getattr(plan.status, "value", plan.status)) != "solved":
+            continue
+        if not (math.isfinite(r.stop_distance_m) and _finite(r.truth.headway_m)):
+            continue
+        steps = getattr(plan, "steps_s", None)
+        tc = float(steps[0]) if steps else float(getattr(plan, "dt_s", step_s))
+        a0, b = float(plan.accel[0]), float(beta)
+        v0 = float(v[k])
+        # the ego's planned backup: a_0 for tc (it cannot reverse), then b to a stop
+        t_c = min(tc, v0 / -a0) if a0 < 0.0 else tc
+        p_c = v0 * t_c + 0.5 * a0 * t_c * t_c
+        v1 = max(0.0, v0 + a0 * tc)
+        j_end = round(tc / step_s) + math.ceil(v1 / -b / step_s) + 1
+        if k + j_end >= n:
+            continue
+        lead = getattr(r.truth, "lead_id", None)
+        fut = rs[k : k + j_end + 1]
+        if any(getattr(f.truth, "lead_id", None) != lead or not _finite(f.truth.headway_m) for f in fut):
+            continue
+        ok = True
+        for j in range(j_end + 1):
+            t = j * step_s
+            if t <= tc:
+                tt = min(t, t_c)
+                p = v0 * tt + 0.5 * a0 * tt * tt
+            else:
+                tau = min(t - tc, v1 / -b)
+                p = p_c + v1 * tau + 0.5 * b * tau * tau
+            if float(fut[j].truth.headway_m) + (x[k + j] - x[k]) - p < r.stop_distance_m - 1e-6:
+                ok = False
+                break
+        held.append(ok)
+        bounds.append(float(plan.safety_lower_bound))
+    return held, bounds
+
+
+def _live_lane_stop_max_s(rs: Sequence[StepRecord], step_s: float) -> float:
+    """Longest stretch of one ego's records below LIVE_STOP_MPS while the lead is out of range or drives above
+    LIVE_LEAD_MPS, s."""
+    best = run = 0
+    for r in rs:
+        t = r.truth
+        lead_v = getattr(t, "lead_speed_mps", None)
+        live = not r.lead_in_range or (_finite(lead_v) and float(lead_v) > LIVE_LEAD_MPS)
+        run = run + 1 if live and float(t.ego_speed_mps) < LIVE_STOP_MPS else 0
+        best = max(best, run)
+    return best * step_s
 
 
 def _lead_changing(rs: Sequence[StepRecord], step_s: float) -> list[bool | None]:
@@ -483,10 +574,17 @@ def _separating_metrics(
     jerks: list[float] = []
     changing: list[bool] = []
     steady: list[bool] = []
+    live_stop = 0.0
+    backup_held: list[bool] = []
+    backup_bounds: list[float] = []
     for rs in by_ego.values():
+        live_stop = max(live_stop, _live_lane_stop_max_s(rs, step_s))
         h, b = _open_loop_claims(rs, step_s)
         held += h
         claim_bounds += b
+        h, b = _backup_claims(rs, step_s)
+        backup_held += h
+        backup_bounds += b
         a = np.array([r.applied_mps2 for r in rs])
         jerks += (np.diff(a) / step_s).tolist()
         for r, ch in zip(rs, _lead_changing(rs, step_s)):
@@ -514,6 +612,10 @@ def _separating_metrics(
         "plan_claim_rate": float(np.mean(held)) if held else None,
         "plan_claim_bound_mean": float(np.mean(claim_bounds)) if claim_bounds else None,
         "plan_claim_steps": len(held),
+        "backup_claim_rate": float(np.mean(backup_held)) if backup_held else None,
+        "backup_claim_bound_mean": float(np.mean(backup_bounds)) if backup_bounds else None,
+        "backup_claim_steps": len(backup_held),
+        "live_lane_stop_max_s": live_stop,
         "jerk_max_abs": float(np.max(np.abs(jerks))) if jerks else None,
         "time_below_service_brake_s": step_s * sum(r.applied_mps2 < SERVICE_BRAKE_MPS2 for r in records),
         "steady_time_gap_s": float(np.median(gaps)) if gaps else None,
