@@ -59,6 +59,36 @@ def random_walk(n: int, rng: np.random.Generator) -> list[tuple[np.ndarray, np.n
     return out
 
 
+SUMO_SCENARIOS = ("paper_experiment", "emergency_stop", "hard_brake", "cut_in", "highway_traffic", "steady_following")
+"""Shipped scenarios whose closed-loop states ``--states sumo`` replays (clear weather, noisy perception)."""
+
+
+def sumo_states(n: int, names: tuple[str, ...] = SUMO_SCENARIOS) -> list[tuple[np.ndarray, np.ndarray, float]]:
+    """The states (xbar0, r0, a_prev) that the control loop fed the default controller (safe_tube, noisy
+    perception) in real SUMO runs of the shipped scenarios, concatenated and repeated to n."""
+    from pathlib import Path
+
+    from cosim.loop import run_scenario
+    from cosim.scenario import load_scenario
+
+    root = Path(__file__).resolve().parents[1] / "sumo_scenarios"
+    out: list[tuple[np.ndarray, np.ndarray, float]] = []
+    solve = SafeTubeMPC.solve
+
+    def recording(self, xbar0, r0, a_prev, **kw):
+        out.append((np.array(xbar0, dtype=float), np.array(r0, dtype=float), float(a_prev)))
+        return solve(self, xbar0, r0, a_prev, **kw)
+
+    SafeTubeMPC.solve = recording  # type: ignore[method-assign]
+    try:
+        for name in names:
+            sc = load_scenario(root / f"{name}.toml").with_overrides(controller="safe_tube", perception="noisy")
+            run_scenario(sc)
+    finally:
+        SafeTubeMPC.solve = solve  # type: ignore[method-assign]
+    return [out[i % len(out)] for i in range(n)]
+
+
 class Peer:
     name = ""
 
@@ -100,6 +130,21 @@ class OursVariant(Peer):
 
     def solution(self, out):
         return np.full(4, np.nan)  # a different QP: no accuracy comparison
+
+
+class OwnAprev(OursVariant):
+    """A controller fed its own previous command as a_prev (as the control loop does), on the same states: what
+    a controller with a jerk limit sees; the random walk's a_prev jumps 5 m/s^3 on average per 0.1 s step."""
+
+    def __init__(self, name, mpc, states):
+        super().__init__(name, mpc, states)
+        self.a_prev = 0.0
+
+    def step(self, i):
+        x, r, _ = self.states[i]
+        plan = self.mpc.solve(x, r, self.a_prev)
+        self.a_prev = plan.command
+        return plan
 
 
 class BarePiqp(Peer):
@@ -260,6 +305,13 @@ def main(argv: list[str] | None = None) -> int:
         "reuse (ours with PIQP's preconditioner_reuse_on_update), safe_tube (the default controller, "
         "same states)",
     )
+    ap.add_argument(
+        "--states",
+        choices=("random_walk", "sumo"),
+        default="random_walk",
+        help="random_walk: random states in the ACC envelope (harsh: many emergencies, a_prev random); sumo: "
+        "the states the loop fed safe_tube in SUMO runs of " + ", ".join(SUMO_SCENARIOS) + " (noisy perception)",
+    )
     args = ap.parse_args(argv)
 
     kw = {"qhat_cap": None, "alpha_floor": None} if args.paper else {}
@@ -267,7 +319,7 @@ def main(argv: list[str] | None = None) -> int:
     rng = np.random.default_rng(args.seed)
     scores = HeteroscedasticErrorModel().calibration_scores(10_000, rng)
     n = args.steps + args.warmup
-    states = random_walk(n, rng)
+    states = random_walk(n, rng) if args.states == "random_walk" else sumo_states(n)
     # Record the exact solver calls and QP numbers our controller makes at every state (a separate instance).
     rec = ConformalTubeMPC(settings, scores)
     recorder = _Recorder(rec._solver)
@@ -302,6 +354,14 @@ def main(argv: list[str] | None = None) -> int:
         "safe_tube",
         lambda: OursVariant("safe_tube (SafeTubeMPC.solve)", SafeTubeMPC(SafeTubeSettings(), scores), states),
     )
+    optional["safe_tube_own"] = (
+        "safe_tube, own a_prev",
+        lambda: OwnAprev("safe_tube, own a_prev", SafeTubeMPC(SafeTubeSettings(), scores), states),
+    )
+    optional["conformal_tube_own"] = (
+        "ours, own a_prev",
+        lambda: OwnAprev("ours, own a_prev", ConformalTubeMPC(settings, scores), states),
+    )
     for key in [k.strip() for k in args.peers.split(",") if k.strip()]:
         if key not in optional:
             raise SystemExit(f"--peers: unknown peer {key!r}; valid: {', '.join(optional)}")
@@ -330,7 +390,7 @@ def main(argv: list[str] | None = None) -> int:
 
     print(
         f"QP benchmark: {args.steps} steps (+{args.warmup} warm-up), interleaved, OMP_NUM_THREADS="
-        f"{os.environ.get('OMP_NUM_THREADS')}; states: random walk; {int(solved.sum())}/{n} solved or qhat<0"
+        f"{os.environ.get('OMP_NUM_THREADS')}; states: {args.states}; {int(solved.sum())}/{n} solved or qhat<0"
     )
     print(
         f"settings: qhat_cap={settings.qhat_cap!r}, alpha_floor={settings.alpha_floor!r}, "

@@ -48,6 +48,9 @@ __all__ = ["SafeTubeMPC", "SafeTubeSettings"]
 
 FloatArray = NDArray[np.float64]
 _INF = math.inf
+_now_ns = time.perf_counter_ns
+_SOLVED = piqp.PIQP_SOLVED
+_SOLVED_STATUS = PlanStatus.SOLVED
 _SNAP = 1e-7
 _FLOOR_FALLBACK = "no tube at q(alpha_floor): qhat below the floor (exact penalty)"
 _HOLD_STATUSES = frozenset(
@@ -300,18 +303,107 @@ class SafeTubeMPC:
         self._fail_accel = np.full(K, s.a_min_mps2)
         self._fail_accel.flags.writeable = False
 
-        self._solver = piqp.DenseSolver()
-        ps = self._solver.settings
+        self._solver = self._new_solver()
+        self._is_setup = False
+        self._init_comfort_qp(Phi, Gn, absPow, Hn, Kx, kc)
+        self.last_backup_margin_m = math.nan
+        """Headway left at the end of the backup stop of the last solved plan (lead braking as hard as allowed, the
+        ego braking at backup_brake after a_0), minus d_s and the tube's margin, m (>= 0: the backup is safe)."""
+
+    def _new_solver(self) -> Any:
+        s = self.settings
+        solver = piqp.DenseSolver()
+        ps = solver.settings
         ps.max_iter = s.solver_max_iter
         ps.eps_abs = s.solver_eps_abs
         ps.eps_rel = s.solver_eps_rel
         ps.preconditioner_iter = s.solver_preconditioner_iter
         ps.preconditioner_reuse_on_update = s.solver_preconditioner_reuse
         ps.verbose = False
-        self._is_setup = False
-        self.last_backup_margin_m = math.nan
-        """Headway left at the end of the backup stop of the last solved plan (lead braking as hard as allowed, the
-        ego braking at backup_brake after a_0), minus d_s and the tube's margin, m (>= 0: the backup is safe)."""
+        return solver
+
+    def _init_comfort_qp(
+        self, Phi: list[FloatArray], Gn: list[FloatArray], absPow: list[FloatArray], Hn: FloatArray,
+        Kx: FloatArray, kc: FloatArray,
+    ) -> None:  # fmt: skip
+        """The comfortable QP: the full QP with its three exact-penalty slacks (s_brake, s_up, s_q) fixed at 0.
+
+        Every row a slack enters is then a bound (a_i >= comfort_brake, a_0 within the jerk limits of a_prev,
+        qhat >= q(alpha_floor)), and the node-1 speed rows are bounds on a_0 too, so it has 2N + 2 variables
+        z1 = [a_0..a_N, g_2..g_K, qhat] and 4N + 2 rows (headway k = 1..K, speed k = 2..K, backup, time gap)
+        instead of 3N + 5 and 6N + 5. Most steps outside emergencies need no slack; there, the comfortable QP's
+        optimum with its bound multipliers is a KKT point of the full QP whenever each slack's multipliers stay
+        within its weight (checked in `_certified`), so it is the full QP's optimum. Otherwise the full QP
+        decides. Exact, and one small solve instead of one large one."""
+        s = self.settings
+        N = self._N
+        K = N + 1
+        n1 = K + N + 1
+        iq1 = (
+            n1 - 1
+        )  # qhat last: its column of G1 then sits right before c1 in memory (one matmul writes both)
+        rows_G, rows_R, rows_H, rows_b = [], [], [], []
+        cd = np.array([[-1.0, 0.0, 0.0]])
+        for k in range(1, K + 1):  # headway tube rows
+            rows_G.append(cd @ Gn[k][:, :K])
+            rows_R.append(np.abs(cd) @ absPow[k])
+            rows_H.append(cd @ Phi[k])
+            rows_b.append([-s.stop_distance_m])
+        cv = np.array([[0.0, 0.0, 1.0], [0.0, 0.0, -1.0]])
+        for k in range(2, K + 1):  # speed rows from node 2 on (node 1: bounds on a_0)
+            rows_G.append(cv @ Gn[k][:, :K])
+            rows_R.append(np.abs(cv) @ absPow[k])
+            rows_H.append(cv @ Phi[k])
+            rows_b.append([s.v_max_mps, -s.v_min_mps])
+        row_b1 = sum(g.shape[0] for g in rows_G)
+        rows_G.append(np.zeros((1, K)))  # the backup row: written per step
+        rows_R.append(np.zeros((1, 3)))
+        rows_H.append(np.zeros((1, 3)))
+        rows_b.append([0.0])
+        cg = np.array([[-1.0, 0.0, s.time_gap_s]])
+        for k in range(2, K + 1):
+            rows_G.append(cg @ Gn[k][:, :K])
+            rows_R.append(np.zeros((1, 3)))
+            rows_H.append(cg @ Phi[k])
+            rows_b.append([-s.stop_distance_m])
+        Ga, Rq, Hx = np.vstack(rows_G), np.vstack(rows_R), np.vstack(rows_H)
+        bt = np.concatenate([np.asarray(b, dtype=np.float64) for b in rows_b])
+        m1 = Ga.shape[0]
+        # memory: [G1 column-major (m1 x n1) | c1 (n1) | h1 (m1)]; M1 v writes [qhat column | c1 | h1]
+        mem = np.zeros(m1 * n1 + n1 + m1)
+        G1 = mem[: m1 * n1].reshape(n1, m1).T
+        G1[:, :K] = Ga
+        for j in range(N):  # time-gap rows: - g_k
+            G1[row_b1 + 1 + j, K + j] = -1.0
+        self._mem1 = mem
+        self._G1, self._c1, self._h1 = G1, mem[m1 * n1 : m1 * n1 + n1], mem[m1 * n1 + n1 :]
+        self._out1 = mem[m1 * (n1 - 1) :]
+        M = np.zeros((m1 + n1 + m1, 8))
+        M[:m1, 3:6] = Rq
+        M[m1 : m1 + K, 0:3] = Kx
+        M[m1, 6] = -2.0 * s.r2
+        M[m1 : m1 + K, 7] = kc
+        M[m1 + K : m1 + K + N, 7] = s.gap_weight
+        M[m1 + iq1, 7] = -s.rho
+        M[m1 + n1 :, 0:3] = -Hx
+        M[m1 + n1 :, 7] = bt
+        self._M1 = M
+        P1 = np.zeros((n1, n1))
+        P1[:K, :K] = 2.0 * Hn
+        P1[K:iq1, K:iq1] = 0.2 * s.gap_weight * np.eye(N)
+        self._P1 = np.asfortranarray(P1)
+        q_lo = -_INF if self.floor_quantile is None else self.floor_quantile  # the floor: a bound, slack at 0
+        self._xl1 = np.array([s.comfort_brake_mps2] * K + [0.0] * N + [q_lo])
+        self._xu1 = np.array([s.comfort_accel_max_mps2] * K + [_INF] * N + [_INF])
+        self._nz1, self._m1, self._iq1, self._row_b1 = n1, m1, iq1, row_b1
+        self._solver1 = self._new_solver()
+        self._hot: tuple[Any, ...] | None = None
+        self._decided_by = 0
+        """Which QP decided the last step: 1 the comfortable QP, 2 the full QP (0: none yet)."""
+        self._z1_valid = False
+        self._z_full = np.zeros(self._nz)
+        self._last: tuple[float, ...] | None = None
+        """(d, dv, v, rd, rdv, rv, a_prev, brake) of the last step, for `qp_data`."""
 
     # -- per step ----------------------------------------------------------------------------------------------
     def _failsafe(
@@ -348,8 +440,24 @@ class SafeTubeMPC:
             steps_s=self.steps_s,
         )
 
+    def last_solution(self) -> FloatArray:
+        """The full QP's solution z of the last solved step (a copy; the slacks are 0 where the comfortable QP
+        decided), in the layout of ``qp_data``."""
+        if self._z1_valid:  # the comfortable QP decided: [a_0..a_N, g_2..g_K, qhat] -> the full layout
+            z1 = self._res_x
+            K, N = self._N + 1, self._N
+            zf = self._z_full
+            zf[:K] = z1[:K]
+            zf[self._iq] = z1[self._iq1]
+            zf[self._isb] = zf[self._isu] = zf[self._isq] = 0.0
+            zf[self._iq + 3 : self._iq + 3 + N] = z1[K : K + N]
+        return self._z_full.copy()
+
     def qp_data(self) -> dict[str, FloatArray]:
-        """Copies of the QP numbers of the last ``solve`` (min 1/2 z'Pz + c'z s.t. G z <= h_u, x_l <= z <= x_u)."""
+        """Copies of the full QP's numbers of the last ``solve`` (min 1/2 z'Pz + c'z s.t. G z <= h_u,
+        x_l <= z <= x_u), also where the comfortable QP decided (its optimum is this QP's)."""
+        if self._last is not None:
+            self._full_numbers(*self._last)
         return {
             "P": self._P.copy(),
             "c": self._c.copy(),
@@ -366,38 +474,49 @@ class SafeTubeMPC:
 
         ``lead_accel_lo_mps2`` (optional): a lower bound on the lead's acceleration from perception (e.g. a
         lead-acceleration box); the backup branch then assumes the harder of it and ``lead_brake_mps2``.
+
+        The comfortable QP decides when its optimum is certified optimal for the full QP (`_init_comfort_qp`);
+        otherwise the full QP is solved (``plan.solves`` counts the PIQP solves of the step).
         """
-        t0 = time.perf_counter_ns()
-        s = self.settings
-        v = self._v
+        # Python floats, one matmul and no helper calls on the usual path (as ConformalTubeMPC.solve): the
+        # per-call overhead of small numpy operations would otherwise rival the solve.
+        t0 = _now_ns()
+        hot = self._hot
+        if hot is None:
+            hot = self._hot = self._hot_state()
+        (v, v_x, v_r, mdot, out, mem, xl, xu, c1, G1, h1, solver, ds, v_min, v_max, tc, jt, cb, ca, a_min,
+         lead_brake, be, q_t, cap, q_lo, has_floor, q_floor, w_slack, w_floor, m1, n1, rb, iq1, K,
+         h_node1, backup_tc2, cap_alpha, floor_alpha, scores, n_scores1, dt, steps, beta) = hot  # fmt: skip
         try:
             if len(xbar0) != 3 or len(r0) != 3:  # type: ignore[arg-type]
                 raise ValueError
-            v[0:3] = xbar0
-            v[3:6] = r0
+            v_x[...] = xbar0
+            v_r[...] = r0
         except (TypeError, ValueError):
             raise ValueError(
                 f"xbar0 and r0 must have shape (3,), got {np.shape(xbar0)} and {np.shape(r0)}"
             ) from None
         v[6] = a_prev
         d0, dv0, v0, rd, rdv, rv, ap, _ = v.tolist()
-        if not math.isfinite(d0 + dv0 + v0 + rd + rdv + rv + ap):
+        total = d0 + dv0 + v0 + rd + rdv + rv + ap
+        if total - total != 0.0:  # NaN or inf somewhere
             return self._failsafe(PlanStatus.INVALID_INPUT, "non-finite xbar0, r0 or a_prev", t0, None, None)
         x, r = (d0, dv0, v0), (rd, rdv, rv)
         if rd < 0.0 or rdv < 0.0 or rv < 0.0:
             return self._failsafe(PlanStatus.INVALID_INPUT, f"negative half-size r0={list(r)}", t0, x, r)
-        brake = s.lead_brake_mps2
+        brake = lead_brake
         if lead_accel_lo_mps2 is not None:
             if not math.isfinite(lead_accel_lo_mps2):
                 return self._failsafe(PlanStatus.INVALID_INPUT, "non-finite lead_accel_lo_mps2", t0, x, r)
-            brake = min(brake, lead_accel_lo_mps2)
+            if lead_accel_lo_mps2 < brake:
+                brake = lead_accel_lo_mps2
 
         # i = 0 rows bound qhat from above (or are fixed checks), as in ConformalTubeMPC.
-        q_hi = self.qhat_cap
-        slack0 = d0 - s.stop_distance_m
-        coef = rd
-        if coef > 0.0:
-            q_hi = min(q_hi, slack0 / coef)
+        q_hi = cap
+        slack0 = d0 - ds
+        if rd > 0.0:
+            if slack0 < q_hi * rd:
+                q_hi = slack0 / rd
         elif slack0 < 0.0:
             return self._failsafe(
                 PlanStatus.INFEASIBLE_CURRENT_STATE,
@@ -407,34 +526,109 @@ class SafeTubeMPC:
                 r,
             )
         if rv > 0.0:
-            q_hi = min(q_hi, (s.v_max_mps - v0) / rv, (v0 - s.v_min_mps) / rv)
-        elif not s.v_min_mps <= v0 <= s.v_max_mps:
+            q_hi = min(q_hi, (v_max - v0) / rv, (v0 - v_min) / rv)
+        elif not v_min <= v0 <= v_max:
             return self._failsafe(
                 PlanStatus.INFEASIBLE_CURRENT_STATE,
-                f"current speed {v0:.4g} m/s outside [v_min, v_max] = [{s.v_min_mps:g}, {s.v_max_mps:g}]",
+                f"current speed {v0:.4g} m/s outside [v_min, v_max] = [{v_min:g}, {v_max:g}]",
                 t0,
                 x,
                 r,
             )
+        self._last = (d0, dv0, v0, rd, rdv, rv, ap, brake)
 
-        np.dot(self._Mg, v, out=self._gq)
-        np.dot(self._Mc, v, out=self._c)
-        h = self._h
-        np.dot(self._Mh, v, out=h)
-        self._backup_row(d0, dv0, v0, rd, rdv, brake)
-        xu, iq = self._xu, self._iq
-        xu[iq] = q_hi
-        status, it = self._run()
-        solves = 1
-        if status != piqp.PIQP_SOLVED:
-            st = _PIQP_STATUS.get(status, PlanStatus.SOLVER_ERROR)
-            return self._failsafe(st, f"PIQP status {status.name}", t0, x, r, it, solves)
-        z = self._solver.result.x.tolist()
-        if not math.isfinite(sum(z)):
-            return self._failsafe(PlanStatus.NUMERICS, "PIQP returned non-finite x", t0, x, r, it, solves)
-        qhat = z[iq]
-        q_floor = self._q_floor
-        if q_hi - qhat < _SNAP * (1.0 + abs(q_hi)):
+        # The backup row's numbers (`_backup_row` derives them).
+        bl = -brake
+        v_lc = v0 + dv0
+        v_t = v_lc - q_t * rdv
+        if v_t < 0.0:
+            v_t = 0.0
+        v_lo = v0 + a_min * tc
+        if v_lo < 0.0:
+            v_lo = 0.0
+        v_hi = v0 + ca * tc
+        if v_hi < v_lo:
+            v_hi = v_lo
+        coef_a = backup_tc2 + (v_lo + v_hi) * tc / (2.0 * be)
+        coef_q = rd + v_t / bl * rdv
+        rhs = (
+            d0 - ds + 0.5 * v_t * v_t / bl + v_t / bl * (v_lc - v_t) - v0 * tc
+            - ((v_lo + v_hi) * v0 - v_lo * v_hi) / (2.0 * be)
+        )  # fmt: skip
+
+        # The comfortable QP (slacks at 0). a_0's bounds: comfort / jerk (slack-coupled in the full QP) and the
+        # node-1 speed rows (hard there; with rv > 0 taken at q_hi, a restriction the certificate checks).
+        lo_c = cb if cb > ap - jt else ap - jt
+        lo_v = (v_min + q_hi * rv - v0) / tc
+        hi_j = ap + jt
+        hi_v = (v_max - q_hi * rv - v0) / tc
+        lo = lo_c if lo_c >= lo_v else lo_v
+        hi = ca if ca <= hi_j else hi_j
+        if hi_v < hi:
+            hi = hi_v
+        z: list[float] | None = None
+        it = solves = 0
+        if lo <= hi and q_lo <= q_hi:
+            mdot(v, out)  # G1's qhat column, c1, h1
+            mem[rb] = coef_a  # G1[rb, 0]
+            out[rb] = coef_q  # G1[rb, iq1]
+            out[m1 + n1 + rb] = rhs  # h1[rb]
+            out[m1 + n1] -= h_node1 * bl  # h1[0], node 1: the lead may have braked for T_c already
+            xl[0], xu[0], xu[iq1] = lo, hi, q_hi
+            solver.update(None, c1, None, None, G1, None, h1, xl, xu)
+            status = solver.solve()
+            it, solves = self._res_info.iter, 1
+            if status == _SOLVED:
+                z1 = self._res_x.tolist()
+                zbl = self._res_zbl.tolist()
+                total = sum(z1)
+                # KKT of the full QP at the slacks' zero: each slack's bound multiplier is its weight minus the
+                # multipliers of the rows it enters (here: bounds), which must not be negative.
+                ok = total - total == 0.0
+                sb = sum(zbl[1:K])
+                if lo == lo_c and lo_c > lo_v:
+                    sb += zbl[0]  # a_0 on its comfort / jerk bound
+                elif rv > 0.0 and zbl[0] > 1e-9 * w_slack:
+                    ok = False  # on the node-1 speed bound taken at q_hi: not the full QP's row
+                if sb > w_slack or (has_floor and zbl[iq1] > w_floor):
+                    ok = False
+                if ok and (hi < ca or hi < hi_j):
+                    zbu0 = self._res_zbu[0]
+                    if hi == hi_j and hi_j < hi_v:
+                        ok = zbu0 <= w_slack
+                    elif rv > 0.0:
+                        ok = zbu0 <= 1e-9 * w_slack
+                if ok:
+                    z = z1
+                    qhat = z1[iq1]
+                    margin = rhs - coef_a * z1[0] - coef_q * qhat
+                    self._decided_by = 1
+        if z is None:  # the full QP: a slack is needed, or the comfortable QP has no (certified) optimum
+            self._decided_by = 2
+            self._full_numbers(d0, dv0, v0, rd, rdv, rv, ap, brake)
+            self._xu[self._iq] = q_hi
+            status, it_full = self._run()
+            it += it_full
+            solves += 1
+            if status != _SOLVED:
+                st = _PIQP_STATUS.get(status, PlanStatus.SOLVER_ERROR)
+                return self._failsafe(st, f"PIQP status {status.name}", t0, x, r, it, solves)
+            zx = self._solver.result.x
+            zf = zx.tolist()
+            if not math.isfinite(sum(zf)):
+                return self._failsafe(PlanStatus.NUMERICS, "PIQP returned non-finite x", t0, x, r, it, solves)
+            self._z_full[:] = zx
+            self._z1_valid = False
+            G_b, h_b = self._G[self._row_backup], self._h[self._row_backup]
+            margin = float(h_b - G_b @ zx)
+            qhat = zf[self._iq]
+            z = zf[:K]
+            sb, su = zf[self._isb], zf[self._isu]
+        else:
+            self._z1_valid = True
+            sb = su = 0.0
+
+        if q_hi - qhat < _SNAP * (1.0 + (q_hi if q_hi > 0.0 else -q_hi)):
             qhat = q_hi
         elif abs(qhat - q_floor) < _SNAP * (1.0 + abs(q_floor)):
             qhat = q_floor
@@ -452,20 +646,20 @@ class SafeTubeMPC:
             if plan.status is PlanStatus.CONTINGENCY_QHAT_NEGATIVE:
                 plan.qhat = qhat
             return plan
-        K = self._N + 1
-        a_lo, a_hi = s.a_min_mps2, s.comfort_accel_max_mps2
-        accel = [a_lo if ai < a_lo else a_hi if ai > a_hi else ai for ai in z[:K]]
-        G_b, h_b = self._G[self._row_backup], h[self._row_backup]
-        self.last_backup_margin_m = float(h_b - G_b @ np.asarray(z))
-        if qhat == self._q_floor:
-            alpha_hat = self._alpha_floor_hat
-        elif qhat == self.qhat_cap:
-            alpha_hat = self._alpha_cap_hat
+        accel = z[:K]
+        for ai in accel:  # PIQP meets bounds to its tolerance only
+            if ai < a_min or ai > ca:
+                accel = [a_min if ai < a_min else ca if ai > ca else ai for ai in accel]
+                break
+        self.last_backup_margin_m = margin
+        if qhat == q_floor:
+            alpha_hat = floor_alpha
+        elif qhat == cap:
+            alpha_hat = cap_alpha
         else:
-            alpha_hat = 1.0 - bisect_right(self._scores_list, qhat) / self._n1
+            alpha_hat = 1.0 - bisect_right(scores, qhat) / n_scores1
         bound = 1.0 - 2.0 * alpha_hat
-        detail = "" if floor_active or self.floor_quantile is None else _FLOOR_FALLBACK
-        sb, su = z[self._isb], z[self._isu]
+        detail = "" if floor_active or not has_floor else _FLOOR_FALLBACK
         if sb > 1e-6 or su > 1e-6:
             detail = (detail + "; " if detail else "") + f"beyond comfort by {max(sb, su):.3g} m/s^2"
         return Plan(
@@ -474,19 +668,85 @@ class SafeTubeMPC:
             alpha_hat,
             bound if bound > 0.0 else 0.0,
             accel[0],
-            PlanStatus.SOLVED,
-            (time.perf_counter_ns() - t0) * 1e-3,
+            _SOLVED_STATUS,
+            (_now_ns() - t0) * 1e-3,
             it,
             detail,
             x,
             r,
-            s.dt_s,
+            dt,
             floor_active,
             solves,
-            self.steps_s,
+            steps,
             0.0,  # the bound is about the hard rows d >= d_s + qhat sigma (T_s = 0); the time gap is soft
+            beta,
+        )
+
+    def _hot_state(self) -> tuple[Any, ...]:
+        """Everything `solve` reads, in one tuple (one attribute load instead of ~40 lookups); sets the
+        comfortable QP's solver up (with zeros; every update brings the numbers) and keeps its result views."""
+        s = self.settings
+        solver = self._solver1
+        solver.setup(P=self._P1, c=self._c1, G=self._G1, h_u=self._h1, x_l=self._xl1, x_u=self._xu1)
+        res = solver.result
+        self._res_x, self._res_zbl, self._res_zbu, self._res_info = res.x, res.z_bl, res.z_bu, res.info
+        tc = s.control_period_s
+        return (
+            self._v,
+            self._v[0:3],
+            self._v[3:6],
+            self._M1.dot,
+            self._out1,
+            self._mem1,
+            self._xl1,
+            self._xu1,
+            self._c1,
+            self._G1,
+            self._h1,
+            solver,
+            s.stop_distance_m,
+            s.v_min_mps,
+            s.v_max_mps,
+            tc,
+            s.jerk_max_mps3 * tc,
+            s.comfort_brake_mps2,
+            s.comfort_accel_max_mps2,
+            s.a_min_mps2,
+            s.lead_brake_mps2,
+            -s.backup_brake_mps2,
+            self._q_tangent,
+            self.qhat_cap,
+            self._q_floor if self.floor_quantile is not None else -_INF,
+            self.floor_quantile is not None,
+            self._q_floor,
+            s.slack_weight,
+            s.floor_weight,
+            self._m1,
+            self._nz1,
+            self._row_b1,
+            self._iq1,
+            self._N + 1,
+            0.5 * tc * tc,
+            0.5 * tc * tc,
+            self._alpha_cap_hat,
+            self._alpha_floor_hat,
+            self._scores_list,
+            self._n1,
+            s.dt_s,
+            self.steps_s,
             s.backup_brake_mps2,
         )
+
+    def _full_numbers(
+        self, d0: float, dv0: float, v0: float, rd: float, rdv: float, rv: float, ap: float, brake: float
+    ) -> None:
+        """Write the full QP's per-step numbers (c, the qhat column of G, h, the backup row) for this state."""
+        v = self._v
+        v[0], v[1], v[2], v[3], v[4], v[5], v[6] = d0, dv0, v0, rd, rdv, rv, ap
+        np.dot(self._Mg, v, out=self._gq)
+        np.dot(self._Mc, v, out=self._c)
+        np.dot(self._Mh, v, out=self._h)
+        self._backup_row(d0, dv0, v0, rd, rdv, brake)
 
     def _backup_row(self, d0: float, dv0: float, v0: float, rd: float, rdv: float, brake: float) -> None:
         """Write the backup row of this state into G and h (docs/controller.md derives it).

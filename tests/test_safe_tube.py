@@ -209,7 +209,7 @@ def test_safe_tube_matches_scipy_reference(s):
         assert plan.floor_active is bool(plan.qhat >= conformal_floor(s))
         floors.add(plan.floor_active)
         # our whole solution (slacks from the controller) is feasible and as good as the reference
-        ours = np.asarray(mpc._solver.result.x).copy()
+        ours = mpc.last_solution()
         ours[:K], ours[K] = a, plan.qhat
         assert np.all(g(ours) <= 1e-5)
         assert f(ours) <= res.fun + 1e-5 * (1.0 + abs(res.fun))  # the slack weights make f large
