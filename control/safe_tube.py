@@ -30,6 +30,7 @@ the ego at rest with max(a_min, -v / T_c).
 from __future__ import annotations
 
 import math
+import operator
 import time
 from bisect import bisect_right
 from dataclasses import dataclass
@@ -49,6 +50,7 @@ __all__ = ["SafeTubeMPC", "SafeTubeSettings"]
 FloatArray = NDArray[np.float64]
 _INF = math.inf
 _now_ns = time.perf_counter_ns
+_mul = operator.mul
 _SOLVED = piqp.PIQP_SOLVED
 _SOLVED_STATUS = PlanStatus.SOLVED
 _SNAP = 1e-7
@@ -305,7 +307,7 @@ class SafeTubeMPC:
 
         self._solver = self._new_solver()
         self._is_setup = False
-        self._init_comfort_qp(Phi, Gn, absPow, Hn, Kx, kc)
+        self._init_comfort_qps(Phi, Gn, absPow, Hn, Kx, kc)
         self.last_backup_margin_m = math.nan
         """Headway left at the end of the backup stop of the last solved plan (lead braking as hard as allowed, the
         ego braking at backup_brake after a_0), minus d_s and the tube's margin, m (>= 0: the backup is safe)."""
@@ -322,26 +324,47 @@ class SafeTubeMPC:
         ps.verbose = False
         return solver
 
-    def _init_comfort_qp(
+    def _init_comfort_qps(
         self, Phi: list[FloatArray], Gn: list[FloatArray], absPow: list[FloatArray], Hn: FloatArray,
         Kx: FloatArray, kc: FloatArray,
     ) -> None:  # fmt: skip
-        """The comfortable QP: the full QP with its three exact-penalty slacks (s_brake, s_up, s_q) fixed at 0.
+        """The comfortable QPs: the full QP with its three exact-penalty slacks (s_brake, s_up, s_q) at 0.
 
         Every row a slack enters is then a bound (a_i >= comfort_brake, a_0 within the jerk limits of a_prev,
-        qhat >= q(alpha_floor)), and the node-1 speed rows are bounds on a_0 too, so it has 2N + 2 variables
-        z1 = [a_0..a_N, g_2..g_K, qhat] and 4N + 2 rows (headway k = 1..K, speed k = 2..K, backup, time gap)
-        instead of 3N + 5 and 6N + 5. Most steps outside emergencies need no slack; there, the comfortable QP's
-        optimum with its bound multipliers is a KKT point of the full QP whenever each slack's multipliers stay
-        within its weight (checked in `_certified`), so it is the full QP's optimum. Otherwise the full QP
-        decides. Exact, and one small solve instead of one large one."""
+        qhat >= q(alpha_floor)), and the node-1 speed rows are bounds on a_0 too. The *comfortable* QP keeps
+        the other rows: 2N + 2 variables z1 = [a_0..a_N, g_2..g_K, qhat] and 4N + 2 rows (headway k = 1..K,
+        speed k = 2..K, backup, time gap) instead of 3N + 5 and 6N + 5. The *small* QP also leaves out the
+        backup and time-gap rows (and the g_k): N + 2 variables [a_0..a_N, qhat], 3N + 1 rows, the size of the
+        paper's QP. Most steps outside emergencies need no slack, and most steps keep the backup and the time
+        gap with room to spare. There the small QP's optimum, if it satisfies the rows it left out, is the
+        comfortable QP's (with g = 0: a relaxation whose optimum is feasible is optimal), and the comfortable
+        QP's optimum with its bound multipliers is a KKT point of the full QP whenever each slack's multipliers
+        stay within its weight (`_comfort`): then it is the full QP's optimum. Otherwise the next larger QP
+        decides. Exact: the plan is the full QP's (to the solver's tolerance) whichever QP decided."""
+        self._qp_arrays = [
+            self._build_comfort_qp(Phi, Gn, absPow, Hn, Kx, kc, small) for small in (True, False)
+        ]
+        self._hot: tuple[Any, ...] | None = None
+        self._level = 0
+        self._wait = 0
+        self._backoff = 1
+        self._it = 0
+        self._decided_by = -1
+        """Which QP decided the last step: 0 the small, 1 the comfortable, 2 the full QP (-1: none yet)."""
+        self._last_z: list[float] | None = None
+        self._z_full = np.zeros(self._nz)
+        self._last: tuple[float, ...] | None = None
+        """(d, dv, v, rd, rdv, rv, a_prev, brake) of the last step, for `qp_data`."""
+
+    def _build_comfort_qp(
+        self, Phi: list[FloatArray], Gn: list[FloatArray], absPow: list[FloatArray], Hn: FloatArray,
+        Kx: FloatArray, kc: FloatArray, small: bool,
+    ) -> dict[str, Any]:  # fmt: skip
         s = self.settings
         N = self._N
         K = N + 1
-        n1 = K + N + 1
-        iq1 = (
-            n1 - 1
-        )  # qhat last: its column of G1 then sits right before c1 in memory (one matmul writes both)
+        n_g = 0 if small else N
+        n = K + n_g + 1  # qhat last: its column of G sits right before c in memory (one matmul writes both)
         rows_G, rows_R, rows_H, rows_b = [], [], [], []
         cd = np.array([[-1.0, 0.0, 0.0]])
         for k in range(1, K + 1):  # headway tube rows
@@ -355,55 +378,64 @@ class SafeTubeMPC:
             rows_R.append(np.abs(cv) @ absPow[k])
             rows_H.append(cv @ Phi[k])
             rows_b.append([s.v_max_mps, -s.v_min_mps])
-        row_b1 = sum(g.shape[0] for g in rows_G)
-        rows_G.append(np.zeros((1, K)))  # the backup row: written per step
-        rows_R.append(np.zeros((1, 3)))
-        rows_H.append(np.zeros((1, 3)))
-        rows_b.append([0.0])
-        cg = np.array([[-1.0, 0.0, s.time_gap_s]])
-        for k in range(2, K + 1):
-            rows_G.append(cg @ Gn[k][:, :K])
+        rb = -1
+        if not small:
+            rb = sum(g.shape[0] for g in rows_G)
+            rows_G.append(np.zeros((1, K)))  # the backup row: written per step
             rows_R.append(np.zeros((1, 3)))
-            rows_H.append(cg @ Phi[k])
-            rows_b.append([-s.stop_distance_m])
+            rows_H.append(np.zeros((1, 3)))
+            rows_b.append([0.0])
+        cg = np.array([[-1.0, 0.0, s.time_gap_s]])
+        gap_G = [cg @ Gn[k][:, :K] for k in range(2, K + 1)]
+        gap_H = [cg @ Phi[k] for k in range(2, K + 1)]
+        if not small:
+            rows_G += gap_G
+            rows_R += [np.zeros((1, 3))] * N
+            rows_H += gap_H
+            rows_b += [[-s.stop_distance_m]] * N
         Ga, Rq, Hx = np.vstack(rows_G), np.vstack(rows_R), np.vstack(rows_H)
         bt = np.concatenate([np.asarray(b, dtype=np.float64) for b in rows_b])
-        m1 = Ga.shape[0]
-        # memory: [G1 column-major (m1 x n1) | c1 (n1) | h1 (m1)]; M1 v writes [qhat column | c1 | h1]
-        mem = np.zeros(m1 * n1 + n1 + m1)
-        G1 = mem[: m1 * n1].reshape(n1, m1).T
-        G1[:, :K] = Ga
-        for j in range(N):  # time-gap rows: - g_k
-            G1[row_b1 + 1 + j, K + j] = -1.0
-        self._mem1 = mem
-        self._G1, self._c1, self._h1 = G1, mem[m1 * n1 : m1 * n1 + n1], mem[m1 * n1 + n1 :]
-        self._out1 = mem[m1 * (n1 - 1) :]
-        M = np.zeros((m1 + n1 + m1, 8))
-        M[:m1, 3:6] = Rq
-        M[m1 : m1 + K, 0:3] = Kx
-        M[m1, 6] = -2.0 * s.r2
-        M[m1 : m1 + K, 7] = kc
-        M[m1 + K : m1 + K + N, 7] = s.gap_weight
-        M[m1 + iq1, 7] = -s.rho
-        M[m1 + n1 :, 0:3] = -Hx
-        M[m1 + n1 :, 7] = bt
-        self._M1 = M
-        P1 = np.zeros((n1, n1))
-        P1[:K, :K] = 2.0 * Hn
-        P1[K:iq1, K:iq1] = 0.2 * s.gap_weight * np.eye(N)
-        self._P1 = np.asfortranarray(P1)
+        m = Ga.shape[0]
+        n_extra = N if small else 0  # the small QP: the time-gap rows' right-hand sides, for the check
+        # memory: [G column-major (m x n) | c (n) | h (m) | extra]; M v writes [qhat column | c | h | extra]
+        mem = np.zeros(m * n + n + m + n_extra)
+        G = mem[: m * n].reshape(n, m).T
+        G[:, :K] = Ga
+        if not small:
+            for j in range(N):  # time-gap rows: - g_k
+                G[rb + 1 + j, K + j] = -1.0
+        M = np.zeros((m + n + m + n_extra, 8))
+        M[:m, 3:6] = Rq
+        M[m : m + K, 0:3] = Kx
+        M[m, 6] = -2.0 * s.r2
+        M[m : m + K, 7] = kc
+        M[m + K : m + K + n_g, 7] = s.gap_weight
+        M[m + n - 1, 7] = -s.rho
+        M[m + n : m + n + m, 0:3] = -Hx
+        M[m + n : m + n + m, 7] = bt
+        if small:
+            M[m + n + m :, 0:3] = -np.vstack(gap_H)
+            M[m + n + m :, 7] = -s.stop_distance_m
+        P = np.zeros((n, n))
+        P[:K, :K] = 2.0 * Hn
+        P[K : K + n_g, K : K + n_g] = 0.2 * s.gap_weight * np.eye(n_g)
         q_lo = -_INF if self.floor_quantile is None else self.floor_quantile  # the floor: a bound, slack at 0
-        self._xl1 = np.array([s.comfort_brake_mps2] * K + [0.0] * N + [q_lo])
-        self._xu1 = np.array([s.comfort_accel_max_mps2] * K + [_INF] * N + [_INF])
-        self._nz1, self._m1, self._iq1, self._row_b1 = n1, m1, iq1, row_b1
-        self._solver1 = self._new_solver()
-        self._hot: tuple[Any, ...] | None = None
-        self._decided_by = 0
-        """Which QP decided the last step: 1 the comfortable QP, 2 the full QP (0: none yet)."""
-        self._z1_valid = False
-        self._z_full = np.zeros(self._nz)
-        self._last: tuple[float, ...] | None = None
-        """(d, dv, v, rd, rdv, rv, a_prev, brake) of the last step, for `qp_data`."""
+        return {
+            "mem": mem,
+            "G": G,
+            "c": mem[m * n : m * n + n],
+            "h": mem[m * n + n : m * n + n + m],
+            "out": mem[m * (n - 1) :],
+            "M": M,
+            "P": np.asfortranarray(P),
+            "xl": np.array([s.comfort_brake_mps2] * K + [0.0] * n_g + [q_lo]),
+            "xu": np.array([s.comfort_accel_max_mps2] * K + [_INF] * n_g + [_INF]),
+            "m": m,
+            "n": n,
+            "rb": rb,
+            "gap_rows": [g[0].tolist() for g in gap_G] if small else None,
+            "solver": self._new_solver(),
+        }
 
     # -- per step ----------------------------------------------------------------------------------------------
     def _failsafe(
@@ -441,16 +473,17 @@ class SafeTubeMPC:
         )
 
     def last_solution(self) -> FloatArray:
-        """The full QP's solution z of the last solved step (a copy; the slacks are 0 where the comfortable QP
-        decided), in the layout of ``qp_data``."""
-        if self._z1_valid:  # the comfortable QP decided: [a_0..a_N, g_2..g_K, qhat] -> the full layout
-            z1 = self._res_x
+        """The full QP's solution z of the last solved step (a copy; the slacks, and the time-gap slacks where the
+        small QP decided, are 0 where a comfortable QP decided), in the layout of ``qp_data``."""
+        z = self._last_z
+        if z is not None:
             K, N = self._N + 1, self._N
             zf = self._z_full
-            zf[:K] = z1[:K]
-            zf[self._iq] = z1[self._iq1]
-            zf[self._isb] = zf[self._isu] = zf[self._isq] = 0.0
-            zf[self._iq + 3 : self._iq + 3 + N] = z1[K : K + N]
+            zf[:] = 0.0
+            zf[:K] = z[:K]
+            zf[self._iq] = z[-1]
+            if len(z) == K + N + 1:
+                zf[self._iq + 3 : self._iq + 3 + N] = z[K : K + N]
         return self._z_full.copy()
 
     def qp_data(self) -> dict[str, FloatArray]:
@@ -484,9 +517,8 @@ class SafeTubeMPC:
         hot = self._hot
         if hot is None:
             hot = self._hot = self._hot_state()
-        (v, v_x, v_r, mdot, out, mem, xl, xu, c1, G1, h1, solver, ds, v_min, v_max, tc, jt, cb, ca, a_min,
-         lead_brake, be, q_t, cap, q_lo, has_floor, q_floor, w_slack, w_floor, m1, n1, rb, iq1, K,
-         h_node1, backup_tc2, cap_alpha, floor_alpha, scores, n_scores1, dt, steps, beta) = hot  # fmt: skip
+        (v, v_x, v_r, ds, v_min, v_max, tc, jt, cb, ca, a_min, lead_brake, be, q_t, cap, q_lo, has_floor,
+         q_floor, K, backup_tc2, cap_alpha, floor_alpha, scores, n_scores1, dt, steps, beta) = hot  # fmt: skip
         try:
             if len(xbar0) != 3 or len(r0) != 3:  # type: ignore[arg-type]
                 raise ValueError
@@ -568,41 +600,37 @@ class SafeTubeMPC:
             hi = hi_v
         z: list[float] | None = None
         it = solves = 0
+        start = self._level
+        decided = 2
         if lo <= hi and q_lo <= q_hi:
-            mdot(v, out)  # G1's qhat column, c1, h1
-            mem[rb] = coef_a  # G1[rb, 0]
-            out[rb] = coef_q  # G1[rb, iq1]
-            out[m1 + n1 + rb] = rhs  # h1[rb]
-            out[m1 + n1] -= h_node1 * bl  # h1[0], node 1: the lead may have braked for T_c already
-            xl[0], xu[0], xu[iq1] = lo, hi, q_hi
-            solver.update(None, c1, None, None, G1, None, h1, xl, xu)
-            status = solver.solve()
-            it, solves = self._res_info.iter, 1
-            if status == _SOLVED:
-                z1 = self._res_x.tolist()
-                zbl = self._res_zbl.tolist()
-                total = sum(z1)
-                # KKT of the full QP at the slacks' zero: each slack's bound multiplier is its weight minus the
-                # multipliers of the rows it enters (here: bounds), which must not be negative.
-                ok = total - total == 0.0
-                sb = sum(zbl[1:K])
-                if lo == lo_c and lo_c > lo_v:
-                    sb += zbl[0]  # a_0 on its comfort / jerk bound
-                elif rv > 0.0 and zbl[0] > 1e-9 * w_slack:
-                    ok = False  # on the node-1 speed bound taken at q_hi: not the full QP's row
-                if sb > w_slack or (has_floor and zbl[iq1] > w_floor):
-                    ok = False
-                if ok and (hi < ca or hi < hi_j):
-                    zbu0 = self._res_zbu[0]
-                    if hi == hi_j and hi_j < hi_v:
-                        ok = zbu0 <= w_slack
-                    elif rv > 0.0:
-                        ok = zbu0 <= 1e-9 * w_slack
-                if ok:
-                    z = z1
-                    qhat = z1[iq1]
-                    margin = rhs - coef_a * z1[0] - coef_q * qhat
-                    self._decided_by = 1
+            if start == 0:
+                z = self._comfort(
+                    self._qp0, lo, lo_c, lo_v, hi, hi_j, hi_v, q_hi, rv, bl, coef_a, coef_q, rhs
+                )
+                it, solves, decided = self._it, 1, 0
+            if z is None and start <= 1:
+                z = self._comfort(
+                    self._qp1, lo, lo_c, lo_v, hi, hi_j, hi_v, q_hi, rv, bl, coef_a, coef_q, rhs
+                )
+                it, solves, decided = it + self._it, solves + 1, 1
+        # Which QP to try first next step (any certified one gives the same optimum, so this only saves time):
+        # where a larger QP had to decide, start there for a while (doubling), then try the smaller one again.
+        if z is None:
+            decided = 2
+        if decided > start:
+            self._level, self._wait = decided, self._backoff
+            self._backoff = min(2 * self._backoff, 32)
+        elif start > 0:
+            self._wait -= 1
+            if self._wait <= 0:
+                self._level = start - 1
+        else:
+            self._backoff = 1
+        self._decided_by = decided
+        if z is not None:
+            qhat = z[-1]
+            margin = rhs - coef_a * z[0] - coef_q * qhat
+            self._last_z = z
         if z is None:  # the full QP: a slack is needed, or the comfortable QP has no (certified) optimum
             self._decided_by = 2
             self._full_numbers(d0, dv0, v0, rd, rdv, rv, ap, brake)
@@ -618,14 +646,13 @@ class SafeTubeMPC:
             if not math.isfinite(sum(zf)):
                 return self._failsafe(PlanStatus.NUMERICS, "PIQP returned non-finite x", t0, x, r, it, solves)
             self._z_full[:] = zx
-            self._z1_valid = False
+            self._last_z = None
             G_b, h_b = self._G[self._row_backup], self._h[self._row_backup]
             margin = float(h_b - G_b @ zx)
             qhat = zf[self._iq]
             z = zf[:K]
             sb, su = zf[self._isb], zf[self._isu]
         else:
-            self._z1_valid = True
             sb = su = 0.0
 
         if q_hi - qhat < _SNAP * (1.0 + (q_hi if q_hi > 0.0 else -q_hi)):
@@ -682,28 +709,79 @@ class SafeTubeMPC:
             beta,
         )
 
+    def _comfort(
+        self, qp: tuple[Any, ...], lo: float, lo_c: float, lo_v: float, hi: float, hi_j: float, hi_v: float,
+        q_hi: float, rv: float, bl: float, coef_a: float, coef_q: float, rhs: float,
+    ) -> list[float] | None:  # fmt: skip
+        """Solve one comfortable QP (`_init_comfort_qps`) with this step's numbers (the state is in ``self._v``);
+        its solution [a_0..a_N, (g_2..g_K,) qhat] when certified optimal for the full QP, else None."""
+        (mdot, out, mem, G, c, h, xl, xu, solver, res_x, res_zbl, res_zbu, info, m, n, rb, gap_rows, h_node1,
+         K, ca, w_slack, w_floor, has_floor, v) = qp  # fmt: skip
+        mdot(v, out)  # G's qhat column, c, h (and, for the small QP, the time-gap rows' right-hand sides)
+        out[m + n] -= h_node1 * bl  # h[0], node 1: the lead may have braked for T_c already
+        if rb >= 0:  # the backup row is in this QP
+            mem[rb] = coef_a  # G[rb, 0]
+            out[rb] = coef_q  # G[rb, qhat]
+            out[m + n + rb] = rhs  # h[rb]
+        xl[0], xu[0], xu[n - 1] = lo, hi, q_hi
+        solver.update(None, c, None, None, G, None, h, xl, xu)
+        status = solver.solve()
+        self._it = info.iter
+        if status != _SOLVED:
+            return None
+        z = res_x.tolist()
+        total = sum(z)
+        if total - total != 0.0:
+            return None
+        zbl = res_zbl.tolist()
+        # KKT of the full QP at the slacks' zero: each slack's bound multiplier is its weight minus the
+        # multipliers of the rows it enters (here: bounds), which must not be negative.
+        sb = sum(zbl[1:K])
+        if lo == lo_c and lo_c > lo_v:
+            sb += zbl[0]  # a_0 on its comfort / jerk bound
+        elif rv > 0.0 and zbl[0] > 1e-9 * w_slack:
+            return None  # on the node-1 speed bound taken at q_hi: not the full QP's row
+        if sb > w_slack or (has_floor and zbl[n - 1] > w_floor):
+            return None
+        if hi < ca or hi < hi_j:
+            zbu0 = res_zbu[0]
+            if hi == hi_j and hi_j < hi_v:
+                if zbu0 > w_slack:
+                    return None
+            elif rv > 0.0 and zbu0 > 1e-9 * w_slack:
+                return None
+        if gap_rows is not None:
+            # The small QP leaves out the backup and time-gap rows: its optimum is the larger QP's (with g = 0)
+            # when it satisfies them (a relaxation whose optimum is feasible is optimal). Tolerance: 1e-9 m.
+            if coef_a * z[0] + coef_q * z[-1] > rhs + 1e-9:
+                return None
+            for row, hj in zip(gap_rows, out[m + n + m :].tolist()):
+                if sum(map(_mul, row, z)) > hj + 1e-9:
+                    return None
+        return z
+
     def _hot_state(self) -> tuple[Any, ...]:
         """Everything `solve` reads, in one tuple (one attribute load instead of ~40 lookups); sets the
-        comfortable QP's solver up (with zeros; every update brings the numbers) and keeps its result views."""
+        comfortable QPs' solvers up (with zeros; every update brings the numbers) and keeps their result views
+        (solver memory, never reallocated)."""
         s = self.settings
-        solver = self._solver1
-        solver.setup(P=self._P1, c=self._c1, G=self._G1, h_u=self._h1, x_l=self._xl1, x_u=self._xu1)
-        res = solver.result
-        self._res_x, self._res_zbl, self._res_zbu, self._res_info = res.x, res.z_bl, res.z_bu, res.info
         tc = s.control_period_s
+        qps = []
+        for q in self._qp_arrays:
+            solver = q["solver"]
+            solver.setup(P=q["P"], c=q["c"], G=q["G"], h_u=q["h"], x_l=q["xl"], x_u=q["xu"])
+            res = solver.result
+            qps.append(
+                (q["M"].dot, q["out"], q["mem"], q["G"], q["c"], q["h"], q["xl"], q["xu"], solver, res.x, res.z_bl,
+                 res.z_bu, res.info, q["m"], q["n"], q["rb"], q["gap_rows"], 0.5 * tc * tc, self._N + 1,
+                 s.comfort_accel_max_mps2, s.slack_weight, s.floor_weight, self.floor_quantile is not None,
+                 self._v)
+            )  # fmt: skip
+        self._qp0, self._qp1 = qps
         return (
             self._v,
             self._v[0:3],
             self._v[3:6],
-            self._M1.dot,
-            self._out1,
-            self._mem1,
-            self._xl1,
-            self._xu1,
-            self._c1,
-            self._G1,
-            self._h1,
-            solver,
             s.stop_distance_m,
             s.v_min_mps,
             s.v_max_mps,
@@ -719,14 +797,7 @@ class SafeTubeMPC:
             self._q_floor if self.floor_quantile is not None else -_INF,
             self.floor_quantile is not None,
             self._q_floor,
-            s.slack_weight,
-            s.floor_weight,
-            self._m1,
-            self._nz1,
-            self._row_b1,
-            self._iq1,
             self._N + 1,
-            0.5 * tc * tc,
             0.5 * tc * tc,
             self._alpha_cap_hat,
             self._alpha_floor_hat,
