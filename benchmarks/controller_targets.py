@@ -32,6 +32,8 @@ ROOT = Path(__file__).resolve().parents[1]
 SC = ROOT / "sumo_scenarios"
 CONTROLLERS = ("conformal_tube", "safe_tube", "sumo_acc")
 PERCEPTIONS = ("oracle", "ensemble")
+LIVE_STOP_LIMIT_S = 5.0
+"""Issue 8: never below 1 m/s for more than 5 s while the lead drives above 5 m/s or no lead is in range."""
 
 
 def emergency_variant(folder: Path, v0: float, brake: float) -> Path:
@@ -92,9 +94,11 @@ def run(scenario: Path, controller: str, perception: str) -> dict[str, float]:
     return record_stats(ep.records, sc.step_s)
 
 
-def shipped(perceptions: tuple[str, ...]) -> int:
-    """Every shipped scenario (as scenarios-run / ensemble-in-loop pick them) with the controller it names."""
+def shipped(perceptions: tuple[str, ...], controller: str | None = None) -> int:
+    """Every shipped scenario (as scenarios-run / ensemble-in-loop pick them) with the controller it names (or
+    ``controller``): collision, min gap after 2 s, contingencies, and the longest stop in a live lane."""
     from cosim.loop import run_scenario
+    from cosim.recording import _live_lane_stop_max_s
     from cosim.scenario import load_scenario
 
     bad = 0
@@ -103,6 +107,8 @@ def shipped(perceptions: tuple[str, ...]) -> int:
             continue
         for per in perceptions:
             sc = load_scenario(f).with_overrides(perception=per)
+            if controller is not None:
+                sc = sc.with_overrides(controller=controller)
             if per == "ensemble" and sc.weather.kind != "clear":
                 continue
             ep = run_scenario(sc)
@@ -112,11 +118,12 @@ def shipped(perceptions: tuple[str, ...]) -> int:
             worst = min(
                 (record_stats(rs, sc.step_s) for rs in by_ego.values()), key=lambda m: m["min_gap_after_2s_m"]
             )
-            bad += ep.collision is not None
+            live = max(_live_lane_stop_max_s(rs, sc.step_s) for rs in by_ego.values())
+            bad += ep.collision is not None or live > LIVE_STOP_LIMIT_S
             print(
                 f"{f.name:32s} {sc.controller.name:15s} {per:9s} collision={ep.collision is not None} "
                 f"min>2s={worst['min_gap_after_2s_m']:6.2f} moving_contingency={worst['moving_contingency_steps']:.0f} "
-                f"standstill={worst['standstill_steps']:.0f} rmsJ={worst['rms_jerk']:.2f}",
+                f"standstill={worst['standstill_steps']:.0f} rmsJ={worst['rms_jerk']:.2f} live_lane_stop_max={live:.1f}s",
                 flush=True,
             )
     return 1 if bad else 0
@@ -132,9 +139,12 @@ def main(argv: list[str] | None = None) -> int:
         action="store_true",
         help="instead: every shipped clear-weather scenario with its own controller (collision, min gap)",
     )
+    ap.add_argument(
+        "--controller", default=None, help="with --shipped: run every scenario with this controller"
+    )
     args = ap.parse_args(argv)
     if args.shipped:
-        return shipped(tuple(p for p in args.perceptions.split(",") if p))
+        return shipped(tuple(p for p in args.perceptions.split(",") if p), args.controller)
     work = Path(tempfile.mkdtemp(prefix="ctl_targets_")) if args.out is None else args.out
     work.mkdir(parents=True, exist_ok=True)
     cases: list[tuple[str, Path]] = []

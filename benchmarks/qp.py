@@ -59,11 +59,20 @@ def random_walk(n: int, rng: np.random.Generator) -> list[tuple[np.ndarray, np.n
     return out
 
 
-SUMO_SCENARIOS = ("paper_experiment", "emergency_stop", "hard_brake", "cut_in", "highway_traffic", "steady_following")
+SUMO_SCENARIOS = (
+    "paper_experiment",
+    "emergency_stop",
+    "hard_brake",
+    "cut_in",
+    "highway_traffic",
+    "steady_following",
+)
 """Shipped scenarios whose closed-loop states ``--states sumo`` replays (clear weather, noisy perception)."""
 
 
-def sumo_states(n: int, names: tuple[str, ...] = SUMO_SCENARIOS) -> list[tuple[np.ndarray, np.ndarray, float]]:
+def sumo_states(
+    n: int, names: tuple[str, ...] = SUMO_SCENARIOS
+) -> list[tuple[np.ndarray, np.ndarray, float]]:
     """The states (xbar0, r0, a_prev) that the control loop fed the default controller (safe_tube, noisy
     perception) in real SUMO runs of the shipped scenarios, concatenated and repeated to n."""
     from pathlib import Path
@@ -82,7 +91,9 @@ def sumo_states(n: int, names: tuple[str, ...] = SUMO_SCENARIOS) -> list[tuple[n
     SafeTubeMPC.solve = recording  # type: ignore[method-assign]
     try:
         for name in names:
-            sc = load_scenario(root / f"{name}.toml").with_overrides(controller="safe_tube", perception="noisy")
+            sc = load_scenario(root / f"{name}.toml").with_overrides(
+                controller="safe_tube", perception="noisy"
+            )
             run_scenario(sc)
     finally:
         SafeTubeMPC.solve = solve  # type: ignore[method-assign]
@@ -310,7 +321,9 @@ def main(argv: list[str] | None = None) -> int:
         choices=("random_walk", "sumo"),
         default="random_walk",
         help="random_walk: random states in the ACC envelope (harsh: many emergencies, a_prev random); sumo: "
-        "the states the loop fed safe_tube in SUMO runs of " + ", ".join(SUMO_SCENARIOS) + " (noisy perception)",
+        "the states the loop fed safe_tube in SUMO runs of "
+        + ", ".join(SUMO_SCENARIOS)
+        + " (noisy perception)",
     )
     args = ap.parse_args(argv)
 

@@ -11,7 +11,15 @@ import numpy as np
 import pytest
 
 from cosim.loop import run_scenario
-from cosim.recording import METRIC_KEYS, TRACE_COLUMNS, _open_loop_claims, run_metrics, write_trace
+from cosim.recording import (
+    METRIC_KEYS,
+    TRACE_COLUMNS,
+    _backup_claims,
+    _live_lane_stop_max_s,
+    _open_loop_claims,
+    run_metrics,
+    write_trace,
+)
 from cosim.scenario import load_scenario
 
 SCENARIOS = Path(__file__).resolve().parent.parent / "sumo_scenarios"
@@ -104,3 +112,73 @@ def test_paper_box_by_name_in_the_scenario(tmp_path: Path) -> None:
     )
     with pytest.raises(ValueError, match=r"perception\.box_settings.*window_s"):
         load_scenario(bad)
+
+
+def _rec2(
+    gap: float, v: float, plan: object | None, lead_v: float = 0.0, in_range: bool = True
+) -> SimpleNamespace:
+    return SimpleNamespace(
+        plan=plan,
+        truth=SimpleNamespace(headway_m=gap, lead_id="lead", ego_speed_mps=v, lead_speed_mps=lead_v),
+        stop_distance_m=10.0,
+        time_gap_s=1.5,
+        lead_in_range=in_range,
+    )
+
+
+def _safe_plan(accel: list[float]) -> SimpleNamespace:
+    return SimpleNamespace(
+        status="solved",
+        accel=accel,
+        dt_s=1.0,
+        steps_s=(0.1, 1.0, 1.0, 1.0),
+        claim_time_gap_s=0.0,
+        backup_brake_mps2=-5.0,
+        safety_lower_bound=0.9,
+    )
+
+
+def test_open_loop_check_uses_the_plans_steps_and_the_hard_rows_time_gap() -> None:
+    """safe_tube's plan: a_0 for 0.1 s, then 1 s steps; its bound is about d >= d_s (T_s = 0), not its soft 1.5 s
+    time gap. Stopped ego, stopped lead 20 m ahead: +2 m/s^2 throughout travels 0.01 + 1.2 + 3.2 + 5.2 = 9.61 m
+    (gap 10.39 >= 10: held); +2.5 m/s^2 travels 12.01 m (gap 7.99: not)."""
+    for a, expect in ((2.0, True), (2.5, False)):
+        recs = [_rec2(20.0, 0.0, _safe_plan([a] * 4))] + [_rec2(20.0, 0.0, None) for _ in range(40)]
+        held, _ = _open_loop_claims(recs, 0.1)  # type: ignore[arg-type]
+        assert held == [expect]
+    # the knots lie 1, 11, 21, 31 records ahead: a trace of 31 records has no verdict, 32 has one
+    recs = [_rec2(20.0, 0.0, _safe_plan([0.0] * 4))] + [_rec2(20.0, 0.0, None) for _ in range(30)]
+    assert _open_loop_claims(recs, 0.1) == ([], [])  # type: ignore[arg-type]
+    assert len(_open_loop_claims(recs + [_rec2(20.0, 0.0, None)], 0.1)[0]) == 1  # type: ignore[arg-type]
+
+
+def test_backup_claim_by_hand() -> None:
+    """Ego at 10 m/s towards a stopped lead: the backup (a_0 = 0 for 0.1 s, then -5 m/s^2) travels 1 + 10 = 11 m,
+    so it keeps d_s = 10 m from 22 m (11 m left) and not from 20 m (9 m left)."""
+    for gap, expect in ((22.0, True), (20.0, False)):
+        recs = [_rec2(gap, 10.0, _safe_plan([0.0] * 4))]
+        recs += [_rec2(gap - k * 1.0, 10.0, None) for k in range(1, 40)]  # it drove on at 10 m/s, realised
+        held, bounds = _backup_claims(recs, 0.1)  # type: ignore[arg-type]
+        assert held == [expect] and bounds == [0.9]
+    # the paper's plans claim no backup
+    recs = [_rec(0, 30.0, 10.0, [0.0, 0.0, 0.0])] + [_rec(k, 30.0, 10.0, None) for k in range(1, 40)]
+    assert _backup_claims(recs, 0.1) == ([], [])  # type: ignore[arg-type]
+
+
+def test_live_lane_stop_counts_only_a_stop_behind_a_moving_lead_or_none() -> None:
+    stop = [_rec2(30.0, 0.5, None, lead_v=10.0) for _ in range(60)]  # 6 s below 1 m/s, lead at 10 m/s
+    assert _live_lane_stop_max_s(stop, 0.1) == pytest.approx(6.0)
+    queue = [
+        _rec2(12.0, 0.5, None, lead_v=3.0) for _ in range(60)
+    ]  # the lead crawls too: a queue, not counted
+    assert _live_lane_stop_max_s(queue, 0.1) == 0.0
+    free = [_rec2(math.nan, 0.0, None, lead_v=math.nan, in_range=False) for _ in range(30)]
+    assert _live_lane_stop_max_s(queue[:20] + free + stop[:10], 0.1) == pytest.approx(4.0)  # longest stretch
+
+
+def test_no_stop_in_a_live_lane_in_a_real_run(hard_brake_noisy: tuple[object, object]) -> None:
+    """hard_brake: the lead brakes to a stop and stays: standing behind it is not a live-lane stop."""
+    _, ep = hard_brake_noisy
+    m = run_metrics(ep.records, step_s=0.1, v_set_mps=20.0, wall_s=1.0, collision=ep.collision)  # type: ignore[attr-defined]
+    assert m["live_lane_stop_max_s"] <= 5.0
+    assert m["backup_claim_rate"] is None and m["backup_claim_steps"] == 0  # the paper's controller
