@@ -431,3 +431,33 @@ def test_steady_following_at_20_mps_lands_in_the_iso_time_gap_band():
         assert set(st) == {"solved"}
     jerk = np.diff(cmds) / 0.1
     assert np.abs(jerk).max() <= 2.5 + 1e-6
+
+
+def test_the_smaller_qps_decide_only_with_the_full_qps_plan():
+    """The small and the comfortable QP decide a step only when their optimum is the full QP's (relaxation
+    feasible, slack multipliers within their weights): the same plans as the full QP alone, on states from
+    comfortable driving to emergencies, with each of the three QPs deciding some of them."""
+    rng = np.random.default_rng(11)
+    fast = SafeTubeMPC(SafeTubeSettings(), SCORES)
+    full = SafeTubeMPC(SafeTubeSettings(), SCORES)
+    decided = {0: 0, 1: 0, 2: 0}
+    a_prev = 0.0
+    for i in range(400):
+        x0, r0, a_rand = random_state(rng)
+        ap = a_rand if i % 3 == 0 else a_prev  # mostly the controller's own last command, as in the loop
+        full._level, full._wait = 2, 10**9  # the full QP only
+        p, q = fast.solve(x0, r0, ap), full.solve(x0, r0, ap)
+        assert full._decided_by == 2
+        decided[fast._decided_by] += 1
+        assert p.status is q.status, (x0, r0, ap)
+        if p.ok:
+            np.testing.assert_allclose(p.accel, q.accel, atol=1e-3)
+            assert p.qhat == pytest.approx(q.qhat, rel=1e-4, abs=1e-4)
+            assert p.floor_active is q.floor_active
+            assert fast.last_backup_margin_m == pytest.approx(full.last_backup_margin_m, abs=1e-3)
+            assert ("beyond comfort" in p.detail) is ("beyond comfort" in q.detail)
+            z = fast.last_solution()
+            data = fast.qp_data()
+            assert np.all(data["G"] @ z <= data["h_u"] + 1e-6)  # a feasible point of the full QP
+        a_prev = p.command
+    assert min(decided.values()) >= 20, decided
