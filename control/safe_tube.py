@@ -22,6 +22,9 @@ One QP, set up once and updated every step:
 - **Standstill** is its own status: an ego at rest (v <= ``standstill_speed_mps``) without a safe tube holds, with
   status ``standstill``, not a contingency.
 
+Solved fast: a small QP (a_0..a_N, qhat; the paper QP's size) or the comfortable QP (slacks at 0) decides a
+step when its optimum is provably the full QP's (`_init_comfort_qps`); emergencies go to the full QP.
+
 Plan contract as `ConformalTubeMPC`: ``plan.accel`` is the nominal plan [a_0, a_1..a_N] with durations
 ``plan.steps_s`` = (T_c, dt, ..., dt); every non-solved status commands a_min, except ``standstill``, which holds
 the ego at rest with max(a_min, -v / T_c).
@@ -325,7 +328,7 @@ class SafeTubeMPC:
         return solver
 
     def _init_comfort_qps(
-        self, Phi: list[FloatArray], Gn: list[FloatArray], absPow: list[FloatArray], Hn: FloatArray,
+        self, Phi: Any, Gn: list[FloatArray], absPow: Any, Hn: FloatArray,
         Kx: FloatArray, kc: FloatArray,
     ) -> None:  # fmt: skip
         """The comfortable QPs: the full QP with its three exact-penalty slacks (s_brake, s_up, s_q) at 0.
@@ -357,7 +360,7 @@ class SafeTubeMPC:
         """(d, dv, v, rd, rdv, rv, a_prev, brake) of the last step, for `qp_data`."""
 
     def _build_comfort_qp(
-        self, Phi: list[FloatArray], Gn: list[FloatArray], absPow: list[FloatArray], Hn: FloatArray,
+        self, Phi: Any, Gn: list[FloatArray], absPow: Any, Hn: FloatArray,
         Kx: FloatArray, kc: FloatArray, small: bool,
     ) -> dict[str, Any]:  # fmt: skip
         s = self.settings

@@ -540,7 +540,9 @@ def _live_lane_stop_max_s(rs: Sequence[StepRecord], step_s: float) -> float:
     for r in rs:
         t = r.truth
         lead_v = getattr(t, "lead_speed_mps", None)
-        live = not r.lead_in_range or (_finite(lead_v) and float(lead_v) > LIVE_LEAD_MPS)
+        live = not r.lead_in_range or (
+            lead_v is not None and _finite(lead_v) and float(lead_v) > LIVE_LEAD_MPS
+        )
         run = run + 1 if live and float(t.ego_speed_mps) < LIVE_STOP_MPS else 0
         best = max(best, run)
     return best * step_s
