@@ -104,7 +104,8 @@ def shipped(perceptions: tuple[str, ...], controller: str | None = None) -> int:
 
     bad = 0
     for f in sorted(SC.rglob("*.toml")):
-        if any(k in f.name.lower() for k in ("study", "suite", "sweep")) or {"studies", "suites"} & set(f.parts):
+        skipped = any(k in f.name.lower() for k in ("study", "suite", "sweep"))
+        if skipped or {"studies", "suites"} & set(f.parts):
             continue
         for per in perceptions:
             sc = load_scenario(f).with_overrides(perception=per)
