@@ -47,11 +47,29 @@ def _oracle_braking(tmp: Path, small: bool):
     return parse_study(data, STUDIES / "braking_lead_study.toml")
 
 
+def _tasks(spec, tmp: Path, tag: str) -> list[Task]:
+    out = []
+    for combo in spec.combinations():
+        for point in make_sampler(spec.axes, spec.sampler).ask():
+            ep = spec.episode(combo, point)
+            d = tmp / tag / ep.id
+            d.mkdir(parents=True, exist_ok=True)
+            (d / "scenario.toml").write_text(ep.scenario_toml)
+            out.append(Task(ep.id, str(d / "scenario.toml"), str(d), render=spec.render))
+    return out
+
+
 def throughput(tmp: Path, small: bool = False) -> None:
+    """Whole studies (`run_study`, start-up included), and the steady state: the same episodes on an executor
+    whose workers already run (one warm-up episode per worker first), so a cluster's one-time start (a local Ray
+    instance takes seconds to come up) is reported apart from its per-episode cost."""
     spec = _oracle_braking(tmp, small)
     n = len(spec.combinations()) * math.prod(len(a.grid_values()) for a in spec.axes)
     times: dict[str, float] = {}
-    for label, engine, workers in (("local x1", "local", 1), ("local x2", "local", 2), ("ray x2", "ray", 2)):
+    steady: dict[str, float] = {}
+    start: dict[str, float] = {}
+    peers = (("local x1", "local", 1), ("local x2", "local", 2), ("ray x2", "ray", 2))
+    for label, engine, workers in peers:
         out = tmp / label.replace(" ", "_")
         t0 = time.perf_counter()
         o = run_study(spec, out, workers=workers, engine=engine, progress=False, report=False)
@@ -60,9 +78,33 @@ def throughput(tmp: Path, small: bool = False) -> None:
         print(
             f"{label:9s}: {n} episodes in {times[label]:6.1f} s = {3600 * n / times[label]:7.0f} episodes/h"
         )
-    print(f"speed-up 2 workers / 1 worker: {times['local x1'] / times['local x2']:.2f}x (target >= 1.8)")
+    for label, engine, workers in peers:
+        tasks = _tasks(spec, tmp, "steady_" + label.replace(" ", "_"))
+        t0 = time.perf_counter()
+        ex = make_executor(engine, workers)
+        try:
+            ex.run(tasks[:workers], lambda t, r: None)  # workers up and warm
+            start[label] = time.perf_counter() - t0
+            t1 = time.perf_counter()
+            done: list[str] = []
+            ex.run(tasks[workers:], lambda t, r, done=done: done.append(r.get("status", "")))
+            steady[label] = time.perf_counter() - t1
+        finally:
+            ex.close()
+        m = len(tasks) - workers
+        assert done.count("ok") == m, (label, done)
+        print(
+            f"{label:9s} steady state: {m} episodes in {steady[label]:6.1f} s = "
+            f"{3600 * m / steady[label]:7.0f} episodes/h (start-up and warm-up {start[label]:.1f} s)"
+        )
     print(
-        f"Ray overhead vs the local pool (2 workers): {times['ray x2'] / times['local x2'] - 1:+.1%} (target <= 15 %)"
+        f"speed-up 2 workers / 1 worker: {times['local x1'] / times['local x2']:.2f}x whole study, "
+        f"{steady['local x1'] / steady['local x2']:.2f}x steady state (target >= 1.8)"
+    )
+    print(
+        f"Ray overhead vs the local pool (2 workers): {times['ray x2'] / times['local x2'] - 1:+.1%} whole study "
+        f"(a local Ray instance's start included), {steady['ray x2'] / steady['local x2'] - 1:+.1%} steady state "
+        "(target <= 15 %)"
     )
 
 
