@@ -277,18 +277,33 @@ class CoSimLoop:
         return out
 
     def _render(self) -> tuple[NDArray[np.uint8] | None, NDArray[np.uint8] | None, list[float]]:
+        """Every ego's stereo pair, written into one (B, H, W, 3) batch per camera. A provider with a
+        `stream_chunk` gets each finished chunk of egos through `prefetch` at once, so that its inference runs
+        on a worker thread while the next chunk renders (on 2 cores, rendering and inference overlap)."""
         if self.renderer is None:
             return None, None, [0.0] * len(self.ego_ids)
-        lefts, rights, ms = [], [], []
+        n = len(self.ego_ids)
+        chunk: int = (getattr(self.provider, "stream_chunk", None) or 0) if self.provider.uses_frames else 0
+        prefetch = getattr(self.provider, "prefetch", None) if chunk > 0 else None
+        left: NDArray[np.uint8] | None = None
+        right: NDArray[np.uint8] | None = None
+        ms: list[float] = []
+        start = 0
         for i, e in enumerate(self.ego_ids):
             ego, others = self.session.scene(e, self.settings.scene_range_m)
             t0 = time.perf_counter()  # render time per stereo pair only (the scene query is SUMO's)
             # per-ego seed so weather noise differs between egos but stays reproducible
             left_i, right_i = self.renderer.render(ego, others, self.seed * 64 + i, self.k)
+            if left is None or right is None:
+                left = np.empty((n, *left_i.shape), dtype=left_i.dtype)
+                right = np.empty((n, *right_i.shape), dtype=right_i.dtype)
+            left[i], right[i] = left_i, right_i
             ms.append((time.perf_counter() - t0) * 1e3)
-            lefts.append(left_i)
-            rights.append(right_i)
-        left, right = np.stack(lefts), np.stack(rights)
+            if prefetch is not None and (i + 1 - start >= chunk or i == n - 1):
+                prefetch(left, right, start, i + 1)
+                start = i + 1
+        if left is None or right is None:  # no egos
+            return None, None, ms
         self.last_frames = (left, right)
         return left, right, ms
 

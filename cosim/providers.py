@@ -555,6 +555,12 @@ class EnsembleProvider:
             self.dv_calibration_scores,
         )
 
+        self.n_egos = n_egos
+        self.streaming = True
+        """Hand frames over chunk by chunk while the loop renders (False: infer after rendering, the peer of
+        benchmarks/scale.py --peer serial)."""
+        self._pending: list[tuple[Any, Any, int, int, Any]] = []
+        """Chunks handed over by `prefetch` this step: (left, right, start, stop, Future)."""
         self.errors = 0
         """Steps at which the estimator raised (each a fault step for every ego)."""
         self.first_error: str | None = None
@@ -573,31 +579,101 @@ class EnsembleProvider:
                 out[k] = (v, have)
         return out
 
+    @property
+    def stream_chunk(self) -> int | None:
+        """Egos per chunk when the loop should hand over frames chunk by chunk while it renders (`prefetch`):
+        only for the served ensemble with worker threads and at least `serving.BIG_BATCH` egos (else None)."""
+        return self._chunk_size() if self.streaming else None
+
+    def _chunk_size(self) -> int | None:
+        """Pairs per worker job, or None when the batch is inferred in one call in this thread."""
+        from perception.ensemble.serving import BIG_BATCH, ServedEnsemble
+
+        est = self.estimator
+        if (
+            isinstance(est, ServedEnsemble)
+            and est.settings.big_batch_threads > 1
+            and self.n_egos >= BIG_BATCH
+        ):
+            return est.settings.chunk_pairs
+        return None
+
+    def _chunk_job(self, left: NDArray[np.uint8], right: NDArray[np.uint8]) -> tuple[Any, Any, Any]:
+        """What one chunk of frames needs before the per-ego work (run on a worker thread): the served raw
+        outputs, the OOD image statistics and the Mondrian condition groups."""
+        from perception.ood import image_features
+
+        est: Any = self.estimator  # a ServedEnsemble: only called when `stream_chunk` or `_infer` said so
+        raw = est.run_chunk(left, right)
+        feats = image_features(left, right) if self.ood_monitor is not None else None
+        groups = self.mondrian.groups(left, right) if self.mondrian is not None else None
+        return raw, feats, groups
+
+    def prefetch(self, left: NDArray[np.uint8], right: NDArray[np.uint8], start: int, stop: int) -> None:
+        """Start inference on egos [start, stop) of this step's frame batch (rendered so far) on a worker
+        thread; `perceive` of the same arrays collects it. Without streaming it does nothing."""
+        if self.stream_chunk is None:
+            return
+        est: Any = self.estimator
+        fut = est.submit(self._chunk_job, left[start:stop], right[start:stop])
+        self._pending.append((left, right, start, stop, fut))
+
+    def _jobs(self, left: NDArray[np.uint8], right: NDArray[np.uint8]) -> list[Any]:
+        """The chunk jobs covering the batch: the prefetched ones when they tile exactly these arrays, else new
+        ones (concurrent from `serving.BIG_BATCH` pairs on with workers, else one call in this thread)."""
+        from perception.ensemble.serving import BIG_BATCH, run_now
+
+        pending, self._pending = self._pending, []
+        n = len(left)
+        pos = 0
+        for lp, rp, a, b, _ in pending:
+            if lp is not left or rp is not right or a != pos:
+                pos = -1
+                break
+            pos = b
+        if pending and pos == n:
+            return [p[4] for p in pending]
+        c = self._chunk_size()
+        if c is None or n < BIG_BATCH:  # one ego or a few: one call here, no thread hand-over
+            return [run_now(self._chunk_job, left, right)]
+        est: Any = self.estimator
+        return [est.submit(self._chunk_job, left[s : s + c], right[s : s + c]) for s in range(0, n, c)]
+
     def _infer(
         self, left: NDArray[np.uint8], right: NDArray[np.uint8]
-    ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float32] | None]:
-        """Mixture (mu, var) and, for the served or the eager shipped ensemble, the path embeddings z (one pass).
-        Any other estimator put in `estimator` (a wrapper, a test's fault injector) is called through the
-        HeadwayEstimator protocol; it has no embeddings, so its frames are not scored."""
+    ) -> tuple[
+        NDArray[np.float64], NDArray[np.float64], NDArray[np.float32] | None, NDArray[np.float64] | None
+    ]:
+        """Mixture (mu, var), for the served or the eager shipped ensemble the path embeddings z (one pass),
+        and the OOD image statistics when they were computed with the chunks (else None). Any other estimator
+        put in `estimator` (a wrapper, a test's fault injector) is called through the HeadwayEstimator
+        protocol; it has no embeddings, so its frames are not scored."""
         from perception.ensemble.models import mixture
         from perception.ensemble.serving import ServedEnsemble, torch_run
 
+        feats = None
+        groups: Any = None
         if isinstance(self.estimator, ServedEnsemble):
-            mus, vars_, z = self.estimator.run(left, right)
+            done = [f.result() for f in self._jobs(left, right)]
+            mus, vars_, z = self.estimator.join([d[0] for d in done])
+            if self.ood_monitor is not None:
+                feats = np.concatenate([d[1] for d in done])
+            if self.mondrian is not None:
+                groups = np.concatenate([d[2] for d in done])
         elif self.estimator is self.ensemble and self.ood_monitor is not None:
             mus, vars_, z = torch_run(self.ensemble, left, right)
         else:
             m = self.mondrian
             est = m if m is not None and m.base is self.estimator else self.estimator
             mu, var = est.estimate(left, right)
-            return np.asarray(mu, np.float64), np.asarray(var, np.float64), None
+            return np.asarray(mu, np.float64), np.asarray(var, np.float64), None, None
         mu, var = mixture(mus, vars_)
         if self.mondrian is not None:
-            c = np.array(
-                [self.mondrian._scales[g] for g in self.mondrian.groups(left, right)], dtype=np.float64
-            )
+            if groups is None:
+                groups = self.mondrian.groups(left, right)
+            c = np.array([self.mondrian._scales[g] for g in groups], dtype=np.float64)
             var = np.asarray(var) * c**2
-        return mu, var, z
+        return mu, var, z, feats
 
     def perceive(
         self,
@@ -611,14 +687,16 @@ class EnsembleProvider:
         n = len(odometry)
         scores, alarms = np.full(n, math.nan), np.zeros(n, dtype=bool)
         try:
-            mu, var, z = self._infer(left, right)
+            mu, var, z, feats = self._infer(left, right)
             mu = np.asarray(mu, dtype=np.float64).reshape(n)
             var = np.asarray(var, dtype=np.float64).reshape(n)
             faults = [""] * n
             if self.ood_monitor is not None and z is not None:
                 from perception.ood import image_features
 
-                scores = self.ood_monitor.score(z, image_features(left, right))
+                if feats is None:
+                    feats = image_features(left, right)
+                scores = self.ood_monitor.score(z, feats)
                 alarms = scores > self.ood_monitor.threshold
         except Exception as exc:  # noqa: BLE001 - a failing estimator is a perception fault: fail safe, go on
             mu, var = np.full(n, math.nan), np.full(n, math.nan)

@@ -23,6 +23,7 @@ import json
 import os
 import tempfile
 import warnings
+from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -43,7 +44,8 @@ onnxruntime 1.32. So fp32 only."""
 OPSET = 17
 CACHE_ENV = "CONFORMAL_ACC_CACHE"
 BIG_BATCH = 8
-"""From this batch size on, the served model runs on `ServeSettings.big_batch_threads` intra-op threads."""
+"""From this batch size on, the served model splits the batch into `ServeSettings.chunk_pairs` chunks run
+concurrently on `ServeSettings.big_batch_threads` worker threads (one intra-op thread each)."""
 
 
 @dataclass(frozen=True)
@@ -55,14 +57,19 @@ class ServeSettings:
     threads: int = 1
     """Intra-op threads for small batches (one ego): more threads only add synchronisation at batch 1."""
     big_batch_threads: int = 2
-    """Intra-op threads from `BIG_BATCH` pairs on (dozens of egos in one step); 1 = always one thread."""
+    """Worker threads from `BIG_BATCH` pairs on (dozens of egos in one step); 1 = always one thread. Each worker
+    runs whole chunks on a one-intra-op-thread session (ONNX Runtime releases the GIL): on this model that
+    beat two intra-op threads on one call, and it lets the loop overlap inference with rendering
+    (`ServedEnsemble.submit`)."""
+    chunk_pairs: int = 10
+    """Stereo pairs per chunk when a big batch is split over the workers (per-pair cost is flat from ~8)."""
     cache_dir: Path | None = None
     """Where exports are kept (None: ``$CONFORMAL_ACC_CACHE`` or ``~/.cache/conformal-acc``)."""
 
     def __post_init__(self) -> None:
         if self.precision not in PRECISIONS:
             raise ValueError(f"ServeSettings.precision must be one of {PRECISIONS} (got {self.precision!r})")
-        for name in ("threads", "big_batch_threads"):
+        for name in ("threads", "big_batch_threads", "chunk_pairs"):
             v = getattr(self, name)
             if isinstance(v, bool) or not isinstance(v, int) or v < 1:
                 raise ValueError(f"ServeSettings.{name} must be an integer >= 1 (got {v!r})")
@@ -217,8 +224,10 @@ class ServedEnsemble:
         self.spec = spec
         self.calibration_scores: NDArray[np.float64] = np.sort(np.asarray(calibration_scores, np.float64))
         self._small = _session(self.onnx_path, self.settings.threads)
-        big = self.settings.big_batch_threads
-        self._big = self._small if big == self.settings.threads else _session(self.onnx_path, big)
+        # one session with one intra-op thread, run concurrently by the workers (InferenceSession.run is
+        # thread-safe); the same session as `_small` when that has one thread
+        self._one = self._small if self.settings.threads == 1 else _session(self.onnx_path, 1)
+        self._pool: ThreadPoolExecutor | None = None
         self.last_embedding: NDArray[np.float32] | None = None
         """Path embeddings z (B, sum embed_dim) of the last call (`perception.ood` reads them)."""
 
@@ -260,6 +269,35 @@ class ServedEnsemble:
             )
         return np.ascontiguousarray(a)
 
+    @property
+    def pool(self) -> ThreadPoolExecutor | None:
+        """The worker threads of big batches (None with `ServeSettings.big_batch_threads` = 1)."""
+        if self._pool is None and self.settings.big_batch_threads > 1:
+            self._pool = ThreadPoolExecutor(self.settings.big_batch_threads, thread_name_prefix="served")
+        return self._pool
+
+    def close(self) -> None:
+        """Stop the worker threads (a later big batch starts them again)."""
+        if self._pool is not None:
+            self._pool.shutdown(wait=True)
+            self._pool = None
+
+    def submit(self, fn: Any, *args: Any) -> Future[Any]:
+        """Run ``fn(*args)`` on a worker thread (synchronously, as a done Future, without workers). The loop
+        submits each rendered chunk of egos with `run_chunk` while it renders the next one."""
+        pool = self.pool
+        return pool.submit(fn, *args) if pool is not None else run_now(fn, *args)
+
+    def run_chunk(
+        self, left_u8: NDArray[np.uint8], right_u8: NDArray[np.uint8]
+    ) -> tuple[NDArray[np.float32], NDArray[np.float32], NDArray[np.float32]]:
+        """One call on the one-thread session, in the calling thread: raw float32 (mu, var, z) of the chunk."""
+        left, right = self._check("left", left_u8), self._check("right", right_u8)
+        if len(left) != len(right):
+            raise ValueError(f"left and right batch sizes differ ({len(left)} vs {len(right)})")
+        mu, var, z = self._one.run(None, {"left": left, "right": right})
+        return mu, var, z
+
     def run(
         self, left_u8: NDArray[np.uint8], right_u8: NDArray[np.uint8], batch_size: int = 256
     ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float32]]:
@@ -267,18 +305,27 @@ class ServedEnsemble:
         left, right = self._check("left", left_u8), self._check("right", right_u8)
         if len(left) != len(right):
             raise ValueError(f"left and right batch sizes differ ({len(left)} vs {len(right)})")
-        sess = self._big if len(left) >= BIG_BATCH else self._small
-        mus, vars_, zs = [], [], []
-        for s in range(0, max(len(left), 1), batch_size):
-            mu, var, z = sess.run(
-                None, {"left": left[s : s + batch_size], "right": right[s : s + batch_size]}
-            )
-            mus.append(mu)
-            vars_.append(var)
-            zs.append(z)
-        z_all = np.concatenate(zs).astype(np.float32, copy=False)
+        outs: list[Any]
+        if len(left) >= BIG_BATCH and self.pool is not None:
+            c = self.settings.chunk_pairs
+            futs = [
+                self.submit(self.run_chunk, left[s : s + c], right[s : s + c]) for s in range(0, len(left), c)
+            ]
+            outs = [f.result() for f in futs]
+        else:
+            step = max(batch_size, 1)
+            outs = [
+                self._small.run(None, {"left": left[s : s + step], "right": right[s : s + step]})
+                for s in range(0, max(len(left), 1), step)
+            ]
+        return self.join(outs)
+
+    def join(self, outs: list[Any]) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float32]]:
+        """Concatenate chunk outputs (mu, var, z) as `run` returns them (and keep z in `last_embedding`)."""
+        z_all = np.concatenate([o[2] for o in outs]).astype(np.float32, copy=False)
         self.last_embedding = z_all
-        return np.concatenate(mus).astype(np.float64), np.concatenate(vars_).astype(np.float64), z_all
+        mu = np.concatenate([o[0] for o in outs]).astype(np.float64)
+        return mu, np.concatenate([o[1] for o in outs]).astype(np.float64), z_all
 
     def predict_paths(
         self, left_u8: NDArray[np.uint8], right_u8: NDArray[np.uint8], batch_size: int = 256
@@ -299,6 +346,16 @@ class ServedEnsemble:
         """Normalised nonconformity scores |mu - d| / sigma of the served mixture, unsorted."""
         mu, var = self.estimate(left_u8, right_u8)
         return np.abs(mu - np.asarray(headway_m, dtype=np.float64)) / np.sqrt(var)
+
+
+def run_now(fn: Any, *args: Any) -> Future[Any]:
+    """``fn(*args)`` in this thread, as a done Future (its exception inside, as a pool would hand it over)."""
+    fut: Future[Any] = Future()
+    try:
+        fut.set_result(fn(*args))
+    except Exception as exc:  # noqa: BLE001 - handed to the caller through the Future
+        fut.set_exception(exc)
+    return fut
 
 
 def serve(
