@@ -4,6 +4,11 @@ queries, render, perception, OOD, MPC), and the same run with a peer in the same
 
     OMP_NUM_THREADS=1 .venv/bin/python benchmarks/scale.py                   # 50 egos, served ensemble vs oracle
     OMP_NUM_THREADS=1 .venv/bin/python benchmarks/scale.py --peer torch      # ... vs eager torch perception
+    OMP_NUM_THREADS=1 .venv/bin/python benchmarks/scale.py --peer serial     # ... vs inference after rendering
+
+The default run streams perception: each rendered chunk of egos goes to the served ensemble's worker threads
+while the next chunk renders, so "perception" in the breakdown is only what is left to wait for after the last
+render (the peer ``serial`` renders everything first and then infers, on the same workers).
 
 Target (issue 9): >= 1x real time for 50 egos on this 2-core machine (absolute: measure on a quiet machine; the
 ratio to the oracle peer says what perception costs on top of rendering, control and SUMO).
@@ -37,6 +42,8 @@ def run_once(path: Path, duration_s: float, peer: str | None = None) -> dict[str
         s = dataclasses.replace(s, perception=dataclasses.replace(s.perception, backend="torch"))
     with SumoSession(s) as sim:
         loop = build_loop(s, sim)
+        if peer == "serial":
+            loop.provider.streaming = False  # type: ignore[attr-defined]
         steps: list[dict[str, float]] = []
         collided = False
         t_all, c_all = time.perf_counter(), time.process_time()
@@ -71,7 +78,9 @@ def run_once(path: Path, duration_s: float, peer: str | None = None) -> dict[str
         "cpu_realtime_factor": sim_s / cpu_s,
         "median_ms": med,
         "collision": collided,
-        "perception": "oracle" if peer == "oracle" else f"ensemble ({s.perception.backend})",
+        "perception": "oracle"
+        if peer == "oracle"
+        else f"ensemble ({s.perception.backend}{', inferred after rendering' if peer == 'serial' else ''})",
     }
 
 
@@ -79,7 +88,7 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--scenario", type=Path, default=ROOT / "sumo_scenarios" / "platoon50.toml")
     ap.add_argument("--duration", type=float, default=20.0, help="simulated seconds per run")
-    ap.add_argument("--peer", choices=("oracle", "torch", "none"), default="oracle")
+    ap.add_argument("--peer", choices=("oracle", "torch", "serial", "none"), default="oracle")
     ap.add_argument("--json", type=Path, default=None)
     args = ap.parse_args(argv)
     res = {"default": run_once(args.scenario, args.duration)}

@@ -117,5 +117,28 @@ def test_clear_errors(served: ServedEnsemble, ens) -> None:
     with pytest.raises(ValueError, match="ServeSettings.precision must be one of"):
         ServeSettings(precision="fp8")
     with pytest.raises(ValueError, match="precision must be one of"):
+        cached_export(ens, "bf16", served.onnx_path.parent)
+    with pytest.raises(ValueError, match="precision 'int8' needs calibration_frames"):
         cached_export(ens, "int8", served.onnx_path.parent)
     assert serve(ens, "torch") is ens
+
+
+def test_int8_is_selectable_cached_by_frames_and_recalibrated(
+    ens, served: ServedEnsemble, frames, cache
+) -> None:
+    """int8 is built from the caller's calibration frames (their digest keys the cache), serves the same
+    protocol, and gets its own conformal scores; whether it is accurate enough is the benchmark's gate."""
+    left, right = frames
+    cal = (left[:12], right[:12])
+    q8 = ServedEnsemble.from_ensemble(ens, ServeSettings(precision="int8", cache_dir=cache), cal)
+    assert q8.onnx_path != served.onnx_path and "int8" in q8.onnx_path.name
+    assert cached_export(ens, "int8", cache, cal) == q8.onnx_path  # reused
+    assert cached_export(ens, "int8", cache, (left[:11], right[:11])) != q8.onnx_path  # other frames
+    mu, var = q8.estimate(left, right)
+    assert mu.shape == (len(left),) and np.all(np.isfinite(mu)) and np.all(var > 0)
+    before = q8.calibration_scores.copy()
+    d = np.linspace(5.0, 60.0, len(left))
+    after = q8.recalibrate(left, right, d)
+    assert after.size == len(left) and np.all(np.diff(after) >= 0)
+    np.testing.assert_allclose(np.sort(after), np.sort(np.abs(mu - d) / np.sqrt(var)), rtol=1e-6)
+    assert before.size != after.size

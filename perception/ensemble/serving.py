@@ -37,10 +37,17 @@ from perception.ensemble.models import DeepEnsemble, EnsembleSpec, mixture
 
 BACKENDS = ("onnx", "torch")
 """Inference backends: ``onnx`` (ONNX Runtime, the default) and ``torch`` (eager, the reference)."""
-PRECISIONS = ("fp32",)
-"""Served precisions. int8 (static QDQ, per-channel, MinMax) was tried and failed the accuracy gate: MAE
-0.40 -> 2.36 m on 100 clear test scenes (gate: +0.05 m per bin); bf16 has no CPU kernels for these ops in
-onnxruntime 1.32. So fp32 only."""
+PRECISIONS = ("fp32", "int8")
+"""Served precisions. ``fp32`` is the default. ``int8`` is selectable but NOT the default: static QDQ
+quantisation (onnxruntime.quantization, per-channel int8 weights, uint8 activations, MinMax ranges from rendered
+calibration frames the caller passes in, the mu/var heads kept in float) fails the accuracy gate of issue 9
+(MAE within +0.05 m per bin of fp32): measured on the paper model, 2,000 calibration and 3,000 test scenes,
+MAE 0.13 / 0.23 / 0.34 m (fp32) -> 6.9 / 3.6 / 2.6 m (int8) over 2-20 / 20-40 / 40-60 m, and it was not faster
+(the model is small and depthwise-heavy; the quantise / dequantise pairs cost what the int8 kernels save).
+`benchmarks/perception.py --precision-gate` measures it side by side with eager torch and fp32. bf16 has no
+onnxruntime CPU kernels for these ops."""
+QUANT_CALIBRATION_PAIRS = 512
+"""Calibration frames read by the int8 quantiser (the first ones of what the caller passes)."""
 OPSET = 17
 CACHE_ENV = "CONFORMAL_ACC_CACHE"
 BIG_BATCH = 8
@@ -147,21 +154,86 @@ def weights_digest(ens: DeepEnsemble) -> str:
     return h.hexdigest()
 
 
-def cache_key(ens: DeepEnsemble, precision: str) -> str:
+def frames_digest(left: NDArray[np.uint8], right: NDArray[np.uint8]) -> str:
+    """Digest of a batch of calibration frames (part of the int8 cache key)."""
+    h = hashlib.sha256(str((left.shape, right.shape)).encode())
+    h.update(np.ascontiguousarray(left).tobytes())
+    h.update(np.ascontiguousarray(right).tobytes())
+    return h.hexdigest()
+
+
+def cache_key(ens: DeepEnsemble, precision: str, calibration_digest: str = "") -> str:
     import onnx
 
     meta = f"{weights_digest(ens)}|{precision}|opset{OPSET}|torch{torch.__version__}|onnx{onnx.__version__}"
+    if precision != "fp32":
+        import onnxruntime
+
+        meta += f"|ort{onnxruntime.__version__}|cal{calibration_digest}"
     return hashlib.sha256(meta.encode()).hexdigest()[:24]
+
+
+def quantize_int8(
+    fp32_path: Path, out: Path, left: NDArray[np.uint8], right: NDArray[np.uint8], batch: int = 32
+) -> None:
+    """Static QDQ int8 model of an fp32 export: per-channel int8 weights, uint8 activations with MinMax ranges
+    read on `left` / `right` (uint8 (B, H, W, 3) rendered frames); the heads' Gemm/MatMul stay float."""
+    import onnx
+    from onnxruntime.quantization import (
+        CalibrationDataReader,
+        CalibrationMethod,
+        QuantFormat,
+        QuantType,
+        quantize_static,
+    )
+    from onnxruntime.quantization.shape_inference import quant_pre_process
+
+    class _Reader(CalibrationDataReader):  # type: ignore[misc]
+        def __init__(self) -> None:
+            n = min(len(left), QUANT_CALIBRATION_PAIRS)
+            self._it = iter(
+                [{"left": left[s : s + batch], "right": right[s : s + batch]} for s in range(0, n, batch)]
+            )
+
+        def get_next(self) -> dict[str, NDArray[np.uint8]] | None:
+            return next(self._it, None)
+
+    if len(left) == 0 or len(left) != len(right):
+        raise ValueError(
+            f"int8 calibration needs equal, non-empty frame batches (got {len(left)}, {len(right)})"
+        )
+    pre = out.with_name(out.stem + "_pre.onnx")
+    quant_pre_process(str(fp32_path), str(pre), skip_symbolic_shape=True)
+    heads = [n.name for n in onnx.load(str(pre)).graph.node if n.op_type in ("Gemm", "MatMul")]
+    quantize_static(
+        str(pre),
+        str(out),
+        _Reader(),
+        quant_format=QuantFormat.QDQ,
+        per_channel=True,
+        activation_type=QuantType.QUInt8,
+        weight_type=QuantType.QInt8,
+        calibrate_method=CalibrationMethod.MinMax,
+        nodes_to_exclude=heads,
+    )
+    pre.unlink(missing_ok=True)
 
 
 def cached_export(
     ens: DeepEnsemble,
     precision: str = "fp32",
     cache_dir: Path | None = None,
+    calibration_frames: tuple[NDArray[np.uint8], NDArray[np.uint8]] | None = None,
 ) -> Path:
-    """Path of the ONNX export of `ens` at `precision`, exported on first use (atomic write, sha256 sidecar)."""
+    """Path of the ONNX export of `ens` at `precision`, exported on first use (atomic write, sha256 sidecar).
+    ``int8`` needs `calibration_frames` (left, right): rendered in-distribution frames for the activation ranges
+    (their digest is part of the cache key, so new frames or new weights give a new model)."""
     if precision not in PRECISIONS:
         raise ValueError(f"precision must be one of {PRECISIONS} (got {precision!r})")
+    if precision != "fp32" and calibration_frames is None:
+        raise ValueError(
+            f"precision {precision!r} needs calibration_frames (rendered in-distribution frames)"
+        )
     root = Path(cache_dir) if cache_dir is not None else default_cache_dir()
     try:
         root.mkdir(parents=True, exist_ok=True)
@@ -171,14 +243,19 @@ def cached_export(
         # no writable home (a container, a CI runner): the export still works, cached per machine boot
         root = Path(tempfile.gettempdir()) / "conformal-acc"
         root.mkdir(parents=True, exist_ok=True)
-    key = cache_key(ens, precision)
+    cal_digest = "" if calibration_frames is None else frames_digest(*calibration_frames)
+    key = cache_key(ens, precision, cal_digest)
     target = root / f"ensemble_{precision}_{key}.onnx"
     sidecar = target.with_suffix(".sha256")
     if target.is_file() and sidecar.is_file() and sidecar.read_text().strip() == _sha256(target):
         return target
+    fp32 = cached_export(ens, "fp32", cache_dir) if precision != "fp32" else None
     with tempfile.TemporaryDirectory(dir=root) as tmp:
-        out = Path(tmp) / "fp32.onnx"
-        export_onnx(ens, out)
+        out = Path(tmp) / f"{precision}.onnx"
+        if fp32 is not None and calibration_frames is not None:
+            quantize_int8(fp32, out, *calibration_frames)
+        else:
+            export_onnx(ens, out)
         digest = _sha256(out)
         os.replace(out, target)
     tmp_side = sidecar.with_suffix(f".tmp{os.getpid()}")
@@ -236,11 +313,23 @@ class ServedEnsemble:
         cls,
         ens: DeepEnsemble,
         settings: ServeSettings | None = None,
+        calibration_frames: tuple[NDArray[np.uint8], NDArray[np.uint8]] | None = None,
     ) -> ServedEnsemble:
-        """Export (or reuse the cached export of) `ens` and serve it, with the ensemble's calibration scores."""
+        """Export (or reuse the cached export of) `ens` and serve it, with the ensemble's calibration scores.
+        A quantised precision needs `calibration_frames`; its scores are the fp32 model's until `recalibrate`
+        computes the served model's own (the conformal guarantee is for the model that is served)."""
         settings = settings or ServeSettings()
-        path = cached_export(ens, settings.precision, settings.cache_dir)
+        path = cached_export(ens, settings.precision, settings.cache_dir, calibration_frames)
         return cls(path, ens.spec, ens.calibration_scores, settings)
+
+    def recalibrate(
+        self, left_u8: NDArray[np.uint8], right_u8: NDArray[np.uint8], headway_m: NDArray[np.float64]
+    ) -> NDArray[np.float64]:
+        """Replace the calibration scores by the served model's own on a calibration split (headways clipped
+        to the model's range, as training does); returns them sorted."""
+        d = np.minimum(np.asarray(headway_m, dtype=np.float64), self.range_m)
+        self.set_calibration_scores(self.scores(left_u8, right_u8, d))
+        return self.calibration_scores
 
     @property
     def range_m(self) -> float:
