@@ -5,6 +5,13 @@ stereo-feeding comparison (stacked vs siamese at equal CPU time).
 
     OMP_NUM_THREADS=1 .venv/bin/python benchmarks/perception.py                 # served vs eager, latency + throughput
     OMP_NUM_THREADS=1 .venv/bin/python benchmarks/perception.py --stereo 240    # + feeding comparison, 240 CPU-s each
+    OMP_NUM_THREADS=1 .venv/bin/python -P benchmarks/perception.py --skip-old --precision-gate 2000 \
+        [--model all_conditions --scenes all_conditions]                          # int8 accuracy gate
+
+The precision gate (issue 9): eager torch, ONNX fp32 and ONNX int8 side by side in one run on freshly rendered
+calibration and test scenes of the model's distribution: MAE per bin (int8 within +0.05 m of fp32 per bin) and
+split-conformal coverage with the scores recalibrated on each served model (within 1.5 pp of fp32), plus the
+int8 / fp32 speed ratio at batch 1 and at batch 50.
 
 Served and eager calls are interleaved (A, B, A, B, ...) so that a load change on the shared machine hits both.
 
@@ -191,6 +198,98 @@ def stereo_comparison(cpu_s: float, n_train: int, n_test: int, backbone: str, wi
     return out
 
 
+GATE_MAE_M = 0.05
+"""int8 may add at most this much MAE per bin over fp32 (issue 9)."""
+GATE_COVERAGE = 0.015
+"""... and its recalibrated coverage may differ from fp32's by at most this much at each level."""
+GATE_BINS = ("2-20", "20-40", "40-60")
+
+
+def precision_gate(n: int, model: str | None, scenes: str) -> dict[str, Any]:
+    """Torch, fp32 and int8 on n calibration + n test scenes; the int8 model quantised on the calibration
+    frames and recalibrated on them, like fp32 (each served model gets its own conformal scores)."""
+    import dataclasses as dc
+
+    import cosim.dataset as ds
+    from perception.ensemble.models import mixture
+    from perception.ensemble.serving import ServedEnsemble, ServeSettings, torch_run
+    from perception.ensemble.train import conformal_coverage, mae_by_bin
+    from perception.models import model_dir
+
+    ens = load_ensemble(model_dir(model))
+    st = None if scenes == "default" else dc.replace(ds.ALL_CONDITIONS, range_m=ens.range_m)
+    t0 = time.perf_counter()
+    data = {}
+    for split, seed in (("cal", 31), ("test", 32)):
+        sc = ds.generate_scenes(n, ds.split_seed(seed, split), st)
+        left, right = sc.render()
+        data[split] = (left, right, np.minimum(sc.headway_m, ens.range_m))
+    t_data = time.perf_counter() - t0
+    cal_l, cal_r, cal_d = data["cal"]
+    fp32 = ServedEnsemble.from_ensemble(ens, ServeSettings(big_batch_threads=1))
+    t0 = time.perf_counter()
+    int8 = ServedEnsemble.from_ensemble(
+        ens, ServeSettings(precision="int8", big_batch_threads=1), (cal_l, cal_r)
+    )
+    t_quant = time.perf_counter() - t0
+    out: dict[str, Any] = {"model": str(model_dir(model)), "scenes": scenes, "n_cal": n, "n_test": n}
+    test_l, test_r, test_d = data["test"]
+    for name in ("torch", "fp32", "int8"):
+
+        def mix(left: Any, right: Any, name: str = name) -> tuple[Any, Any]:
+            if name == "torch":
+                mus, vs, _ = torch_run(ens, left, right)
+            else:
+                mus, vs, _ = (fp32 if name == "fp32" else int8).run(left, right)
+            return mixture(mus, vs)
+
+        mu_c, var_c = mix(cal_l, cal_r)
+        mu_t, var_t = mix(test_l, test_r)
+        scores = np.sort(np.abs(mu_c - cal_d) / np.sqrt(var_c))
+        cov = conformal_coverage(scores, mu_t, np.sqrt(var_t), test_d)
+        out[name] = {
+            "mae_m": mae_by_bin(mu_t, test_d),
+            "coverage": {k: v["coverage"] for k, v in cov.items()},
+        }
+    f, q = out["fp32"], out["int8"]
+    out["mae_delta_m"] = {b: q["mae_m"][b] - f["mae_m"][b] for b in GATE_BINS}
+    out["coverage_delta"] = {k: q["coverage"][k] - f["coverage"][k] for k in f["coverage"]}
+    out["passes"] = all(v <= GATE_MAE_M for v in out["mae_delta_m"].values()) and all(
+        abs(v) <= GATE_COVERAGE for v in out["coverage_delta"].values()
+    )
+    l1, r1, l50, r50 = test_l[:1], test_r[:1], test_l[:50], test_r[:50]
+    sp = _interleaved_ms(
+        {
+            "fp32_b1": lambda: fp32.run(l1, r1),
+            "int8_b1": lambda: int8.run(l1, r1),
+            "fp32_b50": lambda: fp32.run(l50, r50),
+            "int8_b50": lambda: int8.run(l50, r50),
+        },
+        30,
+    )
+    out["speed_ms"] = sp
+    out["speedup_int8_b1"] = sp["fp32_b1_cpu"] / sp["int8_b1_cpu"]
+    out["speedup_int8_b50"] = sp["fp32_b50_cpu"] / sp["int8_b50_cpu"]
+    out["timings_s"] = {"scenes_and_render": t_data, "quantise": t_quant}
+    return out
+
+
+def _print_gate(g: dict[str, Any]) -> None:
+    for name in ("torch", "fp32", "int8"):
+        m, c = g[name]["mae_m"], g[name]["coverage"]
+        print(
+            f"gate {name:5s}: MAE {' / '.join(f'{m[b]:.3f}' for b in GATE_BINS)} m over "
+            f"{' / '.join(GATE_BINS)} m; coverage " + ", ".join(f"{k} {v:.4f}" for k, v in c.items())
+        )
+    print(
+        f"gate int8 - fp32: MAE {' / '.join(f'{v:+.3f}' for v in g['mae_delta_m'].values())} m (limit "
+        f"+{GATE_MAE_M}); coverage {', '.join(f'{v * 100:+.2f}' for v in g['coverage_delta'].values())} pp "
+        f"(limit {GATE_COVERAGE * 100:.1f}): {'PASSES' if g['passes'] else 'FAILS'}; int8 / fp32 speed (CPU "
+        f"time) {g['speedup_int8_b1']:.2f}x at batch 1, {g['speedup_int8_b50']:.2f}x at batch 50  "
+        f"[{g['model']}, {g['n_test']} test scenes]"
+    )
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--reps", type=int, default=200, help="timed batch-1 calls per figure")
@@ -202,6 +301,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--json", type=Path, default=None, help="also write the figures to this JSON file")
     ap.add_argument("--served-batch", type=int, default=50, help="batch of the served-vs-eager throughput")
     ap.add_argument("--precision", default="fp32", choices=("fp32",), help="served precision")
+    ap.add_argument(
+        "--precision-gate", type=int, default=0, help="scenes per split of the int8 accuracy gate (0: skip)"
+    )
+    ap.add_argument("--model", default=None, help="model name or folder of the gate (default: the default)")
+    ap.add_argument("--scenes", default="default", choices=("default", "all_conditions"), help="gate scenes")
     ap.add_argument("--skip-old", action="store_true", help="only the served-vs-eager figures")
     args = ap.parse_args(argv)
     sv = served_vs_eager(args.reps, args.served_batch, args.precision)
@@ -215,12 +319,17 @@ def main(argv: list[str] | None = None) -> int:
         f"served vs eager, batch {sv['batch']}, 2 threads: {sv['pairs_per_s_onnx_2threads']:.0f} vs "
         f"{sv['pairs_per_s_torch_2threads']:.0f} pairs/s ({sv['batch_speedup']:.2f}x; target >= 3x)"
     )
+    gate = None
+    if args.precision_gate > 0:
+        gate = precision_gate(args.precision_gate, args.model, args.scenes)
+        _print_gate(gate)
     if args.skip_old:
         if args.json is not None:
-            args.json.write_text(json.dumps({"served": sv}, indent=2) + "\n")
+            args.json.write_text(json.dumps({"served": sv, "precision_gate": gate}, indent=2) + "\n")
         return 0
     res = latency_and_throughput(args.reps, args.batch)
     res["served"] = sv
+    res["precision_gate"] = gate
     print(
         f"latency, one pair, 1 thread: ensemble {res['latency_ms_ensemble']:.2f} ms "
         f"(target <= 10), single path {res['latency_ms_single_path']:.2f} ms, "

@@ -78,9 +78,13 @@ def test_streamed_loop_matches_inference_after_rendering() -> None:
     assert np.max(np.abs(mu_s - truth)) < 2.0
 
 
-@pytest.fixture(scope="module")
-def provider() -> EnsembleProvider:
-    return EnsembleProvider(n_egos=2 * BIG_BATCH + 3, step_s=0.1)
+@pytest.fixture(scope="module", params=["paper", "all_conditions"])
+def provider(request: pytest.FixtureRequest) -> EnsembleProvider:
+    """Any ensemble folder streams: the paper's (with its OOD monitor) and the all-conditions one (with its
+    Mondrian condition groups, computed per chunk on the workers)."""
+    from perception.models import model_dir
+
+    return EnsembleProvider(n_egos=2 * BIG_BATCH + 3, step_s=0.1, model=model_dir(request.param))
 
 
 def test_prefetched_chunks_give_the_batch_results(provider: EnsembleProvider) -> None:
@@ -94,7 +98,8 @@ def test_prefetched_chunks_give_the_batch_results(provider: EnsembleProvider) ->
         provider.prefetch(left, right, a, min(a + c, n))
     got = provider.perceive(left, right, odo, views)
     assert [e.mu_m for e in got] == [e.mu_m for e in ref]
-    assert [e.ood_score for e in got] == [e.ood_score for e in ref]
+    assert [e.sigma_m for e in got] == [e.sigma_m for e in ref]
+    np.testing.assert_array_equal([e.ood_score for e in got], [e.ood_score for e in ref])  # NaN: no monitor
     # chunks handed over for other arrays (a stale step) are not used for these frames
     other_l, other_r = _frames(n, seed=1)
     provider.prefetch(other_l, other_r, 0, c)
