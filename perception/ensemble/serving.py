@@ -40,12 +40,14 @@ BACKENDS = ("onnx", "torch")
 PRECISIONS = ("fp32", "int8")
 """Served precisions. ``fp32`` is the default. ``int8`` is selectable but NOT the default: static QDQ
 quantisation (onnxruntime.quantization, per-channel int8 weights, uint8 activations, MinMax ranges from rendered
-calibration frames the caller passes in, the mu/var heads kept in float) fails the accuracy gate of issue 9
-(MAE within +0.05 m per bin of fp32): measured on the paper model, 2,000 calibration and 3,000 test scenes,
-MAE 0.13 / 0.23 / 0.34 m (fp32) -> 6.9 / 3.6 / 2.6 m (int8) over 2-20 / 20-40 / 40-60 m, and it was not faster
-(the model is small and depthwise-heavy; the quantise / dequantise pairs cost what the int8 kernels save).
-`benchmarks/perception.py --precision-gate` measures it side by side with eager torch and fp32. bf16 has no
-onnxruntime CPU kernels for these ops."""
+calibration frames the caller passes in, the Gemm/MatMul heads kept in float) fails the accuracy gate of issue 9
+(MAE within +0.05 m per bin of fp32). Measured on the paper model (`benchmarks/perception.py --precision-gate
+1500`): MAE +6.63 / +3.63 / +2.10 m over 2-20 / 20-40 / 40-60 m, coverage +0.9 / +4.5 / +0.9 pp, although it
+is 1.9x faster at batch 50 (CPU time; 1.1x at batch 1). Per path: the MobileNetV2 path holds (0.30 -> 0.32 m),
+the MobileNetV3 (0.36 -> 6.4 m) and EfficientNet (0.61 -> 17.7 m) paths break: hard-swish / SiLU and
+squeeze-excitation activations are known to be hard for post-training int8. Quantising only the Convs keeps the
+variance outputs but not those two paths, and is slower than fp32. bf16 has no onnxruntime CPU kernels for
+these ops."""
 QUANT_CALIBRATION_PAIRS = 512
 """Calibration frames read by the int8 quantiser (the first ones of what the caller passes)."""
 OPSET = 17
