@@ -560,7 +560,7 @@ class EnsembleProvider:
         """Hand frames over chunk by chunk while the loop renders (False: infer after rendering, the peer of
         benchmarks/scale.py --peer serial)."""
         self._pending: list[tuple[Any, Any, int, int, Any]] = []
-        """Chunks handed over by `prefetch` this step: (left, right, start, stop, Future)."""
+        """Chunks handed over by `prefetch` this step: (left, right, start, stop, serving.Job)."""
         self.errors = 0
         """Steps at which the estimator raised (each a fault step for every ego)."""
         self.first_error: str | None = None
@@ -598,16 +598,12 @@ class EnsembleProvider:
             return est.settings.chunk_pairs
         return None
 
-    def _chunk_job(self, left: NDArray[np.uint8], right: NDArray[np.uint8]) -> tuple[Any, Any, Any]:
-        """What one chunk of frames needs before the per-ego work (run on a worker thread): the served raw
-        outputs, the OOD image statistics and the Mondrian condition groups."""
-        from perception.ood import image_features
-
+    def _chunk_job(self, left: NDArray[np.uint8], right: NDArray[np.uint8]) -> Any:
+        """The served raw outputs of one chunk of frames (on a worker thread). Only the ONNX Runtime call runs
+        there: it releases the GIL for all its work, while numpy's many small calls (image statistics) would
+        contend for it with the rendering thread."""
         est: Any = self.estimator  # a ServedEnsemble: only called when `stream_chunk` or `_infer` said so
-        raw = est.run_chunk(left, right)
-        feats = image_features(left, right) if self.ood_monitor is not None else None
-        groups = self.mondrian.groups(left, right) if self.mondrian is not None else None
-        return raw, feats, groups
+        return est.run_chunk(left, right)
 
     def prefetch(self, left: NDArray[np.uint8], right: NDArray[np.uint8], start: int, stop: int) -> None:
         """Start inference on egos [start, stop) of this step's frame batch (rendered so far) on a worker
@@ -615,13 +611,13 @@ class EnsembleProvider:
         if self.stream_chunk is None:
             return
         est: Any = self.estimator
-        fut = est.submit(self._chunk_job, left[start:stop], right[start:stop])
-        self._pending.append((left, right, start, stop, fut))
+        job = est.submit(self._chunk_job, left[start:stop], right[start:stop])
+        self._pending.append((left, right, start, stop, job))
 
     def _jobs(self, left: NDArray[np.uint8], right: NDArray[np.uint8]) -> list[Any]:
         """The chunk jobs covering the batch: the prefetched ones when they tile exactly these arrays, else new
         ones (concurrent from `serving.BIG_BATCH` pairs on with workers, else one call in this thread)."""
-        from perception.ensemble.serving import BIG_BATCH, run_now
+        from perception.ensemble.serving import BIG_BATCH, Job
 
         pending, self._pending = self._pending, []
         n = len(left)
@@ -633,47 +629,40 @@ class EnsembleProvider:
             pos = b
         if pending and pos == n:
             return [p[4] for p in pending]
+        for p in pending:  # stale (other arrays): free the worker
+            if p[4].future is not None:
+                p[4].future.cancel()
         c = self._chunk_size()
         if c is None or n < BIG_BATCH:  # one ego or a few: one call here, no thread hand-over
-            return [run_now(self._chunk_job, left, right)]
+            return [Job(None, self._chunk_job, (left, right))]
         est: Any = self.estimator
         return [est.submit(self._chunk_job, left[s : s + c], right[s : s + c]) for s in range(0, n, c)]
 
     def _infer(
         self, left: NDArray[np.uint8], right: NDArray[np.uint8]
-    ) -> tuple[
-        NDArray[np.float64], NDArray[np.float64], NDArray[np.float32] | None, NDArray[np.float64] | None
-    ]:
-        """Mixture (mu, var), for the served or the eager shipped ensemble the path embeddings z (one pass),
-        and the OOD image statistics when they were computed with the chunks (else None). Any other estimator
-        put in `estimator` (a wrapper, a test's fault injector) is called through the HeadwayEstimator
-        protocol; it has no embeddings, so its frames are not scored."""
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float32] | None]:
+        """Mixture (mu, var) and, for the served or the eager shipped ensemble, the path embeddings z (one pass).
+        Any other estimator put in `estimator` (a wrapper, a test's fault injector) is called through the
+        HeadwayEstimator protocol; it has no embeddings, so its frames are not scored."""
         from perception.ensemble.models import mixture
         from perception.ensemble.serving import ServedEnsemble, torch_run
 
-        feats = None
-        groups: Any = None
         if isinstance(self.estimator, ServedEnsemble):
-            done = [f.result() for f in self._jobs(left, right)]
-            mus, vars_, z = self.estimator.join([d[0] for d in done])
-            if self.ood_monitor is not None:
-                feats = np.concatenate([d[1] for d in done])
-            if self.mondrian is not None:
-                groups = np.concatenate([d[2] for d in done])
+            mus, vars_, z = self.estimator.join(self.estimator.gather(self._jobs(left, right)))
         elif self.estimator is self.ensemble and self.ood_monitor is not None:
             mus, vars_, z = torch_run(self.ensemble, left, right)
         else:
             m = self.mondrian
             est = m if m is not None and m.base is self.estimator else self.estimator
             mu, var = est.estimate(left, right)
-            return np.asarray(mu, np.float64), np.asarray(var, np.float64), None, None
+            return np.asarray(mu, np.float64), np.asarray(var, np.float64), None
         mu, var = mixture(mus, vars_)
         if self.mondrian is not None:
-            if groups is None:
-                groups = self.mondrian.groups(left, right)
-            c = np.array([self.mondrian._scales[g] for g in groups], dtype=np.float64)
+            c = np.array(
+                [self.mondrian._scales[g] for g in self.mondrian.groups(left, right)], dtype=np.float64
+            )
             var = np.asarray(var) * c**2
-        return mu, var, z, feats
+        return mu, var, z
 
     def perceive(
         self,
@@ -687,16 +676,14 @@ class EnsembleProvider:
         n = len(odometry)
         scores, alarms = np.full(n, math.nan), np.zeros(n, dtype=bool)
         try:
-            mu, var, z, feats = self._infer(left, right)
+            mu, var, z = self._infer(left, right)
             mu = np.asarray(mu, dtype=np.float64).reshape(n)
             var = np.asarray(var, dtype=np.float64).reshape(n)
             faults = [""] * n
             if self.ood_monitor is not None and z is not None:
                 from perception.ood import image_features
 
-                if feats is None:
-                    feats = image_features(left, right)
-                scores = self.ood_monitor.score(z, feats)
+                scores = self.ood_monitor.score(z, image_features(left, right))
                 alarms = scores > self.ood_monitor.threshold
         except Exception as exc:  # noqa: BLE001 - a failing estimator is a perception fault: fail safe, go on
             mu, var = np.full(n, math.nan), np.full(n, math.nan)

@@ -58,6 +58,15 @@ concurrently on `ServeSettings.big_batch_threads` worker threads (one intra-op t
 
 
 @dataclass(frozen=True)
+class Job:
+    """A queued call: its Future on a worker (None: no workers, it runs at `ServedEnsemble.gather`)."""
+
+    future: Future[Any] | None
+    fn: Any
+    args: tuple[Any, ...]
+
+
+@dataclass(frozen=True)
 class ServeSettings:
     """How the ensemble is served."""
 
@@ -362,9 +371,10 @@ class ServedEnsemble:
 
     @property
     def pool(self) -> ThreadPoolExecutor | None:
-        """The worker threads of big batches (None with `ServeSettings.big_batch_threads` = 1)."""
+        """The worker threads of big batches: `ServeSettings.big_batch_threads` - 1 of them, because the
+        calling thread is the last worker (`gather`); None with one thread."""
         if self._pool is None and self.settings.big_batch_threads > 1:
-            self._pool = ThreadPoolExecutor(self.settings.big_batch_threads, thread_name_prefix="served")
+            self._pool = ThreadPoolExecutor(self.settings.big_batch_threads - 1, thread_name_prefix="served")
         return self._pool
 
     def close(self) -> None:
@@ -373,11 +383,26 @@ class ServedEnsemble:
             self._pool.shutdown(wait=True)
             self._pool = None
 
-    def submit(self, fn: Any, *args: Any) -> Future[Any]:
-        """Run ``fn(*args)`` on a worker thread (synchronously, as a done Future, without workers). The loop
-        submits each rendered chunk of egos with `run_chunk` while it renders the next one."""
+    def submit(self, fn: Any, *args: Any) -> Job:
+        """Queue ``fn(*args)`` for a worker thread (no workers: it runs at `gather`). The loop submits each
+        rendered chunk of egos with `run_chunk` while it renders the next one."""
         pool = self.pool
-        return pool.submit(fn, *args) if pool is not None else run_now(fn, *args)
+        return Job(pool.submit(fn, *args) if pool is not None else None, fn, args)
+
+    @staticmethod
+    def gather(jobs: list[Job]) -> list[Any]:
+        """The jobs' results in order. The calling thread runs every job that no worker has started yet, from
+        the last one back (the workers take them from the front), so exactly `big_batch_threads` threads work
+        and none waits while work is queued; a job's exception is raised here."""
+        out: list[Any] = [None] * len(jobs)
+        for i in range(len(jobs) - 1, -1, -1):
+            j = jobs[i]
+            if j.future is None or j.future.cancel():
+                out[i] = j.fn(*j.args)
+        for i, j in enumerate(jobs):
+            if j.future is not None and not j.future.cancelled():
+                out[i] = j.future.result()
+        return out
 
     def run_chunk(
         self, left_u8: NDArray[np.uint8], right_u8: NDArray[np.uint8]
@@ -399,10 +424,10 @@ class ServedEnsemble:
         outs: list[Any]
         if len(left) >= BIG_BATCH and self.pool is not None:
             c = self.settings.chunk_pairs
-            futs = [
+            jobs = [
                 self.submit(self.run_chunk, left[s : s + c], right[s : s + c]) for s in range(0, len(left), c)
             ]
-            outs = [f.result() for f in futs]
+            outs = self.gather(jobs)
         else:
             step = max(batch_size, 1)
             outs = [
@@ -437,16 +462,6 @@ class ServedEnsemble:
         """Normalised nonconformity scores |mu - d| / sigma of the served mixture, unsorted."""
         mu, var = self.estimate(left_u8, right_u8)
         return np.abs(mu - np.asarray(headway_m, dtype=np.float64)) / np.sqrt(var)
-
-
-def run_now(fn: Any, *args: Any) -> Future[Any]:
-    """``fn(*args)`` in this thread, as a done Future (its exception inside, as a pool would hand it over)."""
-    fut: Future[Any] = Future()
-    try:
-        fut.set_result(fn(*args))
-    except Exception as exc:  # noqa: BLE001 - handed to the caller through the Future
-        fut.set_exception(exc)
-    return fut
 
 
 def serve(
