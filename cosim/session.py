@@ -44,6 +44,8 @@ if TYPE_CHECKING:
 
 EGO_SPEED_MODE = 32
 """All of SUMO's speed checks off (safe speed, accel/decel limits, right of way): the controller decides."""
+DRIVER_SPEED_MODE = 31
+"""SUMO's default speed checks: the driver model (`SumoSession.set_driver`) keeps a safe speed itself."""
 TRUTH_RANGE_M = 250.0
 """Leader search distance for the ground truth; no leader within it means headway = +inf."""
 MAX_ROUTE_SPEED_MPS = 40.0
@@ -96,7 +98,8 @@ class _Vehicle:
     speed_mps: float
 
 
-_active: SumoSession | None = None
+_active: SumoProcess | None = None
+"""The libsumo simulation open in this process (libsumo runs one at a time)."""
 
 
 def sumo_tool(name: str) -> str:
@@ -118,6 +121,77 @@ def sumo_tool(name: str) -> str:
 def sumo_binary() -> str:
     """The `sumo` binary of the eclipse-sumo package."""
     return sumo_tool("sumo")
+
+
+class SumoProcess:
+    """This process's one libsumo simulation: started with the house's base options, closed exactly once.
+
+    libsumo runs one simulation per process, so every in-process SUMO run goes through this class: `SumoSession`
+    (a scenario stepped by the co-simulation loop) and `cosim.dataset` (poses sampled from traffic on generated
+    networks). Base options: the network, the route files, the seed, the step, no step log and no warnings; the
+    caller adds what its run needs (collision handling, outputs, begin/end). ``traci`` is the libsumo module to
+    drive it with.
+    """
+
+    def __init__(
+        self,
+        net: str | os.PathLike[str],
+        routes: Sequence[str | os.PathLike[str]],
+        *,
+        seed: int,
+        step_s: float,
+        options: Sequence[str] = (),
+    ) -> None:
+        global _active
+        require_free_process()
+        import libsumo
+
+        self.traci: Any = libsumo
+        self.command = [
+            sumo_binary(),
+            "--net-file",
+            str(net),
+            "--route-files",
+            ",".join(str(r) for r in routes),
+            "--seed",
+            str(int(seed)),
+            "--step-length",
+            repr(float(step_s)),
+            "--no-step-log",
+            "true",
+            "--no-warnings",
+            "true",
+            *options,
+        ]
+        self._closed = False
+        libsumo.start(self.command)
+        _active = self
+
+    def close(self) -> None:
+        """End the simulation (safe to call twice)."""
+        global _active
+        if self._closed:
+            return
+        self._closed = True
+        if _active is self:
+            try:
+                self.traci.close()
+            finally:
+                _active = None
+
+    def __enter__(self) -> SumoProcess:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+def require_free_process() -> None:
+    """Raise `SessionError` when a libsumo simulation is already open in this process."""
+    if _active is not None:
+        raise SessionError(
+            "another SUMO simulation is open in this process (libsumo runs one): close it first"
+        )
 
 
 class SumoSession:
@@ -145,11 +219,7 @@ class SumoSession:
         output_dir: Path | None = None,
         fcd: bool = False,
     ) -> None:
-        global _active
-        if _active is not None:
-            raise SessionError(
-                "another SumoSession is open in this process (libsumo runs one): close it first"
-            )
+        require_free_process()  # before any file is written
         self.scenario = scenario
         self.step_s = scenario.step_s
         self.sumo_acc = scenario.controller.name == "sumo_acc" if sumo_acc is None else bool(sumo_acc)
@@ -161,6 +231,8 @@ class SumoSession:
         self._loop = self._net.is_loop(scenario.route)
         self._vehicles = self._plan_vehicles()  # may raise ScenarioError: before SUMO starts
         self._commands: dict[str, float] = {}
+        self._driven: set[str] = set()
+        """Egos the driver drives (`set_driver`): no acceleration is applied to them."""
         self._collisions: list[Any] = []
         self._collided: set[str] = set()
         self._dims: dict[str, tuple[float, float, float]] = {}
@@ -177,16 +249,21 @@ class SumoSession:
         )
         self._owns_tmp = self.output_dir is None
         self._closed = False
-        import libsumo
-
-        self._ts = libsumo
+        self._process: SumoProcess | None = None
         self._t0 = 0.0
         try:
             routes = self._write_routes(self._tmp / RUN_FILES["routes"])
             if self.output_dir is not None:
                 self._write_replay_config(self.output_dir)
-            libsumo.start(self._command(routes, extra_args))
-            _active = self
+            route_files = [routes] + ([scenario.routes] if scenario.routes is not None else [])
+            self._process = SumoProcess(
+                scenario.network,
+                route_files,
+                seed=scenario.seed,
+                step_s=scenario.step_s,
+                options=self._options(extra_args),
+            )
+            self._ts = self._process.traci
             self._setup()
         except BaseException:
             self.close()
@@ -194,19 +271,9 @@ class SumoSession:
 
     # ------------------------------------------------------------------ set-up
 
-    def _command(self, routes: Path, extra_args: Sequence[str]) -> list[str]:
-        s = self.scenario
-        route_files = [str(routes)] + ([str(s.routes)] if s.routes is not None else [])
+    def _options(self, extra_args: Sequence[str]) -> list[str]:
+        """SUMO options of a scenario run beyond `SumoProcess`'s base ones."""
         cmd = [
-            sumo_binary(),
-            "--net-file",
-            str(s.network),
-            "--route-files",
-            ",".join(route_files),
-            "--seed",
-            str(s.seed),
-            "--step-length",
-            repr(s.step_s),
             "--collision.action",
             "warn",
             "--collision.mingap-factor",
@@ -215,10 +282,6 @@ class SumoSession:
             "true",
             "--time-to-teleport",
             "-1",  # a stop-and-go jam must stay a jam, not be teleported away
-            "--no-step-log",
-            "true",
-            "--no-warnings",
-            "true",
             "--duration-log.disable",
             "true",
             # which vehicles carry the SSM (egos) and FCD (replayed) devices is a vehicle parameter in the routes
@@ -676,6 +739,20 @@ class SumoSession:
             raise ValueError(f"acceleration for {ego_id!r} must be finite (got {accel_mps2!r})")
         self._commands[ego_id] = a
 
+    def set_driver(self, ego_id: str, on: bool) -> None:
+        """Hand the ego to the driver (``on``: SUMO's car-following model of its type drives it, with SUMO's
+        safety checks) or back to the controller (its accelerations are applied again, checks off)."""
+        if ego_id not in self.ego_ids:
+            raise ValueError(f"unknown ego {ego_id!r} (egos: {', '.join(self.ego_ids)})")
+        if self.sumo_acc or ego_id in self._arrived:
+            return
+        if on:
+            self._driven.add(ego_id)
+            self._ts.vehicle.setSpeedMode(ego_id, DRIVER_SPEED_MODE)
+        else:
+            self._driven.discard(ego_id)
+            self._ts.vehicle.setSpeedMode(ego_id, EGO_SPEED_MODE)
+
     def _lead_step(self, t_next: float) -> None:
         """Scripted lead: the profile speed at the end of the coming step, within its accel / decel caps."""
         lead = self.scenario.lead
@@ -719,6 +796,8 @@ class SumoSession:
         self._cut_in_step(t_now)
         if not self.sumo_acc:
             for e, a in self._commands.items():
+                if e in self._driven:
+                    continue
                 try:
                     ts.vehicle.setAcceleration(e, a, self.step_s)
                 except ts.TraCIException:
@@ -772,15 +851,11 @@ class SumoSession:
 
     def close(self) -> None:
         """End the simulation and remove its temporary files (safe to call twice)."""
-        global _active
         if self._closed:
             return
         self._closed = True
-        if _active is self:
-            try:
-                self._ts.close()
-            finally:
-                _active = None
+        if self._process is not None:
+            self._process.close()
         if self._owns_tmp:
             shutil.rmtree(self._tmp, ignore_errors=True)
         elif self.fcd and self.output_dir is not None:
