@@ -555,6 +555,12 @@ class EnsembleProvider:
             self.dv_calibration_scores,
         )
 
+        self.n_egos = n_egos
+        self.streaming = True
+        """Hand frames over chunk by chunk while the loop renders (False: infer after rendering, the peer of
+        benchmarks/scale.py --peer serial)."""
+        self._pending: list[tuple[Any, Any, int, int, Any]] = []
+        """Chunks handed over by `prefetch` this step: (left, right, start, stop, serving.Job)."""
         self.errors = 0
         """Steps at which the estimator raised (each a fault step for every ego)."""
         self.first_error: str | None = None
@@ -573,6 +579,65 @@ class EnsembleProvider:
                 out[k] = (v, have)
         return out
 
+    @property
+    def stream_chunk(self) -> int | None:
+        """Egos per chunk when the loop should hand over frames chunk by chunk while it renders (`prefetch`):
+        only for the served ensemble with worker threads and at least `serving.BIG_BATCH` egos (else None)."""
+        return self._chunk_size() if self.streaming else None
+
+    def _chunk_size(self) -> int | None:
+        """Pairs per worker job, or None when the batch is inferred in one call in this thread."""
+        from perception.ensemble.serving import BIG_BATCH, ServedEnsemble
+
+        est = self.estimator
+        if (
+            isinstance(est, ServedEnsemble)
+            and est.settings.big_batch_threads > 1
+            and self.n_egos >= BIG_BATCH
+        ):
+            return est.settings.chunk_pairs
+        return None
+
+    def _chunk_job(self, left: NDArray[np.uint8], right: NDArray[np.uint8]) -> Any:
+        """The served raw outputs of one chunk of frames (on a worker thread). Only the ONNX Runtime call runs
+        there: it releases the GIL for all its work, while numpy's many small calls (image statistics) would
+        contend for it with the rendering thread."""
+        est: Any = self.estimator  # a ServedEnsemble: only called when `stream_chunk` or `_infer` said so
+        return est.run_chunk(left, right)
+
+    def prefetch(self, left: NDArray[np.uint8], right: NDArray[np.uint8], start: int, stop: int) -> None:
+        """Start inference on egos [start, stop) of this step's frame batch (rendered so far) on a worker
+        thread; `perceive` of the same arrays collects it. Without streaming it does nothing."""
+        if self.stream_chunk is None:
+            return
+        est: Any = self.estimator
+        job = est.submit(self._chunk_job, left[start:stop], right[start:stop])
+        self._pending.append((left, right, start, stop, job))
+
+    def _jobs(self, left: NDArray[np.uint8], right: NDArray[np.uint8]) -> list[Any]:
+        """The chunk jobs covering the batch: the prefetched ones when they tile exactly these arrays, else new
+        ones (concurrent from `serving.BIG_BATCH` pairs on with workers, else one call in this thread)."""
+        from perception.ensemble.serving import BIG_BATCH, Job
+
+        pending, self._pending = self._pending, []
+        n = len(left)
+        pos = 0
+        for lp, rp, a, b, _ in pending:
+            if lp is not left or rp is not right or a != pos:
+                pos = -1
+                break
+            pos = b
+        if pending and pos == n:
+            return [p[4] for p in pending]
+        for p in pending:  # stale (other arrays): free the worker
+            if p[4].future is not None:
+                p[4].future.cancel()
+        c = self._chunk_size()
+        if c is None or n < BIG_BATCH:  # one ego or a few: one call here, no thread hand-over
+            return [Job(None, self._chunk_job, (left, right))]
+        est: Any = self.estimator
+        return [est.submit(self._chunk_job, left[s : s + c], right[s : s + c]) for s in range(0, n, c)]
+
     def _infer(
         self, left: NDArray[np.uint8], right: NDArray[np.uint8]
     ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float32] | None]:
@@ -583,7 +648,7 @@ class EnsembleProvider:
         from perception.ensemble.serving import ServedEnsemble, torch_run
 
         if isinstance(self.estimator, ServedEnsemble):
-            mus, vars_, z = self.estimator.run(left, right)
+            mus, vars_, z = self.estimator.join(self.estimator.gather(self._jobs(left, right)))
         elif self.estimator is self.ensemble and self.ood_monitor is not None:
             mus, vars_, z = torch_run(self.ensemble, left, right)
         else:

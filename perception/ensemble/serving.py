@@ -23,6 +23,7 @@ import json
 import os
 import tempfile
 import warnings
+from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -36,14 +37,33 @@ from perception.ensemble.models import DeepEnsemble, EnsembleSpec, mixture
 
 BACKENDS = ("onnx", "torch")
 """Inference backends: ``onnx`` (ONNX Runtime, the default) and ``torch`` (eager, the reference)."""
-PRECISIONS = ("fp32",)
-"""Served precisions. int8 (static QDQ, per-channel, MinMax) was tried and failed the accuracy gate: MAE
-0.40 -> 2.36 m on 100 clear test scenes (gate: +0.05 m per bin); bf16 has no CPU kernels for these ops in
-onnxruntime 1.32. So fp32 only."""
+PRECISIONS = ("fp32", "int8")
+"""Served precisions. ``fp32`` is the default. ``int8`` is selectable but NOT the default: static QDQ
+quantisation (onnxruntime.quantization, per-channel int8 weights, uint8 activations, MinMax ranges from rendered
+calibration frames the caller passes in, the Gemm/MatMul heads kept in float) fails the accuracy gate of issue 9
+(MAE within +0.05 m per bin of fp32). Measured on the paper model (`benchmarks/perception.py --precision-gate
+1500`): MAE +6.63 / +3.63 / +2.10 m over 2-20 / 20-40 / 40-60 m, coverage +0.9 / +4.5 / +0.9 pp, although it
+is 1.9x faster at batch 50 (CPU time; 1.1x at batch 1). Per path: the MobileNetV2 path holds (0.30 -> 0.32 m),
+the MobileNetV3 (0.36 -> 6.4 m) and EfficientNet (0.61 -> 17.7 m) paths break: hard-swish / SiLU and
+squeeze-excitation activations are known to be hard for post-training int8. Quantising only the Convs keeps the
+variance outputs but not those two paths, and is slower than fp32. bf16 has no onnxruntime CPU kernels for
+these ops."""
+QUANT_CALIBRATION_PAIRS = 512
+"""Calibration frames read by the int8 quantiser (the first ones of what the caller passes)."""
 OPSET = 17
 CACHE_ENV = "CONFORMAL_ACC_CACHE"
 BIG_BATCH = 8
-"""From this batch size on, the served model runs on `ServeSettings.big_batch_threads` intra-op threads."""
+"""From this batch size on, the served model splits the batch into `ServeSettings.chunk_pairs` chunks run
+concurrently on `ServeSettings.big_batch_threads` worker threads (one intra-op thread each)."""
+
+
+@dataclass(frozen=True)
+class Job:
+    """A queued call: its Future on a worker (None: no workers, it runs at `ServedEnsemble.gather`)."""
+
+    future: Future[Any] | None
+    fn: Any
+    args: tuple[Any, ...]
 
 
 @dataclass(frozen=True)
@@ -55,14 +75,19 @@ class ServeSettings:
     threads: int = 1
     """Intra-op threads for small batches (one ego): more threads only add synchronisation at batch 1."""
     big_batch_threads: int = 2
-    """Intra-op threads from `BIG_BATCH` pairs on (dozens of egos in one step); 1 = always one thread."""
+    """Worker threads from `BIG_BATCH` pairs on (dozens of egos in one step); 1 = always one thread. Each worker
+    runs whole chunks on a one-intra-op-thread session (ONNX Runtime releases the GIL): on this model that
+    beat two intra-op threads on one call, and it lets the loop overlap inference with rendering
+    (`ServedEnsemble.submit`)."""
+    chunk_pairs: int = 10
+    """Stereo pairs per chunk when a big batch is split over the workers (per-pair cost is flat from ~8)."""
     cache_dir: Path | None = None
     """Where exports are kept (None: ``$CONFORMAL_ACC_CACHE`` or ``~/.cache/conformal-acc``)."""
 
     def __post_init__(self) -> None:
         if self.precision not in PRECISIONS:
             raise ValueError(f"ServeSettings.precision must be one of {PRECISIONS} (got {self.precision!r})")
-        for name in ("threads", "big_batch_threads"):
+        for name in ("threads", "big_batch_threads", "chunk_pairs"):
             v = getattr(self, name)
             if isinstance(v, bool) or not isinstance(v, int) or v < 1:
                 raise ValueError(f"ServeSettings.{name} must be an integer >= 1 (got {v!r})")
@@ -140,21 +165,86 @@ def weights_digest(ens: DeepEnsemble) -> str:
     return h.hexdigest()
 
 
-def cache_key(ens: DeepEnsemble, precision: str) -> str:
+def frames_digest(left: NDArray[np.uint8], right: NDArray[np.uint8]) -> str:
+    """Digest of a batch of calibration frames (part of the int8 cache key)."""
+    h = hashlib.sha256(str((left.shape, right.shape)).encode())
+    h.update(np.ascontiguousarray(left).tobytes())
+    h.update(np.ascontiguousarray(right).tobytes())
+    return h.hexdigest()
+
+
+def cache_key(ens: DeepEnsemble, precision: str, calibration_digest: str = "") -> str:
     import onnx
 
     meta = f"{weights_digest(ens)}|{precision}|opset{OPSET}|torch{torch.__version__}|onnx{onnx.__version__}"
+    if precision != "fp32":
+        import onnxruntime
+
+        meta += f"|ort{onnxruntime.__version__}|cal{calibration_digest}"
     return hashlib.sha256(meta.encode()).hexdigest()[:24]
+
+
+def quantize_int8(
+    fp32_path: Path, out: Path, left: NDArray[np.uint8], right: NDArray[np.uint8], batch: int = 32
+) -> None:
+    """Static QDQ int8 model of an fp32 export: per-channel int8 weights, uint8 activations with MinMax ranges
+    read on `left` / `right` (uint8 (B, H, W, 3) rendered frames); the heads' Gemm/MatMul stay float."""
+    import onnx
+    from onnxruntime.quantization import (
+        CalibrationDataReader,
+        CalibrationMethod,
+        QuantFormat,
+        QuantType,
+        quantize_static,
+    )
+    from onnxruntime.quantization.shape_inference import quant_pre_process
+
+    class _Reader(CalibrationDataReader):  # type: ignore[misc]
+        def __init__(self) -> None:
+            n = min(len(left), QUANT_CALIBRATION_PAIRS)
+            self._it = iter(
+                [{"left": left[s : s + batch], "right": right[s : s + batch]} for s in range(0, n, batch)]
+            )
+
+        def get_next(self) -> dict[str, NDArray[np.uint8]] | None:
+            return next(self._it, None)
+
+    if len(left) == 0 or len(left) != len(right):
+        raise ValueError(
+            f"int8 calibration needs equal, non-empty frame batches (got {len(left)}, {len(right)})"
+        )
+    pre = out.with_name(out.stem + "_pre.onnx")
+    quant_pre_process(str(fp32_path), str(pre), skip_symbolic_shape=True)
+    heads = [n.name for n in onnx.load(str(pre)).graph.node if n.op_type in ("Gemm", "MatMul")]
+    quantize_static(
+        str(pre),
+        str(out),
+        _Reader(),
+        quant_format=QuantFormat.QDQ,
+        per_channel=True,
+        activation_type=QuantType.QUInt8,
+        weight_type=QuantType.QInt8,
+        calibrate_method=CalibrationMethod.MinMax,
+        nodes_to_exclude=heads,
+    )
+    pre.unlink(missing_ok=True)
 
 
 def cached_export(
     ens: DeepEnsemble,
     precision: str = "fp32",
     cache_dir: Path | None = None,
+    calibration_frames: tuple[NDArray[np.uint8], NDArray[np.uint8]] | None = None,
 ) -> Path:
-    """Path of the ONNX export of `ens` at `precision`, exported on first use (atomic write, sha256 sidecar)."""
+    """Path of the ONNX export of `ens` at `precision`, exported on first use (atomic write, sha256 sidecar).
+    ``int8`` needs `calibration_frames` (left, right): rendered in-distribution frames for the activation ranges
+    (their digest is part of the cache key, so new frames or new weights give a new model)."""
     if precision not in PRECISIONS:
         raise ValueError(f"precision must be one of {PRECISIONS} (got {precision!r})")
+    if precision != "fp32" and calibration_frames is None:
+        raise ValueError(
+            f"precision {precision!r} needs calibration_frames (rendered in-distribution frames)"
+        )
     root = Path(cache_dir) if cache_dir is not None else default_cache_dir()
     try:
         root.mkdir(parents=True, exist_ok=True)
@@ -164,14 +254,19 @@ def cached_export(
         # no writable home (a container, a CI runner): the export still works, cached per machine boot
         root = Path(tempfile.gettempdir()) / "conformal-acc"
         root.mkdir(parents=True, exist_ok=True)
-    key = cache_key(ens, precision)
+    cal_digest = "" if calibration_frames is None else frames_digest(*calibration_frames)
+    key = cache_key(ens, precision, cal_digest)
     target = root / f"ensemble_{precision}_{key}.onnx"
     sidecar = target.with_suffix(".sha256")
     if target.is_file() and sidecar.is_file() and sidecar.read_text().strip() == _sha256(target):
         return target
+    fp32 = cached_export(ens, "fp32", cache_dir) if precision != "fp32" else None
     with tempfile.TemporaryDirectory(dir=root) as tmp:
-        out = Path(tmp) / "fp32.onnx"
-        export_onnx(ens, out)
+        out = Path(tmp) / f"{precision}.onnx"
+        if fp32 is not None and calibration_frames is not None:
+            quantize_int8(fp32, out, *calibration_frames)
+        else:
+            export_onnx(ens, out)
         digest = _sha256(out)
         os.replace(out, target)
     tmp_side = sidecar.with_suffix(f".tmp{os.getpid()}")
@@ -217,8 +312,10 @@ class ServedEnsemble:
         self.spec = spec
         self.calibration_scores: NDArray[np.float64] = np.sort(np.asarray(calibration_scores, np.float64))
         self._small = _session(self.onnx_path, self.settings.threads)
-        big = self.settings.big_batch_threads
-        self._big = self._small if big == self.settings.threads else _session(self.onnx_path, big)
+        # one session with one intra-op thread, run concurrently by the workers (InferenceSession.run is
+        # thread-safe); the same session as `_small` when that has one thread
+        self._one = self._small if self.settings.threads == 1 else _session(self.onnx_path, 1)
+        self._pool: ThreadPoolExecutor | None = None
         self.last_embedding: NDArray[np.float32] | None = None
         """Path embeddings z (B, sum embed_dim) of the last call (`perception.ood` reads them)."""
 
@@ -227,11 +324,23 @@ class ServedEnsemble:
         cls,
         ens: DeepEnsemble,
         settings: ServeSettings | None = None,
+        calibration_frames: tuple[NDArray[np.uint8], NDArray[np.uint8]] | None = None,
     ) -> ServedEnsemble:
-        """Export (or reuse the cached export of) `ens` and serve it, with the ensemble's calibration scores."""
+        """Export (or reuse the cached export of) `ens` and serve it, with the ensemble's calibration scores.
+        A quantised precision needs `calibration_frames`; its scores are the fp32 model's until `recalibrate`
+        computes the served model's own (the conformal guarantee is for the model that is served)."""
         settings = settings or ServeSettings()
-        path = cached_export(ens, settings.precision, settings.cache_dir)
+        path = cached_export(ens, settings.precision, settings.cache_dir, calibration_frames)
         return cls(path, ens.spec, ens.calibration_scores, settings)
+
+    def recalibrate(
+        self, left_u8: NDArray[np.uint8], right_u8: NDArray[np.uint8], headway_m: NDArray[np.float64]
+    ) -> NDArray[np.float64]:
+        """Replace the calibration scores by the served model's own on a calibration split (headways clipped
+        to the model's range, as training does); returns them sorted."""
+        d = np.minimum(np.asarray(headway_m, dtype=np.float64), self.range_m)
+        self.set_calibration_scores(self.scores(left_u8, right_u8, d))
+        return self.calibration_scores
 
     @property
     def range_m(self) -> float:
@@ -260,6 +369,51 @@ class ServedEnsemble:
             )
         return np.ascontiguousarray(a)
 
+    @property
+    def pool(self) -> ThreadPoolExecutor | None:
+        """The worker threads of big batches: `ServeSettings.big_batch_threads` - 1 of them, because the
+        calling thread is the last worker (`gather`); None with one thread."""
+        if self._pool is None and self.settings.big_batch_threads > 1:
+            self._pool = ThreadPoolExecutor(self.settings.big_batch_threads - 1, thread_name_prefix="served")
+        return self._pool
+
+    def close(self) -> None:
+        """Stop the worker threads (a later big batch starts them again)."""
+        if self._pool is not None:
+            self._pool.shutdown(wait=True)
+            self._pool = None
+
+    def submit(self, fn: Any, *args: Any) -> Job:
+        """Queue ``fn(*args)`` for a worker thread (no workers: it runs at `gather`). The loop submits each
+        rendered chunk of egos with `run_chunk` while it renders the next one."""
+        pool = self.pool
+        return Job(pool.submit(fn, *args) if pool is not None else None, fn, args)
+
+    @staticmethod
+    def gather(jobs: list[Job]) -> list[Any]:
+        """The jobs' results in order. The calling thread runs every job that no worker has started yet, from
+        the last one back (the workers take them from the front), so exactly `big_batch_threads` threads work
+        and none waits while work is queued; a job's exception is raised here."""
+        out: list[Any] = [None] * len(jobs)
+        for i in range(len(jobs) - 1, -1, -1):
+            j = jobs[i]
+            if j.future is None or j.future.cancel():
+                out[i] = j.fn(*j.args)
+        for i, j in enumerate(jobs):
+            if j.future is not None and not j.future.cancelled():
+                out[i] = j.future.result()
+        return out
+
+    def run_chunk(
+        self, left_u8: NDArray[np.uint8], right_u8: NDArray[np.uint8]
+    ) -> tuple[NDArray[np.float32], NDArray[np.float32], NDArray[np.float32]]:
+        """One call on the one-thread session, in the calling thread: raw float32 (mu, var, z) of the chunk."""
+        left, right = self._check("left", left_u8), self._check("right", right_u8)
+        if len(left) != len(right):
+            raise ValueError(f"left and right batch sizes differ ({len(left)} vs {len(right)})")
+        mu, var, z = self._one.run(None, {"left": left, "right": right})
+        return mu, var, z
+
     def run(
         self, left_u8: NDArray[np.uint8], right_u8: NDArray[np.uint8], batch_size: int = 256
     ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float32]]:
@@ -267,18 +421,27 @@ class ServedEnsemble:
         left, right = self._check("left", left_u8), self._check("right", right_u8)
         if len(left) != len(right):
             raise ValueError(f"left and right batch sizes differ ({len(left)} vs {len(right)})")
-        sess = self._big if len(left) >= BIG_BATCH else self._small
-        mus, vars_, zs = [], [], []
-        for s in range(0, max(len(left), 1), batch_size):
-            mu, var, z = sess.run(
-                None, {"left": left[s : s + batch_size], "right": right[s : s + batch_size]}
-            )
-            mus.append(mu)
-            vars_.append(var)
-            zs.append(z)
-        z_all = np.concatenate(zs).astype(np.float32, copy=False)
+        outs: list[Any]
+        if len(left) >= BIG_BATCH and self.pool is not None:
+            c = self.settings.chunk_pairs
+            jobs = [
+                self.submit(self.run_chunk, left[s : s + c], right[s : s + c]) for s in range(0, len(left), c)
+            ]
+            outs = self.gather(jobs)
+        else:
+            step = max(batch_size, 1)
+            outs = [
+                self._small.run(None, {"left": left[s : s + step], "right": right[s : s + step]})
+                for s in range(0, max(len(left), 1), step)
+            ]
+        return self.join(outs)
+
+    def join(self, outs: list[Any]) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float32]]:
+        """Concatenate chunk outputs (mu, var, z) as `run` returns them (and keep z in `last_embedding`)."""
+        z_all = np.concatenate([o[2] for o in outs]).astype(np.float32, copy=False)
         self.last_embedding = z_all
-        return np.concatenate(mus).astype(np.float64), np.concatenate(vars_).astype(np.float64), z_all
+        mu = np.concatenate([o[0] for o in outs]).astype(np.float64)
+        return mu, np.concatenate([o[1] for o in outs]).astype(np.float64), z_all
 
     def predict_paths(
         self, left_u8: NDArray[np.uint8], right_u8: NDArray[np.uint8], batch_size: int = 256
