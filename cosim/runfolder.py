@@ -309,23 +309,7 @@ def execute(
         wall_s=wall_s,
         collision=collision,
         per_ego_extra=ssm,
-        extra={
-            "scenario": scenario.name,
-            "controller": scenario.controller.name,
-            "perception": scenario.perception.provider,
-            "weather": getattr(scenario.weather, "kind", None),
-            "seed": scenario.seed,
-            "egos_n": len(loop.ego_ids) if loop is not None else 0,
-            "render": render,
-            "report_alpha": loop.settings.report_alpha if loop is not None else None,
-            "q_report": loop.q_report if loop is not None else None,
-            "end_reason": loop.end_reason if loop is not None and completed else None,
-            "left_network": loop.left_network if loop is not None else None,
-            "perception_errors": perception_errors(loop),
-            "completed": completed,
-            "error": error,
-            "total_wall_s": time.perf_counter() - t_start,
-        },
+        extra=episode_extra(scenario, loop, render=render, completed=completed, error=error, t_start=t_start),
     )
     try:
         paths = write_run(
@@ -368,6 +352,30 @@ def execute(
     if collision is not None:
         _say(f"collision at t = {collision['time_s']:.1f} s involving {', '.join(collision['egos'])}")
     return code
+
+
+def episode_extra(
+    scenario: Any, loop: Any, *, render: bool, completed: bool, error: str | None, t_start: float
+) -> dict[str, Any]:
+    """The metrics of an episode beyond `run_metrics`' (what ran and how it ended): the same keys in
+    `cosim run`'s metrics.json and a study episode's result (``loop`` None: the run failed before the loop)."""
+    return {
+        "scenario": scenario.name,
+        "controller": scenario.controller.name,
+        "perception": scenario.perception.provider,
+        "weather": getattr(scenario.weather, "kind", None),
+        "seed": scenario.seed,
+        "egos_n": len(loop.ego_ids) if loop is not None else 0,
+        "render": render,
+        "report_alpha": loop.settings.report_alpha if loop is not None else None,
+        "q_report": loop.q_report if loop is not None else None,
+        "end_reason": getattr(loop, "end_reason", None) if loop is not None and completed else None,
+        "left_network": getattr(loop, "left_network", None) if loop is not None else None,
+        "perception_errors": perception_errors(loop),
+        "completed": completed,
+        "error": error,
+        "total_wall_s": time.perf_counter() - t_start,
+    }
 
 
 def perception_errors(loop: Any) -> dict[str, Any] | None:

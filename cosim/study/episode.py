@@ -60,7 +60,7 @@ def episode_metrics(scenario: Any, *, render: bool = True) -> dict[str, Any]:
     t_start = time.perf_counter()
     records: list[Any] = []
     ssm: dict[str, dict[str, Any]] = {}
-    from cosim.runfolder import perception_errors
+    from cosim.runfolder import episode_extra
     from cosim.study.traffic import TrafficMonitor, string_stability
 
     traffic: TrafficMonitor | None = None
@@ -88,21 +88,9 @@ def episode_metrics(scenario: Any, *, render: bool = True) -> dict[str, Any]:
         collision=loop.collision,
         per_ego_extra=ssm,
         extra={
-            "scenario": scenario.name,
-            "controller": scenario.controller.name,
-            "perception": scenario.perception.provider,
-            "weather": getattr(scenario.weather, "kind", None),
-            "seed": scenario.seed,
-            "egos_n": len(loop.ego_ids),
-            "render": render,
-            "report_alpha": loop.settings.report_alpha,
-            "q_report": loop.q_report,
-            "end_reason": getattr(loop, "end_reason", None),
-            "left_network": getattr(loop, "left_network", None),
-            "perception_errors": perception_errors(loop),
-            "completed": bool(loop.done),
-            "error": None,
-            "total_wall_s": time.perf_counter() - t_start,
+            **episode_extra(
+                scenario, loop, render=render, completed=bool(loop.done), error=None, t_start=t_start
+            ),
             # beyond `cosim run`'s metrics.json: traffic-scale metrics (None without background traffic)
             **(traffic.metrics() if traffic is not None else {}),
             **(string_stability(records) if len(loop.ego_ids) > 1 else {}),
