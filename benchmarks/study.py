@@ -27,7 +27,7 @@ sys.path.insert(0, str(ROOT))
 from cosim.study.episode import Task  # noqa: E402
 from cosim.study.executors import LocalPool, make_executor  # noqa: E402
 from cosim.study.results import robustness  # noqa: E402
-from cosim.study.runner import run_study  # noqa: E402
+from cosim.study.runner import episodes_of, run_study  # noqa: E402
 from cosim.study.samplers import make_sampler  # noqa: E402
 from cosim.study.spec import SamplerSpec, load_study, parse_study  # noqa: E402
 
@@ -49,13 +49,11 @@ def _oracle_braking(tmp: Path, small: bool):
 
 def _tasks(spec, tmp: Path, tag: str) -> list[Task]:
     out = []
-    for combo in spec.combinations():
-        for point in make_sampler(spec.axes, spec.sampler).ask():
-            ep = spec.episode(combo, point)
-            d = tmp / tag / ep.id
-            d.mkdir(parents=True, exist_ok=True)
-            (d / "scenario.toml").write_text(ep.scenario_toml)
-            out.append(Task(ep.id, str(d / "scenario.toml"), str(d), render=spec.render))
+    for ep in episodes_of(spec):
+        d = tmp / tag / ep.id
+        d.mkdir(parents=True, exist_ok=True)
+        (d / "scenario.toml").write_text(ep.scenario_toml)
+        out.append(Task(ep.id, str(d / "scenario.toml"), str(d), render=spec.render))
     return out
 
 

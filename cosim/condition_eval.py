@@ -21,6 +21,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from cosim.study.results import shown_path
 from perception.jsonio import write_json
 
 LEVELS = (0.8, 0.9, 0.95)
@@ -65,14 +66,6 @@ def _model_dir(model: str | Path | None) -> Path:
         if isinstance(model, str) and (root / model).is_dir():
             return root / model
         return Path(str(model))
-
-
-def _shown(path: Path) -> str:
-    """The folder relative to the working directory when under it (no machine paths in committed docs)."""
-    try:
-        return str(path.resolve().relative_to(Path.cwd().resolve()))
-    except ValueError:
-        return str(path)
 
 
 def _predict(est: Any, left: NDArray[np.uint8], right: NDArray[np.uint8], batch: int = 256) -> Any:
@@ -153,7 +146,7 @@ def evaluate_conditions(
     t0 = time.perf_counter()
     scenes = generate_scenes(n, seed=seed, settings=settings)
     out: dict[str, Any] = {
-        "model": _shown(folder),
+        "model": shown_path(folder),
         "mondrian": hasattr(est, "calibration"),
         "n_scenes": n,
         "seed": seed,

@@ -216,8 +216,10 @@ class CoSimLoop:
         self._fallback_until = [-1] * len(self.ego_ids)
         self._request_since = [-1] * len(self.ego_ids)
         """Step at which each ego's current take-over request began (-1: none)."""
-        self._driver_steps = (
-            None if fb is None or fb.driver_takeover_s is None else round(fb.driver_takeover_s / self.step_s)
+        self._driver_steps = (  # None: no driver model (not configured, or a session that cannot hand over)
+            None
+            if fb is None or fb.driver_takeover_s is None or not hasattr(session, "set_driver")
+            else round(fb.driver_takeover_s / self.step_s)
         )
         self._driving = [False] * len(self.ego_ids)
         self._fallback_ctrls: dict[tuple[str, float], EgoController] = {}
@@ -376,6 +378,26 @@ class CoSimLoop:
                 control_us.append(0.0)
                 continue
             est = estimates[i]
+            if est.ood_alarm:
+                self._fallback_until[i] = self.k + self._hold_steps
+            requested = self.k <= self._fallback_until[i]
+            if requested and self._request_since[i] < 0:
+                self._request_since[i] = self.k
+            elif not requested:
+                self._request_since[i] = -1
+            driver = (
+                self._driver_steps is not None
+                and requested
+                and self.k - self._request_since[i] >= self._driver_steps
+            )
+            if driver != self._driving[i]:
+                self.session.set_driver(e, driver)
+                self._driving[i] = driver
+            if driver:  # the driver drives: no fail-safe, no plan (a camera fault is not the driver's)
+                plans.append(None)
+                commands.append(math.nan)
+                control_us.append(0.0)
+                continue
             if est.fault:
                 # untrusted perception: the fail-safe, as the MPC's own contingency (brake at a_min)
                 a = float(ctrl.settings.a_min_mps2)
@@ -386,28 +408,6 @@ class CoSimLoop:
                 continue
             # the lead-acceleration margin folded into the centre: the lower ends the tube uses stay exact
             xbar_c, r_c = est.control_box()
-
-            if est.ood_alarm:
-                self._fallback_until[i] = self.k + self._hold_steps
-            requested = self.k <= self._fallback_until[i]
-            if requested and self._request_since[i] < 0:
-                self._request_since[i] = self.k
-            elif not requested:
-                self._request_since[i] = -1
-            driver = (
-                requested
-                and self._driver_steps is not None
-                and self.k - self._request_since[i] >= self._driver_steps
-                and hasattr(self.session, "set_driver")
-            )
-            if driver != self._driving[i]:
-                self.session.set_driver(e, driver)
-                self._driving[i] = driver
-            if driver:
-                plans.append(None)
-                commands.append(math.nan)
-                control_us.append(0.0)
-                continue
             if requested:
                 ctrl = self._fallback(e, ctrl, est)
             t0 = time.perf_counter()
@@ -455,10 +455,10 @@ class CoSimLoop:
                     plan=plan,
                     command_mps2=command,
                     applied_mps2=applied,
-                    status="fault"
-                    if est.fault and not self.controllers[e].external
-                    else "driver"
+                    status="driver"
                     if driven
+                    else "fault"
+                    if est.fault and not self.controllers[e].external
                     else "external"
                     if plan is None
                     else str(getattr(plan.status, "value", plan.status)),

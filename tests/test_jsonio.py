@@ -37,7 +37,7 @@ def test_numpy_enums_paths_dataclasses_and_keys() -> None:
         1: np.int64(3),
         "flag": np.bool_(True),
         "colour": Colour.RED,
-        "path": Path("/tmp/x"),
+        "path": Path("runs") / "x",
         "pt": Point(np.float64(1.5), ("a",)),
         "arr": np.arange(3, dtype=np.int16),
     }
@@ -46,7 +46,7 @@ def test_numpy_enums_paths_dataclasses_and_keys() -> None:
         "1": 3,
         "flag": True,
         "colour": "red",
-        "path": "/tmp/x",
+        "path": "runs/x",
         "pt": {"x": 1.5, "tags": ["a"]},
         "arr": [0, 1, 2],
     }

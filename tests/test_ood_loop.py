@@ -48,7 +48,9 @@ def test_trace_and_metrics_report_the_monitor(tmp_path: Path) -> None:
     assert all(np.isfinite(r.ood_score) and r.ood_score >= 0 for r in recs)
     m = run_metrics(recs, step_s=s.step_s, v_set_mps=20.0, wall_s=1.0, collision=None)
     assert m["ood_alarm_rate"] == pytest.approx(np.mean([r.ood_alarm for r in recs]))
-    assert m["ood_alarm_rate"] <= 0.05  # clear, in distribution (the full-length check: /work/shared/checks)
+    assert (
+        m["ood_alarm_rate"] <= 0.05
+    )  # clear, in distribution (the full-length run: the ood-monitor acceptance check)
     write_run(tmp_path, recs, m, figure=False)
     rows = list(csv.DictReader(open(tmp_path / "trace.csv")))
     assert {r["ood"] for r in rows} <= {"0", "1"} and all(float(r["ood_score"]) >= 0 for r in rows)
