@@ -45,13 +45,60 @@ CONDITIONS: tuple[tuple[str, str, float, str], ...] = (
 """(name, weather kind, intensity, lead style)."""
 
 
-def load_model(model: str | Path | None) -> tuple[Any, Path]:
-    """(estimator, folder): a registered name or a weights folder; wrapped for Mondrian when it has one."""
-    from perception.ensemble import load_ensemble
-    from perception.mondrian import wrap_if_mondrian
+class EvalModel:
+    """What the loop's ensemble provider computes, for whole scene sets: the served model's per-path outputs
+    and embeddings in one pass, the mixture, the Mondrian group scale of sigma (when the model has one) and the
+    lead-presence decision (when it has one: free road reported as ``range_m``)."""
 
+    def __init__(self, folder: Path) -> None:
+        from perception.ensemble import load_ensemble
+        from perception.ensemble.serving import ServedEnsemble
+        from perception.mondrian import wrap_if_mondrian
+        from perception.presence import load_presence
+
+        ens = load_ensemble(folder)
+        self.served = ServedEnsemble.from_ensemble(ens)
+        wrapped = wrap_if_mondrian(ens, folder)
+        self.mondrian: Any = None if wrapped is ens else wrapped
+        self.calibration_scores = np.sort(np.asarray(wrapped.calibration_scores, dtype=np.float64))
+        self.range_m = float(ens.range_m)
+        self.presence = load_presence(folder)
+
+    def predict(
+        self, left: NDArray[np.uint8], right: NDArray[np.uint8], batch: int = 256
+    ) -> dict[str, NDArray[Any]]:
+        """{mu, var, mu_raw, free, groups (Mondrian only)} per pair; mu = mu_raw with the presence decision."""
+        from perception.ensemble.models import mixture
+
+        parts = [
+            self.served.run(left[i : i + batch], right[i : i + batch]) for i in range(0, len(left), batch)
+        ]
+        mus = np.concatenate([p[0] for p in parts])
+        vars_ = np.concatenate([p[1] for p in parts])
+        z = np.concatenate([p[2] for p in parts])
+        mu_raw, var = mixture(mus, vars_)
+        out: dict[str, NDArray[Any]] = {"mu_raw": np.asarray(mu_raw, dtype=np.float64)}
+        if self.mondrian is not None:
+            groups = np.concatenate(
+                [self.mondrian.groups(left[i : i + 2048]) for i in range(0, len(left), 2048)]
+            )
+            var = np.asarray(var) * np.array([self.mondrian._scales[g] for g in groups]) ** 2
+            out["groups"] = groups
+        out["var"] = np.asarray(var, dtype=np.float64)
+        free = (
+            np.zeros(len(mu_raw), dtype=bool)
+            if self.presence is None
+            else self.presence.is_free(z, mus, vars_)
+        )
+        out["free"] = free
+        out["mu"] = np.where(free, self.range_m, out["mu_raw"])
+        return out
+
+
+def load_model(model: str | Path | None) -> tuple[EvalModel, Path]:
+    """(model, folder): a registered name or a weights folder."""
     folder = _model_dir(model)
-    return wrap_if_mondrian(load_ensemble(folder), folder), folder
+    return EvalModel(folder), folder
 
 
 def _model_dir(model: str | Path | None) -> Path:
@@ -68,15 +115,6 @@ def _model_dir(model: str | Path | None) -> Path:
         return Path(str(model))
 
 
-def _predict(est: Any, left: NDArray[np.uint8], right: NDArray[np.uint8], batch: int = 256) -> Any:
-    mus, vars_ = [], []
-    for i in range(0, len(left), batch):
-        m, v = est.estimate(left[i : i + batch], right[i : i + batch])
-        mus.append(np.asarray(m))
-        vars_.append(np.asarray(v))
-    return np.concatenate(mus), np.concatenate(vars_)
-
-
 def _bin_mae(mu: NDArray[np.float64], d: NDArray[np.float64]) -> dict[str, float]:
     out = {}
     for lo, hi in TARGET_BINS_M:
@@ -85,21 +123,29 @@ def _bin_mae(mu: NDArray[np.float64], d: NDArray[np.float64]) -> dict[str, float
     return out
 
 
+FREE_TOLERANCE_M = 5.0
+"""Issue 9: free road reads as free road when the estimate is >= range_m - this; a lead closer than range_m -
+this that reads so is a missed lead."""
+
+
 def condition_metrics(
-    est: Any,
+    est: EvalModel,
     left: NDArray[np.uint8],
     right: NDArray[np.uint8],
     d_true: NDArray[np.float64],
     has_lead: NDArray[np.bool_],
+    pred: dict[str, NDArray[Any]] | None = None,
 ) -> dict[str, Any]:
-    """Every number of one condition: MAE per bin, pooled coverage, Mondrian coverage per group, free road."""
+    """Every number of one condition: MAE per bin, pooled coverage, Mondrian coverage per group, free-road
+    reads and missed leads (with and without the presence decision)."""
     from perception.conformal import conformal_quantile
 
     range_m = float(est.range_m)
     d = np.minimum(d_true, range_m)
-    mu, var = _predict(est, left, right)
+    p = est.predict(left, right) if pred is None else pred
+    mu, var = p["mu"], p["var"]
     sigma = np.sqrt(var)
-    scores = np.sort(np.asarray(est.calibration_scores, dtype=np.float64))
+    scores = est.calibration_scores
     lead = has_lead & (d < range_m)
     res: dict[str, Any] = {
         "n": int(len(d)),
@@ -113,17 +159,29 @@ def condition_metrics(
         res["coverage"][f"{lvl:.2f}"] = float(np.mean(np.abs(mu - d) <= q * sigma))
         res["mean_width_m"][f"{lvl:.2f}"] = float(np.mean(2 * q * sigma))
     free = ~has_lead
+    limit = range_m - FREE_TOLERANCE_M
+    near = has_lead & (d < limit)
+    reads = mu >= limit
+    raw_reads = p["mu_raw"] >= limit
+    # A phantom lead: free road read closer than range_m - 5 m; a missed lead: a lead closer than that read
+    # as free road (the safety-relevant error).
     res["free_road"] = {
         "n": int(free.sum()),
-        "reads_free": float(np.mean(mu[free] >= range_m - 5.0)) if free.any() else float("nan"),
+        "reads_free": float(np.mean(reads[free])) if free.any() else float("nan"),
+        "reads_free_ensemble_only": float(np.mean(raw_reads[free])) if free.any() else float("nan"),
+        "presence_says_free": float(np.mean(p["free"][free])) if free.any() else float("nan"),
+        "n_lead_near": int(near.sum()),
+        "missed_leads": int((reads & near).sum()),
+        "missed_leads_ensemble_only": int((raw_reads & near).sum()),
+        "missed_leads_within_40m": int((reads & near & (d < 40.0)).sum()),
     }
-    # A phantom lead: free road read as a lead closer than range_m - 5 m.
-    if hasattr(est, "groups") and hasattr(est, "calibration"):
+    if est.mondrian is not None:
         from perception.mondrian import group_coverage
 
-        groups = np.concatenate([est.groups(left[i : i + 2048]) for i in range(0, len(left), 2048)])
-        base_sigma = sigma / np.array([est.calibration.scale(g) for g in groups])
-        res["groups"] = group_coverage(mu, base_sigma, d, groups, est.calibration, LEVELS)
+        groups = p["groups"]
+        cal = est.mondrian.calibration
+        base_sigma = sigma / np.array([cal.scale(g) for g in groups])
+        res["groups"] = group_coverage(mu, base_sigma, d, groups, cal, LEVELS)
         res["group_share"] = {g: float(np.mean(groups == g)) for g in sorted(set(groups.tolist()))}
     return res
 
@@ -147,7 +205,8 @@ def evaluate_conditions(
     scenes = generate_scenes(n, seed=seed, settings=settings)
     out: dict[str, Any] = {
         "model": shown_path(folder),
-        "mondrian": hasattr(est, "calibration"),
+        "mondrian": est.mondrian is not None,
+        "presence": None if est.presence is None else est.presence.info.get("calibration"),
         "n_scenes": n,
         "seed": seed,
         "families": families,
@@ -158,14 +217,20 @@ def evaluate_conditions(
     for name, kind, inten, style in conditions:
         wx = WeatherSpec(kind, inten) if kind != "clear" else WeatherSpec("clear", 0.0)
         left, right = scenes.render(weather=wx, lead_style=style)
-        res = condition_metrics(est, left, right, d_true, scenes.has_lead)
+        pred = est.predict(left, right)
+        res = condition_metrics(est, left, right, d_true, scenes.has_lead, pred)
         out["conditions"][name] = res
         if name == "clear":
             fam = np.array([str(s).split("-")[0] for s in scenes.network])
             for f in sorted(set(fam.tolist())):
                 sel = fam == f
                 out["by_network_family_clear"][f] = condition_metrics(
-                    est, left[sel], right[sel], d_true[sel], scenes.has_lead[sel]
+                    est,
+                    left[sel],
+                    right[sel],
+                    d_true[sel],
+                    scenes.has_lead[sel],
+                    {k: v[sel] for k, v in pred.items()},
                 )
         if progress:
             print(
@@ -186,23 +251,29 @@ def markdown(res: dict[str, Any]) -> str:
     lines = [
         f"Model `{res['model']}`, {res['n_scenes']} fresh scenes (seed {res['seed']}, {res['families']} families)",
         "",
-        "| condition | MAE 2-20 | 20-40 | 40-60 | cov 0.8 | 0.9 | 0.95 | free road read | groups |",
-        "|---|---|---|---|---|---|---|---|---|",
+        "| condition | MAE 2-20 | 20-40 | 40-60 | cov 0.8 | 0.9 | 0.95 | free road read (ensemble only) "
+        "| missed leads < range - 5 m (ensemble only) | groups |",
+        "|---|---|---|---|---|---|---|---|---|---|",
     ]
     for name, c in res["conditions"].items():
         m, cv = c["mae_m"], c["coverage"]
         share = ", ".join(f"{g} {v:.2f}" for g, v in c.get("group_share", {}).items())
+        fr = c["free_road"]
         lines.append(
             f"| {name} | {f(m['2-20'])} | {f(m['20-40'])} | {f(m['40-60'])} | {f(cv['0.80'], 3)} | "
-            f"{f(cv['0.90'], 3)} | {f(cv['0.95'], 3)} | {f(c['free_road']['reads_free'], 3)} | {share} |"
+            f"{f(cv['0.90'], 3)} | {f(cv['0.95'], 3)} | {f(fr['reads_free'], 3)} "
+            f"({f(fr['reads_free_ensemble_only'], 3)}) | {fr['missed_leads']} / {fr['n_lead_near']} "
+            f"({fr['missed_leads_ensemble_only']}) | {share} |"
         )
-    lines += ["", "Clear weather by road family:", "", "| family | n | MAE 2-20 | 20-40 | 40-60 | cov 0.9 |"]
-    lines.append("|---|---|---|---|---|---|")
+    lines += ["", "Clear weather by road family:", ""]
+    lines.append("| family | n | MAE 2-20 | 20-40 | 40-60 | cov 0.9 | free road n | read (ensemble only) |")
+    lines.append("|---|---|---|---|---|---|---|---|")
     for fam, c in res["by_network_family_clear"].items():
-        m = c["mae_m"]
+        m, fr = c["mae_m"], c["free_road"]
         lines.append(
             f"| {fam} | {c['n']} | {f(m['2-20'])} | {f(m['20-40'])} | {f(m['40-60'])} | "
-            f"{f(c['coverage']['0.90'], 3)} |"
+            f"{f(c['coverage']['0.90'], 3)} | {fr['n']} | {f(fr['reads_free'], 3)} "
+            f"({f(fr['reads_free_ensemble_only'], 3)}) |"
         )
     if res.get("mondrian"):
         lines += ["", "Mondrian coverage per predicted group (all conditions pooled per group):", ""]
@@ -224,13 +295,22 @@ def main(argv: Sequence[str] | None = None) -> int:
     p.add_argument("--n", type=int, default=800, help="fresh scenes (rendered once per condition)")
     p.add_argument("--seed", type=int, default=77)
     p.add_argument("--families", choices=("all_conditions", "paper"), default="all_conditions")
+    p.add_argument(
+        "--conditions", nargs="*", default=None, help=f"subset of {[c[0] for c in CONDITIONS]} (default: all)"
+    )
     p.add_argument("--out", default="runs/eval_conditions")
     args = p.parse_args(argv)
     if args.n < 10:
         print(f"error: --n must be >= 10 (got {args.n})", file=sys.stderr)
         return 2
     try:
-        res = evaluate_conditions(args.model, args.n, args.seed, families=args.families)
+        conds = CONDITIONS
+        if args.conditions:
+            unknown = sorted(set(args.conditions) - {c[0] for c in CONDITIONS})
+            if unknown:
+                raise ValueError(f"--conditions: unknown {unknown} (valid: {[c[0] for c in CONDITIONS]})")
+            conds = tuple(c for c in CONDITIONS if c[0] in args.conditions)
+        res = evaluate_conditions(args.model, args.n, args.seed, conds, families=args.families)
     except (OSError, ValueError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

@@ -512,6 +512,7 @@ class EnsembleProvider:
         from perception.ensemble.serving import ServeSettings, serve
         from perception.mondrian import wrap_if_mondrian
         from perception.ood import load_monitor
+        from perception.presence import load_presence
 
         # One thread: a batch of a few stereo pairs gains nothing from more, and on a loaded machine OpenMP
         # spin-waiting made two threads 10-20x slower (measured); studies parallelise over processes instead.
@@ -532,6 +533,9 @@ class EnsembleProvider:
                 f"ensemble {model or 'perception/weights'} has no calibration scores: calibrate it first"
             )
         self.ood_monitor = load_monitor(SHIPPED_DIR if model is None else model)
+        # A model with a calibrated lead-presence decision (perception.presence, lead_presence.npz) reports
+        # free road as range_m where that decision says so (the paper model has none: its outputs are as before)
+        self.presence = load_presence(SHIPPED_DIR if model is None else model)
         self.box_kind = box
         settings = _box_settings(box_settings)
         self.dv_calibration_scores = None
@@ -643,13 +647,14 @@ class EnsembleProvider:
     ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float32] | None]:
         """Mixture (mu, var) and, for the served or the eager shipped ensemble, the path embeddings z (one pass).
         Any other estimator put in `estimator` (a wrapper, a test's fault injector) is called through the
-        HeadwayEstimator protocol; it has no embeddings, so its frames are not scored."""
+        HeadwayEstimator protocol; it has no embeddings, so its frames are not scored and get no presence
+        decision. With a presence decision, frames it calls free road report ``range_m``."""
         from perception.ensemble.models import mixture
         from perception.ensemble.serving import ServedEnsemble, torch_run
 
         if isinstance(self.estimator, ServedEnsemble):
             mus, vars_, z = self.estimator.join(self.estimator.gather(self._jobs(left, right)))
-        elif self.estimator is self.ensemble and self.ood_monitor is not None:
+        elif self.estimator is self.ensemble and (self.ood_monitor is not None or self.presence is not None):
             mus, vars_, z = torch_run(self.ensemble, left, right)
         else:
             m = self.mondrian
@@ -662,6 +667,10 @@ class EnsembleProvider:
                 [self.mondrian._scales[g] for g in self.mondrian.groups(left, right)], dtype=np.float64
             )
             var = np.asarray(var) * c**2
+        if self.presence is not None:
+            from perception.presence import apply_presence
+
+            mu = apply_presence(mu, self.presence.is_free(z, mus, vars_), self.range_m)
         return mu, var, z
 
     def perceive(
