@@ -29,7 +29,10 @@ estimate farther than physics allows is held and widened, status ``held`` / ``cl
 
 "Free road": when no lead is within perception range, the oracle and noisy providers report the range as the
 headway and a zero relative speed (what a camera would see: nothing closer than its range); the ensemble reports
-whatever its images say, which by its training convention is its `range_m`.
+whatever its images say, which by its training convention is its `range_m`. A model with a calibrated
+lead-presence decision next to its weights (`perception.presence`, today the all-conditions model) reports
+`range_m` wherever that decision calls the frame free road; the plausibility gate still holds a tracked lead that
+suddenly reads as free road.
 """
 
 from __future__ import annotations
