@@ -25,6 +25,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from cosim.study.results import shown_path
 from perception.jsonio import dumps, write_json
 
 DEFAULT_EVAL_SEED = 11
@@ -127,7 +128,7 @@ def calibrate_presence(
     lead_cal = pres.calibration_leads(cal_sc.headway_m, cal_sc.has_lead)
     pres.calibrate(zc[lead_cal], mc[lead_cal], vc[lead_cal], cal_sc.headway_m[lead_cal])
     res: dict[str, Any] = {
-        "model": str(folder),
+        "model": shown_path(folder),
         "scenes": {
             "fit": {"split": "cal", "n": len(fit_sc), "seed": split_seed(base, "cal")},
             "calibration": {"split": "test", "n": len(cal_sc), "seed": split_seed(base, "test")},
