@@ -19,6 +19,7 @@ calibration and test scenes come from different SUMO runs than training and than
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import sys
 import time
 from collections.abc import Sequence
@@ -63,13 +64,25 @@ def scenes_hw(scenes: Any) -> tuple[int, int]:
 
 
 def features(
-    served: Any, left: NDArray[np.uint8], right: NDArray[np.uint8]
+    served: Any, left: NDArray[np.uint8], right: NDArray[np.uint8], monitor: Any = None
 ) -> tuple[NDArray[np.float32], NDArray[np.float64]]:
-    """What the monitor reads: the served model's embeddings and the image statistics."""
+    """What the monitor reads: the served model's embeddings and the image statistics (the monitor's kind;
+    without one, `perception.ood.image_features`)."""
     from perception.ood import image_features
 
     _, _, z = served.run(left, right)
-    return np.asarray(z), image_features(left, right)
+    img = image_features(left, right) if monitor is None else monitor.image_features(left, right)
+    return np.asarray(z), img
+
+
+def condition_labels(scenes: Any, weathers: Sequence[Any]) -> NDArray[np.str_]:
+    """The condition group of each scene for a per-group image density: its drawn weather kind (each scene
+    rendered in its own weather) or the weather it is rendered in (round-robin over ``weathers``)."""
+    n = len(scenes)
+    if len(weathers) == 1 and weathers[0] is None:
+        return np.asarray(scenes.weather_kind).astype(str)
+    names = ["clear" if w is None else f"{w.kind}:{w.intensity:g}" for w in weathers]
+    return np.array([names[i % len(names)] for i in range(n)])
 
 
 def calibrate(
@@ -110,11 +123,13 @@ def calibrate(
         raise ValueError(f"--scenes must be default or all_conditions (got {scenes_kind!r})")
     sets = {}
     scenes = {}
+    mon = OODMonitor(settings or OODSettings())
     for split, n in (("train", n_fit), ("cal", n_cal), ("test", n_test)):
         scenes[split] = sc = generate_scenes(n, split_seed(seed, split), scene_settings)
-        sets[split] = features(served, *render_conditions(sc, in_w, lead_style))
+        sets[split] = features(served, *render_conditions(sc, in_w, lead_style), mon)
         print(f"{split}: {n} scenes embedded ({time.perf_counter() - t0:.0f} s)", file=sys.stderr)
-    mon = OODMonitor(settings or OODSettings()).fit(*sets["train"]).calibrate(*sets["cal"])
+    groups = condition_labels(scenes["train"], in_w) if mon.settings.image_groups else None
+    mon.fit(*sets["train"], groups=groups).calibrate(*sets["cal"])
     res: dict[str, Any] = {
         "model": str(model or SHIPPED_DIR),
         "in_distribution": {
@@ -135,7 +150,7 @@ def calibrate(
             frames = render_conditions(test_scenes, in_w, "unseen")
         else:
             frames = render_conditions(test_scenes, [_weather(token)], lead_style)
-        res["alarm_rate"][token] = float(mon.alarm(*features(served, *frames)).mean())
+        res["alarm_rate"][token] = float(mon.alarm(*features(served, *frames, mon)).mean())
     mon.info = {k: v for k, v in res.items() if k != "settings"}
     if save:
         out = Path(model or SHIPPED_DIR) / OOD_FILE
@@ -164,17 +179,21 @@ def main(argv: list[str] | None = None) -> int:
         help="shifted conditions whose alarm rate is measured",
     )
     ap.add_argument("--false-alarm-rate", type=float, default=None, help="target (default OODSettings')")
+    ap.add_argument(
+        "--image-kind", default="global", choices=("global", "bands"), help="image statistics (OODSettings)"
+    )
+    ap.add_argument(
+        "--image-groups", action="store_true", help="one image density per condition group (OODSettings)"
+    )
     ap.add_argument("--no-save", action="store_true", help="measure only")
     ap.add_argument("--json", type=Path, default=None, help="also write the results here")
     args = ap.parse_args(argv)
     from perception.ood import OODSettings
 
-    st = (
-        OODSettings()
-        if args.false_alarm_rate is None
-        else OODSettings(false_alarm_rate=args.false_alarm_rate)
-    )
     try:
+        st = OODSettings(image_kind=args.image_kind, image_groups=args.image_groups)
+        if args.false_alarm_rate is not None:
+            st = dataclasses.replace(st, false_alarm_rate=args.false_alarm_rate)
         res = calibrate(
             args.model,
             n_fit=args.n_fit,

@@ -693,9 +693,7 @@ class EnsembleProvider:
             var = np.asarray(var, dtype=np.float64).reshape(n)
             faults = [""] * n
             if self.ood_monitor is not None and z is not None:
-                from perception.ood import image_features
-
-                scores = self.ood_monitor.score(z, image_features(left, right))
+                scores = self.ood_monitor.score(z, self.ood_monitor.image_features(left, right))
                 alarms = scores > self.ood_monitor.threshold
         except Exception as exc:  # noqa: BLE001 - a failing estimator is a perception fault: fail safe, go on
             mu, var = np.full(n, math.nan), np.full(n, math.nan)

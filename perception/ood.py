@@ -46,9 +46,13 @@ from numpy.typing import NDArray
 
 OOD_FILE = "ood_monitor.npz"
 """File name of a model's calibrated monitor, in its weights directory."""
-FORMAT_VERSION = 2
+FORMAT_VERSION = 3
+"""3 added `OODSettings.image_kind` / `image_groups`; format 2 files (their defaults) still load."""
 IMAGE_FEATURES = 20
 """Length of `image_features` per stereo pair."""
+BAND_ROWS = (0.0, 0.35, 0.55, 0.75, 1.0)
+"""Row fractions bounding the horizontal bands of `band_features` (sky, horizon, middle, near road)."""
+IMAGE_KINDS = ("global", "bands")
 
 
 class OODNotReadyError(RuntimeError):
@@ -66,6 +70,14 @@ class OODSettings:
     because closed-loop frames are correlated and not exactly the calibration scenes."""
     ridge: float = 1e-6
     """Added to the kept eigenvalues (relative to the largest) so that a flat direction cannot divide by ~0."""
+    image_kind: str = "global"
+    """Image statistics read: ``global`` (`image_features`, 20 per pair) or ``bands`` (`band_features`: the
+    condition classifier's statistics plus brightness, contrast, saturation, dark channel and gradients per
+    horizontal band of the left image; fog lifts the dark channel and flattens the contrast of the far bands)."""
+    image_groups: bool = False
+    """Fit one image-statistics density per condition group (the labels passed to `OODMonitor.fit`) and score
+    a frame by its nearest group (the smallest score); False: one density over all training conditions, which
+    for a model trained on clear, rain and night together is too broad to see fog."""
 
     def __post_init__(self) -> None:
         if isinstance(self.components, bool) or not isinstance(self.components, int) or self.components < 1:
@@ -76,6 +88,10 @@ class OODSettings:
             )
         if not self.ridge >= 0.0:
             raise ValueError(f"OODSettings.ridge must be >= 0 (got {self.ridge!r})")
+        if self.image_kind not in IMAGE_KINDS:
+            raise ValueError(f"OODSettings.image_kind must be one of {IMAGE_KINDS} (got {self.image_kind!r})")
+        if not isinstance(self.image_groups, bool):
+            raise ValueError(f"OODSettings.image_groups must be a bool (got {self.image_groups!r})")
 
 
 def image_features(left: NDArray[np.uint8], right: NDArray[np.uint8]) -> NDArray[np.float64]:
@@ -99,6 +115,45 @@ def image_features(left: NDArray[np.uint8], right: NDArray[np.uint8]) -> NDArray
             np.abs(np.diff(g, axis=1)).mean(axis=(1, 2))[:, None],
         ]
     return np.concatenate(out, axis=1).astype(np.float64)
+
+
+def band_features(left: NDArray[np.uint8], right: NDArray[np.uint8]) -> NDArray[np.float64]:
+    """(B, 10 + 6 * 4) statistics of the left images: `perception.mondrian.image_features` and, per band of
+    `BAND_ROWS`, mean and spread of the grey level, mean saturation (max - min channel), mean dark channel (min
+    channel) and mean |horizontal| and |vertical| gradient (about 0.1 ms per pair)."""
+    from perception.mondrian import image_features as condition_features
+
+    a = np.asarray(left)
+    if a.dtype != np.uint8 or a.ndim != 4 or a.shape[-1] != 3:
+        raise ValueError(f"band_features: need uint8 (B, H, W, 3) batches (got {a.dtype} {a.shape})")
+    x = a.astype(np.float32) * (1.0 / 255.0)
+    g = x.mean(axis=-1)
+    hi, lo = x.max(axis=-1), x.min(axis=-1)
+    gx = np.abs(np.diff(g, axis=2))
+    gy = np.abs(np.diff(g, axis=1))
+    h = g.shape[1]
+    out = [condition_features(a)]
+    rows = [round(f * h) for f in BAND_ROWS]
+    for r0, r1 in zip(rows[:-1], rows[1:]):
+        out.append(
+            np.stack(
+                [
+                    g[:, r0:r1].mean(axis=(1, 2)),
+                    g[:, r0:r1].std(axis=(1, 2)),
+                    (hi - lo)[:, r0:r1].mean(axis=(1, 2)),
+                    lo[:, r0:r1].mean(axis=(1, 2)),
+                    gx[:, r0:r1].mean(axis=(1, 2)),
+                    gy[:, r0 : min(r1, h - 1)].mean(axis=(1, 2)),
+                ],
+                axis=1,
+            )
+        )
+    return np.concatenate(out, axis=1).astype(np.float64)
+
+
+def image_dim(kind: str) -> int:
+    """Length of the image statistics of ``kind`` (`IMAGE_KINDS`)."""
+    return IMAGE_FEATURES if kind == "global" else 10 + 6 * (len(BAND_ROWS) - 1)
 
 
 class _Density:
@@ -162,6 +217,45 @@ class _Density:
         return d
 
 
+class _GroupDensity:
+    """One `_Density` per condition group; a frame's score is its smallest (its nearest group's)."""
+
+    def __init__(self, dim: int, ridge: float) -> None:
+        self.dim = dim
+        self.ridge = ridge
+        self.groups: list[str] = []
+        self.parts: list[_Density] = []
+
+    @property
+    def mean(self) -> NDArray[np.float64] | None:
+        return None if not self.parts else self.parts[0].mean
+
+    def fit(self, x: NDArray[np.float64], what: str, labels: NDArray[np.str_]) -> None:
+        self.groups, self.parts = [], []
+        for g in sorted(set(labels.tolist())):
+            d = _Density(self.dim, self.ridge)
+            d.fit(x[labels == g], f"{what} of group {g!r}")
+            self.groups.append(str(g))
+            self.parts.append(d)
+
+    def score(self, x: NDArray[np.float64]) -> NDArray[np.float64]:
+        out: NDArray[np.float64] = np.min(np.stack([d.score(x) for d in self.parts]), axis=0)
+        return out
+
+    def arrays(self, prefix: str) -> dict[str, NDArray[Any]]:
+        out: dict[str, NDArray[Any]] = {f"{prefix}_groups": np.array(self.groups)}
+        for i, d in enumerate(self.parts):
+            out.update(d.arrays(f"{prefix}_g{i}"))
+        return out
+
+    @classmethod
+    def from_arrays(cls, f: Any, prefix: str, ridge: float, dim: int) -> _GroupDensity:
+        gd = cls(dim, ridge)
+        gd.groups = [str(g) for g in f[f"{prefix}_groups"]]
+        gd.parts = [_Density.from_arrays(f, f"{prefix}_g{i}", ridge) for i in range(len(gd.groups))]
+        return gd
+
+
 class OODMonitor:
     """Embedding and image-statistics density scores with split-conformal thresholds. Call order: `fit`,
     `calibrate`, then `score` / `alarm`; out of order raises `OODNotReadyError`."""
@@ -169,7 +263,12 @@ class OODMonitor:
     def __init__(self, settings: OODSettings | None = None) -> None:
         self.settings = settings or OODSettings()
         self._z = _Density(self.settings.components, self.settings.ridge)
-        self._img = _Density(IMAGE_FEATURES, self.settings.ridge)
+        self.image_dim = image_dim(self.settings.image_kind)
+        self._img: Any = (
+            _GroupDensity(self.image_dim, self.settings.ridge)
+            if self.settings.image_groups
+            else _Density(self.image_dim, self.settings.ridge)
+        )
         self.thresholds: tuple[float, float] = (math.nan, math.nan)
         """(embedding, image) thresholds."""
         self.calibration_scores: NDArray[np.float64] = np.zeros(0)
@@ -195,10 +294,10 @@ class OODMonitor:
         b = np.asarray(img, dtype=np.float64)
         if a.ndim != 2 or not np.all(np.isfinite(a)):
             raise ValueError(f"OODMonitor.{what}: embeddings must be a finite (n, E) array (got {a.shape})")
-        if b.ndim != 2 or b.shape != (len(a), IMAGE_FEATURES) or not np.all(np.isfinite(b)):
+        if b.ndim != 2 or b.shape != (len(a), self.image_dim) or not np.all(np.isfinite(b)):
             raise ValueError(
-                f"OODMonitor.{what}: image features must be a finite ({len(a)}, {IMAGE_FEATURES}) array "
-                f"(got {b.shape}; use perception.ood.image_features)"
+                f"OODMonitor.{what}: image features must be a finite ({len(a)}, {self.image_dim}) array "
+                f"(got {b.shape}; use OODMonitor.image_features)"
             )
         if self._z.mean is not None and a.shape[1] != self._z.mean.shape[0]:
             raise ValueError(
@@ -206,11 +305,23 @@ class OODMonitor:
             )
         return a, b
 
-    def fit(self, z: NDArray[Any], img: NDArray[Any]) -> OODMonitor:
-        """Fit both density models on in-distribution embeddings (n, E) and image features (n, IMAGE_FEATURES)."""
+    def image_features(self, left: NDArray[np.uint8], right: NDArray[np.uint8]) -> NDArray[np.float64]:
+        """The image statistics this monitor reads (`OODSettings.image_kind`)."""
+        if self.settings.image_kind == "bands":
+            return band_features(left, right)
+        return image_features(left, right)
+
+    def fit(self, z: NDArray[Any], img: NDArray[Any], groups: Any = None) -> OODMonitor:
+        """Fit both density models on in-distribution embeddings (n, E) and image features (n, image_dim);
+        ``groups`` (n,) condition labels are needed when `OODSettings.image_groups` is set."""
         a, b = self._check(z, img, "fit")
         self._z.fit(a, "embeddings")
-        self._img.fit(b, "image features")
+        if self.settings.image_groups:
+            if groups is None or len(groups) != len(b):
+                raise ValueError("OODMonitor.fit: image_groups needs one condition label per frame (groups=)")
+            self._img.fit(b, "image features", np.asarray(groups).astype(str))
+        else:
+            self._img.fit(b, "image features")
         self.thresholds = (math.nan, math.nan)
         return self
 
@@ -282,11 +393,16 @@ class OODMonitor:
         try:
             with np.load(path, allow_pickle=False) as f:
                 meta = json.loads(str(f["meta"]))
-                if meta.get("format") != FORMAT_VERSION:
-                    raise ValueError(f"format {meta.get('format')!r} is not the supported {FORMAT_VERSION}")
+                if meta.get("format") not in (2, FORMAT_VERSION):
+                    raise ValueError(
+                        f"format {meta.get('format')!r} is not a supported one (2, {FORMAT_VERSION})"
+                    )
                 mon = cls(OODSettings(**meta["settings"]))
                 mon._z = _Density.from_arrays(f, "z", mon.settings.ridge)
-                mon._img = _Density.from_arrays(f, "img", mon.settings.ridge)
+                if mon.settings.image_groups:
+                    mon._img = _GroupDensity.from_arrays(f, "img", mon.settings.ridge, mon.image_dim)
+                else:
+                    mon._img = _Density.from_arrays(f, "img", mon.settings.ridge)
                 mon.calibration_scores = np.asarray(f["calibration_scores"], dtype=np.float64)
         except (OSError, ValueError, KeyError, TypeError) as exc:
             raise ValueError(f"{path}: not a valid OOD monitor file ({exc})") from exc

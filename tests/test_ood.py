@@ -151,3 +151,63 @@ def test_shipped_monitor_on_rendered_frames() -> None:
         rates[name] = float(mon.alarm(z, image_features(left, right)).mean())
     assert rates["clear"] <= 0.02, rates
     assert rates["night"] >= 0.95 and rates["rain"] >= 0.95, rates
+
+
+def test_per_group_image_density_sees_a_shift_between_groups(tmp_path: Path) -> None:
+    """Two training conditions far apart: a frame between them lies inside the pooled Gaussian but far from
+    both groups; the per-group monitor alarms on it, keeps its false-alarm rate, and round-trips save/load."""
+    rng = np.random.default_rng(11)
+    far = 0.02
+
+    def frames(n: int, centre: float) -> tuple[np.ndarray, np.ndarray]:
+        z = rng.normal(size=(n, 8))
+        img = rng.normal(size=(n, IMAGE_FEATURES)) * 0.3
+        img[:, 0] += centre
+        return z, img
+
+    def both(n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        (za, ia), (zb, ib) = frames(n, -5.0), frames(n, 5.0)
+        return np.vstack([za, zb]), np.vstack([ia, ib]), np.repeat(["a", "b"], n)
+
+    z, img, groups = both(400)
+    zc, ic, _ = both(400)
+    pooled = OODMonitor(OODSettings(components=4, false_alarm_rate=far)).fit(z, img).calibrate(zc, ic)
+    grouped = OODMonitor(OODSettings(components=4, false_alarm_rate=far, image_groups=True))
+    with pytest.raises(ValueError, match="needs one condition label per frame"):
+        grouped.fit(z, img)
+    grouped.fit(z, img, groups=groups).calibrate(zc, ic)
+    mid = frames(500, 0.0)
+    assert pooled.alarm(*mid).mean() < 0.1
+    assert grouped.alarm(*mid).mean() > 0.95
+    zt, it, _ = both(2000)
+    assert grouped.alarm(zt, it).mean() <= far + 3 * np.sqrt(far / 4000)
+    back = OODMonitor.load(grouped.save(tmp_path / OOD_FILE))
+    np.testing.assert_array_equal(back.score(*mid), grouped.score(*mid))
+    assert back.settings == grouped.settings
+
+
+def test_band_features_and_the_image_kind_setting() -> None:
+    from perception.ood import band_features, image_dim
+
+    rng = np.random.default_rng(12)
+    img = rng.integers(0, 256, size=(3, 64, 128, 3), dtype=np.uint8)
+    f = band_features(img, img)
+    assert f.shape == (3, image_dim("bands")) and np.all(np.isfinite(f))
+    flat = np.full_like(img, 200)
+    fb = band_features(flat, flat)
+    assert np.allclose(fb[:, 10::6], 200 / 255, atol=1e-6)  # mean grey of every band
+    assert np.allclose(fb[:, 11::6], 0.0, atol=1e-6)  # no contrast in any band
+    mon = OODMonitor(OODSettings(image_kind="bands"))
+    assert mon.image_features(img, img).shape == f.shape
+    with pytest.raises(ValueError, match="image_kind must be one of"):
+        OODSettings(image_kind="fancy")
+
+
+def test_format_2_monitor_still_loads_with_its_defaults() -> None:
+    """The paper model's monitor was saved before the per-group option: it loads as a global, pooled one."""
+    from perception.ensemble.io import SHIPPED_DIR
+
+    mon = load_monitor(SHIPPED_DIR)
+    assert mon is not None
+    assert mon.settings.image_kind == "global" and mon.settings.image_groups is False
+    assert mon.image_dim == IMAGE_FEATURES
