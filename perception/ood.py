@@ -10,6 +10,10 @@ Scores (each a Gaussian density model of in-distribution data, about 1 on in-dis
   a 4x subsampled grid); score = Mahalanobis^2 / dim. Catches global changes of the picture (rain, night, fog)
   sharply: measured on the paper model's clear-only data, rain and night at intensity 0.3 already score beyond
   every clear calibration frame.
+  With ``OODSettings(image_kind="bands", image_groups=True)`` (the all-conditions model's monitor) the image part
+  reads `band_features` (the condition classifier's statistics plus per-band brightness, contrast, saturation,
+  dark channel and gradients) and fits one density per training condition group, a frame scoring by its nearest
+  group: one density over clear, rain and night together is so broad that fog passes as one of them.
 
 Thresholds: split-conformal on a separate in-distribution calibration set. Each score gets half the budget,
 ``threshold`` = the ceil((n + 1)(1 - far / 2)) / n empirical quantile of its calibration scores, so for a new
