@@ -222,32 +222,42 @@ class _Density:
 
 
 class _GroupDensity:
-    """One `_Density` per condition group; a frame's score is its smallest (its nearest group's)."""
+    """One `_Density` per condition group; a frame's score is its smallest (its nearest group's). The features
+    are first divided by their spread over all fit frames: the statistics mix grey levels (0-255) with fractions,
+    and the eigenvalue ridge (relative to the largest) would otherwise flatten the small-scale directions fog
+    moves."""
 
     def __init__(self, dim: int, ridge: float) -> None:
         self.dim = dim
         self.ridge = ridge
         self.groups: list[str] = []
         self.parts: list[_Density] = []
+        self.scale: NDArray[np.float64] = np.ones(dim)
 
     @property
     def mean(self) -> NDArray[np.float64] | None:
         return None if not self.parts else self.parts[0].mean
 
     def fit(self, x: NDArray[np.float64], what: str, labels: NDArray[np.str_]) -> None:
+        self.scale = (x.std(axis=0) + 1e-12).astype(np.float32).astype(np.float64)
+        xs = x / self.scale
         self.groups, self.parts = [], []
         for g in sorted(set(labels.tolist())):
             d = _Density(self.dim, self.ridge)
-            d.fit(x[labels == g], f"{what} of group {g!r}")
+            d.fit(xs[labels == g], f"{what} of group {g!r}")
             self.groups.append(str(g))
             self.parts.append(d)
 
     def score(self, x: NDArray[np.float64]) -> NDArray[np.float64]:
-        out: NDArray[np.float64] = np.min(np.stack([d.score(x) for d in self.parts]), axis=0)
+        xs = x / self.scale
+        out: NDArray[np.float64] = np.min(np.stack([d.score(xs) for d in self.parts]), axis=0)
         return out
 
     def arrays(self, prefix: str) -> dict[str, NDArray[Any]]:
-        out: dict[str, NDArray[Any]] = {f"{prefix}_groups": np.array(self.groups)}
+        out: dict[str, NDArray[Any]] = {
+            f"{prefix}_groups": np.array(self.groups),
+            f"{prefix}_scale": self.scale.astype(np.float32),
+        }
         for i, d in enumerate(self.parts):
             out.update(d.arrays(f"{prefix}_g{i}"))
         return out
@@ -256,6 +266,7 @@ class _GroupDensity:
     def from_arrays(cls, f: Any, prefix: str, ridge: float, dim: int) -> _GroupDensity:
         gd = cls(dim, ridge)
         gd.groups = [str(g) for g in f[f"{prefix}_groups"]]
+        gd.scale = np.asarray(f[f"{prefix}_scale"], dtype=np.float64)
         gd.parts = [_Density.from_arrays(f, f"{prefix}_g{i}", ridge) for i in range(len(gd.groups))]
         return gd
 
