@@ -211,3 +211,27 @@ def test_format_2_monitor_still_loads_with_its_defaults() -> None:
     assert mon is not None
     assert mon.settings.image_kind == "global" and mon.settings.image_groups is False
     assert mon.image_dim == IMAGE_FEATURES
+
+
+@pytest.mark.slow
+def test_all_conditions_monitor_sees_fog_and_stays_quiet_in_distribution() -> None:
+    """The all-conditions model's stored monitor (per-group band statistics): quiet on freshly drawn scenes of
+    its own families in their own weather, alarms on fog (outside every training family; issue 9: >= 90 %)."""
+    from cosim.dataset import ALL_CONDITIONS, generate_scenes
+    from cosim.render import WeatherSpec
+    from perception.ensemble import load_ensemble
+    from perception.ensemble.serving import ServedEnsemble
+    from perception.models import model_dir
+
+    folder = model_dir("all_conditions")
+    mon = load_monitor(folder)
+    assert mon is not None and mon.settings.image_groups and mon.settings.image_kind == "bands"
+    served = ServedEnsemble.from_ensemble(load_ensemble(folder))
+    scenes = generate_scenes(240, seed=434343, settings=ALL_CONDITIONS)
+    rates = {}
+    for name, w in (("own", None), ("fog", WeatherSpec("fog", 0.5))):
+        left, right = scenes.render(weather=w)
+        _, _, z = served.run(left, right)
+        rates[name] = float(mon.alarm(z, mon.image_features(left, right)).mean())
+    assert rates["own"] <= 0.02, rates
+    assert rates["fog"] >= 0.9, rates
