@@ -272,6 +272,9 @@ def test_study_on_the_local_pool_and_on_ray_give_equal_results(tmp_path: Path) -
         y = ray_rows[x["episode_id"]]
         for k in ("min_gap_m", "min_ttc_s", "collision", "contingency_steps", "rms_jerk", "box_coverage"):
             assert x[k] == y[k], (k, x[k], y[k])
+    # Ray's workers run at this process's niceness, like the local pool's (Ray's default nices them by 15)
+    for d in (tmp_path / "ray" / "episodes").iterdir():
+        assert json.loads((d / "result.json").read_text())["niceness"] == os.nice(0), d.name
     # the report is rebuilt from results.parquet alone
     (tmp_path / "local" / "report.md").unlink()
     assert main(["report", str(tmp_path / "local")]) == 0

@@ -110,6 +110,7 @@ def run_task(task: Task) -> dict[str, Any]:
         "episode_id": task.episode_id,
         "attempt": task.attempt,
         "pid": os.getpid(),
+        "niceness": os.nice(0),  # the worker's CPU priority: an executor that nices its workers shows here
         "started_unix_s": time.time(),
     }
     try:

@@ -142,17 +142,24 @@ class RayExecutor:
         self.max_attempts = max_attempts
         self._own = not ray.is_initialized()
         if self._own:
-            # the workers inherit the environment: one BLAS thread each, like the local pool's
-            env = {"env_vars": {"OMP_NUM_THREADS": "1"}}
             if address:
+                # a cluster's workers do not inherit this process's environment: one BLAS thread each, like the
+                # local pool's, through the job's runtime environment
+                env = {"env_vars": {"OMP_NUM_THREADS": "1"}}
                 ray.init(address=address, runtime_env=env, log_to_driver=False)
             else:
+                # a local instance's workers inherit the environment; a runtime_env would cost its agent about
+                # 1.3 s before the first task (measured)
+                os.environ.setdefault("OMP_NUM_THREADS", "1")
                 ray.init(
                     num_cpus=workers,
                     include_dashboard=False,
-                    runtime_env=env,
                     log_to_driver=False,
                     configure_logging=False,
+                    # Ray nices its workers by 15 so that its own daemons keep priority; on a machine given to
+                    # the study that only slows the episodes whenever anything at nice 0 runs (measured: +38 %
+                    # per episode next to a quiet driver). The local pool's workers run at the caller's niceness.
+                    _system_config={"worker_niceness": 0},
                 )
         self._remote = ray.remote(num_cpus=1, max_retries=max_attempts - 1)(run_task)
 
