@@ -58,6 +58,8 @@ _SOLVED = piqp.PIQP_SOLVED
 _SOLVED_STATUS = PlanStatus.SOLVED
 _SNAP = 1e-7
 _FLOOR_FALLBACK = "no tube at q(alpha_floor): qhat below the floor (exact penalty)"
+_NV = 10
+"""Length of the per-step number vector v = [d, dv, v, rd, rdv, rv, a_prev, 1, m_d, m_dv] (`SafeTubeMPC`)."""
 _HOLD_STATUSES = frozenset(
     {PlanStatus.CONTINGENCY_QHAT_NEGATIVE, PlanStatus.INFEASIBLE, PlanStatus.INFEASIBLE_CURRENT_STATE}
 )
@@ -166,6 +168,10 @@ class SafeTubeMPC:
         ('solved', True, True, (0.1, 1.0, 1.0, 1.0))
     """
 
+    plans_on_point_estimate = True
+    """``solve`` takes ``nominal_xbar0``: its nominal branch plans on the best point estimate, its hard rows on
+    the box (the loop passes `cosim.providers.Perception.point`)."""
+
     def __init__(self, settings: SafeTubeSettings, calibration_scores: ArrayLike) -> None:
         if not isinstance(settings, SafeTubeSettings):
             raise ValueError(f"settings must be a SafeTubeSettings, got {type(settings).__name__}")
@@ -272,22 +278,27 @@ class SafeTubeMPC:
         P[ig:isq, ig:isq] = 0.2 * s.gap_weight * np.eye(N)
         self._P = np.asfortranarray(P)
 
-        # Per-step numbers as affine maps of v = [d, dv, v, rd, rdv, rv, a_prev, 1].
-        self._v = np.zeros(8)
+        # Per-step numbers as affine maps of v = [d, dv, v, rd, rdv, rv, a_prev, 1, m_d, m_dv]: (d, dv) the box
+        # centre (the hard rows' state), (m_d, m_dv) how far the point estimate lies from it: the nominal branch
+        # (cost, time-gap rows) plans on the point estimate (d + m_d, dv + m_dv).
+        self._v = np.zeros(_NV)
         self._v[7] = 1.0
-        Mg = np.zeros((nt, 8))
+        Mg = np.zeros((nt, _NV))
         Mg[:, 3:6] = Rq
-        Mc = np.zeros((nz, 8))
+        Mc = np.zeros((nz, _NV))
         Mc[:K, 0:3] = Kx
+        Mc[:K, 8:10] = Kx[:, 0:2]
         Mc[0, 6] = -2.0 * s.r2
         Mc[:K, 7] = kc
         Mc[iq, 7] = -s.rho
         Mc[isb, 7] = Mc[isu, 7] = s.slack_weight
         Mc[ig:isq, 7] = s.gap_weight
         Mc[isq, 7] = s.floor_weight
-        Mh = np.zeros((m, 8))
+        Mh = np.zeros((m, _NV))
         Mh[:nt, 0:3] = -Hx
         Mh[:nt, 7] = bt
+        gr = slice(self._row_backup + 1, nt)  # the time-gap rows: on the point estimate
+        Mh[gr, 8:10] = -Hx[gr, 0:2]
         Mh[nt : nt + K, 7] = -s.comfort_brake_mps2
         jt = s.jerk_max_mps3 * tc
         Mh[nt + K, 6], Mh[nt + K, 7] = -1.0, jt
@@ -357,7 +368,7 @@ class SafeTubeMPC:
         self._last_z: list[float] | None = None
         self._z_full = np.zeros(self._nz)
         self._last: tuple[float, ...] | None = None
-        """(d, dv, v, rd, rdv, rv, a_prev, brake) of the last step, for `qp_data`."""
+        """(d, dv, v, rd, rdv, rv, a_prev, brake, m_d, m_dv) of the last step, for `qp_data`."""
 
     def _build_comfort_qp(
         self, Phi: Any, Gn: list[FloatArray], absPow: Any, Hn: FloatArray,
@@ -407,9 +418,10 @@ class SafeTubeMPC:
         if not small:
             for j in range(N):  # time-gap rows: - g_k
                 G[rb + 1 + j, K + j] = -1.0
-        M = np.zeros((m + n + m + n_extra, 8))
+        M = np.zeros((m + n + m + n_extra, _NV))
         M[:m, 3:6] = Rq
         M[m : m + K, 0:3] = Kx
+        M[m : m + K, 8:10] = Kx[:, 0:2]  # the cost: on the point estimate (see SafeTubeMPC.__init__)
         M[m, 6] = -2.0 * s.r2
         M[m : m + K, 7] = kc
         M[m + K : m + K + n_g, 7] = s.gap_weight
@@ -419,6 +431,9 @@ class SafeTubeMPC:
         if small:
             M[m + n + m :, 0:3] = -np.vstack(gap_H)
             M[m + n + m :, 7] = -s.stop_distance_m
+            M[m + n + m :, 8:10] = -np.vstack(gap_H)[:, 0:2]
+        else:
+            M[m + n + rb + 1 : m + n + m, 8:10] = -np.vstack(gap_H)[:, 0:2]
         P = np.zeros((n, n))
         P[:K, :K] = 2.0 * Hn
         P[K : K + n_g, K : K + n_g] = 0.2 * s.gap_weight * np.eye(n_g)
@@ -504,12 +519,26 @@ class SafeTubeMPC:
         }
 
     def solve(
-        self, xbar0: ArrayLike, r0: ArrayLike, a_prev: float, *, lead_accel_lo_mps2: float | None = None
+        self,
+        xbar0: ArrayLike,
+        r0: ArrayLike,
+        a_prev: float,
+        *,
+        lead_accel_lo_mps2: float | None = None,
+        nominal_xbar0: ArrayLike | None = None,
     ) -> Plan:
         """One step from the box centre xbar0 = [mu, mu', v] and half-size r0 = [sigma, sigma', 0].
 
         ``lead_accel_lo_mps2`` (optional): a lower bound on the lead's acceleration from perception (e.g. a
         lead-acceleration box); the backup branch then assumes the harder of it and ``lead_brake_mps2``.
+
+        ``nominal_xbar0`` (optional, [d, dv, v] with xbar0's v): the best point estimate of the state, on which the
+        nominal branch (cost and time-gap policy) plans; the hard rows keep the box xbar0 -+ q r, whose centre
+        may lie below it (`cosim.providers.Perception.control_box` folds the lead-acceleration margin into
+        xbar0 so that the lower ends are exact). Without it the nominal branch plans on xbar0: behind a lead at
+        constant speed it then assumes a lead braking at the box's worst case (2.5 m/s slower with the shipped
+        ensemble's windowed box) and opened the steady-following gap by that times the horizon
+        (docs/controller.md).
 
         The comfortable QP decides when its optimum is certified optimal for the full QP (`_init_comfort_qp`);
         otherwise the full QP is solved (``plan.solves`` counts the PIQP solves of the step).
@@ -532,10 +561,22 @@ class SafeTubeMPC:
                 f"xbar0 and r0 must have shape (3,), got {np.shape(xbar0)} and {np.shape(r0)}"
             ) from None
         v[6] = a_prev
-        d0, dv0, v0, rd, rdv, rv, ap, _ = v.tolist()
-        total = d0 + dv0 + v0 + rd + rdv + rv + ap
+        d0, dv0, v0, rd, rdv, rv, ap, _, md, mdv = v.tolist()
+        md = mdv = 0.0
+        if nominal_xbar0 is not None:
+            try:
+                nd, ndv, nv = (float(u) for u in nominal_xbar0)  # type: ignore[union-attr]
+            except (TypeError, ValueError):
+                raise ValueError(f"nominal_xbar0 must have shape (3,), got {np.shape(nominal_xbar0)}") from None
+            if nv != v0 and nv - nv == 0.0:
+                raise ValueError(f"nominal_xbar0's ego speed {nv!r} differs from xbar0's {v0!r}")
+            md, mdv = nd - d0, ndv - dv0
+        v[8], v[9] = md, mdv
+        total = d0 + dv0 + v0 + rd + rdv + rv + ap + md + mdv
         if total - total != 0.0:  # NaN or inf somewhere
-            return self._failsafe(PlanStatus.INVALID_INPUT, "non-finite xbar0, r0 or a_prev", t0, None, None)
+            return self._failsafe(
+                PlanStatus.INVALID_INPUT, "non-finite xbar0, r0, a_prev or nominal_xbar0", t0, None, None
+            )
         x, r = (d0, dv0, v0), (rd, rdv, rv)
         if rd < 0.0 or rdv < 0.0 or rv < 0.0:
             return self._failsafe(PlanStatus.INVALID_INPUT, f"negative half-size r0={list(r)}", t0, x, r)
@@ -570,7 +611,7 @@ class SafeTubeMPC:
                 x,
                 r,
             )
-        self._last = (d0, dv0, v0, rd, rdv, rv, ap, brake)
+        self._last = (d0, dv0, v0, rd, rdv, rv, ap, brake, md, mdv)
 
         # The backup row's numbers (`_backup_row` derives them).
         bl = -brake
@@ -636,7 +677,7 @@ class SafeTubeMPC:
             self._last_z = z
         if z is None:  # the full QP: a slack is needed, or the comfortable QP has no (certified) optimum
             self._decided_by = 2
-            self._full_numbers(d0, dv0, v0, rd, rdv, rv, ap, brake)
+            self._full_numbers(d0, dv0, v0, rd, rdv, rv, ap, brake, md, mdv)
             self._xu[self._iq] = q_hi
             status, it_full = self._run()
             it += it_full
@@ -812,11 +853,12 @@ class SafeTubeMPC:
         )
 
     def _full_numbers(
-        self, d0: float, dv0: float, v0: float, rd: float, rdv: float, rv: float, ap: float, brake: float
-    ) -> None:
+        self, d0: float, dv0: float, v0: float, rd: float, rdv: float, rv: float, ap: float, brake: float,
+        md: float = 0.0, mdv: float = 0.0,
+    ) -> None:  # fmt: skip
         """Write the full QP's per-step numbers (c, the qhat column of G, h, the backup row) for this state."""
         v = self._v
-        v[0], v[1], v[2], v[3], v[4], v[5], v[6] = d0, dv0, v0, rd, rdv, rv, ap
+        v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[8], v[9] = d0, dv0, v0, rd, rdv, rv, ap, md, mdv
         np.dot(self._Mg, v, out=self._gq)
         np.dot(self._Mc, v, out=self._c)
         np.dot(self._Mh, v, out=self._h)

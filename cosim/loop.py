@@ -411,7 +411,11 @@ class CoSimLoop:
             if requested:
                 ctrl = self._fallback(e, ctrl, est)
             t0 = time.perf_counter()
-            plan = ctrl.mpc.solve(xbar_c, r_c, self._a_prev[i])
+            if getattr(ctrl.mpc, "plans_on_point_estimate", False):
+                # safe_tube: hard rows on the box, its nominal plan on the point estimate
+                plan = ctrl.mpc.solve(xbar_c, r_c, self._a_prev[i], nominal_xbar0=est.nominal_state())
+            else:
+                plan = ctrl.mpc.solve(xbar_c, r_c, self._a_prev[i])
             control_us.append((time.perf_counter() - t0) * 1e6)
             a = float(plan.command)
             self.session.apply_acceleration(e, a)

@@ -110,6 +110,15 @@ class Perception:
     """The OOD monitor's score of this frame (`perception.ood`; > 1 is an alarm; NaN without a monitor)."""
     ood_alarm: bool = False
     """The score exceeded the monitor's calibrated threshold: the frame looks out of distribution."""
+    point: NDArray[np.float64] | None = None
+    """Best point estimate of ``[d, dv, v]`` for a nominal plan (None: ``xbar``). The lead-aware boxes centre dv
+    between the lead's hardest braking and strongest acceleration since the measurement (asymmetric, so the centre
+    leans towards braking); the point estimate is the measured relative speed itself (the lead's acceleration
+    taken as 0 since then), clipped into the box."""
+
+    def nominal_state(self) -> NDArray[np.float64]:
+        """The state a controller's nominal (comfort, time-gap) branch plans on: ``point``, else ``xbar``."""
+        return self.xbar if self.point is None else self.point
 
 
 FAULTS = {
@@ -229,7 +238,7 @@ class _LeadAwareBox:
         self.gate = HeadwayGate(settings, step_s)
 
     def perceive(self, mu: float, sigma: float, odo: Odometry) -> Perception:
-        from perception.relative_speed import clip_dv
+        from perception.relative_speed import clip_dv, lead_margin
 
         v, q = odo.speed_mps, self.q_ref
         if not (math.isfinite(mu) and math.isfinite(sigma)):
@@ -267,6 +276,10 @@ class _LeadAwareBox:
                 m = min(box.dv_margin if box.frames >= 2 else half, half)
                 r_dv = (half - m) / q if q > 0 else 0.0
         self.gate.set_lead_speed(v + c - qg * r_dv - m, v + c + qg * r_dv + m)
+        dv_point = c
+        if status == "ok":  # the measured relative speed, without the lead-acceleration shift, inside the box
+            shift = lead_margin(self.settings, box.lag_eff_s)[0]
+            dv_point = min(max(box.dv_centre - shift, dv_lo), dv_hi)
         return Perception(
             mu,
             sigma,
@@ -274,6 +287,7 @@ class _LeadAwareBox:
             np.array([sigma, r_dv, 0.0], dtype=np.float64),
             margin=np.array([0.0, m, 0.0], dtype=np.float64),
             plausibility=status,
+            point=np.array([mu, dv_point, v], dtype=np.float64),
         )
 
     def reject_last(self) -> None:

@@ -66,9 +66,10 @@ def conformal_floor(s, scores=None):
     return scores[math.ceil((scores.size + 1) * (1 - s.alpha_floor)) - 1]
 
 
-def ref_problem(s: SafeTubeSettings, x0, r0, a_prev, q_hi, scores):
+def ref_problem(s: SafeTubeSettings, x0, r0, a_prev, q_hi, scores, nominal=None):
     """f(z), g(z) <= 0 for z = (a_0..a_N, qhat, s_brake, s_up, g_2..g_{N+1}, s_q), written from the module
-    docstring by stepping the plant: a first step of control_period_s, then N steps of dt."""
+    docstring by stepping the plant: a first step of control_period_s, then N steps of dt. The cost and the
+    time-gap rows step the point estimate ``nominal`` (default x0), the hard rows the box centre x0."""
     N, dt, tc = s.horizon_steps, s.dt_s, s.control_period_s
     K = N + 1
     steps = [tc] + [dt] * N
@@ -78,8 +79,8 @@ def ref_problem(s: SafeTubeSettings, x0, r0, a_prev, q_hi, scores):
     floor = conformal_floor(s, scores)
     coef_a, coef_q, rhs = backup_terms(s, x0, r0)
 
-    def states(a):
-        d, dv, v = d0, dv0, v0
+    def states(a, x=x0):
+        d, dv, v = x
         out = []
         for ai, h in zip(a, steps):
             d += h * dv - 0.5 * h * h * ai
@@ -97,7 +98,8 @@ def ref_problem(s: SafeTubeSettings, x0, r0, a_prev, q_hi, scores):
         w = np.array(steps) / dt
         prev = np.concatenate([[a_prev], a[:-1]])
         J = np.sum(s.r1 * w * a**2 + s.r2 * (a - prev) ** 2)
-        J += sum(wk * (s.q1 * x[1] ** 2 + s.q2 * (x[2] - s.v_set_mps) ** 2) for wk, x in zip(w, states(a)))
+        xn = states(a, x0 if nominal is None else nominal)
+        J += sum(wk * (s.q1 * x[1] ** 2 + s.q2 * (x[2] - s.v_set_mps) ** 2) for wk, x in zip(w, xn))
         J += s.slack_weight * (sb + su) + 0.5e-6 * s.slack_weight * (sb * sb + su * su)
         J += s.gap_weight * np.sum(g) + 0.1 * s.gap_weight * np.sum(g * g)
         return J - s.rho * q + s.floor_weight * sq
@@ -105,13 +107,14 @@ def ref_problem(s: SafeTubeSettings, x0, r0, a_prev, q_hi, scores):
     def g(z):
         a, q, sb, su, gs, sq = split(z)
         rows = []
+        xn = states(a, x0 if nominal is None else nominal)
         for k, (d, _, v) in enumerate(states(a)):
             e = 0.5 * -s.lead_brake_mps2 * tc * tc if k == 0 else 0.0  # the lead braked for T_c by node 1
             rows.append(s.stop_distance_m + q * (rd + times[k] * rdv) - (d - e))
             rows.append(v + q * rv - s.v_max_mps)
             rows.append(s.v_min_mps - v + q * rv)
             if k >= 1:
-                rows.append(s.stop_distance_m + s.time_gap_s * v - d - gs[k - 1])
+                rows.append(s.stop_distance_m + s.time_gap_s * xn[k][2] - xn[k][0] - gs[k - 1])
         rows.append(coef_a * a[0] + coef_q * q - rhs)
         rows.extend(s.comfort_brake_mps2 - a - sb)
         rows.append(a_prev - s.jerk_max_mps3 * tc - a[0] - sb)
@@ -149,6 +152,11 @@ def q_bounds(s, x0, r0, scores):
     return q_hi
 
 
+def random_point(rng, x0):
+    """A point estimate above the box centre, as the lead-aware box gives one (its margin folded in)."""
+    return x0 + np.array([rng.uniform(0.0, 1.0) * (rng.random() < 0.3), rng.uniform(0.0, 3.0), 0.0])
+
+
 def random_state(rng):
     x0 = np.array([rng.uniform(5.0, 90.0), rng.uniform(-8.0, 6.0), rng.uniform(0.0, 20.0)])
     r0 = np.array([math.exp(rng.uniform(math.log(0.05), math.log(2.0))) for _ in range(2)] + [0.0])
@@ -172,14 +180,15 @@ def test_safe_tube_matches_scipy_reference(s):
     mpc = SafeTubeMPC(s, SCORES)
     K = s.horizon_steps + 1
     checked, floors, slacked = 0, set(), 0
-    for _ in range(40):
+    for i in range(40):
         x0, r0, a_prev = random_state(rng)
-        plan = mpc.solve(x0, r0, a_prev)
+        nominal = None if i % 2 else random_point(rng, x0)
+        plan = mpc.solve(x0, r0, a_prev, nominal_xbar0=nominal)
         q_hi = q_bounds(s, x0, r0, SCORES)
         if q_hi < 0:
             assert plan.status in (PlanStatus.CONTINGENCY_QHAT_NEGATIVE, PlanStatus.STANDSTILL)
             continue
-        f, g, nz = ref_problem(s, x0, r0, a_prev, q_hi, SCORES)
+        f, g, nz = ref_problem(s, x0, r0, a_prev, q_hi, SCORES, nominal)
         M, h = affine(g, nz)
         H, gr = quadratic(f, nz)
         z0 = np.zeros(nz)
@@ -437,7 +446,7 @@ def test_the_smaller_qps_decide_only_with_the_full_qps_plan():
     """The small and the comfortable QP decide a step only when their optimum is the full QP's (relaxation
     feasible, slack multipliers within their weights): the same plans as the full QP alone, on states from
     comfortable driving to emergencies, with each of the three QPs deciding some of them."""
-    rng = np.random.default_rng(11)
+    rng, rng_point = np.random.default_rng(11), np.random.default_rng(12)
     fast = SafeTubeMPC(SafeTubeSettings(), SCORES)
     full = SafeTubeMPC(SafeTubeSettings(), SCORES)
     decided = {0: 0, 1: 0, 2: 0}
@@ -445,8 +454,9 @@ def test_the_smaller_qps_decide_only_with_the_full_qps_plan():
     for i in range(400):
         x0, r0, a_rand = random_state(rng)
         ap = a_rand if i % 3 == 0 else a_prev  # mostly the controller's own last command, as in the loop
+        nominal = random_point(rng_point, x0) if i % 2 else None
         full._level, full._wait = 2, 10**9  # the full QP only
-        p, q = fast.solve(x0, r0, ap), full.solve(x0, r0, ap)
+        p, q = fast.solve(x0, r0, ap, nominal_xbar0=nominal), full.solve(x0, r0, ap, nominal_xbar0=nominal)
         assert full._decided_by == 2
         decided[fast._decided_by] += 1
         assert p.status is q.status, (x0, r0, ap)
