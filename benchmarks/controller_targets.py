@@ -89,7 +89,10 @@ def run(scenario: Path, controller: str, perception: str) -> dict[str, float]:
     sc = load_scenario(scenario).with_overrides(controller=controller, perception=perception)
     if controller == "sumo_acc":
         # a fair baseline: SUMO's ACC with safe_tube's time gap and acceleration limit (it sees the ground truth)
-        settings = {**sc.controller.settings, "time_gap_s": 1.5, "a_max_mps2": 2.0}
+        from control import SafeTubeSettings
+
+        ref = SafeTubeSettings()
+        settings = {**sc.controller.settings, "time_gap_s": ref.time_gap_s, "a_max_mps2": ref.comfort_accel_max_mps2}
         sc = dataclasses.replace(sc, controller=dataclasses.replace(sc.controller, settings=settings))
     ep = run_scenario(sc)
     return record_stats(ep.records, sc.step_s)

@@ -73,11 +73,12 @@ class SafeTubeSettings(MPCSettings):
     horizon_steps: int = 3
     """Steps N of dt after the first control period (the paper's 3; the backup row covers the whole stop, so the
     horizon need not)."""
-    time_gap_s: float = 1.5
-    """Time-gap policy T_s of the nominal branch, s (paper: 0, as a hard row): the tube centre keeps
+    time_gap_s: float = 1.4
+    """Time-gap policy T_s of the nominal branch, s (paper: 0, as a hard row): the point estimate keeps
     d >= d_s + T_s v, softly (``gap_weight``); the hard rows stay the paper's d >= d_s + qhat sigma. Following a
-    lead below the set speed the ego settles at d_s + T_s v: 40 m = 2.0 s at 20 m/s, inside ISO 15622's
-    0.8-2.2 s."""
+    lead below the set speed the ego settles at d_s + T_s v, or where the backup row needs more: (d_s + T_s v) / v
+    is inside ISO 15622's 0.8-2.2 s above 12.5 m/s (2.07 s at 15 m/s, 1.9 s at 20 m/s); below that the standstill
+    distance d_s dominates. (1.5 s put 15 m/s at 2.17 s, on the band's edge.)"""
     gap_weight: float = 200.0
     """Cost per m (per node) of a tube centre closer than d_s + T_s v; a tenth of it per m^2 on top."""
     lead_brake_mps2: float = -8.0
@@ -733,6 +734,30 @@ class SafeTubeMPC:
         detail = "" if floor_active or not has_floor else _FLOOR_FALLBACK
         if sb > 1e-6 or su > 1e-6:
             detail = (detail + "; " if detail else "") + f"beyond comfort by {max(sb, su):.3g} m/s^2"
+        # The nominal plan's own bound against a braking lead (Plan.claim_bound): at each knot the planned tube
+        # edge minus the lead's shortfall e(t) (taken at the centre lead speed: e grows with the speed, so it
+        # bounds every lead speed in the box) must keep d_s; the largest such q' <= qhat certifies the plan.
+        q_c = qhat
+        t_k = xk = 0.0
+        vk = v0
+        v_c = v_lc if v_lc > 0.0 else 0.0
+        for ai, h in zip(accel, steps):
+            xk += vk * h + 0.5 * ai * h * h
+            vk += ai * h
+            t_k += h
+            e = 0.5 * bl * t_k * t_k if v_c >= bl * t_k else v_c * t_k - 0.5 * v_c * v_c / bl
+            room = d0 + dv0 * t_k + v0 * t_k - xk - e - ds
+            w = rd + t_k * rdv
+            if room < q_c * w:
+                q_c = room / w if w > 0.0 else -_INF
+        if q_c < 0.0:
+            claim_bound = 0.0
+        else:
+            if q_c == qhat:
+                cb_bound = bound
+            else:
+                cb_bound = 1.0 - 2.0 * (1.0 - bisect_right(scores, q_c) / n_scores1)
+            claim_bound = cb_bound if cb_bound > 0.0 else 0.0
         return Plan(
             accel,
             qhat,
@@ -751,6 +776,7 @@ class SafeTubeMPC:
             steps,
             0.0,  # the bound is about the hard rows d >= d_s + qhat sigma (T_s = 0); the time gap is soft
             beta,
+            claim_bound,
         )
 
     def _comfort(

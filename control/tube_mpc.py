@@ -116,6 +116,7 @@ class Plan:
         "steps_s",
         "claim_time_gap_s",
         "backup_brake_mps2",
+        "claim_bound",
     )
 
     qhat: float
@@ -148,12 +149,18 @@ class Plan:
     None: every step is ``dt_s``."""
     claim_time_gap_s: float | None
     """T_s of the hard headway rows d >= d_s + T_s v that the bound 1 - 2 alpha_hat is about, s (``safe_tube``:
-    0, the paper's rows; its 1.5 s time gap is a soft policy, not claimed); None: the controller's
+    0, the paper's rows; its time gap is a soft policy, not claimed); None: the controller's
     ``settings.time_gap_s`` (the paper's controllers, where the time gap is a hard row)."""
     backup_brake_mps2: float | None
     """``safe_tube``: the backup the bound also covers (a_0 for the first step, then braking at this rate to a stop
     keeps d >= d_s behind any lead braking no harder than ``lead_brake_mps2``, on the box at qhat), m/s^2; None:
     the plan claims no backup (the paper's controllers)."""
+    claim_bound: float | None
+    """``safe_tube``: the bound of the nominal plan *as planned* against the lead's real motion, any motion that
+    brakes no harder than the controller's lead braking bound (and stops, not reverses): 1 - 2 alpha_hat(q') for
+    the largest q' <= qhat at which the plan's headway knots keep d_s behind such a lead (0 when none does).
+    ``safety_lower_bound`` is Prop. 5's bound, which holds under eq. (2)'s lead at constant speed; None: the
+    plan reports only that one (the paper's controllers)."""
 
     def __init__(
         self,
@@ -174,6 +181,7 @@ class Plan:
         steps_s: tuple[float, ...] | None = None,
         claim_time_gap_s: float | None = None,
         backup_brake_mps2: float | None = None,
+        claim_bound: float | None = None,
     ) -> None:
         self._accel = accel  # an ndarray, or a list/tuple turned into one on first read of `accel`
         self.qhat = qhat
@@ -192,6 +200,7 @@ class Plan:
         self.steps_s = steps_s
         self.claim_time_gap_s = claim_time_gap_s
         self.backup_brake_mps2 = backup_brake_mps2
+        self.claim_bound = claim_bound
 
     @property
     def accel(self) -> FloatArray:

@@ -435,7 +435,7 @@ def test_steady_following_at_20_mps_lands_in_the_iso_time_gap_band():
         gap_s = ds[-100:] / vs[-100:]
         assert np.all((gap_s >= 0.8) & (gap_s <= 2.2)), gap_s[[0, -1]]
         assert gap_s[-1] == pytest.approx(
-            (10.0 + 1.5 * 20.0) / 20.0, abs=0.05
+            (10.0 + s.time_gap_s * 20.0) / 20.0, abs=0.05
         )  # by design: (d_s + T_s v) / v
         assert set(st) == {"solved"}
     jerk = np.diff(cmds) / 0.1
@@ -471,3 +471,46 @@ def test_the_smaller_qps_decide_only_with_the_full_qps_plan():
             assert np.all(data["G"] @ z <= data["h_u"] + 1e-6)  # a feasible point of the full QP
         a_prev = p.command
     assert min(decided.values()) >= 20, decided
+
+
+def test_claim_bound_is_the_plans_bound_against_a_lead_braking_as_hard_as_allowed():
+    """Plan.claim_bound: the nominal plan as planned, replayed at its knots against a lead at the box's lower
+    corner that brakes at lead_brake_mps2 from now on (and stops; simulated by fine time steps): where that lead
+    leaves d_s at qhat the claim bound is Prop. 5's bound, where it breaks d_s even at the box's centre it is 0,
+    and it never exceeds Prop. 5's bound."""
+    s = SafeTubeSettings()
+    mpc = SafeTubeMPC(s, SCORES)
+    rng = np.random.default_rng(21)
+    seen = {"full": 0, "zero": 0, "between": 0}
+    for _ in range(300):
+        x0, r0, a_prev = random_state(rng)
+        plan = mpc.solve(x0, r0, a_prev)
+        if not plan.ok:
+            continue
+        assert 0.0 <= plan.claim_bound <= plan.safety_lower_bound + 1e-12
+
+        def worst_room(q):
+            d0, dv0, v0 = x0
+            t = x = 0.0
+            v = v0
+            rooms = []
+            for a, h in zip(plan.accel, plan.steps_s):
+                x += v * h + 0.5 * a * h * h
+                v += a * h
+                t += h
+                # the shortfall of the braking lead is taken at the centre's lead speed (the largest one at
+                # q >= 0, so it bounds the shortfall of every lead speed in the box: docs/controller.md)
+                v_c = max(0.0, v0 + dv0)
+                lead = (v0 + dv0 - q * r0[1]) * t - (v_c * t - lead_travel(v_c, s.lead_brake_mps2, t))
+                rooms.append(d0 - q * r0[0] + lead - x - s.stop_distance_m)
+            return min(rooms)
+
+        if worst_room(plan.qhat) >= 1e-6:
+            assert plan.claim_bound == plan.safety_lower_bound
+            seen["full"] += 1
+        elif worst_room(0.0) < -1e-6:
+            assert plan.claim_bound == 0.0
+            seen["zero"] += 1
+        else:
+            seen["between"] += 1
+    assert min(seen.values()) >= 5, seen
