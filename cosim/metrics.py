@@ -184,7 +184,13 @@ _ALL = (
         "plan_claim_bound_mean",
         _R,
     ),
-    Metric("plan_claim_bound_mean", "fraction", "mean reported bound over the plans the check covers", _R),
+    Metric(
+        "plan_claim_bound_mean",
+        "fraction",
+        "mean bound the plans report for the check: Plan.claim_bound where the controller reports it (safe_tube: "
+        "the plan as planned against any lead braking no harder than lead_brake_mps2), else Prop. 5's bound",
+        _R,
+    ),
     Metric("plan_claim_steps", "count", "solved plans with the whole horizon (same lead) in the trace", _R),
     Metric(
         "backup_claim_rate",

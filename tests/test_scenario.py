@@ -99,7 +99,7 @@ def test_scenario_dataclasses_are_frozen_and_defaults_filled(tmp_path: Path) -> 
         s.seed = 3  # type: ignore[misc]
     assert s.step_s == 0.1 and s.seed == 0 and s.route == ("hw",)
     assert s.controller.name == "safe_tube" and s.perception.provider == "ensemble"  # the product's default
-    assert s.controller.settings["time_gap_s"] == 1.5  # safe_tube's own defaults, not the paper's
+    assert s.controller.settings["time_gap_s"] == 1.4  # safe_tube's own defaults, not the paper's
     assert s.lead.lane == 1  # defaults to ego[0]'s lane
     assert s.placements() == {"lead": (150.0, 1), "ego0": (pytest.approx(150.0 - 4.9 - 20.0), 1)}
 
@@ -346,7 +346,7 @@ def test_switching_controller_takes_its_defaults_and_keeps_the_files_departures(
     paper = load_scenario(SCENARIOS / "paper_experiment.toml")
     assert paper.controller.name == "conformal_tube" and paper.controller.settings["horizon_steps"] == 3
     st = paper.with_overrides(controller="safe_tube")
-    assert st.controller.settings["time_gap_s"] == 1.5 and st.controller.settings["gap_weight"] == 200.0
+    assert st.controller.settings["time_gap_s"] == 1.4 and st.controller.settings["gap_weight"] == 200.0
     platoon = load_scenario(
         SCENARIOS / "platoon.toml"
     )  # sets time_gap_s = 1.0 on top of the default controller
