@@ -92,7 +92,11 @@ def run(scenario: Path, controller: str, perception: str) -> dict[str, float]:
         from control import SafeTubeSettings
 
         ref = SafeTubeSettings()
-        settings = {**sc.controller.settings, "time_gap_s": ref.time_gap_s, "a_max_mps2": ref.comfort_accel_max_mps2}
+        settings = {
+            **sc.controller.settings,
+            "time_gap_s": ref.time_gap_s,
+            "a_max_mps2": ref.comfort_accel_max_mps2,
+        }
         sc = dataclasses.replace(sc, controller=dataclasses.replace(sc.controller, settings=settings))
     ep = run_scenario(sc)
     return record_stats(ep.records, sc.step_s)

@@ -37,6 +37,7 @@ import operator
 import time
 from bisect import bisect_right
 from dataclasses import dataclass
+from functools import partial
 from typing import Any
 
 import numpy as np
@@ -149,6 +150,36 @@ class SafeTubeSettings(MPCSettings):
                 "SafeTubeSettings.lead_accel_min_mps2 must be None: safe_tube bounds the lead by lead_brake_mps2 "
                 f"(a lead that stops), got {self.lead_accel_min_mps2!r}"
             )
+
+
+def _claim_bound(
+    accel: list[float], steps: tuple[float, ...], d0: float, dv0: float, v0: float, rd: float, rdv: float,
+    bl: float, ds: float, qhat: float, bound: float, scores: list[float], n1: float,
+) -> float:  # fmt: skip
+    """`Plan.claim_bound` of a solved plan (computed on first read): the nominal plan's own bound against a lead
+    that brakes at up to bl (> 0) from now on and stops. At each knot the planned tube's lower edge minus the
+    lead's shortfall e(t) must keep d_s; e is taken at the box centre's lead speed, the largest at any q >= 0,
+    and e grows with the speed, so it bounds the shortfall of every lead speed in the box. The largest such
+    q' <= qhat certifies the plan at 1 - 2 alpha_hat(q') (0 when even q' = 0 fails)."""
+    q_c = qhat
+    t_k = xk = 0.0
+    vk = v0
+    v_c = v0 + dv0 if v0 + dv0 > 0.0 else 0.0
+    for ai, h in zip(accel, steps):
+        xk += vk * h + 0.5 * ai * h * h
+        vk += ai * h
+        t_k += h
+        e = 0.5 * bl * t_k * t_k if v_c >= bl * t_k else v_c * t_k - 0.5 * v_c * v_c / bl
+        room = d0 + (v0 + dv0) * t_k - xk - e - ds
+        w = rd + t_k * rdv
+        if room < q_c * w:
+            q_c = room / w if w > 0.0 else -_INF
+    if q_c < 0.0:
+        return 0.0
+    if q_c == qhat:
+        return bound if bound > 0.0 else 0.0
+    b = 1.0 - 2.0 * (1.0 - bisect_right(scores, q_c) / n1)
+    return b if b > 0.0 else 0.0
 
 
 class SafeTubeMPC:
@@ -566,9 +597,11 @@ class SafeTubeMPC:
         md = mdv = 0.0
         if nominal_xbar0 is not None:
             try:
-                nd, ndv, nv = (float(u) for u in nominal_xbar0)  # type: ignore[union-attr]
+                nd, ndv, nv = (float(u) for u in nominal_xbar0)  # type: ignore[union-attr, arg-type]
             except (TypeError, ValueError):
-                raise ValueError(f"nominal_xbar0 must have shape (3,), got {np.shape(nominal_xbar0)}") from None
+                raise ValueError(
+                    f"nominal_xbar0 must have shape (3,), got {np.shape(nominal_xbar0)}"
+                ) from None
             if nv != v0 and nv - nv == 0.0:
                 raise ValueError(f"nominal_xbar0's ego speed {nv!r} differs from xbar0's {v0!r}")
             md, mdv = nd - d0, ndv - dv0
@@ -734,30 +767,6 @@ class SafeTubeMPC:
         detail = "" if floor_active or not has_floor else _FLOOR_FALLBACK
         if sb > 1e-6 or su > 1e-6:
             detail = (detail + "; " if detail else "") + f"beyond comfort by {max(sb, su):.3g} m/s^2"
-        # The nominal plan's own bound against a braking lead (Plan.claim_bound): at each knot the planned tube
-        # edge minus the lead's shortfall e(t) (taken at the centre lead speed: e grows with the speed, so it
-        # bounds every lead speed in the box) must keep d_s; the largest such q' <= qhat certifies the plan.
-        q_c = qhat
-        t_k = xk = 0.0
-        vk = v0
-        v_c = v_lc if v_lc > 0.0 else 0.0
-        for ai, h in zip(accel, steps):
-            xk += vk * h + 0.5 * ai * h * h
-            vk += ai * h
-            t_k += h
-            e = 0.5 * bl * t_k * t_k if v_c >= bl * t_k else v_c * t_k - 0.5 * v_c * v_c / bl
-            room = d0 + dv0 * t_k + v0 * t_k - xk - e - ds
-            w = rd + t_k * rdv
-            if room < q_c * w:
-                q_c = room / w if w > 0.0 else -_INF
-        if q_c < 0.0:
-            claim_bound = 0.0
-        else:
-            if q_c == qhat:
-                cb_bound = bound
-            else:
-                cb_bound = 1.0 - 2.0 * (1.0 - bisect_right(scores, q_c) / n_scores1)
-            claim_bound = cb_bound if cb_bound > 0.0 else 0.0
         return Plan(
             accel,
             qhat,
@@ -776,7 +785,7 @@ class SafeTubeMPC:
             steps,
             0.0,  # the bound is about the hard rows d >= d_s + qhat sigma (T_s = 0); the time gap is soft
             beta,
-            claim_bound,
+            partial(_claim_bound, accel, steps, d0, dv0, v0, rd, rdv, bl, ds, qhat, bound, scores, n_scores1),
         )
 
     def _comfort(

@@ -489,7 +489,7 @@ def test_claim_bound_is_the_plans_bound_against_a_lead_braking_as_hard_as_allowe
             continue
         assert 0.0 <= plan.claim_bound <= plan.safety_lower_bound + 1e-12
 
-        def worst_room(q):
+        def worst_room(q, x0=x0, r0=r0, plan=plan):
             d0, dv0, v0 = x0
             t = x = 0.0
             v = v0
