@@ -296,3 +296,25 @@ def test_close_range_never_accelerates_into_a_lost_target() -> None:
         xb, r = e.control_box()
         assert mpc.solve(xb, r, 0.0).command <= 0.0
     p.model = real
+
+
+def test_point_estimate_is_the_measured_relative_speed_inside_the_box() -> None:
+    """`Perception.point` (what safe_tube's nominal branch plans on): behind a lead at constant speed the box's dv
+    centre leans towards braking (the lead may brake harder than it may accelerate), the point estimate does not;
+    both lie inside the box, and the box's lower end stays where the hard rows need it."""
+    p = make_provider("noisy", n_egos=1, step_s=0.1, seed=4)
+    shifts, errs = [], []
+    for k in range(80):
+        e = p.perceive(None, None, [Odometry(15.0, 0.0)], [TruthView(30.0, 0.0)])[0]
+        if e.plausibility != "ok" or k < 10:  # a full window
+            continue
+        lo = e.xbar[1] - e.margin[1] - e.r[1] * 2.0
+        hi = e.xbar[1] + e.margin[1] + e.r[1] * 2.0
+        assert lo <= e.point[1] <= hi
+        assert e.point[0] == e.xbar[0] and e.point[2] == e.xbar[2]
+        assert np.array_equal(e.nominal_state(), e.point)
+        shifts.append(e.xbar[1])
+        errs.append(e.point[1])
+    assert len(errs) > 50
+    assert np.mean(shifts) < -0.5  # the box centre: the lead-acceleration shift, (-9.81 + 3) lag_eff / 2
+    assert abs(np.mean(errs)) < 0.3  # the point estimate: the measured relative speed (true 0)
