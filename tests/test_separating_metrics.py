@@ -139,7 +139,7 @@ def _safe_plan(accel: list[float]) -> SimpleNamespace:
 
 
 def test_open_loop_check_uses_the_plans_steps_and_the_hard_rows_time_gap() -> None:
-    """safe_tube's plan: a_0 for 0.1 s, then 1 s steps; its bound is about d >= d_s (T_s = 0), not its soft 1.5 s
+    """safe_tube's plan: a_0 for 0.1 s, then 1 s steps; its bound is about d >= d_s (T_s = 0), not its soft
     time gap. Stopped ego, stopped lead 20 m ahead: +2 m/s^2 throughout travels 0.01 + 1.2 + 3.2 + 5.2 = 9.61 m
     (gap 10.39 >= 10: held); +2.5 m/s^2 travels 12.01 m (gap 7.99: not)."""
     for a, expect in ((2.0, True), (2.5, False)):
