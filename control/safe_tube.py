@@ -8,9 +8,10 @@ One QP, set up once and updated every step:
   lower limits are soft (slack at ``slack_weight`` per m/s^2), so a_0 brakes harder or faster only when no
   comfortable first move leaves a safe tube.
 - **Nominal plan** a_1..a_N (dt each): the paper's tube and cost (the lead keeps its speed, eq. (2)) and the
-  same comfort limits, plus a constant-time-gap policy: the tube centre should keep d >= d_s + T_s v
+  same comfort limits, plus a constant-time-gap policy: the point estimate should keep d >= d_s + T_s v
   (``time_gap_s``), a soft row per node whose violation costs ``gap_weight`` per m. Soft, because a gap shorter
-  than the policy (a cut-in, the start) is a reason to open it comfortably, not an emergency.
+  than the policy (a cut-in, the start) is a reason to open it comfortably, not an emergency. The cost and these
+  rows are about the point estimate (``nominal_xbar0``), every hard row about the box.
 - **Backup** (one row): after a_0 the ego must be able to brake at ``backup_brake_mps2`` to a stop at least
   d_s (plus the tube's margin) behind a lead that brakes at ``lead_brake_mps2`` from now on and stops (it does
   not reverse), at the worst corner of the conformal box. The stopping distances are linearised (tangent / chord:
