@@ -6,9 +6,10 @@ Not a speed benchmark: it prints the table of docs/controller.md (each episode i
 - emergency stops: the lead brakes at -4 / -6 / -8 m/s^2 to a stop from 15 / 20 m/s, the ego 2 s behind
   (variants of sumo_scenarios/emergency_stop.toml written to a temporary folder);
 - ``make demo``'s scenario (paper_experiment.toml): min headway after the initial recovery, rms jerk;
-- steady following at 20 m/s (steady_following.toml): the time gap over the last 10 s.
+- steady following at 20 m/s (steady_following.toml) and at 15 / 25 m/s (its variants): the time gap over the
+  last 10 s.
 
-    OMP_NUM_THREADS=1 .venv/bin/python benchmarks/controller_targets.py [--quick] [--out DIR]
+    OMP_NUM_THREADS=1 .venv/bin/python benchmarks/controller_targets.py [--quick] [--steady-only] [--out DIR]
 """
 
 from __future__ import annotations
@@ -51,6 +52,24 @@ def emergency_variant(folder: Path, v0: float, brake: float) -> Path:
     text = text.replace("max_decel_mps2 = 8.0", f"max_decel_mps2 = {brake}")
     text = text.replace("v_set_mps = 20.0", f"v_set_mps = {v0}")
     p = folder / f"stop_{v0:g}_{brake:g}.toml"
+    p.write_text(text)
+    return p
+
+
+def steady_variant(folder: Path, v: float) -> Path:
+    """steady_following.toml at lead speed v: set speed v + 5 m/s, v_max v + 10, start gap d_s + T_s v + 8 m."""
+    from control import SafeTubeSettings
+
+    ts = SafeTubeSettings().time_gap_s
+    text = (SC / "steady_following.toml").read_text()
+    text = text.replace('network = "networks/', f'network = "{SC}/networks/')
+    text = text.replace("gap_m = 50.0", f"gap_m = {min(10.0 + ts * v + 8.0, 60.0)}")
+    text = text.replace("speed_mps = 20.0", f"speed_mps = {v}")
+    text = text.replace("profile = [[0.0, 20.0], [60.0, 20.0]]", f"profile = [[0.0, {v}], [60.0, {v}]]")
+    text = text.replace("v_set_mps = 25.0", f"v_set_mps = {v + 5.0}").replace(
+        "v_max_mps = 30.0", f"v_max_mps = {v + 10.0}"
+    )
+    p = folder / f"steady_{v:g}.toml"
     p.write_text(text)
     return p
 
@@ -151,6 +170,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument(
         "--controller", default=None, help="with --shipped: run every scenario with this controller"
     )
+    ap.add_argument(
+        "--steady-only", action="store_true", help="only the steady-following cases (15, 20, 25 m/s)"
+    )
     args = ap.parse_args(argv)
     if args.shipped:
         return shipped(tuple(p for p in args.perceptions.split(",") if p), args.controller)
@@ -164,6 +186,11 @@ def main(argv: list[str] | None = None) -> int:
         cases.append((f"stop {v0:g} m/s, -{b:g}", emergency_variant(work, v0, b)))
     cases.append(("make demo (paper_experiment)", SC / "paper_experiment.toml"))
     cases.append(("steady following 20 m/s", SC / "steady_following.toml"))
+    if not args.quick:
+        for v in (15.0, 25.0):
+            cases.append((f"steady following {v:g} m/s", steady_variant(work, v)))
+    if args.steady_only:
+        cases = [c for c in cases if c[0].startswith("steady")]
     perceptions = ("oracle",) if args.quick else tuple(p for p in args.perceptions.split(",") if p)
     results = []
     for label, path in cases:

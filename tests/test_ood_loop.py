@@ -12,6 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from control import SafeTubeSettings
 from cosim.loop import LoopSettings, OODFallback, build_loop
 from cosim.recording import METRIC_KEYS, TRACE_COLUMNS, run_metrics, write_run
 from cosim.render import WeatherSpec
@@ -65,7 +66,8 @@ def test_alarm_switches_to_the_fallback_and_never_stops() -> None:
     # fallback controllers were built, with a lower set speed and time gaps from the documented levels
     assert loop._fallback_ctrls, "the fallback was never used"
     for (_, tg), ctrl in loop._fallback_ctrls.items():
-        assert tg in (0.0, *fb.time_gap_levels_s)
+        # a level, or the ego's own time gap where no level above it fits (never below it)
+        assert tg in (0.0, SafeTubeSettings().time_gap_s, *fb.time_gap_levels_s)
         assert ctrl.settings.v_set_mps == pytest.approx(fb.v_set_factor * 20.0)
         assert ctrl.settings.time_gap_s == tg
     # never a stop in a live lane, no collision, and the gap stays above d_s
