@@ -8,9 +8,10 @@ One QP, set up once and updated every step:
   lower limits are soft (slack at ``slack_weight`` per m/s^2), so a_0 brakes harder or faster only when no
   comfortable first move leaves a safe tube.
 - **Nominal plan** a_1..a_N (dt each): the paper's tube and cost (the lead keeps its speed, eq. (2)) and the
-  same comfort limits, plus a constant-time-gap policy: the tube centre should keep d >= d_s + T_s v
+  same comfort limits, plus a constant-time-gap policy: the point estimate should keep d >= d_s + T_s v
   (``time_gap_s``), a soft row per node whose violation costs ``gap_weight`` per m. Soft, because a gap shorter
-  than the policy (a cut-in, the start) is a reason to open it comfortably, not an emergency.
+  than the policy (a cut-in, the start) is a reason to open it comfortably, not an emergency. The cost and these
+  rows are about the point estimate (``nominal_xbar0``), every hard row about the box.
 - **Backup** (one row): after a_0 the ego must be able to brake at ``backup_brake_mps2`` to a stop at least
   d_s (plus the tube's margin) behind a lead that brakes at ``lead_brake_mps2`` from now on and stops (it does
   not reverse), at the worst corner of the conformal box. The stopping distances are linearised (tangent / chord:
@@ -37,6 +38,7 @@ import operator
 import time
 from bisect import bisect_right
 from dataclasses import dataclass
+from functools import partial
 from typing import Any
 
 import numpy as np
@@ -58,6 +60,8 @@ _SOLVED = piqp.PIQP_SOLVED
 _SOLVED_STATUS = PlanStatus.SOLVED
 _SNAP = 1e-7
 _FLOOR_FALLBACK = "no tube at q(alpha_floor): qhat below the floor (exact penalty)"
+_NV = 10
+"""Length of the per-step number vector v = [d, dv, v, rd, rdv, rv, a_prev, 1, m_d, m_dv] (`SafeTubeMPC`)."""
 _HOLD_STATUSES = frozenset(
     {PlanStatus.CONTINGENCY_QHAT_NEGATIVE, PlanStatus.INFEASIBLE, PlanStatus.INFEASIBLE_CURRENT_STATE}
 )
@@ -71,11 +75,12 @@ class SafeTubeSettings(MPCSettings):
     horizon_steps: int = 3
     """Steps N of dt after the first control period (the paper's 3; the backup row covers the whole stop, so the
     horizon need not)."""
-    time_gap_s: float = 1.5
-    """Time-gap policy T_s of the nominal branch, s (paper: 0, as a hard row): the tube centre keeps
+    time_gap_s: float = 1.4
+    """Time-gap policy T_s of the nominal branch, s (paper: 0, as a hard row): the point estimate keeps
     d >= d_s + T_s v, softly (``gap_weight``); the hard rows stay the paper's d >= d_s + qhat sigma. Following a
-    lead below the set speed the ego settles at d_s + T_s v: 40 m = 2.0 s at 20 m/s, inside ISO 15622's
-    0.8-2.2 s."""
+    lead below the set speed the ego settles at d_s + T_s v, or where the backup row needs more: (d_s + T_s v) / v
+    is inside ISO 15622's 0.8-2.2 s above 12.5 m/s (2.07 s at 15 m/s, 1.9 s at 20 m/s); below that the standstill
+    distance d_s dominates. (1.5 s put 15 m/s at 2.17 s, on the band's edge.)"""
     gap_weight: float = 200.0
     """Cost per m (per node) of a tube centre closer than d_s + T_s v; a tenth of it per m^2 on top."""
     lead_brake_mps2: float = -8.0
@@ -148,6 +153,36 @@ class SafeTubeSettings(MPCSettings):
             )
 
 
+def _claim_bound(
+    accel: list[float], steps: tuple[float, ...], d0: float, dv0: float, v0: float, rd: float, rdv: float,
+    bl: float, ds: float, qhat: float, bound: float, scores: list[float], n1: float,
+) -> float:  # fmt: skip
+    """`Plan.claim_bound` of a solved plan (computed on first read): the nominal plan's own bound against a lead
+    that brakes at up to bl (> 0) from now on and stops. At each knot the planned tube's lower edge minus the
+    lead's shortfall e(t) must keep d_s; e is taken at the box centre's lead speed, the largest at any q >= 0,
+    and e grows with the speed, so it bounds the shortfall of every lead speed in the box. The largest such
+    q' <= qhat certifies the plan at 1 - 2 alpha_hat(q') (0 when even q' = 0 fails)."""
+    q_c = qhat
+    t_k = xk = 0.0
+    vk = v0
+    v_c = v0 + dv0 if v0 + dv0 > 0.0 else 0.0
+    for ai, h in zip(accel, steps):
+        xk += vk * h + 0.5 * ai * h * h
+        vk += ai * h
+        t_k += h
+        e = 0.5 * bl * t_k * t_k if v_c >= bl * t_k else v_c * t_k - 0.5 * v_c * v_c / bl
+        room = d0 + (v0 + dv0) * t_k - xk - e - ds
+        w = rd + t_k * rdv
+        if room < q_c * w:
+            q_c = room / w if w > 0.0 else -_INF
+    if q_c < 0.0:
+        return 0.0
+    if q_c == qhat:
+        return bound if bound > 0.0 else 0.0
+    b = 1.0 - 2.0 * (1.0 - bisect_right(scores, q_c) / n1)
+    return b if b > 0.0 else 0.0
+
+
 class SafeTubeMPC:
     """The default controller (see the module docstring): one PIQP problem set up once, updated every step.
 
@@ -165,6 +200,10 @@ class SafeTubeMPC:
         >>> plan.status.value, plan.qhat > 0, abs(plan.command) <= 0.25 + 1e-9, plan.steps_s
         ('solved', True, True, (0.1, 1.0, 1.0, 1.0))
     """
+
+    plans_on_point_estimate = True
+    """``solve`` takes ``nominal_xbar0``: its nominal branch plans on the best point estimate, its hard rows on
+    the box (the loop passes `cosim.providers.Perception.point`)."""
 
     def __init__(self, settings: SafeTubeSettings, calibration_scores: ArrayLike) -> None:
         if not isinstance(settings, SafeTubeSettings):
@@ -272,22 +311,27 @@ class SafeTubeMPC:
         P[ig:isq, ig:isq] = 0.2 * s.gap_weight * np.eye(N)
         self._P = np.asfortranarray(P)
 
-        # Per-step numbers as affine maps of v = [d, dv, v, rd, rdv, rv, a_prev, 1].
-        self._v = np.zeros(8)
+        # Per-step numbers as affine maps of v = [d, dv, v, rd, rdv, rv, a_prev, 1, m_d, m_dv]: (d, dv) the box
+        # centre (the hard rows' state), (m_d, m_dv) how far the point estimate lies from it: the nominal branch
+        # (cost, time-gap rows) plans on the point estimate (d + m_d, dv + m_dv).
+        self._v = np.zeros(_NV)
         self._v[7] = 1.0
-        Mg = np.zeros((nt, 8))
+        Mg = np.zeros((nt, _NV))
         Mg[:, 3:6] = Rq
-        Mc = np.zeros((nz, 8))
+        Mc = np.zeros((nz, _NV))
         Mc[:K, 0:3] = Kx
+        Mc[:K, 8:10] = Kx[:, 0:2]
         Mc[0, 6] = -2.0 * s.r2
         Mc[:K, 7] = kc
         Mc[iq, 7] = -s.rho
         Mc[isb, 7] = Mc[isu, 7] = s.slack_weight
         Mc[ig:isq, 7] = s.gap_weight
         Mc[isq, 7] = s.floor_weight
-        Mh = np.zeros((m, 8))
+        Mh = np.zeros((m, _NV))
         Mh[:nt, 0:3] = -Hx
         Mh[:nt, 7] = bt
+        gr = slice(self._row_backup + 1, nt)  # the time-gap rows: on the point estimate
+        Mh[gr, 8:10] = -Hx[gr, 0:2]
         Mh[nt : nt + K, 7] = -s.comfort_brake_mps2
         jt = s.jerk_max_mps3 * tc
         Mh[nt + K, 6], Mh[nt + K, 7] = -1.0, jt
@@ -357,7 +401,7 @@ class SafeTubeMPC:
         self._last_z: list[float] | None = None
         self._z_full = np.zeros(self._nz)
         self._last: tuple[float, ...] | None = None
-        """(d, dv, v, rd, rdv, rv, a_prev, brake) of the last step, for `qp_data`."""
+        """(d, dv, v, rd, rdv, rv, a_prev, brake, m_d, m_dv) of the last step, for `qp_data`."""
 
     def _build_comfort_qp(
         self, Phi: Any, Gn: list[FloatArray], absPow: Any, Hn: FloatArray,
@@ -407,9 +451,10 @@ class SafeTubeMPC:
         if not small:
             for j in range(N):  # time-gap rows: - g_k
                 G[rb + 1 + j, K + j] = -1.0
-        M = np.zeros((m + n + m + n_extra, 8))
+        M = np.zeros((m + n + m + n_extra, _NV))
         M[:m, 3:6] = Rq
         M[m : m + K, 0:3] = Kx
+        M[m : m + K, 8:10] = Kx[:, 0:2]  # the cost: on the point estimate (see SafeTubeMPC.__init__)
         M[m, 6] = -2.0 * s.r2
         M[m : m + K, 7] = kc
         M[m + K : m + K + n_g, 7] = s.gap_weight
@@ -419,6 +464,9 @@ class SafeTubeMPC:
         if small:
             M[m + n + m :, 0:3] = -np.vstack(gap_H)
             M[m + n + m :, 7] = -s.stop_distance_m
+            M[m + n + m :, 8:10] = -np.vstack(gap_H)[:, 0:2]
+        else:
+            M[m + n + rb + 1 : m + n + m, 8:10] = -np.vstack(gap_H)[:, 0:2]
         P = np.zeros((n, n))
         P[:K, :K] = 2.0 * Hn
         P[K : K + n_g, K : K + n_g] = 0.2 * s.gap_weight * np.eye(n_g)
@@ -504,12 +552,26 @@ class SafeTubeMPC:
         }
 
     def solve(
-        self, xbar0: ArrayLike, r0: ArrayLike, a_prev: float, *, lead_accel_lo_mps2: float | None = None
+        self,
+        xbar0: ArrayLike,
+        r0: ArrayLike,
+        a_prev: float,
+        *,
+        lead_accel_lo_mps2: float | None = None,
+        nominal_xbar0: ArrayLike | None = None,
     ) -> Plan:
         """One step from the box centre xbar0 = [mu, mu', v] and half-size r0 = [sigma, sigma', 0].
 
         ``lead_accel_lo_mps2`` (optional): a lower bound on the lead's acceleration from perception (e.g. a
         lead-acceleration box); the backup branch then assumes the harder of it and ``lead_brake_mps2``.
+
+        ``nominal_xbar0`` (optional, [d, dv, v] with xbar0's v): the best point estimate of the state, on which the
+        nominal branch (cost and time-gap policy) plans; the hard rows keep the box xbar0 -+ q r, whose centre
+        may lie below it (`cosim.providers.Perception.control_box` folds the lead-acceleration margin into
+        xbar0 so that the lower ends are exact). Without it the nominal branch plans on xbar0: behind a lead at
+        constant speed it then assumes a lead braking at the box's worst case (2.5 m/s slower with the shipped
+        ensemble's windowed box) and opened the steady-following gap by that times the horizon
+        (docs/controller.md).
 
         The comfortable QP decides when its optimum is certified optimal for the full QP (`_init_comfort_qp`);
         otherwise the full QP is solved (``plan.solves`` counts the PIQP solves of the step).
@@ -532,10 +594,24 @@ class SafeTubeMPC:
                 f"xbar0 and r0 must have shape (3,), got {np.shape(xbar0)} and {np.shape(r0)}"
             ) from None
         v[6] = a_prev
-        d0, dv0, v0, rd, rdv, rv, ap, _ = v.tolist()
-        total = d0 + dv0 + v0 + rd + rdv + rv + ap
+        d0, dv0, v0, rd, rdv, rv, ap, _, md, mdv = v.tolist()
+        md = mdv = 0.0
+        if nominal_xbar0 is not None:
+            try:
+                nd, ndv, nv = (float(u) for u in nominal_xbar0)  # type: ignore[union-attr, arg-type]
+            except (TypeError, ValueError):
+                raise ValueError(
+                    f"nominal_xbar0 must have shape (3,), got {np.shape(nominal_xbar0)}"
+                ) from None
+            if nv != v0 and nv - nv == 0.0:
+                raise ValueError(f"nominal_xbar0's ego speed {nv!r} differs from xbar0's {v0!r}")
+            md, mdv = nd - d0, ndv - dv0
+        v[8], v[9] = md, mdv
+        total = d0 + dv0 + v0 + rd + rdv + rv + ap + md + mdv
         if total - total != 0.0:  # NaN or inf somewhere
-            return self._failsafe(PlanStatus.INVALID_INPUT, "non-finite xbar0, r0 or a_prev", t0, None, None)
+            return self._failsafe(
+                PlanStatus.INVALID_INPUT, "non-finite xbar0, r0, a_prev or nominal_xbar0", t0, None, None
+            )
         x, r = (d0, dv0, v0), (rd, rdv, rv)
         if rd < 0.0 or rdv < 0.0 or rv < 0.0:
             return self._failsafe(PlanStatus.INVALID_INPUT, f"negative half-size r0={list(r)}", t0, x, r)
@@ -570,7 +646,7 @@ class SafeTubeMPC:
                 x,
                 r,
             )
-        self._last = (d0, dv0, v0, rd, rdv, rv, ap, brake)
+        self._last = (d0, dv0, v0, rd, rdv, rv, ap, brake, md, mdv)
 
         # The backup row's numbers (`_backup_row` derives them).
         bl = -brake
@@ -636,7 +712,7 @@ class SafeTubeMPC:
             self._last_z = z
         if z is None:  # the full QP: a slack is needed, or the comfortable QP has no (certified) optimum
             self._decided_by = 2
-            self._full_numbers(d0, dv0, v0, rd, rdv, rv, ap, brake)
+            self._full_numbers(d0, dv0, v0, rd, rdv, rv, ap, brake, md, mdv)
             self._xu[self._iq] = q_hi
             status, it_full = self._run()
             it += it_full
@@ -710,6 +786,7 @@ class SafeTubeMPC:
             steps,
             0.0,  # the bound is about the hard rows d >= d_s + qhat sigma (T_s = 0); the time gap is soft
             beta,
+            partial(_claim_bound, accel, steps, d0, dv0, v0, rd, rdv, bl, ds, qhat, bound, scores, n_scores1),
         )
 
     def _comfort(
@@ -812,11 +889,12 @@ class SafeTubeMPC:
         )
 
     def _full_numbers(
-        self, d0: float, dv0: float, v0: float, rd: float, rdv: float, rv: float, ap: float, brake: float
-    ) -> None:
+        self, d0: float, dv0: float, v0: float, rd: float, rdv: float, rv: float, ap: float, brake: float,
+        md: float = 0.0, mdv: float = 0.0,
+    ) -> None:  # fmt: skip
         """Write the full QP's per-step numbers (c, the qhat column of G, h, the backup row) for this state."""
         v = self._v
-        v[0], v[1], v[2], v[3], v[4], v[5], v[6] = d0, dv0, v0, rd, rdv, rv, ap
+        v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[8], v[9] = d0, dv0, v0, rd, rdv, rv, ap, md, mdv
         np.dot(self._Mg, v, out=self._gq)
         np.dot(self._Mc, v, out=self._c)
         np.dot(self._Mh, v, out=self._h)

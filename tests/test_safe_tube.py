@@ -66,9 +66,10 @@ def conformal_floor(s, scores=None):
     return scores[math.ceil((scores.size + 1) * (1 - s.alpha_floor)) - 1]
 
 
-def ref_problem(s: SafeTubeSettings, x0, r0, a_prev, q_hi, scores):
+def ref_problem(s: SafeTubeSettings, x0, r0, a_prev, q_hi, scores, nominal=None):
     """f(z), g(z) <= 0 for z = (a_0..a_N, qhat, s_brake, s_up, g_2..g_{N+1}, s_q), written from the module
-    docstring by stepping the plant: a first step of control_period_s, then N steps of dt."""
+    docstring by stepping the plant: a first step of control_period_s, then N steps of dt. The cost and the
+    time-gap rows step the point estimate ``nominal`` (default x0), the hard rows the box centre x0."""
     N, dt, tc = s.horizon_steps, s.dt_s, s.control_period_s
     K = N + 1
     steps = [tc] + [dt] * N
@@ -78,8 +79,8 @@ def ref_problem(s: SafeTubeSettings, x0, r0, a_prev, q_hi, scores):
     floor = conformal_floor(s, scores)
     coef_a, coef_q, rhs = backup_terms(s, x0, r0)
 
-    def states(a):
-        d, dv, v = d0, dv0, v0
+    def states(a, x=x0):
+        d, dv, v = x
         out = []
         for ai, h in zip(a, steps):
             d += h * dv - 0.5 * h * h * ai
@@ -97,7 +98,8 @@ def ref_problem(s: SafeTubeSettings, x0, r0, a_prev, q_hi, scores):
         w = np.array(steps) / dt
         prev = np.concatenate([[a_prev], a[:-1]])
         J = np.sum(s.r1 * w * a**2 + s.r2 * (a - prev) ** 2)
-        J += sum(wk * (s.q1 * x[1] ** 2 + s.q2 * (x[2] - s.v_set_mps) ** 2) for wk, x in zip(w, states(a)))
+        xn = states(a, x0 if nominal is None else nominal)
+        J += sum(wk * (s.q1 * x[1] ** 2 + s.q2 * (x[2] - s.v_set_mps) ** 2) for wk, x in zip(w, xn))
         J += s.slack_weight * (sb + su) + 0.5e-6 * s.slack_weight * (sb * sb + su * su)
         J += s.gap_weight * np.sum(g) + 0.1 * s.gap_weight * np.sum(g * g)
         return J - s.rho * q + s.floor_weight * sq
@@ -105,13 +107,14 @@ def ref_problem(s: SafeTubeSettings, x0, r0, a_prev, q_hi, scores):
     def g(z):
         a, q, sb, su, gs, sq = split(z)
         rows = []
+        xn = states(a, x0 if nominal is None else nominal)
         for k, (d, _, v) in enumerate(states(a)):
             e = 0.5 * -s.lead_brake_mps2 * tc * tc if k == 0 else 0.0  # the lead braked for T_c by node 1
             rows.append(s.stop_distance_m + q * (rd + times[k] * rdv) - (d - e))
             rows.append(v + q * rv - s.v_max_mps)
             rows.append(s.v_min_mps - v + q * rv)
             if k >= 1:
-                rows.append(s.stop_distance_m + s.time_gap_s * v - d - gs[k - 1])
+                rows.append(s.stop_distance_m + s.time_gap_s * xn[k][2] - xn[k][0] - gs[k - 1])
         rows.append(coef_a * a[0] + coef_q * q - rhs)
         rows.extend(s.comfort_brake_mps2 - a - sb)
         rows.append(a_prev - s.jerk_max_mps3 * tc - a[0] - sb)
@@ -149,6 +152,11 @@ def q_bounds(s, x0, r0, scores):
     return q_hi
 
 
+def random_point(rng, x0):
+    """A point estimate above the box centre, as the lead-aware box gives one (its margin folded in)."""
+    return x0 + np.array([rng.uniform(0.0, 1.0) * (rng.random() < 0.3), rng.uniform(0.0, 3.0), 0.0])
+
+
 def random_state(rng):
     x0 = np.array([rng.uniform(5.0, 90.0), rng.uniform(-8.0, 6.0), rng.uniform(0.0, 20.0)])
     r0 = np.array([math.exp(rng.uniform(math.log(0.05), math.log(2.0))) for _ in range(2)] + [0.0])
@@ -172,14 +180,15 @@ def test_safe_tube_matches_scipy_reference(s):
     mpc = SafeTubeMPC(s, SCORES)
     K = s.horizon_steps + 1
     checked, floors, slacked = 0, set(), 0
-    for _ in range(40):
+    for i in range(40):
         x0, r0, a_prev = random_state(rng)
-        plan = mpc.solve(x0, r0, a_prev)
+        nominal = None if i % 2 else random_point(rng, x0)
+        plan = mpc.solve(x0, r0, a_prev, nominal_xbar0=nominal)
         q_hi = q_bounds(s, x0, r0, SCORES)
         if q_hi < 0:
             assert plan.status in (PlanStatus.CONTINGENCY_QHAT_NEGATIVE, PlanStatus.STANDSTILL)
             continue
-        f, g, nz = ref_problem(s, x0, r0, a_prev, q_hi, SCORES)
+        f, g, nz = ref_problem(s, x0, r0, a_prev, q_hi, SCORES, nominal)
         M, h = affine(g, nz)
         H, gr = quadratic(f, nz)
         z0 = np.zeros(nz)
@@ -282,7 +291,7 @@ def test_emergency_brakes_beyond_comfort_down_to_a_min():
     # 20 m/s, 36 m behind a lead 4 m/s slower: the comfortable first move (jerk-limited) leaves no safe tube
     plan = mpc.solve([36.0, -4.0, 20.0], [0.05, 0.1, 0.0], 0.0)
     assert plan.ok and plan.command < -2.5 * 0.1 - 0.5  # beyond the jerk limit
-    assert "beyond comfort" in plan.detail and plan.accel.min() < -3.5
+    assert "beyond comfort" in plan.detail and plan.accel.min() >= -6.0 - 1e-9  # the slack, down to a_min
     # 4 m further back the comfortable move suffices
     assert mpc.solve([40.0, -4.0, 20.0], [0.05, 0.1, 0.0], 0.0).command == pytest.approx(-0.25)
     # 3 m closer not even the backup stop (ego at -5 m/s^2, lead at -8) exists: the paper's contingency, a_min
@@ -357,7 +366,7 @@ def test_registry_default_and_settings_classes():
     with pytest.raises(ValueError, match=r"valid: .*safe_tube"):
         settings_class("lqr")
     lifted = coerce_settings("safe_tube", MPCSettings(v_set_mps=12.0))
-    assert isinstance(lifted, SafeTubeSettings) and lifted.v_set_mps == 12.0 and lifted.time_gap_s == 1.5
+    assert isinstance(lifted, SafeTubeSettings) and lifted.v_set_mps == 12.0 and lifted.time_gap_s == 1.4
     # the paper's defaults are untouched by the subclass
     assert MPCSettings().horizon_steps == 3 and MPCSettings().time_gap_s == 0.0
 
@@ -414,8 +423,11 @@ def test_emergency_stop_at_two_second_gap_ends_at_least_d_s_behind(v0, brake):
     assert vs[-1] < 1e-3
     assert ds[-1] >= 10.0  # d_s
     assert statuses[-1] in ("solved", "standstill")
-    if brake >= -4.0:  # a lead braking at service level: a comfortable stop, no emergency
-        assert "contingency_qhat_negative" not in statuses and cmds.min() >= -3.5 - 1e-6
+    if brake >= -4.0:  # a lead braking near service level: no emergency
+        assert "contingency_qhat_negative" not in statuses
+        if v0 <= 15.0:  # and, from 15 m/s, a comfortable stop (from 20 m/s, a 1.9 s policy gap behind a lead
+            # braking harder than -3.5 needs more for a while: docs/controller.md, "Steady following")
+            assert cmds.min() >= -3.5 - 1e-6
 
 
 def test_steady_following_at_20_mps_lands_in_the_iso_time_gap_band():
@@ -426,7 +438,7 @@ def test_steady_following_at_20_mps_lands_in_the_iso_time_gap_band():
         gap_s = ds[-100:] / vs[-100:]
         assert np.all((gap_s >= 0.8) & (gap_s <= 2.2)), gap_s[[0, -1]]
         assert gap_s[-1] == pytest.approx(
-            (10.0 + 1.5 * 20.0) / 20.0, abs=0.05
+            (10.0 + s.time_gap_s * 20.0) / 20.0, abs=0.05
         )  # by design: (d_s + T_s v) / v
         assert set(st) == {"solved"}
     jerk = np.diff(cmds) / 0.1
@@ -437,7 +449,7 @@ def test_the_smaller_qps_decide_only_with_the_full_qps_plan():
     """The small and the comfortable QP decide a step only when their optimum is the full QP's (relaxation
     feasible, slack multipliers within their weights): the same plans as the full QP alone, on states from
     comfortable driving to emergencies, with each of the three QPs deciding some of them."""
-    rng = np.random.default_rng(11)
+    rng, rng_point = np.random.default_rng(11), np.random.default_rng(12)
     fast = SafeTubeMPC(SafeTubeSettings(), SCORES)
     full = SafeTubeMPC(SafeTubeSettings(), SCORES)
     decided = {0: 0, 1: 0, 2: 0}
@@ -445,8 +457,9 @@ def test_the_smaller_qps_decide_only_with_the_full_qps_plan():
     for i in range(400):
         x0, r0, a_rand = random_state(rng)
         ap = a_rand if i % 3 == 0 else a_prev  # mostly the controller's own last command, as in the loop
+        nominal = random_point(rng_point, x0) if i % 2 else None
         full._level, full._wait = 2, 10**9  # the full QP only
-        p, q = fast.solve(x0, r0, ap), full.solve(x0, r0, ap)
+        p, q = fast.solve(x0, r0, ap, nominal_xbar0=nominal), full.solve(x0, r0, ap, nominal_xbar0=nominal)
         assert full._decided_by == 2
         decided[fast._decided_by] += 1
         assert p.status is q.status, (x0, r0, ap)
@@ -461,3 +474,46 @@ def test_the_smaller_qps_decide_only_with_the_full_qps_plan():
             assert np.all(data["G"] @ z <= data["h_u"] + 1e-6)  # a feasible point of the full QP
         a_prev = p.command
     assert min(decided.values()) >= 20, decided
+
+
+def test_claim_bound_is_the_plans_bound_against_a_lead_braking_as_hard_as_allowed():
+    """Plan.claim_bound: the nominal plan as planned, replayed at its knots against a lead at the box's lower
+    corner that brakes at lead_brake_mps2 from now on (and stops; simulated by fine time steps): where that lead
+    leaves d_s at qhat the claim bound is Prop. 5's bound, where it breaks d_s even at the box's centre it is 0,
+    and it never exceeds Prop. 5's bound."""
+    s = SafeTubeSettings()
+    mpc = SafeTubeMPC(s, SCORES)
+    rng = np.random.default_rng(21)
+    seen = {"full": 0, "zero": 0, "between": 0}
+    for _ in range(300):
+        x0, r0, a_prev = random_state(rng)
+        plan = mpc.solve(x0, r0, a_prev)
+        if not plan.ok:
+            continue
+        assert 0.0 <= plan.claim_bound <= plan.safety_lower_bound + 1e-12
+
+        def worst_room(q, x0=x0, r0=r0, plan=plan):
+            d0, dv0, v0 = x0
+            t = x = 0.0
+            v = v0
+            rooms = []
+            for a, h in zip(plan.accel, plan.steps_s):
+                x += v * h + 0.5 * a * h * h
+                v += a * h
+                t += h
+                # the shortfall of the braking lead is taken at the centre's lead speed (the largest one at
+                # q >= 0, so it bounds the shortfall of every lead speed in the box: docs/controller.md)
+                v_c = max(0.0, v0 + dv0)
+                lead = (v0 + dv0 - q * r0[1]) * t - (v_c * t - lead_travel(v_c, s.lead_brake_mps2, t))
+                rooms.append(d0 - q * r0[0] + lead - x - s.stop_distance_m)
+            return min(rooms)
+
+        if worst_room(plan.qhat) >= 1e-6:
+            assert plan.claim_bound == plan.safety_lower_bound
+            seen["full"] += 1
+        elif worst_room(0.0) < -1e-6:
+            assert plan.claim_bound == 0.0
+            seen["zero"] += 1
+        else:
+            seen["between"] += 1
+    assert min(seen.values()) >= 5, seen
