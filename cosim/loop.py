@@ -63,6 +63,15 @@ class OODFallback:
     driver model, the fallback controller drives on). 2 s is at the short end of measured take-over times
     (about 2-3.5 s for prepared drivers in driving-simulator studies, e.g. Gold et al. 2013, Eriksson and
     Stanton 2017): the controller brakes as it must in the meantime."""
+    close_range_takeover_s: float | None = 1.0
+    """A close target the camera cannot resolve requests a take-over like an alarm: once the plausibility gate
+    has held a track in close range (``close_range``: no reading is trusted to release it) this long in a row (s;
+    None: never). Without it a lead that cut in within a metre or two, misread as closer than it is, can hold
+    the ego at a standstill in a live lane until the track's reachable set catches up with the true gap."""
+    resume_speed_mps: float = 5.0
+    """After a close-range take-over the controller takes back only once the camera's track is out of close
+    range *and* the driver drives at least this fast (m/s): a driver standing behind a stopped lead keeps the
+    vehicle (the camera reads such a lead as far away, so the controller must not take back there)."""
 
     def __post_init__(self) -> None:
         if not 0.0 < self.v_set_factor <= 1.0:
@@ -75,6 +84,14 @@ class OODFallback:
         if self.driver_takeover_s is not None and not self.driver_takeover_s >= 0.0:
             raise ValueError(
                 f"OODFallback.driver_takeover_s must be >= 0 or None (got {self.driver_takeover_s})"
+            )
+        if self.close_range_takeover_s is not None and not self.close_range_takeover_s >= 0.0:
+            raise ValueError(
+                f"OODFallback.close_range_takeover_s must be >= 0 or None (got {self.close_range_takeover_s})"
+            )
+        if not (self.resume_speed_mps >= 0.0 and math.isfinite(self.resume_speed_mps)):
+            raise ValueError(
+                f"OODFallback.resume_speed_mps must be >= 0 and finite (got {self.resume_speed_mps})"
             )
 
 
@@ -222,6 +239,15 @@ class CoSimLoop:
             else round(fb.driver_takeover_s / self.step_s)
         )
         self._driving = [False] * len(self.ego_ids)
+        self._close_after = (  # steps of close-range hold that request a take-over (None: never)
+            None
+            if fb is None or fb.close_range_takeover_s is None
+            else max(1, round(fb.close_range_takeover_s / self.step_s))
+        )
+        self._resume_mps = 0.0 if fb is None else fb.resume_speed_mps
+        self._close_steps = [0] * len(self.ego_ids)
+        self._close_request = [False] * len(self.ego_ids)
+        """Per ego: a take-over requested because the camera holds a close target it cannot resolve."""
         self._fallback_ctrls: dict[tuple[str, float], EgoController] = {}
         self.fallback_factory: Callable[[str, float, float], EgoController] | None = None
         """(ego, time_gap_s, v_set_mps) -> controller used while the OOD fallback is active (set by
@@ -349,6 +375,17 @@ class CoSimLoop:
             self._fallback_ctrls[key] = self.fallback_factory(ego, tg, v_set)
         return self._fallback_ctrls[key]
 
+    def _close_range_request(self, i: int, est: Perception, speed_mps: float) -> None:
+        """Update ego i's close-range take-over request (`OODFallback.close_range_takeover_s`)."""
+        if self._close_after is None:
+            return
+        close = est.plausibility == "close_range"
+        self._close_steps[i] = self._close_steps[i] + 1 if close else 0
+        if self._close_steps[i] >= self._close_after:
+            self._close_request[i] = True
+        elif self._close_request[i] and not close and (not self._driving[i] or speed_mps >= self._resume_mps):
+            self._close_request[i] = False
+
     def step(self) -> list[StepRecord]:
         """Advance one SUMO step for all egos; returns their records (same order as `ego_ids`)."""
         if self.done:
@@ -378,7 +415,9 @@ class CoSimLoop:
                 control_us.append(0.0)
                 continue
             est = estimates[i]
-            if est.ood_alarm:
+            if self._close_after is not None:
+                self._close_range_request(i, est, odo[i].speed_mps)
+            if est.ood_alarm or self._close_request[i]:
                 self._fallback_until[i] = self.k + self._hold_steps
             requested = self.k <= self._fallback_until[i]
             if requested and self._request_since[i] < 0:
@@ -394,6 +433,12 @@ class CoSimLoop:
                 self.session.set_driver(e, driver)
                 self._driving[i] = driver
             if driver:  # the driver drives: no fail-safe, no plan (a camera fault is not the driver's)
+                if self._close_request[i]:
+                    # the driver sees the road: the camera's stale close-range track is forgotten, so its next
+                    # readings are taken afresh (the controller takes back only above resume_speed_mps)
+                    reject = getattr(self.provider, "reject", None)
+                    if reject is not None:
+                        reject(i)
                 plans.append(None)
                 commands.append(math.nan)
                 control_us.append(0.0)

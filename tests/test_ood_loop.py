@@ -110,3 +110,39 @@ def test_without_a_driver_model_the_fallback_controller_stays_in_charge() -> Non
     assert np.mean([r.takeover_request for r in recs]) >= 0.95
     assert not any(r.driver for r in recs)
     assert all(r.plan is not None for r in recs)
+
+
+def _close_cut_in():
+    """cut_in with the cutter merging 9 m ahead of the ego's front: about 1.8 m bumper to bumper, and the paper
+    ensemble misreads the laterally offset car as closer than it is while it pulls away."""
+    s = _paper_model(load_scenario(SCENARIOS / "cut_in.toml"))
+    cut = dataclasses.replace(s.traffic.cut_in, ahead_m=9.0)
+    return dataclasses.replace(s, duration_s=16.0, traffic=dataclasses.replace(s.traffic, cut_in=cut))
+
+
+def _live_stop_s(recs, step_s: float) -> float:
+    longest = run = 0
+    for r in recs:
+        run = run + 1 if float(r.truth.ego_speed_mps) < 1.0 else 0
+        longest = max(longest, run)
+    return longest * step_s
+
+
+@pytest.mark.slow
+def test_a_close_target_the_camera_cannot_resolve_requests_a_take_over() -> None:
+    s = _close_cut_in()
+    steps = round(s.duration_s / s.step_s)
+    # without the close-range request the gate holds the misread track, and the ego stands in the live lane
+    # while the cutter drives away at 13 m/s, until the track's reachable set catches up with the true gap
+    _, plain = _run(s, steps, settings=LoopSettings(ood_fallback=OODFallback(close_range_takeover_s=None)))
+    assert any(r.estimate.plausibility == "close_range" for r in plain)
+    assert _live_stop_s(plain, s.step_s) > 3.0
+    _, recs = _run(s, steps)
+    held = [k for k, r in enumerate(recs) if r.estimate.plausibility == "close_range"]
+    assert held and any(r.takeover_request for r in recs[held[0] :])
+    assert any(r.driver for r in recs)
+    assert not any(r.collided for r in recs)
+    assert _live_stop_s(recs, s.step_s) < _live_stop_s(plain, s.step_s) - 1.0
+    # the controller takes back only above resume_speed_mps, and drives again before the end
+    back = [k for k in range(1, len(recs)) if recs[k - 1].driver and not recs[k].driver]
+    assert back and all(float(recs[k].truth.ego_speed_mps) >= OODFallback().resume_speed_mps for k in back)
