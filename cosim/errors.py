@@ -9,7 +9,9 @@ The message names the file and the key or option where there is one: ``<file>: <
 from __future__ import annotations
 
 import sys
+from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 EXIT_OK = 0
 """Success."""
@@ -52,3 +54,23 @@ def is_user_error(exc: BaseException) -> bool:
     """Whether ``exc`` is bad user input (one of `USER_ERRORS`), not a bug."""
     types = tuple(getattr(m, name) for mod, name in USER_ERRORS if (m := sys.modules.get(mod)) is not None)
     return isinstance(exc, types)
+
+
+def report_results(compute: Callable[[], Any], json_path: Path | None) -> int:
+    """The tail of a measuring command (``python -m cosim.ood_calibration``, ``cosim.presence_calibration``): run
+    `compute`; a ValueError, an OSError or any of `USER_ERRORS` (a missing weights folder) is bad input
+    (``error: ...`` on stderr, `EXIT_BAD_INPUT`, no traceback); the results are printed as JSON and, with
+    `json_path`, also written there."""
+    from perception.jsonio import dumps, write_json
+
+    try:
+        res = compute()
+    except Exception as exc:  # noqa: BLE001 - a bug (not a user error) is raised again below
+        if not (isinstance(exc, (ValueError, OSError)) or is_user_error(exc)):
+            raise
+        print(f"error: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    print(dumps(res), end="")
+    if json_path is not None:
+        write_json(json_path, res)
+    return EXIT_OK

@@ -29,7 +29,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from perception.jsonio import dumps, write_json
+from cosim.errors import report_results
 
 
 def _weather(token: str) -> Any:
@@ -190,11 +190,11 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     from perception.ood import OODSettings
 
-    try:
+    def compute() -> dict[str, Any]:
         st = OODSettings(image_kind=args.image_kind, image_groups=args.image_groups)
         if args.false_alarm_rate is not None:
             st = dataclasses.replace(st, false_alarm_rate=args.false_alarm_rate)
-        res = calibrate(
+        return calibrate(
             args.model,
             n_fit=args.n_fit,
             n_cal=args.n_cal,
@@ -207,13 +207,8 @@ def main(argv: list[str] | None = None) -> int:
             settings=st,
             save=not args.no_save,
         )
-    except (ValueError, OSError) as exc:
-        print(f"error: {exc}", file=sys.stderr)
-        return 2
-    print(dumps(res), end="")
-    if args.json is not None:
-        write_json(args.json, res)
-    return 0
+
+    return report_results(compute, args.json)
 
 
 if __name__ == "__main__":

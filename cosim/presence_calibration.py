@@ -25,8 +25,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from cosim.errors import report_results
 from cosim.study.results import shown_path
-from perception.jsonio import dumps, write_json
 
 DEFAULT_EVAL_SEED = 11
 """Base scene seed of the fresh evaluation scenes (training uses 0, the OOD monitor 7)."""
@@ -172,9 +172,9 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     from perception.presence import PresenceSettings
 
-    try:
+    def compute() -> dict[str, Any]:
         st = PresenceSettings() if args.miss_rate is None else PresenceSettings(miss_rate=args.miss_rate)
-        res = calibrate_presence(
+        return calibrate_presence(
             args.model,
             cache_dir=args.scenes_cache,
             eval_seed=args.eval_seed,
@@ -182,13 +182,8 @@ def main(argv: list[str] | None = None) -> int:
             settings=st,
             save=not args.no_save,
         )
-    except (ValueError, OSError) as exc:
-        print(f"error: {exc}", file=sys.stderr)
-        return 2
-    print(dumps(res), end="")
-    if args.json is not None:
-        write_json(args.json, res)
-    return 0
+
+    return report_results(compute, args.json)
 
 
 if __name__ == "__main__":

@@ -148,3 +148,15 @@ def test_ctrl_c_is_reported_not_dumped(
     assert main(["kinematic", "--out", str(tmp_path / "k")]) == 130
     err = capsys.readouterr().err
     assert "error: interrupted" in err and "Traceback" not in err
+
+
+@pytest.mark.parametrize("module", ["cosim.ood_calibration", "cosim.presence_calibration"])
+def test_calibration_commands_refuse_a_missing_model(
+    module: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    import importlib
+
+    main_of = importlib.import_module(module).main
+    assert main_of(["--model", str(tmp_path / "no_model"), "--no-save"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error: ") and "no_model" in err and "Traceback" not in err
