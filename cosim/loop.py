@@ -45,7 +45,8 @@ class OODFallback:
     far as the current estimated gap already allows (a jump to 2 s at a short gap would make the tube infeasible
     and brake at a_min in a live lane). (4) When the request has stood for `driver_takeover_s`, the driver takes
     over (a modelled attentive driver: SUMO's car-following model of the ego's vehicle type, with SUMO's safety
-    checks on, sees the road itself) until the request ends; the ``driver`` trace column and the
+    checks on and a driver's acceleration limits (`cosim.session.DRIVER_ACCEL_MPS2`), sees the road itself) until
+    the request ends; the ``driver`` trace column and the
     ``driver_steps`` metric show every step the vehicle was not driven by the controller. Without it, a perception
     whose estimate is unusable (e.g. the paper's clear-only ensemble at night: sigma ~15 m) leaves the safe
     controller no choice but braking to a stop in a live lane.

@@ -46,6 +46,12 @@ EGO_SPEED_MODE = 32
 """All of SUMO's speed checks off (safe speed, accel/decel limits, right of way): the controller decides."""
 DRIVER_SPEED_MODE = 31
 """SUMO's default speed checks: the driver model (`SumoSession.set_driver`) keeps a safe speed itself."""
+DRIVER_ACCEL_MPS2 = 2.6
+"""Acceleration of the driver model (SUMO's passenger-car default): while the driver drives, the ego's own type
+limits (the controller's a_max / a_min, e.g. +-6 m/s^2) would make a human who accelerates at 6 m/s^2."""
+DRIVER_DECEL_MPS2 = 4.5
+"""Ordinary braking of the driver model (SUMO's passenger-car default); emergencies still reach the type's
+emergencyDecel (9 m/s^2) through SUMO's safety checks."""
 TRUTH_RANGE_M = 250.0
 """Leader search distance for the ground truth; no leader within it means headway = +inf."""
 MAX_ROUTE_SPEED_MPS = 40.0
@@ -233,6 +239,8 @@ class SumoSession:
         self._commands: dict[str, float] = {}
         self._driven: set[str] = set()
         """Egos the driver drives (`set_driver`): no acceleration is applied to them."""
+        self._own_limits: dict[str, tuple[float, float]] = {}
+        """Per driven ego: its type's (accel, decel), restored when the controller takes back."""
         self._collisions: list[Any] = []
         self._collided: set[str] = set()
         self._dims: dict[str, tuple[float, float, float]] = {}
@@ -746,12 +754,21 @@ class SumoSession:
             raise ValueError(f"unknown ego {ego_id!r} (egos: {', '.join(self.ego_ids)})")
         if self.sumo_acc or ego_id in self._arrived:
             return
+        veh = self._ts.vehicle
         if on:
+            if ego_id not in self._driven:
+                self._own_limits[ego_id] = (veh.getAccel(ego_id), veh.getDecel(ego_id))
+                veh.setAccel(ego_id, DRIVER_ACCEL_MPS2)
+                veh.setDecel(ego_id, DRIVER_DECEL_MPS2)
             self._driven.add(ego_id)
-            self._ts.vehicle.setSpeedMode(ego_id, DRIVER_SPEED_MODE)
+            veh.setSpeedMode(ego_id, DRIVER_SPEED_MODE)
         else:
             self._driven.discard(ego_id)
-            self._ts.vehicle.setSpeedMode(ego_id, EGO_SPEED_MODE)
+            limits = self._own_limits.pop(ego_id, None)
+            if limits is not None:  # the controller's limits again (lane changers judge gaps by its decel)
+                veh.setAccel(ego_id, limits[0])
+                veh.setDecel(ego_id, limits[1])
+            veh.setSpeedMode(ego_id, EGO_SPEED_MODE)
 
     def _lead_step(self, t_next: float) -> None:
         """Scripted lead: the profile speed at the end of the coming step, within its accel / decel caps."""

@@ -17,7 +17,7 @@ from cosim.loop import LoopSettings, OODFallback, build_loop
 from cosim.recording import METRIC_KEYS, TRACE_COLUMNS, run_metrics, write_run
 from cosim.render import WeatherSpec
 from cosim.scenario import load_scenario
-from cosim.session import SumoSession
+from cosim.session import DRIVER_ACCEL_MPS2, SumoSession
 
 SCENARIOS = Path(__file__).resolve().parent.parent / "sumo_scenarios"
 
@@ -143,6 +143,9 @@ def test_a_close_target_the_camera_cannot_resolve_requests_a_take_over() -> None
     assert any(r.driver for r in recs)
     assert not any(r.collided for r in recs)
     assert _live_stop_s(recs, s.step_s) < _live_stop_s(plain, s.step_s) - 1.0
+    # the driver drives like a driver (SUMO's passenger-car limits), not with the controller's +-6 m/s^2
+    driven = [float(r.applied_mps2) for r in recs if r.driver]
+    assert max(driven) == pytest.approx(DRIVER_ACCEL_MPS2, abs=0.05)
     # the controller takes back only above resume_speed_mps, and drives again before the end
     back = [k for k in range(1, len(recs)) if recs[k - 1].driver and not recs[k].driver]
     assert back and all(float(recs[k].truth.ego_speed_mps) >= OODFallback().resume_speed_mps for k in back)
