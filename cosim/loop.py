@@ -416,8 +416,7 @@ class CoSimLoop:
                 control_us.append(0.0)
                 continue
             est = estimates[i]
-            if self._close_after is not None:
-                self._close_range_request(i, est, odo[i].speed_mps)
+            self._close_range_request(i, est, odo[i].speed_mps)
             if est.ood_alarm or self._close_request[i]:
                 self._fallback_until[i] = self.k + self._hold_steps
             requested = self.k <= self._fallback_until[i]

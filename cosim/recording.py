@@ -452,20 +452,40 @@ def _claim_time_gap(r: StepRecord) -> float:
     return float(t_s) if math.isfinite(t_s) else 0.0
 
 
+def _claim_steps(
+    rs: Sequence[StepRecord], step_s: float
+) -> tuple[NDArray[np.float64], NDArray[np.float64], list[int]]:
+    """What both open-loop checks replay against: the ego's speeds v, its realised travel x since the first record
+    (SUMO's Euler update: x += v_next dt), and the records whose plan solved with d_s and the headway known."""
+    v = np.array([float(r.truth.ego_speed_mps) for r in rs])
+    x = np.concatenate([[0.0], np.cumsum(v[1:] * step_s)])
+    ks = [
+        k
+        for k, r in enumerate(rs)
+        if r.plan is not None
+        and str(getattr(r.plan.status, "value", r.plan.status)) == "solved"
+        and math.isfinite(r.stop_distance_m)
+        and _finite(r.truth.headway_m)
+    ]
+    return v, x, ks
+
+
+def _same_lead(r: StepRecord, future: Sequence[StepRecord]) -> bool:
+    """The lead of `r` is still the one ahead, at a known headway, in every record of `future` (a claim is about
+    that lead: another one, or none, ends it)."""
+    lead = getattr(r.truth, "lead_id", None)
+    return all(getattr(f.truth, "lead_id", None) == lead and _finite(f.truth.headway_m) for f in future)
+
+
 def _open_loop_claims(rs: Sequence[StepRecord], step_s: float) -> tuple[list[bool], list[float]]:
     """The open-loop check of one ego's records (see the module docstring): (held per checked step, bounds)."""
     held: list[bool] = []
     bounds: list[float] = []
     n = len(rs)
-    v = np.array([float(r.truth.ego_speed_mps) for r in rs])
-    # the ego's realised travel since the first record (SUMO's Euler update: x += v_next dt)
-    x = np.concatenate([[0.0], np.cumsum(v[1:] * step_s)])
-    for k, r in enumerate(rs):
+    v, x, ks = _claim_steps(rs, step_s)
+    for k in ks:
+        r = rs[k]
         plan = r.plan
-        if plan is None or str(getattr(plan.status, "value", plan.status)) != "solved":
-            continue
-        if not (math.isfinite(r.stop_distance_m) and _finite(r.truth.headway_m)):
-            continue
         accel = [float(a) for a in plan.accel]
         steps = getattr(plan, "steps_s", None)  # safe_tube: a short first step (the control period)
         durations = [float(getattr(plan, "dt_s", 1.0))] * len(accel) if steps is None else list(steps)
@@ -475,10 +495,9 @@ def _open_loop_claims(rs: Sequence[StepRecord], step_s: float) -> tuple[list[boo
             offs.append(offs[-1] + round(d / step_s))
         if k + offs[-1] >= n or len(durations) != len(accel) or any(b <= a for a, b in zip(offs, offs[1:])):
             continue
-        lead = getattr(r.truth, "lead_id", None)
         knots = [rs[k + o] for o in offs]
-        if any(getattr(f.truth, "lead_id", None) != lead or not _finite(f.truth.headway_m) for f in knots):
-            continue  # another lead, or none: the claim was about a lead that is no longer the one ahead
+        if not _same_lead(r, knots):
+            continue
         t_s = _claim_time_gap(r)
         ok, vp, xp = True, v[k], 0.0
         for i, fut in enumerate(knots):
@@ -500,14 +519,12 @@ def _backup_claims(rs: Sequence[StepRecord], step_s: float) -> tuple[list[bool],
     held: list[bool] = []
     bounds: list[float] = []
     n = len(rs)
-    v = np.array([float(r.truth.ego_speed_mps) for r in rs])
-    x = np.concatenate([[0.0], np.cumsum(v[1:] * step_s)])
-    for k, r in enumerate(rs):
+    v, x, ks = _claim_steps(rs, step_s)
+    for k in ks:
+        r = rs[k]
         plan = r.plan
         beta = getattr(plan, "backup_brake_mps2", None)
-        if beta is None or str(getattr(plan.status, "value", plan.status)) != "solved":
-            continue
-        if not (math.isfinite(r.stop_distance_m) and _finite(r.truth.headway_m)):
+        if beta is None:
             continue
         steps = getattr(plan, "steps_s", None)
         tc = float(steps[0]) if steps else float(getattr(plan, "dt_s", step_s))
@@ -520,9 +537,8 @@ def _backup_claims(rs: Sequence[StepRecord], step_s: float) -> tuple[list[bool],
         j_end = round(tc / step_s) + math.ceil(v1 / -b / step_s) + 1
         if k + j_end >= n:
             continue
-        lead = getattr(r.truth, "lead_id", None)
         fut = rs[k : k + j_end + 1]
-        if any(getattr(f.truth, "lead_id", None) != lead or not _finite(f.truth.headway_m) for f in fut):
+        if not _same_lead(r, fut):
             continue
         ok = True
         for j in range(j_end + 1):
