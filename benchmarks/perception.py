@@ -207,7 +207,8 @@ GATE_BINS = ("2-20", "20-40", "40-60")
 
 def precision_gate(n: int, model: str | None, scenes: str) -> dict[str, Any]:
     """Torch, fp32 and int8 on n calibration + n test scenes; the int8 model quantised on the calibration
-    frames and recalibrated on them, like fp32 (each served model gets its own conformal scores)."""
+    frames (its paths chosen by `serving.quantize_int8`) and recalibrated on them, like fp32 (each served model
+    gets its own conformal scores); MAE per bin of the ensemble and of each path."""
     import dataclasses as dc
 
     import cosim.dataset as ds
@@ -236,32 +237,45 @@ def precision_gate(n: int, model: str | None, scenes: str) -> dict[str, Any]:
     test_l, test_r, test_d = data["test"]
     for name in ("torch", "fp32", "int8"):
 
-        def mix(left: Any, right: Any, name: str = name) -> tuple[Any, Any]:
+        def paths(left: Any, right: Any, name: str = name) -> tuple[Any, Any]:
             if name == "torch":
                 mus, vs, _ = torch_run(ens, left, right)
             else:
                 mus, vs, _ = (fp32 if name == "fp32" else int8).run(left, right)
-            return mixture(mus, vs)
+            return mus, vs
 
-        mu_c, var_c = mix(cal_l, cal_r)
-        mu_t, var_t = mix(test_l, test_r)
+        mu_c, var_c = mixture(*paths(cal_l, cal_r))
+        mus_t, vs_t = paths(test_l, test_r)
+        mu_t, var_t = mixture(mus_t, vs_t)
         scores = np.sort(np.abs(mu_c - cal_d) / np.sqrt(var_c))
         cov = conformal_coverage(scores, mu_t, np.sqrt(var_t), test_d)
         out[name] = {
             "mae_m": mae_by_bin(mu_t, test_d),
+            "path_mae_m": {p: mae_by_bin(mus_t[:, k], test_d) for k, p in enumerate(ens.path_names)},
             "coverage": {k: v["coverage"] for k, v in cov.items()},
         }
     f, q = out["fp32"], out["int8"]
+    out["int8_paths"] = [ens.path_names[k] for k in (int8.int8_report or {}).get("int8_paths", [])]
+    out["int8_report"] = int8.int8_report
     out["mae_delta_m"] = {b: q["mae_m"][b] - f["mae_m"][b] for b in GATE_BINS}
+    out["path_mae_delta_m"] = {
+        p: {b: q["path_mae_m"][p][b] - f["path_mae_m"][p][b] for b in GATE_BINS} for p in ens.path_names
+    }
     out["coverage_delta"] = {k: q["coverage"][k] - f["coverage"][k] for k in f["coverage"]}
-    out["passes"] = all(v <= GATE_MAE_M for v in out["mae_delta_m"].values()) and all(
-        abs(v) <= GATE_COVERAGE for v in out["coverage_delta"].values()
+    # the gate: the ensemble's MAE and coverage, and every path's MAE (a path in int8 must hold on its own)
+    out["passes"] = (
+        all(v <= GATE_MAE_M for v in out["mae_delta_m"].values())
+        and all(v <= GATE_MAE_M for d in out["path_mae_delta_m"].values() for v in d.values())
+        and all(abs(v) <= GATE_COVERAGE for v in out["coverage_delta"].values())
     )
     l1, r1, l50, r50 = test_l[:1], test_r[:1], test_l[:50], test_r[:50]
+    torch.set_num_threads(1)
     sp = _interleaved_ms(
         {
+            "torch_b1": lambda: torch_run(ens, l1, r1),
             "fp32_b1": lambda: fp32.run(l1, r1),
             "int8_b1": lambda: int8.run(l1, r1),
+            "torch_b50": lambda: torch_run(ens, l50, r50),
             "fp32_b50": lambda: fp32.run(l50, r50),
             "int8_b50": lambda: int8.run(l50, r50),
         },
@@ -281,11 +295,17 @@ def _print_gate(g: dict[str, Any]) -> None:
             f"gate {name:5s}: MAE {' / '.join(f'{m[b]:.3f}' for b in GATE_BINS)} m over "
             f"{' / '.join(GATE_BINS)} m; coverage " + ", ".join(f"{k} {v:.4f}" for k, v in c.items())
         )
+        for p, pm in g[name]["path_mae_m"].items():
+            print(f"      path {p}: MAE {' / '.join(f'{pm[b]:.3f}' for b in GATE_BINS)} m")
+    sp = g["speed_ms"]
     print(
-        f"gate int8 - fp32: MAE {' / '.join(f'{v:+.3f}' for v in g['mae_delta_m'].values())} m (limit "
-        f"+{GATE_MAE_M}); coverage {', '.join(f'{v * 100:+.2f}' for v in g['coverage_delta'].values())} pp "
-        f"(limit {GATE_COVERAGE * 100:.1f}): {'PASSES' if g['passes'] else 'FAILS'}; int8 / fp32 speed (CPU "
-        f"time) {g['speedup_int8_b1']:.2f}x at batch 1, {g['speedup_int8_b50']:.2f}x at batch 50  "
+        f"gate int8 ({', '.join(g['int8_paths']) or 'no path'} in int8, the rest fp32) - fp32: MAE "
+        f"{' / '.join(f'{v:+.3f}' for v in g['mae_delta_m'].values())} m (limit +{GATE_MAE_M}, every path too); "
+        f"coverage {', '.join(f'{v * 100:+.2f}' for v in g['coverage_delta'].values())} pp "
+        f"(limit {GATE_COVERAGE * 100:.1f}): {'PASSES' if g['passes'] else 'FAILS'}; CPU ms per call, one "
+        f"thread, torch / fp32 / int8: batch 1 {sp['torch_b1_cpu']:.2f} / {sp['fp32_b1_cpu']:.2f} / "
+        f"{sp['int8_b1_cpu']:.2f}, batch 50 {sp['torch_b50_cpu']:.1f} / {sp['fp32_b50_cpu']:.1f} / "
+        f"{sp['int8_b50_cpu']:.1f} (int8 / fp32 {g['speedup_int8_b1']:.2f}x, {g['speedup_int8_b50']:.2f}x)  "
         f"[{g['model']}, {g['n_test']} test scenes]"
     )
 

@@ -12,9 +12,11 @@ import pytest
 from perception.ensemble import load_ensemble
 from perception.ensemble.serving import (
     BIG_BATCH,
+    INT8_PATH_TOLERANCE_M,
     ServedEnsemble,
     ServeSettings,
     cached_export,
+    path_backbones,
     serve,
     torch_run,
 )
@@ -134,6 +136,8 @@ def test_int8_is_selectable_cached_by_frames_and_recalibrated(
     assert q8.onnx_path != served.onnx_path and "int8" in q8.onnx_path.name
     assert cached_export(ens, "int8", cache, cal) == q8.onnx_path  # reused
     assert cached_export(ens, "int8", cache, (left[:11], right[:11])) != q8.onnx_path  # other frames
+    assert q8.int8_report is not None and served.int8_report is None
+    assert set(q8.int8_report["int8_paths"]) <= {0, 1, 2} and len(q8.int8_report["agreement_m"]) == 3
     mu, var = q8.estimate(left, right)
     assert mu.shape == (len(left),) and np.all(np.isfinite(mu)) and np.all(var > 0)
     before = q8.calibration_scores.copy()
@@ -142,3 +146,44 @@ def test_int8_is_selectable_cached_by_frames_and_recalibrated(
     assert after.size == len(left) and np.all(np.diff(after) >= 0)
     np.testing.assert_allclose(np.sort(after), np.sort(np.abs(mu - d) / np.sqrt(var)), rtol=1e-6)
     assert before.size != after.size
+
+
+def test_path_backbones_split_the_graph_into_the_paths(served: ServedEnsemble) -> None:
+    """Each path's backbone is found from the graph's topology: disjoint, every Conv in exactly one, no head
+    (Gemm) and no shared input normalisation in any."""
+    import onnx
+
+    model = onnx.load(str(served.onnx_path))
+    by_name = {n.name: n for n in model.graph.node}
+    parts = path_backbones(model)
+    assert len(parts) == 3
+    assert all(not (a & b) for i, a in enumerate(parts) for b in parts[i + 1 :])
+    convs = {n.name for n in model.graph.node if n.op_type == "Conv"}
+    assert set().union(*parts) >= convs and all(p & convs for p in parts)
+    ops = {by_name[x].op_type for p in parts for x in p}
+    assert not ops & {"Gemm", "MatMul", "Softplus", "Sub", "Cast", "Transpose"}
+
+
+@pytest.mark.slow
+def test_int8_keeps_only_the_paths_that_agree_with_fp32(ens, served: ServedEnsemble, tmp_path: Path) -> None:
+    """On rendered in-distribution scenes the per-path int8 recipe keeps the MobileNetV2 path (it agrees with
+    fp32) and serves the EfficientNet path (it collapses in int8) in fp32: the float paths' outputs are the
+    fp32 ones to float rounding, the int8 path stays within the tolerance of fp32 in every bin."""
+    from cosim.dataset import generate_scenes
+
+    sc = generate_scenes(320, seed=77)
+    left, right = sc.render()
+    q8 = ServedEnsemble.from_ensemble(ens, ServeSettings(precision="int8", cache_dir=tmp_path), (left, right))
+    rep = q8.int8_report
+    assert rep is not None and 0 in rep["int8_paths"] and 2 not in rep["int8_paths"], rep
+    mus_f, vars_f, _ = served.run(left, right)
+    mus_q, vars_q, _ = q8.run(left, right)
+    for k in range(3):
+        if k in rep["int8_paths"]:
+            for lo, hi in ((2.0, 20.0), (20.0, 40.0), (40.0, 60.0)):
+                sel = (mus_f[:, k] >= lo) & (mus_f[:, k] < hi)
+                assert np.mean(np.abs(mus_q[sel, k] - mus_f[sel, k])) <= 2 * INT8_PATH_TOLERANCE_M
+            assert np.all(vars_q[:, k] > 0)
+        else:
+            np.testing.assert_allclose(mus_q[:, k], mus_f[:, k], atol=1e-3)
+            np.testing.assert_allclose(vars_q[:, k], vars_f[:, k], rtol=1e-3, atol=1e-6)

@@ -9,7 +9,7 @@ the served call is one `session.run` per step for all egos. It returns the per-p
 metres (the eq. 7 mixture is taken in float64 numpy, as in `DeepEnsemble.estimate`) and the concatenated path
 embeddings z (what `perception.ood` reads).
 
-Precision: fp32 (see `PRECISIONS` for why int8 is not offered).
+Precision: fp32 by default; int8 per path where it holds (see `PRECISIONS`).
 
 Exports are cached (``$CONFORMAL_ACC_CACHE`` or ``~/.cache/conformal-acc``) under a key made of the weights'
 model-card digest, the precision and the exporter versions, written atomically with a sha256 sidecar that is
@@ -38,16 +38,28 @@ from perception.ensemble.models import DeepEnsemble, EnsembleSpec, mixture
 BACKENDS = ("onnx", "torch")
 """Inference backends: ``onnx`` (ONNX Runtime, the default) and ``torch`` (eager, the reference)."""
 PRECISIONS = ("fp32", "int8")
-"""Served precisions. ``fp32`` is the default. ``int8`` is selectable but NOT the default: static QDQ
-quantisation (onnxruntime.quantization, per-channel int8 weights, uint8 activations, MinMax ranges from rendered
-calibration frames the caller passes in, the Gemm/MatMul heads kept in float) fails the accuracy gate of issue 9
-(MAE within +0.05 m per bin of fp32). Measured on the paper model (`benchmarks/perception.py --precision-gate
-1500`): MAE +6.63 / +3.63 / +2.10 m over 2-20 / 20-40 / 40-60 m, coverage +0.9 / +4.5 / +0.9 pp, although it
-is 1.9x faster at batch 50 (CPU time; 1.1x at batch 1). Per path: the MobileNetV2 path holds (0.30 -> 0.32 m),
-the MobileNetV3 (0.36 -> 6.4 m) and EfficientNet (0.61 -> 17.7 m) paths break: hard-swish / SiLU and
-squeeze-excitation activations are known to be hard for post-training int8. Quantising only the Convs keeps the
-variance outputs but not those two paths, and is slower than fp32. bf16 has no onnxruntime CPU kernels for
-these ops."""
+"""Served precisions. ``fp32`` is the default. ``int8`` is per-path mixed precision, selectable and NOT the
+default (the paper model's outputs stay the fp32 ones): static QDQ (onnxruntime.quantization, per-channel int8
+weights, uint8 activations with percentile ranges on rendered calibration frames the caller passes in) of each
+path's backbone, kept only for the paths whose int8 headway agrees with fp32 (`quantize_int8`). On the paper
+model only the MobileNetV2 path holds (MAE 0.148 / 0.264 / 0.469 -> 0.153 / 0.269 / 0.464 m over 2-20 / 20-40 /
+40-60 m, ensemble within +0.002 m; gate passes), for about 1.1x less CPU time at batch 50: the MobileNetV3 path
+(0.18 -> 0.49 m at 2-20 m with percentile ranges, 2.8 m with MinMax) and the EfficientNet path (collapses to a
+near-constant 30 m output, with MinMax, percentile, entropy ranges, with the squeeze-excitation branches and the
+first conv kept in float and with only its Convs quantised) do not. The previous whole-graph attempt failed
+for two more reasons, fixed here: the stacked-output tail was quantised (one uint8 range over all paths'
+variances sent the small ones to 0), and ONNX pre-processing leaves the nodes it adds unnamed, so node
+exclusions missed them. bf16 has no onnxruntime CPU kernels for these ops."""
+INT8_PATH_TOLERANCE_M = 0.05
+"""A path stays int8 when its int8 headway is within this (m, mean per fp32 bin) of its fp32 headway on the
+held-out calibration frames: the issue's MAE margin (+0.05 m per bin), checked without labels."""
+INT8_BINS_M = ((2.0, 20.0), (20.0, 40.0), (40.0, 60.0))
+INT8_PERCENTILE = 99.99
+"""Activation ranges: this percentile of the calibration histogram (MinMax let rare outliers set the range)."""
+INT8_META = "conformal_acc.int8"
+"""Model metadata key of `quantize_int8`'s report (which paths are int8, their agreement)."""
+INT8_VERSION = 2
+"""Part of the int8 cache key: a change of the quantisation recipe makes new exports."""
 QUANT_CALIBRATION_PAIRS = 512
 """Calibration frames read by the int8 quantiser (the first ones of what the caller passes)."""
 OPSET = 17
@@ -180,15 +192,90 @@ def cache_key(ens: DeepEnsemble, precision: str, calibration_digest: str = "") -
     if precision != "fp32":
         import onnxruntime
 
-        meta += f"|ort{onnxruntime.__version__}|cal{calibration_digest}"
+        meta += (
+            f"|ort{onnxruntime.__version__}|cal{calibration_digest}|int8v{INT8_VERSION}"
+            f"|tol{INT8_PATH_TOLERANCE_M}|pct{INT8_PERCENTILE}"
+        )
     return hashlib.sha256(meta.encode()).hexdigest()[:24]
 
 
+def _name_nodes(model: Any) -> None:
+    """Give every node a unique name: ONNX's pre-processing leaves the nodes it adds (HardSwish decomposed into
+    HardSigmoid and Mul) unnamed, and the quantiser selects nodes by name."""
+    seen: set[str] = set()
+    for i, n in enumerate(model.graph.node):
+        if not n.name or n.name in seen:
+            n.name = f"/unnamed_{n.op_type}_{i}"
+        seen.add(n.name)
+
+
+def path_backbones(model: Any) -> list[set[str]]:
+    """Names of each path's backbone nodes (in path order), from the graph's topology: the ancestors of the
+    path's input to the ``mu`` output's Concat, less what paths share (the input normalisation) and less the
+    path's head (its Gemm / MatMul and everything after them). Raises ValueError for a graph not of this shape."""
+    nodes = list(model.graph.node)
+    prod = {o: n for n in nodes for o in n.output}
+    n = prod.get("mu")
+    while n is not None and n.op_type != "Concat":  # mu = Concat(per-path mu) * range_m
+        n = next((prod[i] for i in n.input if i in prod and prod[i].op_type != "Constant"), None)
+    if n is None:
+        raise ValueError("not a served-ensemble graph: no Concat of per-path means feeds the 'mu' output")
+
+    def ancestors(tensor: str) -> set[str]:
+        seen: set[str] = set()
+        stack = [prod[tensor]] if tensor in prod else []
+        while stack:
+            m = stack.pop()
+            if m.name not in seen:
+                seen.add(m.name)
+                stack += [prod[i] for i in m.input if i in prod]
+        return seen
+
+    per_path = [ancestors(t) for t in n.input]
+    counts: dict[str, int] = {}
+    for a in per_path:
+        for name in a:
+            counts[name] = counts.get(name, 0) + 1
+    by_name = {m.name: m for m in nodes}
+    out = []
+    for a in per_path:
+        own = {name for name in a if counts[name] == 1}
+        heads = [by_name[name] for name in own if by_name[name].op_type in ("Gemm", "MatMul")]
+        # the head: the Gemm / MatMul nodes and their descendants within the path
+        head: set[str] = set()
+        for h in heads:
+            head |= {x for x in own if x == h.name or h.name in ancestors(by_name[x].output[0])}
+        out.append({x for x in own - head if by_name[x].op_type != "Constant"})
+    return out
+
+
+def _bin_agreement(mu_q: NDArray[np.float64], mu_f: NDArray[np.float64]) -> dict[str, float]:
+    """Mean |int8 - fp32| headway (m) in each bin of the fp32 headway (labels are not needed: the int8 MAE in
+    a bin exceeds the fp32 MAE by at most this much, by the triangle inequality, up to the bin edges)."""
+    out = {}
+    for lo, hi in INT8_BINS_M:
+        sel = (mu_f >= lo) & (mu_f < hi)
+        if sel.any():
+            out[f"{lo:g}-{hi:g}"] = float(np.mean(np.abs(mu_q[sel] - mu_f[sel])))
+    return out
+
+
 def quantize_int8(
-    fp32_path: Path, out: Path, left: NDArray[np.uint8], right: NDArray[np.uint8], batch: int = 32
-) -> None:
-    """Static QDQ int8 model of an fp32 export: per-channel int8 weights, uint8 activations with MinMax ranges
-    read on `left` / `right` (uint8 (B, H, W, 3) rendered frames); the heads' Gemm/MatMul stay float."""
+    fp32_path: Path,
+    out: Path,
+    left: NDArray[np.uint8],
+    right: NDArray[np.uint8],
+    batch: int = 32,
+    tolerance_m: float | None = None,
+) -> dict[str, Any]:
+    """Static QDQ int8 model of an fp32 export, per path: per-channel int8 weights, uint8 activations with
+    percentile (99.99) ranges read on the first frames of `left` / `right` (uint8 (B, H, W, 3) rendered
+    frames), each path's backbone quantised on its own (its head, the shared input normalisation and the
+    output stacking stay float; the input gets one Q/DQ pair per quantised path). A path stays int8 only when,
+    on the frames not used for the ranges, its int8 headway is within `tolerance_m` (default
+    `INT8_PATH_TOLERANCE_M`) of its fp32 headway on average in every bin; the others are served in fp32.
+    Returns the report written into the model's metadata (``conformal_acc.int8``): the int8 path indices and
+    each path's agreement per bin."""
     import onnx
     from onnxruntime.quantization import (
         CalibrationDataReader,
@@ -199,35 +286,74 @@ def quantize_int8(
     )
     from onnxruntime.quantization.shape_inference import quant_pre_process
 
+    tol = INT8_PATH_TOLERANCE_M if tolerance_m is None else float(tolerance_m)
+    if len(left) == 0 or len(left) != len(right):
+        raise ValueError(
+            f"int8 calibration needs equal, non-empty frame batches (got {len(left)}, {len(right)})"
+        )
+    # ranges from the first frames, the agreement check on the rest (all frames when there are too few)
+    n_fit = min(QUANT_CALIBRATION_PAIRS, max(1, len(left) // 2)) if len(left) >= 4 else len(left)
+    held = slice(n_fit, None) if n_fit < len(left) else slice(None)
+
     class _Reader(CalibrationDataReader):  # type: ignore[misc]
         def __init__(self) -> None:
-            n = min(len(left), QUANT_CALIBRATION_PAIRS)
             self._it = iter(
-                [{"left": left[s : s + batch], "right": right[s : s + batch]} for s in range(0, n, batch)]
+                [{"left": left[s : s + batch], "right": right[s : s + batch]} for s in range(0, n_fit, batch)]
             )
 
         def get_next(self) -> dict[str, NDArray[np.uint8]] | None:
             return next(self._it, None)
 
-    if len(left) == 0 or len(left) != len(right):
-        raise ValueError(
-            f"int8 calibration needs equal, non-empty frame batches (got {len(left)}, {len(right)})"
-        )
     pre = out.with_name(out.stem + "_pre.onnx")
     quant_pre_process(str(fp32_path), str(pre), skip_symbolic_shape=True)
-    heads = [n.name for n in onnx.load(str(pre)).graph.node if n.op_type in ("Gemm", "MatMul")]
-    quantize_static(
-        str(pre),
-        str(out),
-        _Reader(),
-        quant_format=QuantFormat.QDQ,
-        per_channel=True,
-        activation_type=QuantType.QUInt8,
-        weight_type=QuantType.QInt8,
-        calibrate_method=CalibrationMethod.MinMax,
-        nodes_to_exclude=heads,
-    )
+    model = onnx.load(str(pre))
+    _name_nodes(model)
+    onnx.save(model, str(pre))
+    backbones = path_backbones(model)
+
+    def build(paths: list[int], dest: Path) -> None:
+        quantize_static(
+            str(pre),
+            str(dest),
+            _Reader(),
+            quant_format=QuantFormat.QDQ,
+            per_channel=True,
+            activation_type=QuantType.QUInt8,
+            weight_type=QuantType.QInt8,
+            calibrate_method=CalibrationMethod.Percentile,
+            nodes_to_quantize=sorted(set().union(*(backbones[k] for k in paths))),
+            # a path's own Q/DQ on the shared input: a float path must not read a quantised input
+            extra_options={"CalibPercentile": INT8_PERCENTILE, "DedicatedQDQPair": True},
+        )
+
+    def mus(path: Path) -> NDArray[np.float64]:
+        sess = _session(path, 1)
+        lh, rh = np.ascontiguousarray(left[held]), np.ascontiguousarray(right[held])
+        outs = [
+            sess.run(["mu"], {"left": lh[s : s + 64], "right": rh[s : s + 64]})[0]
+            for s in range(0, len(lh), 64)
+        ]
+        return np.concatenate(outs).astype(np.float64)
+
+    # the paths' quantisations do not interact (own Q/DQ pairs, float heads): one all-paths model says how
+    # each path fares in int8, and a second build keeps only the paths that hold
+    everything = list(range(len(backbones)))
+    build(everything, out)
+    mu_f, mu_q = mus(fp32_path), mus(out)
+    agreement = [_bin_agreement(mu_q[:, k], mu_f[:, k]) for k in everything]
+    keep = [k for k in everything if agreement[k] and max(agreement[k].values()) <= tol]
+    if keep != everything:
+        out.unlink()
+        if keep:
+            build(keep, out)
+        else:  # no path holds: the served model is the fp32 graph
+            onnx.save(onnx.load(str(fp32_path)), str(out))
     pre.unlink(missing_ok=True)
+    report = {"int8_paths": keep, "tolerance_m": tol, "agreement_m": agreement, "n_ranges": n_fit}
+    q = onnx.load(str(out))
+    onnx.helper.set_model_props(q, {INT8_META: json.dumps(report)})
+    onnx.save(q, str(out))
+    return report
 
 
 def cached_export(
@@ -316,6 +442,9 @@ class ServedEnsemble:
         # thread-safe); the same session as `_small` when that has one thread
         self._one = self._small if self.settings.threads == 1 else _session(self.onnx_path, 1)
         self._pool: ThreadPoolExecutor | None = None
+        meta = self._small.get_modelmeta().custom_metadata_map
+        self.int8_report: dict[str, Any] | None = json.loads(meta[INT8_META]) if INT8_META in meta else None
+        """`quantize_int8`'s report for an int8 model (which paths are served in int8), else None."""
         self.last_embedding: NDArray[np.float32] | None = None
         """Path embeddings z (B, sum embed_dim) of the last call (`perception.ood` reads them)."""
 
