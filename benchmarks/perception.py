@@ -230,7 +230,7 @@ def precision_gate(n: int, model: str | None, scenes: str) -> dict[str, Any]:
     fp32 = ServedEnsemble.from_ensemble(ens, ServeSettings(big_batch_threads=1))
     t0 = time.perf_counter()
     int8 = ServedEnsemble.from_ensemble(
-        ens, ServeSettings(precision="int8", big_batch_threads=1), (cal_l, cal_r)
+        ens, ServeSettings(precision="int8", big_batch_threads=1), (cal_l, cal_r, cal_d)
     )
     t_quant = time.perf_counter() - t0
     out: dict[str, Any] = {"model": str(model_dir(model)), "scenes": scenes, "n_cal": n, "n_test": n}

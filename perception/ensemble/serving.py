@@ -177,12 +177,18 @@ def weights_digest(ens: DeepEnsemble) -> str:
     return h.hexdigest()
 
 
-def frames_digest(left: NDArray[np.uint8], right: NDArray[np.uint8]) -> str:
-    """Digest of a batch of calibration frames (part of the int8 cache key)."""
+def frames_digest(left: NDArray[np.uint8], right: NDArray[np.uint8], headway_m: Any = None) -> str:
+    """Digest of a batch of calibration frames and their labels when given (part of the int8 cache key)."""
     h = hashlib.sha256(str((left.shape, right.shape)).encode())
     h.update(np.ascontiguousarray(left).tobytes())
     h.update(np.ascontiguousarray(right).tobytes())
+    if headway_m is not None:
+        h.update(np.ascontiguousarray(headway_m, dtype=np.float64).tobytes())
     return h.hexdigest()
+
+
+CalibrationFrames = tuple[Any, ...]
+"""(left, right) uint8 (B, H, W, 3) rendered frames, optionally with their true headways (B,) in metres."""
 
 
 def cache_key(ens: DeepEnsemble, precision: str, calibration_digest: str = "") -> str:
@@ -260,6 +266,20 @@ def _bin_agreement(mu_q: NDArray[np.float64], mu_f: NDArray[np.float64]) -> dict
     return out
 
 
+def _mae_increase(
+    mu_q: NDArray[np.float64], mu_f: NDArray[np.float64], d: NDArray[np.float64]
+) -> dict[str, float]:
+    """int8 MAE - fp32 MAE (m) in each bin of the true headway `d`."""
+    out = {}
+    for lo, hi in INT8_BINS_M:
+        sel = (d >= lo) & (d < hi)
+        if sel.any():
+            out[f"{lo:g}-{hi:g}"] = float(
+                np.mean(np.abs(mu_q[sel] - d[sel])) - np.mean(np.abs(mu_f[sel] - d[sel]))
+            )
+    return out
+
+
 def quantize_int8(
     fp32_path: Path,
     out: Path,
@@ -267,13 +287,15 @@ def quantize_int8(
     right: NDArray[np.uint8],
     batch: int = 32,
     tolerance_m: float | None = None,
+    headway_m: NDArray[np.float64] | None = None,
 ) -> dict[str, Any]:
     """Static QDQ int8 model of an fp32 export, per path: per-channel int8 weights, uint8 activations with
     percentile (99.99) ranges read on the first frames of `left` / `right` (uint8 (B, H, W, 3) rendered
     frames), each path's backbone quantised on its own (its head, the shared input normalisation and the
     output stacking stay float; the input gets one Q/DQ pair per quantised path). A path stays int8 only when,
-    on the frames not used for the ranges, its int8 headway is within `tolerance_m` (default
-    `INT8_PATH_TOLERANCE_M`) of its fp32 headway on average in every bin; the others are served in fp32.
+    on the frames not used for the ranges, its int8 MAE exceeds its fp32 MAE by at most `tolerance_m` (default
+    `INT8_PATH_TOLERANCE_M`) in every bin of the true headway `headway_m` (without labels: its mean |int8 -
+    fp32| headway in every bin of the fp32 headway, a stricter bound); the others are served in fp32.
     Returns the report written into the model's metadata (``conformal_acc.int8``): the int8 path indices and
     each path's agreement per bin."""
     import onnx
@@ -340,7 +362,13 @@ def quantize_int8(
     everything = list(range(len(backbones)))
     build(everything, out)
     mu_f, mu_q = mus(fp32_path), mus(out)
-    agreement = [_bin_agreement(mu_q[:, k], mu_f[:, k]) for k in everything]
+    if headway_m is None:
+        agreement = [_bin_agreement(mu_q[:, k], mu_f[:, k]) for k in everything]
+    else:
+        d = np.asarray(headway_m, dtype=np.float64)[held]
+        if d.shape != (len(mu_f),):
+            raise ValueError(f"headway_m must have one label per frame (got shape {np.shape(headway_m)})")
+        agreement = [_mae_increase(mu_q[:, k], mu_f[:, k], d) for k in everything]
     keep = [k for k in everything if agreement[k] and max(agreement[k].values()) <= tol]
     if keep != everything:
         out.unlink()
@@ -349,7 +377,14 @@ def quantize_int8(
         else:  # no path holds: the served model is the fp32 graph
             onnx.save(onnx.load(str(fp32_path)), str(out))
     pre.unlink(missing_ok=True)
-    report = {"int8_paths": keep, "tolerance_m": tol, "agreement_m": agreement, "n_ranges": n_fit}
+    report = {
+        "int8_paths": keep,
+        "tolerance_m": tol,
+        "criterion": "agreement with fp32" if headway_m is None else "MAE increase",
+        "agreement_m": agreement,
+        "n_ranges": n_fit,
+        "n_checked": len(mu_f),
+    }
     q = onnx.load(str(out))
     onnx.helper.set_model_props(q, {INT8_META: json.dumps(report)})
     onnx.save(q, str(out))
@@ -360,10 +395,11 @@ def cached_export(
     ens: DeepEnsemble,
     precision: str = "fp32",
     cache_dir: Path | None = None,
-    calibration_frames: tuple[NDArray[np.uint8], NDArray[np.uint8]] | None = None,
+    calibration_frames: CalibrationFrames | None = None,
 ) -> Path:
     """Path of the ONNX export of `ens` at `precision`, exported on first use (atomic write, sha256 sidecar).
-    ``int8`` needs `calibration_frames` (left, right): rendered in-distribution frames for the activation ranges
+    ``int8`` needs `calibration_frames` (left, right[, headway_m]): rendered in-distribution frames for the
+    activation ranges and the per-path check (with labels, the check is on MAE per bin)
     (their digest is part of the cache key, so new frames or new weights give a new model)."""
     if precision not in PRECISIONS:
         raise ValueError(f"precision must be one of {PRECISIONS} (got {precision!r})")
@@ -380,6 +416,10 @@ def cached_export(
         # no writable home (a container, a CI runner): the export still works, cached per machine boot
         root = Path(tempfile.gettempdir()) / "conformal-acc"
         root.mkdir(parents=True, exist_ok=True)
+    if calibration_frames is not None and len(calibration_frames) not in (2, 3):
+        raise ValueError(
+            f"calibration_frames must be (left, right) or (left, right, headway_m) (got {len(calibration_frames)})"
+        )
     cal_digest = "" if calibration_frames is None else frames_digest(*calibration_frames)
     key = cache_key(ens, precision, cal_digest)
     target = root / f"ensemble_{precision}_{key}.onnx"
@@ -390,7 +430,8 @@ def cached_export(
     with tempfile.TemporaryDirectory(dir=root) as tmp:
         out = Path(tmp) / f"{precision}.onnx"
         if fp32 is not None and calibration_frames is not None:
-            quantize_int8(fp32, out, *calibration_frames)
+            labels = calibration_frames[2] if len(calibration_frames) == 3 else None
+            quantize_int8(fp32, out, calibration_frames[0], calibration_frames[1], headway_m=labels)
         else:
             export_onnx(ens, out)
         digest = _sha256(out)
@@ -453,7 +494,7 @@ class ServedEnsemble:
         cls,
         ens: DeepEnsemble,
         settings: ServeSettings | None = None,
-        calibration_frames: tuple[NDArray[np.uint8], NDArray[np.uint8]] | None = None,
+        calibration_frames: CalibrationFrames | None = None,
     ) -> ServedEnsemble:
         """Export (or reuse the cached export of) `ens` and serve it, with the ensemble's calibration scores.
         A quantised precision needs `calibration_frames`; its scores are the fp32 model's until `recalibrate`
