@@ -166,23 +166,31 @@ def test_path_backbones_split_the_graph_into_the_paths(served: ServedEnsemble) -
 
 @pytest.mark.slow
 def test_int8_keeps_only_the_paths_that_agree_with_fp32(ens, served: ServedEnsemble, tmp_path: Path) -> None:
-    """On rendered in-distribution scenes the per-path int8 recipe keeps the MobileNetV2 path (it agrees with
-    fp32) and serves the EfficientNet path (it collapses in int8) in fp32: the float paths' outputs are the
-    fp32 ones to float rounding, the int8 path stays within the tolerance of fp32 in every bin."""
+    """On rendered, labelled in-distribution scenes the per-path int8 recipe keeps the MobileNetV2 path (its MAE
+    holds) and serves the EfficientNet path (it collapses in int8) in fp32: the float paths' outputs are the
+    fp32 ones to float rounding, the int8 path's MAE stays within the tolerance of fp32's in every bin."""
     from cosim.dataset import generate_scenes
 
-    sc = generate_scenes(320, seed=77)
+    sc = generate_scenes(400, seed=77)
     left, right = sc.render()
-    q8 = ServedEnsemble.from_ensemble(ens, ServeSettings(precision="int8", cache_dir=tmp_path), (left, right))
+    d = np.minimum(sc.headway_m, ens.range_m)
+    q8 = ServedEnsemble.from_ensemble(
+        ens, ServeSettings(precision="int8", cache_dir=tmp_path), (left, right, d)
+    )
     rep = q8.int8_report
-    assert rep is not None and 0 in rep["int8_paths"] and 2 not in rep["int8_paths"], rep
+    assert rep is not None and rep["criterion"] == "MAE increase"
+    assert 0 in rep["int8_paths"] and 2 not in rep["int8_paths"], rep
     mus_f, vars_f, _ = served.run(left, right)
     mus_q, vars_q, _ = q8.run(left, right)
     for k in range(3):
         if k in rep["int8_paths"]:
             for lo, hi in ((2.0, 20.0), (20.0, 40.0), (40.0, 60.0)):
-                sel = (mus_f[:, k] >= lo) & (mus_f[:, k] < hi)
-                assert np.mean(np.abs(mus_q[sel, k] - mus_f[sel, k])) <= 2 * INT8_PATH_TOLERANCE_M
+                sel = (d >= lo) & (d < hi)
+                mae_q, mae_f = (
+                    np.mean(np.abs(mus_q[sel, k] - d[sel])),
+                    np.mean(np.abs(mus_f[sel, k] - d[sel])),
+                )
+                assert mae_q - mae_f <= INT8_PATH_TOLERANCE_M
             assert np.all(vars_q[:, k] > 0)
         else:
             np.testing.assert_allclose(mus_q[:, k], mus_f[:, k], atol=1e-3)

@@ -266,6 +266,35 @@ def _bin_agreement(mu_q: NDArray[np.float64], mu_f: NDArray[np.float64]) -> dict
     return out
 
 
+def _float_paths_read_float(model: Any, quantised: set[str]) -> None:
+    """Rewire every node outside `quantised` that reads a Q/DQ copy of a float tensor made outside
+    `quantised` (the shared, normalised input) to the float tensor itself, and drop the Q/DQ pairs left
+    unused: the quantiser gives each consumer of the input its own pair (DedicatedQDQPair), float paths too."""
+    nodes = list(model.graph.node)
+    prod = {o: n for n in nodes for o in n.output}
+    source: dict[str, str] = {}
+    for n in nodes:
+        if n.op_type == "DequantizeLinear" and n.input[0] in prod:
+            q = prod[n.input[0]]
+            src = prod.get(q.input[0])
+            if q.op_type == "QuantizeLinear" and src is not None and src.name not in quantised:
+                source[n.output[0]] = q.input[0]
+    for n in nodes:
+        if n.name not in quantised and n.op_type not in ("QuantizeLinear", "DequantizeLinear"):
+            for i, t in enumerate(n.input):
+                if t in source:
+                    n.input[i] = source[t]
+    used = {t for n in model.graph.node for t in n.input} | {o.name for o in model.graph.output}
+    changed = True
+    while changed:  # drop Q/DQ nodes nothing reads any more
+        changed = False
+        for n in list(model.graph.node):
+            if n.op_type in ("QuantizeLinear", "DequantizeLinear") and not any(o in used for o in n.output):
+                model.graph.node.remove(n)
+                changed = True
+        used = {t for n in model.graph.node for t in n.input} | {o.name for o in model.graph.output}
+
+
 def _mae_increase(
     mu_q: NDArray[np.float64], mu_f: NDArray[np.float64], d: NDArray[np.float64]
 ) -> dict[str, float]:
@@ -334,6 +363,7 @@ def quantize_int8(
     backbones = path_backbones(model)
 
     def build(paths: list[int], dest: Path) -> None:
+        chosen = set().union(*(backbones[k] for k in paths))
         quantize_static(
             str(pre),
             str(dest),
@@ -343,10 +373,13 @@ def quantize_int8(
             activation_type=QuantType.QUInt8,
             weight_type=QuantType.QInt8,
             calibrate_method=CalibrationMethod.Percentile,
-            nodes_to_quantize=sorted(set().union(*(backbones[k] for k in paths))),
-            # a path's own Q/DQ on the shared input: a float path must not read a quantised input
+            nodes_to_quantize=sorted(chosen),
+            # a path's own Q/DQ pair on the shared input (then the float paths are rewired to the float input)
             extra_options={"CalibPercentile": INT8_PERCENTILE, "DedicatedQDQPair": True},
         )
+        q = onnx.load(str(dest))
+        _float_paths_read_float(q, chosen)
+        onnx.save(q, str(dest))
 
     def mus(path: Path) -> NDArray[np.float64]:
         sess = _session(path, 1)
