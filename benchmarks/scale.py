@@ -5,6 +5,7 @@ queries, render, perception, OOD, MPC), and the same run with a peer in the same
     OMP_NUM_THREADS=1 .venv/bin/python benchmarks/scale.py                   # 50 egos, served ensemble vs oracle
     OMP_NUM_THREADS=1 .venv/bin/python benchmarks/scale.py --peer torch      # ... vs eager torch perception
     OMP_NUM_THREADS=1 .venv/bin/python benchmarks/scale.py --peer serial     # ... vs inference after rendering
+    OMP_NUM_THREADS=1 .venv/bin/python benchmarks/scale.py --peer chunk --peer-chunk-pairs 10   # ... vs 10-ego chunks
 
 The default run streams perception: each rendered chunk of egos goes to the served ensemble's worker threads
 while the next chunk renders, so "perception" in the breakdown is only what is left to wait for after the last
@@ -30,7 +31,9 @@ sys.path.insert(0, str(ROOT))
 from perception.jsonio import write_json  # noqa: E402
 
 
-def run_once(path: Path, duration_s: float, peer: str | None = None) -> dict[str, Any]:
+def run_once(
+    path: Path, duration_s: float, peer: str | None = None, chunk_pairs: int | None = None
+) -> dict[str, Any]:
     from cosim.loop import build_loop
     from cosim.scenario import load_scenario
     from cosim.session import SumoSession
@@ -45,6 +48,10 @@ def run_once(path: Path, duration_s: float, peer: str | None = None) -> dict[str
         loop = build_loop(s, sim)
         if peer == "serial":
             loop.provider.streaming = False  # type: ignore[attr-defined]
+        est: Any = getattr(loop.provider, "estimator", None)
+        if chunk_pairs is not None and hasattr(est, "settings"):
+            est.settings = dataclasses.replace(est.settings, chunk_pairs=chunk_pairs)
+        chunk = getattr(getattr(est, "settings", None), "chunk_pairs", None)
         steps: list[dict[str, float]] = []
         collided = False
         t_all, c_all = time.perf_counter(), time.process_time()
@@ -79,9 +86,11 @@ def run_once(path: Path, duration_s: float, peer: str | None = None) -> dict[str
         "cpu_realtime_factor": sim_s / cpu_s,
         "median_ms": med,
         "collision": collided,
+        "chunk_pairs": chunk,
         "perception": "oracle"
         if peer == "oracle"
-        else f"ensemble ({s.perception.backend}{', inferred after rendering' if peer == 'serial' else ''})",
+        else f"ensemble ({s.perception.backend}{', inferred after rendering' if peer == 'serial' else ''}"
+        f"{f', chunks of {chunk}' if chunk else ''})",
     }
 
 
@@ -89,12 +98,20 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--scenario", type=Path, default=ROOT / "sumo_scenarios" / "platoon50.toml")
     ap.add_argument("--duration", type=float, default=20.0, help="simulated seconds per run")
-    ap.add_argument("--peer", choices=("oracle", "torch", "serial", "none"), default="oracle")
+    ap.add_argument("--peer", choices=("oracle", "torch", "serial", "chunk", "none"), default="oracle")
+    ap.add_argument(
+        "--peer-chunk-pairs", type=int, default=10, help="egos per streamed chunk of the chunk peer"
+    )
+    ap.add_argument("--repeat", type=int, default=1, help="run default and peer this many times, alternating")
     ap.add_argument("--json", type=Path, default=None)
     args = ap.parse_args(argv)
-    res = {"default": run_once(args.scenario, args.duration)}
-    if args.peer != "none":
-        res["peer"] = run_once(args.scenario, args.duration, args.peer)
+    chunk = args.peer_chunk_pairs if args.peer == "chunk" else None
+    res: dict[str, Any] = {}
+    for r in range(max(1, args.repeat)):
+        sfx = "" if r == 0 else f"_{r + 1}"
+        res["default" + sfx] = run_once(args.scenario, args.duration)
+        if args.peer != "none":
+            res["peer" + sfx] = run_once(args.scenario, args.duration, args.peer, chunk)
     for k, r in res.items():
         m = r["median_ms"]
         print(
@@ -104,11 +121,13 @@ def main(argv: list[str] | None = None) -> int:
             f"{m['control_ms']:.1f} + SUMO {m['sumo_ms']:.1f} + scene queries/other {m['other_ms']:.1f}; "
             f"collision {r['collision']}"
         )
-    if "peer" in res:
-        print(
-            f"real-time factor default / peer ({res['peer']['perception']}): "
-            f"{res['default']['realtime_factor'] / res['peer']['realtime_factor']:.2f}"
-        )
+    for r in range(max(1, args.repeat)):
+        sfx = "" if r == 0 else f"_{r + 1}"
+        if "peer" + sfx in res:
+            print(
+                f"real-time factor default / peer ({res['peer' + sfx]['perception']}): "
+                f"{res['default' + sfx]['realtime_factor'] / res['peer' + sfx]['realtime_factor']:.2f}"
+            )
     if args.json is not None:
         write_json(args.json, res)
     return 0

@@ -17,7 +17,7 @@ from cosim.loop import build_loop
 from cosim.providers import EnsembleProvider, Odometry, TruthView
 from cosim.scenario import load_scenario
 from cosim.session import SumoSession
-from perception.ensemble.serving import BIG_BATCH
+from perception.ensemble.serving import BIG_BATCH, ServeSettings
 
 SCENARIOS = Path(__file__).resolve().parent.parent / "sumo_scenarios"
 
@@ -61,7 +61,8 @@ def test_streamed_loop_matches_inference_after_rendering() -> None:
     serial, n_serial = _run(False)
     whole, _ = _run(False, pool=False)
     egos = 50
-    assert n_calls == 4 * math.ceil(egos / 10) and n_serial == 0  # 4 steps, chunks of 10 handed over
+    chunk = ServeSettings().chunk_pairs
+    assert n_calls == 4 * math.ceil(egos / chunk) and n_serial == 0  # 4 steps, every chunk handed over
     assert len(streamed) == len(serial) == len(whole) == 4 * egos
     for a, b in zip(streamed, serial):
         assert (a.estimate.mu_m, a.estimate.sigma_m, a.ood_score, a.command_mps2) == (

@@ -91,8 +91,11 @@ class ServeSettings:
     runs whole chunks on a one-intra-op-thread session (ONNX Runtime releases the GIL): on this model that
     beat two intra-op threads on one call, and it lets the loop overlap inference with rendering
     (`ServedEnsemble.submit`)."""
-    chunk_pairs: int = 10
-    """Stereo pairs per chunk when a big batch is split over the workers (per-pair cost is flat from ~8)."""
+    chunk_pairs: int = 5
+    """Stereo pairs per chunk when a big batch is split over the workers. One thread's cost per pair is flat
+    from 5 to 10 pairs (1.4-1.6 ms; 2 pairs: 1.9-2.2 ms), and smaller chunks start the worker sooner while the
+    loop renders and split the last ones more evenly: 50 egos ran 1.2-1.8x faster with 5 than with 10
+    (`benchmarks/scale.py --peer chunk --peer-chunk-pairs 10`, loaded machine)."""
     cache_dir: Path | None = None
     """Where exports are kept (None: ``$CONFORMAL_ACC_CACHE`` or ``~/.cache/conformal-acc``)."""
 
