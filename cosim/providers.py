@@ -580,8 +580,11 @@ class EnsembleProvider:
         self.streaming = True
         """Hand frames over chunk by chunk while the loop renders (False: infer after rendering, the peer of
         benchmarks/scale.py --peer serial)."""
-        self._pending: list[tuple[Any, Any, int, int, Any]] = []
-        """Chunks handed over by `prefetch` this step: (left, right, start, stop, serving.Job)."""
+        self._pending: list[tuple[Any, Any, int, int, Any, Any]] = []
+        """Chunks handed over by `prefetch` this step: (left, right, start, stop, serving.Job, the OOD
+        monitor's image features of the chunk or None)."""
+        self._streamed_features: NDArray[np.float64] | None = None
+        """The image features of this step's batch when the prefetched chunks tiled it (set by `_jobs`)."""
         self.errors = 0
         """Steps at which the estimator raised (each a fault step for every ego)."""
         self.first_error: str | None = None
@@ -633,7 +636,13 @@ class EnsembleProvider:
             return
         est: Any = self.estimator
         job = est.submit(self._chunk_job, left[start:stop], right[start:stop])
-        self._pending.append((left, right, start, stop, job))
+        # the chunk's image statistics here, while the worker infers: off the serial part after inference
+        feats = (
+            self.ood_monitor.image_features(left[start:stop], right[start:stop])
+            if self.ood_monitor is not None
+            else None
+        )
+        self._pending.append((left, right, start, stop, job, feats))
 
     def _jobs(self, left: NDArray[np.uint8], right: NDArray[np.uint8]) -> list[Any]:
         """The chunk jobs covering the batch: the prefetched ones when they tile exactly these arrays, else new
@@ -641,14 +650,17 @@ class EnsembleProvider:
         from perception.ensemble.serving import BIG_BATCH, Job
 
         pending, self._pending = self._pending, []
+        self._streamed_features = None
         n = len(left)
         pos = 0
-        for lp, rp, a, b, _ in pending:
+        for lp, rp, a, b, *_ in pending:
             if lp is not left or rp is not right or a != pos:
                 pos = -1
                 break
             pos = b
         if pending and pos == n:
+            if all(p[5] is not None for p in pending):
+                self._streamed_features = np.concatenate([p[5] for p in pending])
             return [p[4] for p in pending]
         for p in pending:  # stale (other arrays): free the worker
             if p[4].future is not None:
@@ -707,7 +719,10 @@ class EnsembleProvider:
             var = np.asarray(var, dtype=np.float64).reshape(n)
             faults = [""] * n
             if self.ood_monitor is not None and z is not None:
-                scores = self.ood_monitor.score(z, self.ood_monitor.image_features(left, right))
+                feats, self._streamed_features = self._streamed_features, None
+                if feats is None or len(feats) != n:
+                    feats = self.ood_monitor.image_features(left, right)
+                scores = self.ood_monitor.score(z, feats)
                 alarms = scores > self.ood_monitor.threshold
         except Exception as exc:  # noqa: BLE001 - a failing estimator is a perception fault: fail safe, go on
             mu, var = np.full(n, math.nan), np.full(n, math.nan)
