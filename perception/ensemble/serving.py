@@ -58,7 +58,7 @@ INT8_PERCENTILE = 99.99
 """Activation ranges: this percentile of the calibration histogram (MinMax let rare outliers set the range)."""
 INT8_META = "conformal_acc.int8"
 """Model metadata key of `quantize_int8`'s report (which paths are int8, their agreement)."""
-INT8_VERSION = 2
+INT8_VERSION = 3
 """Part of the int8 cache key: a change of the quantisation recipe makes new exports."""
 QUANT_CALIBRATION_PAIRS = 512
 """Calibration frames read by the int8 quantiser (the first ones of what the caller passes)."""
