@@ -13,6 +13,7 @@ on stderr and returns 2, without a traceback.
 from __future__ import annotations
 
 import argparse
+import gc
 import importlib
 import signal
 import sys
@@ -61,7 +62,18 @@ def _command_of(argv: Sequence[str]) -> str | None:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    argv = list(sys.argv[1:] if argv is None else argv)
+    """The `cosim` command; returns its exit code."""
+    if argv is None:  # the console script: the process ends with this command
+        try:
+            return _main(sys.argv[1:])
+        finally:
+            # the interpreter's final garbage collections walk every object of matplotlib, scipy, pyarrow...
+            # (about 0.15 s after a study); frozen objects are skipped, and nothing is left to collect
+            gc.freeze()
+    return _main(list(argv))
+
+
+def _main(argv: list[str]) -> int:
     parser = build_parser(_command_of(argv), lazy=True)
     try:
         args = parser.parse_args(argv)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import os
 from pathlib import Path
 
 import numpy as np
@@ -260,6 +261,22 @@ def test_road_geometry_from_sumo_highway() -> None:
     assert road.surface_quads[..., 1].max() == pytest.approx(0.0)
     with pytest.raises(FileNotFoundError):
         RoadGeometry.from_net_file(NETWORKS / "missing.net.xml")
+
+
+def test_road_geometry_is_built_once_per_network_file_version(tmp_path: Path) -> None:
+    net = NETWORKS / "highway.net.xml"
+    if not net.is_file():
+        pytest.skip("sumo_scenarios/networks/highway.net.xml not built")
+    copy = tmp_path / "highway.net.xml"
+    copy.write_bytes(net.read_bytes())
+    first = RoadGeometry.from_net_file(copy)
+    assert RoadGeometry.from_net_file(copy) is first  # a study worker's next episode: no rebuild
+    with pytest.raises(ValueError, match="read-only"):
+        first.surface_quads[0, 0, 0] = 1.0  # shared between episodes: nobody may change it
+    os.utime(copy, ns=(copy.stat().st_atime_ns, copy.stat().st_mtime_ns + 1_000_000_000))
+    again = RoadGeometry.from_net_file(copy)
+    assert again is not first  # a changed file is read again
+    np.testing.assert_array_equal(again.surface_quads, first.surface_quads)
 
 
 def test_ring_road_curves_in_the_image() -> None:

@@ -117,6 +117,30 @@ def test_cli_bad_study_exits_2_without_traceback(tmp_path: Path, capsys: pytest.
     assert not (tmp_path / "o").exists()
 
 
+def test_a_refused_study_leaves_no_worker_behind(tmp_path: Path) -> None:
+    """A fresh --out folder starts the workers while the study file is read; a refused file stops them."""
+    import multiprocessing as mp
+
+    from cosim.study.executors import LocalPool
+
+    p = _study(tmp_path, 'controllers = ["mpc9"]\n')
+    before = set(mp.active_children())
+    assert main(["study", str(p), "--out", str(tmp_path / "o"), "--workers", "2"]) == 2
+    deadline = time.monotonic() + 10.0
+    while set(mp.active_children()) - before and time.monotonic() < deadline:  # reaps the stopped ones
+        time.sleep(0.05)
+    assert set(mp.active_children()) - before == set()
+    # abort terminates the started workers (it does not wait for their imports to finish)
+    pool = LocalPool(2)
+    pool.prestart()
+    procs = list(pool._pool._processes.values())  # the executor's own handles (no public ones)
+    assert len(procs) == 2
+    pool.abort()
+    for c in procs:
+        c.join(timeout=10.0)
+        assert c.exitcode == -signal.SIGTERM
+
+
 def test_episode_ids_are_stable_and_distinct(tmp_path: Path) -> None:
     spec = load_study(_study(tmp_path, GRID))
     from cosim.study.runner import episodes_of

@@ -75,9 +75,7 @@ def _error(msg: str) -> int:
 
 
 def study_command(args: argparse.Namespace) -> int:
-    from cosim.study.executors import default_workers
-    from cosim.study.runner import run_study
-    from cosim.study.spec import StudyError, load_study
+    from cosim.study.executors import LocalPool, default_workers
 
     workers = args.workers if args.workers is not None else default_workers()
     if workers < 1:
@@ -86,27 +84,43 @@ def study_command(args: argparse.Namespace) -> int:
         return _error("--ray-address needs --engine ray")
     if args.out.exists() and not args.out.is_dir():
         return _error(f"--out {args.out} is a file, not a folder")
+    pool: LocalPool | None = None
+    if args.engine == "local" and not (args.out / "study.json").exists():
+        # a fresh study folder: every episode is still to run, so the workers start (and import what an
+        # episode needs) while this process reads the study file; a folder with a study in it may have
+        # nothing left to run, and then no worker is started at all
+        pool = LocalPool(workers)
+        pool.prestart()
     try:
-        spec = load_study(args.study)
-    except StudyError as exc:
-        return _error(str(exc))
-    try:
-        outcome = run_study(
-            spec,
-            args.out,
-            workers=workers,
-            engine=args.engine,
-            address=args.ray_address,
-            progress=not args.no_progress,
-        )
-    except StudyError as exc:
-        return _error(str(exc))
-    except (RuntimeError, OSError, ConnectionError) as exc:
-        print(
-            f"error: study stopped: {exc} (finished episodes are kept: rerun the same command)",
-            file=sys.stderr,
-        )
-        return EXIT_FAILED
+        from cosim.study.runner import run_study
+        from cosim.study.spec import StudyError, load_study
+
+        try:
+            spec = load_study(args.study)
+        except StudyError as exc:
+            return _error(str(exc))
+        try:
+            outcome = run_study(
+                spec,
+                args.out,
+                workers=workers,
+                engine=args.engine,
+                address=args.ray_address,
+                progress=not args.no_progress,
+                executor=pool,
+            )
+            pool = None  # run_study closed it
+        except StudyError as exc:
+            return _error(str(exc))
+        except (RuntimeError, OSError, ConnectionError) as exc:
+            print(
+                f"error: study stopped: {exc} (finished episodes are kept: rerun the same command)",
+                file=sys.stderr,
+            )
+            return EXIT_FAILED
+    finally:
+        if pool is not None:  # the study never ran (a bad study file): stop the started workers
+            pool.abort()
     skipped = outcome.episodes - outcome.ran
     print(
         f"{spec.name}: {outcome.episodes} episodes ({outcome.ran} run now, {skipped} already done, "

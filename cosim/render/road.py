@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -264,12 +265,19 @@ class RoadGeometry:
     @classmethod
     def from_net_file(cls, path: str | Path, style: MarkingStyle | None = None) -> RoadGeometry:
         """Build from a SUMO network: every normal edge's lanes, plus junction shapes (which cover internal lanes)."""
-        import sumolib  # only here: the rest of the renderer does not need SUMO
-
         path = Path(path)
         if not path.is_file():
             raise FileNotFoundError(f"SUMO network not found: {path}")
-        net = sumolib.net.readNet(str(path), withInternal=False)
+        st = path.stat()
+        # one process runs many episodes on the same network (a study worker): the geometry is immutable, so it
+        # is built once per file version (about 0.09 s of a 0.45 s oracle episode on the highway)
+        return _road_of_net(str(path.resolve()), st.st_mtime_ns, st.st_size, style or MarkingStyle())
+
+    @classmethod
+    def _from_net_file(cls, path: str, style: MarkingStyle) -> RoadGeometry:
+        import sumolib  # only here: the rest of the renderer does not need SUMO
+
+        net = sumolib.net.readNet(path, withInternal=False)
         edges: list[list[NDArray[np.float64]]] = []
         widths: list[list[float]] = []
         for edge in net.getEdges(withInternal=False):
@@ -325,3 +333,20 @@ class RoadGeometry:
             r = radius_m - i * lane_width_m
             lanes.append(np.stack([centre[0] + r * np.cos(t), centre[1] + r * np.sin(t)], axis=1))
         return cls.from_lanes([lanes], lane_width_m, style=style)
+
+
+@lru_cache(maxsize=8)
+def _road_of_net(path: str, mtime_ns: int, size: int, style: MarkingStyle) -> RoadGeometry:
+    """`RoadGeometry.from_net_file`'s cache: keyed by the file's path, modification time and size. The shared
+    arrays are made read-only, so no renderer can change another episode's road."""
+    road = RoadGeometry._from_net_file(path, style)
+    for arr in (
+        road.surface_quads,
+        road.marking_quads,
+        road.surface_strips,
+        road.marking_strips,
+        *road.junctions,
+    ):
+        if arr is not None:
+            arr.flags.writeable = False
+    return road

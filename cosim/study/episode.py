@@ -51,6 +51,38 @@ def init_worker() -> None:
         pass
 
 
+# What every episode imports (libsumo alone is about 0.17 s): importing it when a worker starts overlaps it with
+# the parent still preparing the study, instead of adding it to the worker's first episode.
+EPISODE_MODULES = (
+    "libsumo",
+    "sumolib",
+    "cosim.scenario",
+    "cosim.session",
+    "cosim.loop",
+    "cosim.recording",
+    "cosim.render",
+    "cosim.runfolder",
+    "cosim.study.traffic",
+)
+
+
+def start_worker() -> None:
+    """A local pool worker's initializer: `init_worker`, then the episode's imports."""
+    import importlib
+
+    init_worker()
+    for name in EPISODE_MODULES:
+        try:
+            importlib.import_module(name)
+        except ImportError:  # pragma: no cover - the episode then reports it itself
+            pass
+
+
+def worker_ready() -> int:
+    """A no-op task: submitting one per worker starts the pool's processes ahead of the first episode."""
+    return os.getpid()
+
+
 def episode_metrics(scenario: Any, *, render: bool = True) -> dict[str, Any]:
     """Run one scenario in closed loop and return its metrics (the dict `cosim run` writes to metrics.json)."""
     from cosim.loop import LoopSettings, build_loop

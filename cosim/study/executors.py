@@ -15,7 +15,7 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any, Protocol
 
-from cosim.study.episode import RESULT_FILE, RUNNING_FILE, Task, init_worker, run_task
+from cosim.study.episode import RESULT_FILE, RUNNING_FILE, Task, run_task, start_worker, worker_ready
 
 OnDone = Callable[[Task, dict[str, Any]], None]
 ENGINES = ("local", "ray")
@@ -27,7 +27,7 @@ class Executor(Protocol):
 
     def run(self, tasks: Sequence[Task], on_done: OnDone) -> None: ...
 
-    def close(self) -> None: ...
+    def close(self, wait: bool = True) -> None: ...
 
 
 def default_workers() -> int:
@@ -71,7 +71,16 @@ class LocalPool:
         from concurrent.futures import ProcessPoolExecutor
 
         os.environ.setdefault("OMP_NUM_THREADS", "1")  # inherited by the spawned workers before torch loads
-        return ProcessPoolExecutor(self.workers, mp_context=mp.get_context("spawn"), initializer=init_worker)
+        return ProcessPoolExecutor(self.workers, mp_context=mp.get_context("spawn"), initializer=start_worker)
+
+    def prestart(self) -> None:
+        """Start the worker processes now (they import what an episode needs), before any task is known: the
+        caller goes on preparing the study meanwhile. A spawn pool starts one process per submit that finds no
+        idle worker, so one no-op task per worker starts them all."""
+        if self._pool is None:
+            self._pool = self._start()
+            for _ in range(self.workers):
+                self._pool.submit(worker_ready)
 
     def run(self, tasks: Sequence[Task], on_done: OnDone) -> None:
         from concurrent.futures import FIRST_COMPLETED, wait
@@ -121,9 +130,20 @@ class LocalPool:
                 self._pool.shutdown(wait=False, cancel_futures=True)
                 self._pool = None
 
-    def close(self) -> None:
+    def close(self, wait: bool = True) -> None:
+        """Stop the workers; `wait=False` returns at once (they exit while the caller writes the report; the
+        interpreter joins them at exit)."""
         if self._pool is not None:
-            self._pool.shutdown(wait=True, cancel_futures=True)
+            self._pool.shutdown(wait=wait, cancel_futures=True)
+            self._pool = None
+
+    def abort(self) -> None:
+        """Stop the workers at once, whatever they are doing (a study that never ran: nothing to lose)."""
+        if self._pool is not None:
+            # the processes are the executor's own (no public handle); terminating them only breaks this pool
+            for proc in list(getattr(self._pool, "_processes", {}).values()):
+                proc.terminate()
+            self._pool.shutdown(wait=False, cancel_futures=True)
             self._pool = None
 
 
@@ -177,12 +197,13 @@ class RayExecutor:
                     result = _died(t, f"{type(exc).__name__}: {str(exc)[:200]}")
                 on_done(t, result)
 
-    def close(self) -> None:
+    def close(self, wait: bool = True) -> None:
         if self._own and self.ray.is_initialized():
             self.ray.shutdown()
 
 
 def make_executor(engine: str, workers: int, address: str | None = None) -> Executor:
+    """The executor for `engine` (see ENGINES); raises ValueError for an unknown one or a misplaced address."""
     if engine == "local":
         if address:
             raise ValueError("--ray-address needs --engine ray")

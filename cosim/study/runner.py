@@ -25,6 +25,7 @@ from pathlib import Path
 from typing import Any
 
 from cosim.study.episode import RESULT_FILE, Task
+from cosim.study.executors import Executor
 from cosim.study.results import FACTOR_COLUMNS, RESULTS_FILE, episode_rows, shown_path, write_table
 from cosim.study.samplers import make_sampler
 from cosim.study.spec import EpisodeSpec, Factors, StudyError, StudySpec
@@ -107,9 +108,15 @@ def run_study(
     address: str | None = None,
     progress: bool = True,
     report: bool = True,
+    executor: Executor | None = None,
 ) -> StudyOutcome:
-    """Run (or finish) a study in `out`; returns the outcome. Raises StudyError for a bad point or folder."""
-    from cosim.study.executors import Executor, make_executor
+    """Run (or finish) a study in `out`; returns the outcome. Raises StudyError for a bad point or folder.
+
+    `executor`: one already started (e.g. `LocalPool.prestart`, so that its workers start while the study file
+    is read); it is closed here. Otherwise one is made from `engine`, `workers` and `address` when the first
+    unfinished episode is found.
+    """
+    from cosim.study.executors import make_executor
 
     t0 = time.perf_counter()
     out = Path(out)
@@ -117,10 +124,10 @@ def run_study(
     combos = spec.combinations()
     samplers = {c: make_sampler(spec.axes, spec.sampler) for c in combos}
     budget = spec.sampler.samples if spec.sampler.kind == "cross_entropy" else None
-    executor: Executor | None = None
     order: list[EpisodeSpec] = []
     results: dict[str, dict[str, Any]] = {}
     ran = failed = 0
+    prewarmed = False
     bar: _Progress | None = None
     try:
         while True:
@@ -151,8 +158,9 @@ def run_study(
             if tasks:
                 if executor is None:  # started only when something is left to run
                     executor = make_executor(engine, workers, address)
-                    if report:
-                        _prewarm_report_imports()
+                if report and not prewarmed:
+                    _prewarm_report_imports()
+                    prewarmed = True
 
                 def on_done(task: Task, result: dict[str, Any], progress_bar: _Progress = bar) -> None:
                     nonlocal ran, failed
@@ -172,7 +180,7 @@ def run_study(
         if bar is not None:
             bar.close()
         if executor is not None:
-            executor.close()
+            executor.close(wait=False)  # the workers exit while the report is written
     rows = [
         row
         for ep in order
@@ -192,17 +200,15 @@ def run_study(
 
 
 def _prewarm_report_imports() -> None:
-    """Import what the report needs (matplotlib, scipy.special, pyarrow: about 1.5 s) in a low-priority thread while
-    the workers run the episodes, so that the serial tail after the last episode is only the report's own work.
-    The main thread only waits on the workers meanwhile; Python's import lock makes a later import wait for this
-    one instead of doing it twice."""
+    """Import what the report needs (matplotlib, scipy.special, pyarrow: about 1.5 s of CPU) on a thread while the
+    workers run the episodes, so that the serial tail after the last episode is only the report's own work. The
+    main thread only waits on the workers meanwhile; Python's import lock makes a later import wait for this one
+    instead of doing it twice. The thread runs at the process's own priority: niced, it held the import lock
+    while starved by any other busy process, and the report waited seconds for it (priority inversion, measured:
+    a 0.4 s report took 4.7 s on a loaded machine)."""
     import threading
 
     def work() -> None:
-        try:
-            os.setpriority(os.PRIO_PROCESS, threading.get_native_id(), 19)  # Linux: per-thread nice
-        except (AttributeError, OSError):
-            pass
         try:
             import matplotlib
 
@@ -245,7 +251,6 @@ def _robustness(spec: StudySpec, ep: EpisodeSpec, result: dict[str, Any] | None)
 
 
 def _write_text_atomic(path: Path, text: str) -> None:
-    import os
 
     tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
     tmp.write_text(text, encoding="utf-8")
