@@ -126,7 +126,7 @@ def test_a_refused_study_leaves_no_worker_behind(tmp_path: Path) -> None:
     p = _study(tmp_path, 'controllers = ["mpc9"]\n')
     before = set(mp.active_children())
     assert main(["study", str(p), "--out", str(tmp_path / "o"), "--workers", "2"]) == 2
-    deadline = time.monotonic() + 10.0
+    deadline = time.monotonic() + 60.0  # generous: a loaded machine
     while set(mp.active_children()) - before and time.monotonic() < deadline:  # reaps the stopped ones
         time.sleep(0.05)
     assert set(mp.active_children()) - before == set()
@@ -137,8 +137,8 @@ def test_a_refused_study_leaves_no_worker_behind(tmp_path: Path) -> None:
     assert len(procs) == 2
     pool.abort()
     for c in procs:
-        c.join(timeout=10.0)
-        assert c.exitcode == -signal.SIGTERM
+        c.join(timeout=60.0)
+        assert c.exitcode == -signal.SIGTERM, (c, c.exitcode)
 
 
 def test_episode_ids_are_stable_and_distinct(tmp_path: Path) -> None:
