@@ -173,6 +173,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument(
         "--steady-only", action="store_true", help="only the steady-following cases (15, 20, 25 m/s)"
     )
+    ap.add_argument(
+        "--controllers",
+        default=",".join(CONTROLLERS),
+        help="comma-separated controllers of the table (default: all three)",
+    )
     args = ap.parse_args(argv)
     if args.shipped:
         return shipped(tuple(p for p in args.perceptions.split(",") if p), args.controller)
@@ -191,11 +196,12 @@ def main(argv: list[str] | None = None) -> int:
             cases.append((f"steady following {v:g} m/s", steady_variant(work, v)))
     if args.steady_only:
         cases = [c for c in cases if c[0].startswith("steady")]
+    controllers = tuple(c for c in args.controllers.split(",") if c)
     perceptions = ("oracle",) if args.quick else tuple(p for p in args.perceptions.split(",") if p)
     results = []
     for label, path in cases:
         for per in perceptions:
-            for ctl in CONTROLLERS:
+            for ctl in controllers:
                 if ctl == "sumo_acc" and per == "ensemble":
                     continue  # SUMO's ACC sees the ground truth: one row (oracle) is its result
                 s = run(path, ctl, per)

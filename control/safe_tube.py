@@ -72,9 +72,16 @@ class SafeTubeSettings(MPCSettings):
     """Settings of ``safe_tube``: every `MPCSettings` field (defaults changed where noted) plus the comfort,
     braking-lead and standstill fields. Validated on construction (ValueError names the field)."""
 
-    horizon_steps: int = 3
-    """Steps N of dt after the first control period (the paper's 3; the backup row covers the whole stop, so the
-    horizon need not)."""
+    dt_s: float = 0.9
+    """Duration of each planned step after the first control period, s (the paper: 1.0). With ``horizon_steps``
+    it sets the horizon's end t_N = T_c + N dt = 1.9 s (see there)."""
+    horizon_steps: int = 2
+    """Steps N of dt after the first control period (the paper: 3 x 1 s). The nominal tube's headway rows keep
+    d_s behind a lead braking at ``lead_brake_mps2`` up to t_N, so steady following needs at least
+    d_s + e(t_N) + the tube's margin (e: the braking lead's shortfall against eq. (2)). With 3 x 1 s (3.1 s)
+    e alone is 37 m at 20 m/s and 32 m at 15 m/s: 2.35 s and 2.8 s, outside ISO 15622's 2.2 s; with
+    2 x 0.9 s (1.9 s) it is 14-14.4 m and the time-gap policy sets the gap. The backup row covers the whole
+    stop, so the horizon need not (docs/controller.md, "The open-loop claim")."""
     time_gap_s: float = 1.4
     """Time-gap policy T_s of the nominal branch, s (paper: 0, as a hard row): the point estimate keeps
     d >= d_s + T_s v, softly (``gap_weight``); the hard rows stay the paper's d >= d_s + qhat sigma. Following a
@@ -183,6 +190,15 @@ def _claim_bound(
     return b if b > 0.0 else 0.0
 
 
+def _shortfalls(v_lead: float, bl: float, times: tuple[float, ...]) -> list[float]:
+    """The braking lead's shortfall e(t_k) = min(bl t^2 / 2, v t - v^2 / (2 bl)) against the constant-speed lead
+    of eq. (2) at the knot times (`control.plant.lead_stop_shortfall`, inlined: it runs every step). Taken at the
+    box centre's lead speed: e grows with the speed and the tube's lower corner has the lead at or below it, so
+    for every qhat >= 0 this bounds the shortfall of every lead speed in the box (docs/controller.md)."""
+    v = v_lead if v_lead > 0.0 else 0.0
+    return [0.5 * bl * t * t if v >= bl * t else v * t - 0.5 * v * v / bl for t in times]
+
+
 class SafeTubeMPC:
     """The default controller (see the module docstring): one PIQP problem set up once, updated every step.
 
@@ -239,6 +255,8 @@ class SafeTubeMPC:
         self.steps_s = (tc,) + (dt,) * N
         """Durations of the planned steps, s: the control period, then N steps of dt."""
         K = N + 1  # steps per branch; nodes 0..K
+        self._knot_times = tuple(tc + k * dt for k in range(1, N + 1))
+        """t_k of nodes 2..K, s: where the nominal tube's headway rows are tightened by the braking lead."""
         Phi, Gam, absPow = prediction_matrices(self.steps_s)
         # Variable layout: z = [a_0..a_N, qhat, s_brake, s_up, g_2..g_K, s_q].
         iq = K
@@ -583,7 +601,7 @@ class SafeTubeMPC:
         if hot is None:
             hot = self._hot = self._hot_state()
         (v, v_x, v_r, ds, v_min, v_max, tc, jt, cb, ca, a_min, lead_brake, be, q_t, cap, q_lo, has_floor,
-         q_floor, K, backup_tc2, cap_alpha, floor_alpha, scores, n_scores1, dt, steps, beta) = hot  # fmt: skip
+         q_floor, K, backup_tc2, cap_alpha, floor_alpha, scores, n_scores1, dt, steps, beta, knot_t) = hot  # fmt: skip
         try:
             if len(xbar0) != 3 or len(r0) != 3:  # type: ignore[arg-type]
                 raise ValueError
@@ -651,6 +669,7 @@ class SafeTubeMPC:
         # The backup row's numbers (`_backup_row` derives them).
         bl = -brake
         v_lc = v0 + dv0
+        short = _shortfalls(v_lc, bl, knot_t)
         v_t = v_lc - q_t * rdv
         if v_t < 0.0:
             v_t = 0.0
@@ -684,12 +703,12 @@ class SafeTubeMPC:
         if lo <= hi and q_lo <= q_hi:
             if start == 0:
                 z = self._comfort(
-                    self._qp0, lo, lo_c, lo_v, hi, hi_j, hi_v, q_hi, rv, bl, coef_a, coef_q, rhs
+                    self._qp0, lo, lo_c, lo_v, hi, hi_j, hi_v, q_hi, rv, bl, coef_a, coef_q, rhs, short
                 )
                 it, solves, decided = self._it, 1, 0
             if z is None and start <= 1:
                 z = self._comfort(
-                    self._qp1, lo, lo_c, lo_v, hi, hi_j, hi_v, q_hi, rv, bl, coef_a, coef_q, rhs
+                    self._qp1, lo, lo_c, lo_v, hi, hi_j, hi_v, q_hi, rv, bl, coef_a, coef_q, rhs, short
                 )
                 it, solves, decided = it + self._it, solves + 1, 1
         # Which QP to try first next step (any certified one gives the same optimum, so this only saves time):
@@ -791,7 +810,7 @@ class SafeTubeMPC:
 
     def _comfort(
         self, qp: tuple[Any, ...], lo: float, lo_c: float, lo_v: float, hi: float, hi_j: float, hi_v: float,
-        q_hi: float, rv: float, bl: float, coef_a: float, coef_q: float, rhs: float,
+        q_hi: float, rv: float, bl: float, coef_a: float, coef_q: float, rhs: float, short: list[float],
     ) -> list[float] | None:  # fmt: skip
         """Solve one comfortable QP (`_init_comfort_qps`) with this step's numbers (the state is in ``self._v``);
         its solution [a_0..a_N, (g_2..g_K,) qhat] when certified optimal for the full QP, else None."""
@@ -799,6 +818,8 @@ class SafeTubeMPC:
          K, ca, w_slack, w_floor, has_floor, v) = qp  # fmt: skip
         mdot(v, out)  # G's qhat column, c, h (and, for the small QP, the time-gap rows' right-hand sides)
         out[m + n] -= h_node1 * bl  # h[0], node 1: the lead may have braked for T_c already
+        for j, e in enumerate(short, m + n + 1):  # nodes 2..K: the braking lead's shortfall
+            out[j] -= e
         if rb >= 0:  # the backup row is in this QP
             mem[rb] = coef_a  # G[rb, 0]
             out[rb] = coef_q  # G[rb, qhat]
@@ -886,6 +907,7 @@ class SafeTubeMPC:
             s.dt_s,
             self.steps_s,
             s.backup_brake_mps2,
+            self._knot_times,
         )
 
     def _full_numbers(
@@ -936,8 +958,10 @@ class SafeTubeMPC:
             - v0 * tc
             - ((v_lo + v_hi) * v0 - v_lo * v_hi) / (2.0 * be)
         )
-        # node 1 (t = T_c): the lead may have braked for T_c already
+        # node 1 (t = T_c): the lead may have braked for T_c already; nodes 2..K: its shortfall e(t_k)
         self._h[0] -= 0.5 * bl * tc * tc
+        for k, e in enumerate(_shortfalls(v_lc, bl, self._knot_times), 1):
+            self._h[3 * k] -= e
 
     def _run(self) -> tuple[Any, int]:
         solver = self._solver

@@ -104,12 +104,19 @@ def ref_problem(s: SafeTubeSettings, x0, r0, a_prev, q_hi, scores, nominal=None)
         J += s.gap_weight * np.sum(g) + 0.1 * s.gap_weight * np.sum(g * g)
         return J - s.rho * q + s.floor_weight * sq
 
+    # The braking lead's shortfall against eq. (2)'s constant-speed lead at each node (by fine time stepping),
+    # at the box centre's lead speed; node 1: the full |b| T_c^2 / 2 (the backup's row at T_c).
+    v_c = max(0.0, v0 + dv0)
+    short = [0.5 * -s.lead_brake_mps2 * tc * tc] + [
+        v_c * t - lead_travel(v_c, s.lead_brake_mps2, t) for t in times[1:]
+    ]
+
     def g(z):
         a, q, sb, su, gs, sq = split(z)
         rows = []
         xn = states(a, x0 if nominal is None else nominal)
         for k, (d, _, v) in enumerate(states(a)):
-            e = 0.5 * -s.lead_brake_mps2 * tc * tc if k == 0 else 0.0  # the lead braked for T_c by node 1
+            e = short[k]
             rows.append(s.stop_distance_m + q * (rd + times[k] * rdv) - (d - e))
             rows.append(v + q * rv - s.v_max_mps)
             rows.append(s.v_min_mps - v + q * rv)
