@@ -38,7 +38,6 @@ import operator
 import time
 from bisect import bisect_right
 from dataclasses import dataclass
-from functools import partial
 from typing import Any
 
 import numpy as np
@@ -160,36 +159,6 @@ class SafeTubeSettings(MPCSettings):
             )
 
 
-def _claim_bound(
-    accel: list[float], steps: tuple[float, ...], d0: float, dv0: float, v0: float, rd: float, rdv: float,
-    bl: float, ds: float, qhat: float, bound: float, scores: list[float], n1: float,
-) -> float:  # fmt: skip
-    """`Plan.claim_bound` of a solved plan (computed on first read): the nominal plan's own bound against a lead
-    that brakes at up to bl (> 0) from now on and stops. At each knot the planned tube's lower edge minus the
-    lead's shortfall e(t) must keep d_s; e is taken at the box centre's lead speed, the largest at any q >= 0,
-    and e grows with the speed, so it bounds the shortfall of every lead speed in the box. The largest such
-    q' <= qhat certifies the plan at 1 - 2 alpha_hat(q') (0 when even q' = 0 fails)."""
-    q_c = qhat
-    t_k = xk = 0.0
-    vk = v0
-    v_c = v0 + dv0 if v0 + dv0 > 0.0 else 0.0
-    for ai, h in zip(accel, steps):
-        xk += vk * h + 0.5 * ai * h * h
-        vk += ai * h
-        t_k += h
-        e = 0.5 * bl * t_k * t_k if v_c >= bl * t_k else v_c * t_k - 0.5 * v_c * v_c / bl
-        room = d0 + (v0 + dv0) * t_k - xk - e - ds
-        w = rd + t_k * rdv
-        if room < q_c * w:
-            q_c = room / w if w > 0.0 else -_INF
-    if q_c < 0.0:
-        return 0.0
-    if q_c == qhat:
-        return bound if bound > 0.0 else 0.0
-    b = 1.0 - 2.0 * (1.0 - bisect_right(scores, q_c) / n1)
-    return b if b > 0.0 else 0.0
-
-
 def _shortfalls(v_lead: float, bl: float, times: tuple[float, ...]) -> list[float]:
     """The braking lead's shortfall e(t_k) = min(bl t^2 / 2, v t - v^2 / (2 bl)) against the constant-speed lead
     of eq. (2) at the knot times (`control.plant.lead_stop_shortfall`, inlined: it runs every step). Taken at the
@@ -214,7 +183,7 @@ class SafeTubeMPC:
         >>> mpc = SafeTubeMPC(SafeTubeSettings(), scores)
         >>> plan = mpc.solve([40.0, 0.0, 15.0], [0.5, 0.7, 0.0], a_prev=0.0)
         >>> plan.status.value, plan.qhat > 0, abs(plan.command) <= 0.25 + 1e-9, plan.steps_s
-        ('solved', True, True, (0.1, 1.0, 1.0, 1.0))
+        ('solved', True, True, (0.1, 0.9, 0.9))
     """
 
     plans_on_point_estimate = True
@@ -805,7 +774,6 @@ class SafeTubeMPC:
             steps,
             0.0,  # the bound is about the hard rows d >= d_s + qhat sigma (T_s = 0); the time gap is soft
             beta,
-            partial(_claim_bound, accel, steps, d0, dv0, v0, rd, rdv, bl, ds, qhat, bound, scores, n_scores1),
         )
 
     def _comfort(

@@ -29,7 +29,6 @@ from __future__ import annotations
 import math
 import time
 from bisect import bisect_right
-from collections.abc import Callable
 from enum import Enum
 from typing import Any, Protocol, runtime_checkable
 
@@ -117,7 +116,6 @@ class Plan:
         "steps_s",
         "claim_time_gap_s",
         "backup_brake_mps2",
-        "_claim_bound",
     )
 
     qhat: float
@@ -156,25 +154,6 @@ class Plan:
     """``safe_tube``: the backup the bound also covers (a_0 for the first step, then braking at this rate to a stop
     keeps d >= d_s behind any lead braking no harder than ``lead_brake_mps2``, on the box at qhat), m/s^2; None:
     the plan claims no backup (the paper's controllers)."""
-    _claim_bound: float | Callable[[], float] | None
-    """``claim_bound``, or a function that computes it on first read (off the control step's critical path)."""
-
-    @property
-    def claim_bound(self) -> float | None:
-        """``safe_tube``: the bound of the nominal plan *as planned* against the lead's real motion, any motion that
-        brakes no harder than the controller's lead braking bound (and stops, not reverses): 1 - 2 alpha_hat(q')
-        for the largest q' <= qhat at which the plan's headway knots keep d_s behind such a lead (0 when none
-        does).
-        ``safety_lower_bound`` is Prop. 5's bound, which holds under eq. (2)'s lead at constant speed; None: the
-        plan reports only that one (the paper's controllers)."""
-        c = self._claim_bound
-        if callable(c):
-            c = self._claim_bound = c()
-        return c
-
-    @claim_bound.setter
-    def claim_bound(self, value: float | None) -> None:
-        self._claim_bound = value
 
     def __init__(
         self,
@@ -195,7 +174,6 @@ class Plan:
         steps_s: tuple[float, ...] | None = None,
         claim_time_gap_s: float | None = None,
         backup_brake_mps2: float | None = None,
-        claim_bound: float | Callable[[], float] | None = None,
     ) -> None:
         self._accel = accel  # an ndarray, or a list/tuple turned into one on first read of `accel`
         self.qhat = qhat
@@ -214,7 +192,6 @@ class Plan:
         self.steps_s = steps_s
         self.claim_time_gap_s = claim_time_gap_s
         self.backup_brake_mps2 = backup_brake_mps2
-        self._claim_bound = claim_bound
 
     @property
     def accel(self) -> FloatArray:

@@ -187,8 +187,8 @@ _ALL = (
     Metric(
         "plan_claim_bound_mean",
         "fraction",
-        "mean bound the plans report for the check: Plan.claim_bound where the controller reports it (safe_tube: "
-        "the plan as planned against any lead braking no harder than lead_brake_mps2), else Prop. 5's bound",
+        "mean of Prop. 5's bound 1 - 2 alpha_hat over the steps of plan_claim_rate (safe_tube's rows cover a lead "
+        "braking no harder than lead_brake_mps2 over the horizon; the paper's assume a lead at constant speed)",
         _R,
     ),
     Metric("plan_claim_steps", "count", "solved plans with the whole horizon (same lead) in the trace", _R),

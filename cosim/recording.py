@@ -26,11 +26,11 @@ Conventions:
   *realised* motion (each planned acceleration held its step, `plan.steps_s` or plan_dt_s); the claim holds when
   the gap stays >= d_s + T_s v at every knot i = 0..N, with the T_s of the hard rows the bound is about
   (`Plan.claim_time_gap_s`: 0 for safe_tube, whose time gap is soft). Compare it with
-  `plan_claim_bound_mean`, the mean bound over the same steps: the plan's own bound against the lead's real
-  motion where the controller reports one (`Plan.claim_bound`, safe_tube: the plan as planned keeps d_s behind
-  any lead braking no harder than its `lead_brake_mps2`, on the box at q' <= qhat), else Prop. 5's bound, which
-  assumes the lead keeps its speed over the horizon (eq. (2)): with that one a lead that brakes within the
-  horizon can break the claim without any miscoverage.
+  `plan_claim_bound_mean`, the mean of Prop. 5's bound 1 - 2 alpha_hat over the same steps. safe_tube's
+  headway rows keep d_s behind a lead braking as hard as its `lead_brake_mps2` over the horizon, so its claim
+  holds whenever the box holds at qhat and the lead brakes no harder; the paper's controllers assume the lead
+  keeps its speed (eq. (2)), so a lead that brakes within the horizon can break their claim without any
+  miscoverage.
 - `backup_claim_rate`: the check of what safe_tube's bound covers whatever the lead does (braking no harder than
   `lead_brake_mps2`): from each solved step with the whole stop in the trace (same lead), the ego applies a_0
   for the control period, then brakes at `Plan.backup_brake_mps2` to a stop, against the lead's realised
@@ -508,9 +508,7 @@ def _open_loop_claims(rs: Sequence[StepRecord], step_s: float) -> tuple[list[boo
                 xp += vp * dt + 0.5 * accel[i] * dt * dt
                 vp += accel[i] * dt
         held.append(ok)
-        # the plan's own bound against the lead's real motion where it reports one (safe_tube), else Prop. 5's
-        cb = getattr(plan, "claim_bound", None)
-        bounds.append(float(plan.safety_lower_bound if cb is None else cb))
+        bounds.append(float(plan.safety_lower_bound))  # Prop. 5's bound, 1 - 2 alpha_hat
     return held, bounds
 
 

@@ -466,6 +466,8 @@ def test_the_smaller_qps_decide_only_with_the_full_qps_plan():
         ap = a_rand if i % 3 == 0 else a_prev  # mostly the controller's own last command, as in the loop
         nominal = random_point(rng_point, x0) if i % 2 else None
         full._level, full._wait = 2, 10**9  # the full QP only
+        if i % 2:  # every other step from the small QP up (else the recent steps choose: only a speed-up)
+            fast._level = 0
         p, q = fast.solve(x0, r0, ap, nominal_xbar0=nominal), full.solve(x0, r0, ap, nominal_xbar0=nominal)
         assert full._decided_by == 2
         decided[fast._decided_by] += 1
@@ -483,44 +485,33 @@ def test_the_smaller_qps_decide_only_with_the_full_qps_plan():
     assert min(decided.values()) >= 20, decided
 
 
-def test_claim_bound_is_the_plans_bound_against_a_lead_braking_as_hard_as_allowed():
-    """Plan.claim_bound: the nominal plan as planned, replayed at its knots against a lead at the box's lower
-    corner that brakes at lead_brake_mps2 from now on (and stops; simulated by fine time steps): where that lead
-    leaves d_s at qhat the claim bound is Prop. 5's bound, where it breaks d_s even at the box's centre it is 0,
-    and it never exceeds Prop. 5's bound."""
+def test_the_plan_keeps_d_s_at_its_knots_behind_a_lead_braking_as_hard_as_allowed():
+    """The open-loop claim (the nominal plan as planned keeps d_s) holds at qhat against a lead at the box's lower
+    corner that brakes at lead_brake_mps2 from now on and stops (simulated by fine time steps), or harder when
+    perception says so: the headway rows are tightened by that lead's shortfall, so Prop. 5's bound is the
+    claim's. Some plans sit within 1 m of that edge (the test sees the rows bind)."""
     s = SafeTubeSettings()
     mpc = SafeTubeMPC(s, SCORES)
     rng = np.random.default_rng(21)
-    seen = {"full": 0, "zero": 0, "between": 0}
-    for _ in range(300):
+    checked = binding = 0
+    for i in range(300):
         x0, r0, a_prev = random_state(rng)
-        plan = mpc.solve(x0, r0, a_prev)
+        brake = -9.5 if i % 4 == 0 else None
+        plan = mpc.solve(x0, r0, a_prev, lead_accel_lo_mps2=brake)
         if not plan.ok:
             continue
-        assert 0.0 <= plan.claim_bound <= plan.safety_lower_bound + 1e-12
-
-        def worst_room(q, x0=x0, r0=r0, plan=plan):
-            d0, dv0, v0 = x0
-            t = x = 0.0
-            v = v0
-            rooms = []
-            for a, h in zip(plan.accel, plan.steps_s):
-                x += v * h + 0.5 * a * h * h
-                v += a * h
-                t += h
-                # the shortfall of the braking lead is taken at the centre's lead speed (the largest one at
-                # q >= 0, so it bounds the shortfall of every lead speed in the box: docs/controller.md)
-                v_c = max(0.0, v0 + dv0)
-                lead = (v0 + dv0 - q * r0[1]) * t - (v_c * t - lead_travel(v_c, s.lead_brake_mps2, t))
-                rooms.append(d0 - q * r0[0] + lead - x - s.stop_distance_m)
-            return min(rooms)
-
-        if worst_room(plan.qhat) >= 1e-6:
-            assert plan.claim_bound == plan.safety_lower_bound
-            seen["full"] += 1
-        elif worst_room(0.0) < -1e-6:
-            assert plan.claim_bound == 0.0
-            seen["zero"] += 1
-        else:
-            seen["between"] += 1
-    assert min(seen.values()) >= 5, seen
+        b = s.lead_brake_mps2 if brake is None else brake
+        d0, dv0, v0 = x0
+        t = x = 0.0
+        v = v0
+        rooms = []
+        for a, h in zip(plan.accel, plan.steps_s):
+            x += v * h + 0.5 * a * h * h
+            v += a * h
+            t += h
+            v_lo = v0 + dv0 - plan.qhat * r0[1]  # the lowest lead speed in the box at qhat
+            rooms.append(d0 - plan.qhat * r0[0] + lead_travel(v_lo, b, t) - x - s.stop_distance_m)
+        assert min(rooms) >= -1e-4, (x0, r0, a_prev, rooms)
+        checked += 1
+        binding += min(rooms) < 1.0  # m: near the edge
+    assert checked >= 150 and binding >= 10, (checked, binding)

@@ -184,12 +184,11 @@ def test_no_stop_in_a_live_lane_in_a_real_run(hard_brake_noisy: tuple[object, ob
     assert m["backup_claim_rate"] is None and m["backup_claim_steps"] == 0  # the paper's controller
 
 
-def test_open_loop_check_compares_with_the_plans_own_claim_bound() -> None:
-    """A plan that reports `claim_bound` (safe_tube: its bound against a lead braking as hard as allowed) is
-    compared with that one; a plan without it with Prop. 5's `safety_lower_bound`."""
+def test_open_loop_check_compares_with_prop_5s_bound() -> None:
+    """The claim is compared with the plan's Prop. 5 bound `safety_lower_bound`, for every controller."""
     recs = [_rec2(20.0, 0.0, _safe_plan([0.0] * 4))] + [_rec2(20.0, 0.0, None) for _ in range(40)]
     _, bounds = _open_loop_claims(recs, 0.1)  # type: ignore[arg-type]
     assert bounds == [0.9]
-    recs[0].plan.claim_bound = 0.25
+    recs[0].plan.safety_lower_bound = 0.25
     _, bounds = _open_loop_claims(recs, 0.1)  # type: ignore[arg-type]
     assert bounds == [0.25]
