@@ -7,8 +7,11 @@ One QP, set up once and updated every step:
   (``comfort_brake_mps2`` <= a_0 <= ``comfort_accel_max_mps2``) and the jerk limit |a_0 - a_prev| <= j T_c; the
   lower limits are soft (slack at ``slack_weight`` per m/s^2), so a_0 brakes harder or faster only when no
   comfortable first move leaves a safe tube.
-- **Nominal plan** a_1..a_N (dt each): the paper's tube and cost (the lead keeps its speed, eq. (2)) and the
-  same comfort limits, plus a constant-time-gap policy: the point estimate should keep d >= d_s + T_s v
+- **Nominal plan** a_1..a_N (dt each): the paper's tube and cost, the tube's headway rows tightened by the
+  shortfall of a lead that brakes at ``lead_brake_mps2`` from now on and stops (against eq. (2)'s lead at
+  constant speed; data, so still the same QP): the plan as planned keeps d_s whenever the box holds at qhat and
+  the lead brakes no harder, so Prop. 5's bound is the bound of that claim. The same comfort limits, plus a
+  constant-time-gap policy: the point estimate should keep d >= d_s + T_s v
   (``time_gap_s``), a soft row per node whose violation costs ``gap_weight`` per m. Soft, because a gap shorter
   than the policy (a cut-in, the start) is a reason to open it comfortably, not an emergency. The cost and these
   rows are about the point estimate (``nominal_xbar0``), every hard row about the box.
@@ -79,7 +82,7 @@ class SafeTubeSettings(MPCSettings):
     d_s behind a lead braking at ``lead_brake_mps2`` up to t_N, so steady following needs at least
     d_s + e(t_N) + the tube's margin (e: the braking lead's shortfall against eq. (2)). With 3 x 1 s (3.1 s)
     e alone is 37 m at 20 m/s and 32 m at 15 m/s: 2.35 s and 2.8 s, outside ISO 15622's 2.2 s; with
-    2 x 0.9 s (1.9 s) it is 14-14.4 m and the time-gap policy sets the gap. The backup row covers the whole
+    2 x 0.9 s (1.9 s) it is 14.4 m and the time-gap policy sets the gap. The backup row covers the whole
     stop, so the horizon need not (docs/controller.md, "The open-loop claim")."""
     time_gap_s: float = 1.4
     """Time-gap policy T_s of the nominal branch, s (paper: 0, as a hard row): the point estimate keeps
