@@ -113,10 +113,12 @@ def test_without_a_driver_model_the_fallback_controller_stays_in_charge() -> Non
 
 
 def _close_cut_in():
-    """cut_in with the cutter merging 9 m ahead of the ego's front: about 1.8 m bumper to bumper, and the paper
-    ensemble misreads the laterally offset car as closer than it is while it pulls away."""
+    """cut_in with the cutter merging 8.8 m ahead of the ego's front: about 1.6 m bumper to bumper, and the paper
+    ensemble misreads the laterally offset car as closer than it is while it pulls away. (At 9.0 m, with the
+    braking-lead tube of safe_tube, the plausibility gate happens to drop the misread track before the ego
+    stops; at 8.5, 8.8 and 9.2 m it holds it, which is the case this test is about.)"""
     s = _paper_model(load_scenario(SCENARIOS / "cut_in.toml"))
-    cut = dataclasses.replace(s.traffic.cut_in, ahead_m=9.0)
+    cut = dataclasses.replace(s.traffic.cut_in, ahead_m=8.8)
     return dataclasses.replace(s, duration_s=16.0, traffic=dataclasses.replace(s.traffic, cut_in=cut))
 
 
