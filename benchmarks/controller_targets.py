@@ -10,6 +10,7 @@ Not a speed benchmark: it prints the table of docs/controller.md (each episode i
   last 10 s.
 
     OMP_NUM_THREADS=1 .venv/bin/python benchmarks/controller_targets.py [--quick] [--steady-only] [--out DIR]
+        [--controllers safe_tube,...]
 """
 
 from __future__ import annotations
