@@ -174,11 +174,11 @@ def _shortfalls(v_lead: float, bl: float, times: tuple[float, ...]) -> list[floa
 class SafeTubeMPC:
     """The default controller (see the module docstring): one PIQP problem set up once, updated every step.
 
-    Decisions z = [a_0, a_1..a_N, b_1..b_N, qhat, s_brake, s_up, g_1..g_{N+1}]. Nodes k = 0..N+1 at t = 0, T_c,
-    T_c + dt, ... Rows: nominal tube rows (headway d >= d_s, v_max, v_min, each with qhat's margin) at k = 1..N+1;
-    backup headway rows (tightened by the braking lead) at k = 1..N+1 and v_min rows at k = 2..N+1; time-gap rows
-    on the nominal centre d_k - T_s v_k >= d_s - g_k; a_i + s_brake >= comfort_brake (i = 0..N);
-    a_0 - a_prev >= -j T_c - s_brake; a_0 - a_prev <= j T_c + s_up.
+    Decisions z = [a_0, a_1..a_N, qhat, s_brake, s_up, g_2..g_{N+1}, s_q]. Nodes k = 0..N+1 at t = 0, T_c,
+    T_c + dt, ... Rows: nominal tube rows (headway d >= d_s, v_max, v_min, each with qhat's margin) at
+    k = 1..N+1, the headway rows tightened by the braking lead's shortfall e(t_k); one backup row; time-gap rows on
+    the point estimate d_k - T_s v_k >= d_s - g_k; a_i + s_brake >= comfort_brake (i = 0..N);
+    a_0 - a_prev >= -j T_c - s_brake; a_0 - a_prev <= j T_c + s_up; qhat + s_q >= q(alpha_floor).
 
     Example:
         >>> import numpy as np
