@@ -7,8 +7,11 @@ One QP, set up once and updated every step:
   (``comfort_brake_mps2`` <= a_0 <= ``comfort_accel_max_mps2``) and the jerk limit |a_0 - a_prev| <= j T_c; the
   lower limits are soft (slack at ``slack_weight`` per m/s^2), so a_0 brakes harder or faster only when no
   comfortable first move leaves a safe tube.
-- **Nominal plan** a_1..a_N (dt each): the paper's tube and cost (the lead keeps its speed, eq. (2)) and the
-  same comfort limits, plus a constant-time-gap policy: the point estimate should keep d >= d_s + T_s v
+- **Nominal plan** a_1..a_N (dt each): the paper's tube and cost, the tube's headway rows tightened by the
+  shortfall of a lead that brakes at ``lead_brake_mps2`` from now on and stops (against eq. (2)'s lead at
+  constant speed; data, so still the same QP): the plan as planned keeps d_s whenever the box holds at qhat and
+  the lead brakes no harder, so Prop. 5's bound is the bound of that claim. The same comfort limits, plus a
+  constant-time-gap policy: the point estimate should keep d >= d_s + T_s v
   (``time_gap_s``), a soft row per node whose violation costs ``gap_weight`` per m. Soft, because a gap shorter
   than the policy (a cut-in, the start) is a reason to open it comfortably, not an emergency. The cost and these
   rows are about the point estimate (``nominal_xbar0``), every hard row about the box.
@@ -38,7 +41,6 @@ import operator
 import time
 from bisect import bisect_right
 from dataclasses import dataclass
-from functools import partial
 from typing import Any
 
 import numpy as np
@@ -72,9 +74,16 @@ class SafeTubeSettings(MPCSettings):
     """Settings of ``safe_tube``: every `MPCSettings` field (defaults changed where noted) plus the comfort,
     braking-lead and standstill fields. Validated on construction (ValueError names the field)."""
 
-    horizon_steps: int = 3
-    """Steps N of dt after the first control period (the paper's 3; the backup row covers the whole stop, so the
-    horizon need not)."""
+    dt_s: float = 0.9
+    """Duration of each planned step after the first control period, s (the paper: 1.0). With ``horizon_steps``
+    it sets the horizon's end t_N = T_c + N dt = 1.9 s (see there)."""
+    horizon_steps: int = 2
+    """Steps N of dt after the first control period (the paper: 3 x 1 s). The nominal tube's headway rows keep
+    d_s behind a lead braking at ``lead_brake_mps2`` up to t_N, so steady following needs at least
+    d_s + e(t_N) + the tube's margin (e: the braking lead's shortfall against eq. (2)). With 3 x 1 s (3.1 s)
+    e alone is 37 m at 20 m/s and 32 m at 15 m/s: 2.35 s and 2.8 s, outside ISO 15622's 2.2 s; with
+    2 x 0.9 s (1.9 s) it is 14.4 m and the time-gap policy sets the gap. The backup row covers the whole
+    stop, so the horizon need not (docs/controller.md, "The open-loop claim")."""
     time_gap_s: float = 1.4
     """Time-gap policy T_s of the nominal branch, s (paper: 0, as a hard row): the point estimate keeps
     d >= d_s + T_s v, softly (``gap_weight``); the hard rows stay the paper's d >= d_s + qhat sigma. Following a
@@ -153,44 +162,23 @@ class SafeTubeSettings(MPCSettings):
             )
 
 
-def _claim_bound(
-    accel: list[float], steps: tuple[float, ...], d0: float, dv0: float, v0: float, rd: float, rdv: float,
-    bl: float, ds: float, qhat: float, bound: float, scores: list[float], n1: float,
-) -> float:  # fmt: skip
-    """`Plan.claim_bound` of a solved plan (computed on first read): the nominal plan's own bound against a lead
-    that brakes at up to bl (> 0) from now on and stops. At each knot the planned tube's lower edge minus the
-    lead's shortfall e(t) must keep d_s; e is taken at the box centre's lead speed, the largest at any q >= 0,
-    and e grows with the speed, so it bounds the shortfall of every lead speed in the box. The largest such
-    q' <= qhat certifies the plan at 1 - 2 alpha_hat(q') (0 when even q' = 0 fails)."""
-    q_c = qhat
-    t_k = xk = 0.0
-    vk = v0
-    v_c = v0 + dv0 if v0 + dv0 > 0.0 else 0.0
-    for ai, h in zip(accel, steps):
-        xk += vk * h + 0.5 * ai * h * h
-        vk += ai * h
-        t_k += h
-        e = 0.5 * bl * t_k * t_k if v_c >= bl * t_k else v_c * t_k - 0.5 * v_c * v_c / bl
-        room = d0 + (v0 + dv0) * t_k - xk - e - ds
-        w = rd + t_k * rdv
-        if room < q_c * w:
-            q_c = room / w if w > 0.0 else -_INF
-    if q_c < 0.0:
-        return 0.0
-    if q_c == qhat:
-        return bound if bound > 0.0 else 0.0
-    b = 1.0 - 2.0 * (1.0 - bisect_right(scores, q_c) / n1)
-    return b if b > 0.0 else 0.0
+def _shortfalls(v_lead: float, bl: float, times: tuple[float, ...]) -> list[float]:
+    """The braking lead's shortfall e(t_k) = min(bl t^2 / 2, v t - v^2 / (2 bl)) against the constant-speed lead
+    of eq. (2) at the knot times (`control.plant.lead_stop_shortfall`, inlined: it runs every step). Taken at the
+    box centre's lead speed: e grows with the speed and the tube's lower corner has the lead at or below it, so
+    for every qhat >= 0 this bounds the shortfall of every lead speed in the box (docs/controller.md)."""
+    v = v_lead if v_lead > 0.0 else 0.0
+    return [0.5 * bl * t * t if v >= bl * t else v * t - 0.5 * v * v / bl for t in times]
 
 
 class SafeTubeMPC:
     """The default controller (see the module docstring): one PIQP problem set up once, updated every step.
 
-    Decisions z = [a_0, a_1..a_N, b_1..b_N, qhat, s_brake, s_up, g_1..g_{N+1}]. Nodes k = 0..N+1 at t = 0, T_c,
-    T_c + dt, ... Rows: nominal tube rows (headway d >= d_s, v_max, v_min, each with qhat's margin) at k = 1..N+1;
-    backup headway rows (tightened by the braking lead) at k = 1..N+1 and v_min rows at k = 2..N+1; time-gap rows
-    on the nominal centre d_k - T_s v_k >= d_s - g_k; a_i + s_brake >= comfort_brake (i = 0..N);
-    a_0 - a_prev >= -j T_c - s_brake; a_0 - a_prev <= j T_c + s_up.
+    Decisions z = [a_0, a_1..a_N, qhat, s_brake, s_up, g_2..g_{N+1}, s_q]. Nodes k = 0..N+1 at t = 0, T_c,
+    T_c + dt, ... Rows: nominal tube rows (headway d >= d_s, v_max, v_min, each with qhat's margin) at
+    k = 1..N+1, the headway rows tightened by the braking lead's shortfall e(t_k); one backup row; time-gap rows on
+    the point estimate d_k - T_s v_k >= d_s - g_k; a_i + s_brake >= comfort_brake (i = 0..N);
+    a_0 - a_prev >= -j T_c - s_brake; a_0 - a_prev <= j T_c + s_up; qhat + s_q >= q(alpha_floor).
 
     Example:
         >>> import numpy as np
@@ -198,7 +186,7 @@ class SafeTubeMPC:
         >>> mpc = SafeTubeMPC(SafeTubeSettings(), scores)
         >>> plan = mpc.solve([40.0, 0.0, 15.0], [0.5, 0.7, 0.0], a_prev=0.0)
         >>> plan.status.value, plan.qhat > 0, abs(plan.command) <= 0.25 + 1e-9, plan.steps_s
-        ('solved', True, True, (0.1, 1.0, 1.0, 1.0))
+        ('solved', True, True, (0.1, 0.9, 0.9))
     """
 
     plans_on_point_estimate = True
@@ -239,6 +227,8 @@ class SafeTubeMPC:
         self.steps_s = (tc,) + (dt,) * N
         """Durations of the planned steps, s: the control period, then N steps of dt."""
         K = N + 1  # steps per branch; nodes 0..K
+        self._knot_times = tuple(tc + k * dt for k in range(1, N + 1))
+        """t_k of nodes 2..K, s: where the nominal tube's headway rows are tightened by the braking lead."""
         Phi, Gam, absPow = prediction_matrices(self.steps_s)
         # Variable layout: z = [a_0..a_N, qhat, s_brake, s_up, g_2..g_K, s_q].
         iq = K
@@ -583,7 +573,7 @@ class SafeTubeMPC:
         if hot is None:
             hot = self._hot = self._hot_state()
         (v, v_x, v_r, ds, v_min, v_max, tc, jt, cb, ca, a_min, lead_brake, be, q_t, cap, q_lo, has_floor,
-         q_floor, K, backup_tc2, cap_alpha, floor_alpha, scores, n_scores1, dt, steps, beta) = hot  # fmt: skip
+         q_floor, K, backup_tc2, cap_alpha, floor_alpha, scores, n_scores1, dt, steps, beta, knot_t) = hot  # fmt: skip
         try:
             if len(xbar0) != 3 or len(r0) != 3:  # type: ignore[arg-type]
                 raise ValueError
@@ -651,6 +641,7 @@ class SafeTubeMPC:
         # The backup row's numbers (`_backup_row` derives them).
         bl = -brake
         v_lc = v0 + dv0
+        short = _shortfalls(v_lc, bl, knot_t)
         v_t = v_lc - q_t * rdv
         if v_t < 0.0:
             v_t = 0.0
@@ -684,12 +675,12 @@ class SafeTubeMPC:
         if lo <= hi and q_lo <= q_hi:
             if start == 0:
                 z = self._comfort(
-                    self._qp0, lo, lo_c, lo_v, hi, hi_j, hi_v, q_hi, rv, bl, coef_a, coef_q, rhs
+                    self._qp0, lo, lo_c, lo_v, hi, hi_j, hi_v, q_hi, rv, bl, coef_a, coef_q, rhs, short
                 )
                 it, solves, decided = self._it, 1, 0
             if z is None and start <= 1:
                 z = self._comfort(
-                    self._qp1, lo, lo_c, lo_v, hi, hi_j, hi_v, q_hi, rv, bl, coef_a, coef_q, rhs
+                    self._qp1, lo, lo_c, lo_v, hi, hi_j, hi_v, q_hi, rv, bl, coef_a, coef_q, rhs, short
                 )
                 it, solves, decided = it + self._it, solves + 1, 1
         # Which QP to try first next step (any certified one gives the same optimum, so this only saves time):
@@ -786,12 +777,11 @@ class SafeTubeMPC:
             steps,
             0.0,  # the bound is about the hard rows d >= d_s + qhat sigma (T_s = 0); the time gap is soft
             beta,
-            partial(_claim_bound, accel, steps, d0, dv0, v0, rd, rdv, bl, ds, qhat, bound, scores, n_scores1),
         )
 
     def _comfort(
         self, qp: tuple[Any, ...], lo: float, lo_c: float, lo_v: float, hi: float, hi_j: float, hi_v: float,
-        q_hi: float, rv: float, bl: float, coef_a: float, coef_q: float, rhs: float,
+        q_hi: float, rv: float, bl: float, coef_a: float, coef_q: float, rhs: float, short: list[float],
     ) -> list[float] | None:  # fmt: skip
         """Solve one comfortable QP (`_init_comfort_qps`) with this step's numbers (the state is in ``self._v``);
         its solution [a_0..a_N, (g_2..g_K,) qhat] when certified optimal for the full QP, else None."""
@@ -799,6 +789,8 @@ class SafeTubeMPC:
          K, ca, w_slack, w_floor, has_floor, v) = qp  # fmt: skip
         mdot(v, out)  # G's qhat column, c, h (and, for the small QP, the time-gap rows' right-hand sides)
         out[m + n] -= h_node1 * bl  # h[0], node 1: the lead may have braked for T_c already
+        for j, e in enumerate(short, m + n + 1):  # nodes 2..K: the braking lead's shortfall
+            out[j] -= e
         if rb >= 0:  # the backup row is in this QP
             mem[rb] = coef_a  # G[rb, 0]
             out[rb] = coef_q  # G[rb, qhat]
@@ -886,6 +878,7 @@ class SafeTubeMPC:
             s.dt_s,
             self.steps_s,
             s.backup_brake_mps2,
+            self._knot_times,
         )
 
     def _full_numbers(
@@ -936,8 +929,10 @@ class SafeTubeMPC:
             - v0 * tc
             - ((v_lo + v_hi) * v0 - v_lo * v_hi) / (2.0 * be)
         )
-        # node 1 (t = T_c): the lead may have braked for T_c already
+        # node 1 (t = T_c): the lead may have braked for T_c already; nodes 2..K: its shortfall e(t_k)
         self._h[0] -= 0.5 * bl * tc * tc
+        for k, e in enumerate(_shortfalls(v_lc, bl, self._knot_times), 1):
+            self._h[3 * k] -= e
 
     def _run(self) -> tuple[Any, int]:
         solver = self._solver
