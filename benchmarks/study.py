@@ -67,6 +67,9 @@ def throughput(tmp: Path, small: bool = False) -> None:
     steady: dict[str, float] = {}
     start: dict[str, float] = {}
     peers = (("local x1", "local", 1), ("local x2", "local", 2), ("ray x2", "ray", 2))
+    # one discarded study first: the first peer would otherwise meet cold file caches and first-time costs alone
+    # (measured: whole-study ratios of 2.0-2.3x, above what two workers can give)
+    run_study(spec, tmp / "warm_up", workers=2, engine="local", progress=False, report=False)
     for label, engine, workers in peers:
         out = tmp / label.replace(" ", "_")
         t0 = time.perf_counter()
