@@ -80,7 +80,8 @@ def throughput(tmp: Path, small: bool = False) -> None:
             f"{label:9s}: {n} episodes in {times[label]:6.1f} s = {3600 * n / times[label]:7.0f} episodes/h"
         )
     for label, engine, workers in peers:
-        tasks = _tasks(spec, tmp, "steady_" + label.replace(" ", "_"))
+        # the study's episodes three times over (own folders): a 2 s window swung Ray's overhead by +-20 %
+        tasks = [t for rep in range(3) for t in _tasks(spec, tmp, f"steady{rep}_" + label.replace(" ", "_"))]
         t0 = time.perf_counter()
         ex = make_executor(engine, workers)
         try:
