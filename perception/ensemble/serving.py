@@ -53,7 +53,6 @@ exclusions missed them. bf16 has no onnxruntime CPU kernels for these ops."""
 INT8_PATH_TOLERANCE_M = 0.05
 """A path stays int8 when its int8 headway is within this (m, mean per fp32 bin) of its fp32 headway on the
 held-out calibration frames: the issue's MAE margin (+0.05 m per bin), checked without labels."""
-INT8_BINS_M = ((2.0, 20.0), (20.0, 40.0), (40.0, 60.0))
 INT8_PERCENTILE = 99.99
 """Activation ranges: this percentile of the calibration histogram (MinMax let rare outliers set the range)."""
 INT8_META = "conformal_acc.int8"
@@ -258,15 +257,18 @@ def path_backbones(model: Any) -> list[set[str]]:
     return out
 
 
+def _per_bin(mu: NDArray[np.float64], d: NDArray[np.float64]) -> dict[str, float]:
+    """MAE (m) of `mu` against `d` in each of the issue's headway bins of `d` that holds a sample
+    (`perception.evaluation.mae_by_bin` over `TARGET_BINS_M`), keyed "lo-hi"."""
+    from perception.evaluation import TARGET_BINS_M, mae_by_bin
+
+    return {f"{b.lo_m:g}-{b.hi_m:g}": b.mae_m for b in mae_by_bin(mu, d, TARGET_BINS_M) if b.n}
+
+
 def _bin_agreement(mu_q: NDArray[np.float64], mu_f: NDArray[np.float64]) -> dict[str, float]:
     """Mean |int8 - fp32| headway (m) in each bin of the fp32 headway (labels are not needed: the int8 MAE in
     a bin exceeds the fp32 MAE by at most this much, by the triangle inequality, up to the bin edges)."""
-    out = {}
-    for lo, hi in INT8_BINS_M:
-        sel = (mu_f >= lo) & (mu_f < hi)
-        if sel.any():
-            out[f"{lo:g}-{hi:g}"] = float(np.mean(np.abs(mu_q[sel] - mu_f[sel])))
-    return out
+    return _per_bin(mu_q, mu_f)
 
 
 def _float_paths_read_float(model: Any, quantised: set[str]) -> None:
@@ -302,14 +304,8 @@ def _mae_increase(
     mu_q: NDArray[np.float64], mu_f: NDArray[np.float64], d: NDArray[np.float64]
 ) -> dict[str, float]:
     """int8 MAE - fp32 MAE (m) in each bin of the true headway `d`."""
-    out = {}
-    for lo, hi in INT8_BINS_M:
-        sel = (d >= lo) & (d < hi)
-        if sel.any():
-            out[f"{lo:g}-{hi:g}"] = float(
-                np.mean(np.abs(mu_q[sel] - d[sel])) - np.mean(np.abs(mu_f[sel] - d[sel]))
-            )
-    return out
+    fp32 = _per_bin(mu_f, d)
+    return {k: v - fp32[k] for k, v in _per_bin(mu_q, d).items()}
 
 
 def quantize_int8(
