@@ -75,6 +75,7 @@ def _error(msg: str) -> int:
 
 
 def study_command(args: argparse.Namespace) -> int:
+    from cosim.study import STUDY_FILE
     from cosim.study.executors import LocalPool, default_workers
 
     workers = args.workers if args.workers is not None else default_workers()
@@ -85,7 +86,7 @@ def study_command(args: argparse.Namespace) -> int:
     if args.out.exists() and not args.out.is_dir():
         return _error(f"--out {args.out} is a file, not a folder")
     pool: LocalPool | None = None
-    if args.engine == "local" and not (args.out / "study.json").exists():
+    if args.engine == "local" and not (args.out / STUDY_FILE).exists():
         # a fresh study folder: every episode is still to run, so the workers start (and import what an
         # episode needs) while this process reads the study file; a folder with a study in it may have
         # nothing left to run, and then no worker is started at all

@@ -6,3 +6,7 @@ study), `executors` (a local spawn pool and Ray behind one interface), `runner` 
 cross-entropy loop), `results` (the results table), `stats` (Clopper-Pearson and episode-clustered intervals),
 `report` (summary.json, report.md and its figures), `suite` (`cosim regress`).
 """
+
+STUDY_FILE = "study.json"
+"""The study folder's marker: the study's name and fingerprint (`runner`). Here, not in `runner`, so that
+`cosim study` can tell a fresh folder before it imports anything heavier."""

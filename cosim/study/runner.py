@@ -24,6 +24,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from cosim.study import STUDY_FILE
 from cosim.study.episode import RESULT_FILE, Task
 from cosim.study.executors import Executor
 from cosim.study.results import FACTOR_COLUMNS, RESULTS_FILE, episode_rows, shown_path, write_table
@@ -31,7 +32,6 @@ from cosim.study.samplers import make_sampler
 from cosim.study.spec import EpisodeSpec, Factors, StudyError, StudySpec
 from perception.jsonio import write_json
 
-STUDY_FILE = "study.json"
 SUMMARY_FILE = "summary.json"
 SAMPLER_FILE = "sampler.json"
 
