@@ -234,7 +234,9 @@ def _figures(out: Path, rows: Sequence[Mapping[str, Any]], meta: Mapping[str, An
         ax.grid(alpha=0.3)
         if drawn:
             ax.legend(fontsize=8)
-        fig.tight_layout()
+        # fixed margins, not tight_layout: it draws the figure once more to measure it (0.05 s per figure,
+        # serial after a study's last episode)
+        fig.subplots_adjust(left=0.1, right=0.98, bottom=0.14, top=0.97)
         fig.savefig(figdir / fname, dpi=110)
         plt.close(fig)
         made[key] = f"{FIGURES}/{fname}"
@@ -276,7 +278,7 @@ def _figures(out: Path, rows: Sequence[Mapping[str, Any]], meta: Mapping[str, An
                         if np.isfinite(grid[b, a]) and len(v1) * len(v2) <= 64:
                             ax.text(a, b, f"{grid[b, a]:.1f}", ha="center", va="center", fontsize=7)
                 fig.colorbar(im, ax=ax, label="mean min gap (m)")
-            fig.tight_layout()
+            fig.subplots_adjust(left=0.5 / fig.get_figwidth(), right=0.97, bottom=0.15, top=0.92, wspace=0.45)
             fig.savefig(figdir / "heatmap_min_gap.png", dpi=110)
             plt.close(fig)
             made["heatmap"] = f"{FIGURES}/heatmap_min_gap.png"
