@@ -2,7 +2,7 @@
 
 1. Episodes per hour on the shipped braking study with oracle perception (rendering on): 2 workers vs 1 on the local
    pool (target >= 1.8x), and Ray on a local instance vs the local pool, both 2 workers (target overhead <= 15 %).
-2. Cross-entropy falsification vs random sampling on braking_lead_falsify_study.toml: episodes until the first one with
+2. Cross-entropy falsification vs random sampling on braking_lead_falsify.toml: episodes until the first one with
    min gap < d_s, median over 5 sampler seeds (target: >= 3x fewer). Both are asked in batches of the same size
    and stop at the first failure, counted in the order the points were drawn.
 
@@ -39,12 +39,12 @@ def _oracle_braking(tmp: Path, small: bool):
     `small`: its corners only (2 gaps x 2 decelerations x 2 controllers)."""
     import tomllib
 
-    data = tomllib.loads((STUDIES / "braking_lead_study.toml").read_text())
+    data = tomllib.loads((STUDIES / "braking_lead.toml").read_text())
     data["perceptions"] = ["oracle"]
     data["weathers"] = ["clear"]
     if small:
         data["axes"] = {k: [v[0], v[-1]] for k, v in data["axes"].items()}
-    return parse_study(data, STUDIES / "braking_lead_study.toml")
+    return parse_study(data, STUDIES / "braking_lead.toml")
 
 
 def _tasks(spec, tmp: Path, tag: str) -> list[Task]:
@@ -142,7 +142,7 @@ def first_failure(spec, kind: str, seed: int, budget: int, executor, tmp: Path) 
 
 
 def falsify(tmp: Path, budget: int, workers: int) -> None:
-    spec = load_study(STUDIES / "braking_lead_falsify_study.toml")
+    spec = load_study(STUDIES / "braking_lead_falsify.toml")
     pool = LocalPool(workers)
     found: dict[str, list[float]] = {"cross_entropy": [], "random": []}
     try:

@@ -117,6 +117,25 @@ def test_cli_bad_study_exits_2_without_traceback(tmp_path: Path, capsys: pytest.
     assert not (tmp_path / "o").exists()
 
 
+def test_cosim_run_on_a_study_file_runs_its_base_scenario_and_says_so(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    p = _study(tmp_path, GRID, duration_s=2.0)
+    out = tmp_path / "run"
+    assert main(["run", str(p), "--perception", "oracle", "--no-render", "--out", str(out)]) == 0
+    err = capsys.readouterr().err
+    assert f"note: {p} is a study file" in err and "base.toml" in err
+    metrics = json.loads((out / "metrics.json").read_text())
+    assert metrics["steps"] == 20  # the base scenario's 2 s, not the study's episodes
+    status = json.loads((out / "status.json").read_text())
+    assert status["scenario_file"].endswith("base.toml")
+    # a bad study file given to `cosim run` is refused as a study file, naming the file and the key
+    bad = _study(tmp_path, GRID.replace('"nominal"', '"mpc9"'), name="bad.toml")
+    assert main(["run", str(bad), "--out", str(tmp_path / "bad")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith(f"error: {bad}: controllers[1]") and "Traceback" not in err
+
+
 def test_a_refused_study_leaves_no_worker_behind(tmp_path: Path) -> None:
     """A fresh --out folder starts the workers while the study file is read; a refused file stops them."""
     import multiprocessing as mp

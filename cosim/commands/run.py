@@ -17,6 +17,7 @@ left alone) and is refused while another live process is running in it.
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from pathlib import Path
 from typing import Any
@@ -62,7 +63,11 @@ def register(subparsers: Any) -> None:
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     p.add_argument(
-        "scenario", metavar="SCENARIO", type=Path, help="scenario file (TOML), e.g. sumo_scenarios/*.toml"
+        "scenario",
+        metavar="SCENARIO",
+        type=Path,
+        help="scenario file (TOML), e.g. sumo_scenarios/*.toml; a study file (sumo_scenarios/studies/) runs "
+        "its base scenario",
     )
     p.add_argument(
         "--out",
@@ -135,7 +140,20 @@ def _error(msg: str) -> int:
 
 def run_command(args: argparse.Namespace) -> int:
     from cosim.scenario import ScenarioError, dump_scenario, load_scenario
+    from cosim.study.spec import StudyError, study_base_scenario
 
+    try:
+        base = study_base_scenario(args.scenario)
+    except StudyError as exc:
+        return _error(str(exc))
+    if base is not None:  # said, not silent: the study's episodes are `cosim study`'s
+        shown = os.path.relpath(base) if base.is_relative_to(Path.cwd()) else str(base)
+        print(
+            f"note: {args.scenario} is a study file (`cosim study` runs its episodes): running its base "
+            f"scenario {shown}",
+            file=sys.stderr,
+        )
+        args.scenario = Path(shown)
     try:
         scenario = load_scenario(args.scenario)
         overrides = {

@@ -29,8 +29,8 @@ def register(subparsers: Any) -> None:
         "exit codes: 0 finished (episodes that raised are recorded with their error); 1 could not finish\n"
         "(finished episodes are kept); 2 a bad study file or option.",
         epilog="examples:\n"
-        "  cosim study sumo_scenarios/studies/braking_lead_study.toml --out runs/braking\n"
-        "  cosim study sumo_scenarios/studies/braking_lead_study.toml --out runs/braking --resume\n"
+        "  cosim study sumo_scenarios/studies/braking_lead.toml --out runs/braking\n"
+        "  cosim study sumo_scenarios/studies/braking_lead.toml --out runs/braking --resume\n"
         "  cosim study STUDY.toml --out DIR --engine ray --ray-address ray://head:10001\n"
         "  cosim report runs/braking          # rebuild report.md from results.parquet",
         formatter_class=argparse.RawDescriptionHelpFormatter,

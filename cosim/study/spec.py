@@ -5,7 +5,7 @@ numeric key of the base scenario by its dotted path (``ego[0].gap_m``, ``lead.ma
 episode's scenario is built by writing the axis values into the base file's TOML tables and validating the result
 with the scenario parser, so a value the scenario refuses is refused before anything runs.
 
-    >>> spec = load_study("sumo_scenarios/studies/braking_lead_study.toml")   # doctest: +SKIP
+    >>> spec = load_study("sumo_scenarios/studies/braking_lead.toml")   # doctest: +SKIP
     >>> [e.id for e in spec.episodes(spec.sampler_points())][:1]         # doctest: +SKIP
     ['3f0c5e0a9b1d2c47']
 """
@@ -289,6 +289,19 @@ def _fmt(v: object) -> str:
 
 def _is_num(v: object) -> bool:
     return isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(float(v))
+
+
+def study_base_scenario(path: str | Path) -> Path | None:
+    """The base scenario of ``path`` if it is a study file (a top-level ``scenario`` string next to an ``[axes]``
+    or ``[sampler]`` table), else None: `cosim run` given a study file runs its base scenario. A study file that
+    does not validate raises StudyError; a file that is not TOML is left to the scenario loader to report."""
+    try:
+        data = tomllib.loads(Path(path).read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError):
+        return None
+    if not (isinstance(data.get("scenario"), str) and ("axes" in data or "sampler" in data)):
+        return None
+    return load_study(path).scenario
 
 
 def load_study(path: str | Path) -> StudySpec:
