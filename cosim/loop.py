@@ -584,7 +584,7 @@ def build_loop(
             noisy=p.noisy,
             box=getattr(p, "box", "windowed"),
             box_settings=getattr(p, "box_settings", None),
-            backend=getattr(p, "backend", "onnx"),
+            backend=getattr(p, "backend", "auto"),
         )
     mismatch_fn = getattr(provider, "camera_mismatch", None)
     if mismatch_fn is not None:

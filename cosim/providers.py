@@ -501,8 +501,9 @@ class NoisyProvider:
 class EnsembleProvider:
     """The deep ensemble on the batch of stereo frames; box from estimates lag_s apart plus odometry.
 
-    Served through ONNX Runtime by default (`perception.ensemble.serving`, ``backend="torch"``: eager torch),
-    one call per step for all egos. When the model's weights directory holds a calibrated OOD monitor
+    Served by default (`perception.ensemble.serving`, ``backend="auto"``) through ONNX Runtime fp32 below
+    `serving.BIG_BATCH` egos and OpenVINO bf16 from there on (``"onnx"``: ONNX Runtime fp32 for all,
+    ``"openvino"``: OpenVINO bf16 for all, ``"torch"``: eager torch), one batch per step for all egos. When the model's weights directory holds a calibrated OOD monitor
     (`perception.ood.OOD_FILE`) every frame gets its score and alarm (`Perception.ood_score` / `ood_alarm`);
     without one, `ood_monitor` is None and the loop reports no OOD figures (never a silent "in distribution").
     """
@@ -520,7 +521,7 @@ class EnsembleProvider:
         torch_threads: int = 1,
         box: str = "windowed",
         box_settings: Mapping[str, Any] | None = None,
-        backend: str = "onnx",
+        backend: str = "auto",
     ) -> None:
         import torch
 
@@ -577,6 +578,10 @@ class EnsembleProvider:
         )
 
         self.n_egos = n_egos
+        c = self._chunk_size()
+        if c is not None:  # the chunk sizes of a step, compiled before the first step (OpenVINO)
+            est: Any = self.estimator
+            est.warm([c] + ([n_egos % c] if n_egos % c else []))
         self.streaming = True
         """Hand frames over chunk by chunk while the loop renders (False: infer after rendering, the peer of
         benchmarks/scale.py --peer serial)."""
@@ -619,15 +624,16 @@ class EnsembleProvider:
             and est.settings.big_batch_threads > 1
             and self.n_egos >= BIG_BATCH
         ):
-            return est.settings.chunk_pairs
+            return int(est.chunk_pairs)
         return None
 
-    def _chunk_job(self, left: NDArray[np.uint8], right: NDArray[np.uint8]) -> Any:
-        """The served raw outputs of one chunk of frames (on a worker thread). Only the ONNX Runtime call runs
-        there: it releases the GIL for all its work, while numpy's many small calls (image statistics) would
-        contend for it with the rendering thread."""
+    def _chunk_job(self, left: NDArray[np.uint8], right: NDArray[np.uint8], big: bool = True) -> Any:
+        """The served raw outputs of one chunk of frames (on a worker thread) of a step with `big` (at least
+        `serving.BIG_BATCH` egos: the big-batch engine) or fewer egos. Only the ONNX Runtime / OpenVINO call
+        runs there: it releases the GIL for all its work, while numpy's many small calls (image statistics)
+        would contend for it with the rendering thread."""
         est: Any = self.estimator  # a ServedEnsemble: only called when `stream_chunk` or `_infer` said so
-        return est.run_chunk(left, right)
+        return est.run_chunk(left, right) if big else est.run_small(left, right)
 
     def prefetch(self, left: NDArray[np.uint8], right: NDArray[np.uint8], start: int, stop: int) -> None:
         """Start inference on egos [start, stop) of this step's frame batch (rendered so far) on a worker
@@ -667,7 +673,7 @@ class EnsembleProvider:
                 p[4].future.cancel()
         c = self._chunk_size()
         if c is None or n < BIG_BATCH:  # one ego or a few: one call here, no thread hand-over
-            return [Job(None, self._chunk_job, (left, right))]
+            return [Job(None, self._chunk_job, (left, right, n >= BIG_BATCH))]
         est: Any = self.estimator
         return [est.submit(self._chunk_job, left[s : s + c], right[s : s + c]) for s in range(0, n, c)]
 
@@ -757,7 +763,7 @@ def _ensemble(
     integration: str,
     box: str = "windowed",
     box_settings: Mapping[str, Any] | None = None,
-    backend: str = "onnx",
+    backend: str = "auto",
     **_: Any,
 ) -> PerceptionProvider:
     from perception.models import model_dir
@@ -852,7 +858,7 @@ def make_provider(
     integration: str = "euler",
     box: str = "windowed",
     box_settings: Mapping[str, Any] | None = None,
-    backend: str = "onnx",
+    backend: str = "auto",
 ) -> PerceptionProvider:
     """Build a registered provider by name (`PROVIDERS`); an unknown name lists the valid ones.
 

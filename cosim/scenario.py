@@ -363,9 +363,11 @@ class PerceptionSpec:
         default_doc="the registry's default",
     )
     backend: str = S(
-        "onnx",
-        "ensemble inference: ONNX Runtime (exported from the weights at first use, cached) or eager torch",
-        choices=("onnx", "torch"),
+        "auto",
+        "ensemble inference: `auto` (ONNX Runtime fp32 below 8 egos, OpenVINO bf16 from 8 egos on), `onnx` "
+        "(ONNX Runtime fp32), `openvino` (OpenVINO bf16), all exported from the weights at first use and "
+        "cached, or eager `torch`; docs/ood.md",
+        choices=("auto", "onnx", "openvino", "torch"),
     )
     noisy: dict[str, Any] = field(
         default_factory=dict,

@@ -17,7 +17,7 @@ from cosim.loop import build_loop
 from cosim.providers import EnsembleProvider, Odometry, TruthView
 from cosim.scenario import load_scenario
 from cosim.session import SumoSession
-from perception.ensemble.serving import BIG_BATCH, ServeSettings
+from perception.ensemble.serving import BIG_BATCH, backend_settings
 
 SCENARIOS = Path(__file__).resolve().parent.parent / "sumo_scenarios"
 
@@ -61,7 +61,7 @@ def test_streamed_loop_matches_inference_after_rendering() -> None:
     serial, n_serial = _run(False)
     whole, _ = _run(False, pool=False)
     egos = 50
-    chunk = ServeSettings().chunk_pairs
+    chunk = backend_settings("auto").chunk  # the default backend's chunk of a 50-ego step
     assert n_calls == 4 * math.ceil(egos / chunk) and n_serial == 0  # 4 steps, every chunk handed over
     assert len(streamed) == len(serial) == len(whole) == 4 * egos
     for a, b in zip(streamed, serial):

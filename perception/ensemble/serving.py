@@ -1,4 +1,4 @@
-"""Serve a DeepEnsemble through ONNX Runtime (CPU): the loop's default inference backend.
+"""Serve a DeepEnsemble through ONNX Runtime or OpenVINO (CPU): the loop's default inference backend.
 
 Eager torch pays a per-operator dispatch cost that dominates at batch 1 (10-16 ms per stereo pair on one core
 here); the same graph exported to ONNX and run by onnxruntime's CPU provider costs a fraction of that, with the
@@ -9,7 +9,13 @@ the served call is one `session.run` per step for all egos. It returns the per-p
 metres (the eq. 7 mixture is taken in float64 numpy, as in `DeepEnsemble.estimate`) and the concatenated path
 embeddings z (what `perception.ood` reads).
 
-Precision: fp32 by default; int8 per path where it holds (see `PRECISIONS`).
+Engines and precision (`BACKENDS`): the default ``auto`` serves batches below `BIG_BATCH` pairs (one ego, a
+few) with ONNX Runtime in fp32 (the eager outputs to float rounding) and big batches (dozens of egos in one step)
+with OpenVINO in bf16 on this CPU's AMX units (`OPENVINO_BIG_BATCH`), which passes the accuracy gate of issue 9
+and costs about 1.5-2x less CPU per pair than ONNX Runtime fp32 there; ``onnx`` is ONNX Runtime fp32 at every
+batch size (int8 per path where it holds, see `PRECISIONS`), ``openvino`` OpenVINO bf16 at every batch size.
+OpenVINO compiles one static-shape model per batch size used (its dynamic-shape path cost 20 ms per call at
+batch 1), lazily, one infer request per thread.
 
 Exports are cached (``$CONFORMAL_ACC_CACHE`` or ``~/.cache/conformal-acc``) under a key made of the weights'
 model-card digest, the precision and the exporter versions, written atomically with a sha256 sidecar that is
@@ -22,6 +28,7 @@ import hashlib
 import json
 import os
 import tempfile
+import threading
 import warnings
 from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass
@@ -35,9 +42,22 @@ from torch import nn
 
 from perception.ensemble.models import DeepEnsemble, EnsembleSpec, mixture
 
-BACKENDS = ("onnx", "torch")
-"""Inference backends: ``onnx`` (ONNX Runtime, the default) and ``torch`` (eager, the reference)."""
-PRECISIONS = ("fp32", "int8")
+BACKENDS = ("auto", "onnx", "openvino", "torch")
+"""Inference backends: ``auto`` (the default: ONNX Runtime fp32 below `BIG_BATCH` pairs, OpenVINO bf16 from
+there on), ``onnx`` (ONNX Runtime at every batch size), ``openvino`` (OpenVINO bf16 at every batch size) and
+``torch`` (eager, the reference)."""
+ENGINES = ("onnx", "openvino")
+"""Runtimes a served model runs on (`ServeSettings.engine`, `ServeSettings.big_batch_engine`)."""
+OPENVINO_PRECISIONS = ("fp32", "bf16")
+"""Precisions of the OpenVINO engine (its CPU plugin's inference-precision hint: bf16 runs the convolutions
+and matrix products on AMX / AVX-512 BF16 with fp32 accumulation; the outputs are fp32)."""
+OPENVINO_BIG_BATCH = ("openvino", "bf16")
+"""The default (``auto``) engine and precision of big batches. Gate (`benchmarks/perception.py
+--precision-gate`, 1,500 + 1,500 scenes): MAE per bin within +0.01 m of fp32 and coverage recalibrated on the
+bf16 model within 0.5 pp, paper and all-conditions models (docs/ood.md)."""
+PRECISIONS = ("fp32", "int8", "bf16")
+EXPORT_PRECISIONS = ("fp32", "int8")
+"""Precisions of the ONNX exports themselves (`cached_export`)."""
 """Served precisions. ``fp32`` is the default. ``int8`` is per-path mixed precision, selectable and NOT the
 default (the paper model's outputs stay the fp32 ones): static QDQ (onnxruntime.quantization, per-channel int8
 weights, uint8 activations with percentile ranges on rendered calibration frames the caller passes in) of each
@@ -49,7 +69,8 @@ near-constant 30 m output, with MinMax, percentile, entropy ranges, with the squ
 first conv kept in float and with only its Convs quantised) do not. The previous whole-graph attempt failed
 for two more reasons, fixed here: the stacked-output tail was quantised (one uint8 range over all paths'
 variances sent the small ones to 0), and ONNX pre-processing leaves the nodes it adds unnamed, so node
-exclusions missed them. bf16 has no onnxruntime CPU kernels for these ops."""
+exclusions missed them. bf16 has no onnxruntime CPU kernels for these ops: it is served by OpenVINO
+(`ServeSettings.engine` / `big_batch_engine` = ``openvino``; int8 is ONNX Runtime only)."""
 INT8_PATH_TOLERANCE_M = 0.05
 """A path stays int8 when its int8 headway is within this (m, mean per fp32 bin) of its fp32 headway on the
 held-out calibration frames: the issue's MAE margin (+0.05 m per bin), checked without labels."""
@@ -82,7 +103,13 @@ class ServeSettings:
     """How the ensemble is served."""
 
     precision: str = "fp32"
-    """One of `PRECISIONS`."""
+    """One of `PRECISIONS`: ``int8`` needs the ``onnx`` engine, ``bf16`` the ``openvino`` one."""
+    engine: str = "onnx"
+    """Runtime of batches below `BIG_BATCH` pairs, one of `ENGINES`."""
+    big_batch_engine: str | None = None
+    """Runtime from `BIG_BATCH` pairs on (None: `engine`)."""
+    big_batch_precision: str | None = None
+    """Precision from `BIG_BATCH` pairs on (None: `precision`)."""
     threads: int = 1
     """Intra-op threads for small batches (one ego): more threads only add synchronisation at batch 1."""
     big_batch_threads: int = 2
@@ -90,21 +117,64 @@ class ServeSettings:
     runs whole chunks on a one-intra-op-thread session (ONNX Runtime releases the GIL): on this model that
     beat two intra-op threads on one call, and it lets the loop overlap inference with rendering
     (`ServedEnsemble.submit`)."""
-    chunk_pairs: int = 5
-    """Stereo pairs per chunk when a big batch is split over the workers. One thread's cost per pair is flat
-    from 5 to 10 pairs (1.4-1.6 ms; 2 pairs: 1.9-2.2 ms), and smaller chunks start the worker sooner while the
-    loop renders and split the last ones more evenly: 50 egos ran 1.2-1.8x faster with 5 than with 10
-    (`benchmarks/scale.py --peer chunk --peer-chunk-pairs 10`, loaded machine)."""
+    chunk_pairs: int | None = None
+    """Stereo pairs per chunk when a big batch is split over the workers (None: the big-batch engine's
+    `CHUNK_PAIRS`). ONNX Runtime: one thread's cost per pair is flat from 5 to 10 pairs (1.4-1.6 ms; 2 pairs:
+    1.9-2.2 ms), and smaller chunks start the worker sooner while the loop renders and split the last ones more
+    evenly: 50 egos ran 1.2-1.8x faster with 5 than with 10 (`benchmarks/scale.py --peer chunk
+    --peer-chunk-pairs 10`, loaded machine). OpenVINO bf16 gains more from bigger batches (CPU ms per pair,
+    one thread: 1.95 at 1, 1.31 at 5, 1.07 at 10, 0.95 at 25, 0.90 at 50)."""
     cache_dir: Path | None = None
     """Where exports are kept (None: ``$CONFORMAL_ACC_CACHE`` or ``~/.cache/conformal-acc``)."""
 
     def __post_init__(self) -> None:
         if self.precision not in PRECISIONS:
             raise ValueError(f"ServeSettings.precision must be one of {PRECISIONS} (got {self.precision!r})")
+        for name in ("engine", "big_batch_engine"):
+            v = getattr(self, name)
+            if v is not None and v not in ENGINES:
+                raise ValueError(f"ServeSettings.{name} must be one of {ENGINES} (got {v!r})")
+        if self.big_batch_precision is not None and self.big_batch_precision not in PRECISIONS:
+            raise ValueError(
+                f"ServeSettings.big_batch_precision must be one of {PRECISIONS} (got {self.big_batch_precision!r})"
+            )
+        for engine, precision, what in (
+            (self.engine, self.precision, "precision"),
+            (self.big_engine, self.big_precision, "big_batch_precision"),
+        ):
+            if engine == "openvino" and precision not in OPENVINO_PRECISIONS:
+                raise ValueError(
+                    f"ServeSettings.{what} {precision!r} is not served by OpenVINO (valid: {OPENVINO_PRECISIONS})"
+                )
+            if engine == "onnx" and precision == "bf16":
+                raise ValueError(
+                    f"ServeSettings.{what} 'bf16' needs the 'openvino' engine (onnxruntime has no bf16 CPU kernels)"
+                )
         for name in ("threads", "big_batch_threads", "chunk_pairs"):
             v = getattr(self, name)
+            if v is None and name == "chunk_pairs":
+                continue
             if isinstance(v, bool) or not isinstance(v, int) or v < 1:
                 raise ValueError(f"ServeSettings.{name} must be an integer >= 1 (got {v!r})")
+
+    @property
+    def big_engine(self) -> str:
+        """The engine from `BIG_BATCH` pairs on."""
+        return self.big_batch_engine or self.engine
+
+    @property
+    def big_precision(self) -> str:
+        """The precision from `BIG_BATCH` pairs on."""
+        return self.big_batch_precision or self.precision
+
+    @property
+    def chunk(self) -> int:
+        """Pairs per worker chunk: `chunk_pairs`, else the big-batch engine's `CHUNK_PAIRS`."""
+        return self.chunk_pairs if self.chunk_pairs is not None else CHUNK_PAIRS[self.big_engine]
+
+
+CHUNK_PAIRS = {"onnx": 5, "openvino": 10}
+"""Default pairs per worker chunk of each big-batch engine (`ServeSettings.chunk_pairs`)."""
 
 
 def default_cache_dir() -> Path:
@@ -433,8 +503,11 @@ def cached_export(
     ``int8`` needs `calibration_frames` (left, right[, headway_m]): rendered in-distribution frames for the
     activation ranges and the per-path check (with labels, the check is on MAE per bin)
     (their digest is part of the cache key, so new frames or new weights give a new model)."""
-    if precision not in PRECISIONS:
-        raise ValueError(f"precision must be one of {PRECISIONS} (got {precision!r})")
+    if precision not in EXPORT_PRECISIONS:
+        raise ValueError(
+            f"precision must be one of {EXPORT_PRECISIONS} for an ONNX export (got {precision!r}; bf16 is "
+            "OpenVINO's lowering of the fp32 export)"
+        )
     if precision != "fp32" and calibration_frames is None:
         raise ValueError(
             f"precision {precision!r} needs calibration_frames (rendered in-distribution frames)"
@@ -489,15 +562,91 @@ def _session(path: Path, threads: int) -> Any:
     return ort.InferenceSession(str(path), sess_options=so, providers=["CPUExecutionProvider"])
 
 
+class OpenVinoEngine:
+    """An ONNX export run by OpenVINO's CPU plugin, with ONNX Runtime's ``run(None, feeds)`` call: one
+    static-shape compiled model per batch size (compiled at first use of that size, kept: the dynamic-shape
+    path cost about 20 ms per call at batch 1) and one infer request per thread and size (a request is not
+    shared between threads; `infer` releases the GIL for all its work, as ONNX Runtime's `run` does)."""
+
+    def __init__(self, onnx_path: Path, precision: str, threads: int, cache_dir: Path | None = None) -> None:
+        import openvino as ov
+
+        if precision not in OPENVINO_PRECISIONS:
+            raise ValueError(f"OpenVINO precision must be one of {OPENVINO_PRECISIONS} (got {precision!r})")
+        self.precision = precision
+        self.threads = threads
+        self._core = ov.Core()
+        if cache_dir is not None:
+            # compiled blobs cached on disk: a new process compiles a size in ~0.1 s instead of ~1 s
+            self._core.set_property({"CACHE_DIR": str(Path(cache_dir) / "openvino")})
+        self._model = self._core.read_model(str(onnx_path))
+        self._config = {
+            "INFERENCE_PRECISION_HINT": "f32" if precision == "fp32" else "bf16",
+            "INFERENCE_NUM_THREADS": threads,
+            "NUM_STREAMS": 1,
+            "PERFORMANCE_HINT": "LATENCY",
+            # a shared machine: pinning threads to cores would fight the renderer and other processes
+            "ENABLE_CPU_PINNING": False,
+        }
+        self._compiled: dict[int, Any] = {}
+        self._lock = threading.Lock()
+        self._local = threading.local()
+
+    @property
+    def batch_sizes(self) -> list[int]:
+        """The batch sizes compiled so far."""
+        return sorted(self._compiled)
+
+    def _request(self, batch: int) -> Any:
+        reqs: dict[int, Any] | None = getattr(self._local, "requests", None)
+        if reqs is None:
+            reqs = self._local.requests = {}
+        req = reqs.get(batch)
+        if req is None:
+            with self._lock:
+                compiled = self._compiled.get(batch)
+                if compiled is None:
+                    model = self._model.clone()
+                    shapes = {
+                        i.get_any_name(): [batch, *list(i.get_partial_shape())[1:]] for i in model.inputs
+                    }
+                    model.reshape(shapes)
+                    compiled = self._compiled[batch] = self._core.compile_model(model, "CPU", self._config)
+            req = reqs[batch] = compiled.create_infer_request()
+        return req
+
+    def run(self, output_names: Any, feeds: dict[str, NDArray[np.uint8]]) -> list[NDArray[np.float32]]:
+        """(mu, var, z) of the batch in `feeds` (``output_names`` is ignored: always the three outputs)."""
+        batch = len(feeds["left"])
+        req = self._request(batch)
+        req.infer(feeds, share_inputs=True)
+        # copies: the request's output buffers are reused by its next call
+        return [np.array(req.get_tensor(name).data, copy=True) for name in ("mu", "var", "z")]
+
+
+def openvino_available() -> bool:
+    """Whether the openvino package imports (it is a dependency; a broken install falls back to ONNX Runtime)."""
+    try:
+        import openvino  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+def _engine(path: Path, engine: str, precision: str, threads: int, cache_dir: Path | None) -> Any:
+    if engine == "openvino":
+        return OpenVinoEngine(path, precision, threads, cache_dir if cache_dir is not None else path.parent)
+    return _session(path, threads)
+
+
 class ServedEnsemble:
-    """A DeepEnsemble served by ONNX Runtime; implements perception.estimator.HeadwayEstimator.
+    """A DeepEnsemble served by ONNX Runtime and / or OpenVINO (`ServeSettings.engine`, `big_batch_engine`);
+    implements perception.estimator.HeadwayEstimator.
 
     >>> from perception.ensemble import load_ensemble                     # doctest: +SKIP
     >>> served = ServedEnsemble.from_ensemble(load_ensemble())            # doctest: +SKIP
     >>> mu, var = served.estimate(left_u8, right_u8)                      # doctest: +SKIP
     """
-
-    backend = "onnx"
 
     def __init__(
         self,
@@ -505,19 +654,36 @@ class ServedEnsemble:
         spec: EnsembleSpec,
         calibration_scores: NDArray[np.float64],
         settings: ServeSettings | None = None,
+        big_batch_path: Path | None = None,
     ) -> None:
-        self.settings = settings or ServeSettings()
+        """`onnx_path`: the export served below `BIG_BATCH` pairs; `big_batch_path`: the one served from there
+        on (None: the same file)."""
+        self.settings = st = settings or ServeSettings()
         self.onnx_path = Path(onnx_path)
+        self.big_batch_path = Path(big_batch_path) if big_batch_path is not None else self.onnx_path
         self.spec = spec
         self.calibration_scores: NDArray[np.float64] = np.sort(np.asarray(calibration_scores, np.float64))
-        self._small = _session(self.onnx_path, self.settings.threads)
-        # one session with one intra-op thread, run concurrently by the workers (InferenceSession.run is
-        # thread-safe); the same session as `_small` when that has one thread
-        self._one = self._small if self.settings.threads == 1 else _session(self.onnx_path, 1)
+        cache = st.cache_dir
+        self._small = _engine(self.onnx_path, st.engine, st.precision, st.threads, cache)
+        # one-intra-op-thread engines run concurrently by the workers (InferenceSession.run is thread-safe;
+        # OpenVinoEngine keeps a request per thread); shared with `_small` when they are the same model
+        same_big = (st.big_engine, st.big_precision, self.big_batch_path) == (
+            st.engine,
+            st.precision,
+            self.onnx_path,
+        )
+        self._one = (
+            self._small if st.threads == 1 else _engine(self.onnx_path, st.engine, st.precision, 1, cache)
+        )
+        self._big_one = (
+            self._one if same_big else _engine(self.big_batch_path, st.big_engine, st.big_precision, 1, cache)
+        )
         self._pool: ThreadPoolExecutor | None = None
-        meta = self._small.get_modelmeta().custom_metadata_map
-        self.int8_report: dict[str, Any] | None = json.loads(meta[INT8_META]) if INT8_META in meta else None
+        self.int8_report: dict[str, Any] | None = None
         """`quantize_int8`'s report for an int8 model (which paths are served in int8), else None."""
+        if st.engine == "onnx":
+            meta = self._small.get_modelmeta().custom_metadata_map
+            self.int8_report = json.loads(meta[INT8_META]) if INT8_META in meta else None
         self.last_embedding: NDArray[np.float32] | None = None
         """Path embeddings z (B, sum embed_dim) of the last call (`perception.ood` reads them)."""
 
@@ -532,8 +698,35 @@ class ServedEnsemble:
         A quantised precision needs `calibration_frames`; its scores are the fp32 model's until `recalibrate`
         computes the served model's own (the conformal guarantee is for the model that is served)."""
         settings = settings or ServeSettings()
-        path = cached_export(ens, settings.precision, settings.cache_dir, calibration_frames)
-        return cls(path, ens.spec, ens.calibration_scores, settings)
+
+        # OpenVINO reads the fp32 export and lowers its precision itself; int8 is an export of its own
+        def export(engine: str, precision: str) -> Path:
+            p = precision if engine == "onnx" else "fp32"
+            return cached_export(ens, p, settings.cache_dir, calibration_frames if p != "fp32" else None)
+
+        path = export(settings.engine, settings.precision)
+        big = export(settings.big_engine, settings.big_precision)
+        return cls(path, ens.spec, ens.calibration_scores, settings, big)
+
+    @property
+    def backend(self) -> str:
+        """What serves the model, e.g. ``onnx fp32`` or ``onnx fp32 < 8 pairs <= openvino bf16``."""
+        st = self.settings
+        small = f"{st.engine} {st.precision}"
+        big = f"{st.big_engine} {st.big_precision}"
+        return small if small == big else f"{small} < {BIG_BATCH} pairs <= {big}"
+
+    def warm(self, batch_sizes: list[int]) -> None:
+        """Compile the big-batch engine's static shapes for these batch sizes now (OpenVINO compiles a size at
+        its first call, ~0.1-1 s: a loop warms its chunk sizes before its first step); no-op for ONNX Runtime."""
+        if isinstance(self._big_one, OpenVinoEngine):
+            for b in sorted(set(batch_sizes)):
+                self._big_one._request(b)
+
+    @property
+    def chunk_pairs(self) -> int:
+        """Pairs per worker chunk of a big batch (`ServeSettings.chunk`)."""
+        return self.settings.chunk
 
     def recalibrate(
         self, left_u8: NDArray[np.uint8], right_u8: NDArray[np.uint8], headway_m: NDArray[np.float64]
@@ -609,11 +802,23 @@ class ServedEnsemble:
     def run_chunk(
         self, left_u8: NDArray[np.uint8], right_u8: NDArray[np.uint8]
     ) -> tuple[NDArray[np.float32], NDArray[np.float32], NDArray[np.float32]]:
-        """One call on the one-thread session, in the calling thread: raw float32 (mu, var, z) of the chunk."""
+        """One call on the big-batch engine's one-thread session, in the calling thread: raw float32 (mu, var,
+        z) of a chunk of a big batch (`BIG_BATCH` pairs or more in the step)."""
         left, right = self._check("left", left_u8), self._check("right", right_u8)
         if len(left) != len(right):
             raise ValueError(f"left and right batch sizes differ ({len(left)} vs {len(right)})")
-        mu, var, z = self._one.run(None, {"left": left, "right": right})
+        mu, var, z = self._big_one.run(None, {"left": left, "right": right})
+        return mu, var, z
+
+    def run_small(
+        self, left_u8: NDArray[np.uint8], right_u8: NDArray[np.uint8]
+    ) -> tuple[NDArray[np.float32], NDArray[np.float32], NDArray[np.float32]]:
+        """One call on the small-batch session (`ServeSettings.threads`), in the calling thread: raw float32
+        (mu, var, z) of a batch below `BIG_BATCH` pairs."""
+        left, right = self._check("left", left_u8), self._check("right", right_u8)
+        if len(left) != len(right):
+            raise ValueError(f"left and right batch sizes differ ({len(left)} vs {len(right)})")
+        mu, var, z = self._small.run(None, {"left": left, "right": right})
         return mu, var, z
 
     def run(
@@ -625,15 +830,16 @@ class ServedEnsemble:
             raise ValueError(f"left and right batch sizes differ ({len(left)} vs {len(right)})")
         outs: list[Any]
         if len(left) >= BIG_BATCH and self.pool is not None:
-            c = self.settings.chunk_pairs
+            c = self.chunk_pairs
             jobs = [
                 self.submit(self.run_chunk, left[s : s + c], right[s : s + c]) for s in range(0, len(left), c)
             ]
             outs = self.gather(jobs)
         else:
             step = max(batch_size, 1)
+            engine = self._big_one if len(left) >= BIG_BATCH else self._small
             outs = [
-                self._small.run(None, {"left": left[s : s + step], "right": right[s : s + step]})
+                engine.run(None, {"left": left[s : s + step], "right": right[s : s + step]})
                 for s in range(0, max(len(left), 1), step)
             ]
         return self.join(outs)
@@ -666,14 +872,49 @@ class ServedEnsemble:
         return np.abs(mu - np.asarray(headway_m, dtype=np.float64)) / np.sqrt(var)
 
 
+def backend_settings(backend: str, settings: ServeSettings | None = None) -> ServeSettings:
+    """`settings` (threads, chunks, cache) with the engines and precisions of a served backend name:
+    ``auto`` = ONNX Runtime fp32 below `BIG_BATCH` pairs and `OPENVINO_BIG_BATCH` from there on (ONNX Runtime
+    fp32 with a warning when openvino does not import); ``onnx`` = ONNX Runtime at `settings.precision` for
+    every batch; ``openvino`` = OpenVINO bf16 for every batch."""
+    import dataclasses
+
+    st = settings or ServeSettings()
+    if backend == "auto":
+        if not openvino_available():
+            warnings.warn(
+                "openvino does not import: big batches are served by ONNX Runtime fp32", stacklevel=2
+            )
+            return dataclasses.replace(
+                st, engine="onnx", precision="fp32", big_batch_engine=None, big_batch_precision=None
+            )
+        big_engine, big_precision = OPENVINO_BIG_BATCH
+        return dataclasses.replace(
+            st,
+            engine="onnx",
+            precision="fp32",
+            big_batch_engine=big_engine,
+            big_batch_precision=big_precision,
+        )
+    if backend == "onnx":
+        return dataclasses.replace(st, engine="onnx", big_batch_engine=None, big_batch_precision=None)
+    if backend == "openvino":
+        return dataclasses.replace(
+            st, engine="openvino", precision="bf16", big_batch_engine=None, big_batch_precision=None
+        )
+    raise ValueError(
+        f"unknown served backend {backend!r} (valid: {', '.join(b for b in BACKENDS if b != 'torch')})"
+    )
+
+
 def serve(
-    ens: DeepEnsemble, backend: str = "onnx", settings: ServeSettings | None = None
+    ens: DeepEnsemble, backend: str = "auto", settings: ServeSettings | None = None
 ) -> DeepEnsemble | ServedEnsemble:
-    """The estimator for a backend name (``onnx`` | ``torch``); an unknown name lists the valid ones."""
+    """The estimator for a backend name (one of `BACKENDS`); an unknown name lists the valid ones."""
     if backend == "torch":
         return ens
-    if backend == "onnx":
-        return ServedEnsemble.from_ensemble(ens, settings)
+    if backend in BACKENDS:
+        return ServedEnsemble.from_ensemble(ens, backend_settings(backend, settings))
     raise ValueError(f"unknown inference backend {backend!r} (valid: {', '.join(BACKENDS)})")
 
 
