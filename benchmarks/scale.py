@@ -4,6 +4,7 @@ queries, render, perception, OOD, MPC), and the same run with a peer in the same
 
     OMP_NUM_THREADS=1 .venv/bin/python benchmarks/scale.py                   # 50 egos, served ensemble vs oracle
     OMP_NUM_THREADS=1 .venv/bin/python benchmarks/scale.py --peer torch      # ... vs eager torch perception
+    OMP_NUM_THREADS=1 .venv/bin/python benchmarks/scale.py --peer onnx       # ... vs ONNX Runtime fp32 (no bf16)
     OMP_NUM_THREADS=1 .venv/bin/python benchmarks/scale.py --peer serial     # ... vs inference after rendering
     OMP_NUM_THREADS=1 .venv/bin/python benchmarks/scale.py --peer chunk --peer-chunk-pairs 10   # ... vs 10-ego chunks
 
@@ -42,8 +43,8 @@ def run_once(
     s = dataclasses.replace(s, duration_s=min(duration_s, s.duration_s))
     if peer == "oracle":
         s = s.with_overrides(perception="oracle")
-    elif peer == "torch":
-        s = dataclasses.replace(s, perception=dataclasses.replace(s.perception, backend="torch"))
+    elif peer in ("torch", "onnx"):
+        s = dataclasses.replace(s, perception=dataclasses.replace(s.perception, backend=peer))
     with SumoSession(s) as sim:
         loop = build_loop(s, sim)
         if peer == "serial":
@@ -51,7 +52,7 @@ def run_once(
         est: Any = getattr(loop.provider, "estimator", None)
         if chunk_pairs is not None and hasattr(est, "settings"):
             est.settings = dataclasses.replace(est.settings, chunk_pairs=chunk_pairs)
-        chunk = getattr(getattr(est, "settings", None), "chunk_pairs", None)
+        chunk = getattr(est, "chunk_pairs", None)
         steps: list[dict[str, float]] = []
         collided = False
         t_all, c_all = time.perf_counter(), time.process_time()
@@ -98,7 +99,9 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--scenario", type=Path, default=ROOT / "sumo_scenarios" / "platoon50.toml")
     ap.add_argument("--duration", type=float, default=20.0, help="simulated seconds per run")
-    ap.add_argument("--peer", choices=("oracle", "torch", "serial", "chunk", "none"), default="oracle")
+    ap.add_argument(
+        "--peer", choices=("oracle", "torch", "onnx", "serial", "chunk", "none"), default="oracle"
+    )
     ap.add_argument(
         "--peer-chunk-pairs", type=int, default=10, help="egos per streamed chunk of the chunk peer"
     )

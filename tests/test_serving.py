@@ -114,7 +114,9 @@ def test_clear_errors(served: ServedEnsemble, ens) -> None:
         served.estimate(np.zeros((1, 32, 32, 3), np.uint8), np.zeros((1, 32, 32, 3), np.uint8))
     with pytest.raises(ValueError, match="batch sizes differ"):
         served.estimate(np.zeros((2, 64, 128, 3), np.uint8), np.zeros((1, 64, 128, 3), np.uint8))
-    with pytest.raises(ValueError, match="unknown inference backend 'tvm' .valid: auto, onnx, openvino, torch."):
+    with pytest.raises(
+        ValueError, match="unknown inference backend 'tvm' .valid: auto, onnx, openvino, torch."
+    ):
         serve(ens, "tvm")
     with pytest.raises(ValueError, match="ServeSettings.precision must be one of"):
         ServeSettings(precision="fp8")

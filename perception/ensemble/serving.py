@@ -831,6 +831,10 @@ class ServedEnsemble:
         outs: list[Any]
         if len(left) >= BIG_BATCH and self.pool is not None:
             c = self.chunk_pairs
+            if isinstance(self._big_one, OpenVinoEngine):
+                # a whole batch at once (not streamed): one even share per thread, up to `batch_size`, because
+                # OpenVINO bf16's cost per pair falls with the batch (ONNX Runtime's is flat from 5 pairs on)
+                c = min(max(c, -(-len(left) // self.settings.big_batch_threads)), max(batch_size, c))
             jobs = [
                 self.submit(self.run_chunk, left[s : s + c], right[s : s + c]) for s in range(0, len(left), c)
             ]
