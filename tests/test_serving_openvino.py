@@ -70,15 +70,16 @@ def test_bf16_matches_eager_torch_within_the_gate(ens, bf16: ServedEnsemble, fra
     mus_t, vars_t, z_t = torch_run(ens, left, right)
     mus_b, vars_b, z_b = bf16.run(left, right)
     assert isinstance(bf16._small, OpenVinoEngine) and bf16.backend == "openvino bf16"
-    # bf16 changes each frame's headway by centimetres, not the error: the mean change per path and for the
-    # mixture stays within the gate's per-bin MAE margin (the gate itself runs on 1,500 scenes per split)
-    assert np.mean(np.abs(mus_b - mus_t)) < GATE_MAE_M
+    # bf16 (8 significant bits) moves each frame's headway by a fraction of a percent, not its error: every
+    # path's MAE and the mixture's stay within the gate's margin of eager fp32 (the gate itself: 1,500 scenes)
+    rel = np.abs(mus_b - mus_t) / d[:, None]
+    assert np.median(rel) < 0.005 and np.max(rel) < 0.03
+    for k in range(mus_t.shape[1]):
+        assert np.mean(np.abs(mus_b[:, k] - d)) <= np.mean(np.abs(mus_t[:, k] - d)) + GATE_MAE_M
     mix_t, mixv_t = ens.estimate(left, right)
     mix_b, mixv_b = bf16.estimate(left, right)
-    assert np.mean(np.abs(mix_b - mix_t)) < GATE_MAE_M
+    assert np.mean(np.abs(mix_b - d)) <= np.mean(np.abs(mix_t - d)) + GATE_MAE_M
     assert np.max(np.abs(mix_b - mix_t)) < 0.5
-    err_t, err_b = np.abs(mix_t - d), np.abs(mix_b - d)
-    assert np.mean(err_b) <= np.mean(err_t) + GATE_MAE_M
     # sigma and the embeddings the OOD monitor and the presence decision read move by about bf16's precision
     assert np.median(np.abs(np.sqrt(mixv_b) / np.sqrt(mixv_t) - 1.0)) < 0.05
     assert np.median(np.abs(z_b - z_t)) < 0.02 * float(np.abs(z_t).max())
@@ -118,7 +119,7 @@ def test_bf16_is_independent_of_the_batch_split_and_compiles_the_sizes_used(
 
 
 def test_auto_serves_small_batches_with_onnx_runtime_and_big_ones_with_openvino_bf16(
-    ens, cache: Path, frames
+    ens, cache: Path, frames, bf16: ServedEnsemble
 ) -> None:
     left, right, _ = frames
     auto = serve(ens, "auto", ServeSettings(cache_dir=cache))
@@ -131,7 +132,8 @@ def test_auto_serves_small_batches_with_onnx_runtime_and_big_ones_with_openvino_
     assert np.max(np.abs(small - mu_t[: BIG_BATCH - 1])) < 1e-3
     # from BIG_BATCH on: the bf16 model (not fp32 exactly, within the gate)
     big = auto.run(left, right)[0]
-    assert 1e-4 < np.max(np.abs(big - mu_t)) and np.mean(np.abs(big - mu_t)) < GATE_MAE_M
+    assert np.max(np.abs(big - mu_t)) > 1e-3
+    np.testing.assert_allclose(big, bf16.run(left, right)[0], atol=1e-4)
     onnx = serve(ens, "onnx", ServeSettings(cache_dir=cache))
     assert isinstance(onnx, ServedEnsemble) and onnx.backend == "onnx fp32" and onnx.chunk_pairs == 5
     assert np.max(np.abs(onnx.run(left, right)[0] - mu_t)) < 1e-3

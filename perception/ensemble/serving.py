@@ -53,8 +53,11 @@ OPENVINO_PRECISIONS = ("fp32", "bf16")
 and matrix products on AMX / AVX-512 BF16 with fp32 accumulation; the outputs are fp32)."""
 OPENVINO_BIG_BATCH = ("openvino", "bf16")
 """The default (``auto``) engine and precision of big batches. Gate (`benchmarks/perception.py
---precision-gate`, 1,500 + 1,500 scenes): MAE per bin within +0.01 m of fp32 and coverage recalibrated on the
-bf16 model within 0.5 pp, paper and all-conditions models (docs/ood.md)."""
+--precision-gate 1500`, 1,500 + 1,500 fresh scenes, 2026-12-16): MAE per bin within +0.002 m of fp32 (every
+path within +0.008 m), coverage recalibrated on the bf16 model within 1.13 pp (paper model, at 0.8; all-conditions
+model 0.53 pp, per Mondrian group 1.30 pp), OOD alarms agreeing on >= 99.9 % of frames and lead-presence
+decisions on 100 %: it passes for both shipped models (docs/ood.md), for 2.0-2.2x less CPU than ONNX Runtime fp32
+at batch 50 (one thread)."""
 PRECISIONS = ("fp32", "int8", "bf16")
 EXPORT_PRECISIONS = ("fp32", "int8")
 """Precisions of the ONNX exports themselves (`cached_export`)."""
