@@ -157,7 +157,8 @@ def test_a_refused_study_leaves_no_worker_behind(tmp_path: Path) -> None:
     pool.abort()
     for c in procs:
         c.join(timeout=60.0)
-        assert c.exitcode == -signal.SIGTERM, (c, c.exitcode)
+        # gone is the contract (a worker caught mid-start may exit by its own path rather than by SIGTERM's)
+        assert c.exitcode is not None and not c.is_alive(), (c, c.exitcode)
 
 
 def test_episode_ids_are_stable_and_distinct(tmp_path: Path) -> None:
