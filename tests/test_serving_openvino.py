@@ -112,10 +112,12 @@ def test_bf16_is_independent_of_the_batch_split_and_compiles_the_sizes_used(
     assert bf16.chunk_pairs == 10  # the loop's streamed chunks (`EnsembleProvider.prefetch`)
     mu_s = np.concatenate([bf16.run_chunk(left[s : s + 10], right[s : s + 10])[0] for s in range(0, n, 10)])
     np.testing.assert_allclose(mu_s, mu_w, atol=1e-4)
-    # one engine (one thread, one model) for every size here; compiled for the sizes called only: 1, the
-    # whole batch's shares of 12, the chunks of 10 and their tail of 4 (batch_size=7 keeps chunks of 10)
-    assert bf16._big_one is bf16._small
-    assert bf16._big_one.batch_sizes == [1, 4, 10, 12]  # type: ignore[union-attr]
+    # compiled for the sizes called only: the small engine 1; the whole batch's shares of 12 on the model with
+    # a stream per worker thread (and batch_size=7: chunks of 10 and 4); the chunks of 10 and 4 of `run_chunk`
+    # on the one-stream model
+    assert bf16._small.batch_sizes == [1]  # type: ignore[union-attr]
+    assert bf16._big_par.streams == 2 and bf16._big_par.batch_sizes == [4, 10, 12]
+    assert bf16._big_one.streams == 1 and bf16._big_one.batch_sizes == [4, 10]  # type: ignore[union-attr]
 
 
 def test_auto_serves_small_batches_with_onnx_runtime_and_big_ones_with_openvino_bf16(

@@ -569,15 +569,21 @@ class OpenVinoEngine:
     """An ONNX export run by OpenVINO's CPU plugin, with ONNX Runtime's ``run(None, feeds)`` call: one
     static-shape compiled model per batch size (compiled at first use of that size, kept: the dynamic-shape
     path cost about 20 ms per call at batch 1) and one infer request per thread and size (a request is not
-    shared between threads; `infer` releases the GIL for all its work, as ONNX Runtime's `run` does)."""
+    shared between threads; `infer` releases the GIL for all its work, as ONNX Runtime's `run` does).
+    `streams` calls run concurrently, each on `threads` threads: a compiled model with one stream runs one call
+    at a time, so two worker threads on a one-stream model took as long as one (measured: 47 ms for two
+    concurrent 25-pair calls on one stream, 29 ms on two)."""
 
-    def __init__(self, onnx_path: Path, precision: str, threads: int, cache_dir: Path | None = None) -> None:
+    def __init__(
+        self, onnx_path: Path, precision: str, threads: int, cache_dir: Path | None = None, streams: int = 1
+    ) -> None:
         import openvino as ov
 
         if precision not in OPENVINO_PRECISIONS:
             raise ValueError(f"OpenVINO precision must be one of {OPENVINO_PRECISIONS} (got {precision!r})")
         self.precision = precision
         self.threads = threads
+        self.streams = streams
         self._core = ov.Core()
         if cache_dir is not None:
             # compiled blobs cached on disk: a new process compiles a size in ~0.1 s instead of ~1 s
@@ -585,9 +591,8 @@ class OpenVinoEngine:
         self._model = self._core.read_model(str(onnx_path))
         self._config = {
             "INFERENCE_PRECISION_HINT": "f32" if precision == "fp32" else "bf16",
-            "INFERENCE_NUM_THREADS": threads,
-            "NUM_STREAMS": 1,
-            "PERFORMANCE_HINT": "LATENCY",
+            "INFERENCE_NUM_THREADS": threads * streams,
+            "NUM_STREAMS": streams,
             # a shared machine: pinning threads to cores would fight the renderer and other processes
             "ENABLE_CPU_PINNING": False,
         }
@@ -636,9 +641,14 @@ def openvino_available() -> bool:
     return True
 
 
-def _engine(path: Path, engine: str, precision: str, threads: int, cache_dir: Path | None) -> Any:
+def _engine(
+    path: Path, engine: str, precision: str, threads: int, cache_dir: Path | None, streams: int = 1
+) -> Any:
+    """An ONNX Runtime session (`threads` intra-op threads; thread-safe, any number of concurrent calls) or an
+    `OpenVinoEngine` (`streams` concurrent calls of `threads` threads each)."""
     if engine == "openvino":
-        return OpenVinoEngine(path, precision, threads, cache_dir if cache_dir is not None else path.parent)
+        cache = cache_dir if cache_dir is not None else path.parent
+        return OpenVinoEngine(path, precision, threads, cache, streams=streams)
     return _session(path, threads)
 
 
@@ -668,19 +678,30 @@ class ServedEnsemble:
         self.calibration_scores: NDArray[np.float64] = np.sort(np.asarray(calibration_scores, np.float64))
         cache = st.cache_dir
         self._small = _engine(self.onnx_path, st.engine, st.precision, st.threads, cache)
-        # one-intra-op-thread engines run concurrently by the workers (InferenceSession.run is thread-safe;
-        # OpenVinoEngine keeps a request per thread); shared with `_small` when they are the same model
-        same_big = (st.big_engine, st.big_precision, self.big_batch_path) == (
-            st.engine,
-            st.precision,
-            self.onnx_path,
-        )
-        self._one = (
-            self._small if st.threads == 1 else _engine(self.onnx_path, st.engine, st.precision, 1, cache)
-        )
-        self._big_one = (
-            self._one if same_big else _engine(self.big_batch_path, st.big_engine, st.big_precision, 1, cache)
-        )
+        # the big-batch engine: one-thread calls run concurrently by the workers. ONNX Runtime: InferenceSession.run
+        # is thread-safe, so `_small` is reused when it is the same one-thread session; OpenVINO: a model of its
+        # own with one stream per worker thread (and a request per thread)
+        self._big_par: Any = None
+        """OpenVINO: the big-batch model with one stream per worker thread, for a whole batch split over the
+        workers (`run`); the loop's streamed chunks (`run_chunk`) use the one-stream `_big_one`: in the loop the
+        worker infers while the main thread renders, and a second stream cost the renderer more (its idle
+        threads: 50 egos 0.94-0.99x the real-time factor of ONNX Runtime with two streams, 1.05-1.15x with one,
+        loaded machine, same runs)."""
+        if st.big_engine == "openvino":
+            self._big_one = _engine(self.big_batch_path, "openvino", st.big_precision, 1, cache)
+            if st.big_batch_threads > 1:
+                self._big_par = _engine(
+                    self.big_batch_path, "openvino", st.big_precision, 1, cache, streams=st.big_batch_threads
+                )
+        elif (st.engine, st.precision, st.threads, self.onnx_path) == (
+            "onnx",
+            st.big_precision,
+            1,
+            self.big_batch_path,
+        ):
+            self._big_one = self._small
+        else:
+            self._big_one = _engine(self.big_batch_path, "onnx", st.big_precision, 1, cache)
         self._pool: ThreadPoolExecutor | None = None
         self.int8_report: dict[str, Any] | None = None
         """`quantize_int8`'s report for an int8 model (which paths are served in int8), else None."""
@@ -813,6 +834,11 @@ class ServedEnsemble:
         mu, var, z = self._big_one.run(None, {"left": left, "right": right})
         return mu, var, z
 
+    def _run_par(self, left: NDArray[np.uint8], right: NDArray[np.uint8]) -> list[NDArray[np.float32]]:
+        """`run_chunk` on the one-stream-per-worker OpenVINO model (a share of a whole batch in `run`)."""
+        out: list[NDArray[np.float32]] = self._big_par.run(None, {"left": left, "right": right})
+        return out
+
     def run_small(
         self, left_u8: NDArray[np.uint8], right_u8: NDArray[np.uint8]
     ) -> tuple[NDArray[np.float32], NDArray[np.float32], NDArray[np.float32]]:
@@ -834,13 +860,14 @@ class ServedEnsemble:
         outs: list[Any]
         if len(left) >= BIG_BATCH and self.pool is not None:
             c = self.chunk_pairs
-            if isinstance(self._big_one, OpenVinoEngine):
+            fn = self.run_chunk
+            if self._big_par is not None:
                 # a whole batch at once (not streamed): one even share per thread, up to `batch_size`, because
-                # OpenVINO bf16's cost per pair falls with the batch (ONNX Runtime's is flat from 5 pairs on)
+                # OpenVINO bf16's cost per pair falls with the batch (ONNX Runtime's is flat from 5 pairs on),
+                # on the model with one stream per thread
                 c = min(max(c, -(-len(left) // self.settings.big_batch_threads)), max(batch_size, c))
-            jobs = [
-                self.submit(self.run_chunk, left[s : s + c], right[s : s + c]) for s in range(0, len(left), c)
-            ]
+                fn = self._run_par
+            jobs = [self.submit(fn, left[s : s + c], right[s : s + c]) for s in range(0, len(left), c)]
             outs = self.gather(jobs)
         else:
             step = max(batch_size, 1)
