@@ -860,7 +860,7 @@ class ServedEnsemble:
         outs: list[Any]
         if len(left) >= BIG_BATCH and self.pool is not None:
             c = self.chunk_pairs
-            fn = self.run_chunk
+            fn: Any = self.run_chunk
             if self._big_par is not None:
                 # a whole batch at once (not streamed): one even share per thread, up to `batch_size`, because
                 # OpenVINO bf16's cost per pair falls with the batch (ONNX Runtime's is flat from 5 pairs on),
