@@ -45,6 +45,7 @@ from typing import Any
 
 import numpy as np
 import piqp
+from scipy.linalg.lapack import dgesv as _dgesv
 from numpy.typing import ArrayLike, NDArray
 
 from control.plant import prediction_matrices
@@ -345,6 +346,7 @@ class SafeTubeMPC:
         self._solver = self._new_solver()
         self._is_setup = False
         self._init_comfort_qps(Phi, Gn, absPow, Hn, Kx, kc)
+        self._init_active_sets()
         self.last_backup_margin_m = math.nan
         """Headway left at the end of the backup stop of the last solved plan (lead braking as hard as allowed, the
         ego braking at backup_brake after a_0), minus d_s and the tube's margin, m (>= 0: the backup is safe)."""
@@ -477,6 +479,129 @@ class SafeTubeMPC:
             "gap_rows": [g[0].tolist() for g in gap_G] if small else None,
             "solver": self._new_solver(),
         }
+
+    def _init_active_sets(self) -> None:
+        """The active-set solve of the full QP (`_active_set_solve`): its bounds written as rows, G_a = [G; I; -I]
+        and h_a = [h; x_u; -x_l], the KKT matrix J = [[P, G_a'], [G_a, 0]] of all rows, and the recently optimal
+        active sets (most recent first)."""
+        nz, m = self._nz, self._m
+        ma = m + 2 * nz
+        nj = nz + ma
+        Ga = np.vstack([self._G, np.eye(nz), -np.eye(nz)])
+        J = np.zeros((nj, nj))
+        J[:nz, :nz] = self._P
+        J[nz:, :nz] = Ga
+        J[:nz, nz:] = Ga.T
+        self._J = J
+        self._J_flat = J.reshape(-1)
+        self._nj = nj
+        # base = [-c; h; x_u; -x_l]: the KKT right-hand sides of every row (h and x_u[qhat] change per step)
+        self._base = base = np.zeros(nj)
+        base[nz + m : nz + m + nz] = self._xu
+        base[nz + m + nz :] = -self._xl
+        self._negc = base[:nz]
+        base[nz : nz + m] = self._h
+        self._h = base[nz : nz + m]  # the full QP's h lives in base (PIQP gets this view)
+        self._iq_base = nz + m + self._iq
+        self._fixed_vars = frozenset(int(j) for j in np.flatnonzero(self._xl == self._xu))
+        """Variables fixed by equal bounds (s_q without a floor): their bound rows enter once, multiplier of
+        either sign."""
+        s = self.settings
+        self._tol_p = s.solver_eps_abs
+        """Primal tolerance of the active-set certificate: every row and bound within it, m or m/s^2 (PIQP's
+        eps_abs alone: tighter than PIQP's own eps_abs + eps_rel |h|)."""
+        self._tol_d = s.solver_eps_abs + s.solver_eps_rel * max(
+            s.floor_weight, s.slack_weight, s.gap_weight, s.rho, float(np.abs(self._P).max())
+        )
+        """Dual tolerance: stationarity residual and multiplier signs, PIQP's eps_abs + eps_rel times the cost's
+        scale (its weights, up to floor_weight), as PIQP's own dual-residual test."""
+        self._act_sets: dict[tuple[int, ...], tuple[Any, ...]] = {}
+        self._act_recent: list[tuple[Any, ...]] = []
+        self.active_set_tries = 2
+        """Recent active sets tried (most recent first) before PIQP solves the full QP; 0 turns it off."""
+        self.active_set_hits = 0
+        """Steps whose full QP the active-set solve decided (with its certificate)."""
+        self._by_active_set = False
+        """Whether the last step's full QP was solved by the active-set solve (else by PIQP)."""
+
+    def _prepare_active_set(self, key: tuple[int, ...]) -> tuple[Any, ...]:
+        """The gather indices of one active set (rows of G_a): its KKT matrix [[P, A'], [A, 0]] as a take from J,
+        its right-hand side [-c; h_A] as a take from base, and the scatter back to y = [z; multipliers of G_a]."""
+        nz, nj = self._nz, self._nj
+        act = np.asarray(key, dtype=np.intp)
+        cols = np.concatenate([np.arange(nz, dtype=np.intp), nz + act])
+        n = int(cols.size)
+        idx = (cols[:, None] * nj + cols[None, :]).reshape(-1)
+        scatter = np.zeros((nj, n))
+        scatter[cols, np.arange(n)] = 1.0
+        inactive = np.ones(nj - nz)
+        inactive[act] = 0.0
+        m = self._m
+        signed = np.array([0.0 if m <= r < m + 2 * nz and (r - m) % nz in self._fixed_vars else 1.0 for r in key])
+        return (idx, cols, n, scatter, inactive, signed, key)
+
+    def _active_set_solve(self) -> FloatArray | None:
+        """The full QP's optimum from a recently optimal active set, when it certifies (else None: PIQP decides).
+
+        For an active set A (rows of G_a) the KKT system [[P, A'], [A, 0]] [z; lam] = [-c; h_A] is solved
+        (LAPACK dgesv); z is the full QP's optimum when the KKT conditions hold on the full QP's numbers:
+        stationarity P z + c + G_a' lam = 0 (residual within the dual tolerance), every row and bound feasible
+        (within the primal tolerance) and lam >= 0 (within the dual tolerance): a convex QP's KKT point is its
+        minimiser, so the plan is the full QP's to the solver's tolerance whichever way it was found. Consecutive
+        steps mostly keep their active set (which rows bind, which slacks are needed), so the first or second
+        guess usually certifies; the fallback is PIQP, whose optimum's active set is then remembered."""
+        J, Jf, base, nz = self._J, self._J_flat, self._base, self._nz
+        tol_p, tol_d = self._tol_p, self._tol_d
+        recent = self._act_recent
+        for i in range(min(self.active_set_tries, len(recent))):
+            idx, cols, n, scatter, inactive, signed, _ = recent[i]
+            _, _, sol, info = _dgesv(Jf.take(idx).reshape(n, n), base.take(cols), overwrite_a=1, overwrite_b=1)
+            if info != 0:
+                continue
+            y = scatter.dot(sol)
+            res = J.dot(y)
+            res -= base
+            if not float(np.abs(res[:nz]).max()) <= tol_d:  # stationarity (also False on NaN)
+                continue
+            res_rows = res[nz:]
+            res_rows *= inactive
+            if not float(res_rows.max()) <= tol_p:  # primal feasibility of every row and bound
+                continue
+            if n > nz:
+                lam = sol[nz:]
+                lam *= signed
+                if not float(lam.min()) >= -tol_d:  # dual feasibility
+                    continue
+            if i:
+                recent.insert(0, recent.pop(i))
+            return y[:nz]
+        return None
+
+    def _remember_active_set(self, zx: FloatArray) -> None:
+        """Put the active set of the full QP's optimum zx (rows and bounds within 1e-7 (1 + |h|) of binding) first
+        among the recent ones (a bound pair of a fixed variable counts once)."""
+        nz, m = self._nz, self._m
+        y = np.zeros(self._nj)
+        y[:nz] = zx
+        e = self._J[nz:].dot(y) - self._base[nz:]
+        with np.errstate(invalid="ignore"):  # rows with an infinite bound never bind
+            act = np.flatnonzero((e >= -1e-7 * (1.0 + np.abs(self._base[nz:]))) & np.isfinite(e))
+        key = tuple(
+            int(r) for r in act if not (r >= m + nz and (r - m - nz) in self._fixed_vars)
+        )
+        prep = self._act_sets.get(key)
+        recent = self._act_recent
+        if prep is None:
+            if len(self._act_sets) >= 256:  # a bound on memory: start over
+                self._act_sets.clear()
+            prep = self._act_sets[key] = self._prepare_active_set(key)
+        else:
+            for j, p in enumerate(recent):
+                if p[-1] == key:
+                    del recent[j]
+                    break
+        recent.insert(0, prep)
+        del recent[8:]
 
     # -- per step ----------------------------------------------------------------------------------------------
     def _failsafe(
@@ -703,23 +828,31 @@ class SafeTubeMPC:
             self._last_z = z
         if z is None:  # the full QP: a slack is needed, or the comfortable QP has no (certified) optimum
             self._decided_by = 2
-            self._full_numbers(d0, dv0, v0, rd, rdv, rv, ap, brake, md, mdv)
-            self._xu[self._iq] = q_hi
-            status, it_full = self._run()
-            it += it_full
-            solves += 1
-            if status != _SOLVED:
-                st = _PIQP_STATUS.get(status, PlanStatus.SOLVER_ERROR)
-                return self._failsafe(st, f"PIQP status {status.name}", t0, x, r, it, solves)
-            zx = self._solver.result.x
-            zf = zx.tolist()
-            if not math.isfinite(sum(zf)):
-                return self._failsafe(PlanStatus.NUMERICS, "PIQP returned non-finite x", t0, x, r, it, solves)
+            self._write_full(coef_a, coef_q, rhs, short, bl, q_hi)
+            zx = self._active_set_solve() if self.active_set_tries > 0 else None
+            self._by_active_set = zx is not None
+            if zx is None:
+                status, it_full = self._run()
+                it += it_full
+                solves += 1
+                if status != _SOLVED:
+                    st = _PIQP_STATUS.get(status, PlanStatus.SOLVER_ERROR)
+                    return self._failsafe(st, f"PIQP status {status.name}", t0, x, r, it, solves)
+                zx = self._solver.result.x
+                zf = zx.tolist()
+                if not math.isfinite(sum(zf)):
+                    return self._failsafe(
+                        PlanStatus.NUMERICS, "PIQP returned non-finite x", t0, x, r, it, solves
+                    )
+                if self.active_set_tries > 0:
+                    self._remember_active_set(zx)
+            else:
+                self.active_set_hits += 1
+                zf = zx.tolist()
             self._z_full[:] = zx
             self._last_z = None
-            G_b, h_b = self._G[self._row_backup], self._h[self._row_backup]
-            margin = float(h_b - G_b @ zx)
             qhat = zf[self._iq]
+            margin = rhs - coef_a * zf[0] - coef_q * qhat
             z = zf[:K]
             sb, su = zf[self._isb], zf[self._isu]
         else:
@@ -892,6 +1025,31 @@ class SafeTubeMPC:
         np.dot(self._Mc, v, out=self._c)
         np.dot(self._Mh, v, out=self._h)
         self._backup_row(d0, dv0, v0, rd, rdv, brake)
+
+    def _write_full(
+        self, coef_a: float, coef_q: float, rhs: float, short: list[float], bl: float, q_hi: float
+    ) -> None:
+        """`_full_numbers` for the state already in ``self._v``, with the backup row's numbers that `solve` has
+        computed (the same expressions as `_backup_row`), also into the active-set solve's J and base."""
+        v, h, G, J, nz, iq, rb, nt = self._v, self._h, self._G, self._J, self._nz, self._iq, self._row_backup, self._nt
+        gq = self._gq
+        np.dot(self._Mg, v, out=gq)
+        np.dot(self._Mc, v, out=self._c)
+        np.dot(self._Mh, v, out=h)
+        G[rb, 0] = coef_a
+        gq[rb] = coef_q
+        h[rb] = rhs
+        tc = self.settings.control_period_s
+        h[0] -= 0.5 * bl * tc * tc
+        for k, e in enumerate(short, 1):
+            h[3 * k] -= e
+        self._xu[iq] = q_hi
+        if self.active_set_tries > 0:
+            np.negative(self._c, out=self._negc)
+            self._base[self._iq_base] = q_hi
+            J[nz : nz + nt, iq] = gq
+            J[iq, nz : nz + nt] = gq
+            J[nz + rb, 0] = J[0, nz + rb] = coef_a
 
     def _backup_row(self, d0: float, dv0: float, v0: float, rd: float, rdv: float, brake: float) -> None:
         """Write the backup row of this state into G and h (docs/controller.md derives it).
