@@ -524,21 +524,42 @@ class SafeTubeMPC:
         self._by_active_set = False
         """Whether the last step's full QP was solved by the active-set solve (else by PIQP)."""
 
-    def _prepare_active_set(self, key: tuple[int, ...]) -> tuple[Any, ...]:
-        """The gather indices of one active set (rows of G_a): its KKT matrix [[P, A'], [A, 0]] as a take from J,
-        its right-hand side [-c; h_A] as a take from base, and the scatter back to y = [z; multipliers of G_a]."""
-        nz, nj = self._nz, self._nj
+    def _independent(self, key: tuple[int, ...], lam: FloatArray) -> tuple[int, ...]:
+        """A subset of the rows ``key`` of G_a with linearly independent gradients, the largest multipliers first
+        (at a degenerate vertex, e.g. a_1 = a_2 = a_min and both comfort rows binding at the same slack, the KKT
+        matrix of all binding rows is singular; one of the dependent rows carries the multiplier alone)."""
+        nz = self._nz
+        A = self._J[nz + np.asarray(key, dtype=np.intp), :nz]
+        chosen: list[int] = []
+        for i in np.argsort(-lam, kind="stable").tolist():
+            if np.linalg.matrix_rank(A[chosen + [i]]) == len(chosen) + 1:
+                chosen.append(i)
+        return tuple(sorted(key[i] for i in chosen))
+
+    def _prepare_active_set(self, key: tuple[int, ...], name: tuple[int, ...]) -> tuple[Any, ...]:
+        """The gather indices of one active set (rows ``key`` of G_a; ``name``: the binding rows it came from):
+        its KKT matrix [[P, A'], [A, 0]] as a take from J (into its own buffer), its right-hand side [-c; h_A] as
+        a take from base, the scatter back to y = [z; multipliers of G_a], and the certificate's scales."""
+        nz, nj, m = self._nz, self._nj, self._m
         act = np.asarray(key, dtype=np.intp)
         cols = np.concatenate([np.arange(nz, dtype=np.intp), nz + act])
         n = int(cols.size)
         idx = (cols[:, None] * nj + cols[None, :]).reshape(-1)
+        kbuf = np.zeros(n * n)
+        kmat = kbuf.reshape(n, n, order="F")  # symmetric: the gather's row-major order is its column-major one
+        rbuf = np.zeros(n)
         scatter = np.zeros((nj, n))
         scatter[cols, np.arange(n)] = 1.0
-        inactive = np.ones(nj - nz)
-        inactive[act] = 0.0
-        m = self._m
-        signed = np.array([0.0 if m <= r < m + 2 * nz and (r - m) % nz in self._fixed_vars else 1.0 for r in key])
-        return (idx, cols, n, scatter, inactive, signed, key)
+        # The certificate in one max: |stationarity| / tol_d, (G_a z - h_a) / tol_p on the rows not in the set,
+        # -lam / tol_d on the rows in it (a fixed variable's bound multiplier has either sign): all <= 1.
+        scale = np.full(nj, 1.0 / self._tol_d)
+        scale[nz:] = 1.0 / self._tol_p
+        scale[nz + act] = 0.0
+        lam_scale = np.zeros(nj)
+        for r in key:
+            fixed = m <= r < m + 2 * nz and (r - m) % nz in self._fixed_vars
+            lam_scale[nz + r] = 0.0 if fixed else 1.0 / self._tol_d
+        return (idx, cols, n, kbuf, kmat, rbuf, scatter, scale, lam_scale, np.zeros(nj), np.zeros(nj), name)
 
     def _active_set_solve(self) -> FloatArray | None:
         """The full QP's optimum from a recently optimal active set, when it certifies (else None: PIQP decides).
@@ -551,50 +572,42 @@ class SafeTubeMPC:
         steps mostly keep their active set (which rows bind, which slacks are needed), so the first or second
         guess usually certifies; the fallback is PIQP, whose optimum's active set is then remembered."""
         J, Jf, base, nz = self._J, self._J_flat, self._base, self._nz
-        tol_p, tol_d = self._tol_p, self._tol_d
         recent = self._act_recent
         for i in range(min(self.active_set_tries, len(recent))):
-            idx, cols, n, scatter, inactive, signed, _ = recent[i]
-            _, _, sol, info = _dgesv(Jf.take(idx).reshape(n, n), base.take(cols), overwrite_a=1, overwrite_b=1)
+            idx, cols, n, kbuf, kmat, rbuf, scatter, scale, lam_scale, y, res, _ = recent[i]
+            Jf.take(idx, out=kbuf)
+            base.take(cols, out=rbuf)
+            _, _, sol, info = _dgesv(kmat, rbuf, overwrite_a=1, overwrite_b=1)
             if info != 0:
                 continue
-            y = scatter.dot(sol)
-            res = J.dot(y)
+            scatter.dot(sol, out=y)
+            J.dot(y, out=res)
             res -= base
-            if not float(np.abs(res[:nz]).max()) <= tol_d:  # stationarity (also False on NaN)
+            np.abs(res[:nz], out=res[:nz])
+            res *= scale
+            res -= y * lam_scale
+            if not float(res.max()) <= 1.0:  # also False on NaN
                 continue
-            res_rows = res[nz:]
-            res_rows *= inactive
-            if not float(res_rows.max()) <= tol_p:  # primal feasibility of every row and bound
-                continue
-            if n > nz:
-                lam = sol[nz:]
-                lam *= signed
-                if not float(lam.min()) >= -tol_d:  # dual feasibility
-                    continue
             if i:
                 recent.insert(0, recent.pop(i))
             return y[:nz]
         return None
 
-    def _remember_active_set(self, zx: FloatArray) -> None:
-        """Put the active set of the full QP's optimum zx (rows and bounds within 1e-7 (1 + |h|) of binding) first
-        among the recent ones (a bound pair of a fixed variable counts once)."""
-        nz, m = self._nz, self._m
-        y = np.zeros(self._nj)
-        y[:nz] = zx
-        e = self._J[nz:].dot(y) - self._base[nz:]
-        with np.errstate(invalid="ignore"):  # rows with an infinite bound never bind
-            act = np.flatnonzero((e >= -1e-7 * (1.0 + np.abs(self._base[nz:]))) & np.isfinite(e))
-        key = tuple(
-            int(r) for r in act if not (r >= m + nz and (r - m - nz) in self._fixed_vars)
-        )
+    def _remember_active_set(self, res: Any) -> None:
+        """Put the active set of PIQP's optimum ``res`` (a row or bound binds where its multiplier exceeds its
+        slack: complementarity makes one of them vanish) first among the recent ones (a bound pair of a fixed
+        variable counts once)."""
+        m, nz = self._m, self._nz
+        act = np.concatenate([res.z_u > res.s_u, res.z_bu > res.s_bu, res.z_bl > res.s_bl]).nonzero()[0].tolist()
+        fixed = self._fixed_vars
+        key = tuple(r for r in act if not (r >= m + nz and (r - m - nz) in fixed)) if fixed else tuple(act)
         prep = self._act_sets.get(key)
         recent = self._act_recent
         if prep is None:
             if len(self._act_sets) >= 256:  # a bound on memory: start over
                 self._act_sets.clear()
-            prep = self._act_sets[key] = self._prepare_active_set(key)
+            lam = np.concatenate([res.z_u, res.z_bu, res.z_bl])[list(key)]
+            prep = self._act_sets[key] = self._prepare_active_set(self._independent(key, lam), key)
         else:
             for j, p in enumerate(recent):
                 if p[-1] == key:
@@ -845,7 +858,7 @@ class SafeTubeMPC:
                         PlanStatus.NUMERICS, "PIQP returned non-finite x", t0, x, r, it, solves
                     )
                 if self.active_set_tries > 0:
-                    self._remember_active_set(zx)
+                    self._remember_active_set(self._solver.result)
             else:
                 self.active_set_hits += 1
                 zf = zx.tolist()
