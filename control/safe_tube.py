@@ -62,6 +62,8 @@ _mul = operator.mul
 _SOLVED = piqp.PIQP_SOLVED
 _SOLVED_STATUS = PlanStatus.SOLVED
 _SNAP = 1e-7
+_AT_LIMIT = 1e-9
+"""m/s^2: a planned acceleration this close to the comfort braking limit is on it (`SafeTubeMPC.solve`)."""
 _FLOOR_FALLBACK = "no tube at q(alpha_floor): qhat below the floor (exact penalty)"
 _NV = 10
 """Length of the per-step number vector v = [d, dv, v, rd, rdv, rv, a_prev, 1, m_d, m_dv] (`SafeTubeMPC`)."""
@@ -836,6 +838,7 @@ class SafeTubeMPC:
             self._backoff = 1
         self._decided_by = decided
         if z is not None:
+            self._by_active_set = False
             qhat = z[-1]
             margin = rhs - coef_a * z[0] - coef_q * qhat
             self._last_z = z
@@ -843,6 +846,15 @@ class SafeTubeMPC:
             self._decided_by = 2
             self._write_full(coef_a, coef_q, rhs, short, bl, q_hi)
             zx = self._active_set_solve() if self.active_set_tries > 0 else None
+            if zx is not None:
+                zf = zx.tolist()
+                for ai in zf[:K]:
+                    if -_AT_LIMIT <= ai - cb <= _AT_LIMIT:
+                        # On the service-braking limit: exact here means the limit +- a few ulp, either side of it;
+                        # PIQP's interior-point optimum lies on its inner side (the regression references, and
+                        # metrics that count "below -3.5", were recorded so). Let PIQP decide these.
+                        zx = None
+                        break
             self._by_active_set = zx is not None
             if zx is None:
                 status, it_full = self._run()
@@ -861,7 +873,6 @@ class SafeTubeMPC:
                     self._remember_active_set(self._solver.result)
             else:
                 self.active_set_hits += 1
-                zf = zx.tolist()
             self._z_full[:] = zx
             self._last_z = None
             qhat = zf[self._iq]

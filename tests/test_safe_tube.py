@@ -515,3 +515,90 @@ def test_the_plan_keeps_d_s_at_its_knots_behind_a_lead_braking_as_hard_as_allowe
         checked += 1
         binding += min(rooms) < 1.0  # m: near the edge
     assert checked >= 150 and binding >= 10, (checked, binding)
+
+
+def _fresh_piqp(s: SafeTubeSettings, data):
+    """The full QP of ``data`` (`SafeTubeMPC.qp_data`) solved from scratch by a new PIQP solver, same settings."""
+    import piqp
+
+    solver = piqp.DenseSolver()
+    ps = solver.settings
+    ps.verbose = False
+    ps.eps_abs, ps.eps_rel, ps.max_iter = s.solver_eps_abs, s.solver_eps_rel, s.solver_max_iter
+    solver.setup(P=data["P"], c=data["c"], G=data["G"], h_u=data["h_u"], x_l=data["x_l"], x_u=data["x_u"])
+    status = solver.solve()
+    return status, solver.result.x.copy()
+
+
+def _walk(rng, n):
+    """Correlated states (a random walk, as consecutive control steps are) in the ACC envelope, from open road to
+    emergencies: small gaps, fast closing, wide boxes, a_prev anywhere in [a_min, a_max] (slacks needed)."""
+    x0, r0, a_prev = np.array([20.0, -2.0, 12.0]), np.array([0.8, 1.2, 0.0]), 0.0
+    out = []
+    for _ in range(n):
+        x0 = x0 + 0.03 * (np.array([25.0, -2.0, 12.0]) - x0) + rng.normal(0.0, [1.5, 0.4, 0.4])
+        x0[0], x0[1], x0[2] = np.clip(x0[0], 8.0, 40.0), np.clip(x0[1], -7.0, 3.0), np.clip(x0[2], 0.0, 20.0)
+        r0 = np.clip(r0 * np.exp(rng.normal(0.0, 0.12, 3)), [0.2, 0.3, 0.0], [3.0, 5.0, 0.0])
+        a_prev = float(np.clip(a_prev + rng.normal(0.0, 0.6), -6.0, 6.0))
+        out.append((x0.copy(), r0.copy(), a_prev))
+    return out
+
+
+@pytest.mark.parametrize("tries", [2, 8])
+def test_the_active_set_solve_decides_only_with_the_full_qps_optimum(tries):
+    """Where the certified active-set solve decides a full-QP step (a recent active set's KKT point, checked on
+    the full QP's numbers), its plan is the optimum of a fresh PIQP solve of the same QP: same status (qhat's
+    sign), a and qhat within PIQP's accuracy, feasible for every row and bound, and an objective no worse than
+    PIQP's. With 8 tries most guesses are wrong sets first: the certificate must reject each of them."""
+    s = SafeTubeSettings()
+    mpc = SafeTubeMPC(s, SCORES)
+    mpc.active_set_tries = tries
+    rng, rng_point = np.random.default_rng(31), np.random.default_rng(32)
+    hits = emergencies = negative = 0
+    for i, (x0, r0, a_prev) in enumerate(_walk(rng, 700)):
+        nominal = random_point(rng_point, x0) if i % 2 else None
+        brake = -9.0 if i % 7 == 0 else None
+        plan = mpc.solve(x0, r0, a_prev, nominal_xbar0=nominal, lead_accel_lo_mps2=brake)
+        if not (mpc._decided_by == 2 and mpc._by_active_set):
+            continue
+        hits += 1
+        data = mpc.qp_data()
+        z = mpc.last_solution()
+        status, zp = _fresh_piqp(s, data)
+        assert status == __import__("piqp").PIQP_SOLVED
+        K, iq = s.horizon_steps + 1, s.horizon_steps + 1
+        assert np.all(data["G"] @ z <= data["h_u"] + 1e-8)
+        assert np.all(z >= data["x_l"] - 1e-8) and np.all(z <= data["x_u"] + 1e-8)
+
+        def cost(u, d=data):
+            return 0.5 * u @ d["P"] @ u + d["c"] @ u
+
+        assert cost(z) <= cost(zp) + 1e-9 * (1.0 + abs(cost(zp)))  # the optimum: no worse than PIQP's
+        np.testing.assert_allclose(z[:K], zp[:K], atol=2e-3)  # PIQP's own accuracy (weights up to 1e5)
+        assert z[iq] == pytest.approx(zp[iq], abs=1e-4)
+        if zp[iq] < 0.0:
+            negative += 1
+            assert plan.status in (PlanStatus.CONTINGENCY_QHAT_NEGATIVE, PlanStatus.STANDSTILL)
+            if plan.status is PlanStatus.CONTINGENCY_QHAT_NEGATIVE:
+                assert plan.qhat == pytest.approx(zp[iq], abs=1e-4)
+        else:
+            assert plan.status is PlanStatus.SOLVED
+            np.testing.assert_allclose(plan.accel, np.clip(zp[:K], s.a_min_mps2, None), atol=2e-3)
+            assert mpc.last_backup_margin_m >= -1e-6
+        emergencies += bool(z[K + 1] > 1e-6 or z[K + 2] > 1e-6 or zp[iq] < 0.0)
+    assert hits >= 150 and emergencies >= 50 and negative >= 10, (hits, emergencies, negative)
+
+
+def test_without_the_active_set_solve_the_plans_are_the_same():
+    """active_set_tries = 0 turns the active-set solve off (PIQP solves every full QP): the same plans."""
+    fast, plain = SafeTubeMPC(SafeTubeSettings(), SCORES), SafeTubeMPC(SafeTubeSettings(), SCORES)
+    plain.active_set_tries = 0
+    for x0, r0, a_prev in _walk(np.random.default_rng(41), 300):
+        p, q = fast.solve(x0, r0, a_prev), plain.solve(x0, r0, a_prev)
+        assert not plain._by_active_set
+        assert p.status is q.status
+        if p.ok:
+            np.testing.assert_allclose(p.accel, q.accel, atol=2e-3)
+            assert p.qhat == pytest.approx(q.qhat, abs=1e-4)
+            assert p.floor_active is q.floor_active
+    assert fast.active_set_hits >= 100 and plain.active_set_hits == 0, fast.active_set_hits
