@@ -532,6 +532,8 @@ class SafeTubeMPC:
         matrix of all binding rows is singular; one of the dependent rows carries the multiplier alone)."""
         nz = self._nz
         A = self._J[nz + np.asarray(key, dtype=np.intp), :nz]
+        if len(key) <= nz and np.linalg.matrix_rank(A) == len(key):
+            return key
         chosen: list[int] = []
         for i in np.argsort(-lam, kind="stable").tolist():
             if np.linalg.matrix_rank(A[chosen + [i]]) == len(chosen) + 1:
@@ -848,13 +850,11 @@ class SafeTubeMPC:
             zx = self._active_set_solve() if self.active_set_tries > 0 else None
             if zx is not None:
                 zf = zx.tolist()
-                for ai in zf[:K]:
-                    if -_AT_LIMIT <= ai - cb <= _AT_LIMIT:
-                        # On the service-braking limit: exact here means the limit +- a few ulp, either side of it;
-                        # PIQP's interior-point optimum lies on its inner side (the regression references, and
-                        # metrics that count "below -3.5", were recorded so). Let PIQP decide these.
-                        zx = None
-                        break
+                if -_AT_LIMIT <= zf[0] - cb <= _AT_LIMIT:
+                    # a_0 on the service-braking limit: exact here means the limit +- a few ulp, either side of
+                    # it; PIQP's interior-point optimum lies on its inner side, and the regression references
+                    # (metrics that count applied accelerations below -3.5) were recorded so. PIQP decides.
+                    zx = None
             self._by_active_set = zx is not None
             if zx is None:
                 status, it_full = self._run()
