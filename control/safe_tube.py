@@ -45,8 +45,8 @@ from typing import Any
 
 import numpy as np
 import piqp
-from scipy.linalg.lapack import dgesv as _dgesv
 from numpy.typing import ArrayLike, NDArray
+from scipy.linalg.lapack import dgesv as _dgesv
 
 from control.plant import prediction_matrices
 from control.settings import MPCSettings
@@ -550,7 +550,9 @@ class SafeTubeMPC:
         n = int(cols.size)
         idx = (cols[:, None] * nj + cols[None, :]).reshape(-1)
         kbuf = np.zeros(n * n)
-        kmat = kbuf.reshape(n, n, order="F")  # symmetric: the gather's row-major order is its column-major one
+        kmat = kbuf.reshape(
+            n, n, order="F"
+        )  # symmetric: the gather's row-major order is its column-major one
         rbuf = np.zeros(n)
         scatter = np.zeros((nj, n))
         scatter[cols, np.arange(n)] = 1.0
@@ -602,7 +604,11 @@ class SafeTubeMPC:
         slack: complementarity makes one of them vanish) first among the recent ones (a bound pair of a fixed
         variable counts once)."""
         m, nz = self._m, self._nz
-        act = np.concatenate([res.z_u > res.s_u, res.z_bu > res.s_bu, res.z_bl > res.s_bl]).nonzero()[0].tolist()
+        act = (
+            np.concatenate([res.z_u > res.s_u, res.z_bu > res.s_bu, res.z_bl > res.s_bl])
+            .nonzero()[0]
+            .tolist()
+        )
         fixed = self._fixed_vars
         key = tuple(r for r in act if not (r >= m + nz and (r - m - nz) in fixed)) if fixed else tuple(act)
         prep = self._act_sets.get(key)
@@ -1055,7 +1061,16 @@ class SafeTubeMPC:
     ) -> None:
         """`_full_numbers` for the state already in ``self._v``, with the backup row's numbers that `solve` has
         computed (the same expressions as `_backup_row`), also into the active-set solve's J and base."""
-        v, h, G, J, nz, iq, rb, nt = self._v, self._h, self._G, self._J, self._nz, self._iq, self._row_backup, self._nt
+        v, h, G, J, nz, iq, rb, nt = (
+            self._v,
+            self._h,
+            self._G,
+            self._J,
+            self._nz,
+            self._iq,
+            self._row_backup,
+            self._nt,
+        )
         gq = self._gq
         np.dot(self._Mg, v, out=gq)
         np.dot(self._Mc, v, out=self._c)
