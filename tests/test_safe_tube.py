@@ -544,13 +544,17 @@ def _walk(rng, n):
     return out
 
 
-@pytest.mark.parametrize("tries", [2, 8])
-def test_the_active_set_solve_decides_only_with_the_full_qps_optimum(tries):
+@pytest.mark.parametrize(
+    "tries, kw",
+    [(2, {}), (8, {}), (2, {"alpha_floor": None}), (2, {"horizon_steps": 3, "dt_s": 0.6})],
+    ids=["2_tries", "8_tries", "no_floor", "3_steps"],
+)
+def test_the_active_set_solve_decides_only_with_the_full_qps_optimum(tries, kw):
     """Where the certified active-set solve decides a full-QP step (a recent active set's KKT point, checked on
     the full QP's numbers), its plan is the optimum of a fresh PIQP solve of the same QP: same status (qhat's
     sign), a and qhat within PIQP's accuracy, feasible for every row and bound, and an objective no worse than
     PIQP's. With 8 tries most guesses are wrong sets first: the certificate must reject each of them."""
-    s = SafeTubeSettings()
+    s = SafeTubeSettings(**kw)
     mpc = SafeTubeMPC(s, SCORES)
     mpc.active_set_tries = tries
     rng, rng_point = np.random.default_rng(31), np.random.default_rng(32)
@@ -602,3 +606,27 @@ def test_without_the_active_set_solve_the_plans_are_the_same():
             assert p.qhat == pytest.approx(q.qhat, abs=1e-4)
             assert p.floor_active is q.floor_active
     assert fast.active_set_hits >= 100 and plain.active_set_hits == 0, fast.active_set_hits
+
+
+def test_the_active_set_certificate_rejects_another_states_active_set():
+    """A remembered active set that is not optimal for this step (an emergency's, offered on an open road) fails
+    its certificate: PIQP decides, with the full QP's plan; the step's own set then certifies the same state."""
+    s = SafeTubeSettings()
+    mpc = SafeTubeMPC(s, SCORES)
+    mpc._level, mpc._wait = 2, 10**9  # the full QP only
+    emergency = ([14.0, -6.0, 18.0], [0.8, 1.2, 0.0], 1.5)
+    open_road = ([60.0, 0.0, 15.0], [0.5, 0.7, 0.0], 0.0)
+    mpc.solve(*emergency)
+    assert not mpc._by_active_set and len(mpc._act_recent) == 1
+    wrong = mpc._act_recent[0]
+    p = mpc.solve(*open_road)
+    assert not mpc._by_active_set  # the emergency's set was offered first and rejected
+    assert mpc._act_recent[0] is not wrong
+    ref = SafeTubeMPC(s, SCORES)
+    ref.active_set_tries = 0
+    q = ref.solve(*open_road)
+    np.testing.assert_allclose(p.accel, q.accel, atol=1e-6)
+    again = mpc.solve(*open_road)
+    assert mpc._by_active_set and again.status is q.status
+    np.testing.assert_allclose(again.accel, q.accel, atol=2e-3)
+    assert again.qhat == pytest.approx(q.qhat, abs=1e-4)
