@@ -519,6 +519,10 @@ class SafeTubeMPC:
         scale (its weights, up to floor_weight), as PIQP's own dual-residual test."""
         self._act_sets: dict[tuple[int, ...], tuple[Any, ...]] = {}
         self._act_recent: list[tuple[Any, ...]] = []
+        self._act_failed: list[tuple[int, ...]] = []
+        self._act_reduced: set[tuple[int, ...]] = set()
+        """Sets already reduced to rows with independent gradients (`_independent`)."""
+        """The sets offered in the last active-set solve (by the binding rows they came from)."""
         self.active_set_tries = 2
         """Recent active sets tried (most recent first) before PIQP solves the full QP; 0 turns it off."""
         self.active_set_hits = 0
@@ -532,8 +536,6 @@ class SafeTubeMPC:
         matrix of all binding rows is singular; one of the dependent rows carries the multiplier alone)."""
         nz = self._nz
         A = self._J[nz + np.asarray(key, dtype=np.intp), :nz]
-        if len(key) <= nz and np.linalg.matrix_rank(A) == len(key):
-            return key
         chosen: list[int] = []
         for i in np.argsort(-lam, kind="stable").tolist():
             if np.linalg.matrix_rank(A[chosen + [i]]) == len(chosen) + 1:
@@ -562,9 +564,10 @@ class SafeTubeMPC:
         scale[nz:] = 1.0 / self._tol_p
         scale[nz + act] = 0.0
         lam_scale = np.zeros(nj)
+        lam_scale[nz + act] = 1.0 / self._tol_d
         for r in key:
-            fixed = m <= r < m + 2 * nz and (r - m) % nz in self._fixed_vars
-            lam_scale[nz + r] = 0.0 if fixed else 1.0 / self._tol_d
+            if m <= r < m + 2 * nz and (r - m) % nz in self._fixed_vars:
+                lam_scale[nz + r] = 0.0
         return (idx, cols, n, kbuf, kmat, rbuf, scatter, scale, lam_scale, np.zeros(nj), np.zeros(nj), name)
 
     def _active_set_solve(self) -> FloatArray | None:
@@ -579,8 +582,11 @@ class SafeTubeMPC:
         guess usually certifies; the fallback is PIQP, whose optimum's active set is then remembered."""
         J, Jf, base, nz = self._J, self._J_flat, self._base, self._nz
         recent = self._act_recent
+        failed = self._act_failed
+        failed.clear()
         for i in range(min(self.active_set_tries, len(recent))):
-            idx, cols, n, kbuf, kmat, rbuf, scatter, scale, lam_scale, y, res, _ = recent[i]
+            idx, cols, n, kbuf, kmat, rbuf, scatter, scale, lam_scale, y, res, name = recent[i]
+            failed.append(name)
             Jf.take(idx, out=kbuf)
             base.take(cols, out=rbuf)
             _, _, sol, info = _dgesv(kmat, rbuf, overwrite_a=1, overwrite_b=1)
@@ -594,6 +600,7 @@ class SafeTubeMPC:
             res -= y * lam_scale
             if not float(res.max()) <= 1.0:  # also False on NaN
                 continue
+            failed.pop()
             if i:
                 recent.insert(0, recent.pop(i))
             return y[:nz]
@@ -613,16 +620,22 @@ class SafeTubeMPC:
         key = tuple(r for r in act if not (r >= m + nz and (r - m - nz) in fixed)) if fixed else tuple(act)
         prep = self._act_sets.get(key)
         recent = self._act_recent
-        if prep is None:
-            if len(self._act_sets) >= 256:  # a bound on memory: start over
-                self._act_sets.clear()
-            lam = np.concatenate([res.z_u, res.z_bu, res.z_bl])[list(key)]
-            prep = self._act_sets[key] = self._prepare_active_set(self._independent(key, lam), key)
-        else:
+        if prep is not None:
             for j, p in enumerate(recent):
                 if p[-1] == key:
                     del recent[j]
                     break
+        if prep is None or (key in self._act_failed and key not in self._act_reduced):
+            # New, or offered this step and failed although PIQP's optimum binds exactly these rows: a degenerate
+            # vertex (dependent rows, a singular KKT matrix); then the rows with independent gradients.
+            if len(self._act_sets) >= 256:  # a bound on memory: start over
+                self._act_sets.clear()
+                self._act_reduced.clear()
+            rows = key
+            if prep is not None:
+                self._act_reduced.add(key)
+                rows = self._independent(key, np.concatenate([res.z_u, res.z_bu, res.z_bl])[list(key)])
+            prep = self._act_sets[key] = self._prepare_active_set(rows, key)
         recent.insert(0, prep)
         del recent[8:]
 
