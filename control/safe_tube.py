@@ -490,12 +490,16 @@ class SafeTubeMPC:
         ma = m + 2 * nz
         nj = nz + ma
         Ga = np.vstack([self._G, np.eye(nz), -np.eye(nz)])
-        J = np.zeros((nj, nj))
+        J = np.zeros((nj, nj), order="F")  # column-major: G's qhat column is contiguous (written by one dot)
         J[:nz, :nz] = self._P
         J[nz:, :nz] = Ga
         J[:nz, nz:] = Ga.T
         self._J = J
-        self._J_flat = J.reshape(-1)
+        self._J_flat = J.reshape(-1, order="F")  # a view; J is symmetric, so either order indexes it alike
+        nt, iq = self._nt, self._iq
+        self._J_qcol = J[nz : nz + nt, iq]
+        self._J_qrow = J[iq, nz : nz + nt]
+        self._Mc_neg = -self._Mc
         self._nj = nj
         # base = [-c; h; x_u; -x_l]: the KKT right-hand sides of every row (h and x_u[qhat] change per step)
         self._base = base = np.zeros(nj)
@@ -568,7 +572,22 @@ class SafeTubeMPC:
         for r in key:
             if m <= r < m + 2 * nz and (r - m) % nz in self._fixed_vars:
                 lam_scale[nz + r] = 0.0
-        return (idx, cols, n, kbuf, kmat, rbuf, scatter, scale, lam_scale, np.zeros(nj), np.zeros(nj), name)
+        res = np.zeros(nj)
+        return (
+            idx,
+            cols,
+            kbuf,
+            kmat,
+            rbuf,
+            scatter,
+            scale,
+            lam_scale,
+            np.zeros(nj),
+            res,
+            res[:nz],
+            np.zeros(nj),
+            name,
+        )
 
     def _active_set_solve(self) -> FloatArray | None:
         """The full QP's optimum from a recently optimal active set, when it certifies (else None: PIQP decides).
@@ -584,21 +603,23 @@ class SafeTubeMPC:
         recent = self._act_recent
         failed = self._act_failed
         failed.clear()
+        absolute, multiply, subtract = np.abs, np.multiply, np.subtract
         for i in range(min(self.active_set_tries, len(recent))):
-            idx, cols, n, kbuf, kmat, rbuf, scatter, scale, lam_scale, y, res, name = recent[i]
+            idx, cols, kbuf, kmat, rbuf, scatter, scale, lam_scale, y, res, head, tmp, name = recent[i]
             failed.append(name)
-            Jf.take(idx, out=kbuf)
-            base.take(cols, out=rbuf)
-            _, _, sol, info = _dgesv(kmat, rbuf, overwrite_a=1, overwrite_b=1)
+            Jf.take(idx, None, kbuf)  # positional arguments: numpy and f2py parse keywords slower
+            base.take(cols, None, rbuf)
+            sol, info = _dgesv(kmat, rbuf, 1, 1)[2:]
             if info != 0:
                 continue
-            scatter.dot(sol, out=y)
-            J.dot(y, out=res)
-            res -= base
-            np.abs(res[:nz], out=res[:nz])
-            res *= scale
-            res -= y * lam_scale
-            if not float(res.max()) <= 1.0:  # also False on NaN
+            scatter.dot(sol, y)
+            J.dot(y, res)
+            subtract(res, base, res)
+            absolute(head, head)  # stationarity: two-sided
+            multiply(res, scale, res)
+            multiply(y, lam_scale, tmp)
+            subtract(res, tmp, res)
+            if not res.max() <= 1.0:  # also False on NaN
                 continue
             failed.pop()
             if i:
@@ -876,6 +897,7 @@ class SafeTubeMPC:
                     zx = None
             self._by_active_set = zx is not None
             if zx is None:
+                self._piqp_numbers()
                 status, it_full = self._run()
                 it += it_full
                 solves += 1
@@ -1072,36 +1094,30 @@ class SafeTubeMPC:
     def _write_full(
         self, coef_a: float, coef_q: float, rhs: float, short: list[float], bl: float, q_hi: float
     ) -> None:
-        """`_full_numbers` for the state already in ``self._v``, with the backup row's numbers that `solve` has
-        computed (the same expressions as `_backup_row`), also into the active-set solve's J and base."""
-        v, h, G, J, nz, iq, rb, nt = (
-            self._v,
-            self._h,
-            self._G,
-            self._J,
-            self._nz,
-            self._iq,
-            self._row_backup,
-            self._nt,
-        )
-        gq = self._gq
-        np.dot(self._Mg, v, out=gq)
-        np.dot(self._Mc, v, out=self._c)
+        """The full QP's per-step numbers for the state already in ``self._v`` (`_full_numbers`, with the backup
+        row's numbers that `solve` has computed: the same expressions as `_backup_row`), into the active-set
+        solve's J and base; `_piqp_numbers` copies them to PIQP's arrays when PIQP solves."""
+        v, h, J, nz, iq, rb = self._v, self._h, self._J, self._nz, self._iq, self._row_backup
+        col = self._J_qcol  # G's qhat column (rows of the tube, backup and time gap) inside J
+        np.dot(self._Mg, v, out=col)
+        np.dot(self._Mc_neg, v, out=self._negc)
         np.dot(self._Mh, v, out=h)
-        G[rb, 0] = coef_a
-        gq[rb] = coef_q
+        col[rb] = coef_q
+        self._J_qrow[:] = col
+        J[nz + rb, 0] = J[0, nz + rb] = coef_a
         h[rb] = rhs
         tc = self.settings.control_period_s
         h[0] -= 0.5 * bl * tc * tc
         for k, e in enumerate(short, 1):
             h[3 * k] -= e
         self._xu[iq] = q_hi
-        if self.active_set_tries > 0:
-            np.negative(self._c, out=self._negc)
-            self._base[self._iq_base] = q_hi
-            J[nz : nz + nt, iq] = gq
-            J[iq, nz : nz + nt] = gq
-            J[nz + rb, 0] = J[0, nz + rb] = coef_a
+        self._base[self._iq_base] = q_hi
+
+    def _piqp_numbers(self) -> None:
+        """PIQP's c and G from `_write_full`'s numbers (h is shared; c = -(-c) exactly)."""
+        np.negative(self._negc, out=self._c)
+        self._gq[:] = self._J_qcol
+        self._G[self._row_backup, 0] = self._J[self._nz + self._row_backup, 0]
 
     def _backup_row(self, d0: float, dv0: float, v0: float, rd: float, rdv: float, brake: float) -> None:
         """Write the backup row of this state into G and h (docs/controller.md derives it).
