@@ -649,7 +649,7 @@ class SafeTubeMPC:
         if prep is None or (key in self._act_failed and key not in self._act_reduced):
             # New, or offered this step and failed although PIQP's optimum binds exactly these rows: a degenerate
             # vertex (dependent rows, a singular KKT matrix); then the rows with independent gradients.
-            if len(self._act_sets) >= 256:  # a bound on memory: start over
+            if len(self._act_sets) >= 64:  # a bound on memory (about 8 kB a set): start over
                 self._act_sets.clear()
                 self._act_reduced.clear()
             rows = key
