@@ -27,7 +27,8 @@ One QP, set up once and updated every step:
   status ``standstill``, not a contingency.
 
 Solved fast: a small QP (a_0..a_N, qhat; the paper QP's size) or the comfortable QP (slacks at 0) decides a
-step when its optimum is provably the full QP's (`_init_comfort_qps`); emergencies go to the full QP.
+step when its optimum is provably the full QP's (`_init_comfort_qps`); emergencies go to the full QP, which a
+certified KKT solve of a recently optimal active set decides where it can (`_active_set_solve`), PIQP otherwise.
 
 Plan contract as `ConformalTubeMPC`: ``plan.accel`` is the nominal plan [a_0, a_1..a_N] with durations
 ``plan.steps_s`` = (T_c, dt, ..., dt); every non-solved status commands a_min, except ``standstill``, which holds
