@@ -550,7 +550,7 @@ class SafeTubeMPC:
     def _prepare_active_set(self, key: tuple[int, ...], name: tuple[int, ...]) -> tuple[Any, ...]:
         """The gather indices of one active set (rows ``key`` of G_a; ``name``: the binding rows it came from):
         its KKT matrix [[P, A'], [A, 0]] as a take from J (into its own buffer), its right-hand side [-c; h_A] as
-        a take from base, the scatter back to y = [z; multipliers of G_a], and the certificate's scales."""
+        a take from base, its own y = [z; multipliers of G_a] (zero outside the set), and the certificate's scales."""
         nz, nj, m = self._nz, self._nj, self._m
         act = np.asarray(key, dtype=np.intp)
         cols = np.concatenate([np.arange(nz, dtype=np.intp), nz + act])
@@ -561,8 +561,6 @@ class SafeTubeMPC:
             n, n, order="F"
         )  # symmetric: the gather's row-major order is its column-major one
         rbuf = np.zeros(n)
-        scatter = np.zeros((nj, n))
-        scatter[cols, np.arange(n)] = 1.0
         # The certificate in one max: |stationarity| / tol_d, (G_a z - h_a) / tol_p on the rows not in the set,
         # -lam / tol_d on the rows in it (a fixed variable's bound multiplier has either sign): all <= 1.
         scale = np.full(nj, 1.0 / self._tol_d)
@@ -580,7 +578,6 @@ class SafeTubeMPC:
             kbuf,
             kmat,
             rbuf,
-            scatter,
             scale,
             lam_scale,
             np.zeros(nj),
@@ -606,14 +603,14 @@ class SafeTubeMPC:
         failed.clear()
         absolute, multiply, subtract = np.abs, np.multiply, np.subtract
         for i in range(min(self.active_set_tries, len(recent))):
-            idx, cols, kbuf, kmat, rbuf, scatter, scale, lam_scale, y, res, head, tmp, name = recent[i]
+            idx, cols, kbuf, kmat, rbuf, scale, lam_scale, y, res, head, tmp, name = recent[i]
             failed.append(name)
             Jf.take(idx, None, kbuf)  # positional arguments: numpy and f2py parse keywords slower
             base.take(cols, None, rbuf)
             sol, info = _dgesv(kmat, rbuf, 1, 1)[2:]
             if info != 0:
                 continue
-            scatter.dot(sol, y)
+            y.put(cols, sol)  # y is this set's own: zero outside cols
             J.dot(y, res)
             subtract(res, base, res)
             absolute(head, head)  # stationarity: two-sided
@@ -650,7 +647,7 @@ class SafeTubeMPC:
         if prep is None or (key in self._act_failed and key not in self._act_reduced):
             # New, or offered this step and failed although PIQP's optimum binds exactly these rows: a degenerate
             # vertex (dependent rows, a singular KKT matrix); then the rows with independent gradients.
-            if len(self._act_sets) >= 64:  # a bound on memory (about 8 kB a set): start over
+            if len(self._act_sets) >= 128:  # a bound on memory (3-4 kB a set): start over
                 self._act_sets.clear()
                 self._act_reduced.clear()
             rows = key
