@@ -294,6 +294,13 @@ class Daqp(Peer):
         return x
 
 
+def _piqp_only(scores: np.ndarray) -> SafeTubeMPC:
+    """safe_tube without its active-set solve (``active_set_tries = 0``): PIQP solves every full QP."""
+    mpc = SafeTubeMPC(SafeTubeSettings(), scores)
+    mpc.active_set_tries = 0
+    return mpc
+
+
 def _try(name: str, make: Callable[[], Peer], notes: list[str]) -> Peer | None:
     try:
         return make()
@@ -314,7 +321,8 @@ def main(argv: list[str] | None = None) -> int:
         default="drake,osqp,daqp",
         help="comma-separated optional peers (ours and bare PIQP always run): drake, osqp, daqp, and "
         "reuse (ours with PIQP's preconditioner_reuse_on_update), safe_tube (the default controller, "
-        "same states)",
+        "same states), safe_tube_own (fed its own a_prev), safe_tube_piqp (without its active-set solve), "
+        "conformal_tube_own",
     )
     ap.add_argument(
         "--states",
@@ -370,6 +378,10 @@ def main(argv: list[str] | None = None) -> int:
     optional["safe_tube_own"] = (
         "safe_tube, own a_prev",
         lambda: OwnAprev("safe_tube, own a_prev", SafeTubeMPC(SafeTubeSettings(), scores), states),
+    )
+    optional["safe_tube_piqp"] = (
+        "safe_tube, PIQP only",
+        lambda: OursVariant("safe_tube, PIQP only (no active-set solve)", _piqp_only(scores), states),
     )
     optional["conformal_tube_own"] = (
         "ours, own a_prev",
