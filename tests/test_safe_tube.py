@@ -577,7 +577,10 @@ def test_the_active_set_solve_decides_only_with_the_full_qps_optimum(tries, kw):
         def cost(u, d=data):
             return 0.5 * u @ d["P"] @ u + d["c"] @ u
 
-        assert cost(z) <= cost(zp) + 1e-9 * (1.0 + abs(cost(zp)))  # the optimum: no worse than PIQP's
+        # the optimum: no worse than PIQP's, up to what PIQP's own infeasibility (within its tolerance) buys
+        piqp_excess = max(0.0, float(np.max(data["G"] @ zp - data["h_u"])), float(np.max(data["x_l"] - zp)))
+        allowance = 1e-9 * (1.0 + abs(cost(zp))) + max(s.floor_weight, s.slack_weight) * piqp_excess
+        assert cost(z) <= cost(zp) + allowance
         np.testing.assert_allclose(z[:K], zp[:K], atol=2e-3)  # PIQP's own accuracy (weights up to 1e5)
         assert z[iq] == pytest.approx(zp[iq], abs=1e-4)
         if zp[iq] < 0.0:
