@@ -584,6 +584,8 @@ class SafeTubeMPC:
             res,
             res[:nz],
             np.zeros(nj),
+            self._nt in name
+            and self._m + nz + self._isb in name,  # a_0 = comfort_brake - s_brake, s_brake = 0
             name,
         )
 
@@ -603,7 +605,11 @@ class SafeTubeMPC:
         failed.clear()
         absolute, multiply, subtract = np.abs, np.multiply, np.subtract
         for i in range(min(self.active_set_tries, len(recent))):
-            idx, cols, kbuf, kmat, rbuf, scale, lam_scale, y, res, head, tmp, name = recent[i]
+            idx, cols, kbuf, kmat, rbuf, scale, lam_scale, y, res, head, tmp, on_limit, name = recent[i]
+            if (
+                on_limit
+            ):  # its rows put a_0 on the service-braking limit, where PIQP decides (`solve`): skip it
+                continue
             failed.append(name)
             Jf.take(idx, None, kbuf)  # positional arguments: numpy and f2py parse keywords slower
             base.take(cols, None, rbuf)
