@@ -525,9 +525,9 @@ class SafeTubeMPC:
         self._act_sets: dict[tuple[int, ...], tuple[Any, ...]] = {}
         self._act_recent: list[tuple[Any, ...]] = []
         self._act_failed: list[tuple[int, ...]] = []
+        """The sets offered in the last active-set solve that failed (by the binding rows they came from)."""
         self._act_reduced: set[tuple[int, ...]] = set()
         """Sets already reduced to rows with independent gradients (`_independent`)."""
-        """The sets offered in the last active-set solve (by the binding rows they came from)."""
         self.active_set_tries = 2
         """Recent active sets tried (most recent first) before PIQP solves the full QP; 0 turns it off."""
         self.active_set_hits = 0
@@ -557,9 +557,8 @@ class SafeTubeMPC:
         n = int(cols.size)
         idx = (cols[:, None] * nj + cols[None, :]).reshape(-1)
         kbuf = np.zeros(n * n)
-        kmat = kbuf.reshape(
-            n, n, order="F"
-        )  # symmetric: the gather's row-major order is its column-major one
+        # symmetric: the gather's row-major order is its column-major one (dgesv wants the latter)
+        kmat = kbuf.reshape(n, n, order="F")
         rbuf = np.zeros(n)
         # The certificate in one max: |stationarity| / tol_d, (G_a z - h_a) / tol_p on the rows not in the set,
         # -lam / tol_d on the rows in it (a fixed variable's bound multiplier has either sign): all <= 1.
@@ -572,6 +571,8 @@ class SafeTubeMPC:
             if m <= r < m + 2 * nz and (r - m) % nz in self._fixed_vars:
                 lam_scale[nz + r] = 0.0
         res = np.zeros(nj)
+        # a_0's comfort row binds and s_brake sits at 0: a_0 = comfort_brake
+        on_limit = self._nt in name and m + nz + self._isb in name
         return (
             idx,
             cols,
@@ -584,8 +585,7 @@ class SafeTubeMPC:
             res,
             res[:nz],
             np.zeros(nj),
-            self._nt in name
-            and self._m + nz + self._isb in name,  # a_0 = comfort_brake - s_brake, s_brake = 0
+            on_limit,
             name,
         )
 
@@ -606,9 +606,8 @@ class SafeTubeMPC:
         absolute, multiply, subtract = np.abs, np.multiply, np.subtract
         for i in range(min(self.active_set_tries, len(recent))):
             idx, cols, kbuf, kmat, rbuf, scale, lam_scale, y, res, head, tmp, on_limit, name = recent[i]
-            if (
-                on_limit
-            ):  # its rows put a_0 on the service-braking limit, where PIQP decides (`solve`): skip it
+            # A set whose rows put a_0 on the service-braking limit: PIQP decides such steps (`solve`).
+            if on_limit:
                 continue
             failed.append(name)
             Jf.take(idx, None, kbuf)  # positional arguments: numpy and f2py parse keywords slower
