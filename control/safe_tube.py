@@ -542,8 +542,14 @@ class SafeTubeMPC:
         nz = self._nz
         A = self._J[nz + np.asarray(key, dtype=np.intp), :nz]
         chosen: list[int] = []
+        basis = np.zeros((0, nz))  # orthonormal rows spanning the chosen gradients (Gram-Schmidt, twice)
         for i in np.argsort(-lam, kind="stable").tolist():
-            if np.linalg.matrix_rank(A[chosen + [i]]) == len(chosen) + 1:
+            a = A[i]
+            for _ in range(2):
+                a = a - basis.T @ (basis @ a)
+            norm = float(np.linalg.norm(a))
+            if norm > 1e-9 * (1.0 + float(np.linalg.norm(A[i]))):
+                basis = np.vstack([basis, a / norm])
                 chosen.append(i)
         return tuple(sorted(key[i] for i in chosen))
 
