@@ -545,11 +545,17 @@ def _walk(rng, n):
 
 
 @pytest.mark.parametrize(
-    "tries, kw",
-    [(2, {}), (8, {}), (2, {"alpha_floor": None}), (2, {"horizon_steps": 3, "dt_s": 0.6})],
-    ids=["2_tries", "8_tries", "no_floor", "3_steps"],
+    "tries, kw, seed, min_reduced",
+    [
+        (2, {}, 31, 0),
+        (8, {}, 31, 0),
+        (2, {"alpha_floor": None}, 31, 0),
+        (2, {"horizon_steps": 3, "dt_s": 0.6}, 31, 0),
+        (2, {}, 41, 20),  # a walk through degenerate vertices: sets reduced to their independent rows decide
+    ],
+    ids=["2_tries", "8_tries", "no_floor", "3_steps", "degenerate"],
 )
-def test_the_active_set_solve_decides_only_with_the_full_qps_optimum(tries, kw):
+def test_the_active_set_solve_decides_only_with_the_full_qps_optimum(tries, kw, seed, min_reduced):
     """Where the certified active-set solve decides a full-QP step (a recent active set's KKT point, checked on
     the full QP's numbers), its plan is the optimum of a fresh PIQP solve of the same QP: same status (qhat's
     sign), a and qhat within PIQP's accuracy, feasible for every row and bound, and an objective no worse than
@@ -557,8 +563,8 @@ def test_the_active_set_solve_decides_only_with_the_full_qps_optimum(tries, kw):
     s = SafeTubeSettings(**kw)
     mpc = SafeTubeMPC(s, SCORES)
     mpc.active_set_tries = tries
-    rng, rng_point = np.random.default_rng(31), np.random.default_rng(32)
-    hits = emergencies = negative = 0
+    rng, rng_point = np.random.default_rng(seed), np.random.default_rng(seed + 1)
+    hits = emergencies = negative = reduced = 0
     for i, (x0, r0, a_prev) in enumerate(_walk(rng, 700)):
         nominal = random_point(rng_point, x0) if i % 2 else None
         brake = -9.0 if i % 7 == 0 else None
@@ -566,6 +572,7 @@ def test_the_active_set_solve_decides_only_with_the_full_qps_optimum(tries, kw):
         if not (mpc._decided_by == 2 and mpc._by_active_set):
             continue
         hits += 1
+        reduced += mpc._act_recent[0][-1] in mpc._act_reduced
         data = mpc.qp_data()
         z = mpc.last_solution()
         status, zp = _fresh_piqp(s, data)
@@ -594,6 +601,7 @@ def test_the_active_set_solve_decides_only_with_the_full_qps_optimum(tries, kw):
             assert mpc.last_backup_margin_m >= -1e-6
         emergencies += bool(z[K + 1] > 1e-6 or z[K + 2] > 1e-6 or zp[iq] < 0.0)
     assert hits >= 150 and emergencies >= 50 and negative >= 10, (hits, emergencies, negative)
+    assert reduced >= min_reduced, reduced
 
 
 def test_without_the_active_set_solve_the_plans_are_the_same():
