@@ -27,7 +27,8 @@ One QP, set up once and updated every step:
   status ``standstill``, not a contingency.
 
 Solved fast: a small QP (a_0..a_N, qhat; the paper QP's size) or the comfortable QP (slacks at 0) decides a
-step when its optimum is provably the full QP's (`_init_comfort_qps`); emergencies go to the full QP.
+step when its optimum is provably the full QP's (`_init_comfort_qps`); emergencies go to the full QP, which a
+certified KKT solve of a recently optimal active set decides where it can (`_active_set_solve`), PIQP otherwise.
 
 Plan contract as `ConformalTubeMPC`: ``plan.accel`` is the nominal plan [a_0, a_1..a_N] with durations
 ``plan.steps_s`` = (T_c, dt, ..., dt); every non-solved status commands a_min, except ``standstill``, which holds
@@ -46,6 +47,7 @@ from typing import Any
 import numpy as np
 import piqp
 from numpy.typing import ArrayLike, NDArray
+from scipy.linalg.lapack import dgesv as _dgesv
 
 from control.plant import prediction_matrices
 from control.settings import MPCSettings
@@ -61,6 +63,8 @@ _mul = operator.mul
 _SOLVED = piqp.PIQP_SOLVED
 _SOLVED_STATUS = PlanStatus.SOLVED
 _SNAP = 1e-7
+_AT_LIMIT = 1e-9
+"""m/s^2: a planned acceleration this close to the comfort braking limit is on it (`SafeTubeMPC.solve`)."""
 _FLOOR_FALLBACK = "no tube at q(alpha_floor): qhat below the floor (exact penalty)"
 _NV = 10
 """Length of the per-step number vector v = [d, dv, v, rd, rdv, rv, a_prev, 1, m_d, m_dv] (`SafeTubeMPC`)."""
@@ -345,6 +349,7 @@ class SafeTubeMPC:
         self._solver = self._new_solver()
         self._is_setup = False
         self._init_comfort_qps(Phi, Gn, absPow, Hn, Kx, kc)
+        self._init_active_sets()
         self.last_backup_margin_m = math.nan
         """Headway left at the end of the backup stop of the last solved plan (lead braking as hard as allowed, the
         ego braking at backup_brake after a_0), minus d_s and the tube's margin, m (>= 0: the backup is safe)."""
@@ -477,6 +482,192 @@ class SafeTubeMPC:
             "gap_rows": [g[0].tolist() for g in gap_G] if small else None,
             "solver": self._new_solver(),
         }
+
+    def _init_active_sets(self) -> None:
+        """The active-set solve of the full QP (`_active_set_solve`): its bounds written as rows, G_a = [G; I; -I]
+        and h_a = [h; x_u; -x_l], the KKT matrix J = [[P, G_a'], [G_a, 0]] of all rows, and the recently optimal
+        active sets (most recent first)."""
+        nz, m = self._nz, self._m
+        ma = m + 2 * nz
+        nj = nz + ma
+        Ga = np.vstack([self._G, np.eye(nz), -np.eye(nz)])
+        J = np.zeros((nj, nj), order="F")  # column-major: G's qhat column is contiguous (written by one dot)
+        J[:nz, :nz] = self._P
+        J[nz:, :nz] = Ga
+        J[:nz, nz:] = Ga.T
+        self._J = J
+        self._J_flat = J.reshape(-1, order="F")  # a view; J is symmetric, so either order indexes it alike
+        nt, iq = self._nt, self._iq
+        self._J_qcol = J[nz : nz + nt, iq]
+        self._J_qrow = J[iq, nz : nz + nt]
+        self._Mc_neg = -self._Mc
+        self._nj = nj
+        # base = [-c; h; x_u; -x_l]: the KKT right-hand sides of every row (h and x_u[qhat] change per step)
+        self._base = base = np.zeros(nj)
+        base[nz + m : nz + m + nz] = self._xu
+        base[nz + m + nz :] = -self._xl
+        self._negc = base[:nz]
+        base[nz : nz + m] = self._h
+        self._h = base[nz : nz + m]  # the full QP's h lives in base (PIQP gets this view)
+        self._iq_base = nz + m + self._iq
+        self._fixed_vars = frozenset(int(j) for j in np.flatnonzero(self._xl == self._xu))
+        """Variables fixed by equal bounds (s_q without a floor): their bound rows enter once, multiplier of
+        either sign."""
+        s = self.settings
+        self._tol_p = s.solver_eps_abs
+        """Primal tolerance of the active-set certificate: every row and bound within it, m or m/s^2 (PIQP's
+        eps_abs alone: tighter than PIQP's own eps_abs + eps_rel |h|)."""
+        self._tol_d = s.solver_eps_abs + s.solver_eps_rel * max(
+            s.floor_weight, s.slack_weight, s.gap_weight, s.rho, float(np.abs(self._P).max())
+        )
+        """Dual tolerance: stationarity residual and multiplier signs, PIQP's eps_abs + eps_rel times the cost's
+        scale (its weights, up to floor_weight), as PIQP's own dual-residual test."""
+        self._act_sets: dict[tuple[int, ...], tuple[Any, ...]] = {}
+        self._act_recent: list[tuple[Any, ...]] = []
+        self._act_failed: list[tuple[int, ...]] = []
+        """The sets offered in the last active-set solve that failed (by the binding rows they came from)."""
+        self._act_reduced: set[tuple[int, ...]] = set()
+        """Sets already reduced to rows with independent gradients (`_independent`)."""
+        self.active_set_tries = 2
+        """Recent active sets tried (most recent first) before PIQP solves the full QP; 0 turns it off."""
+        self.active_set_hits = 0
+        """Steps whose full QP the active-set solve decided (with its certificate)."""
+        self._by_active_set = False
+        """Whether the last step's full QP was solved by the active-set solve (else by PIQP)."""
+
+    def _independent(self, key: tuple[int, ...], lam: FloatArray) -> tuple[int, ...]:
+        """A subset of the rows ``key`` of G_a with linearly independent gradients, the largest multipliers first
+        (at a degenerate vertex, e.g. a_1 = a_2 = a_min and both comfort rows binding at the same slack, the KKT
+        matrix of all binding rows is singular; one of the dependent rows carries the multiplier alone)."""
+        nz = self._nz
+        A = self._J[nz + np.asarray(key, dtype=np.intp), :nz]
+        chosen: list[int] = []
+        basis = np.zeros((0, nz))  # orthonormal rows spanning the chosen gradients (Gram-Schmidt, twice)
+        for i in np.argsort(-lam, kind="stable").tolist():
+            a = A[i]
+            for _ in range(2):
+                a = a - basis.T @ (basis @ a)
+            norm = float(np.linalg.norm(a))
+            if norm > 1e-9 * (1.0 + float(np.linalg.norm(A[i]))):
+                basis = np.vstack([basis, a / norm])
+                chosen.append(i)
+        return tuple(sorted(key[i] for i in chosen))
+
+    def _prepare_active_set(self, key: tuple[int, ...], name: tuple[int, ...]) -> tuple[Any, ...]:
+        """The gather indices of one active set (rows ``key`` of G_a; ``name``: the binding rows it came from):
+        its KKT matrix [[P, A'], [A, 0]] as a take from J (into its own buffer), its right-hand side [-c; h_A] as
+        a take from base, its own y = [z; multipliers of G_a] (zero outside the set), and the certificate's scales."""
+        nz, nj, m = self._nz, self._nj, self._m
+        act = np.asarray(key, dtype=np.intp)
+        cols = np.concatenate([np.arange(nz, dtype=np.intp), nz + act])
+        n = int(cols.size)
+        idx = (cols[:, None] * nj + cols[None, :]).reshape(-1)
+        kbuf = np.zeros(n * n)
+        # symmetric: the gather's row-major order is its column-major one (dgesv wants the latter)
+        kmat = kbuf.reshape(n, n, order="F")
+        rbuf = np.zeros(n)
+        # The certificate in one max: |stationarity| / tol_d, (G_a z - h_a) / tol_p on the rows not in the set,
+        # -lam / tol_d on the rows in it (a fixed variable's bound multiplier has either sign): all <= 1.
+        scale = np.full(nj, 1.0 / self._tol_d)
+        scale[nz:] = 1.0 / self._tol_p
+        scale[nz + act] = 0.0
+        lam_scale = np.zeros(nj)
+        lam_scale[nz + act] = 1.0 / self._tol_d
+        for r in key:
+            if m <= r < m + 2 * nz and (r - m) % nz in self._fixed_vars:
+                lam_scale[nz + r] = 0.0
+        res = np.zeros(nj)
+        # a_0's comfort row binds and s_brake sits at 0: a_0 = comfort_brake
+        on_limit = self._nt in name and m + nz + self._isb in name
+        return (
+            idx,
+            cols,
+            kbuf,
+            kmat,
+            rbuf,
+            scale,
+            lam_scale,
+            np.zeros(nj),
+            res,
+            res[:nz],
+            np.zeros(nj),
+            on_limit,
+            name,
+        )
+
+    def _active_set_solve(self) -> FloatArray | None:
+        """The full QP's optimum from a recently optimal active set, when it certifies (else None: PIQP decides).
+
+        For an active set A (rows of G_a) the KKT system [[P, A'], [A, 0]] [z; lam] = [-c; h_A] is solved
+        (LAPACK dgesv); z is the full QP's optimum when the KKT conditions hold on the full QP's numbers:
+        stationarity P z + c + G_a' lam = 0 (residual within the dual tolerance), every row and bound feasible
+        (within the primal tolerance) and lam >= 0 (within the dual tolerance): a convex QP's KKT point is its
+        minimiser, so the plan is the full QP's to the solver's tolerance whichever way it was found. Consecutive
+        steps mostly keep their active set (which rows bind, which slacks are needed), so the first or second
+        guess usually certifies; the fallback is PIQP, whose optimum's active set is then remembered."""
+        J, Jf, base, nz = self._J, self._J_flat, self._base, self._nz
+        recent = self._act_recent
+        failed = self._act_failed
+        failed.clear()
+        absolute, multiply, subtract = np.abs, np.multiply, np.subtract
+        for i in range(min(self.active_set_tries, len(recent))):
+            idx, cols, kbuf, kmat, rbuf, scale, lam_scale, y, res, head, tmp, on_limit, name = recent[i]
+            # A set whose rows put a_0 on the service-braking limit: PIQP decides such steps (`solve`).
+            if on_limit:
+                continue
+            failed.append(name)
+            Jf.take(idx, None, kbuf)  # positional arguments: numpy and f2py parse keywords slower
+            base.take(cols, None, rbuf)
+            sol, info = _dgesv(kmat, rbuf, 1, 1)[2:]
+            if info != 0:
+                continue
+            y.put(cols, sol)  # y is this set's own: zero outside cols
+            J.dot(y, res)
+            subtract(res, base, res)
+            absolute(head, head)  # stationarity: two-sided
+            multiply(res, scale, res)
+            multiply(y, lam_scale, tmp)
+            subtract(res, tmp, res)
+            if not res.max() <= 1.0:  # also False on NaN
+                continue
+            failed.pop()
+            if i:
+                recent.insert(0, recent.pop(i))
+            return y[:nz]
+        return None
+
+    def _remember_active_set(self, res: Any) -> None:
+        """Put the active set of PIQP's optimum ``res`` (a row or bound binds where its multiplier exceeds its
+        slack: complementarity makes one of them vanish) first among the recent ones (a bound pair of a fixed
+        variable counts once)."""
+        m, nz = self._m, self._nz
+        act = (
+            np.concatenate([res.z_u > res.s_u, res.z_bu > res.s_bu, res.z_bl > res.s_bl])
+            .nonzero()[0]
+            .tolist()
+        )
+        fixed = self._fixed_vars
+        key = tuple(r for r in act if not (r >= m + nz and (r - m - nz) in fixed)) if fixed else tuple(act)
+        prep = self._act_sets.get(key)
+        recent = self._act_recent
+        if prep is not None:
+            for j, p in enumerate(recent):
+                if p[-1] == key:
+                    del recent[j]
+                    break
+        if prep is None or (key in self._act_failed and key not in self._act_reduced):
+            # New, or offered this step and failed although PIQP's optimum binds exactly these rows: a degenerate
+            # vertex (dependent rows, a singular KKT matrix); then the rows with independent gradients.
+            if len(self._act_sets) >= 128:  # a bound on memory (3-4 kB a set): start over
+                self._act_sets.clear()
+                self._act_reduced.clear()
+            rows = key
+            if prep is not None:
+                self._act_reduced.add(key)
+                rows = self._independent(key, np.concatenate([res.z_u, res.z_bu, res.z_bl])[list(key)])
+            prep = self._act_sets[key] = self._prepare_active_set(rows, key)
+        recent.insert(0, prep)
+        del recent[8:]
 
     # -- per step ----------------------------------------------------------------------------------------------
     def _failsafe(
@@ -698,28 +889,44 @@ class SafeTubeMPC:
             self._backoff = 1
         self._decided_by = decided
         if z is not None:
+            self._by_active_set = False
             qhat = z[-1]
             margin = rhs - coef_a * z[0] - coef_q * qhat
             self._last_z = z
         if z is None:  # the full QP: a slack is needed, or the comfortable QP has no (certified) optimum
             self._decided_by = 2
-            self._full_numbers(d0, dv0, v0, rd, rdv, rv, ap, brake, md, mdv)
-            self._xu[self._iq] = q_hi
-            status, it_full = self._run()
-            it += it_full
-            solves += 1
-            if status != _SOLVED:
-                st = _PIQP_STATUS.get(status, PlanStatus.SOLVER_ERROR)
-                return self._failsafe(st, f"PIQP status {status.name}", t0, x, r, it, solves)
-            zx = self._solver.result.x
-            zf = zx.tolist()
-            if not math.isfinite(sum(zf)):
-                return self._failsafe(PlanStatus.NUMERICS, "PIQP returned non-finite x", t0, x, r, it, solves)
+            self._write_full(coef_a, coef_q, rhs, short, bl, q_hi)
+            zx = self._active_set_solve() if self.active_set_tries > 0 else None
+            if zx is not None:
+                zf = zx.tolist()
+                if -_AT_LIMIT <= zf[0] - cb <= _AT_LIMIT:
+                    # a_0 on the service-braking limit: exact here means the limit +- a few ulp, either side of
+                    # it; PIQP's interior-point optimum lies on its inner side, and the regression references
+                    # (metrics that count applied accelerations below -3.5) were recorded so. PIQP decides.
+                    zx = None
+            self._by_active_set = zx is not None
+            if zx is None:
+                self._piqp_numbers()
+                status, it_full = self._run()
+                it += it_full
+                solves += 1
+                if status != _SOLVED:
+                    st = _PIQP_STATUS.get(status, PlanStatus.SOLVER_ERROR)
+                    return self._failsafe(st, f"PIQP status {status.name}", t0, x, r, it, solves)
+                zx = self._solver.result.x
+                zf = zx.tolist()
+                if not math.isfinite(sum(zf)):
+                    return self._failsafe(
+                        PlanStatus.NUMERICS, "PIQP returned non-finite x", t0, x, r, it, solves
+                    )
+                if self.active_set_tries > 0:
+                    self._remember_active_set(self._solver.result)
+            else:
+                self.active_set_hits += 1
             self._z_full[:] = zx
             self._last_z = None
-            G_b, h_b = self._G[self._row_backup], self._h[self._row_backup]
-            margin = float(h_b - G_b @ zx)
             qhat = zf[self._iq]
+            margin = rhs - coef_a * zf[0] - coef_q * qhat
             z = zf[:K]
             sb, su = zf[self._isb], zf[self._isu]
         else:
@@ -892,6 +1099,34 @@ class SafeTubeMPC:
         np.dot(self._Mc, v, out=self._c)
         np.dot(self._Mh, v, out=self._h)
         self._backup_row(d0, dv0, v0, rd, rdv, brake)
+
+    def _write_full(
+        self, coef_a: float, coef_q: float, rhs: float, short: list[float], bl: float, q_hi: float
+    ) -> None:
+        """The full QP's per-step numbers for the state already in ``self._v`` (`_full_numbers`, with the backup
+        row's numbers that `solve` has computed: the same expressions as `_backup_row`), into the active-set
+        solve's J and base; `_piqp_numbers` copies them to PIQP's arrays when PIQP solves."""
+        v, h, J, nz, iq, rb = self._v, self._h, self._J, self._nz, self._iq, self._row_backup
+        col = self._J_qcol  # G's qhat column (rows of the tube, backup and time gap) inside J
+        np.dot(self._Mg, v, out=col)
+        np.dot(self._Mc_neg, v, out=self._negc)
+        np.dot(self._Mh, v, out=h)
+        col[rb] = coef_q
+        self._J_qrow[:] = col
+        J[nz + rb, 0] = J[0, nz + rb] = coef_a
+        h[rb] = rhs
+        tc = self.settings.control_period_s
+        h[0] -= 0.5 * bl * tc * tc
+        for k, e in enumerate(short, 1):
+            h[3 * k] -= e
+        self._xu[iq] = q_hi
+        self._base[self._iq_base] = q_hi
+
+    def _piqp_numbers(self) -> None:
+        """PIQP's c and G from `_write_full`'s numbers (h is shared; c = -(-c) exactly)."""
+        np.negative(self._negc, out=self._c)
+        self._gq[:] = self._J_qcol
+        self._G[self._row_backup, 0] = self._J[self._nz + self._row_backup, 0]
 
     def _backup_row(self, d0: float, dv0: float, v0: float, rd: float, rdv: float, brake: float) -> None:
         """Write the backup row of this state into G and h (docs/controller.md derives it).
