@@ -15,6 +15,7 @@ from __future__ import annotations
 import argparse
 import gc
 import importlib
+import os
 import signal
 import sys
 import threading
@@ -22,7 +23,12 @@ from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from typing import Any
 
-from cosim.errors import EXIT_BAD_INPUT, EXIT_INTERRUPTED, is_user_error
+# The loop manages its own threads (the renderer plus one-intra-op-thread inference workers); OpenMP pools on top
+# oversubscribe the cores: the scale-50 check read 0.99-1.01x real time with OMP_NUM_THREADS=1 and 0.78x without
+# (alternating, same window). Set before any subcommand imports torch or numpy; an explicit setting wins.
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+
+from cosim.errors import EXIT_BAD_INPUT, EXIT_INTERRUPTED, is_user_error  # noqa: E402
 
 COMMANDS: dict[str, str] = {
     "run": "run one scenario in closed loop and write its trace, metrics, figure (and video)",
