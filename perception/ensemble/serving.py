@@ -565,6 +565,10 @@ def _session(path: Path, threads: int) -> Any:
     return ort.InferenceSession(str(path), sess_options=so, providers=["CPUExecutionProvider"])
 
 
+_OV_PYTHON_LOCK = threading.Lock()
+"""Held around every call into OpenVINO's Python API from `OpenVinoEngine.run` (see there)."""
+
+
 class OpenVinoEngine:
     """An ONNX export run by OpenVINO's CPU plugin, with ONNX Runtime's ``run(None, feeds)`` call: one
     static-shape compiled model per batch size (compiled at first use of that size, kept: the dynamic-shape
@@ -585,6 +589,7 @@ class OpenVinoEngine:
         self.threads = threads
         self.streams = streams
         self._core = ov.Core()
+        self._tensor = ov.Tensor
         if cache_dir is not None:
             # compiled blobs cached on disk: a new process compiles a size in ~0.1 s instead of ~1 s
             self._core.set_property({"CACHE_DIR": str(Path(cache_dir) / "openvino")})
@@ -624,12 +629,23 @@ class OpenVinoEngine:
         return req
 
     def run(self, output_names: Any, feeds: dict[str, NDArray[np.uint8]]) -> list[NDArray[np.float32]]:
-        """(mu, var, z) of the batch in `feeds` (``output_names`` is ignored: always the three outputs)."""
+        """(mu, var, z) of the batch in `feeds` (``output_names`` is ignored: always the three outputs).
+
+        OpenVINO's Python side (input dispatch, tensor and element-type calls) is entered by one thread at a time
+        (`_OV_PYTHON_LOCK`): two worker threads in `InferRequest.infer`'s input dispatch at once deadlocked, both
+        inside `Type.to_dtype` (seen twice in the test suite, never under a lock). The inference itself runs
+        outside the lock (`start_async` / `wait`, the GIL released), so the workers still infer in parallel."""
         batch = len(feeds["left"])
         req = self._request(batch)
-        req.infer(feeds, share_inputs=True)
-        # copies: the request's output buffers are reused by its next call
-        return [np.array(req.get_tensor(name).data, copy=True) for name in ("mu", "var", "z")]
+        tensor = self._tensor
+        with _OV_PYTHON_LOCK:
+            for name, arr in feeds.items():
+                req.set_tensor(name, tensor(arr, shared_memory=True))
+            req.start_async()
+        req.wait()
+        with _OV_PYTHON_LOCK:
+            # copies: the request's output buffers are reused by its next call
+            return [np.array(req.get_tensor(name).data, copy=True) for name in ("mu", "var", "z")]
 
 
 def openvino_available() -> bool:
