@@ -156,8 +156,11 @@ def test_a_refused_study_leaves_no_worker_behind(tmp_path: Path) -> None:
     assert len(procs) == 2
     pool.abort()
     for c in procs:
-        c.join(timeout=60.0)
-        # gone is the contract (a worker caught mid-start may exit by its own path rather than by SIGTERM's)
+        # gone is the contract: by SIGTERM, or by the SIGKILL that follows a lost one. join() can return as the
+        # child's sentinel closes, a moment before the kernel reports it exited: poll until it does.
+        deadline = time.monotonic() + 60.0
+        while c.exitcode is None and time.monotonic() < deadline:
+            c.join(timeout=0.5)
         assert c.exitcode is not None and not c.is_alive(), (c, c.exitcode)
 
 

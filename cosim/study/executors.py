@@ -141,10 +141,18 @@ class LocalPool:
         """Stop the workers at once, whatever they are doing (a study that never ran: nothing to lose)."""
         if self._pool is not None:
             # the processes are the executor's own (no public handle); terminating them only breaks this pool
-            for proc in list(getattr(self._pool, "_processes", {}).values()):
+            procs = list(getattr(self._pool, "_processes", {}).values())
+            for proc in procs:
                 proc.terminate()
             self._pool.shutdown(wait=False, cancel_futures=True)
             self._pool = None
+            # a SIGTERM can be lost (one that lands while a child still runs the parent's handler, before its
+            # exec): whoever is still there after a moment gets SIGKILL, which nothing catches
+            for proc in procs:
+                proc.join(timeout=2.0)
+                if proc.is_alive():
+                    proc.kill()
+                    proc.join(timeout=10.0)
 
 
 class RayExecutor:
