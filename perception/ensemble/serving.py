@@ -636,9 +636,9 @@ class OpenVinoEngine:
         inside `Type.to_dtype` (seen twice in the test suite, never under a lock). The inference itself runs
         outside the lock (`start_async` / `wait`, the GIL released), so the workers still infer in parallel."""
         batch = len(feeds["left"])
-        req = self._request(batch)
         tensor = self._tensor
-        with _OV_PYTHON_LOCK:
+        with _OV_PYTHON_LOCK:  # also around `_request`: compiling and creating a request are Python API calls
+            req = self._request(batch)
             for name, arr in feeds.items():
                 req.set_tensor(name, tensor(arr, shared_memory=True))
             req.start_async()
