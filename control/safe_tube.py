@@ -47,7 +47,6 @@ from typing import Any
 import numpy as np
 import piqp
 from numpy.typing import ArrayLike, NDArray
-from scipy.linalg.lapack import dgesv as _dgesv
 
 from control.plant import prediction_matrices
 from control.settings import MPCSettings
@@ -201,6 +200,11 @@ class SafeTubeMPC:
         if not isinstance(settings, SafeTubeSettings):
             raise ValueError(f"settings must be a SafeTubeSettings, got {type(settings).__name__}")
         self.settings = s = settings
+        # scipy.linalg costs 0.2-0.3 s to import: only a process that builds this controller pays it (a study's
+        # parent, which only validates scenario files, does not); numpy's solve costs 5-8 us more per call
+        from scipy.linalg.lapack import dgesv
+
+        self._dgesv = dgesv
         scores = _sorted_scores(calibration_scores, "SafeTubeMPC")
         self.calibration_scores = scores
         self._scores_list = scores.tolist()
@@ -609,7 +613,7 @@ class SafeTubeMPC:
         recent = self._act_recent
         failed = self._act_failed
         failed.clear()
-        absolute, multiply, subtract = np.abs, np.multiply, np.subtract
+        absolute, multiply, subtract, dgesv = np.abs, np.multiply, np.subtract, self._dgesv
         for i in range(min(self.active_set_tries, len(recent))):
             idx, cols, kbuf, kmat, rbuf, scale, lam_scale, y, res, head, tmp, on_limit, name = recent[i]
             # A set whose rows put a_0 on the service-braking limit: PIQP decides such steps (`solve`).
@@ -618,7 +622,7 @@ class SafeTubeMPC:
             failed.append(name)
             Jf.take(idx, None, kbuf)  # positional arguments: numpy and f2py parse keywords slower
             base.take(cols, None, rbuf)
-            sol, info = _dgesv(kmat, rbuf, 1, 1)[2:]
+            sol, info = dgesv(kmat, rbuf, 1, 1)[2:]
             if info != 0:
                 continue
             y.put(cols, sol)  # y is this set's own: zero outside cols

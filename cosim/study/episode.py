@@ -63,6 +63,8 @@ EPISODE_MODULES = (
     "cosim.render",
     "cosim.runfolder",
     "cosim.study.traffic",
+    "cosim.controllers",
+    "cosim.providers",
 )
 
 
