@@ -176,7 +176,6 @@ def test_episode_ids_are_stable_and_distinct(tmp_path: Path) -> None:
     assert not set(a) & {e.id for e in episodes_of(spec2)}
 
 
-
 def test_reading_a_study_imports_no_solver_library(tmp_path: Path) -> None:
     """The study's parent only validates files: scipy.linalg (0.2-0.3 s, the safe tube's KKT solve) and torch are
     imported by the workers that build a controller or an ensemble, not by the parent on the study's serial path."""
@@ -188,6 +187,7 @@ def test_reading_a_study_imports_no_solver_library(tmp_path: Path) -> None:
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT)
     assert out.stdout.strip() == "[]", out.stdout + out.stderr
+
 
 # ----------------------------------------------------------------------------------------------------------------
 # Samplers
