@@ -120,7 +120,7 @@ def run_study(
 
     t0 = time.perf_counter()
     out = Path(out)
-    _check_folder(spec, out)
+    checked = False  # the folder is claimed (study.json) once the first batch's points are known to be valid
     combos = spec.combinations()
     samplers = {c: make_sampler(spec.axes, spec.sampler) for c in combos}
     budget = spec.sampler.samples if spec.sampler.kind == "cross_entropy" else None
@@ -138,6 +138,11 @@ def run_study(
                     batch.append((c, points, [spec.episode(c, p) for p in points]))
             if not batch:
                 break
+            if not checked:
+                # after the points validated: a study refused for a bad point leaves no study.json behind,
+                # which would refuse the corrected study file in the same --out
+                _check_folder(spec, out)
+                checked = True
             tasks: list[Task] = []
             for _, _, eps in batch:
                 for ep in eps:
@@ -181,6 +186,8 @@ def run_study(
             bar.close()
         if executor is not None:
             executor.close(wait=False)  # the workers exit while the report is written
+    if not checked:
+        _check_folder(spec, out)
     rows = [
         row
         for ep in order

@@ -149,6 +149,8 @@ class StudySpec:
     render: bool
     sampler: SamplerSpec
     axes: tuple[Axis, ...]
+    shown: str = ""
+    """The study file as the user named it (errors name it so, like every other message); "" = `path`."""
 
     def combinations(self) -> list[Factors]:
         return [
@@ -184,7 +186,9 @@ class StudySpec:
             as_int = float(v).is_integer() and (key in ints or _is_int_key(self.base, key))
             _set_dotted(data, key, int(v) if as_int else float(v))
         shown = ", ".join(f"{k} = {v:g}" for k, v in point.items())
-        where = f"{self.path} (scenario {self.scenario.name}{' with ' + shown if shown else ''})"
+        where = (
+            f"{self.shown or self.path} (scenario {self.scenario.name}{' with ' + shown if shown else ''})"
+        )
         try:
             s = parse_scenario(data, self.scenario, where=where)
             s = s.with_overrides(
@@ -197,7 +201,7 @@ class StudySpec:
             raise StudyError(str(exc)) from None
         if not self.render and s.perception.provider == "ensemble":
             raise StudyError(
-                f"{self.path}: render = false cannot run perception 'ensemble' (got render = false)"
+                f"{self.shown or self.path}: render = false cannot run perception 'ensemble' (got render = false)"
             )
         text = dump_scenario(s)
         body = text.split("\n", 1)[1]  # the first line names the file it came from: not part of the identity
@@ -418,14 +422,29 @@ def parse_study(data: Mapping[str, Any], path: Path, where: str | None = None) -
         render=render,
         sampler=sampler,
         axes=axes,
+        shown=where,
     )
-    # each axis must name a numeric key the scenario accepts: try its first value on the first combination
+    # each axis must name a numeric key the scenario accepts: try its first value on the first combination.
+    # cross_entropy draws its points round by round, so its list values and both ends of its ranges (the others
+    # axes at the base's values) are tried too: a range the scenario refuses in part is refused now, not in the
+    # middle of the search (a fixed design's points are all built, and so checked, before anything runs)
     first = spec.combinations()[0]
     for a in axes:
+        if a.key == "seed":
+            raise fail(
+                'axes."seed"', "is a factor of its own: list the seeds in seeds = [...] instead", a.key
+            )
         try:
             _segments(a.key)
-            probe = a.grid_values()[0] if a.values is not None or a.levels else a.from_unit(0.5)
-            spec.episode(first, {a.key: probe})
+            if a.values is not None:
+                probes = list(a.values) if sampler.kind == "cross_entropy" else [a.values[0]]
+            elif a.levels:
+                probes = [a.grid_values()[0]]  # a fixed design's points are all built before anything runs
+            elif sampler.kind == "cross_entropy":
+                probes = [a.from_unit(0.5), a.from_unit(0.0), a.from_unit(1.0 - 1e-12)]
+            else:
+                probes = [a.from_unit(0.5)]
+            spec.episode(first, {a.key: probes[0]})
         except ValueError as exc:
             if isinstance(exc, StudyError) and "unknown key" not in str(exc):
                 raise
@@ -435,6 +454,8 @@ def parse_study(data: Mapping[str, Any], path: Path, where: str | None = None) -
         current = _get_dotted(base, a.key)
         if current is not None and not _is_num(current):
             raise fail(f'axes."{a.key}"', f"names a non-numeric scenario key of {scenario.name}", current)
+        for v in probes[1:]:
+            spec.episode(first, {a.key: v})  # the ends of the range: a StudyError names the axis and value
     return spec
 
 
@@ -469,6 +490,15 @@ def _parse_sampler(raw: Any, fail: Any, where: str) -> SamplerSpec:
     robustness = raw.get("robustness", DEFAULT_ROBUSTNESS)
     if not isinstance(robustness, str) or not re.fullmatch(r"[a-z_0-9]+( - d_s)?", robustness.strip()):
         raise fail("sampler.robustness", "must be a metric name, optionally followed by ' - d_s'", robustness)
+    metric = robustness.strip().partition(" - ")[0]
+    known = robustness_metrics()
+    if metric not in known:
+        # an unknown name reads as "never falsified" (inf) for every episode: the search would run blind
+        raise fail(
+            "sampler.robustness",
+            f"names no numeric episode metric (e.g. {', '.join(known[:6])}, ...)",
+            robustness,
+        )
     return SamplerSpec(
         kind=kind,
         samples=samples,
@@ -478,6 +508,21 @@ def _parse_sampler(raw: Any, fail: Any, where: str) -> SamplerSpec:
         robustness=robustness.strip(),
         smoothing=float(smoothing),
     )
+
+
+def robustness_metrics() -> list[str]:
+    """The metric names a robustness may use: the numeric episode metrics of `cosim run` (cosim.metrics) and
+    the traffic metrics a study episode adds."""
+    from cosim.metrics import METRICS
+    from cosim.study.traffic import TRAFFIC_KEYS
+
+    first = ["min_gap_m", "min_ttc_s", "final_gap_m", "ssm_min_ttc_s", "interval_coverage", "box_coverage"]
+    numeric = [
+        k
+        for k, m in METRICS.items()
+        if "run" in m.producers and m.kind == "metric" and m.unit not in ("text", "mapping", "bool")
+    ]
+    return [k for k in first if k in numeric] + sorted(set(numeric) - set(first)) + list(TRAFFIC_KEYS)
 
 
 def _parse_axis(key: str, raw: Any, kind: str, fail: Any) -> Axis:

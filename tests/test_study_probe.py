@@ -1,0 +1,96 @@
+"""Held-out study, suite and scenario inputs that broke the user-facing contracts (issues 7 and 9): each test is
+one probe that failed before its fix (docs: sumo_scenarios/README.md, 'Study files' and 'Regression suites')."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import pytest
+
+from cosim.cli import main
+from cosim.study.spec import StudyError, load_study
+
+ROOT = Path(__file__).resolve().parent.parent
+SCENARIOS = ROOT / "sumo_scenarios"
+
+
+def _base(tmp: Path) -> Path:
+    """braking_lead_base, 4 s, oracle, with an absolute network path (the lead brakes at t = 4 s there)."""
+    text = (SCENARIOS / "studies" / "braking_lead_base.toml").read_text()
+    text = re.sub(r"^duration_s = .*$", "duration_s = 4.0", text, count=1, flags=re.M)
+    text = re.sub(r"^at_s = .*$", "at_s = 1.0", text, count=1, flags=re.M)
+    text = text.replace('network = "../networks/', f'network = "{SCENARIOS / "networks"}/')
+    p = tmp / "base.toml"
+    p.write_text(text + '\n[perception]\nprovider = "oracle"\n')
+    return p
+
+
+def _study(tmp: Path, body: str, name: str = "study.toml") -> Path:
+    _base(tmp)
+    p = tmp / name
+    p.write_text('scenario = "base.toml"\nrender = false\ncontrollers = ["nominal"]\n' + body)
+    return p
+
+
+def test_a_study_refused_for_one_point_does_not_claim_its_out_folder(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # one grid point the scenario refuses: exit 2 naming the axis; the corrected file then runs in the same --out
+    # (it was refused as "another study": the refused run had written study.json before building its points)
+    p = _study(tmp_path, '[axes]\n"ego[0].gap_m" = [30.0, -5.0]\n')
+    out = tmp_path / "out"
+    assert main(["study", str(p), "--out", str(out), "--workers", "1", "--no-progress"]) == 2
+    err = capsys.readouterr().err
+    assert "ego[0].gap_m = -5" in err and "must be >= 0 (got -5)" in err and "Traceback" not in err
+    assert not (out / "study.json").exists()
+    p.write_text(p.read_text().replace("[30.0, -5.0]", "[30.0, 40.0]"))
+    assert main(["study", str(p), "--out", str(out), "--workers", "1", "--no-progress"]) == 0
+    assert "2 episodes (2 run now" in capsys.readouterr().out
+
+
+def test_a_seed_axis_is_refused_for_the_seeds_factor(tmp_path: Path) -> None:
+    # the factor seed overrides the scenario's seed: an axis on it gave episodes that differed only in their id
+    p = _study(tmp_path, "[axes]\nseed = [1, 2, 3]\n")
+    with pytest.raises(StudyError, match=r'axes."seed" is a factor of its own: list the seeds in seeds'):
+        load_study(p)
+
+
+def test_an_unknown_robustness_metric_is_refused(tmp_path: Path) -> None:
+    # an unknown metric made every episode's robustness inf: the search ran blind and reported nothing
+    body = (
+        '[sampler]\nkind = "cross_entropy"\nsamples = 4\nrobustness = "min_gap"\n'
+        '[axes]\n"ego[0].gap_m" = { low = 20.0, high = 40.0 }\n'
+    )
+    with pytest.raises(
+        StudyError, match=r"sampler.robustness names no numeric episode metric .*\(got 'min_gap'\)"
+    ):
+        load_study(_study(tmp_path, body))
+    for ok in ("min_ttc_s", "min_gap_m - d_s", "traffic_mean_speed_mps"):
+        assert load_study(_study(tmp_path, body.replace('"min_gap"', f'"{ok}"'))).sampler.robustness == ok
+
+
+def test_a_cross_entropy_range_the_scenario_refuses_in_part_is_refused_before_running(tmp_path: Path) -> None:
+    # the adaptive search builds its points round by round: a range reaching a refused value stopped it midway
+    body = (
+        '[sampler]\nkind = "cross_entropy"\nsamples = 4\nbatch = 2\n'
+        '[axes]\n"ego[0].gap_m" = { low = -10.0, high = 60.0 }\n'
+    )
+    with pytest.raises(StudyError, match=r"ego\[0\].gap_m = -10\): ego\[0\].gap_m must be >= 0 \(got -10\)"):
+        load_study(_study(tmp_path, body))
+    listed = body.replace("{ low = -10.0, high = 60.0 }", "[30.0, -1.0]")
+    with pytest.raises(StudyError, match=r"ego\[0\].gap_m = -1\): ego\[0\].gap_m must be >= 0"):
+        load_study(_study(tmp_path, listed))
+    # the other samplers' points are all built (and checked) before anything runs: no probe beyond the design
+    assert load_study(_study(tmp_path, body.replace('"cross_entropy"', '"random"'))).axes[0].low == -10.0
+
+
+def test_an_axis_point_error_names_the_study_file_as_given(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    _study(tmp_path, '[axes]\n"ego[0].gap_m" = [30.0]\n')
+    monkeypatch.chdir(tmp_path)
+    spec = load_study("study.toml")
+    with pytest.raises(StudyError) as info:
+        spec.episode(spec.combinations()[0], {"ego[0].gap_m": -5.0})
+    assert str(info.value).startswith("study.toml (scenario base.toml with ego[0].gap_m = -5): ego[0].gap_m")
