@@ -94,3 +94,65 @@ def test_an_axis_point_error_names_the_study_file_as_given(
     with pytest.raises(StudyError) as info:
         spec.episode(spec.combinations()[0], {"ego[0].gap_m": -5.0})
     assert str(info.value).startswith("study.toml (scenario base.toml with ego[0].gap_m = -5): ego[0].gap_m")
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# Suites
+# ----------------------------------------------------------------------------------------------------------------
+
+
+def _suite(tmp: Path, body: str) -> Path:
+    p = tmp / "s.toml"
+    p.write_text(f'name = "s"\n{body}')
+    return p
+
+
+def test_a_case_id_collision_is_refused_not_silently_dropped(tmp_path: Path) -> None:
+    from cosim.study.suite import SuiteError, load_suite
+
+    (tmp_path / "a").mkdir()
+    (tmp_path / "b").mkdir()
+    text = _base(tmp_path).read_text()
+    (tmp_path / "a" / "x.toml").write_text(text)
+    (tmp_path / "b" / "x.toml").write_text(text.replace("gap_m = 45.0", "gap_m = 35.0"))
+    # two files with one stem: the second case vanished (one reference for two scenarios)
+    p = _suite(tmp_path, '[[case]]\nscenario = "a/x.toml"\n[[case]]\nscenario = "b/x.toml"\n')
+    with pytest.raises(
+        SuiteError, match=r"case\[1\].scenario gives case id 'x/safe_tube/oracle/seed3' again"
+    ):
+        load_suite(p)
+    # the same file cut to two durations: the second one was dropped
+    p = _suite(
+        tmp_path, '[[case]]\nscenario = "a/x.toml"\n[[case]]\nscenario = "a/x.toml"\nduration_s = 2.0\n'
+    )
+    with pytest.raises(SuiteError, match=r"case\[1\].scenario gives case id .* differently from case\[0\]"):
+        load_suite(p)
+    # two globs that meet, and "default" naming a listed controller, are one case, as before
+    p = _suite(
+        tmp_path,
+        '[[case]]\nscenario = "a/*.toml"\n[[case]]\nscenario = "a/x.toml"\n'
+        'controllers = ["default", "safe_tube"]\n',
+    )
+    assert [c.id for c in load_suite(p).cases] == ["x/safe_tube/oracle/seed3"]
+
+
+def test_tolerances_name_known_metrics_and_apply_to_per_ego_breakdowns(tmp_path: Path) -> None:
+    from cosim.study.suite import SuiteError, load_suite
+
+    _base(tmp_path)
+    case = '[[case]]\nscenario = "base.toml"\n'
+    # a misspelt metric left the metric it meant at the default tolerance
+    with pytest.raises(SuiteError, match=r"tolerances.min_gapp_m names no metric of `cosim run` \(.*\(got"):
+        load_suite(_suite(tmp_path, "[tolerances]\nmin_gapp_m = { abs = 0.1 }\n" + case))
+    suite = load_suite(
+        _suite(
+            tmp_path,
+            '[tolerances]\nmin_gap_m = { abs = 0.5 }\n"egos.ego1.final_gap_m" = { abs = 0.25 }\n'
+            "traffic_flow_vph = { rel = 0.1 }\n" + case,
+        )
+    )
+    # a platoon's per-ego min gaps were compared at the default (1e-6) instead of min_gap_m's tolerance
+    assert suite.tolerance("egos.ego2.min_gap_m").abs == 0.5
+    assert suite.tolerance("egos.ego1.final_gap_m").abs == 0.25
+    assert suite.tolerance("egos.ego2.final_gap_m").abs == 1e-6
+    assert suite.tolerance("traffic_flow_vph").rel == 0.1

@@ -86,7 +86,15 @@ class Suite:
         return self.path.with_name(f"{self.path.stem}.reference.json")
 
     def tolerance(self, metric: str) -> Tolerance:
-        return self.tolerances.get(metric) or self.tolerances["default"]
+        """The metric's tolerance; a per-ego breakdown ``egos.<id>.<metric>`` takes its metric's unless the suite
+        names the breakdown itself."""
+        if metric in self.tolerances:
+            return self.tolerances[metric]
+        if metric.startswith("egos."):
+            base = metric.rsplit(".", 1)[-1]
+            if base in self.tolerances:
+                return self.tolerances[base]
+        return self.tolerances["default"]
 
 
 def is_timing(metric: str) -> bool:
@@ -131,6 +139,11 @@ def load_suite(path: str | Path) -> Suite:
             vals[part] = float(v)
         if is_timing(metric):
             raise fail(key, "is a timing metric: timing metrics are never compared", metric)
+        if metric != "default" and not _is_known_metric(metric):
+            # a misspelt name would silently leave the metric it meant at the default tolerance
+            raise fail(
+                key, "names no metric of `cosim run` (docs/metrics.md; per ego: egos.<id>.<metric>)", metric
+            )
         tolerances[metric] = Tolerance(vals["abs"], vals["rel"])
     cases_raw = data.get("case")
     if not isinstance(cases_raw, list) or not cases_raw:
@@ -140,6 +153,7 @@ def load_suite(path: str | Path) -> Suite:
     CONTROLLERS, PROVIDERS = controllers().names(), providers().names()
 
     cases: dict[str, Case] = {}
+    where_case: dict[str, str] = {}
     for i, c in enumerate(cases_raw):
         ck = f"case[{i}]"
         if not isinstance(c, Mapping):
@@ -191,12 +205,31 @@ def load_suite(path: str | Path) -> Suite:
                             f"{f.stem}/{ctrl or s.controller.name}/{perc or s.perception.provider}/"
                             f"seed{seed if seed is not None else s.seed}"
                         )
+                        case = Case(cid, f, ctrl, perc, seed, float(dur) if dur is not None else None, render)
                         if cid in cases:
-                            continue  # two globs that meet: one case
-                        cases[cid] = Case(
-                            cid, f, ctrl, perc, seed, float(dur) if dur is not None else None, render
-                        )
+                            prev = cases[cid]
+                            if (prev.scenario, prev.duration_s, prev.render) == (f, case.duration_s, render):
+                                continue  # two globs that meet, or "default" naming a listed one: one case
+                            # another file with the same stem, or the same one cut or rendered otherwise: one
+                            # of them would silently replace the other's reference
+                            raise fail(
+                                f"{ck}.scenario",
+                                f"gives case id {cid!r} again, differently from {where_case[cid]} "
+                                f"({cases[cid].scenario}): case ids (<scenario stem>/<controller>/<perception>/"
+                                "seed<N>) must be unique",
+                                pattern,
+                            )
+                        cases[cid] = case
+                        where_case[cid] = ck
     return Suite(name=name, path=p, tolerances=tolerances, cases=tuple(cases.values()))
+
+
+def _is_known_metric(metric: str) -> bool:
+    from cosim.metrics import METRICS
+    from cosim.study.traffic import TRAFFIC_KEYS
+
+    name = metric.rsplit(".", 1)[-1] if metric.startswith("egos.") and metric.count(".") >= 2 else metric
+    return name in METRICS or name in TRAFFIC_KEYS
 
 
 def resolved_case(case: Case) -> Any:
