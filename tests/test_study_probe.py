@@ -156,3 +156,70 @@ def test_tolerances_name_known_metrics_and_apply_to_per_ego_breakdowns(tmp_path:
     assert suite.tolerance("egos.ego1.final_gap_m").abs == 0.25
     assert suite.tolerance("egos.ego2.final_gap_m").abs == 1e-6
     assert suite.tolerance("traffic_flow_vph").rel == 0.1
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# kill -9 of the study process alone
+# ----------------------------------------------------------------------------------------------------------------
+
+
+def _alive(pid: int) -> bool:
+    """Running or sleeping: not gone and not a zombie (an exited orphan that init has not reaped yet)."""
+    try:
+        stat = Path(f"/proc/{pid}/stat").read_text()
+    except OSError:
+        return False
+    return stat.rsplit(")", 1)[1].split()[0] != "Z"
+
+
+@pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="reads /proc")
+def test_workers_exit_when_the_study_process_is_killed_alone(tmp_path: Path) -> None:
+    # kill -9 of the study's pid (not its process group) left its pool workers waiting forever on their task
+    # queue, as orphans holding a SUMO each
+    import json
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    p = _study(tmp_path, '[axes]\n"ego[0].gap_m" = [30.0, 40.0, 50.0, 60.0]\n')
+    base = tmp_path / "base.toml"
+    base.write_text(re.sub(r"^duration_s = .*$", "duration_s = 300.0", base.read_text(), count=1, flags=re.M))
+    out = tmp_path / "out"
+    cosim = [sys.executable, "-c", "import sys; from cosim.cli import main; sys.exit(main())"]
+    proc = subprocess.Popen(
+        [*cosim, "study", str(p), "--out", str(out), "--workers", "2", "--no-progress"],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        cwd=ROOT,
+    )
+    pids: set[int] = set()
+    try:
+        end = time.monotonic() + 120
+        while not pids and time.monotonic() < end and proc.poll() is None:
+            for f in out.glob("episodes/*/running.json"):
+                try:
+                    pids.add(int(json.loads(f.read_text())["pid"]))
+                except (OSError, ValueError, KeyError):
+                    continue  # written or removed just now
+            time.sleep(0.1)
+        assert pids, "no episode started"
+        try:  # every worker, idle ones too (the resource tracker exits with them)
+            kids = Path(f"/proc/{proc.pid}/task/{proc.pid}/children").read_text().split()
+            pids |= {int(k) for k in kids}
+        except OSError:
+            pass
+        proc.send_signal(signal.SIGKILL)
+        proc.wait(timeout=30)
+        end = time.monotonic() + 15
+        while any(_alive(q) for q in pids) and time.monotonic() < end:
+            time.sleep(0.2)
+        left = [q for q in pids if _alive(q)]
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+        for q in pids:
+            if _alive(q):
+                os.kill(q, signal.SIGKILL)
+    assert not left, f"workers {left} outlived the study process"

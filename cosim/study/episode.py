@@ -68,11 +68,27 @@ EPISODE_MODULES = (
 )
 
 
+def _exit_with_parent(parent_pid: int, poll_s: float = 0.5) -> None:
+    """Exit this worker when the study process that started it is gone (kill -9 of the study's pid alone): a
+    ProcessPoolExecutor worker holds its own end of the task queue, never sees it close, and would wait forever,
+    as an orphan holding its SUMO and its models. Its episode in flight is lost, as the study's kill loses it."""
+    import threading
+
+    def watch() -> None:
+        while True:
+            time.sleep(poll_s)
+            if os.getppid() != parent_pid:
+                os._exit(1)
+
+    threading.Thread(target=watch, name="exit-with-parent", daemon=True).start()
+
+
 def start_worker() -> None:
-    """A local pool worker's initializer: `init_worker`, then the episode's imports."""
+    """A local pool worker's initializer: `init_worker`, a watch on the parent, then the episode's imports."""
     import importlib
 
     init_worker()
+    _exit_with_parent(os.getppid())
     for name in EPISODE_MODULES:
         try:
             importlib.import_module(name)
