@@ -223,3 +223,35 @@ def test_workers_exit_when_the_study_process_is_killed_alone(tmp_path: Path) -> 
             if _alive(q):
                 os.kill(q, signal.SIGKILL)
     assert not left, f"workers {left} outlived the study process"
+
+
+def test_cosim_run_on_a_study_file_without_axes_reads_it_as_a_study(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # a study file with no [axes] / [sampler] (one episode per factor combination) was read as a scenario:
+    # "unknown key 'scenario'" instead of the study file's own error
+    bad = _study(tmp_path, "", name="bad.toml")
+    bad.write_text(bad.read_text().replace('"nominal"', '"mpc9"'))
+    assert main(["run", str(bad), "--out", str(tmp_path / "bad")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith(f"error: {bad}: controllers[0] must be one of") and "Traceback" not in err
+    ok = _study(tmp_path, "")
+    assert main(["run", str(ok), "--out", str(tmp_path / "run"), "--no-progress"]) == 0
+    assert f"note: {ok} is a study file" in capsys.readouterr().err
+
+
+def test_a_changed_base_scenario_is_refused_in_the_same_out_and_says_what_changed(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    p = _study(tmp_path, "")
+    out = tmp_path / "out"
+    assert main(["study", str(p), "--out", str(out), "--workers", "1", "--no-progress"]) == 0
+    base = tmp_path / "base.toml"
+    base.write_text(base.read_text().replace("gap_m = 45.0", "gap_m = 46.0"))
+    capsys.readouterr()
+    assert main(["study", str(p), "--out", str(out), "--workers", "1", "--no-progress"]) == 2
+    err = capsys.readouterr().err
+    # it named the same study file as "another study", which reads as a wrong --out
+    assert (
+        f"error: {p}: --out {out} holds another study (this study file before it or its base scenario" in err
+    )

@@ -63,9 +63,15 @@ def _check_folder(spec: StudySpec, out: Path) -> None:
         except ValueError:
             theirs = {}
         if theirs.get("fingerprint") != mine["fingerprint"]:
+            same_file = theirs.get("study_file") == mine["study_file"]
+            what = (
+                "another study (this study file before it or its base scenario changed)"
+                if same_file
+                else f"another study ({theirs.get('study_file', '?')})"
+            )
             raise StudyError(
-                f"{spec.path}: --out {out} holds another study ({theirs.get('study_file', '?')}, fingerprint "
-                f"{theirs.get('fingerprint')}): choose a fresh folder (got {mine['fingerprint']})"
+                f"{spec.shown or spec.path}: --out {out} holds {what}, fingerprint {theirs.get('fingerprint')}: "
+                f"choose a fresh folder (got {mine['fingerprint']})"
             )
         return
     out.mkdir(parents=True, exist_ok=True)

@@ -296,14 +296,16 @@ def _is_num(v: object) -> bool:
 
 
 def study_base_scenario(path: str | Path) -> Path | None:
-    """The base scenario of ``path`` if it is a study file (a top-level ``scenario`` string next to an ``[axes]``
-    or ``[sampler]`` table), else None: `cosim run` given a study file runs its base scenario. A study file that
-    does not validate raises StudyError; a file that is not TOML is left to the scenario loader to report."""
+    """The base scenario of ``path`` if it is a study file (a top-level ``scenario`` string), else None: `cosim
+    run` given a study file runs its base scenario. A study file that does not validate raises StudyError; a file
+    that is not TOML is left to the scenario loader to report."""
     try:
         data = tomllib.loads(Path(path).read_text(encoding="utf-8"))
     except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError):
         return None
-    if not (isinstance(data.get("scenario"), str) and ("axes" in data or "sampler" in data)):
+    # `scenario` is no scenario key: a file with one is a study file, with or without axes (one episode per
+    # factor combination), and its errors are a study file's
+    if not isinstance(data.get("scenario"), str):
         return None
     return load_study(path).scenario
 
