@@ -255,3 +255,23 @@ def test_a_changed_base_scenario_is_refused_in_the_same_out_and_says_what_change
     assert (
         f"error: {p}: --out {out} holds another study (this study file before it or its base scenario" in err
     )
+
+
+@pytest.mark.parametrize(
+    "body",
+    [
+        '[sampler]\nkind = "random"\nsamples = 5\n[axes]\n"ego[0].gap_m" = [30.0, 40.0]\n',
+        '[axes]\n"ego[0].lane" = { low = 0, high = 1, levels = 4 }\n',  # 0, 0.33, 0.67, 1 round to 0, 0, 1, 1
+    ],
+)
+def test_points_that_resolve_alike_are_one_episode_and_one_row(tmp_path: Path, body: str) -> None:
+    # the same episode id was run once per draw, concurrently into one folder, and gave a row per draw: the
+    # report counted one deterministic episode several times
+    import pyarrow.parquet as pq
+
+    p = _study(tmp_path, body)
+    out = tmp_path / "out"
+    assert main(["study", str(p), "--out", str(out), "--workers", "2", "--no-progress"]) == 0
+    rows = pq.read_table(out / "results.parquet").to_pylist()
+    assert len(rows) == 2 and len({r["episode_id"] for r in rows}) == 2
+    assert all(r["status"] == "ok" for r in rows)

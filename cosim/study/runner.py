@@ -131,6 +131,7 @@ def run_study(
     samplers = {c: make_sampler(spec.axes, spec.sampler) for c in combos}
     budget = spec.sampler.samples if spec.sampler.kind == "cross_entropy" else None
     order: list[EpisodeSpec] = []
+    listed: set[str] = set()
     results: dict[str, dict[str, Any]] = {}
     ran = failed = 0
     prewarmed = False
@@ -152,6 +153,11 @@ def run_study(
             tasks: list[Task] = []
             for _, _, eps in batch:
                 for ep in eps:
+                    if ep.id in listed:
+                        # the same resolved scenario again (a random draw of a list value, integer levels that
+                        # round alike): one deterministic episode, run once and one row, not one per draw
+                        continue
+                    listed.add(ep.id)
                     order.append(ep)
                     d = out / "episodes" / ep.id
                     r = _read_result(d)
