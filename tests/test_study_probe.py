@@ -275,3 +275,15 @@ def test_points_that_resolve_alike_are_one_episode_and_one_row(tmp_path: Path, b
     rows = pq.read_table(out / "results.parquet").to_pylist()
     assert len(rows) == 2 and len({r["episode_id"] for r in rows}) == 2
     assert all(r["status"] == "ok" for r in rows)
+
+
+def test_a_suite_case_with_ensemble_and_render_false_is_a_bad_suite(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # it ran, failed in every worker ("needs rendered frames") and exited 1, as if the code had regressed
+    _base(tmp_path)
+    p = _suite(tmp_path, '[[case]]\nscenario = "base.toml"\nperceptions = ["ensemble"]\nrender = false\n')
+    assert main(["regress", str(p), "--update", "--no-progress"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"error: {p}: case[0].render must be true when the perception is 'ensemble'")
+    assert not p.with_name("s.reference.json").exists()

@@ -200,6 +200,13 @@ def load_suite(path: str | Path) -> Suite:
                 raise SuiteError(f"{where}: {ck}.scenario: {exc}") from None
             for ctrl in ctrls:
                 for perc in percs:
+                    if not render and (perc or s.perception.provider) == "ensemble":
+                        # refused here as a study refuses it: the case would only fail once it ran
+                        raise fail(
+                            f"{ck}.render",
+                            f"must be true when the perception is 'ensemble' (it needs the images; {f.name})",
+                            render,
+                        )
                     for seed in seeds or [None]:
                         cid = (
                             f"{f.stem}/{ctrl or s.controller.name}/{perc or s.perception.provider}/"
