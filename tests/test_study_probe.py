@@ -287,3 +287,20 @@ def test_a_suite_case_with_ensemble_and_render_false_is_a_bad_suite(
     err = capsys.readouterr().err
     assert err.startswith(f"error: {p}: case[0].render must be true when the perception is 'ensemble'")
     assert not p.with_name("s.reference.json").exists()
+
+
+def test_an_unreachable_ray_address_fails_fast(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    # ray.init kept retrying a GCS address nothing listens at: still waiting after 120 s
+    import socket
+    import time
+
+    pytest.importorskip("ray")
+    with socket.socket() as s:  # a free port: bound, never listened on
+        s.bind(("127.0.0.1", 0))
+        addr = f"127.0.0.1:{s.getsockname()[1]}"
+        p = _study(tmp_path, "")
+        t0 = time.perf_counter()
+        rc = main(["study", str(p), "--out", str(tmp_path / "o"), "--engine", "ray", "--ray-address", addr])
+    assert rc == 1 and time.perf_counter() - t0 < 30
+    err = capsys.readouterr().err
+    assert f"error: study stopped: --ray-address {addr}: cannot connect to the Ray cluster" in err

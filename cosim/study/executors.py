@@ -171,6 +171,7 @@ class RayExecutor:
         self._own = not ray.is_initialized()
         if self._own:
             if address:
+                _check_reachable(address)
                 # a cluster's workers do not inherit this process's environment: one BLAS thread each, like the
                 # local pool's, through the job's runtime environment
                 env = {"env_vars": {"OMP_NUM_THREADS": "1"}}
@@ -208,6 +209,22 @@ class RayExecutor:
     def close(self, wait: bool = True) -> None:
         if self._own and self.ray.is_initialized():
             self.ray.shutdown()
+
+
+def _check_reachable(address: str, timeout_s: float = 5.0) -> None:
+    """Fail fast on a cluster address nothing listens at: ray.init retries an unreachable GCS for minutes
+    (measured: still waiting after 120 s, printing its own connection warnings). `auto`, `local` and addresses
+    without a port are left to Ray."""
+    import socket
+
+    hostport = address.removeprefix("ray://")
+    host, _, port = hostport.rpartition(":")
+    if not host or not port.isdigit():
+        return
+    try:
+        socket.create_connection((host.strip("[]"), int(port)), timeout=timeout_s).close()
+    except OSError as exc:
+        raise RuntimeError(f"--ray-address {address}: cannot connect to the Ray cluster ({exc})") from None
 
 
 def make_executor(engine: str, workers: int, address: str | None = None) -> Executor:
