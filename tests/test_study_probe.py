@@ -304,3 +304,13 @@ def test_an_unreachable_ray_address_fails_fast(tmp_path: Path, capsys: pytest.Ca
     assert rc == 1 and time.perf_counter() - t0 < 30
     err = capsys.readouterr().err
     assert f"error: study stopped: --ray-address {addr}: cannot connect to the Ray cluster" in err
+
+
+@pytest.mark.parametrize("key", ["name", "description"])
+def test_a_study_name_or_description_must_be_one_printable_line(tmp_path: Path, key: str) -> None:
+    # a newline in the name split the report's heading (and a description's line) in two
+    p = _study(tmp_path, f'{key} = "two\\nlines"\n')
+    with pytest.raises(StudyError, match=rf"{key} must be one line of printable text \(got 'two\\nlines'\)"):
+        load_study(p)
+    p.write_text(p.read_text().replace("two\\nlines", "odd: ä/ü *?<> | x"))
+    assert getattr(load_study(p), key) == "odd: ä/ü *?<> | x"
