@@ -46,7 +46,9 @@ class OODFallback:
     and brake at a_min in a live lane). (4) When the request has stood for `driver_takeover_s`, the driver takes
     over (a modelled attentive driver: SUMO's car-following model of the ego's vehicle type, with SUMO's safety
     checks on and a driver's acceleration limits (`cosim.session.DRIVER_ACCEL_MPS2`), sees the road itself) until
-    the request ends; the ``driver`` trace column and the
+    the request ends -- and, once the driver has the wheel, until the monitor has stayed quiet for
+    `resume_after_s` and the controller's plan brakes no harder than `resume_brake_mps2` (it does not take back
+    a situation it would brake out of). The ``driver`` trace column and the
     ``driver_steps`` metric show every step the vehicle was not driven by the controller. Without it, a perception
     whose estimate is unusable (e.g. the paper's clear-only ensemble at night: sigma ~15 m) leaves the safe
     controller no choice but braking to a stop in a live lane.
@@ -69,6 +71,15 @@ class OODFallback:
     has held a track in close range (``close_range``: no reading is trusted to release it) this long in a row (s;
     None: never). Without it a lead that cut in within a metre or two, misread as closer than it is, can hold
     the ego at a standstill in a live lane until the track's reachable set catches up with the true gap."""
+    resume_after_s: float = 5.0
+    """Once the driver has taken over on an alarm, the request stands (and the driver drives) until no alarm has
+    come for this long (s, >= `hold_s`): the controller takes back only from a monitor that has stayed quiet.
+    A monitor that flickers on an out-of-distribution road (the paper's clear-only ensemble on a 200 m curve:
+    alarm-free runs of 1-3 s between alarms) otherwise hands its unusable estimate back to the controller after
+    `hold_s`, which then brakes toward a stop in a live lane while the next request's take-over time runs."""
+    resume_brake_mps2: float = 2.0
+    """A hand-back from the driver waits until the controller's plan brakes no harder than this (m/s^2, a
+    magnitude; no contingency either): the controller does not take back a situation it would brake out of."""
     resume_speed_mps: float = 5.0
     """After a close-range take-over the controller takes back only once the camera's track is out of close
     range *and* the driver drives at least this fast (m/s): a driver standing behind a stopped lead keeps the
@@ -89,6 +100,14 @@ class OODFallback:
         if self.close_range_takeover_s is not None and not self.close_range_takeover_s >= 0.0:
             raise ValueError(
                 f"OODFallback.close_range_takeover_s must be >= 0 or None (got {self.close_range_takeover_s})"
+            )
+        if not (math.isfinite(self.resume_after_s) and self.resume_after_s >= self.hold_s):
+            raise ValueError(
+                f"OODFallback.resume_after_s must be finite and >= hold_s = {self.hold_s} (got {self.resume_after_s})"
+            )
+        if not (self.resume_brake_mps2 >= 0.0 and math.isfinite(self.resume_brake_mps2)):
+            raise ValueError(
+                f"OODFallback.resume_brake_mps2 must be >= 0 and finite (got {self.resume_brake_mps2})"
             )
         if not (self.resume_speed_mps >= 0.0 and math.isfinite(self.resume_speed_mps)):
             raise ValueError(
@@ -231,9 +250,12 @@ class CoSimLoop:
 
         fb = self.settings.ood_fallback
         self._hold_steps = 0 if fb is None else round(fb.hold_s / self.step_s)
+        self._resume_steps = 0 if fb is None else round(fb.resume_after_s / self.step_s)
         self._fallback_until = [-1] * len(self.ego_ids)
-        self._request_since = [-1] * len(self.ego_ids)
-        """Step at which each ego's current take-over request began (-1: none)."""
+        self._last_alarm = [-(10**9)] * len(self.ego_ids)
+        """Step of each ego's last OOD alarm (the driver keeps the wheel until `resume_after_s` after it)."""
+        self._request_since: list[int | None] = [None] * len(self.ego_ids)
+        """Step at which each ego's current take-over request began (None: none)."""
         self._driver_steps = (  # None: no driver model (not configured, or a session that cannot hand over)
             None
             if fb is None or fb.driver_takeover_s is None or not hasattr(session, "set_driver")
@@ -387,6 +409,33 @@ class CoSimLoop:
         elif self._close_request[i] and not close and (not self._driving[i] or speed_mps >= self._resume_mps):
             self._close_request[i] = False
 
+    def _plan(
+        self, i: int, e: str, ctrl: EgoController, est: Perception, requested: bool
+    ) -> tuple[Any, float]:
+        """The controller's plan for ego i on a trusted estimate (the fallback's while a take-over is requested)
+        and the time it took (us)."""
+        # the lead-acceleration margin folded into the centre: the lower ends the tube uses stay exact
+        xbar_c, r_c = est.control_box()
+        if requested:
+            ctrl = self._fallback(e, ctrl, est)
+        t0 = time.perf_counter()
+        if getattr(ctrl.mpc, "plans_on_point_estimate", False):
+            # safe_tube: hard rows on the box, its nominal plan on the point estimate
+            plan = ctrl.mpc.solve(xbar_c, r_c, self._a_prev[i], nominal_xbar0=est.nominal_state())
+        else:
+            plan = ctrl.mpc.solve(xbar_c, r_c, self._a_prev[i])
+        return plan, (time.perf_counter() - t0) * 1e6
+
+    def _gentle(self, plan: Any) -> bool:
+        """Whether a plan may take the wheel back from the driver: solved (no contingency), its first command
+        braking no harder than `OODFallback.resume_brake_mps2`. Handed back a situation its tube must brake out of (the
+        paper's clear-only ensemble on a 200 m curve: sigma 2-5 m at 13 m and 10 m/s), the safe controller braked
+        at -5.75 m/s^2 and, with the next alarm's take-over time, toward a stop in a live lane."""
+        fb = self.settings.ood_fallback
+        limit = 2.0 if fb is None else fb.resume_brake_mps2
+        status = getattr(plan.status, "value", plan.status)
+        return status in ("solved", "standstill") and float(plan.command) >= -limit
+
     def step(self) -> list[StepRecord]:
         """Advance one SUMO step for all egos; returns their records (same order as `ego_ids`)."""
         if self.done:
@@ -419,16 +468,29 @@ class CoSimLoop:
             self._close_range_request(i, est, odo[i].speed_mps)
             if est.ood_alarm or self._close_request[i]:
                 self._fallback_until[i] = self.k + self._hold_steps
+            if est.ood_alarm:
+                self._last_alarm[i] = self.k
+            if self._driving[
+                i
+            ]:  # the driver hands back only after a quiet monitor (OODFallback.resume_after_s)
+                self._fallback_until[i] = max(
+                    self._fallback_until[i], self._last_alarm[i] + self._resume_steps
+                )
             requested = self.k <= self._fallback_until[i]
-            if requested and self._request_since[i] < 0:
-                self._request_since[i] = self.k
+            since = self._request_since[i]
+            if requested and since is None:
+                since = self._request_since[i] = self.k
             elif not requested:
-                self._request_since[i] = -1
+                since = self._request_since[i] = None
             driver = (
-                self._driver_steps is not None
-                and requested
-                and self.k - self._request_since[i] >= self._driver_steps
+                self._driver_steps is not None and since is not None and self.k - since >= self._driver_steps
             )
+            trial = None
+            if not driver and self._driving[i]:
+                # a hand-back: the controller takes the wheel only with a plan that does not brake hard
+                trial = None if est.fault else self._plan(i, e, ctrl, est, requested)
+                if trial is None or not self._gentle(trial[0]):
+                    driver, trial = True, None
             if driver != self._driving[i]:
                 self.session.set_driver(e, driver)
                 self._driving[i] = driver
@@ -451,17 +513,8 @@ class CoSimLoop:
                 commands.append(a)
                 control_us.append(0.0)
                 continue
-            # the lead-acceleration margin folded into the centre: the lower ends the tube uses stay exact
-            xbar_c, r_c = est.control_box()
-            if requested:
-                ctrl = self._fallback(e, ctrl, est)
-            t0 = time.perf_counter()
-            if getattr(ctrl.mpc, "plans_on_point_estimate", False):
-                # safe_tube: hard rows on the box, its nominal plan on the point estimate
-                plan = ctrl.mpc.solve(xbar_c, r_c, self._a_prev[i], nominal_xbar0=est.nominal_state())
-            else:
-                plan = ctrl.mpc.solve(xbar_c, r_c, self._a_prev[i])
-            control_us.append((time.perf_counter() - t0) * 1e6)
+            plan, us = trial if trial is not None else self._plan(i, e, ctrl, est, requested)
+            control_us.append(us)
             a = float(plan.command)
             self.session.apply_acceleration(e, a)
             plans.append(plan)

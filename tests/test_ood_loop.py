@@ -102,6 +102,49 @@ def test_paper_model_alarms_at_night_and_falls_back() -> None:
     assert not any(r.collided for r in recs)
 
 
+def _flickering_monitor_run(controller: str, steps: int):
+    """basic_follow under a flickering monitor (fault injection): alarms on [0, 4 s) and [7 s, 10 s), quiet
+    between (3 s: longer than hold_s) and from 10 s on."""
+    s = load_scenario(SCENARIOS / "basic_follow.toml")
+    s = dataclasses.replace(
+        s,
+        duration_s=steps * s.step_s,
+        controller=dataclasses.replace(s.controller, name=controller, settings={}),
+    )
+    with SumoSession(s) as sim:
+        loop = build_loop(s, sim, settings=LoopSettings(ood_fallback=OODFallback()))
+        mon = loop.provider.ood_monitor  # type: ignore[attr-defined]
+        recs = []
+        for k in range(steps):
+            alarm = k < 40 or 70 <= k < 100
+            mon.thresholds = (1e-12, 1e-12) if alarm else (1e12, 1e12)
+            recs.extend(loop.step())
+    return s, recs
+
+
+@pytest.mark.parametrize("controller", ["conformal_tube", "safe_tube"])
+def test_the_driver_hands_back_only_to_a_quiet_monitor_and_a_gentle_plan(controller: str) -> None:
+    """The wheel goes back to the controller only `resume_after_s` after the last alarm (not `hold_s`: the 3 s
+    quiet spell keeps the driver) and only with a solved plan braking no harder than `resume_brake_mps2`. The
+    paper's controller takes back at the driver's gap (1.3 s) with a gentle plan; the default safe tube's plan
+    there is a contingency (its braking-lead tube at d_s = 10 m), so the driver keeps driving instead of handing
+    it a situation it would brake out of at a_min."""
+    fb = OODFallback()
+    s, recs = _flickering_monitor_run(controller, 170)
+    drv = [r.driver for r in recs]
+    takeover = round(fb.driver_takeover_s / s.step_s)  # type: ignore[operator]
+    assert all(drv[takeover + 1 : 100]), "the driver handed back during the 3 s quiet spell"
+    resume = round(fb.resume_after_s / s.step_s)
+    assert all(drv[100 : 99 + resume]), "handed back before resume_after_s"
+    back = [k for k in range(1, len(recs)) if drv[k - 1] and not drv[k]]
+    for k in back:
+        assert recs[k].status == "solved" and recs[k].command_mps2 >= -fb.resume_brake_mps2, recs[k]
+    assert back == ([100 + resume] if controller == "conformal_tube" else []), back
+    assert min(float(r.truth.ego_speed_mps) for r in recs[30:]) > 5.0
+    assert min(float(r.applied_mps2) for r in recs[30:]) > -fb.resume_brake_mps2 - 1.0
+    assert not any(r.collided for r in recs)
+
+
 @pytest.mark.slow
 def test_without_a_driver_model_the_fallback_controller_stays_in_charge() -> None:
     s = _paper_model(load_scenario(SCENARIOS / "basic_follow.toml"))
@@ -134,9 +177,12 @@ def _live_stop_s(recs, step_s: float) -> float:
 def test_a_close_target_the_camera_cannot_resolve_requests_a_take_over() -> None:
     s = _close_cut_in()
     steps = round(s.duration_s / s.step_s)
-    # without the close-range request the gate holds the misread track, and the ego stands in the live lane
-    # while the cutter drives away at 13 m/s, until the track's reachable set catches up with the true gap
-    _, plain = _run(s, steps, settings=LoopSettings(ood_fallback=OODFallback(close_range_takeover_s=None)))
+    # without the close-range request (and without the driver model, which a brief OOD alarm of this run would
+    # otherwise call in, keeping the wheel until the controller's plan is gentle) the gate holds the misread
+    # track, and the ego stands in the live lane while the cutter drives away at 13 m/s, until the track's
+    # reachable set catches up with the true gap
+    no_request = OODFallback(close_range_takeover_s=None, driver_takeover_s=None)
+    _, plain = _run(s, steps, settings=LoopSettings(ood_fallback=no_request))
     assert any(r.estimate.plausibility == "close_range" for r in plain)
     assert _live_stop_s(plain, s.step_s) > 3.0
     _, recs = _run(s, steps)
