@@ -314,3 +314,31 @@ def test_a_study_name_or_description_must_be_one_printable_line(tmp_path: Path, 
         load_study(p)
     p.write_text(p.read_text().replace("two\\nlines", "odd: ä/ü *?<> | x"))
     assert getattr(load_study(p), key) == "odd: ä/ü *?<> | x"
+
+
+def test_an_edited_lead_profile_file_is_a_changed_study(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # the resolved scenarios name the profile by path only: after an edit of the CSV a rerun into the same --out
+    # reused the old results as if they were the new profile's
+    base = _base(tmp_path)
+    text = re.sub(r"(?ms)^\[lead\.manoeuvre\].*?(?=^\[weather\])", "", base.read_text())
+    base.write_text(
+        text.replace('behaviour = "profile"\n', 'behaviour = "profile"\nprofile_file = "v.csv"\n', 1)
+    )
+    csv = tmp_path / "v.csv"
+    csv.write_text("t_s,v_mps\n0,20\n1,20\n3,10\n")
+    p = tmp_path / "study.toml"
+    p.write_text('scenario = "base.toml"\nrender = false\ncontrollers = ["nominal"]\n')
+    out = tmp_path / "out"
+    assert main(["study", str(p), "--out", str(out), "--workers", "1", "--no-progress"]) == 0
+    assert (
+        main(["study", str(p), "--out", str(out), "--workers", "1", "--no-progress"]) == 0
+    )  # unchanged: resumes
+    csv.write_text("t_s,v_mps\n0,20\n1,20\n3,0\n")
+    capsys.readouterr()
+    assert main(["study", str(p), "--out", str(out), "--workers", "1", "--no-progress"]) == 2
+    assert (
+        "holds another study (this study file before it or its base scenario changed)"
+        in capsys.readouterr().err
+    )

@@ -160,8 +160,20 @@ class StudySpec:
 
     def fingerprint(self) -> str:
         """What makes two study files the same study (the output folder of one refuses the other)."""
+        # the files the base scenario reads besides the network (a lead's speed profile, extra routes): the resolved
+        # scenarios name them by path only, so an edited profile would otherwise reuse the old episodes' results
+        files: dict[str, str] = {}
+        for key in ("lead.profile_file", "routes"):
+            v = _get_dotted(self.base, key)
+            if isinstance(v, str):
+                try:
+                    data = (self.scenario.parent / Path(v).expanduser()).read_bytes()
+                except OSError:
+                    continue
+                files[key] = hashlib.sha256(data).hexdigest()[:16]
         blob = json.dumps(
             {
+                **({"files": files} if files else {}),  # absent: the fingerprints of existing folders stay
                 # the base scenario as the study file names it (its content is "base"): a study folder moved to
                 # another checkout or machine keeps its fingerprint
                 "scenario": os.path.relpath(self.scenario, self.path.parent),
