@@ -340,6 +340,7 @@ def test_study_on_the_local_pool_and_on_ray_give_equal_results(tmp_path: Path) -
     assert main(["report", str(tmp_path / "local")]) == 0
     text = (tmp_path / "local" / "report.md").read_text()
     assert "Clopper-Pearson" in text and "figures/min_gap_cdf.png" in text
+    assert "Lowest robustness first (min gap - d_s;" in text
     assert (tmp_path / "local" / "figures" / "heatmap_min_gap.png").is_file()
 
 
@@ -441,3 +442,11 @@ def test_a_killed_worker_is_retried_and_a_raising_episode_is_recorded(tmp_path: 
     summary = json.loads((out / "summary.json").read_text())
     assert summary["failed"] == 2 and len(summary["errors"]) == 2
     assert math.isnan(failed[0]["robustness"]) or failed[0]["robustness"] is None
+
+
+def test_the_worst_episodes_name_the_study_robustness() -> None:
+    from cosim.study.report import _robustness_text
+
+    assert _robustness_text({"sampler": {"robustness": "min_gap_m - d_s"}}) == "min gap - d_s"
+    assert _robustness_text({}) == "min gap - d_s"
+    assert _robustness_text({"sampler": {"robustness": "min_ttc_s"}}) == "`min_ttc_s`"

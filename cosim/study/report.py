@@ -285,6 +285,14 @@ def _figures(out: Path, rows: Sequence[Mapping[str, Any]], meta: Mapping[str, An
     return made
 
 
+def _robustness_text(meta: Mapping[str, Any]) -> str:
+    """The study's robustness in words (`sampler.robustness`; the default as "min gap - d_s")."""
+    from cosim.study.spec import DEFAULT_ROBUSTNESS
+
+    rob = str((meta.get("sampler") or {}).get("robustness") or DEFAULT_ROBUSTNESS)
+    return "min gap - d_s" if rob == DEFAULT_ROBUSTNESS else f"`{rob}`"
+
+
 def write_report(
     out: Path,
     rows: Sequence[Mapping[str, Any]],
@@ -425,7 +433,8 @@ def write_report(
     lines += [
         "## Worst episodes",
         "",
-        "Lowest robustness first (min gap - d_s; a collision is -inf). Rerun one alone with the command shown.",
+        f"Lowest robustness first ({_robustness_text(meta)}; a collision is -inf). Rerun one alone with the "
+        "command shown.",
         "",
         "| episode | controller | perception | weather | seed | "
         + " | ".join(f"`{a}`" for a in meta.get("axes", []))
