@@ -592,6 +592,10 @@ class _Table:
         if v is None:
             return None
         if isinstance(v, bool) or not isinstance(v, int):
+            if isinstance(v, float):  # 2.0 would show as "got 2": say what is wrong with it
+                raise ScenarioError(
+                    f"{self.where}: {self.key(k)} must be an integer, not a float (got {v!r})"
+                )
             raise self.fail(k, "must be an integer", v)
         _bounds(self, k, v, ge, None, le, None)
         return v

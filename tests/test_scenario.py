@@ -156,7 +156,11 @@ BAD_CASES = [
     (("duration_s = 10.0", 'duration_s = "10"'), r"duration_s must be a number \(got '10'\)"),
     (("duration_s = 10.0", "duration_s = 0"), r"duration_s must be > 0 \(got 0\)"),
     (("duration_s = 10.0", "duration_s = 10.0\nstep_s = 2.0"), r"step_s must be <= 1 \(got 2\)"),
-    (("duration_s = 10.0", "duration_s = 10.0\nseed = 1.5"), r"seed must be an integer \(got 1.5\)"),
+    (
+        ("duration_s = 10.0", "duration_s = 10.0\nseed = 1.5"),
+        r"seed must be an integer, not a float \(got 1.5\)",
+    ),
+    (("lane = 1", "lane = 1.0"), r"ego\[0\].lane must be an integer, not a float \(got 1.0\)"),
     (("duration_s = 10.0", "duration_s = 10.0\nseed = -1"), r"seed must be >= 0 \(got -1\)"),
     (
         ("speed_mps = 15.0\n\n[lead]", "speed_mps = -1\n\n[lead]"),
