@@ -47,8 +47,8 @@ class OODFallback:
     over (a modelled attentive driver: SUMO's car-following model of the ego's vehicle type, with SUMO's safety
     checks on and a driver's acceleration limits (`cosim.session.DRIVER_ACCEL_MPS2`), sees the road itself) until
     the request ends -- and, once the driver has the wheel, until the monitor has stayed quiet for
-    `resume_after_s` and the controller's plan brakes no harder than `resume_brake_mps2` (it does not take back
-    a situation it would brake out of). The ``driver`` trace column and the
+    `resume_after_s`; for `resume_after_s` after a hand-back, a plan braking harder than `resume_brake_mps2`
+    gives the wheel back to the (still attentive) driver at once. The ``driver`` trace column and the
     ``driver_steps`` metric show every step the vehicle was not driven by the controller. Without it, a perception
     whose estimate is unusable (e.g. the paper's clear-only ensemble at night: sigma ~15 m) leaves the safe
     controller no choice but braking to a stop in a live lane.
@@ -78,8 +78,9 @@ class OODFallback:
     alarm-free runs of 1-3 s between alarms) otherwise hands its unusable estimate back to the controller after
     `hold_s`, which then brakes toward a stop in a live lane while the next request's take-over time runs."""
     resume_brake_mps2: float = 2.0
-    """A hand-back from the driver waits until the controller's plan brakes no harder than this (m/s^2, a
-    magnitude; no contingency either): the controller does not take back a situation it would brake out of."""
+    """For `resume_after_s` after a hand-back the driver is still attentive and takes the wheel again at the
+    first plan braking harder than this (m/s^2, a magnitude), a contingency or an untrusted estimate; the quiet
+    time then starts again. So the controller never brakes out of a situation it was handed."""
     resume_speed_mps: float = 5.0
     """After a close-range take-over the controller takes back only once the camera's track is out of close
     range *and* the driver drives at least this fast (m/s): a driver standing behind a stopped lead keeps the
@@ -251,9 +252,14 @@ class CoSimLoop:
         fb = self.settings.ood_fallback
         self._hold_steps = 0 if fb is None else round(fb.hold_s / self.step_s)
         self._resume_steps = 0 if fb is None else round(fb.resume_after_s / self.step_s)
+        self._resume_brake = 0.0 if fb is None else fb.resume_brake_mps2
         self._fallback_until = [-1] * len(self.ego_ids)
         self._last_alarm = [-(10**9)] * len(self.ego_ids)
         """Step of each ego's last OOD alarm (the driver keeps the wheel until `resume_after_s` after it)."""
+        self._handback_at = [-(10**9)] * len(self.ego_ids)
+        """Step at which the driver last handed each ego back to the controller."""
+        self._retake_at = [-(10**9)] * len(self.ego_ids)
+        """Step at which the driver last took the wheel back during a hand-back's first `resume_after_s`."""
         self._request_since: list[int | None] = [None] * len(self.ego_ids)
         """Step at which each ego's current take-over request began (None: none)."""
         self._driver_steps = (  # None: no driver model (not configured, or a session that cannot hand over)
@@ -428,13 +434,12 @@ class CoSimLoop:
 
     def _gentle(self, plan: Any) -> bool:
         """Whether a plan may take the wheel back from the driver: solved (no contingency), its first command
-        braking no harder than `OODFallback.resume_brake_mps2`. Handed back a situation its tube must brake out of (the
-        paper's clear-only ensemble on a 200 m curve: sigma 2-5 m at 13 m and 10 m/s), the safe controller braked
-        at -5.75 m/s^2 and, with the next alarm's take-over time, toward a stop in a live lane."""
-        fb = self.settings.ood_fallback
-        limit = 2.0 if fb is None else fb.resume_brake_mps2
+        braking no harder than `OODFallback.resume_brake_mps2`. Handed back a situation its tube must brake out
+        of (the paper's clear-only ensemble on a 200 m curve: sigma 2-5 m at 13 m and 10 m/s), the safe
+        controller braked at -5.75 m/s^2 and, with the next alarm's take-over time, toward a stop in a live
+        lane."""
         status = getattr(plan.status, "value", plan.status)
-        return status in ("solved", "standstill") and float(plan.command) >= -limit
+        return status in ("solved", "standstill") and float(plan.command) >= -self._resume_brake
 
     def step(self) -> list[StepRecord]:
         """Advance one SUMO step for all egos; returns their records (same order as `ego_ids`)."""
@@ -470,27 +475,34 @@ class CoSimLoop:
                 self._fallback_until[i] = self.k + self._hold_steps
             if est.ood_alarm:
                 self._last_alarm[i] = self.k
-            if self._driving[
-                i
-            ]:  # the driver hands back only after a quiet monitor (OODFallback.resume_after_s)
-                self._fallback_until[i] = max(
-                    self._fallback_until[i], self._last_alarm[i] + self._resume_steps
-                )
+            # the driver hands back only after a quiet monitor (OODFallback.resume_after_s)
+            if self._driving[i]:
+                quiet_from = max(self._last_alarm[i], self._retake_at[i])
+                self._fallback_until[i] = max(self._fallback_until[i], quiet_from + self._resume_steps)
             requested = self.k <= self._fallback_until[i]
             since = self._request_since[i]
             if requested and since is None:
                 since = self._request_since[i] = self.k
             elif not requested:
                 since = self._request_since[i] = None
+            # the driver takes over once the request has stood for the take-over time, and keeps the wheel
+            # through any request that comes while driving
             driver = (
-                self._driver_steps is not None and since is not None and self.k - since >= self._driver_steps
+                self._driver_steps is not None
+                and since is not None
+                and (self._driving[i] or self.k - since >= self._driver_steps)
             )
-            trial = None
             if not driver and self._driving[i]:
-                # a hand-back: the controller takes the wheel only with a plan that does not brake hard
+                self._handback_at[i] = self.k
+            # for `resume_after_s` after a hand-back the driver is still attentive: an untrusted estimate or a
+            # plan that brakes hard (no gentle one at the hand-back itself) gives the wheel back to the driver at
+            # once, and the quiet time starts again
+            trial = None
+            if not driver and self.k - self._handback_at[i] < self._resume_steps:
                 trial = None if est.fault else self._plan(i, e, ctrl, est, requested)
                 if trial is None or not self._gentle(trial[0]):
                     driver, trial = True, None
+                    self._retake_at[i] = self.k
             if driver != self._driving[i]:
                 self.session.set_driver(e, driver)
                 self._driving[i] = driver

@@ -33,6 +33,11 @@ def _study(tmp: Path, body: str, name: str = "study.toml") -> Path:
     return p
 
 
+def _study_cli(study: Path, out: Path) -> int:
+    """`cosim study STUDY --out OUT` on one worker, without the progress bar; the exit code."""
+    return main(["study", str(study), "--out", str(out), "--workers", "1", "--no-progress"])
+
+
 def test_a_study_refused_for_one_point_does_not_claim_its_out_folder(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
@@ -40,12 +45,12 @@ def test_a_study_refused_for_one_point_does_not_claim_its_out_folder(
     # (it was refused as "another study": the refused run had written study.json before building its points)
     p = _study(tmp_path, '[axes]\n"ego[0].gap_m" = [30.0, -5.0]\n')
     out = tmp_path / "out"
-    assert main(["study", str(p), "--out", str(out), "--workers", "1", "--no-progress"]) == 2
+    assert _study_cli(p, out) == 2
     err = capsys.readouterr().err
     assert "ego[0].gap_m = -5" in err and "must be >= 0 (got -5)" in err and "Traceback" not in err
     assert not (out / "study.json").exists()
     p.write_text(p.read_text().replace("[30.0, -5.0]", "[30.0, 40.0]"))
-    assert main(["study", str(p), "--out", str(out), "--workers", "1", "--no-progress"]) == 0
+    assert _study_cli(p, out) == 0
     assert "2 episodes (2 run now" in capsys.readouterr().out
 
 
@@ -245,11 +250,11 @@ def test_a_changed_base_scenario_is_refused_in_the_same_out_and_says_what_change
 ) -> None:
     p = _study(tmp_path, "")
     out = tmp_path / "out"
-    assert main(["study", str(p), "--out", str(out), "--workers", "1", "--no-progress"]) == 0
+    assert _study_cli(p, out) == 0
     base = tmp_path / "base.toml"
     base.write_text(base.read_text().replace("gap_m = 45.0", "gap_m = 46.0"))
     capsys.readouterr()
-    assert main(["study", str(p), "--out", str(out), "--workers", "1", "--no-progress"]) == 2
+    assert _study_cli(p, out) == 2
     err = capsys.readouterr().err
     # it named the same study file as "another study", which reads as a wrong --out
     assert (
@@ -331,13 +336,11 @@ def test_an_edited_lead_profile_file_is_a_changed_study(
     p = tmp_path / "study.toml"
     p.write_text('scenario = "base.toml"\nrender = false\ncontrollers = ["nominal"]\n')
     out = tmp_path / "out"
-    assert main(["study", str(p), "--out", str(out), "--workers", "1", "--no-progress"]) == 0
-    assert (
-        main(["study", str(p), "--out", str(out), "--workers", "1", "--no-progress"]) == 0
-    )  # unchanged: resumes
+    assert _study_cli(p, out) == 0
+    assert _study_cli(p, out) == 0  # unchanged: resumes
     csv.write_text("t_s,v_mps\n0,20\n1,20\n3,0\n")
     capsys.readouterr()
-    assert main(["study", str(p), "--out", str(out), "--workers", "1", "--no-progress"]) == 2
+    assert _study_cli(p, out) == 2
     assert (
         "holds another study (this study file before it or its base scenario changed)"
         in capsys.readouterr().err

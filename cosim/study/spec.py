@@ -360,9 +360,8 @@ def parse_study(data: Mapping[str, Any], path: Path, where: str | None = None) -
     if not isinstance(description, str):
         raise fail("description", "must be a string", description)
     for key, text in (("name", name), ("description", description)):
-        if (
-            not text.isprintable()
-        ):  # a newline or other control character breaks the report's heading and tables
+        # a newline or other control character breaks the report's heading and tables
+        if not text.isprintable():
             raise fail(key, "must be one line of printable text", text)
     if "scenario" not in data:
         raise StudyError(

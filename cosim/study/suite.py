@@ -90,11 +90,7 @@ class Suite:
         names the breakdown itself."""
         if metric in self.tolerances:
             return self.tolerances[metric]
-        if metric.startswith("egos."):
-            base = metric.rsplit(".", 1)[-1]
-            if base in self.tolerances:
-                return self.tolerances[base]
-        return self.tolerances["default"]
+        return self.tolerances.get(_metric_of(metric)) or self.tolerances["default"]
 
 
 def is_timing(metric: str) -> bool:
@@ -231,11 +227,16 @@ def load_suite(path: str | Path) -> Suite:
     return Suite(name=name, path=p, tolerances=tolerances, cases=tuple(cases.values()))
 
 
+def _metric_of(name: str) -> str:
+    """The metric of a reference key: ``egos.<id>.<metric>`` (a per-ego breakdown) -> ``<metric>``."""
+    return name.rsplit(".", 1)[-1] if name.startswith("egos.") and name.count(".") >= 2 else name
+
+
 def _is_known_metric(metric: str) -> bool:
     from cosim.metrics import METRICS
     from cosim.study.traffic import TRAFFIC_KEYS
 
-    name = metric.rsplit(".", 1)[-1] if metric.startswith("egos.") and metric.count(".") >= 2 else metric
+    name = _metric_of(metric)
     return name in METRICS or name in TRAFFIC_KEYS
 
 
