@@ -193,6 +193,8 @@ def read_net(path: Path) -> NetInfo:
 
 S = setting  # the schema's one source: each field's doc, default and bounds (cosim.schema)
 V_MAX = MAX_PLAUSIBLE_SPEED_MPS
+SEED_MAX = 2**31 - 1
+"""The largest scenario seed (SUMO's --seed is a signed 32-bit integer)."""
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -433,7 +435,7 @@ class Scenario:
     """The file it was read from (not part of equality: a dumped copy elsewhere is the same scenario)."""
     duration_s: float = S(30.0, "episode length (s); at least one step", gt=0.0, le=24 * 3600.0)
     step_s: float = S(0.1, "SUMO step = control period (s); a whole number of milliseconds", gt=0.0, le=1.0)
-    seed: int = S(0, "SUMO's `--seed` and the background-traffic placement", ge=0, le=2**31 - 1)
+    seed: int = S(0, "SUMO's `--seed` and the background-traffic placement", ge=0, le=SEED_MAX)
     network: Path = S(REQUIRED, "`.net.xml`; must exist", default_doc="required")
     routes: Path | None = S(
         None,
@@ -479,10 +481,14 @@ class Scenario:
         perception: str | None = None,
         weather: str | None = None,
         seed: int | None = None,
+        where: str | None = None,
+        cli: bool = False,
     ) -> Scenario:
-        """A copy with the CLI's overrides applied (names validated like the file's)."""
+        """A copy with the CLI's overrides applied (names validated like the file's). ``where`` names the source
+        in errors (default ``override``); ``cli``: the overrides are `cosim run`'s options, and errors name them
+        (``--seed must be ...``; a file setting refused by the new controller: ``<file> with --controller X``)."""
         s = self
-        where = "override"
+        where = (str(self.path) if cli else "override") if where is None else where
         if controller is not None:
             _check_choice(where, "controller.name", controller, controllers().names())
             if _takes_alpha(controller) and s.controller.alpha is None:
@@ -492,7 +498,8 @@ class Scenario:
             else:
                 s = dataclasses.replace(s, controller=dataclasses.replace(s.controller, name=controller))
             if controller != self.controller.name:
-                s = dataclasses.replace(s, controller=_resettle(self.controller, s.controller, where))
+                switched = f"{where} with {'--controller ' if cli else 'controller '}{controller}"
+                s = dataclasses.replace(s, controller=_resettle(self.controller, s.controller, switched))
         if perception is not None:
             _check_choice(where, "perception.provider", perception, providers().names())
             s = dataclasses.replace(s, perception=dataclasses.replace(s.perception, provider=perception))
@@ -503,8 +510,10 @@ class Scenario:
                 w = dataclasses.replace(w, intensity=0.7)  # "rain at zero intensity" is clear weather
             s = dataclasses.replace(s, weather=w)
         if seed is not None:
-            if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
-                raise ScenarioError(f"{where}: seed must be an integer >= 0 (got {_fmt(seed)})")
+            if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed <= SEED_MAX:
+                # above SEED_MAX SUMO itself refused --seed after the run folder was made (exit 1)
+                what = f"must be an integer in [0, {SEED_MAX}] (got {_fmt(seed)})"
+                raise ScenarioError(f"--seed {what}" if cli else f"{where}: seed {what}")
             s = dataclasses.replace(s, seed=seed)
         if s is not self:
             _check_models(s, str(self.path))  # the provider or controller may have changed
@@ -1139,7 +1148,7 @@ def _parse_lead(t: _Table, base: Path, egos: Sequence[EgoSpec]) -> LeadSpec:
     manoeuvre = None
     if "manoeuvre" in t.data:
         manoeuvre = _parse_manoeuvre(t.table("manoeuvre"), speed, max_decel, max_accel)
-    return LeadSpec(
+    lead = LeadSpec(
         id=_check_id(t, "id", _field(t, LeadSpec, "id")),
         behaviour=behaviour,
         start_position_m=_field(t, LeadSpec, "start_position_m"),
@@ -1153,6 +1162,51 @@ def _parse_lead(t: _Table, base: Path, egos: Sequence[EgoSpec]) -> LeadSpec:
         max_accel_mps2=max_accel,
         manoeuvre=manoeuvre,
     )
+    _check_lead_keys_apply(t, lead, egos[0].lane)
+    return lead
+
+
+def _check_lead_keys_apply(t: _Table, lead: LeadSpec, ego_lane: int) -> None:
+    """Refuse a lead key given a value where its behaviour never reads it (it was silently ignored). A value equal
+    to the default is accepted: the resolved scenario (`dump_scenario`) writes every field."""
+    if lead.behaviour == "profile":
+        if lead.sigma != 0.0:
+            raise t.fail(
+                "sigma",
+                "only applies to behaviour = 'krauss' or 'eidm' (a profile lead is scripted)",
+                lead.sigma,
+            )
+        if lead.desired_speed_mps is not None:
+            raise t.fail(
+                "desired_speed_mps",
+                "only applies to behaviour = 'krauss' or 'eidm' (a profile lead is scripted)",
+                lead.desired_speed_mps,
+            )
+    elif lead.behaviour == "traffic":  # no dedicated lead vehicle: ego[0] follows whoever is ahead
+        defaults = {f.name: f.default for f in dataclasses.fields(LeadSpec)}
+        defaults["lane"] = ego_lane
+        for k in (
+            "id",
+            "start_position_m",
+            "lane",
+            "speed_mps",
+            "sigma",
+            "desired_speed_mps",
+            "max_decel_mps2",
+            "max_accel_mps2",
+        ):
+            v = getattr(lead, k)
+            if v != defaults[k]:
+                raise t.fail(k, "does not apply to behaviour = 'traffic' (there is no dedicated lead)", v)
+    m = lead.manoeuvre
+    if m is not None and m.kind == "brake" and math.isinf(m.hold_s):
+        resume_default = {f.name: f.default for f in dataclasses.fields(m)}["resume_accel_mps2"]
+        if m.resume_accel_mps2 != resume_default:
+            raise t.table("manoeuvre").fail(
+                "resume_accel_mps2",
+                "does not apply with hold_s = inf (the lead never resumes)",
+                m.resume_accel_mps2,
+            )
 
 
 def _parse_manoeuvre(t: _Table, v0: float, max_decel: float | None, max_accel: float | None) -> Any:

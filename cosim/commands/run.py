@@ -167,7 +167,7 @@ def run_command(args: argparse.Namespace) -> int:
             if v is not None
         }
         if overrides:
-            scenario = scenario.with_overrides(**overrides)
+            scenario = scenario.with_overrides(**overrides, where=str(args.scenario), cli=True)
     except ScenarioError as exc:
         return _error(str(exc))
     except (FileNotFoundError, IsADirectoryError) as exc:

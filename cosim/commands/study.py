@@ -122,10 +122,11 @@ def study_command(args: argparse.Namespace) -> int:
     finally:
         if pool is not None:  # the study never ran (a bad study file): stop the started workers
             pool.abort()
-    skipped = outcome.episodes - outcome.ran
+    skipped = outcome.episodes - outcome.ran - outcome.refused
+    refused = f", {outcome.refused} refused by the scenario (not run)" if outcome.refused else ""
     print(
         f"{spec.name}: {outcome.episodes} episodes ({outcome.ran} run now, {skipped} already done, "
-        f"{outcome.failed} failed now) in {outcome.wall_s:.1f} s"
+        f"{outcome.failed} failed now{refused}) in {outcome.wall_s:.1f} s"
     )
     print(f"results: {args.out / 'results.parquet'}")
     print(f"report:  {args.out / 'report.md'}")

@@ -456,7 +456,8 @@ def write_report(
     if summary["errors"]:
         lines += ["", "## Episodes that failed to run", ""]
         for e in summary["errors"][:20]:
-            lines.append(f"- `{e['episode_id']}` ({e['scenario_file']}): {e['error']}")
+            where = e["scenario_file"] or "a point the scenario refuses: not run"
+            lines.append(f"- `{e['episode_id']}` ({where}): {e['error']}")
     lines.append("")
     (out / REPORT_FILE).write_text("\n".join(lines), encoding="utf-8")
     return summary

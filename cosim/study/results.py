@@ -1,8 +1,9 @@
 """The results table: one row per episode and ego, written to results.parquet (pyarrow) atomically.
 
 Columns: ``episode_id``, each axis under its dotted key, ``controller``, ``perception``, ``weather``, ``seed``,
-``ego_id``, every per-ego metric of metrics.json, ``status`` (ok | failed), ``error``, ``scenario_file`` (the
-resolved scenario, relative to the study folder), ``d_s_m``, ``below_ds`` (min gap < d_s), ``robustness`` (the
+``ego_id``, every per-ego metric of metrics.json, ``status`` (ok | failed | refused: a cross_entropy point the
+scenario refuses, not run), ``error``, ``scenario_file`` (the resolved scenario, relative to the study folder; none
+for a refused point), ``d_s_m``, ``below_ds`` (min gap < d_s), ``robustness`` (the
 episode's, pooled over egos: lower = worse, -inf for a collision) and, for coverage, ``interval_covered`` /
 ``box_covered`` (covered steps) beside ``coverage_steps``. The study's name, axes and factors sit in the table's
 schema metadata under ``cosim.study``, so `cosim report` needs nothing but the parquet file.

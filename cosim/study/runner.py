@@ -45,6 +45,8 @@ class StudyOutcome:
     wall_s: float
     rows: list[dict[str, Any]] = field(default_factory=list)
     sampler: dict[str, Any] = field(default_factory=dict)
+    refused: int = 0
+    """cross_entropy: points the scenario refused (recorded with status ``refused``, not run)."""
 
 
 def _read_result(ep_dir: Path) -> dict[str, Any] | None:
@@ -142,7 +144,7 @@ def run_study(
             for c in combos:
                 points = samplers[c].ask()
                 if points:
-                    batch.append((c, points, [spec.episode(c, p) for p in points]))
+                    batch.append((c, points, [_episode_or_refused(spec, c, p) for p in points]))
             if not batch:
                 break
             if not checked:
@@ -159,6 +161,9 @@ def run_study(
                         continue
                     listed.add(ep.id)
                     order.append(ep)
+                    if ep.refused is not None:  # nothing to run: the point's outcome is the scenario's error
+                        results[ep.id] = {"status": "refused", "error": ep.refused}
+                        continue
                     d = out / "episodes" / ep.id
                     r = _read_result(d)
                     if r is not None:
@@ -206,7 +211,10 @@ def run_study(
         for row in episode_rows(_episode_row(ep), results.get(ep.id), robustness_spec=spec.sampler.robustness)
     ]
     sampler_info = {c.key(): s.summary() for c, s in samplers.items() if s.summary()}
-    outcome = StudyOutcome(out, len(order), ran, failed, time.perf_counter() - t0, rows, sampler_info)
+    refused = sum(ep.refused is not None for ep in order)
+    outcome = StudyOutcome(
+        out, len(order), ran, failed, time.perf_counter() - t0, rows, sampler_info, refused=refused
+    )
     if ran or not (out / RESULTS_FILE).exists() or not (out / "report.md").exists():
         write_table(out / RESULTS_FILE, rows, study_meta(spec))
         if sampler_info:
@@ -255,9 +263,22 @@ def study_meta(spec: StudySpec) -> dict[str, Any]:
     }
 
 
+def _episode_or_refused(spec: StudySpec, c: Factors, point: dict[str, float]) -> EpisodeSpec:
+    """The point's episode; for cross_entropy a point the scenario refuses is a recorded outcome instead (its
+    axes are each checked alone up front, but a combination can still be refused, e.g. a deceleration above
+    lead.max_decel_mps2, and a search must not die halfway). The fixed designs build every point before
+    anything runs, so there a refused point still refuses the study (exit 2)."""
+    if spec.sampler.kind != "cross_entropy":
+        return spec.episode(c, point)
+    try:
+        return spec.episode(c, point)
+    except StudyError as exc:
+        return spec.refused_episode(c, point, str(exc))
+
+
 def _episode_row(ep: EpisodeSpec) -> dict[str, Any]:
     row = ep.row()
-    row["scenario_file"] = f"episodes/{ep.id}/scenario.toml"
+    row["scenario_file"] = f"episodes/{ep.id}/scenario.toml" if ep.refused is None else None
     row["d_s_m"] = ep.d_s_m
     return row
 

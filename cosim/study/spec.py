@@ -125,6 +125,9 @@ class EpisodeSpec:
     scenario_toml: str
     d_s_m: float
     """The controller's stop distance (m): the margin of `rate below d_s` and of the default robustness."""
+    refused: str | None = None
+    """cross_entropy: the scenario's error for a point it refuses (a combination of axis values each valid
+    alone); recorded as a row with status ``refused``, never run."""
 
     def row(self) -> dict[str, Any]:
         f = self.factors
@@ -188,6 +191,21 @@ class StudySpec:
         )
         return hashlib.sha256(blob.encode()).hexdigest()[:16]
 
+    def refused_episode(self, factors: Factors, point: Mapping[str, float], error: str) -> EpisodeSpec:
+        """A point the scenario refuses, as an outcome of its own (cross_entropy draws its points round by round:
+        a combination refused midway must not stop the search); its id hashes the factors and the point."""
+        ident = json.dumps(
+            {"refused": True, "factors": factors.__dict__, "point": dict(point)}, sort_keys=True
+        )
+        return EpisodeSpec(
+            id=hashlib.sha256(ident.encode()).hexdigest()[:16],
+            factors=factors,
+            point=dict(point),
+            scenario_toml="",
+            d_s_m=math.nan,
+            refused=error,
+        )
+
     def episode(self, factors: Factors, point: Mapping[str, float]) -> EpisodeSpec:
         """The resolved scenario of one point; raises StudyError naming the axis when the scenario refuses it."""
         from cosim.scenario import ScenarioError, dump_scenario, parse_scenario
@@ -208,6 +226,7 @@ class StudySpec:
                 perception=factors.perception,
                 weather=factors.weather,
                 seed=factors.seed,
+                where=where,
             )
         except ScenarioError as exc:
             raise StudyError(str(exc)) from None

@@ -244,7 +244,9 @@ def resolved_case(case: Case) -> Any:
     from cosim.scenario import load_scenario
 
     s = load_scenario(case.scenario)
-    s = s.with_overrides(controller=case.controller, perception=case.perception, seed=case.seed)
+    s = s.with_overrides(
+        controller=case.controller, perception=case.perception, seed=case.seed, where=str(case.scenario)
+    )
     if case.duration_s is not None and case.duration_s < s.duration_s:
         s = dataclasses.replace(s, duration_s=case.duration_s)
     return s

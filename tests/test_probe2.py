@@ -1,0 +1,223 @@
+"""Held-out inputs, round two (issues 7 and 9, the user-facing contracts): each test is one probe that failed
+before its fix (the log: what was tried, expected and got). The documented schema (sumo_scenarios/README.md) is
+the contract: a key that has no effect where it is given is refused, not ignored; every refusal names the file (or
+the option) and the key, exit 2, no traceback."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import pytest
+
+from cosim.cli import main
+from cosim.scenario import ScenarioError, load_scenario
+
+ROOT = Path(__file__).resolve().parent.parent
+SCENARIOS = ROOT / "sumo_scenarios"
+NET = SCENARIOS / "networks" / "highway.net.xml"
+
+BASE = f"""
+name = "p"
+duration_s = 4.0
+seed = 1
+network = "{NET}"
+
+[[ego]]
+lane = 1
+gap_m = 45.0
+speed_mps = 20.0
+
+[lead]
+behaviour = "profile"
+start_position_m = 250.0
+speed_mps = 20.0
+
+[lead.manoeuvre]
+kind = "brake"
+at_s = 1.0
+decel_mps2 = 6.0
+to_speed_mps = 0.0
+
+[perception]
+provider = "oracle"
+"""
+
+
+def _write(tmp: Path, text: str, name: str = "s.toml") -> Path:
+    p = tmp / name
+    p.write_text(text)
+    return p
+
+
+def _cli(argv: list[str], capsys: pytest.CaptureFixture[str]) -> tuple[int, str, str]:
+    """`cosim ARGV` in process: exit code, stdout, stderr (a usage error or a refusal must not raise)."""
+    capsys.readouterr()
+    rc = main(argv)
+    cap = capsys.readouterr()
+    assert "Traceback" not in cap.err
+    return rc, cap.out, cap.err
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# Lead keys that only apply to one behaviour or manoeuvre (they were accepted and silently ignored)
+# ----------------------------------------------------------------------------------------------------------------
+
+
+def _traffic_lead(extra: str = "") -> str:
+    text = BASE.replace("gap_m = 45.0", "position_m = 100.0")
+    text = re.sub(r"(?ms)^\[lead\].*?(?=^\[perception\])", f'[lead]\nbehaviour = "traffic"\n{extra}\n', text)
+    return text
+
+
+@pytest.mark.parametrize(
+    ("edit", "message"),
+    [
+        (
+            ('behaviour = "profile"', 'behaviour = "profile"\nsigma = 0.5'),
+            r"lead.sigma only applies to behaviour = 'krauss' or 'eidm' \(a profile lead is scripted\) \(got 0.5\)",
+        ),
+        (
+            ('behaviour = "profile"', 'behaviour = "profile"\ndesired_speed_mps = 25.0'),
+            r"lead.desired_speed_mps only applies to behaviour = 'krauss' or 'eidm' .*\(got 25\)",
+        ),
+        (
+            ("to_speed_mps = 0.0", "to_speed_mps = 0.0\nresume_accel_mps2 = 3.0"),
+            r"lead.manoeuvre.resume_accel_mps2 does not apply with hold_s = inf \(the lead never resumes\) "
+            r"\(got 3\)",
+        ),
+    ],
+)
+def test_a_lead_key_without_effect_on_a_scripted_lead_is_refused(
+    tmp_path: Path, edit: tuple[str, str], message: str
+) -> None:
+    # a profile lead's speed is scripted (SUMO's car-following is off): sigma and desired_speed_mps did nothing;
+    # a brake held to the end never resumes: resume_accel_mps2 did nothing
+    p = _write(tmp_path, BASE.replace(*edit, 1))
+    with pytest.raises(ScenarioError, match=re.escape(str(p)) + ": " + message):
+        load_scenario(p)
+
+
+def test_lead_keys_that_do_apply_are_accepted(tmp_path: Path) -> None:
+    # the defaults (the resolved scenario writes them all), a resume after a finite hold, a Krauss lead's keys
+    s = load_scenario(
+        _write(tmp_path, BASE.replace('behaviour = "profile"', 'behaviour = "profile"\nsigma = 0.0'))
+    )
+    assert s.lead.sigma == 0.0
+    held = BASE.replace("to_speed_mps = 0.0", "to_speed_mps = 0.0\nhold_s = 1.0\nresume_accel_mps2 = 3.0")
+    assert load_scenario(_write(tmp_path, held)).lead.manoeuvre.resume_accel_mps2 == 3.0
+    krauss = re.sub(r"(?ms)^\[lead\.manoeuvre\].*?(?=^\[perception\])", "", BASE).replace(
+        'behaviour = "profile"',
+        'behaviour = "krauss"\nsigma = 0.5\ndesired_speed_mps = 25.0\nmax_decel_mps2 = 3.0',
+    )
+    k = load_scenario(_write(tmp_path, krauss)).lead
+    assert (k.sigma, k.desired_speed_mps, k.max_decel_mps2) == (0.5, 25.0, 3.0)
+    assert load_scenario(_write(tmp_path, _traffic_lead())).lead.behaviour == "traffic"
+
+
+@pytest.mark.parametrize(
+    ("key", "value", "shown"),
+    [
+        ("sigma", "0.3", "0.3"),
+        ("start_position_m", "300.0", "300"),
+        ("speed_mps", "20.0", "20"),
+        ("max_decel_mps2", "3.0", "3"),
+        ("desired_speed_mps", "20.0", "20"),
+        ("id", '"front"', "'front'"),
+    ],
+)
+def test_lead_keys_are_refused_when_there_is_no_dedicated_lead(
+    tmp_path: Path, key: str, value: str, shown: str
+) -> None:
+    # behaviour = "traffic": ego[0] follows whoever is ahead; every other [lead] key was silently ignored
+    p = _write(tmp_path, _traffic_lead(f"{key} = {value}"))
+    with pytest.raises(
+        ScenarioError,
+        match=re.escape(
+            f"{p}: lead.{key} does not apply to behaviour = 'traffic' (there is no dedicated lead) "
+            f"(got {shown})"
+        ),
+    ):
+        load_scenario(p)
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# `cosim run` options: a bad value names the option
+# ----------------------------------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("seed", ["-1", "2147483648"])
+def test_a_bad_seed_option_names_the_option_and_starts_nothing(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], seed: str
+) -> None:
+    # -1 read "error: override: seed ..."; 2^31 was accepted and SUMO refused its --seed after the run folder
+    # was made (exit 1, a failed run)
+    p = _write(tmp_path, BASE)
+    out = tmp_path / "out"
+    rc, _, err = _cli(["run", str(p), "--seed", seed, "--out", str(out), "--no-progress"], capsys)
+    assert rc == 2
+    assert err.strip() == f"error: --seed must be an integer in [0, 2147483647] (got {seed})"
+    assert not out.exists()
+
+
+def test_a_file_setting_the_new_controller_refuses_names_the_file_and_the_option(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # the paper's exact QP (qhat_cap = "none") cannot drive safe_tube: the message read "override: ..."
+    paper = BASE + '\n[controller]\nname = "conformal_tube"\n[controller.settings]\nqhat_cap = "none"\n'
+    p = _write(tmp_path, paper)
+    rc, _, err = _cli(["run", str(p), "--controller", "safe_tube", "--out", str(tmp_path / "o")], capsys)
+    assert rc == 2
+    assert err.startswith(
+        f"error: {p} with --controller safe_tube: controller.settings invalid: SafeTubeSettings"
+    )
+    # a study's controllers factor: the study file and the factor
+    _write(tmp_path, paper, "base.toml")
+    st = _write(tmp_path, 'scenario = "base.toml"\nrender = false\ncontrollers = ["safe_tube"]\n', "st.toml")
+    rc, _, err = _cli(["study", str(st), "--out", str(tmp_path / "so"), "--workers", "1"], capsys)
+    assert rc == 2
+    assert err.startswith(f"error: {st} (scenario base.toml) with controller safe_tube: controller.settings")
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# cross_entropy: a combination of axis values the scenario refuses (each end is valid alone)
+# ----------------------------------------------------------------------------------------------------------------
+
+
+def test_a_cross_entropy_point_the_scenario_refuses_is_a_recorded_outcome(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # decel up to 11 with no cap, and a cap down to 6 at the base's decel 6, are each valid: their combination
+    # (decel above the cap) stopped the search midway with exit 2, after some rounds had run
+    import pyarrow.parquet as pq
+
+    _write(tmp_path, BASE, "base.toml")
+    st = _write(
+        tmp_path,
+        'scenario = "base.toml"\nrender = false\ncontrollers = ["nominal"]\n'
+        '[sampler]\nkind = "cross_entropy"\nsamples = 12\nbatch = 4\nseed = 1\n'
+        '[axes]\n"lead.manoeuvre.decel_mps2" = { low = 1.0, high = 11.0 }\n'
+        '"lead.max_decel_mps2" = { low = 6.0, high = 12.0 }\n',
+        "ce.toml",
+    )
+    out = tmp_path / "out"
+    argv = ["study", str(st), "--out", str(out), "--workers", "1", "--no-progress"]
+    rc, stdout, _ = _cli(argv, capsys)
+    assert rc == 0
+    rows = pq.read_table(out / "results.parquet").to_pylist()
+    assert len({r["episode_id"] for r in rows}) == 12
+    refused = [r for r in rows if r["status"] == "refused"]
+    assert refused and all(r["lead.manoeuvre.decel_mps2"] > r["lead.max_decel_mps2"] for r in refused)
+    assert all("exceeds lead.max_decel_mps2" in r["error"] and r["scenario_file"] is None for r in refused)
+    assert all(
+        r["status"] == "ok" for r in rows if r["lead.manoeuvre.decel_mps2"] <= r["lead.max_decel_mps2"]
+    )
+    assert f"{len(refused)} refused by the scenario (not run)" in stdout
+    assert "a point the scenario refuses: not run" in (out / "report.md").read_text()
+    # the same command again: nothing to run, the refused points are the same outcome
+    rc, stdout, _ = _cli(argv, capsys)
+    assert rc == 0 and "(0 run now" in stdout
+    again = pq.read_table(out / "results.parquet").to_pylist()
+    assert [(r["episode_id"], r["status"], r["error"]) for r in again] == [
+        (r["episode_id"], r["status"], r["error"]) for r in rows
+    ]
