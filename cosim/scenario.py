@@ -659,19 +659,28 @@ def _bounds(
 def _read_profile_csv(path: Path) -> tuple[tuple[float, ...], tuple[float, ...]]:
     ts: list[float] = []
     vs: list[float] = []
-    with open(path, newline="") as f:
+    # utf-8-sig: a spreadsheet's byte-order mark made the first row unreadable, and it was skipped as a header
+    with open(path, newline="", encoding="utf-8-sig") as f:
         for row in csv.reader(f):
             if not row or row[0].lstrip().startswith("#"):
                 continue
             try:
                 t, v = float(row[0]), float(row[1])
             except (ValueError, IndexError):
-                if not ts:  # a header line
+                if not ts and not _is_float(row[0]):  # a header line (a number first is a bad first row)
                     continue
                 raise ValueError(f"bad row {row!r}") from None
             ts.append(t)
             vs.append(v)
     return tuple(ts), tuple(vs)
+
+
+def _is_float(text: str) -> bool:
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
 
 
 def _interp_first(ts: Sequence[float], vs: Sequence[float]) -> float:
@@ -775,9 +784,10 @@ def load_scenario(path: str | Path) -> Scenario:
     where = str(path)
     p = Path(path)
     if not p.is_file():
-        raise ScenarioError(f"{where}: no such scenario file")
+        what = "is a folder, not a scenario file" if p.is_dir() else "is not a file" if p.exists() else ""
+        raise ScenarioError(f"{where}: {what or 'no such scenario file'}")
     try:
-        data = tomllib.loads(p.read_text(encoding="utf-8"))
+        data = tomllib.loads(p.read_text(encoding="utf-8-sig"))
     except tomllib.TOMLDecodeError as exc:
         raise ScenarioError(f"{where}: invalid TOML: {exc}") from None
     except UnicodeDecodeError as exc:

@@ -221,3 +221,70 @@ def test_a_cross_entropy_point_the_scenario_refuses_is_a_recorded_outcome(
     assert [(r["episode_id"], r["status"], r["error"]) for r in again] == [
         (r["episode_id"], r["status"], r["error"]) for r in rows
     ]
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# Files as editors write them, and files of another kind
+# ----------------------------------------------------------------------------------------------------------------
+
+
+def test_files_with_a_byte_order_mark_and_crlf_line_ends_are_read(tmp_path: Path) -> None:
+    # a UTF-8 BOM (Windows editors) read "invalid TOML: Invalid statement (at line 1, column 1)"
+    from cosim.study.spec import load_study
+    from cosim.study.suite import load_suite
+
+    bom = "\ufeff"
+    p = tmp_path / "base.toml"
+    p.write_text(bom + BASE.replace("\n", "\r\n"), encoding="utf-8")
+    assert load_scenario(p).egos[0].gap_m == 45.0
+    st = tmp_path / "st.toml"
+    st.write_text(bom + 'scenario = "base.toml"\r\nrender = false\r\n', encoding="utf-8")
+    assert load_study(st).scenario == p.resolve()
+    su = tmp_path / "su.toml"
+    su.write_text(bom + '[[case]]\r\nscenario = "base.toml"\r\n', encoding="utf-8")
+    assert [c.id for c in load_suite(su).cases] == ["base/safe_tube/oracle/seed1"]
+
+
+def test_a_profile_csv_keeps_its_first_row(tmp_path: Path) -> None:
+    # with a BOM the first row did not parse and was skipped as a header: the lead started at the second knot's
+    # speed (10 instead of 20 m/s); a typo in a first data row was skipped the same way
+    lead_table = '[lead]\nbehaviour = "profile"\nstart_position_m = 250.0\nprofile_file = "v.csv"\n\n'
+    p = _write(tmp_path, re.sub(r"(?ms)^\[lead\].*?(?=^\[perception\])", lead_table, BASE))
+    (tmp_path / "v.csv").write_text("\ufeff0,20\n2,10\n", encoding="utf-8")
+    lead = load_scenario(p).lead
+    assert lead.speed_mps == 20.0 and lead.speed_profile(2.0)[1][0] == 20.0
+    (tmp_path / "v.csv").write_text("t_s,v_mps\n0,2O\n2,10\n")
+    with pytest.raises(
+        ScenarioError, match=r"lead.profile_file is not a t_s,v_mps CSV \(bad row \['0', '2O'\]\)"
+    ):
+        load_scenario(p)
+
+
+def test_a_file_of_another_kind_is_named_as_such(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    # each command read the others' files key by key: "unknown key 'case'", "unknown key 'duration_s'", ...
+    scen = _write(tmp_path, BASE, "base.toml")
+    suite = _write(tmp_path, '[[case]]\nscenario = "base.toml"\n', "suite.toml")
+    study = _write(tmp_path, 'scenario = "base.toml"\nrender = false\n', "study.toml")
+    out = str(tmp_path / "o")
+    cases = [
+        (
+            ["run", str(suite), "--out", out],
+            f"error: {suite} is a regression suite file: run it with `cosim regress",
+        ),
+        (
+            ["study", str(scen), "--out", out],
+            f"error: {scen}: is a scenario file, not a study file (`cosim run",
+        ),
+        (
+            ["study", str(suite), "--out", out],
+            f"error: {suite}: is a regression suite file, not a study file",
+        ),
+        (["regress", str(scen)], f"error: {scen}: is a scenario file, not a suite file (`cosim run"),
+        (["regress", str(study)], f"error: {study}: is a study file, not a suite file (`cosim study"),
+        (["run", str(tmp_path), "--out", out], f"error: {tmp_path}: is a folder, not a scenario file"),
+        (["run", "/dev/null", "--out", out], "error: /dev/null: is not a file"),
+    ]
+    for argv, start in cases:
+        rc, _, err = _cli(argv, capsys)
+        assert rc == 2 and err.startswith(start), (argv, err)
+    assert not Path(out).exists()

@@ -138,6 +138,17 @@ def _error(msg: str) -> int:
     return EXIT_BAD_INPUT
 
 
+def _is_suite_file(path: Path) -> bool:
+    """A TOML file with `[[case]]` tables and no network: a regression suite (`cosim regress`), not a scenario."""
+    from cosim.scenario import tomllib
+
+    try:
+        data = tomllib.loads(path.read_text(encoding="utf-8-sig"))
+    except (OSError, ValueError):
+        return False  # not TOML (or not a file): the scenario loader says so
+    return isinstance(data.get("case"), list) and "network" not in data
+
+
 def run_command(args: argparse.Namespace) -> int:
     from cosim.scenario import ScenarioError, dump_scenario, load_scenario
     from cosim.study.spec import StudyError, study_base_scenario
@@ -154,6 +165,10 @@ def run_command(args: argparse.Namespace) -> int:
             file=sys.stderr,
         )
         args.scenario = Path(shown)
+    if base is None and _is_suite_file(args.scenario):  # it was "unknown key 'case'"
+        return _error(
+            f"{args.scenario} is a regression suite file: run it with `cosim regress {args.scenario}`"
+        )
     try:
         scenario = load_scenario(args.scenario)
         overrides = {

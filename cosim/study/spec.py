@@ -331,7 +331,7 @@ def study_base_scenario(path: str | Path) -> Path | None:
     run` given a study file runs its base scenario. A study file that does not validate raises StudyError; a file
     that is not TOML is left to the scenario loader to report."""
     try:
-        data = tomllib.loads(Path(path).read_text(encoding="utf-8"))
+        data = tomllib.loads(Path(path).read_text(encoding="utf-8-sig"))
     except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError):
         return None
     # `scenario` is no scenario key: a file with one is a study file, with or without axes (one episode per
@@ -348,11 +348,19 @@ def load_study(path: str | Path) -> StudySpec:
     if not p.is_file():
         raise StudyError(f"{where}: no such study file")
     try:
-        data = tomllib.loads(p.read_text(encoding="utf-8"))
+        data = tomllib.loads(p.read_text(encoding="utf-8-sig"))
     except tomllib.TOMLDecodeError as exc:
         raise StudyError(f"{where}: invalid TOML: {exc}") from None
     except UnicodeDecodeError as exc:
         raise StudyError(f"{where}: invalid TOML: not UTF-8 text ({exc})") from None
+    # another kind of file read an "unknown key 'duration_s'" (a scenario) or "'case'" (a suite)
+    if "scenario" not in data and "network" in data:
+        raise StudyError(
+            f"{where}: is a scenario file, not a study file (`cosim run {where}` runs it; a study file names its "
+            'base scenario: scenario = "...")'
+        )
+    if "scenario" not in data and isinstance(data.get("case"), list):
+        raise StudyError(f"{where}: is a regression suite file, not a study file (`cosim regress {where}`)")
     return parse_study(data, p.resolve(), where=where)
 
 
@@ -393,7 +401,7 @@ def parse_study(data: Mapping[str, Any], path: Path, where: str | None = None) -
     if not scenario.is_file():
         raise fail("scenario", "file does not exist", str(scenario))
     try:
-        base = tomllib.loads(scenario.read_text(encoding="utf-8"))
+        base = tomllib.loads(scenario.read_text(encoding="utf-8-sig"))
     except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
         raise fail("scenario", f"is not valid TOML ({exc})", str(scenario)) from None
     # the base alone must be a valid scenario: its own errors name its own file

@@ -103,7 +103,7 @@ def load_suite(path: str | Path) -> Suite:
     if not p.is_file():
         raise SuiteError(f"{where}: no such suite file")
     try:
-        data = tomllib.loads(p.read_text(encoding="utf-8"))
+        data = tomllib.loads(p.read_text(encoding="utf-8-sig"))
     except tomllib.TOMLDecodeError as exc:
         raise SuiteError(f"{where}: invalid TOML: {exc}") from None
     except UnicodeDecodeError as exc:
@@ -113,6 +113,10 @@ def load_suite(path: str | Path) -> Suite:
     def fail(key: str, what: str, got: object) -> SuiteError:
         return SuiteError(f"{where}: {key} {what} (got {got!r})")
 
+    if "case" not in data and "network" in data:  # it read "unknown key 'duration_s'"
+        raise SuiteError(f"{where}: is a scenario file, not a suite file (`cosim run {where}` runs it)")
+    if "case" not in data and isinstance(data.get("scenario"), str):
+        raise SuiteError(f"{where}: is a study file, not a suite file (`cosim study {where}` runs it)")
     for k in data:
         if k not in SUITE_KEYS:
             raise SuiteError(f"{where}: unknown key '{k}' (valid: {', '.join(SUITE_KEYS)})")
