@@ -21,6 +21,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from cosim.errors import check_out_dir, is_user_error
 from cosim.study.results import shown_path
 from perception.jsonio import write_json
 
@@ -303,7 +304,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     if args.n < 10:
         print(f"error: --n must be >= 10 (got {args.n})", file=sys.stderr)
         return 2
+    if args.seed < 0:  # numpy's own message ("expected non-negative integer") named no option
+        print(f"error: --seed must be >= 0 (got {args.seed})", file=sys.stderr)
+        return 2
     try:
+        check_out_dir(Path(args.out))  # before the work: a file there lost the evaluation at the end
         conds = CONDITIONS
         if args.conditions:
             unknown = sorted(set(args.conditions) - {c[0] for c in CONDITIONS})
@@ -311,7 +316,10 @@ def main(argv: Sequence[str] | None = None) -> int:
                 raise ValueError(f"--conditions: unknown {unknown} (valid: {[c[0] for c in CONDITIONS]})")
             conds = tuple(c for c in CONDITIONS if c[0] in args.conditions)
         res = evaluate_conditions(args.model, args.n, args.seed, conds, families=args.families)
-    except (OSError, ValueError) as exc:
+    except Exception as exc:  # noqa: BLE001 - a bug (not bad input) is raised again
+        # a weights folder without a model card raised WeightsError with a traceback
+        if not (isinstance(exc, (OSError, ValueError)) or is_user_error(exc)):
+            raise
         print(f"error: {exc}", file=sys.stderr)
         return 2
     out = Path(args.out)

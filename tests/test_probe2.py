@@ -288,3 +288,86 @@ def test_a_file_of_another_kind_is_named_as_such(tmp_path: Path, capsys: pytest.
         rc, _, err = _cli(argv, capsys)
         assert rc == 2 and err.startswith(start), (argv, err)
     assert not Path(out).exists()
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# Perception commands: validation before any work (no training, no evaluation is run here)
+# ----------------------------------------------------------------------------------------------------------------
+
+
+def test_condition_eval_refuses_bad_options_before_the_work(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from cosim.condition_eval import main as condition_eval
+
+    afile = tmp_path / "afile"
+    afile.write_text("")
+    empty = tmp_path / "weights"
+    empty.mkdir()
+    cases = [
+        # numpy's "expected non-negative integer" named no option
+        (["--seed", "-1"], "error: --seed must be >= 0 (got -1)"),
+        # an existing file as --out: the whole evaluation ran, then mkdir raised (traceback, results lost)
+        (["--out", str(afile), "--conditions", "clear"], f"error: --out {afile}: exists and is not a folder"),
+        # a weights folder without a model card: a WeightsError traceback, exit 1
+        (
+            ["--model", str(empty), "--out", str(tmp_path / "o")],
+            f"error: {empty}/model_card.json: no model card",
+        ),
+    ]
+    for argv, start in cases:
+        capsys.readouterr()
+        assert condition_eval(["--n", "10", *argv]) == 2, argv
+        err = capsys.readouterr().err
+        assert err.startswith(start) and "Traceback" not in err, (argv, err)
+    assert not (tmp_path / "o").exists()
+
+
+def test_train_ship_is_refused_for_a_recipe_that_is_not_the_shipped_ensembles(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    # --ship overwrites perception/weights: `--profile quick --ship` replaced the paper's ensemble with a
+    # two-minute model, `--profile full --scenes all_conditions --ship` with an all-conditions one
+    import cosim.commands.train as train_cmd
+
+    def no_work(*args: object, **kwargs: object) -> None:  # fault injection: a refusal must come before these
+        raise AssertionError("training or shipping started")
+
+    monkeypatch.setattr(train_cmd, "train_profile", no_work)
+    monkeypatch.setattr(train_cmd, "ship", no_work)
+    out = str(tmp_path / "t")
+    cases = [
+        (
+            ["--profile", "quick"],
+            "error: --ship replaces a shipped ensemble: use --profile full or all_conditions",
+        ),
+        (["--profile", "full", "--scenes", "all_conditions"], "drop --scenes (got --scenes all_conditions)"),
+        (["--profile", "full", "--stereo", "siamese"], "drop --stereo (got --stereo siamese)"),
+    ]
+    for argv, part in cases:
+        rc, _, err = _cli(["train", *argv, "--ship", "--out", out, "--no-progress"], capsys)
+        assert rc == 2 and err.startswith("error: --ship replaces") and part in err, (argv, err)
+    assert not Path(out).exists()
+
+
+def test_evaluate_takes_a_shipped_model_by_name(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    # perception.model and condition_eval's --model take "all_conditions"; evaluate's said "no such weights folder"
+    # (a bad --dense after it shows that --model passed, before anything runs)
+    rc, _, err = _cli(
+        [
+            "evaluate",
+            "--model",
+            "all_conditions",
+            "--dense",
+            str(tmp_path / "no"),
+            "--out",
+            str(tmp_path / "e"),
+        ],
+        capsys,
+    )
+    assert rc == 2 and err.startswith(f"error: --dense {tmp_path / 'no'}: no such checkpoint folder")
+    rc, _, err = _cli(["evaluate", "--model", "nope", "--out", str(tmp_path / "e")], capsys)
+    assert rc == 2 and err.startswith(
+        "error: --model nope: no such weights folder, nor a shipped model (paper"
+    )
+    assert not (tmp_path / "e").exists()

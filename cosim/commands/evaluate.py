@@ -26,8 +26,9 @@ def register(subparsers: Any) -> None:
         "--model",
         type=Path,
         default=None,
-        metavar="DIR",
-        help="weights directory (default: the shipped weights)",
+        metavar="DIR|NAME",
+        help="weights directory, or a shipped model by name: paper, all_conditions (default: the shipped paper "
+        "weights)",
     )
     p.add_argument(
         "--dense",
@@ -79,7 +80,15 @@ def _main(args: argparse.Namespace) -> int:
     if args.seed < 0:
         raise InputError(f"--seed must be >= 0 (got {args.seed})")
     if args.model is not None and not args.model.is_dir():
-        raise InputError(f"--model {args.model}: no such weights folder")
+        from perception.models import MODELS, model_dir
+
+        # a shipped model by name, as perception.model and condition_eval's --model take it
+        if str(args.model) not in MODELS.names():
+            raise InputError(
+                f"--model {args.model}: no such weights folder, nor a shipped model "
+                f"({', '.join(MODELS.names())})"
+            )
+        args.model = model_dir(str(args.model))
     if args.dense is not None and not args.dense.is_dir():
         raise InputError(f"--dense {args.dense}: no such checkpoint folder")
     res = run_evaluation(

@@ -85,6 +85,23 @@ def run(args: argparse.Namespace) -> int:
         profile = get_profile(args.profile)
     except ValueError as exc:
         raise InputError(f"--profile: {exc}") from exc
+    if args.ship:
+        # --ship replaces a shipped ensemble, which stays reproducible by its profile's recipe: a quick run or a
+        # changed scene distribution / stereo input overwrote the paper's clear-weather ensemble
+        if profile.name == "quick":
+            raise InputError(
+                "--ship replaces a shipped ensemble: use --profile full or all_conditions (got quick)"
+            )
+        stereo = {p.stereo for p in profile.paths}
+        for option, value, own in (
+            ("--scenes", args.scenes, {profile.scenes}),
+            ("--stereo", args.stereo, stereo),
+        ):
+            if value is not None and own != {value}:
+                raise InputError(
+                    f"--ship replaces the shipped {profile.name} ensemble, made by the profile's own recipe: "
+                    f"drop {option} (got {option} {value})"
+                )
     if args.stereo is not None:
         profile = profile.with_stereo(args.stereo)
     if args.threads is not None:
