@@ -371,3 +371,42 @@ def test_evaluate_takes_a_shipped_model_by_name(tmp_path: Path, capsys: pytest.C
         "error: --model nope: no such weights folder, nor a shipped model (paper"
     )
     assert not (tmp_path / "e").exists()
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# cosim report / cosim regress on files in odd states
+# ----------------------------------------------------------------------------------------------------------------
+
+
+def test_report_takes_the_results_table_itself(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    # `cosim report DIR/results.parquet` read "DIR/results.parquet/results.parquet: no such file"
+    _write(tmp_path, BASE, "base.toml")
+    st = _write(tmp_path, 'scenario = "base.toml"\nrender = false\ncontrollers = ["nominal"]\n', "st.toml")
+    out = tmp_path / "out"
+    assert _cli(["study", str(st), "--out", str(out), "--workers", "1", "--no-progress"], capsys)[0] == 0
+    (out / "report.md").unlink()
+    rc, stdout, _ = _cli(["report", str(out / "results.parquet")], capsys)
+    assert rc == 0 and f"report: {out / 'report.md'}" in stdout and (out / "report.md").is_file()
+
+
+def test_a_hand_edited_reference_file_is_read_or_named_clearly(tmp_path: Path) -> None:
+    # a BOM read "not valid JSON (Unexpected UTF-8 BOM ...)"; a case that is not a table read "(got dict)"; a
+    # metric edited to a string showed as "25  25" in the table
+    import json
+
+    from cosim.study.suite import Difference, SuiteError, format_table, read_reference
+
+    p = tmp_path / "s.reference.json"
+    good = {"a/safe_tube/oracle/seed0": {"min_gap_m": 25.0}, "b/safe_tube/oracle/seed0": {"min_gap_m": 3.0}}
+    p.write_text(json.dumps(good), encoding="utf-8-sig")
+    assert read_reference(p) == good
+    p.write_text(json.dumps({**good, "b/safe_tube/oracle/seed0": "x"}))
+    with pytest.raises(SuiteError, match=r"'b/safe_tube/oracle/seed0' must map metric -> value \(got 'x'\)"):
+        read_reference(p)
+    p.write_text("[1, 2]")
+    with pytest.raises(SuiteError, match=r"must map case id -> metric -> value \(got a JSON list\)"):
+        read_reference(p)
+    table = format_table(
+        [Difference("a", "min_gap_m", "25", 25.0), Difference("b", "(case)", "present", "ran")]
+    )
+    assert "'25'" in table and "'present'" not in table

@@ -17,7 +17,12 @@ def register(subparsers: Any) -> None:
         "exit codes: 0 written; 2 DIR holds no results.parquet or it cannot be read.",
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    p.add_argument("dir", metavar="DIR", type=Path, help="a study folder written by `cosim study`")
+    p.add_argument(
+        "dir",
+        metavar="DIR",
+        type=Path,
+        help="a study folder written by `cosim study` (or its results.parquet)",
+    )
     p.set_defaults(func=report_command)
 
 
@@ -25,6 +30,8 @@ def report_command(args: argparse.Namespace) -> int:
     from cosim.study.report import rebuild
     from cosim.study.results import RESULTS_FILE
 
+    if args.dir.name == RESULTS_FILE and args.dir.is_file():  # the table itself: its study folder
+        args.dir = args.dir.parent
     path = args.dir / RESULTS_FILE
     if not path.is_file():
         print(f"error: {path}: no such file (is {args.dir} a study folder?)", file=sys.stderr)

@@ -353,24 +353,29 @@ def write_reference(path: Path, now: Mapping[str, Mapping[str, Any]]) -> None:
 
 def read_reference(path: Path) -> dict[str, dict[str, Any]]:
     try:
-        data = json.loads(path.read_text())
+        data = json.loads(path.read_text(encoding="utf-8-sig"))  # an editor's byte-order mark is no error
     except FileNotFoundError:
         raise SuiteError(f"{path}: no reference file (create it with --update)") from None
     except ValueError as exc:
         raise SuiteError(f"{path}: not valid JSON ({exc})") from None
-    if not isinstance(data, dict) or not all(isinstance(v, dict) for v in data.values()):
-        raise SuiteError(f"{path}: must map case id -> metric -> value (got {type(data).__name__})")
+    if not isinstance(data, dict):
+        raise SuiteError(f"{path}: must map case id -> metric -> value (got a JSON {type(data).__name__})")
+    for case, metrics in data.items():  # it read "(got dict)" for a bad case inside a good mapping
+        if not isinstance(metrics, dict):
+            raise SuiteError(f"{path}: {case!r} must map metric -> value (got {metrics!r:.60})")
     return data
 
 
 def format_table(diffs: Sequence[Difference]) -> str:
-    def s(v: Any) -> str:
+    def s(v: Any, metric: str) -> str:
         if isinstance(v, float):
             return f"{v:.6g}"
+        if isinstance(v, str) and metric != "(case)":
+            return repr(v)  # a metric's string in quotes: a hand-edited "25" against 25 read "25  25"
         return str(v)
 
     rows = [("case", "metric", "reference", "now")] + [
-        (d.case, d.metric, s(d.reference), s(d.now)) for d in diffs
+        (d.case, d.metric, s(d.reference, d.metric), s(d.now, d.metric)) for d in diffs
     ]
     widths = [max(len(r[i]) for r in rows) for i in range(4)]
     return "\n".join("  ".join(c.ljust(w) for c, w in zip(r, widths)).rstrip() for r in rows)
