@@ -410,3 +410,37 @@ def test_a_hand_edited_reference_file_is_read_or_named_clearly(tmp_path: Path) -
         [Difference("a", "min_gap_m", "25", 25.0), Difference("b", "(case)", "present", "ran")]
     )
     assert "'25'" in table and "'present'" not in table
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# The other subcommands' options
+# ----------------------------------------------------------------------------------------------------------------
+
+
+def test_other_subcommands_name_a_bad_option(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    afile = tmp_path / "afile"
+    afile.write_text("x")
+    _write(tmp_path, BASE, "base.toml")
+    st = _write(tmp_path, 'scenario = "base.toml"\nrender = false\n', "st.toml")
+    cases = [
+        # the alpha of another controller was silently ignored (the run used none)
+        (
+            ["kinematic", "--alpha", "0.2", "--out", str(tmp_path / "k")],
+            "error: --alpha only applies to --controller fixed_alpha_tube (got --alpha 0.2 with --controller",
+        ),
+        # a file among --out's parents: exit 1, "study stopped: [Errno 20] Not a directory"
+        (
+            ["study", str(st), "--out", str(afile / "x")],
+            f"error: --out {afile / 'x'}: is under {afile}, which",
+        ),
+        # "no scenario files in ..." for a folder that is not there, and for a file
+        (["scenarios", "--dir", str(tmp_path / "nope")], f"error: --dir {tmp_path / 'nope'}: no such folder"),
+        (["scenarios", "--dir", str(afile)], f"error: --dir {afile}: is not a folder"),
+    ]
+    for argv, start in cases:
+        rc, _, err = _cli(argv, capsys)
+        assert rc == 2 and err.startswith(start), (argv, err)
+    assert not (tmp_path / "k").exists()
+    # the documented default still applies to fixed_alpha_tube
+    rc, _, _ = _cli(["kinematic", "--controller", "fixed_alpha_tube", "--out", str(tmp_path / "k")], capsys)
+    assert rc == 0

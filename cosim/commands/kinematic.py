@@ -28,7 +28,12 @@ def register(subparsers: Any) -> None:
     p.add_argument("--seed", metavar="N", type=int, default=0, help="random seed (errors and calibration)")
     built = [n for n in CONTROLLERS if not CONTROLLERS.entry(n).meta.get("external")]
     p.add_argument("--controller", choices=built, default=CONTROLLERS.default, help="controller")
-    p.add_argument("--alpha", type=float, default=0.1, help="miscoverage for --controller fixed_alpha_tube")
+    p.add_argument(
+        "--alpha",
+        type=float,
+        default=None,
+        help="miscoverage for --controller fixed_alpha_tube (default: 0.1; the others take none)",
+    )
     p.set_defaults(func=run)
 
 
@@ -38,7 +43,12 @@ def run(args: argparse.Namespace) -> int:
     check_out_dir(args.out)
     if args.seed < 0:
         raise InputError(f"--seed must be >= 0 (got {args.seed})")
-    alpha = args.alpha if args.controller == "fixed_alpha_tube" else None
+    if args.alpha is not None and args.controller != "fixed_alpha_tube":  # it was silently ignored
+        raise InputError(
+            f"--alpha only applies to --controller fixed_alpha_tube (got --alpha {args.alpha:g} with "
+            f"--controller {args.controller})"
+        )
+    alpha = (0.1 if args.alpha is None else args.alpha) if args.controller == "fixed_alpha_tube" else None
     scenario = KinematicScenario(controller=args.controller, alpha=alpha)
     if alpha is not None:
         n = scenario.n_calibration

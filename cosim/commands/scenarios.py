@@ -29,6 +29,10 @@ def register(subparsers: Any) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.dir is not None and not args.dir.is_dir():
+        what = "is not a folder" if args.dir.exists() else "no such folder"
+        print(f"error: --dir {args.dir}: {what}", file=sys.stderr)
+        return 2
     paths = shipped_scenarios(args.dir)
     if not paths:
         print(f"error: no scenario files in {args.dir or 'sumo_scenarios/'}", file=sys.stderr)

@@ -12,6 +12,8 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from cosim.errors import InputError, check_out_dir
+
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
 
 
@@ -85,6 +87,10 @@ def study_command(args: argparse.Namespace) -> int:
         return _error("--ray-address needs --engine ray")
     if args.out.exists() and not args.out.is_dir():
         return _error(f"--out {args.out} is a file, not a folder")
+    try:  # a file among its parents: it was exit 1, "study stopped: [Errno 20] Not a directory"
+        check_out_dir(args.out)
+    except InputError as exc:
+        return _error(str(exc))
     pool: LocalPool | None = None
     if args.engine == "local" and not (args.out / STUDY_FILE).exists():
         # a fresh study folder: every episode is still to run, so the workers start (and import what an
