@@ -219,7 +219,7 @@ def run_study(
 
 
 def _prewarm_report_imports() -> None:
-    """Import what the report needs (matplotlib, scipy.special, pyarrow: about 1.5 s of CPU) on a thread while the
+    """Import what the report needs (matplotlib and pyarrow: about 0.5 s of CPU) on a thread while the
     workers run the episodes, so that the serial tail after the last episode is only the report's own work. The
     main thread only waits on the workers meanwhile; Python's import lock makes a later import wait for this one
     instead of doing it twice. The thread runs at the process's own priority: niced, it held the import lock
@@ -234,7 +234,6 @@ def _prewarm_report_imports() -> None:
             matplotlib.use("Agg")
             import matplotlib.pyplot  # noqa: F401
             import pyarrow.parquet  # noqa: F401
-            import scipy.special  # noqa: F401
         except Exception:  # noqa: BLE001 - a failed prewarm only means the report imports them itself
             pass
 

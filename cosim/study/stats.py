@@ -1,5 +1,10 @@
 """Intervals for study reports: Clopper-Pearson for episode rates, an episode-clustered interval for coverage.
 
+The two special functions they need (the inverse regularised incomplete beta function and the Student t
+quantile) are computed here, in double precision, instead of imported from scipy.special: its import costs
+0.17-0.27 s of CPU, serial on every study's report and on `cosim report` (tests/statistical checks them against
+scipy to 1e-12).
+
 Steps within one closed-loop episode are strongly correlated (design effects of 2.6-70x were measured), so a
 coverage pooled over steps gets its interval from the episodes (a delete-one-episode jackknife of the ratio
 estimator, on the logit scale), not from a per-step binomial. Both are checked by simulation in tests/statistical.
@@ -11,13 +16,101 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+_TINY = 1e-300
+_EPS = 1e-16
+
+
+def _beta_cf(a: float, b: float, x: float) -> float:
+    """Continued fraction of the incomplete beta function (modified Lentz), converging for x < (a+1)/(a+b+2)."""
+    qab, qap, qam = a + b, a + 1.0, a - 1.0
+    c, d = 1.0, 1.0 - qab * x / qap
+    d = 1.0 / (d if abs(d) > _TINY else _TINY)
+    h = d
+    for m in range(1, 20_000):
+        m2 = 2 * m
+        for aa in (
+            m * (b - m) * x / ((qam + m2) * (a + m2)),
+            -(a + m) * (qab + m) * x / ((a + m2) * (qap + m2)),
+        ):
+            d = 1.0 + aa * d
+            d = 1.0 / (d if abs(d) > _TINY else _TINY)
+            c = 1.0 + aa / c
+            c = c if abs(c) > _TINY else _TINY
+            delta = d * c
+            h *= delta
+        if abs(delta - 1.0) < _EPS:
+            return h
+    raise ArithmeticError(f"incomplete beta: no convergence for a={a}, b={b}, x={x}")  # pragma: no cover
+
+
+def _log_beta_pdf(a: float, b: float, x: float) -> float:
+    """log of x^(a-1) (1-x)^(b-1) / B(a, b), for 0 < x < 1."""
+    return (
+        math.lgamma(a + b)
+        - math.lgamma(a)
+        - math.lgamma(b)
+        + (a - 1.0) * math.log(x)
+        + (b - 1.0) * math.log1p(-x)
+    )
+
+
+def betainc(a: float, b: float, x: float) -> float:
+    """Regularised incomplete beta function I_x(a, b) for a, b > 0 and 0 <= x <= 1."""
+    if not (a > 0 and b > 0 and 0.0 <= x <= 1.0):
+        raise ValueError(f"betainc needs a, b > 0 and 0 <= x <= 1 (got a={a}, b={b}, x={x})")
+    if x == 0.0 or x == 1.0:
+        return x
+    front = math.exp(
+        math.lgamma(a + b) - math.lgamma(a) - math.lgamma(b) + a * math.log(x) + b * math.log1p(-x)
+    )
+    if x < (a + 1.0) / (a + b + 2.0):
+        return front * _beta_cf(a, b, x) / a
+    return 1.0 - front * _beta_cf(b, a, 1.0 - x) / b
+
+
+def betaincinv(a: float, b: float, p: float) -> float:
+    """The x in [0, 1] with I_x(a, b) = p: Newton's method on the bracket [lo, hi], bisection where a step
+    would leave it (I_x is increasing in x, so the bracket always holds the root)."""
+    if not (a > 0 and b > 0 and 0.0 <= p <= 1.0):
+        raise ValueError(f"betaincinv needs a, b > 0 and 0 <= p <= 1 (got a={a}, b={b}, p={p})")
+    if p == 0.0 or p == 1.0:
+        return p
+    lo, hi = 0.0, 1.0
+    x = min(max(a / (a + b), 1e-3), 1.0 - 1e-3)  # the mean: a start inside the bracket
+    for _ in range(400):
+        f = betainc(a, b, x) - p
+        if f == 0.0:
+            return x
+        if f < 0.0:
+            lo = x
+        else:
+            hi = x
+        log_pdf = _log_beta_pdf(a, b, x)
+        nxt = x - f / math.exp(log_pdf) if -700.0 < log_pdf < 700.0 else math.nan
+        if not lo < nxt < hi:  # also NaN: a flat or overflowing density here
+            nxt = 0.5 * (lo + hi)
+        if abs(nxt - x) <= 4 * _EPS * max(nxt, _TINY) or hi - lo <= 4 * _EPS * max(hi, _TINY):
+            return nxt
+        x = nxt
+    return x  # pragma: no cover - the bracket halves at worst, so 400 steps reach double precision
+
+
+def t_quantile(df: float, p: float) -> float:
+    """Quantile of Student's t distribution with df > 0 degrees of freedom at 0 < p < 1.
+
+    P(|T| > t) = I_{df / (df + t^2)}(df / 2, 1 / 2), so t follows from the inverse incomplete beta."""
+    if not (df > 0 and 0.0 < p < 1.0):
+        raise ValueError(f"t_quantile needs df > 0 and 0 < p < 1 (got df={df}, p={p})")
+    if p == 0.5:
+        return 0.0
+    tail = 2.0 * min(p, 1.0 - p)
+    x = betaincinv(0.5 * df, 0.5, tail)
+    t = math.sqrt(df * (1.0 - x) / x) if x > 0 else math.inf
+    return t if p > 0.5 else -t
+
 
 def clopper_pearson(k: int, n: int, confidence: float = 0.95) -> tuple[float, float]:
     """Exact (conservative) binomial interval for k successes in n trials; (0, 1) when n = 0."""
-    # scipy.special, not scipy.stats: the same inverse regularised incomplete beta (beta.ppf calls it), without
-    # scipy.stats' ~2 s import, which was the largest fixed cost of a small study's report
-    from scipy.special import betaincinv
-
     if not 0 <= k <= n:
         raise ValueError(f"need 0 <= k <= n (got k={k}, n={n})")
     if n == 0:
@@ -52,7 +145,6 @@ def clustered_rate(hits: Sequence[float], trials: Sequence[float], confidence: f
     binomial one.
     """
     import numpy as np
-    from scipy.special import stdtrit  # Student t quantile (scipy.stats.t.ppf without its import cost)
 
     pairs = [(float(y), float(n)) for y, n in zip(hits, trials) if n > 0]
     m = len(pairs)
@@ -75,7 +167,7 @@ def clustered_rate(hits: Sequence[float], trials: Sequence[float], confidence: f
     loo = np.clip(loo, 1e-12, 1 - 1e-12)
     logits = np.log(loo / (1 - loo))
     se = math.sqrt((m - 1) / m * float(((logits - logits.mean()) ** 2).sum()))
-    q = float(stdtrit(m - 1, 0.5 + confidence / 2))
+    q = t_quantile(m - 1, 0.5 + confidence / 2)
     centre = math.log(r / (1 - r))
     lo = 1.0 / (1.0 + math.exp(-(centre - q * se)))
     hi = 1.0 / (1.0 + math.exp(-(centre + q * se)))

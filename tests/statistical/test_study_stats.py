@@ -1,5 +1,6 @@
 """The study report's intervals, checked against scipy and by simulation.
 
+- The report's own special functions (inverse incomplete beta, Student t quantile) equal scipy.special's.
 - Clopper-Pearson equals scipy's exact binomial interval, and its exact coverage (summed over the binomial pmf) is
   >= 95 % at every p.
 - The episode-clustered coverage interval holds its 95 % on correlated (beta-binomial) episodes, where the per-step
@@ -9,12 +10,57 @@
 from __future__ import annotations
 
 import math
+import subprocess
+import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
-from scipy import stats
+from scipy import special, stats
 
-from cosim.study.stats import clopper_pearson, clustered_rate, ecdf
+from cosim.study.stats import betainc, betaincinv, clopper_pearson, clustered_rate, ecdf, t_quantile
+
+ROOT = Path(__file__).resolve().parents[2]
+SHAPES = [0.5, 1.0, 2.0, 3.0, 7.0, 30.0, 101.0, 999.0, 5000.0]
+LEVELS = [1e-6, 1e-3, 0.025, 0.1, 0.5, 0.9, 0.975, 0.999, 1 - 1e-6]
+
+
+@pytest.mark.parametrize("a", SHAPES)
+def test_incomplete_beta_and_its_inverse_match_scipy(a: float) -> None:
+    for b in SHAPES:
+        for p in LEVELS:
+            ref = float(special.betaincinv(a, b, p))
+            x = betaincinv(a, b, p)
+            assert x == pytest.approx(ref, rel=1e-10, abs=1e-13), (a, b, p)
+            for xx in (ref, 0.3, 0.999):
+                assert betainc(a, b, xx) == pytest.approx(float(special.betainc(a, b, xx)), abs=5e-11), (
+                    a,
+                    b,
+                    xx,
+                )
+    assert betaincinv(a, 2.0, 0.0) == 0.0 and betaincinv(a, 2.0, 1.0) == 1.0
+    with pytest.raises(ValueError, match="betaincinv needs"):
+        betaincinv(a, -1.0, 0.5)
+
+
+def test_t_quantile_matches_scipy() -> None:
+    for df in (1, 2, 3, 5, 10, 29, 100, 1000, 10_000):
+        for p in (0.0005, 0.025, 0.1, 0.4, 0.6, 0.9, 0.95, 0.975, 0.995, 0.9995):
+            assert t_quantile(df, p) == pytest.approx(float(special.stdtrit(df, p)), rel=1e-10), (df, p)
+        assert t_quantile(df, 0.5) == 0.0
+    with pytest.raises(ValueError, match="t_quantile needs"):
+        t_quantile(3, 1.0)
+
+
+def test_the_report_statistics_import_no_scipy() -> None:
+    """scipy.special costs 0.17-0.27 s of CPU to import, serial on a study's report: the intervals do without."""
+    code = (
+        "import sys; from cosim.study.stats import clopper_pearson, clustered_rate; "
+        "clopper_pearson(3, 10); clustered_rate([8.0, 9.0, 7.0], [10.0, 10.0, 10.0]); "
+        "print(sorted(m for m in sys.modules if m.split('.')[0] == 'scipy'))"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT)
+    assert out.stdout.strip() == "[]", out.stdout + out.stderr
 
 
 @pytest.mark.parametrize("n", [1, 7, 30, 100])
