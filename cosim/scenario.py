@@ -506,7 +506,7 @@ class Scenario:
         if weather is not None:
             _check_choice(where, "weather.kind", weather, weather_kinds())
             w = dataclasses.replace(s.weather, kind=weather)
-            if weather != "clear" and getattr(w, "intensity", 1.0) == 0.0:
+            if weather not in ("clear", s.weather.kind) and getattr(w, "intensity", 1.0) == 0.0:
                 w = dataclasses.replace(w, intensity=0.7)  # "rain at zero intensity" is clear weather
             s = dataclasses.replace(s, weather=w)
         if seed is not None:

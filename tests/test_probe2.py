@@ -444,3 +444,34 @@ def test_other_subcommands_name_a_bad_option(tmp_path: Path, capsys: pytest.Capt
     # the documented default still applies to fixed_alpha_tube
     rc, _, _ = _cli(["kinematic", "--controller", "fixed_alpha_tube", "--out", str(tmp_path / "k")], capsys)
     assert rc == 0
+
+
+def test_a_weather_intensity_axis_of_zero_is_run_at_zero_under_a_weathers_factor(tmp_path: Path) -> None:
+    # the factor is applied as an override, which turns "rain at intensity 0" into 0.7 (rain at 0 is clear
+    # weather): the axis point 0 ran at 0.7, recorded as 0 in results.parquet, and sat beside the 0.7 point
+    from cosim.scenario import tomllib  # tomli on Python 3.10
+    from cosim.study.spec import load_study
+
+    _write(tmp_path, BASE, "base.toml")
+    st = _write(
+        tmp_path,
+        'scenario = "base.toml"\nrender = false\nweathers = ["rain", "fog"]\n'
+        '[axes]\n"weather.intensity" = [0.0, 0.7]\n',
+        "st.toml",
+    )
+    spec = load_study(st)
+    seen = {}
+    for c in spec.combinations():
+        for v in (0.0, 0.7):
+            w = tomllib.loads(spec.episode(c, {"weather.intensity": v}).scenario_toml)["weather"]
+            assert (w["kind"], w["intensity"]) == (c.weather, v)
+            seen[(c.weather, v)] = spec.episode(c, {"weather.intensity": v}).id
+    assert len(set(seen.values())) == 4
+    # without an intensity axis the factor keeps its default on a clear base of intensity 0 (shipped bases)
+    clear0 = _write(tmp_path, BASE + '\n[weather]\nkind = "clear"\nintensity = 0.0\n', "base.toml")
+    assert clear0.exists()
+    spec = load_study(
+        _write(tmp_path, 'scenario = "base.toml"\nrender = false\nweathers = ["rain"]\n', "s2.toml")
+    )
+    w = tomllib.loads(spec.episode(spec.combinations()[0], {}).scenario_toml)["weather"]
+    assert (w["kind"], w["intensity"]) == ("rain", 0.7)

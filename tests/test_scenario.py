@@ -127,7 +127,9 @@ def test_with_overrides_returns_a_validated_copy(tmp_path: Path) -> None:
         ScenarioError, match=r"override: controller.name must be one of conformal_tube, .*\(got 'x'\)"
     ):
         s.with_overrides(controller="x")
-    with pytest.raises(ScenarioError, match=r"override: seed must be an integer in \[0, 2147483647\] \(got -2\)"):
+    with pytest.raises(
+        ScenarioError, match=r"override: seed must be an integer in \[0, 2147483647\] \(got -2\)"
+    ):
         s.with_overrides(seed=-2)
 
 
@@ -328,7 +330,9 @@ def test_route_must_be_connected_and_loop_fits(tmp_path: Path) -> None:
 def test_traffic_lead_needs_an_ego_position(tmp_path: Path) -> None:
     text = replace(BASE, 'behaviour = "profile"', 'behaviour = "traffic"')
     text = replace(text, "profile = [[0.0, 15.0], [5.0, 10.0]]", "")
-    text = replace(text, "start_position_m = 150.0\n", "")  # no dedicated lead: refused (tests/test_probe2.py)
+    text = replace(
+        text, "start_position_m = 150.0\n", ""
+    )  # no dedicated lead: refused (tests/test_probe2.py)
     with pytest.raises(
         ScenarioError, match=r"ego\[0\].position_m is required when lead.behaviour = 'traffic'"
     ):

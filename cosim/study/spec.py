@@ -215,6 +215,12 @@ class StudySpec:
         for key, v in point.items():
             as_int = float(v).is_integer() and (key in ints or _is_int_key(self.base, key))
             _set_dotted(data, key, int(v) if as_int else float(v))
+        weather: str | None = factors.weather
+        if "weather.intensity" in point:
+            # the axis's intensity stands: as an override, "rain" on an intensity of 0 becomes 0.7 (rain at 0 is
+            # clear weather), which ran an axis point of 0 at 0.7 and recorded it as 0
+            data["weather"]["kind"] = factors.weather
+            weather = None
         shown = ", ".join(f"{k} = {v:g}" for k, v in point.items())
         where = (
             f"{self.shown or self.path} (scenario {self.scenario.name}{' with ' + shown if shown else ''})"
@@ -224,7 +230,7 @@ class StudySpec:
             s = s.with_overrides(
                 controller=factors.controller,
                 perception=factors.perception,
-                weather=factors.weather,
+                weather=weather,
                 seed=factors.seed,
                 where=where,
             )
