@@ -19,7 +19,7 @@ import math
 import sys
 import typing
 import xml.etree.ElementTree as ET
-from collections.abc import Mapping, Sequence
+from collections.abc import Collection, Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
@@ -483,10 +483,13 @@ class Scenario:
         seed: int | None = None,
         where: str | None = None,
         cli: bool = False,
+        keep_settings: Collection[str] = (),
     ) -> Scenario:
         """A copy with the CLI's overrides applied (names validated like the file's). ``where`` names the source
         in errors (default ``override``); ``cli``: the overrides are `cosim run`'s options, and errors name them
-        (``--seed must be ...``; a file setting refused by the new controller: ``<file> with --controller X``)."""
+        (``--seed must be ...``; a file setting refused by the new controller: ``<file> with --controller X``).
+        ``keep_settings``: controller.settings keys that stand across a controller switch (a study's axis values;
+        otherwise a value equal to the old controller's default gives way to the new one's)."""
         s = self
         where = (str(self.path) if cli else "override") if where is None else where
         if controller is not None:
@@ -499,7 +502,9 @@ class Scenario:
                 s = dataclasses.replace(s, controller=dataclasses.replace(s.controller, name=controller))
             if controller != self.controller.name:
                 switched = f"{where} with {'--controller ' if cli else 'controller '}{controller}"
-                s = dataclasses.replace(s, controller=_resettle(self.controller, s.controller, switched))
+                s = dataclasses.replace(
+                    s, controller=_resettle(self.controller, s.controller, switched, keep_settings)
+                )
         if perception is not None:
             _check_choice(where, "perception.provider", perception, providers().names())
             s = dataclasses.replace(s, perception=dataclasses.replace(s.perception, provider=perception))
@@ -1411,9 +1416,12 @@ def _controller_settings_class(name: str) -> type | None:
     return cls if isinstance(cls, type) else _optional_class("control", "MPCSettings")
 
 
-def _resettle(old: ControllerSpec, new: ControllerSpec, where: str) -> ControllerSpec:
+def _resettle(
+    old: ControllerSpec, new: ControllerSpec, where: str, keep: Collection[str] = ()
+) -> ControllerSpec:
     """A controller switched by override keeps the file's departures from its old controller's defaults and
-    takes the new controller's defaults for the rest (e.g. --controller safe_tube on a paper scenario)."""
+    takes the new controller's defaults for the rest (e.g. --controller safe_tube on a paper scenario). The
+    settings named in ``keep`` (a study's axes) are kept even where they equal the old defaults."""
     old_cls, new_cls = _controller_settings_class(old.name), _controller_settings_class(new.name)
     if old_cls is None or new_cls is None or old_cls is new_cls:
         return new
@@ -1422,7 +1430,7 @@ def _resettle(old: ControllerSpec, new: ControllerSpec, where: str) -> Controlle
     kept = {
         k: v
         for k, v in old.settings.items()
-        if k in new_names and (k not in old_defaults or old_defaults[k] != v)
+        if k in new_names and (k not in old_defaults or old_defaults[k] != v or k in keep)
     }
     settings = _filled(_construct(where, "controller.settings", new_cls, kept))
     return dataclasses.replace(new, settings=settings)

@@ -475,3 +475,31 @@ def test_a_weather_intensity_axis_of_zero_is_run_at_zero_under_a_weathers_factor
     )
     w = tomllib.loads(spec.episode(spec.combinations()[0], {}).scenario_toml)["weather"]
     assert (w["kind"], w["intensity"]) == ("rain", 0.7)
+
+
+def test_a_controller_settings_axis_value_stands_under_a_controllers_factor(tmp_path: Path) -> None:
+    # switching the base's conformal_tube to the factor's safe_tube keeps only the file's departures from the old
+    # defaults: an axis time_gap_s = 0 (conformal_tube's default) ran safe_tube at its own 1.4 s, recorded as 0
+    from cosim.scenario import tomllib  # tomli on Python 3.10
+    from cosim.study.spec import load_study
+
+    _write(tmp_path, BASE + '\n[controller]\nname = "conformal_tube"\n', "base.toml")
+    st = _write(
+        tmp_path,
+        'scenario = "base.toml"\nrender = false\ncontrollers = ["conformal_tube", "safe_tube"]\n'
+        '[axes]\n"controller.settings.time_gap_s" = [0.0, 1.0]\n',
+        "st.toml",
+    )
+    spec = load_study(st)
+    for c in spec.combinations():
+        for v in (0.0, 1.0):
+            ctrl = tomllib.loads(spec.episode(c, {"controller.settings.time_gap_s": v}).scenario_toml)[
+                "controller"
+            ]
+            assert (ctrl["name"], ctrl["settings"]["time_gap_s"]) == (c.controller, v)
+    # without the axis the switch still takes safe_tube's own default (the CLI's --controller, unchanged)
+    spec = load_study(
+        _write(tmp_path, 'scenario = "base.toml"\nrender = false\ncontrollers = ["safe_tube"]\n')
+    )
+    ctrl = tomllib.loads(spec.episode(spec.combinations()[0], {}).scenario_toml)["controller"]
+    assert ctrl["settings"]["time_gap_s"] == 1.4

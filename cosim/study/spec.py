@@ -233,6 +233,9 @@ class StudySpec:
                 weather=weather,
                 seed=factors.seed,
                 where=where,
+                # an axis value equal to the base controller's default gave way to the factor controller's
+                # (time_gap_s = 0 ran safe_tube at its 1.4 s, recorded as 0)
+                keep_settings={k.split(".", 2)[2] for k in point if k.startswith("controller.settings.")},
             )
         except ScenarioError as exc:
             raise StudyError(str(exc)) from None
