@@ -503,3 +503,18 @@ def test_a_controller_settings_axis_value_stands_under_a_controllers_factor(tmp_
     )
     ctrl = tomllib.loads(spec.episode(spec.combinations()[0], {}).scenario_toml)["controller"]
     assert ctrl["settings"]["time_gap_s"] == 1.4
+
+
+def test_a_suite_seed_beyond_sumos_range_is_a_bad_suite(tmp_path: Path) -> None:
+    # seeds = [2147483648] was accepted: SUMO refused its --seed inside the case, exit 1 as if the code regressed
+    from cosim.study.suite import SuiteError, load_suite
+
+    _write(tmp_path, BASE, "base.toml")
+    p = _write(tmp_path, '[[case]]\nscenario = "base.toml"\nseeds = [0, 2147483648]\n', "su.toml")
+    with pytest.raises(
+        SuiteError,
+        match=re.escape(f"{p}: case[0].seeds must be a list of integers in [0, 2147483647] (got [0, "),
+    ):
+        load_suite(p)
+    p.write_text(p.read_text().replace("2147483648", "2147483647"))
+    assert [c.seed for c in load_suite(p).cases] == [0, 2147483647]

@@ -184,9 +184,9 @@ def load_suite(path: str | Path) -> Suite:
         percs = names("perceptions", PROVIDERS)
         seeds = c.get("seeds", [])
         if not isinstance(seeds, list) or any(
-            isinstance(s, bool) or not isinstance(s, int) or s < 0 for s in seeds
-        ):
-            raise fail(f"{ck}.seeds", "must be a list of integers >= 0", seeds)
+            isinstance(s, bool) or not isinstance(s, int) or not 0 <= s < 2**31 for s in seeds
+        ):  # 2^31 and above: SUMO refused its --seed inside the case (exit 1, as if the code had regressed)
+            raise fail(f"{ck}.seeds", "must be a list of integers in [0, 2147483647]", seeds)
         dur = c.get("duration_s")
         if dur is not None and (isinstance(dur, bool) or not isinstance(dur, int | float) or not dur > 0):
             raise fail(f"{ck}.duration_s", "must be a number > 0", dur)
