@@ -518,3 +518,35 @@ def test_a_suite_seed_beyond_sumos_range_is_a_bad_suite(tmp_path: Path) -> None:
         load_suite(p)
     p.write_text(p.read_text().replace("2147483648", "2147483647"))
     assert [c.seed for c in load_suite(p).cases] == [0, 2147483647]
+
+
+@pytest.mark.parametrize(
+    ("sampler", "message"),
+    [
+        ('kind = "grid"\nsamples = 5', r"sampler.samples does not apply to kind = 'grid' .*\(got 5\)"),
+        ('kind = "grid"\nseed = 3', r"sampler.seed does not apply to kind = 'grid' .*\(got 3\)"),
+        (
+            'kind = "random"\nsamples = 2\nbatch = 4',
+            r"sampler.batch only applies to kind = 'cross_entropy' .*\(got 4\)",
+        ),
+        (
+            'kind = "sobol"\nsamples = 2\nsmoothing = 0.5',
+            r"sampler.smoothing only applies to kind = 'cross_entropy'",
+        ),
+        (
+            'kind = "random"\nsamples = 2\nelite_fraction = 0.5',
+            r"sampler.elite_fraction only applies to kind",
+        ),
+    ],
+)
+def test_a_sampler_key_its_kind_never_reads_is_refused(tmp_path: Path, sampler: str, message: str) -> None:
+    # accepted and ignored: a grid with samples = 5 ran its 2 grid points, a random design ignored batch
+    from cosim.study.spec import StudyError, load_study
+
+    _write(tmp_path, BASE, "base.toml")
+    body = 'scenario = "base.toml"\nrender = false\n[sampler]\n{}\n[axes]\n"ego[0].gap_m" = [30.0, 40.0]\n'
+    with pytest.raises(StudyError, match=message):
+        load_study(_write(tmp_path, body.format(sampler), "st.toml"))
+    # the defaults stay accepted (the acceptance checks write `samples = 0` on a grid)
+    for ok in ('kind = "grid"\nsamples = 0\nseed = 0', 'kind = "random"\nsamples = 2\nseed = 4\nbatch = 8'):
+        assert load_study(_write(tmp_path, body.format(ok), "st.toml")).sampler.kind in ("grid", "random")

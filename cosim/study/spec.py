@@ -524,6 +524,20 @@ def _parse_sampler(raw: Any, fail: Any, where: str) -> SamplerSpec:
     kind = raw.get("kind", "grid")
     if kind not in SAMPLERS:
         raise fail("sampler.kind", f"must be one of {', '.join(SAMPLERS)}", kind)
+    # keys a kind never reads were accepted and ignored (a grid with samples = 5 ran its grid); their defaults
+    # are accepted (e.g. `samples = 0` on a grid, as the acceptance checks write it)
+    defaults = {"samples": 0, "seed": 0, "batch": 8, "elite_fraction": 0.3, "smoothing": 1.0}
+    for k, d in defaults.items():
+        if k not in raw or (raw[k] == d and not isinstance(raw[k], bool)):
+            continue
+        if k in ("batch", "elite_fraction", "smoothing") and kind != "cross_entropy":
+            raise fail(f"sampler.{k}", f"only applies to kind = 'cross_entropy' (this is {kind!r})", raw[k])
+        if k in ("samples", "seed") and kind == "grid":
+            raise fail(
+                f"sampler.{k}",
+                "does not apply to kind = 'grid' (a grid runs every point of its axes, draws nothing)",
+                raw[k],
+            )
     samples = raw.get("samples", 0)
     if isinstance(samples, bool) or not isinstance(samples, int) or samples < 0:
         raise fail("sampler.samples", "must be an integer >= 0", samples)
