@@ -87,7 +87,8 @@ def test_a_cross_entropy_range_the_scenario_refuses_in_part_is_refused_before_ru
     with pytest.raises(StudyError, match=r"ego\[0\].gap_m = -1\): ego\[0\].gap_m must be >= 0"):
         load_study(_study(tmp_path, listed))
     # the other samplers' points are all built (and checked) before anything runs: no probe beyond the design
-    assert load_study(_study(tmp_path, body.replace('"cross_entropy"', '"random"'))).axes[0].low == -10.0
+    random = body.replace('"cross_entropy"', '"random"').replace("batch = 2\n", "")  # batch: cross_entropy's
+    assert load_study(_study(tmp_path, random)).axes[0].low == -10.0
 
 
 def test_an_axis_point_error_names_the_study_file_as_given(
