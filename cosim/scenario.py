@@ -16,6 +16,7 @@ from __future__ import annotations
 import csv
 import dataclasses
 import math
+import re
 import sys
 import typing
 import xml.etree.ElementTree as ET
@@ -865,6 +866,18 @@ def parse_scenario(data: Mapping[str, Any], path: Path, where: str | None = None
                 f"{where}: vehicle id {vid!r} is used twice (ego, lead and cut_in ids must differ)"
             )
         seen.add(vid)
+    if traffic.vehicles > 0:  # the background's own ids: SUMO refused the second vehicle at start (exit 1)
+        keyed = [(f"ego[{i}].id", e.id) for i, e in enumerate(egos)]
+        keyed += [("lead.id", lead.id)] if lead.behaviour != "traffic" else []
+        keyed += [("traffic.cut_in.vehicle", traffic.cut_in.vehicle)] if traffic.cut_in is not None else []
+        prefixes = ("bg", "eq") if traffic.equipped_fraction > 0 else ("bg",)
+        for key, vid in keyed:
+            m = re.fullmatch(r"(bg|eq)(\d+)", vid)
+            if m and m.group(1) in prefixes and int(m.group(2)) < traffic.vehicles:
+                raise ScenarioError(
+                    f"{where}: {key} is a background vehicle's id (bg0..bg{traffic.vehicles - 1}"
+                    f"{', equipped eq0..' if 'eq' in prefixes else ''}): choose another (got {_fmt(vid)})"
+                )
     if traffic.cut_in is not None and traffic.cut_in.ego and traffic.cut_in.ego not in {e.id for e in egos}:
         raise ScenarioError(
             f"{where}: traffic.cut_in.ego must name an ego ({', '.join(e.id for e in egos)}) "

@@ -550,3 +550,24 @@ def test_a_sampler_key_its_kind_never_reads_is_refused(tmp_path: Path, sampler: 
     # the defaults stay accepted (the acceptance checks write `samples = 0` on a grid)
     for ok in ('kind = "grid"\nsamples = 0\nseed = 0', 'kind = "random"\nsamples = 2\nseed = 4\nbatch = 8'):
         assert load_study(_write(tmp_path, body.format(ok), "st.toml")).sampler.kind in ("grid", "random")
+
+
+@pytest.mark.parametrize(
+    ("edit", "key", "vid"),
+    [
+        (("[lead]\n", '[lead]\nid = "bg0"\n'), "lead.id", "bg0"),
+        (("[[ego]]\n", '[[ego]]\nid = "bg2"\n'), "ego[0].id", "bg2"),
+        (("[[ego]]\n", '[[ego]]\nid = "eq0"\n'), "ego[0].id", "eq0"),
+    ],
+)
+def test_an_id_of_the_background_traffic_is_refused(
+    tmp_path: Path, edit: tuple[str, str], key: str, vid: str
+) -> None:
+    # the background is named bg0.. (equipped ones eq0..): SUMO refused the second vehicle at start, exit 1
+    traffic = "\n[traffic]\nvehicles = 4\nlanes = [0, 2]\nequipped_fraction = 0.5\n"
+    p = _write(tmp_path, BASE.replace(*edit, 1) + traffic)
+    with pytest.raises(ScenarioError, match=re.escape(f"{p}: {key} is a background vehicle's id (bg0..bg3")):
+        load_scenario(p)
+    # beyond the background's count, or without background traffic, the id is free
+    assert load_scenario(_write(tmp_path, BASE.replace(*edit, 1))).egos
+    assert load_scenario(_write(tmp_path, BASE.replace(*edit, 1) + traffic.replace("4", "0", 1))).egos
