@@ -1087,8 +1087,15 @@ def _check_routes_file(s: Scenario, where: str) -> None:
             vid = el.get("id", "")
             if not vid or any(c in SUMO_ID_FORBIDDEN for c in vid):
                 raise fail(f"has a <{tag}> with an invalid id {vid!r}")
-            if vid in own_ids or (
-                vid.startswith("bg") and vid[2:].isdigit() and int(vid[2:]) < s.traffic.vehicles
+            if (
+                vid in own_ids
+                or (
+                    vid.startswith(
+                        ("bg", "eq") if s.traffic.equipped_fraction > 0 else "bg"
+                    )  # eq<i>: equipped
+                    and vid[2:].isdigit()
+                    and int(vid[2:]) < s.traffic.vehicles
+                )
             ):
                 raise fail(f"has a <{tag}> id {vid!r} that the scenario's own vehicles use")
             vtype = el.get("type")

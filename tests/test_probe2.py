@@ -571,3 +571,17 @@ def test_an_id_of_the_background_traffic_is_refused(
     # beyond the background's count, or without background traffic, the id is free
     assert load_scenario(_write(tmp_path, BASE.replace(*edit, 1))).egos
     assert load_scenario(_write(tmp_path, BASE.replace(*edit, 1) + traffic.replace("4", "0", 1))).egos
+
+
+def test_an_extra_routes_vehicle_named_like_an_equipped_background_car_is_refused(tmp_path: Path) -> None:
+    # bg<i> was checked, eq<i> (the equipped share of the traffic) was not: SUMO failed at start
+    (tmp_path / "extra.rou.xml").write_text(
+        '<routes>\n  <vType id="x" accel="2.6" decel="4.5"/>\n'
+        '  <vehicle id="eq0" type="x" depart="0" departPos="10"><route edges="hw"/></vehicle>\n</routes>\n'
+    )
+    text = BASE.replace("seed = 1\n", 'seed = 1\nroutes = "extra.rou.xml"\n', 1)
+    p = _write(tmp_path, text + "\n[traffic]\nvehicles = 6\nlanes = [0, 2]\nequipped_fraction = 0.5\n")
+    with pytest.raises(
+        ScenarioError, match=r"routes has a <vehicle> id 'eq0' that the scenario's own vehicles use"
+    ):
+        load_scenario(p)
