@@ -56,6 +56,20 @@ def is_user_error(exc: BaseException) -> bool:
     return isinstance(exc, types)
 
 
+def json_option_error(path: Path | None, option: str = "--json") -> str | None:
+    """Why ``path`` cannot take a results file (a folder, or a file among its parents), or None: checked before a
+    measuring command's work, since the file is written after it."""
+    if path is None:
+        return None
+    if path.is_dir():
+        return f"{option} {path}: is a folder, not a file"
+    try:
+        check_out_dir(path.parent, option)
+    except InputError as exc:
+        return str(exc)
+    return None
+
+
 def report_results(compute: Callable[[], Any], json_path: Path | None) -> int:
     """The tail of a measuring command (``python -m cosim.ood_calibration``, ``cosim.presence_calibration``): run
     `compute`; a ValueError, an OSError or any of `USER_ERRORS` (a missing weights folder) is bad input

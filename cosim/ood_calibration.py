@@ -29,7 +29,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from cosim.errors import report_results
+from cosim.errors import json_option_error, report_results
 
 
 def _weather(token: str) -> Any:
@@ -160,6 +160,24 @@ def calibrate(
     return res
 
 
+def _bad_option(args: argparse.Namespace) -> str | None:
+    """The first bad option value, worded ``--option ... (got ...)``, or None."""
+    for opt, v in (("--n-fit", args.n_fit), ("--n-cal", args.n_cal), ("--n-test", args.n_test)):
+        if v < 1:
+            return f"{opt} must be >= 1 (got {v})"
+    if args.seed < 0:
+        return f"--seed must be >= 0 (got {args.seed})"
+    for opt, tokens in (("--weathers", args.weathers), ("--shifted", args.shifted)):
+        for token in tokens:
+            if opt == "--shifted" and token == "unseen_lead":
+                continue
+            try:
+                _weather(token)
+            except ValueError as exc:
+                return f"{opt}: {token!r} is not KIND or KIND:INTENSITY ({exc})"
+    return json_option_error(args.json)
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--model", type=Path, default=None, help="weights directory (default: the shipped one)")
@@ -189,6 +207,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--json", type=Path, default=None, help="also write the results here")
     args = ap.parse_args(argv)
     from perception.ood import OODSettings
+
+    # checked before the minutes of rendering and embedding: a bad --shifted token raised only after them (the
+    # calibration lost), and numpy's or a dataclass's message named no option
+    bad = _bad_option(args)
+    if bad is not None:
+        print(f"error: {bad}", file=sys.stderr)
+        return 2
 
     def compute() -> dict[str, Any]:
         st = OODSettings(image_kind=args.image_kind, image_groups=args.image_groups)

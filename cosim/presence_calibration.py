@@ -25,7 +25,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from cosim.errors import report_results
+from cosim.errors import json_option_error, report_results
 from cosim.study.results import shown_path
 
 DEFAULT_EVAL_SEED = 11
@@ -171,6 +171,20 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--json", type=Path, default=None, help="also write the results here")
     args = ap.parse_args(argv)
     from perception.presence import PresenceSettings
+
+    # checked before the scenes are drawn and embedded (numpy's "expected non-negative integer" came after them)
+    bad = (
+        f"--n-eval must be >= 0 (got {args.n_eval})"
+        if args.n_eval < 0
+        else f"--eval-seed must be >= 0 (got {args.eval_seed})"
+        if args.eval_seed < 0
+        else f"--scenes-cache {args.scenes_cache}: is not a folder"
+        if args.scenes_cache is not None and args.scenes_cache.exists() and not args.scenes_cache.is_dir()
+        else json_option_error(args.json)
+    )
+    if bad is not None:
+        print(f"error: {bad}", file=sys.stderr)
+        return 2
 
     def compute() -> dict[str, Any]:
         st = PresenceSettings() if args.miss_rate is None else PresenceSettings(miss_rate=args.miss_rate)

@@ -585,3 +585,36 @@ def test_an_extra_routes_vehicle_named_like_an_equipped_background_car_is_refuse
         ScenarioError, match=r"routes has a <vehicle> id 'eq0' that the scenario's own vehicles use"
     ):
         load_scenario(p)
+
+
+def test_the_calibration_commands_check_their_options_before_the_work(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # a --shifted typo raised after minutes of rendering and embedding (the calibration lost); negative counts
+    # and seeds started the work, or failed with numpy's "expected non-negative integer"
+    from cosim.ood_calibration import main as ood_main
+    from cosim.presence_calibration import main as presence_main
+
+    afile = tmp_path / "afile"
+    afile.write_text("x")
+    cases = [
+        (ood_main, ["--shifted", "rain:O.7"], "error: --shifted: 'rain:O.7' is not KIND or KIND:INTENSITY"),
+        (ood_main, ["--shifted", "snow"], "error: --shifted: 'snow' is not KIND or KIND:INTENSITY"),
+        (ood_main, ["--weathers", "rain:1.5"], "error: --weathers: 'rain:1.5' is not KIND or KIND:INTENSITY"),
+        (ood_main, ["--n-cal", "-1"], "error: --n-cal must be >= 1 (got -1)"),
+        (ood_main, ["--seed", "-1"], "error: --seed must be >= 0 (got -1)"),
+        (ood_main, ["--json", str(tmp_path)], f"error: --json {tmp_path}: is a folder, not a file"),
+        (presence_main, ["--n-eval", "-1"], "error: --n-eval must be >= 0 (got -1)"),
+        (presence_main, ["--eval-seed", "-1"], "error: --eval-seed must be >= 0 (got -1)"),
+        (presence_main, ["--scenes-cache", str(afile)], f"error: --scenes-cache {afile}: is not a folder"),
+        (
+            presence_main,
+            ["--json", str(afile / "r.json")],
+            f"error: --json {afile}: exists and is not a folder",
+        ),
+    ]
+    for main_of, argv, start in cases:
+        capsys.readouterr()
+        assert main_of([*argv, "--no-save"]) == 2, argv
+        err = capsys.readouterr().err
+        assert err.startswith(start) and "Traceback" not in err, (argv, err)
