@@ -117,6 +117,36 @@ def test_cli_bad_study_exits_2_without_traceback(tmp_path: Path, capsys: pytest.
     assert not (tmp_path / "o").exists()
 
 
+def test_dry_run_checks_every_episode_and_runs_nothing(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    p = _study(tmp_path, GRID, duration_s=2.0)
+    assert main(["study", str(p), "--dry-run"]) == 0
+    out = capsys.readouterr().out
+    assert (
+        "sampler grid: 8 episodes = 2 cells (2 controllers x 1 perceptions x 1 weathers x 1 seeds) x 4 points"
+        in out
+    )
+    assert "axis ego[0].gap_m: 30, 50" in out and "nothing was run" in out
+    assert not (tmp_path / "episodes").exists() and sorted(x.name for x in tmp_path.iterdir()) == [
+        "base.toml",
+        "study.toml",
+    ]
+    # with --out: a resume preview counts the episodes finished there
+    done = tmp_path / "o"
+    assert main(["study", str(p), "--out", str(done), "--workers", "1", "--no-progress"]) == 0
+    capsys.readouterr()
+    assert main(["study", str(p), "--dry-run", "--out", str(done)]) == 0
+    assert f"in {done}: 8 of these 8 episodes already finished" in capsys.readouterr().out
+    # a point the scenario refuses is the same error as a run's, before anything runs; --out is otherwise needed
+    bad = _study(tmp_path, GRID.replace("[30.0, 50.0]", "[30.0, -5.0]"), name="bad.toml")
+    assert main(["study", str(bad), "--dry-run"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"error: {bad}") and "ego[0].gap_m" in err and "Traceback" not in err
+    assert main(["study", str(p)]) == 2
+    assert "--out DIR is required (or --dry-run" in capsys.readouterr().err
+
+
 def test_cosim_run_on_a_study_file_runs_its_base_scenario_and_says_so(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:

@@ -34,6 +34,7 @@ def register(subparsers: Any) -> None:
         "  cosim study sumo_scenarios/studies/braking_lead.toml --out runs/braking\n"
         "  cosim study sumo_scenarios/studies/braking_lead.toml --out runs/braking --resume\n"
         "  cosim study STUDY.toml --out DIR --engine ray --ray-address ray://head:10001\n"
+        "  cosim study sumo_scenarios/studies/penetration.toml --dry-run   # the design and its episode count\n"
         "  cosim report runs/braking          # rebuild report.md from results.parquet",
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
@@ -41,7 +42,11 @@ def register(subparsers: Any) -> None:
         "study", metavar="STUDY", type=Path, help="study file (TOML), e.g. sumo_scenarios/studies/*.toml"
     )
     p.add_argument(
-        "--out", metavar="DIR", type=Path, required=True, help="study folder for results and report"
+        "--out",
+        metavar="DIR",
+        type=Path,
+        default=None,
+        help="study folder for results and report (required unless --dry-run)",
     )
     p.add_argument(
         "--workers",
@@ -68,6 +73,12 @@ def register(subparsers: Any) -> None:
         "finished episodes are always skipped; --resume only says so)",
     )
     p.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
+    p.add_argument(
+        "--dry-run",
+        action="store_true",
+        help="check the study file and the scenario of every episode, print the design and its episode count "
+        "(with --out: how many are finished there), and run nothing",
+    )
     p.set_defaults(func=study_command)
 
 
@@ -76,10 +87,28 @@ def _error(msg: str) -> int:
     return EXIT_BAD_INPUT
 
 
+def _dry_run(args: argparse.Namespace) -> int:
+    from cosim.study.runner import describe_study
+    from cosim.study.spec import StudyError, load_study
+
+    if args.out is not None and args.out.exists() and not args.out.is_dir():
+        return _error(f"--out {args.out} is a file, not a folder")
+    try:
+        lines = describe_study(load_study(args.study), args.out)
+    except StudyError as exc:
+        return _error(str(exc))
+    print("\n".join(lines))
+    return EXIT_OK
+
+
 def study_command(args: argparse.Namespace) -> int:
     from cosim.study import STUDY_FILE
     from cosim.study.executors import LocalPool, default_workers
 
+    if args.dry_run:
+        return _dry_run(args)
+    if args.out is None:
+        return _error("--out DIR is required (or --dry-run to check the study without running it)")
     workers = args.workers if args.workers is not None else default_workers()
     if workers < 1:
         return _error(f"--workers must be >= 1 (got {workers})")

@@ -296,6 +296,67 @@ def _write_text_atomic(path: Path, text: str) -> None:
     os.replace(tmp, path)
 
 
+def describe_study(spec: StudySpec, out: Path | None = None) -> list[str]:
+    """What `cosim study --dry-run` prints: the design and its episode count, after resolving and validating the
+    scenario of every episode a fixed design will run (a cross_entropy search: of its first round, the others
+    depend on the results). Raises StudyError like a run would, for a point the scenario refuses. With `out`, the
+    episodes already finished there (a resume preview)."""
+    combos = spec.combinations()
+    factors = [
+        (name, values)
+        for name, values in (
+            ("controllers", spec.controllers),
+            ("perceptions", spec.perceptions),
+            ("weathers", spec.weathers),
+            ("seeds", tuple(str(s) for s in spec.seeds)),
+        )
+    ]
+    cells = " x ".join(f"{len(v)} {n}" for n, v in factors)
+    lines = [f"{spec.name}: {spec.description}" if spec.description else spec.name]
+    for n, v in factors:
+        lines.append(f"  {n}: {', '.join(v)}")
+    for a in spec.axes:
+        vals = (
+            ", ".join(f"{v:g}" for v in a.values)
+            if a.values
+            else f"range [{a.low:g}, {a.high:g}]"
+            + (f", {a.levels} levels" if spec.sampler.kind == "grid" else "")
+        )
+        lines.append(f"  axis {a.key}: {vals}{' (integer)' if a.integer else ''}")
+    kind = spec.sampler.kind
+    if kind == "cross_entropy":
+        first = [spec.episode(c, p) for c in combos for p in make_sampler(spec.axes, spec.sampler).ask()]
+        budget = spec.sampler.samples * len(combos)
+        lines.append(
+            f"  sampler cross_entropy: up to {budget} episodes ({spec.sampler.samples} per cell x {len(combos)} "
+            f"cells = {cells}), rounds of {spec.sampler.batch}; the {len(first)} points of the first round "
+            "resolve to valid scenarios (the later rounds depend on the results)"
+        )
+        episodes = first
+    else:
+        episodes = list({ep.id: ep for ep in episodes_of(spec)}.values())  # points alike run once
+        per = len(make_sampler(spec.axes, spec.sampler).ask())
+        lines.append(
+            f"  sampler {kind}: {len(episodes)} episodes = {len(combos)} cells ({cells}) x {per} points"
+            + (
+                f" ({len(combos) * per - len(episodes)} alike, run once)"
+                if len(combos) * per > len(episodes)
+                else ""
+            )
+        )
+    base = spec.base.get("duration_s", 30.0)
+    lines.append(
+        f"  base scenario: {shown_path(spec.scenario)} ({base:g} s per episode); every scenario is valid"
+    )
+    if out is not None:
+        done = sum((out / "episodes" / ep.id / RESULT_FILE).is_file() for ep in episodes)
+        lines.append(
+            f"  in {out}: {done} of these {len(episodes)} episodes already finished (a rerun skips them)"
+        )
+    lines.append("nothing was run (--dry-run)")
+    return lines
+
+
 def episodes_of(spec: StudySpec) -> Sequence[EpisodeSpec]:
     """The episodes of a fixed design (grid / random / sobol), without running anything."""
     if spec.sampler.kind == "cross_entropy":
