@@ -7,6 +7,7 @@ import json
 import math
 import os
 import re
+import shutil
 import signal
 import subprocess
 import sys
@@ -472,6 +473,50 @@ def test_a_killed_worker_is_retried_and_a_raising_episode_is_recorded(tmp_path: 
     summary = json.loads((out / "summary.json").read_text())
     assert summary["failed"] == 2 and len(summary["errors"]) == 2
     assert math.isnan(failed[0]["robustness"]) or failed[0]["robustness"] is None
+
+
+@pytest.mark.slow
+def test_retry_failed_reruns_only_the_failed_episodes(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # an ensemble folder with an empty model card passes validation and raises when the episode loads it
+    weights = tmp_path / "weights"
+    weights.mkdir()
+    (weights / "model_card.json").write_text("{}")
+    body = (
+        GRID.replace("render = false\n", "")
+        .replace('"ego[0].gap_m" = [30.0, 50.0]', '"ego[0].gap_m" = [30.0]')
+        .replace('controllers = ["conformal_tube", "nominal"]', 'controllers = ["conformal_tube"]')
+        .replace('perceptions = ["oracle"]', 'perceptions = ["oracle", "ensemble"]')
+    )
+    p = _study(tmp_path, body, duration_s=1.0)
+    base = tmp_path / "base.toml"
+    base.write_text(base.read_text() + f'\n[perception]\nprovider = "ensemble"\nmodel = "{weights}"\n')
+    out = tmp_path / "out"
+    args = ["study", str(p), "--out", str(out), "--workers", "1", "--no-progress"]
+    assert main(args) == 0
+    status = {r["episode_id"]: (r["perception"], r["status"]) for r in _rows(out)}
+    assert sorted(status.values()) == [("ensemble", "failed")] * 2 + [("oracle", "ok")] * 2
+    mtimes = {f.parent.name: f.stat().st_mtime_ns for f in out.glob("episodes/*/result.json")}
+    assert main(args) == 0  # a recorded failure is a result: nothing runs again
+    assert {f.parent.name: f.stat().st_mtime_ns for f in out.glob("episodes/*/result.json")} == mtimes
+    # the cause fixed (the shipped weights in that folder), --retry-failed runs the two failed episodes alone
+    for f in (ROOT / "perception" / "weights").iterdir():  # a copy: a symlink would resolve to another path
+        if f.is_file():
+            shutil.copy(f, weights / f.name)
+    capsys.readouterr()
+    assert main([*args, "--retry-failed"]) == 0
+    assert "2 run now, 2 already done, 0 failed now" in capsys.readouterr().out
+    rows = {r["episode_id"]: r for r in _rows(out)}
+    assert all(r["status"] == "ok" for r in rows.values())
+    for eid, (perception, _) in status.items():
+        d = out / "episodes" / eid
+        if perception == "oracle":
+            assert (d / "result.json").stat().st_mtime_ns == mtimes[eid] and not (
+                d / "result.failed.json"
+            ).exists()
+        else:
+            assert json.loads((d / "result.failed.json").read_text())["status"] == "failed"
 
 
 def test_the_worst_episodes_name_the_study_robustness() -> None:

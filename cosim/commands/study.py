@@ -72,6 +72,12 @@ def register(subparsers: Any) -> None:
         help="go on with a study folder that already holds finished episodes (the default behaviour too: "
         "finished episodes are always skipped; --resume only says so)",
     )
+    p.add_argument(
+        "--retry-failed",
+        action="store_true",
+        help="run again the episodes recorded as failed (after fixing their cause; each old result is kept as "
+        "result.failed.json); without it a recorded failure is a result and a rerun skips it",
+    )
     p.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
     p.add_argument(
         "--dry-run",
@@ -144,6 +150,7 @@ def study_command(args: argparse.Namespace) -> int:
                 address=args.ray_address,
                 progress=not args.no_progress,
                 executor=pool,
+                retry_failed=args.retry_failed,
             )
             pool = None  # run_study closed it
         except StudyError as exc:

@@ -49,6 +49,10 @@ class StudyOutcome:
     """cross_entropy: points the scenario refused (recorded with status ``refused``, not run)."""
 
 
+FAILED_RESULT_FILE = "result.failed.json"
+"""An episode's earlier failed result, kept when `--retry-failed` runs it again."""
+
+
 def _read_result(ep_dir: Path) -> dict[str, Any] | None:
     try:
         return dict(json.loads((ep_dir / RESULT_FILE).read_text()))
@@ -117,8 +121,13 @@ def run_study(
     progress: bool = True,
     report: bool = True,
     executor: Executor | None = None,
+    retry_failed: bool = False,
 ) -> StudyOutcome:
     """Run (or finish) a study in `out`; returns the outcome. Raises StudyError for a bad point or folder.
+
+    `retry_failed`: episodes recorded as failed (an exception, a worker that died for good) are run again, their
+    old result kept as `result.failed.json`; otherwise a recorded failure is a result and is never rerun. A
+    cross-entropy search's later rounds then follow the new results.
 
     `executor`: one already started (e.g. `LocalPool.prestart`, so that its workers start while the study file
     is read); it is closed here. Otherwise one is made from `engine`, `workers` and `address` when the first
@@ -166,6 +175,9 @@ def run_study(
                         continue
                     d = out / "episodes" / ep.id
                     r = _read_result(d)
+                    if r is not None and retry_failed and r.get("status") == "failed":
+                        os.replace(d / RESULT_FILE, d / FAILED_RESULT_FILE)  # the record of the failure stays
+                        r = None
                     if r is not None:
                         results[ep.id] = r
                         continue
