@@ -135,3 +135,40 @@ def test_shipped_suite_passes_and_a_moved_reference_fails(
     assert main(["regress", str(p), "--workers", "1", "--no-progress"]) == 1
     out = capsys.readouterr().out
     assert re.search(rf"{re.escape(case.id)}\s+min_gap_m\s+\S+\s+\S+", out), out
+
+
+def test_case_selection_updates_its_own_references_and_keeps_its_runs(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    p = _suite(
+        tmp_path,
+        f'[[case]]\nscenario = "{SUITE.parent.parent}/hard_brake.toml"\ncontrollers = ["default", "sumo_acc"]\n'
+        'perceptions = ["oracle"]\nduration_s = 2.0\nrender = false\n',
+    )
+    assert main(["regress", str(p), "--update", "--no-progress"]) == 0
+    ref_path = tmp_path / "s.reference.json"
+    ref = json.loads(ref_path.read_text())
+    acc = next(c for c in ref if "/sumo_acc/" in c)
+    own = next(c for c in ref if c != acc)
+    # --update of one case rewrites its reference only: the other's (moved by hand here) stays as it is
+    ref[own]["min_gap_m"] = 123.0
+    ref[acc]["min_gap_m"] = 456.0
+    ref_path.write_text(json.dumps(ref))
+    capsys.readouterr()
+    assert main(["regress", str(p), "--update", "--case", "*/sumo_acc/*", "--no-progress"]) == 0
+    assert "1 of 2 cases (--case)" in capsys.readouterr().out
+    new = json.loads(ref_path.read_text())
+    assert new[own]["min_gap_m"] == 123.0 and new[acc]["min_gap_m"] != 456.0
+    # a selection is compared with its own cases only (the moved one is not run), and --keep keeps its runs
+    keep = tmp_path / "kept"
+    assert main(["regress", str(p), "--case", "*/sumo_acc/*", "--keep", str(keep), "--no-progress"]) == 0
+    folder = keep / acc.replace("/", "__")
+    assert (folder / "scenario.toml").is_file() and json.loads((folder / "result.json").read_text())[
+        "status"
+    ] == "ok"
+    capsys.readouterr()
+    assert main(["regress", str(p), "--case", own, "--keep", str(keep), "--no-progress"]) == 1
+    out = capsys.readouterr().out
+    assert f"rerun {own}: cosim run {keep / own.replace('/', '__') / 'scenario.toml'}" in out
+    assert main(["regress", str(p), "--case", "nothing*"]) == 2
+    assert "--case 'nothing*' matches no case" in capsys.readouterr().err

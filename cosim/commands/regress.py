@@ -26,7 +26,8 @@ def register(subparsers: Any) -> None:
         "case, metric, reference and now; 2 a bad suite file or option.",
         epilog="examples:\n"
         "  cosim regress sumo_scenarios/suites/regression.toml\n"
-        "  cosim regress sumo_scenarios/suites/regression.toml --update   # after a deliberate change",
+        "  cosim regress sumo_scenarios/suites/regression.toml --update   # after a deliberate change\n"
+        "  cosim regress sumo_scenarios/suites/regression.toml --case 'hard_brake*' --keep runs/regress",
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     p.add_argument("suite", metavar="SUITE", type=Path, help="suite file (TOML)")
@@ -38,11 +39,28 @@ def register(subparsers: Any) -> None:
         default=None,
         help=f"parallel cases (default: the core count, here {default_workers()})",
     )
+    p.add_argument(
+        "--case",
+        metavar="PATTERN",
+        action="append",
+        default=[],
+        help="run only the cases whose id matches (shell-style, e.g. 'hard_brake*' or '*/sumo_acc/*'; "
+        "repeatable); with --update only their references are rewritten, the others kept",
+    )
+    p.add_argument(
+        "--keep",
+        metavar="DIR",
+        type=Path,
+        default=None,
+        help="keep each case's resolved scenario and result in DIR/<case id with / as __>/ (`cosim run` on "
+        "that scenario.toml reruns the case alone, with its trace and figures)",
+    )
     p.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
     p.set_defaults(func=regress_command)
 
 
 def regress_command(args: argparse.Namespace) -> int:
+    from cosim.errors import InputError, check_out_dir
     from cosim.study.executors import default_workers
     from cosim.study.suite import (
         SuiteError,
@@ -51,6 +69,7 @@ def regress_command(args: argparse.Namespace) -> int:
         load_suite,
         read_reference,
         run_suite,
+        select_cases,
         write_reference,
     )
 
@@ -59,13 +78,18 @@ def regress_command(args: argparse.Namespace) -> int:
         print(f"error: --workers must be >= 1 (got {workers})", file=sys.stderr)
         return 2
     try:
-        suite = load_suite(args.suite)
-        reference = None if args.update else read_reference(suite.reference_path)
-    except SuiteError as exc:
+        if args.keep is not None:
+            check_out_dir(args.keep, "--keep")
+        whole = load_suite(args.suite)
+        suite = select_cases(whole, args.case)
+        stored = None if args.update and not args.case else read_reference(whole.reference_path)
+        # a selection is compared with (and updates) its own cases' references only
+        reference = None if stored is None else {c.id: stored[c.id] for c in suite.cases if c.id in stored}
+    except (SuiteError, InputError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     t0 = time.perf_counter()
-    now = run_suite(suite, workers, progress=not args.no_progress)
+    now = run_suite(suite, workers, progress=not args.no_progress, keep=args.keep)
     wall = time.perf_counter() - t0
     failed = {c: m["error"] for c, m in now.items() if "error" in m}
     if args.update:
@@ -74,8 +98,10 @@ def regress_command(args: argparse.Namespace) -> int:
                 print(f"error: case {c} failed: {e}", file=sys.stderr)
             print("error: references not written (a case failed to run)", file=sys.stderr)
             return 1
-        write_reference(suite.reference_path, now)
-        print(f"{suite.name}: {len(now)} cases in {wall:.0f} s; references written to {suite.reference_path}")
+        merged = {**(stored or {}), **now}  # with --case: the other cases' references stay as they were
+        write_reference(suite.reference_path, merged)
+        what = f"{len(now)} cases" if not args.case else f"{len(now)} of {len(whole.cases)} cases (--case)"
+        print(f"{suite.name}: {what} in {wall:.0f} s; references written to {suite.reference_path}")
         return 0
     assert reference is not None
     diffs = compare(suite, reference, now)
@@ -85,6 +111,11 @@ def regress_command(args: argparse.Namespace) -> int:
         print(
             f"{suite.name}: {cases} of {len(now)} cases out of tolerance ({len(diffs)} metrics) in {wall:.0f} s"
         )
+        if args.keep is not None:
+            from cosim.study.suite import case_folder
+
+            for case in sorted({d.case for d in diffs} & {c.id for c in suite.cases}):
+                print(f"  rerun {case}: cosim run {args.keep / case_folder(case) / 'scenario.toml'}")
         return 1
     print(f"{suite.name}: {len(now)} cases within tolerance in {wall:.0f} s")
     return 0

@@ -275,19 +275,53 @@ def comparable(metrics: Mapping[str, Any]) -> dict[str, Any]:
     return out
 
 
-def run_suite(suite: Suite, workers: int, progress: bool = False) -> dict[str, dict[str, Any]]:
-    """Run every case (in parallel on the local pool); case id -> comparable metrics (or {'error': ...})."""
+def select_cases(suite: Suite, patterns: Sequence[str]) -> Suite:
+    """The suite with only the cases whose id matches one of the shell-style `patterns` (fnmatch: `*`, `?`,
+    `[...]`); raises SuiteError for a pattern that matches no case."""
+    import fnmatch
+    from dataclasses import replace
+
+    if not patterns:
+        return suite
+    ids = [c.id for c in suite.cases]
+    for pat in patterns:
+        if not fnmatch.filter(ids, pat):
+            shown = ", ".join(ids[:6]) + (", ..." if len(ids) > 6 else "")
+            raise SuiteError(f"{suite.path}: --case {pat!r} matches no case (cases: {shown})")
+    return replace(
+        suite, cases=tuple(c for c in suite.cases if any(fnmatch.fnmatchcase(c.id, p) for p in patterns))
+    )
+
+
+def case_folder(case_id: str) -> str:
+    """A case's folder name under `--keep`: its id with '/' as '__' (ids are scenario/controller/perception/seed)."""
+    return case_id.replace("/", "__")
+
+
+def run_suite(
+    suite: Suite, workers: int, progress: bool = False, keep: Path | None = None
+) -> dict[str, dict[str, Any]]:
+    """Run every case (in parallel on the local pool); case id -> comparable metrics (or {'error': ...}).
+
+    `keep`: write each case's resolved scenario and result under ``keep/<case_folder(id)>/`` and leave them
+    there (`cosim run` on the scenario reruns the case alone with its trace and figures); otherwise a temporary
+    folder is used."""
+    from contextlib import nullcontext
+
     from cosim.scenario import dump_scenario
     from cosim.study.episode import Task
     from cosim.study.executors import LocalPool
 
     out: dict[str, dict[str, Any]] = {}
-    with tempfile.TemporaryDirectory(prefix="cosim-regress-") as tmp:
+    holder = tempfile.TemporaryDirectory(prefix="cosim-regress-") if keep is None else nullcontext(str(keep))
+    with holder as tmp:
         tasks = []
         by_dir: dict[str, str] = {}
         for i, case in enumerate(suite.cases):
-            d = Path(tmp) / f"case{i:03d}"
-            d.mkdir()
+            d = Path(tmp) / (f"case{i:03d}" if keep is None else case_folder(case.id))
+            d.mkdir(parents=True, exist_ok=True)
+            for stale in ("result.json", "running.json"):  # an earlier --keep run's, in the same folder
+                (d / stale).unlink(missing_ok=True)
             dump_scenario(resolved_case(case), d / "scenario.toml")
             tasks.append(Task(case.id, str(d / "scenario.toml"), str(d), render=case.render))
             by_dir[str(d)] = case.id
