@@ -38,6 +38,7 @@ COMMANDS: dict[str, str] = {
     "evaluate": "evaluate the deep ensemble: MAE, coverage, FGSM, OOD; figures and a results table",
     "study": "run a safety study: base scenario x controllers x perceptions x weathers x seeds x axes",
     "report": "rebuild a study's report (report.md, summary.json, figures) from its results.parquet",
+    "compare": "compare two study folders of one design (before / after a change), episode by episode",
     "regress": "run a regression suite (scenario x controller x perception x seed) against stored references",
 }
 """Subcommand -> one-line summary (the module cosim.commands.<name> holds its parser)."""

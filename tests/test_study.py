@@ -148,6 +148,40 @@ def test_dry_run_checks_every_episode_and_runs_nothing(
     assert "--out DIR is required (or --dry-run" in capsys.readouterr().err
 
 
+def test_compare_pairs_two_runs_of_one_design(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    before, after = tmp_path / "before", tmp_path / "after"
+    before.mkdir()
+    after.mkdir()
+    grid = GRID.replace('controllers = ["conformal_tube", "nominal"]', 'controllers = ["nominal"]')
+    p_before = _study(before, grid, duration_s=4.0)
+    p_after = _study(after, grid, duration_s=4.0)
+    base = after / "base.toml"  # the change: the lead starts braking at once, so every min gap shrinks
+    base.write_text(base.read_text().replace("[1.0, 20.0], [3.5, 0.0]", "[0.1, 20.0], [2.6, 0.0]"))
+    assert "[0.1, 20.0]" in base.read_text()
+    for p, out in ((p_before, before / "o"), (p_after, after / "o")):
+        assert main(["study", str(p), "--out", str(out), "--workers", "1", "--no-progress"]) == 0
+    capsys.readouterr()
+    assert main(["compare", str(before / "o"), str(after / "o"), "--out", str(tmp_path / "cmp.md")]) == 0
+    out = capsys.readouterr().out
+    assert "4 paired episodes" in out and (tmp_path / "cmp.md").read_text().strip() == out.strip()
+    row = next(line for line in out.splitlines() if line.startswith("| nominal | oracle | clear | 4 |"))
+    gap = row.split("|")[7]  # the min gap change: all four episodes lower
+    assert gap.strip().startswith("-") and "(0 / 4, p 0.125)" in gap, row
+    # itself: no change at all
+    assert main(["compare", str(before / "o"), str(before / "o")]) == 0
+    assert "+0.00 [-inf, inf] (0 / 0, p 1)" in capsys.readouterr().out
+    # designs that do not pair up, and a folder that is no study
+    other = tmp_path / "other"
+    other.mkdir()
+    p_other = _study(other, grid.replace('"lead.max_decel_mps2" = [4.0, 8.0]\n', ""), duration_s=2.0)
+    assert main(["study", str(p_other), "--out", str(other / "o"), "--workers", "1", "--no-progress"]) == 0
+    capsys.readouterr()
+    assert main(["compare", str(before / "o"), str(other / "o")]) == 2
+    assert "have different axes" in capsys.readouterr().err
+    assert main(["compare", str(before / "o"), str(tmp_path)]) == 2
+    assert "no such file (is" in capsys.readouterr().err
+
+
 def test_cosim_run_on_a_study_file_runs_its_base_scenario_and_says_so(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:

@@ -1,0 +1,86 @@
+"""`cosim compare BEFORE AFTER`: two runs of one study design, compared episode by episode."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import Any
+
+EXIT_OK, EXIT_BAD_INPUT = 0, 2
+
+
+def register(subparsers: Any) -> None:
+    p = subparsers.add_parser(
+        "compare",
+        help="compare two study folders of one design (before / after a change), episode by episode",
+        description="Pair the episodes two study folders both finished (same factors and axis values: the same\n"
+        "study file run before and after a code change, or a copy whose base scenario changed a setting)\n"
+        "and report per factor cell the\n"
+        "collisions and min gaps below d_s before -> after with exact McNemar tests, and the median paired\n"
+        "change of min gap and interval coverage with distribution-free 95 % intervals and sign tests.\n\n"
+        "exit codes: 0 compared; 2 a folder without results.parquet, or no episode in common.",
+        epilog="examples:\n"
+        "  cosim study sumo_scenarios/studies/braking_lead.toml --out runs/before\n"
+        "  # ... change the code or the controller settings, then:\n"
+        "  cosim study sumo_scenarios/studies/braking_lead.toml --out runs/after\n"
+        "  cosim compare runs/before runs/after --out runs/after/compare.md",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    p.add_argument("before", metavar="BEFORE", type=Path, help="study folder (or its results.parquet)")
+    p.add_argument("after", metavar="AFTER", type=Path, help="study folder (or its results.parquet)")
+    p.add_argument("--out", metavar="FILE", type=Path, default=None, help="also write the table to FILE")
+    p.set_defaults(func=compare_command)
+
+
+def _error(msg: str) -> int:
+    print(f"error: {msg}", file=sys.stderr)
+    return EXIT_BAD_INPUT
+
+
+def _table(folder: Path) -> Path:
+    from cosim.study.results import RESULTS_FILE
+
+    return folder if folder.name == RESULTS_FILE and folder.is_file() else folder / RESULTS_FILE
+
+
+def compare_command(args: argparse.Namespace) -> int:
+    from cosim.errors import InputError, check_out_dir
+    from cosim.study.compare import compare_studies, format_comparison
+    from cosim.study.results import read_table
+
+    if args.out is not None:
+        try:
+            check_out_dir(args.out.parent, "--out")
+        except InputError as exc:
+            return _error(str(exc))
+        if args.out.is_dir():
+            return _error(f"--out {args.out} is a folder: give a file name")
+    rows, axes = [], []
+    for folder in (args.before, args.after):
+        path = _table(folder)
+        if not path.is_file():
+            return _error(f"{path}: no such file (is {folder} a study folder?)")
+        try:
+            table, meta = read_table(path)
+        except Exception as exc:  # noqa: BLE001 - pyarrow's errors for a torn or foreign file
+            return _error(f"{path}: not a readable results table ({type(exc).__name__}: {exc})")
+        rows.append(table)
+        axes.append(list(meta.get("axes") or []))
+    if sorted(axes[0]) != sorted(axes[1]):
+        return _error(
+            f"{args.before} and {args.after} have different axes ({', '.join(axes[0]) or 'none'} vs "
+            f"{', '.join(axes[1]) or 'none'}): their episodes do not pair up"
+        )
+    res = compare_studies(rows[0], rows[1], sorted(axes[0]))
+    if res["paired_episodes"] == 0:
+        return _error(
+            f"{args.before} and {args.after} share no finished episode (different study designs? "
+            f"{res['only_before']} episodes only before, {res['only_after']} only after)"
+        )
+    text = format_comparison(res, str(args.before), str(args.after))
+    print(text)
+    if args.out is not None:
+        args.out.parent.mkdir(parents=True, exist_ok=True)
+        args.out.write_text(text + "\n", encoding="utf-8")
+    return EXIT_OK

@@ -1,0 +1,193 @@
+"""Two runs of one study design (before and after a change), compared episode by episode (`cosim compare`).
+
+Episodes pair up by their factors (controller, perception, weather, seed) and axis values: the same study file run
+on two versions of the code, or a copy whose base scenario changed a setting (a controller's time gap, the
+network), gives the same pairs, and paired tests are far sharper than comparing two rates (each episode is its
+own control). Both folders must have the same axes. Per factor cell (controller, perception, weather):
+
+- collision and "min gap below d_s": counts before / after, the discordant pairs (worse: no -> yes, better: yes ->
+  no) and the exact two-sided McNemar p-value (a binomial test on the discordant pairs);
+- min gap and interval coverage (per episode): the median of the paired differences (after - before) with a
+  distribution-free 95 % interval from order statistics, and the exact two-sided sign test.
+
+The p-values are per cell and per metric, not corrected for multiple comparisons. Everything is pure Python (exact
+binomial sums); tests/statistical checks the intervals' coverage and the p-values against scipy.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+TIE_M = 1e-6
+"""Paired differences smaller than this (m, or coverage share) are ties: dropped by the sign test."""
+
+
+def binomial_two_sided_p(k: int, n: int) -> float:
+    """Exact two-sided p-value of k successes in n fair trials (the outcomes no likelier than k's); 1 when n = 0."""
+    if not 0 <= k <= n:
+        raise ValueError(f"need 0 <= k <= n (got k={k}, n={n})")
+    if n == 0:
+        return 1.0
+    pmf = [math.comb(n, i) for i in range(n + 1)]
+    ref = pmf[k] * (1 + 1e-7)  # relative slack: equal probabilities compare equal
+    return min(1.0, sum(p for p in pmf if p <= ref) / 2.0**n)
+
+
+def median_interval(diffs: Sequence[float], confidence: float = 0.95) -> tuple[float, float]:
+    """Distribution-free interval for the median of `diffs`: the order statistics (x_(j), x_(n+1-j)) with the
+    largest j whose coverage 1 - 2 P(Bin(n, 1/2) < j) is at least `confidence`; (-inf, inf) when n is too small
+    (n < 6 at 95 %)."""
+    xs = sorted(diffs)
+    n = len(xs)
+    tail = (1.0 - confidence) / 2.0
+    cdf, j = 0.0, 0
+    for i in range(n + 1):  # j = the number of order statistics cut from each end
+        nxt = cdf + math.comb(n, i) / 2.0**n
+        if nxt > tail:
+            break
+        cdf, j = nxt, i + 1
+    if j == 0:
+        return -math.inf, math.inf
+    return xs[j - 1], xs[n - j]
+
+
+def _median(xs: Sequence[float]) -> float:
+    s = sorted(xs)
+    n = len(s)
+    return math.nan if n == 0 else (s[n // 2] if n % 2 else 0.5 * (s[n // 2 - 1] + s[n // 2]))
+
+
+def _coverage(e: Mapping[str, Any]) -> float | None:
+    steps = float(e.get("coverage_steps") or 0.0)
+    return float(e.get("interval_covered") or 0.0) / steps if steps > 0 else None
+
+
+def _binary(pairs: Sequence[tuple[Mapping[str, Any], Mapping[str, Any]]], key: str) -> dict[str, Any]:
+    before = sum(bool(b[key]) for b, _ in pairs)
+    after = sum(bool(a[key]) for _, a in pairs)
+    worse = sum(not b[key] and bool(a[key]) for b, a in pairs)
+    better = sum(bool(b[key]) and not a[key] for b, a in pairs)
+    return {
+        "before": before,
+        "after": after,
+        "worse": worse,
+        "better": better,
+        "p": binomial_two_sided_p(worse, worse + better),
+    }
+
+
+def _paired(values: Sequence[tuple[float | None, float | None]]) -> dict[str, Any]:
+    diffs = [a - b for b, a in values if b is not None and a is not None]
+    pos = sum(d > TIE_M for d in diffs)
+    neg = sum(d < -TIE_M for d in diffs)
+    lo, hi = median_interval(diffs)
+    return {
+        "n": len(diffs),
+        "median_diff": _median(diffs),
+        "ci95": [lo, hi],
+        "higher": pos,
+        "lower": neg,
+        "p": binomial_two_sided_p(pos, pos + neg),
+    }
+
+
+def pair_key(e: Mapping[str, Any], axes: Sequence[str]) -> tuple[Any, ...]:
+    """An episode's place in the design: its factors and its axis values (rounded: read back from two tables)."""
+    vals = tuple(None if e.get(a) is None else round(float(e[a]), 9) for a in axes)
+    return (str(e.get("controller")), str(e.get("perception")), str(e.get("weather")), e.get("seed"), *vals)
+
+
+def compare_studies(
+    before_rows: Sequence[Mapping[str, Any]],
+    after_rows: Sequence[Mapping[str, Any]],
+    axes: Sequence[str] = (),
+) -> dict[str, Any]:
+    """Per factor cell, the paired comparison of the episodes both folders finished (status ok in both), paired
+    by `pair_key` over the studies' `axes`."""
+    from cosim.study.report import _cell_key, _episodes
+
+    before = {pair_key(e, axes): e for e in _episodes(before_rows)}
+    after = {pair_key(e, axes): e for e in _episodes(after_rows)}
+    shared = sorted(set(before) & set(after))
+    ok = [i for i in shared if before[i].get("status") == "ok" and after[i].get("status") == "ok"]
+    cells: dict[tuple[str, str, str], list[tuple[dict[str, Any], dict[str, Any]]]] = {}
+    for i in ok:
+        cells.setdefault(_cell_key(before[i]), []).append((before[i], after[i]))
+    out_cells = []
+    for key in sorted(cells):
+        pairs = cells[key]
+        out_cells.append(
+            {
+                "controller": key[0],
+                "perception": key[1],
+                "weather": key[2],
+                "episodes": len(pairs),
+                "collision": _binary(pairs, "collision"),
+                "below_ds": _binary(pairs, "below_ds"),
+                "min_gap_m": _paired([(b["min_gap_m"], a["min_gap_m"]) for b, a in pairs]),
+                "interval_coverage": _paired([(_coverage(b), _coverage(a)) for b, a in pairs]),
+            }
+        )
+    return {
+        "paired_episodes": len(ok),
+        "only_before": len(set(before) - set(after)),
+        "only_after": len(set(after) - set(before)),
+        "not_ok_in_one": len(shared) - len(ok),
+        "cells": out_cells,
+    }
+
+
+def _p(p: float) -> str:
+    return "1" if p >= 0.9995 else f"{p:.3f}" if p >= 0.001 else f"{p:.1e}"
+
+
+def _num(v: float, fmt: str) -> str:
+    return (
+        "-"
+        if v is None or math.isnan(v)
+        else ("-inf" if v == -math.inf else "inf" if v == math.inf else format(v, fmt))
+    )
+
+
+def format_comparison(res: Mapping[str, Any], before: str, after: str) -> str:
+    """The comparison as markdown: one row per cell."""
+    lines = [
+        f"Comparison: before = `{before}`, after = `{after}`",
+        "",
+        f"{res['paired_episodes']} paired episodes (finished in both; {res['only_before']} only before, "
+        f"{res['only_after']} only after, {res['not_ok_in_one']} failed in one of them: left out).",
+        "",
+        "| controller | perception | weather | episodes | collisions before -> after (worse / better, p) "
+        "| min gap < d_s before -> after (worse / better, p) | min gap change, median [95 % CI] (m) "
+        "(higher / lower, p) | interval coverage change, median [95 % CI] (higher / lower, p) |",
+        "| --- | --- | --- | ---: | --- | --- | --- | --- |",
+    ]
+    for c in res["cells"]:
+        col, bel, gap, cov = c["collision"], c["below_ds"], c["min_gap_m"], c["interval_coverage"]
+
+        def binary(b: Mapping[str, Any]) -> str:
+            return f"{b['before']} -> {b['after']} ({b['worse']} / {b['better']}, p {_p(b['p'])})"
+
+        def paired(d: Mapping[str, Any], fmt: str) -> str:
+            if d["n"] == 0:
+                return "-"
+            lo, hi = d["ci95"]
+            return (
+                f"{_num(d['median_diff'], fmt)} [{_num(lo, fmt)}, {_num(hi, fmt)}] "
+                f"({d['higher']} / {d['lower']}, p {_p(d['p'])})"
+            )
+
+        lines.append(
+            f"| {c['controller']} | {c['perception']} | {c['weather']} | {c['episodes']} | {binary(col)} "
+            f"| {binary(bel)} | {paired(gap, '+.2f')} | {paired(cov, '+.3f')} |"
+        )
+    lines += [
+        "",
+        "Paired tests: exact McNemar on the discordant episodes (collision, min gap below d_s), exact sign test "
+        "and an order-statistic interval for the median paired difference (ties below 1e-6 dropped); "
+        "per cell and metric, not corrected for multiple comparisons. An interval of (-inf, inf): fewer than 6 "
+        "paired episodes.",
+    ]
+    return "\n".join(lines)
