@@ -152,7 +152,7 @@ def test_compare_pairs_two_runs_of_one_design(tmp_path: Path, capsys: pytest.Cap
     before, after = tmp_path / "before", tmp_path / "after"
     before.mkdir()
     after.mkdir()
-    grid = GRID.replace('controllers = ["conformal_tube", "nominal"]', 'controllers = ["nominal"]')
+    grid = GRID
     p_before = _study(before, grid, duration_s=4.0)
     p_after = _study(after, grid, duration_s=4.0)
     base = after / "base.toml"  # the change: the lead starts braking at once, so every min gap shrinks
@@ -163,13 +163,19 @@ def test_compare_pairs_two_runs_of_one_design(tmp_path: Path, capsys: pytest.Cap
     capsys.readouterr()
     assert main(["compare", str(before / "o"), str(after / "o"), "--out", str(tmp_path / "cmp.md")]) == 0
     out = capsys.readouterr().out
-    assert "4 paired episodes" in out and (tmp_path / "cmp.md").read_text().strip() == out.strip()
+    assert "8 paired episodes" in out and (tmp_path / "cmp.md").read_text().strip() == out.strip()
     row = next(line for line in out.splitlines() if line.startswith("| nominal | oracle | clear | 4 |"))
     gap = row.split("|")[7]  # the min gap change: all four episodes lower
     assert gap.strip().startswith("-") and "(0 / 4, p 0.125)" in gap, row
     # itself: no change at all
     assert main(["compare", str(before / "o"), str(before / "o")]) == 0
     assert "+0.00 [-inf, inf] (0 / 0, p 1)" in capsys.readouterr().out
+    # two controllers of one study, at the same points
+    assert main(["compare", str(before / "o"), "--controllers", "conformal_tube", "nominal"]) == 0
+    out = capsys.readouterr().out
+    assert "4 paired episodes" in out and "| conformal_tube -> nominal | oracle | clear | 4 |" in out
+    assert main(["compare", str(before / "o"), "--controllers", "conformal_tube", "safe_tube"]) == 2
+    assert "--controllers safe_tube: not in" in capsys.readouterr().err
     # designs that do not pair up, and a folder that is no study
     other = tmp_path / "other"
     other.mkdir()

@@ -19,16 +19,33 @@ def register(subparsers: Any) -> None:
         "and report per factor cell the\n"
         "collisions and min gaps below d_s before -> after with exact McNemar tests, and the median paired\n"
         "change of min gap and interval coverage with distribution-free 95 % intervals and sign tests.\n\n"
+        "With --controllers A B and one folder: the episodes of controller A against those of B at the same\n"
+        "perception, weather, seed and axis values, within one study (A is 'before').\n\n"
         "exit codes: 0 compared; 2 a folder without results.parquet, or no episode in common.",
         epilog="examples:\n"
         "  cosim study sumo_scenarios/studies/braking_lead.toml --out runs/before\n"
         "  # ... change the code or the controller settings, then:\n"
         "  cosim study sumo_scenarios/studies/braking_lead.toml --out runs/after\n"
-        "  cosim compare runs/before runs/after --out runs/after/compare.md",
+        "  cosim compare runs/before runs/after --out runs/after/compare.md\n"
+        "  cosim compare runs/braking --controllers sumo_acc safe_tube   # two controllers of one study",
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     p.add_argument("before", metavar="BEFORE", type=Path, help="study folder (or its results.parquet)")
-    p.add_argument("after", metavar="AFTER", type=Path, help="study folder (or its results.parquet)")
+    p.add_argument(
+        "after",
+        metavar="AFTER",
+        type=Path,
+        nargs="?",
+        default=None,
+        help="study folder (or its results.parquet)",
+    )
+    p.add_argument(
+        "--controllers",
+        nargs=2,
+        metavar=("A", "B"),
+        default=None,
+        help="one folder: compare controller A's episodes with B's at the same points",
+    )
     p.add_argument("--out", metavar="FILE", type=Path, default=None, help="also write the table to FILE")
     p.set_defaults(func=compare_command)
 
@@ -56,8 +73,11 @@ def compare_command(args: argparse.Namespace) -> int:
             return _error(str(exc))
         if args.out.is_dir():
             return _error(f"--out {args.out} is a folder: give a file name")
+    if (args.after is None) == (args.controllers is None):
+        return _error("give two study folders, or one with --controllers A B")
+    folders = [args.before] if args.after is None else [args.before, args.after]
     rows, axes = [], []
-    for folder in (args.before, args.after):
+    for folder in folders:
         path = _table(folder)
         if not path.is_file():
             return _error(f"{path}: no such file (is {folder} a study folder?)")
@@ -67,6 +87,19 @@ def compare_command(args: argparse.Namespace) -> int:
             return _error(f"{path}: not a readable results table ({type(exc).__name__}: {exc})")
         rows.append(table)
         axes.append(list(meta.get("axes") or []))
+    labels = [str(f) for f in folders]
+    if args.controllers is not None:
+        a, b = args.controllers
+        present = sorted({str(r.get("controller")) for r in rows[0]})
+        for c in (a, b):
+            if c not in present:
+                return _error(
+                    f"--controllers {c}: not in {args.before} (its controllers: {', '.join(present)})"
+                )
+        pair = f"{a} -> {b}"  # one cell label for both sides, so the two controllers' episodes pair up
+        rows = [[{**r, "controller": pair} for r in rows[0] if r.get("controller") == c] for c in (a, b)]
+        axes.append(axes[0])
+        labels = [f"{args.before} ({a})", f"{args.before} ({b})"]
     if sorted(axes[0]) != sorted(axes[1]):
         return _error(
             f"{args.before} and {args.after} have different axes ({', '.join(axes[0]) or 'none'} vs "
@@ -78,7 +111,7 @@ def compare_command(args: argparse.Namespace) -> int:
             f"{args.before} and {args.after} share no finished episode (different study designs? "
             f"{res['only_before']} episodes only before, {res['only_after']} only after)"
         )
-    text = format_comparison(res, str(args.before), str(args.after))
+    text = format_comparison(res, labels[0], labels[1])
     print(text)
     if args.out is not None:
         args.out.parent.mkdir(parents=True, exist_ok=True)
