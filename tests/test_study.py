@@ -413,6 +413,11 @@ def test_study_on_the_local_pool_and_on_ray_give_equal_results(tmp_path: Path) -
     assert "Clopper-Pearson" in text and "figures/min_gap_cdf.png" in text
     assert "Lowest robustness first (min gap - d_s;" in text
     assert (tmp_path / "local" / "figures" / "heatmap_min_gap.png").is_file()
+    # the two controllers, paired at the same points: every episode of one against its twin of the other
+    assert "## Controllers compared at the same points" in text
+    assert "| conformal_tube -> nominal | oracle | clear | 4 |" in text
+    paired = json.loads((tmp_path / "local" / "summary.json").read_text())["paired_controllers"]
+    assert [c["episodes"] for c in paired] == [4]
 
 
 def _wait(pred, timeout_s: float) -> bool:

@@ -139,6 +139,62 @@ def compare_studies(
     }
 
 
+def controller_pairs(rows: Sequence[Mapping[str, Any]], axes: Sequence[str]) -> list[dict[str, Any]]:
+    """Within one study: every other controller against the study's first (its rows' first controller), paired
+    at the same perception, weather, seed and axis values; the cells of `compare_studies`, each labelled
+    ``"A -> B"``. Empty with fewer than two controllers."""
+    order: list[str] = []
+    for r in rows:
+        c = str(r.get("controller"))
+        if c not in order:
+            order.append(c)
+    cells: list[dict[str, Any]] = []
+    for other in order[1:]:
+        label = f"{order[0]} -> {other}"
+        side = [
+            [{**r, "controller": label} for r in rows if str(r.get("controller")) == c]
+            for c in (order[0], other)
+        ]
+        cells += compare_studies(side[0], side[1], axes)["cells"]
+    return cells
+
+
+def comparison_rows(cells: Sequence[Mapping[str, Any]]) -> list[str]:
+    """Markdown table (header and one row per cell) of `compare_studies` cells."""
+    lines = [
+        "| controllers | perception | weather | episodes | collisions before -> after (worse / better, p) "
+        "| min gap < d_s before -> after (worse / better, p) | min gap change, median [95 % CI] (m) "
+        "(higher / lower, p) | interval coverage change, median [95 % CI] (higher / lower, p) |",
+        "| --- | --- | --- | ---: | --- | --- | --- | --- |",
+    ]
+
+    def binary(b: Mapping[str, Any]) -> str:
+        return f"{b['before']} -> {b['after']} ({b['worse']} / {b['better']}, p {_p(b['p'])})"
+
+    def paired(d: Mapping[str, Any], fmt: str) -> str:
+        if d["n"] == 0:
+            return "-"
+        lo, hi = d["ci95"]
+        return (
+            f"{_num(d['median_diff'], fmt)} [{_num(lo, fmt)}, {_num(hi, fmt)}] "
+            f"({d['higher']} / {d['lower']}, p {_p(d['p'])})"
+        )
+
+    for c in cells:
+        lines.append(
+            f"| {c['controller']} | {c['perception']} | {c['weather']} | {c['episodes']} | {binary(c['collision'])} "
+            f"| {binary(c['below_ds'])} | {paired(c['min_gap_m'], '+.2f')} | {paired(c['interval_coverage'], '+.3f')} |"
+        )
+    return lines
+
+
+NOTE = (
+    "Paired tests: exact McNemar on the discordant episodes (collision, min gap below d_s), exact sign test and an "
+    "order-statistic interval for the median paired difference (ties below 1e-6 dropped); per cell and metric, not "
+    "corrected for multiple comparisons. An interval of (-inf, inf): fewer than 6 paired episodes."
+)
+
+
 def _p(p: float) -> str:
     return "1" if p >= 0.9995 else f"{p:.3f}" if p >= 0.001 else f"{p:.1e}"
 
@@ -159,35 +215,8 @@ def format_comparison(res: Mapping[str, Any], before: str, after: str) -> str:
         f"{res['paired_episodes']} paired episodes (finished in both; {res['only_before']} only before, "
         f"{res['only_after']} only after, {res['not_ok_in_one']} failed in one of them: left out).",
         "",
-        "| controller | perception | weather | episodes | collisions before -> after (worse / better, p) "
-        "| min gap < d_s before -> after (worse / better, p) | min gap change, median [95 % CI] (m) "
-        "(higher / lower, p) | interval coverage change, median [95 % CI] (higher / lower, p) |",
-        "| --- | --- | --- | ---: | --- | --- | --- | --- |",
-    ]
-    for c in res["cells"]:
-        col, bel, gap, cov = c["collision"], c["below_ds"], c["min_gap_m"], c["interval_coverage"]
-
-        def binary(b: Mapping[str, Any]) -> str:
-            return f"{b['before']} -> {b['after']} ({b['worse']} / {b['better']}, p {_p(b['p'])})"
-
-        def paired(d: Mapping[str, Any], fmt: str) -> str:
-            if d["n"] == 0:
-                return "-"
-            lo, hi = d["ci95"]
-            return (
-                f"{_num(d['median_diff'], fmt)} [{_num(lo, fmt)}, {_num(hi, fmt)}] "
-                f"({d['higher']} / {d['lower']}, p {_p(d['p'])})"
-            )
-
-        lines.append(
-            f"| {c['controller']} | {c['perception']} | {c['weather']} | {c['episodes']} | {binary(col)} "
-            f"| {binary(bel)} | {paired(gap, '+.2f')} | {paired(cov, '+.3f')} |"
-        )
-    lines += [
+        *comparison_rows(res["cells"]),
         "",
-        "Paired tests: exact McNemar on the discordant episodes (collision, min gap below d_s), exact sign test "
-        "and an order-statistic interval for the median paired difference (ties below 1e-6 dropped); "
-        "per cell and metric, not corrected for multiple comparisons. An interval of (-inf, inf): fewer than 6 "
-        "paired episodes.",
+        NOTE,
     ]
     return "\n".join(lines)

@@ -306,6 +306,12 @@ def write_report(
     summary = summarize(rows, meta)
     if sampler:
         summary["sampler"] = dict(sampler)
+    elif (meta.get("sampler") or {}).get(
+        "kind"
+    ) != "cross_entropy":  # a search's points differ per controller
+        from cosim.study.compare import controller_pairs
+
+        summary["paired_controllers"] = controller_pairs(rows, sorted(meta.get("axes") or []))
     write_json(out / SUMMARY_FILE, summary)
     figs = _figures(out, rows, meta)
     lines = [f"# Study `{meta.get('name')}`", ""]
@@ -336,6 +342,21 @@ def write_report(
             f"{c['collision_ci95'][1]:.3f}] | {c['below_ds']} | {_fmt(c['below_ds_rate'], '.3f')} "
             f"[{c['below_ds_ci95'][0]:.3f}, {c['below_ds_ci95'][1]:.3f}] | {_fmt(c['min_gap_m_min'])} |"
         )
+    pairs = summary.get("paired_controllers") or []
+    if pairs:
+        from cosim.study.compare import NOTE, comparison_rows
+
+        lines += [
+            "",
+            "## Controllers compared at the same points",
+            "",
+            "Each controller against the study's first, episode by episode at the same perception, weather, seed "
+            'and axis values (before = the first controller, after = the other; its own d_s for "below d_s").',
+            "",
+            *comparison_rows(pairs),
+            "",
+            NOTE,
+        ]
     if summary["by_axis"]:
         traffic = any(r.get("traffic_mean_speed_mps") is not None for r in summary["by_axis"])
         lines += [
