@@ -29,7 +29,8 @@ RGB = tuple[float, float, float]
 
 @dataclass(frozen=True)
 class WeatherSpec:
-    """Weather of a scene: ``kind`` in {"clear", "rain", "night", "rain_night", "fog"}, ``intensity`` in [0, 1].
+    """Weather of a scene: ``kind`` in {"clear", "rain", "night", "rain_night", "fog", "glare"}, ``intensity`` in
+    [0, 1].
 
     Rain: 0 = a light drizzle, 1 = a downpour (streaks, blur, contrast loss, drops on the lens).
     Night: 0 = dusk, 1 = a dark road lit only by the ego's headlights (plus sensor noise).
@@ -464,6 +465,66 @@ class FogEffect(WeatherEffect):
         )
 
 
+class GlareEffect(WeatherEffect):
+    """A low sun ahead, just above the horizon and right of the road: veiling glare (the whole image washes out
+    toward white), a bloom around the sun, a horizontal flare streak through it and two faint ghosts on the line
+    from the sun through the image centre; vehicles seen against the sun are darker (backlit). The sun is at
+    infinity, so it sits at the same pixel in both cameras (no disparity). Intensity 0 is a hazy sun, 1 a
+    blinding one. Deterministic, no noise.
+
+    A condition outside the training families of both shipped ensembles (like fog): a second unseen effect for
+    the OOD monitor's targets (issue 9)."""
+
+    kind = "glare"
+    sun_rgb: RGB = (255.0, 246.0, 224.0)
+
+    def __init__(self, spec: WeatherSpec, camera: CameraSpec) -> None:
+        super().__init__(spec, camera)
+        k = self.intensity
+        h, w = camera.height_px, camera.width_px
+        # the sun: 70 % of the way across, a tenth of the height above the horizon row
+        su, sv = 0.7 * (w - 1), camera.cy_px - 0.1 * h
+        uu, vv = np.meshgrid(np.arange(w, dtype=np.float64), np.arange(h, dtype=np.float64))
+        d2 = (uu - su) ** 2 + (vv - sv) ** 2
+        halo = (0.2 + 0.6 * k) * np.exp(-d2 / ((0.18 + 0.12 * k) * w) ** 2)  # widens and brightens with k
+        disc = 0.95 * np.exp(-d2 / (0.03 * w) ** 2)
+        bloom = halo + disc
+        streak = (
+            (0.1 + 0.3 * k)
+            * np.exp(-(((vv - sv) / (0.025 * h + 0.5)) ** 2))
+            * np.exp(-np.abs(uu - su) / (0.6 * w))
+        )
+        ghosts = np.zeros_like(uu)
+        cu, cv = (w - 1) / 2.0, camera.cy_px
+        for t, radius, gain in (
+            (1.5, 0.06 * w, 0.12),
+            (2.2, 0.1 * w, 0.08),
+        ):  # along sun -> centre and beyond
+            gu, gv = su + t * (cu - su), sv + t * (cv - sv)
+            ghosts += gain * (0.5 + k) * np.exp(-((uu - gu) ** 2 + (vv - gv) ** 2) / radius**2)
+        light = np.clip(bloom + streak + ghosts, 0.0, 1.0)[..., None] * np.array(self.sun_rgb)
+        self._light = np.rint(np.clip(light, 0.0, 255.0)).astype(np.uint8)
+        self._keep = 1.0 - (0.1 + 0.3 * k)  # veiling glare: the scene keeps this share of its contrast
+        self._veil = (1.0 - self._keep) * 235.0
+        self.backlit = 1.0 - (0.1 + 0.35 * k)
+
+    def vehicle_colours(
+        self, rgb: NDArray[np.float64], depth_m: NDArray[np.float64], lateral_m: NDArray[np.float64]
+    ) -> NDArray[np.float64]:
+        return rgb * self.backlit
+
+    def post(
+        self,
+        img: NDArray[np.uint8],
+        seed: int,
+        frame: int,
+        side: int,
+        lights: list[tuple[float, float, float]],
+    ) -> NDArray[np.uint8]:
+        veiled = cv2.addWeighted(img, self._keep, img, 0.0, self._veil)
+        return cast(NDArray[np.uint8], cv2.add(veiled, self._light))
+
+
 EFFECTS.register("clear", WeatherEffect, summary="daylight, dry: no effect", default=True)
 EFFECTS.register(
     "rain", RainEffect, summary="streaks, blur, contrast loss and drops on the lens; intensity 0-1"
@@ -476,6 +537,11 @@ EFFECTS.register(
 )
 EFFECTS.register(
     "fog", FogEffect, summary="daylight fog: visibility 300 m (0) down to 30 m (1), the sky is fog; no noise"
+)
+EFFECTS.register(
+    "glare",
+    GlareEffect,
+    summary="a low sun ahead: veiling glare, bloom, a flare streak and ghosts; hazy (0) to blinding (1); no noise",
 )
 WEATHER_KINDS = EFFECTS.names()
 """Kinds registered at import (kept for callers; new code reads EFFECTS)."""
