@@ -42,8 +42,11 @@ CONDITIONS: tuple[tuple[str, str, float, str], ...] = (
     ("rain_1.0", "rain", 1.0, "training"),
     ("night_1.0", "night", 1.0, "training"),
     ("unseen_lead", "clear", 0.0, "unseen"),
+    ("fog_0.5", "fog", 0.5, "training"),
+    ("glare_0.0", "glare", 0.0, "training"),
+    ("glare_0.5", "glare", 0.5, "training"),
 )
-"""(name, weather kind, intensity, lead style)."""
+"""(name, weather kind, intensity, lead style); the last three are effects no shipped model was trained on."""
 
 
 class EvalModel:
