@@ -30,9 +30,10 @@ def binomial_two_sided_p(k: int, n: int) -> float:
         raise ValueError(f"need 0 <= k <= n (got k={k}, n={n})")
     if n == 0:
         return 1.0
+    # exact integers: equal probabilities compare equal without slack, and int / int stays finite where
+    # 2.0**n overflowed (n >= 1024 discordant pairs or signs: an OverflowError in a large study's report)
     pmf = [math.comb(n, i) for i in range(n + 1)]
-    ref = pmf[k] * (1 + 1e-7)  # relative slack: equal probabilities compare equal
-    return min(1.0, sum(p for p in pmf if p <= ref) / 2.0**n)
+    return min(1.0, sum(p for p in pmf if p <= pmf[k]) / 2**n)
 
 
 def median_interval(diffs: Sequence[float], confidence: float = 0.95) -> tuple[float, float]:
@@ -44,7 +45,7 @@ def median_interval(diffs: Sequence[float], confidence: float = 0.95) -> tuple[f
     tail = (1.0 - confidence) / 2.0
     cdf, j = 0.0, 0
     for i in range(n + 1):  # j = the number of order statistics cut from each end
-        nxt = cdf + math.comb(n, i) / 2.0**n
+        nxt = cdf + math.comb(n, i) / 2**n  # int / int: 2.0**n overflowed from n = 1024
         if nxt > tail:
             break
         cdf, j = nxt, i + 1

@@ -70,15 +70,25 @@ def betainc(a: float, b: float, x: float) -> float:
 
 def betaincinv(a: float, b: float, p: float) -> float:
     """The x in [0, 1] with I_x(a, b) = p: Newton's method on the bracket [lo, hi], bisection where a step
-    would leave it (I_x is increasing in x, so the bracket always holds the root)."""
+    would leave it or shrinks too slowly (I_x is increasing in x, so the bracket always holds the root).
+
+    The bisection is geometric while the bracket spans orders of magnitude: a root like 1e-150 (a = 2, p = 1e-300)
+    is then reached in tens of steps, where halving stopped near 1e-121; and Newton's steps toward a root of x^a
+    with a large a shrink by only 1 - 1/a per step (a = 1e4, p = 1e-300 ran out of steps 3 % off), so a step that
+    is not at most half the one before it is a bisection instead (Numerical Recipes' rtsafe). Above betainc's
+    switch point the upper tail is solved for, so p near 1 keeps its digits too."""
     if not (a > 0 and b > 0 and 0.0 <= p <= 1.0):
         raise ValueError(f"betaincinv needs a, b > 0 and 0 <= p <= 1 (got a={a}, b={b}, p={p})")
     if p == 0.0 or p == 1.0:
         return p
     lo, hi = 0.0, 1.0
     x = min(max(a / (a + b), 1e-3), 1.0 - 1e-3)  # the mean: a start inside the bracket
-    for _ in range(400):
-        f = betainc(a, b, x) - p
+    step_before = step = 2.0  # the last two step lengths (none yet: larger than the bracket)
+    q, switch = 1.0 - p, (a + 1.0) / (a + b + 2.0)  # q exact for p > 0.5 (Sterbenz)
+    for _ in range(2000):
+        # I_x - p from the side betainc sums directly: above its switch the upper tail I_{1-x}(b, a) against
+        # 1 - p, as 1 - I_x(a, b) lost the digits of a tail of 1e-15 to cancellation (x 1e-3 off at p = 1 - 1e-15)
+        f = betainc(a, b, x) - p if x < switch else q - betainc(b, a, 1.0 - x)
         if f == 0.0:
             return x
         if f < 0.0:
@@ -87,12 +97,14 @@ def betaincinv(a: float, b: float, p: float) -> float:
             hi = x
         log_pdf = _log_beta_pdf(a, b, x)
         nxt = x - f / math.exp(log_pdf) if -700.0 < log_pdf < 700.0 else math.nan
-        if not lo < nxt < hi:  # also NaN: a flat or overflowing density here
-            nxt = 0.5 * (lo + hi)
+        if not lo < nxt < hi or abs(nxt - x) > 0.5 * step_before:  # also NaN: a flat or overflowing density
+            floor = max(lo, _TINY)
+            nxt = math.sqrt(floor) * math.sqrt(hi) if hi > 4.0 * floor else 0.5 * (lo + hi)
         if abs(nxt - x) <= 4 * _EPS * max(nxt, _TINY) or hi - lo <= 4 * _EPS * max(hi, _TINY):
             return nxt
+        step_before, step = step, abs(nxt - x)
         x = nxt
-    return x  # pragma: no cover - the bracket halves at worst, so 400 steps reach double precision
+    return x  # pragma: no cover - bisection at worst: the bracket's width or its order of magnitude halves
 
 
 def t_quantile(df: float, p: float) -> float:
@@ -104,6 +116,11 @@ def t_quantile(df: float, p: float) -> float:
     if p == 0.5:
         return 0.0
     tail = 2.0 * min(p, 1.0 - p)
+    if tail > 0.5:
+        # a small t (x near 1): y = 1 - x from its own equation I_y(1/2, df/2) = 1 - tail (1 - 2p exact here),
+        # as 1 - x lost digits to cancellation (2.9e-8 relative at df = 1e8)
+        y = betaincinv(0.5, 0.5 * df, abs(1.0 - 2.0 * p))
+        return math.copysign(math.sqrt(df * y / (1.0 - y)), p - 0.5)
     x = betaincinv(0.5 * df, 0.5, tail)
     t = math.sqrt(df * (1.0 - x) / x) if x > 0 else math.inf
     return t if p > 0.5 else -t
