@@ -90,6 +90,8 @@ def compare_command(args: argparse.Namespace) -> int:
     labels = [str(f) for f in folders]
     if args.controllers is not None:
         a, b = args.controllers
+        if a == b:  # every pair would be an episode against itself: no comparison at all
+            return _error(f"--controllers {a} {b}: name two different controllers")
         present = sorted({str(r.get("controller")) for r in rows[0]})
         for c in (a, b):
             if c not in present:
@@ -107,9 +109,11 @@ def compare_command(args: argparse.Namespace) -> int:
         )
     res = compare_studies(rows[0], rows[1], sorted(axes[0]))
     if res["paired_episodes"] == 0:
+        # with --controllers there is no AFTER folder (it read "DIR and None"): the two sides are the labels
         return _error(
-            f"{args.before} and {args.after} share no finished episode (different study designs? "
-            f"{res['only_before']} episodes only before, {res['only_after']} only after)"
+            f"{labels[0]} and {labels[1]} share no episode finished in both ({res['only_before']} only before, "
+            f"{res['only_after']} only after: different designs?; {res['not_ok_in_one']} at the same point "
+            "failed or refused in one or both)"
         )
     text = format_comparison(res, labels[0], labels[1])
     print(text)

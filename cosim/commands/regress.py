@@ -82,6 +82,12 @@ def regress_command(args: argparse.Namespace) -> int:
             check_out_dir(args.keep, "--keep")
         whole = load_suite(args.suite)
         suite = select_cases(whole, args.case)
+        if args.update and args.case and not whole.reference_path.exists():
+            # it read "no reference file (create it with --update)" to a command that had --update
+            raise SuiteError(
+                f"{whole.reference_path}: no reference file, and --update with --case rewrites only the matching "
+                "cases' references in it: run --update without --case first"
+            )
         stored = None if args.update and not args.case else read_reference(whole.reference_path)
         # a selection is compared with (and updates) its own cases' references only
         reference = None if stored is None else {c.id: stored[c.id] for c in suite.cases if c.id in stored}

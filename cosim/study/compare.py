@@ -80,7 +80,8 @@ def _binary(pairs: Sequence[tuple[Mapping[str, Any], Mapping[str, Any]]], key: s
 
 
 def _paired(values: Sequence[tuple[float | None, float | None]]) -> dict[str, Any]:
-    diffs = [a - b for b, a in values if b is not None and a is not None]
+    # finite only: a NaN (a hand-made or foreign table) sorted anywhere and made the median and interval noise
+    diffs = [d for b, a in values if b is not None and a is not None and math.isfinite(d := a - b)]
     pos = sum(d > TIE_M for d in diffs)
     neg = sum(d < -TIE_M for d in diffs)
     lo, hi = median_interval(diffs)
@@ -214,7 +215,7 @@ def format_comparison(res: Mapping[str, Any], before: str, after: str) -> str:
         f"Comparison: before = `{before}`, after = `{after}`",
         "",
         f"{res['paired_episodes']} paired episodes (finished in both; {res['only_before']} only before, "
-        f"{res['only_after']} only after, {res['not_ok_in_one']} failed in one of them: left out).",
+        f"{res['only_after']} only after, {res['not_ok_in_one']} failed or refused in one or both: left out).",
         "",
         *comparison_rows(res["cells"]),
         "",

@@ -60,7 +60,8 @@ def _read_result(ep_dir: Path) -> dict[str, Any] | None:
         return None  # absent, or torn by a kill before os.replace (cannot happen, but then: run it again)
 
 
-def _check_folder(spec: StudySpec, out: Path) -> None:
+def _check_folder(spec: StudySpec, out: Path, create: bool = True) -> None:
+    """Refuse a folder that holds another study (StudyError); claim a fresh one (study.json) when `create`."""
     p = out / STUDY_FILE
     mine = {"name": spec.name, "fingerprint": spec.fingerprint(), "study_file": str(spec.path)}
     if p.exists():
@@ -80,8 +81,9 @@ def _check_folder(spec: StudySpec, out: Path) -> None:
                 f"choose a fresh folder (got {mine['fingerprint']})"
             )
         return
-    out.mkdir(parents=True, exist_ok=True)
-    write_json(p, mine)
+    if create:
+        out.mkdir(parents=True, exist_ok=True)
+        write_json(p, mine)
 
 
 class _Progress:
@@ -336,15 +338,29 @@ def describe_study(spec: StudySpec, out: Path | None = None) -> list[str]:
         )
         lines.append(f"  axis {a.key}: {vals}{' (integer)' if a.integer else ''}")
     kind = spec.sampler.kind
+    refused: list[EpisodeSpec] = []
     if kind == "cross_entropy":
-        first = [spec.episode(c, p) for c in combos for p in make_sampler(spec.axes, spec.sampler).ask()]
+        # as the run builds them: a combination the scenario refuses is a recorded 'refused' row there, not an
+        # error (the dry-run refused such a study, which then ran)
+        first = [
+            _episode_or_refused(spec, c, p)
+            for c in combos
+            for p in make_sampler(spec.axes, spec.sampler).ask()
+        ]
+        refused = [ep for ep in first if ep.refused is not None]
         budget = spec.sampler.samples * len(combos)
         lines.append(
             f"  sampler cross_entropy: up to {budget} episodes ({spec.sampler.samples} per cell x {len(combos)} "
-            f"cells = {cells}), rounds of {spec.sampler.batch}; the {len(first)} points of the first round "
-            "resolve to valid scenarios (the later rounds depend on the results)"
+            f"cells = {cells}), rounds of {spec.sampler.batch}; of the {len(first)} points of the first round "
+            + (
+                f"{len(first) - len(refused)} resolve to valid scenarios and {len(refused)} are refused by the "
+                f"scenario (recorded as refused, not run; e.g. {refused[0].refused})"
+                if refused
+                else "all resolve to valid scenarios"
+            )
+            + " (the later rounds depend on the results)"
         )
-        episodes = first
+        episodes = [ep for ep in first if ep.refused is None]
     else:
         episodes = list({ep.id: ep for ep in episodes_of(spec)}.values())  # points alike run once
         per = len(make_sampler(spec.axes, spec.sampler).ask())
@@ -359,11 +375,16 @@ def describe_study(spec: StudySpec, out: Path | None = None) -> list[str]:
     base = spec.base.get("duration_s", 30.0)
     lines.append(
         f"  base scenario: {shown_path(spec.scenario)} ({base:g} s per episode); every scenario is valid"
+        + (" (but the refused ones)" if refused else "")
     )
     if out is not None:
-        done = sum((out / "episodes" / ep.id / RESULT_FILE).is_file() for ep in episodes)
+        _check_folder(spec, out, create=False)  # a folder of another study: the run would refuse it, so do we
+        found = [_read_result(out / "episodes" / ep.id) for ep in episodes]
+        done = sum(r is not None for r in found)
+        failed = sum(r is not None and r.get("status") == "failed" for r in found)
         lines.append(
             f"  in {out}: {done} of these {len(episodes)} episodes already finished (a rerun skips them)"
+            + (f"; {failed} of them failed (--retry-failed runs those again)" if failed else "")
         )
     lines.append("nothing was run (--dry-run)")
     return lines
