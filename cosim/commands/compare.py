@@ -21,7 +21,8 @@ def register(subparsers: Any) -> None:
         "change of min gap and interval coverage with distribution-free 95 % intervals and sign tests.\n\n"
         "With --controllers A B and one folder: the episodes of controller A against those of B at the same\n"
         "perception, weather, seed and axis values, within one study (A is 'before').\n\n"
-        "exit codes: 0 compared; 2 a folder without results.parquet, or no episode in common.",
+        "exit codes: 0 compared; 2 a folder without results.parquet, different axes, no episode finished in\n"
+        "both, or --controllers naming one controller twice or one the study lacks.",
         epilog="examples:\n"
         "  cosim study sumo_scenarios/studies/braking_lead.toml --out runs/before\n"
         "  # ... change the code or the controller settings, then:\n"

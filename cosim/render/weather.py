@@ -34,7 +34,8 @@ class WeatherSpec:
 
     Rain: 0 = a light drizzle, 1 = a downpour (streaks, blur, contrast loss, drops on the lens).
     Night: 0 = dusk, 1 = a dark road lit only by the ego's headlights (plus sensor noise).
-    Rain at night (``rain_night``): both at the same intensity, under a dark haze. Clear ignores the intensity.
+    Rain at night (``rain_night``): both at the same intensity, under a dark haze. Fog: visibility 300 m (0) down to
+    30 m (1). Glare: a low sun ahead, hazy (0) to blinding (1); 0 is not clear. Clear ignores the intensity.
     """
 
     kind: str = "clear"
