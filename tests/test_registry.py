@@ -78,7 +78,7 @@ def test_make_effect_refuses_an_unknown_weather_kind() -> None:
     from cosim.render import CameraSpec, WeatherSpec
     from cosim.render.weather import EFFECTS, NightEffect, make_effect
 
-    assert EFFECTS.names() == ("clear", "rain", "night", "rain_night", "fog")
+    assert EFFECTS.names() == ("clear", "rain", "night", "rain_night", "fog", "glare")
     assert isinstance(make_effect(WeatherSpec("night", 0.5), CameraSpec()), NightEffect)
     with pytest.raises(ValueError, match=r"WeatherSpec.kind must be one of"):
         WeatherSpec("hail", 0.5)
