@@ -85,7 +85,8 @@ def test_make_effect_refuses_an_unknown_weather_kind() -> None:
     spec = WeatherSpec("rain", 0.5)
     object.__setattr__(spec, "kind", "hail")  # bypass the spec's own check: make_effect must not render night
     with pytest.raises(
-        UnknownNameError, match=r"unknown weather kind 'hail' \(valid: clear, rain, night, rain_night, fog\)"
+        UnknownNameError,
+        match=r"unknown weather kind 'hail' \(valid: clear, rain, night, rain_night, fog, glare\)",
     ):
         make_effect(spec, CameraSpec())
 
