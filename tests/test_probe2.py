@@ -618,3 +618,27 @@ def test_the_calibration_commands_check_their_options_before_the_work(
         assert main_of([*argv, "--no-save"]) == 2, argv
         err = capsys.readouterr().err
         assert err.startswith(start) and "Traceback" not in err, (argv, err)
+
+
+def test_cosim_run_never_overwrites_its_own_input(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    # `cosim run X/scenario.toml --out X` replaced the hand-written file by the resolved dump (and an extra routes
+    # file named scenario.rou.xml by the generated one): a run folder's outputs are removed first, then written
+    d = tmp_path / "x"
+    d.mkdir()
+    p = _write(d, "# my notes\n" + BASE, "scenario.toml")
+    rc, _, err = _cli(["run", str(p), "--out", str(d), "--no-render", "--no-progress"], capsys)
+    assert rc == 2 and err.startswith(f"error: --out {d} would overwrite the input {d / 'scenario.toml'}")
+    assert p.read_text().startswith("# my notes\n") and sorted(f.name for f in d.iterdir()) == [
+        "scenario.toml"
+    ]
+    (d / "scenario.rou.xml").write_text('<routes>\n  <vType id="x" accel="2.6" decel="4.5"/>\n</routes>\n')
+    q = _write(tmp_path, BASE.replace("seed = 1\n", 'seed = 1\nroutes = "x/scenario.rou.xml"\n', 1), "r.toml")
+    rc, _, err = _cli(["run", str(q), "--out", str(d), "--no-render", "--no-progress"], capsys)
+    assert rc == 2 and f"would overwrite the input {d / 'scenario.rou.xml'}" in err
+    # a resolved scenario (a study episode's, a run's) reruns in its own folder, as before
+    r = tmp_path / "r"
+    assert _cli(["run", str(q), "--out", str(r), "--no-render", "--no-progress"], capsys)[0] == 0
+    assert (
+        _cli(["run", str(r / "scenario.toml"), "--out", str(r), "--no-render", "--no-progress"], capsys)[0]
+        == 0
+    )

@@ -195,6 +195,20 @@ def run_command(args: argparse.Namespace) -> int:
         )
 
     out_dir: Path = args.out if args.out is not None else Path("runs") / scenario.name
+    # a resolved scenario (a run's or a study episode's scenario.toml) may be rerun in its own folder: it is
+    # rewritten as it was; a hand-written file is not
+    own_dump = args.scenario.read_text(encoding="utf-8-sig").startswith("# Resolved scenario (from ")
+    inputs = [] if own_dump else [args.scenario.resolve()]
+    if scenario.lead.profile_file is not None:
+        inputs.append(Path(scenario.lead.profile_file).resolve())
+    if scenario.routes is not None:
+        inputs.append(Path(scenario.routes).resolve())
+    for name in RUN_OUTPUTS:  # the folder's earlier outputs are removed: an input by such a name was lost
+        if (out_dir / name).resolve() in inputs:
+            return _error(
+                f"--out {out_dir} would overwrite the input {out_dir / name} (a run writes {name} there): "
+                "choose another --out"
+            )
     try:
         prepare_out_dir(out_dir)
     except OutDirError as exc:
