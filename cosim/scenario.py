@@ -522,7 +522,8 @@ class Scenario:
                 raise ScenarioError(f"--seed {what}" if cli else f"{where}: seed {what}")
             s = dataclasses.replace(s, seed=seed)
         if s is not self:
-            _check_models(s, str(self.path))  # the provider or controller may have changed
+            # the provider or controller may have changed; a study's or the CLI's errors name their source
+            _check_models(s, str(self.path) if where == "override" else where)
         return s
 
 

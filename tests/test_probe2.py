@@ -642,3 +642,25 @@ def test_cosim_run_never_overwrites_its_own_input(tmp_path: Path, capsys: pytest
         _cli(["run", str(r / "scenario.toml"), "--out", str(r), "--no-render", "--no-progress"], capsys)[0]
         == 0
     )
+
+
+def test_alpha_errors_in_a_study_name_the_study_and_an_alpha_axis_needs_a_controller_that_takes_it(
+    tmp_path: Path,
+) -> None:
+    from cosim.study.spec import StudyError, load_study
+
+    _write(tmp_path, BASE, "base.toml")
+    head = 'scenario = "base.toml"\nrender = false\n'
+    # the quantile check named the base scenario only, not the study file and its axis point
+    st = _write(
+        tmp_path, head + 'controllers = ["fixed_alpha_tube"]\n[axes]\n"controller.alpha" = [0.1, 1e-6]\n'
+    )
+    with pytest.raises(
+        StudyError,
+        match=re.escape("(scenario base.toml with controller.alpha = 1e-06): controller.alpha has an"),
+    ):
+        load_study(st).episode(load_study(st).combinations()[0], {"controller.alpha": 1e-6})
+    # safe_tube takes no alpha: the axis ran identical episodes under two ids
+    st.write_text(head + 'controllers = ["safe_tube"]\n[axes]\n"controller.alpha" = [0.1, 0.2]\n')
+    with pytest.raises(StudyError, match=r'axes."controller.alpha" applies to no controller of the study'):
+        load_study(st)

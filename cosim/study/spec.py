@@ -488,6 +488,15 @@ def parse_study(data: Mapping[str, Any], path: Path, where: str | None = None) -
             raise fail(
                 'axes."seed"', "is a factor of its own: list the seeds in seeds = [...] instead", a.key
             )
+        takes_alpha = ["alpha" in controller_registry().entry(c).meta.get("options", ()) for c in controllers]
+        if a.key == "controller.alpha" and not any(takes_alpha):
+            # the scenario keeps an alpha for a later --controller fixed_alpha_tube: here it changed nothing
+            raise fail(
+                'axes."controller.alpha"',
+                f"applies to no controller of the study (controllers: {', '.join(controllers)}; an alpha is "
+                "taken by fixed_alpha_tube)",
+                a.key,
+            )
         try:
             _segments(a.key)
             if a.values is not None:
