@@ -664,3 +664,16 @@ def test_alpha_errors_in_a_study_name_the_study_and_an_alpha_axis_needs_a_contro
     st.write_text(head + 'controllers = ["safe_tube"]\n[axes]\n"controller.alpha" = [0.1, 0.2]\n')
     with pytest.raises(StudyError, match=r'axes."controller.alpha" applies to no controller of the study'):
         load_study(st)
+
+
+def test_scenarios_lists_a_studies_folder_without_calling_its_study_files_broken(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    # `cosim scenarios --dir sumo_scenarios/studies` printed "unknown key 'scenario'" per study file, exit 2
+    rc, out, err = _cli(["scenarios", "--dir", str(SCENARIOS / "studies")], capsys)
+    assert rc == 0 and "braking_lead_base" in out and "penetration_base" in out
+    assert "unknown key" not in err and "braking_lead.toml (study file: cosim study)" in err
+    rc, _, err = _cli(["scenarios", "--dir", str(SCENARIOS / "suites")], capsys)
+    assert (
+        rc == 2 and "regression.toml (suite file: cosim regress)" in err and "error: no scenario files" in err
+    )

@@ -39,7 +39,14 @@ def run(args: argparse.Namespace) -> int:
         return 2
     rows: list[tuple[str, str, str, str, str]] = []
     failed = 0
+    skipped = []
     for path in paths:
+        kind = _other_kind(path)
+        if (
+            kind is not None
+        ):  # a study or suite file beside its base scenarios (studies/): not a broken scenario
+            skipped.append(f"{path.name} ({kind})")
+            continue
         try:
             s = load_scenario(path)
         except ScenarioError as exc:
@@ -56,4 +63,26 @@ def run(args: argparse.Namespace) -> int:
         widths = [max(len(r[i]) for r in [header, *rows]) for i in range(4)]
         for r in [header, *rows]:
             print("  ".join(r[i].ljust(widths[i]) for i in range(4)) + "  " + r[4])
+    if skipped:
+        print(f"note: not scenario files, skipped: {', '.join(skipped)}", file=sys.stderr)
+    if not rows and not failed and not args.paths:
+        print(f"error: no scenario files in {args.dir or 'sumo_scenarios/'}", file=sys.stderr)
+        return 2
     return 2 if failed else 0
+
+
+def _other_kind(path: Path) -> str | None:
+    """'study file' or 'suite file' for a TOML file of that kind (they sit beside scenarios), else None."""
+    from cosim.scenario import tomllib
+
+    try:
+        data = tomllib.loads(path.read_text(encoding="utf-8-sig"))
+    except (OSError, ValueError):
+        return None  # the scenario loader reports it
+    if "network" in data:
+        return None
+    if isinstance(data.get("scenario"), str):
+        return "study file: cosim study"
+    if isinstance(data.get("case"), list):
+        return "suite file: cosim regress"
+    return None
