@@ -677,3 +677,12 @@ def test_scenarios_lists_a_studies_folder_without_calling_its_study_files_broken
     assert (
         rc == 2 and "regression.toml (suite file: cosim regress)" in err and "error: no scenario files" in err
     )
+
+
+def test_report_on_an_unfinished_study_says_so(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    # a killed or running study (study.json and episodes, no table yet) read "is DIR a study folder?"
+    (tmp_path / "study.json").write_text("{}")
+    rc, _, err = _cli(["report", str(tmp_path)], capsys)
+    assert (
+        rc == 2 and f"({tmp_path} holds a study that has not finished: run its `cosim study` command" in err
+    )
