@@ -358,7 +358,10 @@ class PerceptionSpec:
         default_doc="the registry's default",
     )
     lag_s: float = S(
-        1.0, "frames this far apart give the relative-speed interval (Prop. 2) (s)", gt=0.0, le=10.0
+        1.0,
+        "frames this far apart (the nearest whole number of steps) give the relative-speed interval (Prop. 2) (s)",
+        gt=0.0,
+        le=10.0,
     )
     model: str | Path | None = S(
         None,
@@ -434,7 +437,9 @@ class Scenario:
     description: str = S("", "one line, shown by `cosim scenarios`")
     path: Path = field(compare=False, metadata={"key": False})
     """The file it was read from (not part of equality: a dumped copy elsewhere is the same scenario)."""
-    duration_s: float = S(30.0, "episode length (s); at least one step", gt=0.0, le=24 * 3600.0)
+    duration_s: float = S(
+        30.0, "episode length (s), run to the nearest whole step; at least one step", gt=0.0, le=24 * 3600.0
+    )
     step_s: float = S(0.1, "SUMO step = control period (s); a whole number of milliseconds", gt=0.0, le=1.0)
     seed: int = S(0, "SUMO's `--seed` and the background-traffic placement", ge=0, le=SEED_MAX)
     network: Path = S(REQUIRED, "`.net.xml`; must exist", default_doc="required")
