@@ -7,6 +7,7 @@ import json
 import math
 import os
 import re
+import shutil
 import signal
 import subprocess
 import sys
@@ -145,6 +146,46 @@ def test_dry_run_checks_every_episode_and_runs_nothing(
     assert err.startswith(f"error: {bad}") and "ego[0].gap_m" in err and "Traceback" not in err
     assert main(["study", str(p)]) == 2
     assert "--out DIR is required (or --dry-run" in capsys.readouterr().err
+
+
+def test_compare_pairs_two_runs_of_one_design(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    before, after = tmp_path / "before", tmp_path / "after"
+    before.mkdir()
+    after.mkdir()
+    grid = GRID
+    p_before = _study(before, grid, duration_s=4.0)
+    p_after = _study(after, grid, duration_s=4.0)
+    base = after / "base.toml"  # the change: the lead starts braking at once, so every min gap shrinks
+    base.write_text(base.read_text().replace("[1.0, 20.0], [3.5, 0.0]", "[0.1, 20.0], [2.6, 0.0]"))
+    assert "[0.1, 20.0]" in base.read_text()
+    for p, out in ((p_before, before / "o"), (p_after, after / "o")):
+        assert main(["study", str(p), "--out", str(out), "--workers", "1", "--no-progress"]) == 0
+    capsys.readouterr()
+    assert main(["compare", str(before / "o"), str(after / "o"), "--out", str(tmp_path / "cmp.md")]) == 0
+    out = capsys.readouterr().out
+    assert "8 paired episodes" in out and (tmp_path / "cmp.md").read_text().strip() == out.strip()
+    row = next(line for line in out.splitlines() if line.startswith("| nominal | oracle | clear | 4 |"))
+    gap = row.split("|")[7]  # the min gap change: all four episodes lower
+    assert gap.strip().startswith("-") and "(0 / 4, p 0.125)" in gap, row
+    # itself: no change at all
+    assert main(["compare", str(before / "o"), str(before / "o")]) == 0
+    assert "+0.00 [-inf, inf] (0 / 0, p 1)" in capsys.readouterr().out
+    # two controllers of one study, at the same points
+    assert main(["compare", str(before / "o"), "--controllers", "conformal_tube", "nominal"]) == 0
+    out = capsys.readouterr().out
+    assert "4 paired episodes" in out and "| conformal_tube -> nominal | oracle | clear | 4 |" in out
+    assert main(["compare", str(before / "o"), "--controllers", "conformal_tube", "safe_tube"]) == 2
+    assert "--controllers safe_tube: not in" in capsys.readouterr().err
+    # designs that do not pair up, and a folder that is no study
+    other = tmp_path / "other"
+    other.mkdir()
+    p_other = _study(other, grid.replace('"lead.max_decel_mps2" = [4.0, 8.0]\n', ""), duration_s=2.0)
+    assert main(["study", str(p_other), "--out", str(other / "o"), "--workers", "1", "--no-progress"]) == 0
+    capsys.readouterr()
+    assert main(["compare", str(before / "o"), str(other / "o")]) == 2
+    assert "have different axes" in capsys.readouterr().err
+    assert main(["compare", str(before / "o"), str(tmp_path)]) == 2
+    assert "no such file (is" in capsys.readouterr().err
 
 
 def test_cosim_run_on_a_study_file_runs_its_base_scenario_and_says_so(
@@ -372,6 +413,11 @@ def test_study_on_the_local_pool_and_on_ray_give_equal_results(tmp_path: Path) -
     assert "Clopper-Pearson" in text and "figures/min_gap_cdf.png" in text
     assert "Lowest robustness first (min gap - d_s;" in text
     assert (tmp_path / "local" / "figures" / "heatmap_min_gap.png").is_file()
+    # the two controllers, paired at the same points: every episode of one against its twin of the other
+    assert "## Controllers compared at the same points" in text
+    assert "| conformal_tube -> nominal | oracle | clear | 4 |" in text
+    paired = json.loads((tmp_path / "local" / "summary.json").read_text())["paired_controllers"]
+    assert [c["episodes"] for c in paired] == [4]
 
 
 def _wait(pred, timeout_s: float) -> bool:
@@ -472,6 +518,50 @@ def test_a_killed_worker_is_retried_and_a_raising_episode_is_recorded(tmp_path: 
     summary = json.loads((out / "summary.json").read_text())
     assert summary["failed"] == 2 and len(summary["errors"]) == 2
     assert math.isnan(failed[0]["robustness"]) or failed[0]["robustness"] is None
+
+
+@pytest.mark.slow
+def test_retry_failed_reruns_only_the_failed_episodes(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # an ensemble folder with an empty model card passes validation and raises when the episode loads it
+    weights = tmp_path / "weights"
+    weights.mkdir()
+    (weights / "model_card.json").write_text("{}")
+    body = (
+        GRID.replace("render = false\n", "")
+        .replace('"ego[0].gap_m" = [30.0, 50.0]', '"ego[0].gap_m" = [30.0]')
+        .replace('controllers = ["conformal_tube", "nominal"]', 'controllers = ["conformal_tube"]')
+        .replace('perceptions = ["oracle"]', 'perceptions = ["oracle", "ensemble"]')
+    )
+    p = _study(tmp_path, body, duration_s=1.0)
+    base = tmp_path / "base.toml"
+    base.write_text(base.read_text() + f'\n[perception]\nprovider = "ensemble"\nmodel = "{weights}"\n')
+    out = tmp_path / "out"
+    args = ["study", str(p), "--out", str(out), "--workers", "1", "--no-progress"]
+    assert main(args) == 0
+    status = {r["episode_id"]: (r["perception"], r["status"]) for r in _rows(out)}
+    assert sorted(status.values()) == [("ensemble", "failed")] * 2 + [("oracle", "ok")] * 2
+    mtimes = {f.parent.name: f.stat().st_mtime_ns for f in out.glob("episodes/*/result.json")}
+    assert main(args) == 0  # a recorded failure is a result: nothing runs again
+    assert {f.parent.name: f.stat().st_mtime_ns for f in out.glob("episodes/*/result.json")} == mtimes
+    # the cause fixed (the shipped weights in that folder), --retry-failed runs the two failed episodes alone
+    for f in (ROOT / "perception" / "weights").iterdir():  # a copy: a symlink would resolve to another path
+        if f.is_file():
+            shutil.copy(f, weights / f.name)
+    capsys.readouterr()
+    assert main([*args, "--retry-failed"]) == 0
+    assert "2 run now, 2 already done, 0 failed now" in capsys.readouterr().out
+    rows = {r["episode_id"]: r for r in _rows(out)}
+    assert all(r["status"] == "ok" for r in rows.values())
+    for eid, (perception, _) in status.items():
+        d = out / "episodes" / eid
+        if perception == "oracle":
+            assert (d / "result.json").stat().st_mtime_ns == mtimes[eid] and not (
+                d / "result.failed.json"
+            ).exists()
+        else:
+            assert json.loads((d / "result.failed.json").read_text())["status"] == "failed"
 
 
 def test_the_worst_episodes_name_the_study_robustness() -> None:
