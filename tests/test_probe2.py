@@ -686,3 +686,32 @@ def test_report_on_an_unfinished_study_says_so(tmp_path: Path, capsys: pytest.Ca
     assert (
         rc == 2 and f"({tmp_path} holds a study that has not finished: run its `cosim study` command" in err
     )
+
+
+def test_dry_run_of_a_cross_entropy_study_counts_refused_points_as_the_run_does(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # the run records a combination the scenario refuses; --dry-run refused the whole study for it (exit 2)
+    _write(tmp_path, BASE, "base.toml")
+    st = _write(
+        tmp_path,
+        'scenario = "base.toml"\nrender = false\ncontrollers = ["nominal"]\n'
+        '[sampler]\nkind = "cross_entropy"\nsamples = 8\nbatch = 4\nseed = 1\n'
+        '[axes]\n"lead.manoeuvre.decel_mps2" = { low = 8.0, high = 11.0 }\n'
+        '"lead.max_decel_mps2" = { low = 6.0, high = 7.9 }\n',
+        "ce.toml",
+    )
+    rc, out, _ = _cli(["study", str(st), "--dry-run"], capsys)
+    assert rc == 0 and "0 resolve to valid scenarios and 4 are refused by the scenario" in out
+
+
+def test_compare_refuses_a_controller_paired_with_itself(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # `--controllers safe_tube safe_tube` printed a table of zero changes
+    _write(tmp_path, BASE, "base.toml")
+    st = _write(tmp_path, 'scenario = "base.toml"\nrender = false\ncontrollers = ["nominal"]\n', "st.toml")
+    out = tmp_path / "out"
+    assert _cli(["study", str(st), "--out", str(out), "--workers", "1", "--no-progress"], capsys)[0] == 0
+    rc, _, err = _cli(["compare", str(out), "--controllers", "nominal", "nominal"], capsys)
+    assert rc == 2 and err.startswith("error: --controllers names nominal twice")

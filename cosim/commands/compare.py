@@ -75,6 +75,8 @@ def compare_command(args: argparse.Namespace) -> int:
             return _error(f"--out {args.out} is a folder: give a file name")
     if (args.after is None) == (args.controllers is None):
         return _error("give two study folders, or one with --controllers A B")
+    if args.controllers is not None and args.controllers[0] == args.controllers[1]:  # paired with itself
+        return _error(f"--controllers names {args.controllers[0]} twice: give two different controllers")
     folders = [args.before] if args.after is None else [args.before, args.after]
     rows, axes = [], []
     for folder in folders:

@@ -337,14 +337,26 @@ def describe_study(spec: StudySpec, out: Path | None = None) -> list[str]:
         lines.append(f"  axis {a.key}: {vals}{' (integer)' if a.integer else ''}")
     kind = spec.sampler.kind
     if kind == "cross_entropy":
-        first = [spec.episode(c, p) for c in combos for p in make_sampler(spec.axes, spec.sampler).ask()]
+        # as the run does: a point the scenario refuses is a recorded outcome, not a refused study
+        first = [
+            _episode_or_refused(spec, c, p)
+            for c in combos
+            for p in make_sampler(spec.axes, spec.sampler).ask()
+        ]
         budget = spec.sampler.samples * len(combos)
+        refused = sum(ep.refused is not None for ep in first)
         lines.append(
             f"  sampler cross_entropy: up to {budget} episodes ({spec.sampler.samples} per cell x {len(combos)} "
-            f"cells = {cells}), rounds of {spec.sampler.batch}; the {len(first)} points of the first round "
-            "resolve to valid scenarios (the later rounds depend on the results)"
+            f"cells = {cells}), rounds of {spec.sampler.batch}; "
+            + (
+                f"of the {len(first)} points of the first round {len(first) - refused} resolve to valid "
+                f"scenarios and {refused} are refused by the scenario (recorded as refused, not run)"
+                if refused
+                else f"the {len(first)} points of the first round resolve to valid scenarios"
+            )
+            + " (the later rounds depend on the results)"
         )
-        episodes = first
+        episodes = [ep for ep in first if ep.refused is None]
     else:
         episodes = list({ep.id: ep for ep in episodes_of(spec)}.values())  # points alike run once
         per = len(make_sampler(spec.axes, spec.sampler).ask())
