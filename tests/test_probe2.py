@@ -715,3 +715,26 @@ def test_compare_refuses_a_controller_paired_with_itself(
     assert _cli(["study", str(st), "--out", str(out), "--workers", "1", "--no-progress"], capsys)[0] == 0
     rc, _, err = _cli(["compare", str(out), "--controllers", "nominal", "nominal"], capsys)
     assert rc == 2 and err.startswith("error: --controllers names nominal twice")
+
+
+def test_dry_run_refuses_the_options_the_run_refuses(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # --dry-run passed `--workers 0`, `--ray-address` without `--engine ray` and an --out under a file, which
+    # the same command without --dry-run refuses
+    _write(tmp_path, BASE, "base.toml")
+    st = _write(tmp_path, 'scenario = "base.toml"\nrender = false\n', "st.toml")
+    afile = tmp_path / "afile"
+    afile.write_text("x")
+    cases = [
+        (["--workers", "0"], "error: --workers must be >= 1 (got 0)"),
+        (["--ray-address", "127.0.0.1:1"], "error: --ray-address needs --engine ray"),
+        (["--out", str(afile / "x")], f"error: --out {afile / 'x'}: is under {afile}, which is a file"),
+    ]
+    for extra, start in cases:
+        for dry in ([], ["--dry-run"]):
+            argv = ["study", str(st), *dry, *extra]
+            if "--out" not in extra:
+                argv += ["--out", str(tmp_path / "o")]
+            rc, _, err = _cli(argv, capsys)
+            assert rc == 2 and err.startswith(start), (argv, err)

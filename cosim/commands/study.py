@@ -99,6 +99,16 @@ def _dry_run(args: argparse.Namespace) -> int:
 
     if args.out is not None and args.out.exists() and not args.out.is_dir():
         return _error(f"--out {args.out} is a file, not a folder")
+    # the options the run would refuse (a dry run that passed them let the real command fail)
+    if args.workers is not None and args.workers < 1:
+        return _error(f"--workers must be >= 1 (got {args.workers})")
+    if args.ray_address and args.engine != "ray":
+        return _error("--ray-address needs --engine ray")
+    try:
+        if args.out is not None:
+            check_out_dir(args.out)
+    except InputError as exc:
+        return _error(str(exc))
     try:
         lines = describe_study(load_study(args.study), args.out)
     except StudyError as exc:
