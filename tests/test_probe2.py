@@ -738,3 +738,20 @@ def test_dry_run_refuses_the_options_the_run_refuses(
                 argv += ["--out", str(tmp_path / "o")]
             rc, _, err = _cli(argv, capsys)
             assert rc == 2 and err.startswith(start), (argv, err)
+
+
+def test_train_resume_refuses_a_folder_with_nothing_to_resume(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    # a mistyped --out with --resume started a whole training from scratch
+    import cosim.commands.train as train_cmd
+
+    started: list[Path] = []
+    monkeypatch.setattr(train_cmd, "train_profile", lambda profile, out, **kw: started.append(out))
+    out = tmp_path / "train_ful"
+    rc, _, err = _cli(["train", "--profile", "quick", "--out", str(out), "--resume", "--no-progress"], capsys)
+    assert rc == 2 and err.startswith(f"error: --resume: {out} holds nothing to resume") and not started
+    (out / "checkpoints").mkdir(parents=True)
+    (out / "checkpoints" / "ckpt_path0.pt").write_bytes(b"")
+    rc, _, _ = _cli(["train", "--profile", "quick", "--out", str(out), "--resume", "--no-progress"], capsys)
+    assert rc == 0 and started == [out]  # something to resume: the (injected) trainer runs

@@ -130,6 +130,13 @@ def run(args: argparse.Namespace) -> int:
         profile = dataclasses.replace(profile, time_budget_s=60.0 * args.time_budget_min)
     out = Path(args.out if args.out is not None else f"{DEFAULT_OUT}_{profile.name}")
     check_out_dir(out)
+    if args.resume and not any(
+        (out / sub).is_dir() and any((out / sub).iterdir()) for sub in ("checkpoints", "scenes")
+    ):  # a mistyped OUT started a whole training from scratch, as if resumed
+        raise InputError(
+            f"--resume: {out} holds nothing to resume (no checkpoints/ nor scenes/): check --out, or drop --resume "
+            "to start a training"
+        )
     if args.seed < 0:
         raise InputError(f"--seed must be >= 0 (got {args.seed})")
     train_profile(
