@@ -618,3 +618,140 @@ def test_the_calibration_commands_check_their_options_before_the_work(
         assert main_of([*argv, "--no-save"]) == 2, argv
         err = capsys.readouterr().err
         assert err.startswith(start) and "Traceback" not in err, (argv, err)
+
+
+def test_cosim_run_never_overwrites_its_own_input(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    # `cosim run X/scenario.toml --out X` replaced the hand-written file by the resolved dump (and an extra routes
+    # file named scenario.rou.xml by the generated one): a run folder's outputs are removed first, then written
+    d = tmp_path / "x"
+    d.mkdir()
+    p = _write(d, "# my notes\n" + BASE, "scenario.toml")
+    rc, _, err = _cli(["run", str(p), "--out", str(d), "--no-render", "--no-progress"], capsys)
+    assert rc == 2 and err.startswith(f"error: --out {d} would overwrite the input {d / 'scenario.toml'}")
+    assert p.read_text().startswith("# my notes\n") and sorted(f.name for f in d.iterdir()) == [
+        "scenario.toml"
+    ]
+    (d / "scenario.rou.xml").write_text('<routes>\n  <vType id="x" accel="2.6" decel="4.5"/>\n</routes>\n')
+    q = _write(tmp_path, BASE.replace("seed = 1\n", 'seed = 1\nroutes = "x/scenario.rou.xml"\n', 1), "r.toml")
+    rc, _, err = _cli(["run", str(q), "--out", str(d), "--no-render", "--no-progress"], capsys)
+    assert rc == 2 and f"would overwrite the input {d / 'scenario.rou.xml'}" in err
+    # a resolved scenario (a study episode's, a run's) reruns in its own folder, as before
+    r = tmp_path / "r"
+    assert _cli(["run", str(q), "--out", str(r), "--no-render", "--no-progress"], capsys)[0] == 0
+    assert (
+        _cli(["run", str(r / "scenario.toml"), "--out", str(r), "--no-render", "--no-progress"], capsys)[0]
+        == 0
+    )
+
+
+def test_alpha_errors_in_a_study_name_the_study_and_an_alpha_axis_needs_a_controller_that_takes_it(
+    tmp_path: Path,
+) -> None:
+    from cosim.study.spec import StudyError, load_study
+
+    _write(tmp_path, BASE, "base.toml")
+    head = 'scenario = "base.toml"\nrender = false\n'
+    # the quantile check named the base scenario only, not the study file and its axis point
+    st = _write(
+        tmp_path, head + 'controllers = ["fixed_alpha_tube"]\n[axes]\n"controller.alpha" = [0.1, 1e-6]\n'
+    )
+    with pytest.raises(
+        StudyError,
+        match=re.escape("(scenario base.toml with controller.alpha = 1e-06): controller.alpha has an"),
+    ):
+        load_study(st).episode(load_study(st).combinations()[0], {"controller.alpha": 1e-6})
+    # safe_tube takes no alpha: the axis ran identical episodes under two ids
+    st.write_text(head + 'controllers = ["safe_tube"]\n[axes]\n"controller.alpha" = [0.1, 0.2]\n')
+    with pytest.raises(StudyError, match=r'axes."controller.alpha" applies to no controller of the study'):
+        load_study(st)
+
+
+def test_scenarios_lists_a_studies_folder_without_calling_its_study_files_broken(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    # `cosim scenarios --dir sumo_scenarios/studies` printed "unknown key 'scenario'" per study file, exit 2
+    rc, out, err = _cli(["scenarios", "--dir", str(SCENARIOS / "studies")], capsys)
+    assert rc == 0 and "braking_lead_base" in out and "penetration_base" in out
+    assert "unknown key" not in err and "braking_lead.toml (study file: cosim study)" in err
+    rc, _, err = _cli(["scenarios", "--dir", str(SCENARIOS / "suites")], capsys)
+    assert (
+        rc == 2 and "regression.toml (suite file: cosim regress)" in err and "error: no scenario files" in err
+    )
+
+
+def test_report_on_an_unfinished_study_says_so(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    # a killed or running study (study.json and episodes, no table yet) read "is DIR a study folder?"
+    (tmp_path / "study.json").write_text("{}")
+    rc, _, err = _cli(["report", str(tmp_path)], capsys)
+    assert (
+        rc == 2 and f"({tmp_path} holds a study that has not finished: run its `cosim study` command" in err
+    )
+
+
+def test_dry_run_of_a_cross_entropy_study_counts_refused_points_as_the_run_does(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # the run records a combination the scenario refuses; --dry-run refused the whole study for it (exit 2)
+    _write(tmp_path, BASE, "base.toml")
+    st = _write(
+        tmp_path,
+        'scenario = "base.toml"\nrender = false\ncontrollers = ["nominal"]\n'
+        '[sampler]\nkind = "cross_entropy"\nsamples = 8\nbatch = 4\nseed = 1\n'
+        '[axes]\n"lead.manoeuvre.decel_mps2" = { low = 8.0, high = 11.0 }\n'
+        '"lead.max_decel_mps2" = { low = 6.0, high = 7.9 }\n',
+        "ce.toml",
+    )
+    rc, out, _ = _cli(["study", str(st), "--dry-run"], capsys)
+    assert rc == 0 and "0 resolve to valid scenarios and 4 are refused by the scenario" in out
+
+
+def test_compare_refuses_a_controller_paired_with_itself(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # `--controllers safe_tube safe_tube` printed a table of zero changes
+    _write(tmp_path, BASE, "base.toml")
+    st = _write(tmp_path, 'scenario = "base.toml"\nrender = false\ncontrollers = ["nominal"]\n', "st.toml")
+    out = tmp_path / "out"
+    assert _cli(["study", str(st), "--out", str(out), "--workers", "1", "--no-progress"], capsys)[0] == 0
+    rc, _, err = _cli(["compare", str(out), "--controllers", "nominal", "nominal"], capsys)
+    assert rc == 2 and err.startswith("error: --controllers names nominal twice")
+
+
+def test_dry_run_refuses_the_options_the_run_refuses(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # --dry-run passed `--workers 0`, `--ray-address` without `--engine ray` and an --out under a file, which
+    # the same command without --dry-run refuses
+    _write(tmp_path, BASE, "base.toml")
+    st = _write(tmp_path, 'scenario = "base.toml"\nrender = false\n', "st.toml")
+    afile = tmp_path / "afile"
+    afile.write_text("x")
+    cases = [
+        (["--workers", "0"], "error: --workers must be >= 1 (got 0)"),
+        (["--ray-address", "127.0.0.1:1"], "error: --ray-address needs --engine ray"),
+        (["--out", str(afile / "x")], f"error: --out {afile / 'x'}: is under {afile}, which is a file"),
+    ]
+    for extra, start in cases:
+        for dry in ([], ["--dry-run"]):
+            argv = ["study", str(st), *dry, *extra]
+            if "--out" not in extra:
+                argv += ["--out", str(tmp_path / "o")]
+            rc, _, err = _cli(argv, capsys)
+            assert rc == 2 and err.startswith(start), (argv, err)
+
+
+def test_train_resume_refuses_a_folder_with_nothing_to_resume(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    # a mistyped --out with --resume started a whole training from scratch
+    import cosim.commands.train as train_cmd
+
+    started: list[Path] = []
+    monkeypatch.setattr(train_cmd, "train_profile", lambda profile, out, **kw: started.append(out))
+    out = tmp_path / "train_ful"
+    rc, _, err = _cli(["train", "--profile", "quick", "--out", str(out), "--resume", "--no-progress"], capsys)
+    assert rc == 2 and err.startswith(f"error: --resume: {out} holds nothing to resume") and not started
+    (out / "checkpoints").mkdir(parents=True)
+    (out / "checkpoints" / "ckpt_path0.pt").write_bytes(b"")
+    rc, _, _ = _cli(["train", "--profile", "quick", "--out", str(out), "--resume", "--no-progress"], capsys)
+    assert rc == 0 and started == [out]  # something to resume: the (injected) trainer runs
