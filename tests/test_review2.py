@@ -184,7 +184,7 @@ def test_compare_controllers_errors(tmp_path: Path, capsys: pytest.CaptureFixtur
     )
     # the same controller twice compared every episode with itself
     assert main(["compare", str(folder), "--controllers", "safe_tube", "safe_tube"]) == 2
-    assert "name two different controllers" in capsys.readouterr().err
+    assert "two different controllers" in capsys.readouterr().err
     # no pair finished in both: the message read "<DIR> and None share no finished episode (different designs?"
     assert main(["compare", str(folder), "--controllers", "safe_tube", "sumo_acc"]) == 2
     err = capsys.readouterr().err

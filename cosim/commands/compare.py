@@ -76,6 +76,8 @@ def compare_command(args: argparse.Namespace) -> int:
             return _error(f"--out {args.out} is a folder: give a file name")
     if (args.after is None) == (args.controllers is None):
         return _error("give two study folders, or one with --controllers A B")
+    if args.controllers is not None and args.controllers[0] == args.controllers[1]:  # paired with itself
+        return _error(f"--controllers names {args.controllers[0]} twice: give two different controllers")
     folders = [args.before] if args.after is None else [args.before, args.after]
     rows, axes = [], []
     for folder in folders:
@@ -91,8 +93,6 @@ def compare_command(args: argparse.Namespace) -> int:
     labels = [str(f) for f in folders]
     if args.controllers is not None:
         a, b = args.controllers
-        if a == b:  # every pair would be an episode against itself: no comparison at all
-            return _error(f"--controllers {a} {b}: name two different controllers")
         present = sorted({str(r.get("controller")) for r in rows[0]})
         for c in (a, b):
             if c not in present:

@@ -338,25 +338,23 @@ def describe_study(spec: StudySpec, out: Path | None = None) -> list[str]:
         )
         lines.append(f"  axis {a.key}: {vals}{' (integer)' if a.integer else ''}")
     kind = spec.sampler.kind
-    refused: list[EpisodeSpec] = []
     if kind == "cross_entropy":
-        # as the run builds them: a combination the scenario refuses is a recorded 'refused' row there, not an
-        # error (the dry-run refused such a study, which then ran)
+        # as the run does: a point the scenario refuses is a recorded outcome, not a refused study
         first = [
             _episode_or_refused(spec, c, p)
             for c in combos
             for p in make_sampler(spec.axes, spec.sampler).ask()
         ]
-        refused = [ep for ep in first if ep.refused is not None]
         budget = spec.sampler.samples * len(combos)
+        refused = sum(ep.refused is not None for ep in first)
         lines.append(
             f"  sampler cross_entropy: up to {budget} episodes ({spec.sampler.samples} per cell x {len(combos)} "
-            f"cells = {cells}), rounds of {spec.sampler.batch}; of the {len(first)} points of the first round "
+            f"cells = {cells}), rounds of {spec.sampler.batch}; "
             + (
-                f"{len(first) - len(refused)} resolve to valid scenarios and {len(refused)} are refused by the "
-                f"scenario (recorded as refused, not run; e.g. {refused[0].refused})"
+                f"of the {len(first)} points of the first round {len(first) - refused} resolve to valid "
+                f"scenarios and {refused} are refused by the scenario (recorded as refused, not run)"
                 if refused
-                else "all resolve to valid scenarios"
+                else f"the {len(first)} points of the first round resolve to valid scenarios"
             )
             + " (the later rounds depend on the results)"
         )
@@ -375,7 +373,6 @@ def describe_study(spec: StudySpec, out: Path | None = None) -> list[str]:
     base = spec.base.get("duration_s", 30.0)
     lines.append(
         f"  base scenario: {shown_path(spec.scenario)} ({base:g} s per episode); every scenario is valid"
-        + (" (but the refused ones)" if refused else "")
     )
     if out is not None:
         _check_folder(spec, out, create=False)  # a folder of another study: the run would refuse it, so do we
