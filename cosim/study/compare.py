@@ -32,8 +32,17 @@ def binomial_two_sided_p(k: int, n: int) -> float:
         return 1.0
     # exact integers: equal probabilities compare equal without slack, and int / int stays finite where
     # 2.0**n overflowed (n >= 1024 discordant pairs or signs: an OverflowError in a large study's report)
-    pmf = [math.comb(n, i) for i in range(n + 1)]
+    pmf = _binomial_coefficients(n)
     return min(1.0, sum(p for p in pmf if p <= pmf[k]) / 2**n)
+
+
+def _binomial_coefficients(n: int) -> list[int]:
+    """C(n, 0), ..., C(n, n) exactly, by the recurrence C(n, i + 1) = C(n, i) (n - i) / (i + 1): one small
+    multiplication each, where math.comb per term took 2 s at n = 5000 and 80 s at n = 20000."""
+    out = [1]
+    for i in range(n):
+        out.append(out[-1] * (n - i) // (i + 1))
+    return out
 
 
 def median_interval(diffs: Sequence[float], confidence: float = 0.95) -> tuple[float, float]:
@@ -43,12 +52,12 @@ def median_interval(diffs: Sequence[float], confidence: float = 0.95) -> tuple[f
     xs = sorted(diffs)
     n = len(xs)
     tail = (1.0 - confidence) / 2.0
-    cdf, j = 0.0, 0
-    for i in range(n + 1):  # j = the number of order statistics cut from each end
-        nxt = cdf + math.comb(n, i) / 2**n  # int / int: 2.0**n overflowed from n = 1024
-        if nxt > tail:
+    j, below, total = 0, 0, 2**n  # exact integers: 2.0**n overflowed from n = 1024
+    for i, c in enumerate(_binomial_coefficients(n)):  # j = the number of order statistics cut from each end
+        below += c
+        if below / total > tail:
             break
-        cdf, j = nxt, i + 1
+        j = i + 1
     if j == 0:
         return -math.inf, math.inf
     return xs[j - 1], xs[n - j]
