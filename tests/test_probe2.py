@@ -5,6 +5,7 @@ the option) and the key, exit 2, no traceback."""
 
 from __future__ import annotations
 
+import json
 import re
 from pathlib import Path
 
@@ -214,6 +215,10 @@ def test_a_cross_entropy_point_the_scenario_refuses_is_a_recorded_outcome(
     )
     assert f"{len(refused)} refused by the scenario (not run)" in stdout
     assert "a point the scenario refuses: not run" in (out / "report.md").read_text()
+    # the report counts them as refused, not as failed episodes
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["refused"] == len(refused) and summary["failed"] == 0
+    assert f"0 failed, {len(refused)} refused by the scenario, not run)" in (out / "report.md").read_text()
     # the same command again: nothing to run, the refused points are the same outcome
     rc, stdout, _ = _cli(argv, capsys)
     assert rc == 0 and "(0 run now" in stdout

@@ -74,7 +74,8 @@ def summarize(rows: Sequence[Mapping[str, Any]], meta: Mapping[str, Any]) -> dic
             "weather": key[2],
             "episodes": len(es),
             "ok": n,
-            "failed": len(es) - n,
+            "failed": sum(e.get("status") not in ("ok", "refused") for e in es),
+            "refused": sum(e.get("status") == "refused" for e in es),
             "collisions": c,
             "collision_rate": c / n if n else None,
             "collision_ci95": list(clopper_pearson(c, n)),
@@ -143,7 +144,8 @@ def summarize(rows: Sequence[Mapping[str, Any]], meta: Mapping[str, Any]) -> dic
         "study_file": meta.get("study_file"),
         "episodes": len(eps),
         "ok": len(ok_eps),
-        "failed": len(eps) - len(ok_eps),
+        "failed": sum(e.get("status") not in ("ok", "refused") for e in eps),
+        "refused": sum(e.get("status") == "refused" for e in eps),
         "rows": len(rows),
         "collisions": sum(bool(e["collision"]) for e in ok_eps),
         "below_ds": sum(bool(e["below_ds"]) for e in ok_eps),
@@ -322,7 +324,9 @@ def write_report(
         + (", ".join(f"`{a}`" for a in meta.get("axes", [])) or "none")
         + f"; sampler `{(meta.get('sampler') or {}).get('kind')}`.",
         "",
-        f"{summary['episodes']} episodes ({summary['ok']} ran, {summary['failed']} failed), {summary['rows']} "
+        f"{summary['episodes']} episodes ({summary['ok']} ran, {summary['failed']} failed"
+        + (f", {summary['refused']} refused by the scenario, not run" if summary.get("refused") else "")
+        + f"), {summary['rows']} "
         f"rows (episode x ego) in `results.parquet`; {summary['collisions']} with a collision, "
         f"{summary['below_ds']} with a min gap below d_s.",
         "",
@@ -338,6 +342,7 @@ def write_report(
         lines.append(
             f"| {c['controller']} | {c['perception']} | {c['weather']} | {c['ok']}"
             + (f" (+{c['failed']} failed)" if c["failed"] else "")
+            + (f" (+{c['refused']} refused)" if c.get("refused") else "")
             + f" | {c['collisions']} | {_fmt(c['collision_rate'], '.3f')} [{c['collision_ci95'][0]:.3f}, "
             f"{c['collision_ci95'][1]:.3f}] | {c['below_ds']} | {_fmt(c['below_ds_rate'], '.3f')} "
             f"[{c['below_ds_ci95'][0]:.3f}, {c['below_ds_ci95'][1]:.3f}] | {_fmt(c['min_gap_m_min'])} |"
@@ -475,7 +480,7 @@ def write_report(
             f"`cosim run {out}/{w['scenario_file']} --out runs/{w['episode_id']}` |"
         )
     if summary["errors"]:
-        lines += ["", "## Episodes that failed to run", ""]
+        lines += ["", "## Episodes that failed to run or were refused", ""]
         for e in summary["errors"][:20]:
             where = e["scenario_file"] or "a point the scenario refuses: not run"
             lines.append(f"- `{e['episode_id']}` ({where}): {e['error']}")
