@@ -65,14 +65,14 @@ class KinematicScenario:
         for name in ("duration_s", "control_step_s", "lag_s", "settle_window_s"):
             v = getattr(self, name)
             if not (math.isfinite(v) and v > 0):
-                raise ValueError(f"KinematicScenario.{name} must be > 0, got {v!r}")
+                raise ValueError(f"KinematicScenario.{name} must be > 0 (got {v!r})")
         if not self.lead_brake_mps2 < 0:
-            raise ValueError(f"KinematicScenario.lead_brake_mps2 must be < 0, got {self.lead_brake_mps2!r}")
+            raise ValueError(f"KinematicScenario.lead_brake_mps2 must be < 0 (got {self.lead_brake_mps2!r})")
         for name in ("initial_headway_m", "ego_speed0_mps", "lead_speed0_mps", "lead_final_speed_mps"):
             if not getattr(self, name) >= 0:
-                raise ValueError(f"KinematicScenario.{name} must be >= 0, got {getattr(self, name)!r}")
+                raise ValueError(f"KinematicScenario.{name} must be >= 0 (got {getattr(self, name)!r})")
         if self.n_calibration < 1:
-            raise ValueError(f"KinematicScenario.n_calibration must be >= 1, got {self.n_calibration!r}")
+            raise ValueError(f"KinematicScenario.n_calibration must be >= 1 (got {self.n_calibration!r})")
 
 
 @dataclass

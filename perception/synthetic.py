@@ -50,19 +50,19 @@ class HeteroscedasticErrorModel:
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.base_scale_m) and self.base_scale_m > 0.0):
-            raise ValueError(f"base_scale_m must be > 0, got {self.base_scale_m!r}")
+            raise ValueError(f"base_scale_m must be > 0 (got {self.base_scale_m!r})")
         if not (math.isfinite(self.scale_growth_per_m) and self.scale_growth_per_m >= 0.0):
-            raise ValueError(f"scale_growth_per_m must be >= 0, got {self.scale_growth_per_m!r}")
+            raise ValueError(f"scale_growth_per_m must be >= 0 (got {self.scale_growth_per_m!r})")
         if not self.dof > 0.0:
-            raise ValueError(f"dof must be > 0 (inf for Gaussian), got {self.dof!r}")
+            raise ValueError(f"dof must be > 0, inf for Gaussian (got {self.dof!r})")
         if not (math.isfinite(self.sigma_bias) and self.sigma_bias > 0.0):
-            raise ValueError(f"sigma_bias must be > 0, got {self.sigma_bias!r}")
+            raise ValueError(f"sigma_bias must be > 0 (got {self.sigma_bias!r})")
         if not (math.isfinite(self.sigma_log_sd) and self.sigma_log_sd >= 0.0):
-            raise ValueError(f"sigma_log_sd must be >= 0, got {self.sigma_log_sd!r}")
+            raise ValueError(f"sigma_log_sd must be >= 0 (got {self.sigma_log_sd!r})")
         lo, hi = self.calibration_range_m
         if not (0.0 <= lo < hi and math.isfinite(hi)):
             raise ValueError(
-                f"calibration_range_m must satisfy 0 <= lo < hi, got {self.calibration_range_m!r}"
+                f"calibration_range_m must satisfy 0 <= lo < hi (got {self.calibration_range_m!r})"
             )
 
     def scale(self, d_true: ArrayLike) -> FloatArray:
@@ -87,7 +87,7 @@ class HeteroscedasticErrorModel:
     def calibration_set(self, n: int, rng: np.random.Generator) -> tuple[FloatArray, FloatArray, FloatArray]:
         """n calibration triples (mu, sigma, d) with d uniform on ``calibration_range_m``."""
         if int(n) != n or n < 1:
-            raise ValueError(f"n must be a positive integer, got {n!r}")
+            raise ValueError(f"n must be a positive integer (got {n!r})")
         lo, hi = self.calibration_range_m
         d = rng.uniform(lo, hi, int(n))
         mu, sigma = self.measure(d, rng)
