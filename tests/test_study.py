@@ -146,6 +146,9 @@ def test_dry_run_checks_every_episode_and_runs_nothing(
     assert err.startswith(f"error: {bad}") and "ego[0].gap_m" in err and "Traceback" not in err
     assert main(["study", str(p)]) == 2
     assert "--out DIR is required (or --dry-run" in capsys.readouterr().err
+    # a local pool far beyond the cores (each worker holds a SUMO) is refused before anything starts
+    assert main(["study", str(p), "--out", str(tmp_path / "many"), "--workers", "200"]) == 2
+    assert "--workers must be <=" in capsys.readouterr().err and not (tmp_path / "many").exists()
 
 
 def test_compare_pairs_two_runs_of_one_design(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

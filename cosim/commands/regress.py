@@ -61,7 +61,7 @@ def register(subparsers: Any) -> None:
 
 def regress_command(args: argparse.Namespace) -> int:
     from cosim.errors import InputError, check_out_dir
-    from cosim.study.executors import default_workers
+    from cosim.study.executors import check_local_workers, default_workers
     from cosim.study.suite import (
         SuiteError,
         compare,
@@ -74,8 +74,9 @@ def regress_command(args: argparse.Namespace) -> int:
     )
 
     workers = args.workers if args.workers is not None else default_workers()
-    if workers < 1:
-        print(f"error: --workers must be >= 1 (got {workers})", file=sys.stderr)
+    bad = check_local_workers(workers)
+    if bad:
+        print(f"error: {bad}", file=sys.stderr)
         return 2
     try:
         if args.keep is not None:

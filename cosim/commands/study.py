@@ -100,8 +100,19 @@ def _dry_run(args: argparse.Namespace) -> int:
     if args.out is not None and args.out.exists() and not args.out.is_dir():
         return _error(f"--out {args.out} is a file, not a folder")
     # the options the run would refuse (a dry run that passed them let the real command fail)
+    from cosim.study.executors import check_local_workers
+
+    bad = (
+        None
+        if args.workers is None
+        else check_local_workers(args.workers)
+        if args.engine == "local"
+        else None
+    )
     if args.workers is not None and args.workers < 1:
-        return _error(f"--workers must be >= 1 (got {args.workers})")
+        bad = f"--workers must be >= 1 (got {args.workers})"
+    if bad:
+        return _error(bad)
     if args.ray_address and args.engine != "ray":
         return _error("--ray-address needs --engine ray")
     try:
@@ -128,6 +139,12 @@ def study_command(args: argparse.Namespace) -> int:
     workers = args.workers if args.workers is not None else default_workers()
     if workers < 1:
         return _error(f"--workers must be >= 1 (got {workers})")
+    if args.engine == "local":  # a Ray cluster may have many more CPUs than this machine
+        from cosim.study.executors import check_local_workers
+
+        bad = check_local_workers(workers)
+        if bad:
+            return _error(bad)
     if args.ray_address and args.engine != "ray":
         return _error("--ray-address needs --engine ray")
     if args.out.exists() and not args.out.is_dir():

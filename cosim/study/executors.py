@@ -38,6 +38,24 @@ def default_workers() -> int:
         return max(1, os.cpu_count() or 1)
 
 
+MAX_LOCAL_WORKERS_PER_CORE = 4
+"""A local pool of more than this many workers per core is refused: each holds a SUMO and the episode's imports
+(about 150-250 MB), so `--workers 200` on 2 cores started 200 processes for no speed."""
+
+
+def check_local_workers(workers: int) -> str | None:
+    """The error for a local pool size outside [1, MAX_LOCAL_WORKERS_PER_CORE x cores], else None."""
+    if workers < 1:
+        return f"--workers must be >= 1 (got {workers})"
+    cap = MAX_LOCAL_WORKERS_PER_CORE * default_workers()
+    if workers > cap:
+        return (
+            f"--workers must be <= {cap} on this machine ({MAX_LOCAL_WORKERS_PER_CORE} per core; each local worker "
+            f"holds a SUMO: more than the cores only queue) (got {workers})"
+        )
+    return None
+
+
 def _died(task: Task, why: str) -> dict[str, Any]:
     return {
         "episode_id": task.episode_id,
