@@ -216,3 +216,17 @@ def test_regress_update_case_without_reference_file(
     assert main(["regress", str(suite), "--update", "--case", "base/*", "--no-progress"]) == 2
     err = capsys.readouterr().err
     assert "run --update without --case first" in err and "create it with --update)" not in err
+
+
+def test_report_says_when_no_controller_pair_finished(tmp_path: Path) -> None:
+    """Two controllers, the second's episodes all failed: the paired section vanished without a word."""
+    from cosim.study.report import write_report
+
+    rows = [_row("safe_tube", g) for g in (20.0, 30.0)] + [
+        {**_row("sumo_acc", g, "failed", None), "collision": None, "below_ds": None} for g in (20.0, 30.0)
+    ]
+    meta = {"name": "t", "axes": ["ego[0].gap_m"], "sampler": {"kind": "grid"}}
+    summary = write_report(tmp_path, rows, meta)
+    assert summary["paired_controllers"] == []
+    text = (tmp_path / "report.md").read_text()
+    assert "## Controllers compared at the same points" in text and "No episode pairs up" in text

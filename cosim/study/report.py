@@ -362,6 +362,15 @@ def write_report(
             "",
             NOTE,
         ]
+    elif "paired_controllers" in summary and len({str(r.get("controller")) for r in rows}) > 1:
+        # several controllers and not one pair finished by both: the section went missing without a word
+        lines += [
+            "",
+            "## Controllers compared at the same points",
+            "",
+            "No episode pairs up: no point (perception, weather, seed, axis values) was finished by the study's "
+            "first controller and another one.",
+        ]
     if summary["by_axis"]:
         traffic = any(r.get("traffic_mean_speed_mps") is not None for r in summary["by_axis"])
         lines += [
