@@ -68,11 +68,21 @@ def _command_of(argv: Sequence[str]) -> str | None:
     return None
 
 
+EXIT_BROKEN_PIPE = 141
+"""Exit code when the reader of stdout went away (128 + SIGPIPE, what a shell reports for such a pipe)."""
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """The `cosim` command; returns its exit code."""
     if argv is None:  # the console script: the process ends with this command
         try:
             return _main(sys.argv[1:])
+        except BrokenPipeError:
+            # the reader of stdout left (`cosim scenarios | head`): no traceback; what the command wrote to files is
+            # complete. stdout goes to /dev/null so that the interpreter's own flush at exit does not fail again.
+            devnull = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(devnull, sys.stdout.fileno())
+            return EXIT_BROKEN_PIPE
         finally:
             # the interpreter's final garbage collections walk every object of matplotlib, scipy, pyarrow...
             # (about 0.15 s after a study); frozen objects are skipped, and nothing is left to collect

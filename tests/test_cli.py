@@ -138,3 +138,18 @@ def test_setup_failure_is_one_line_without_outputs(
     err = capsys.readouterr().err.strip()
     assert err.startswith("error: ") and "model_card.json" in err and len(err.splitlines()) == 1
     assert not (out / "metrics.json").exists() and "WeightsError" in (out / "error.log").read_text()
+
+
+def test_a_reader_that_leaves_the_pipe_gets_no_traceback() -> None:
+    """`cosim scenarios | head -1`: the reader closes the pipe before the command writes; the command ends with
+    128 + SIGPIPE and no traceback (it printed a BrokenPipeError traceback)."""
+    import subprocess
+    import sys
+
+    script = Path(sys.executable).parent / "cosim"
+    proc = subprocess.Popen([str(script), "scenarios"], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    assert proc.stdout is not None and proc.stderr is not None
+    proc.stdout.close()  # before the interpreter has even started: every write hits a closed pipe
+    err = proc.stderr.read().decode()
+    assert proc.wait(timeout=120) == 141, err
+    assert "Traceback" not in err and "BrokenPipeError" not in err, err
