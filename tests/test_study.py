@@ -548,6 +548,8 @@ def test_retry_failed_reruns_only_the_failed_episodes(
     mtimes = {f.parent.name: f.stat().st_mtime_ns for f in out.glob("episodes/*/result.json")}
     assert main(args) == 0  # a recorded failure is a result: nothing runs again
     assert {f.parent.name: f.stat().st_mtime_ns for f in out.glob("episodes/*/result.json")} == mtimes
+    # a retry before the cause is fixed fails again: both failures stay on record
+    assert main([*args, "--retry-failed"]) == 0
     # the cause fixed (the shipped weights in that folder), --retry-failed runs the two failed episodes alone
     for f in (ROOT / "perception" / "weights").iterdir():  # a copy: a symlink would resolve to another path
         if f.is_file():
@@ -565,6 +567,7 @@ def test_retry_failed_reruns_only_the_failed_episodes(
             ).exists()
         else:
             assert json.loads((d / "result.failed.json").read_text())["status"] == "failed"
+            assert json.loads((d / "result.failed.2.json").read_text())["status"] == "failed"
 
 
 def test_the_worst_episodes_name_the_study_robustness() -> None:

@@ -76,7 +76,7 @@ def register(subparsers: Any) -> None:
         "--retry-failed",
         action="store_true",
         help="run again the episodes recorded as failed (after fixing their cause; each old result is kept as "
-        "result.failed.json); without it a recorded failure is a result and a rerun skips it",
+        "result.failed.json, then result.failed.2.json, ...); without it a recorded failure is a result and a rerun skips it",
     )
     p.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
     p.add_argument(

@@ -50,7 +50,17 @@ class StudyOutcome:
 
 
 FAILED_RESULT_FILE = "result.failed.json"
-"""An episode's earlier failed result, kept when `--retry-failed` runs it again."""
+"""An episode's earlier failed result, kept when `--retry-failed` runs it again (the next ones: result.failed.2.json,
+result.failed.3.json, ...: every failure stays on record)."""
+
+
+def _failed_record(ep_dir: Path) -> Path:
+    """The first free name for a failed result that `--retry-failed` replaces."""
+    p, k = ep_dir / FAILED_RESULT_FILE, 1
+    while p.exists():
+        k += 1
+        p = ep_dir / f"result.failed.{k}.json"
+    return p
 
 
 def _read_result(ep_dir: Path) -> dict[str, Any] | None:
@@ -178,7 +188,7 @@ def run_study(
                     d = out / "episodes" / ep.id
                     r = _read_result(d)
                     if r is not None and retry_failed and r.get("status") == "failed":
-                        os.replace(d / RESULT_FILE, d / FAILED_RESULT_FILE)  # the record of the failure stays
+                        os.replace(d / RESULT_FILE, _failed_record(d))  # the record of the failure stays
                         r = None
                     if r is not None:
                         results[ep.id] = r
