@@ -125,7 +125,7 @@ def test_dry_run_checks_every_episode_and_runs_nothing(
     assert main(["study", str(p), "--dry-run"]) == 0
     out = capsys.readouterr().out
     assert (
-        "sampler grid: 8 episodes = 2 cells (2 controllers x 1 perceptions x 1 weathers x 1 seeds) x 4 points"
+        "sampler grid: 8 episodes = 2 factor combinations (2 controllers x 1 perceptions x 1 weathers x 1 seeds) x 4 points"
         in out
     )
     assert "axis ego[0].gap_m: 30, 50" in out and "nothing was run" in out

@@ -358,8 +358,8 @@ def describe_study(spec: StudySpec, out: Path | None = None) -> list[str]:
         budget = spec.sampler.samples * len(combos)
         refused = sum(ep.refused is not None for ep in first)
         lines.append(
-            f"  sampler cross_entropy: up to {budget} episodes ({spec.sampler.samples} per cell x {len(combos)} "
-            f"cells = {cells}), rounds of {spec.sampler.batch}; "
+            f"  sampler cross_entropy: up to {budget} episodes ({spec.sampler.samples} per factor combination x "
+            f"{len(combos)} combinations = {cells}), rounds of {spec.sampler.batch}; "
             + (
                 f"of the {len(first)} points of the first round {len(first) - refused} resolve to valid "
                 f"scenarios and {refused} are refused by the scenario (recorded as refused, not run)"
@@ -373,7 +373,7 @@ def describe_study(spec: StudySpec, out: Path | None = None) -> list[str]:
         episodes = list({ep.id: ep for ep in episodes_of(spec)}.values())  # points alike run once
         per = len(make_sampler(spec.axes, spec.sampler).ask())
         lines.append(
-            f"  sampler {kind}: {len(episodes)} episodes = {len(combos)} cells ({cells}) x {per} points"
+            f"  sampler {kind}: {len(episodes)} episodes = {len(combos)} factor combinations ({cells}) x {per} points"
             + (
                 f" ({len(combos) * per - len(episodes)} alike, run once)"
                 if len(combos) * per > len(episodes)
@@ -381,8 +381,9 @@ def describe_study(spec: StudySpec, out: Path | None = None) -> list[str]:
             )
         )
     base = spec.base.get("duration_s", 30.0)
+    timed = " (an axis sets the duration)" if any(a.key == "duration_s" for a in spec.axes) else ""
     lines.append(
-        f"  base scenario: {shown_path(spec.scenario)} ({base:g} s per episode); every scenario is valid"
+        f"  base scenario: {shown_path(spec.scenario)} (duration {base:g} s{timed}); every scenario is valid"
     )
     if out is not None:
         _check_folder(spec, out, create=False)  # a folder of another study: the run would refuse it, so do we
