@@ -230,3 +230,26 @@ def test_report_says_when_no_controller_pair_finished(tmp_path: Path) -> None:
     assert summary["paired_controllers"] == []
     text = (tmp_path / "report.md").read_text()
     assert "## Controllers compared at the same points" in text and "No episode pairs up" in text
+
+
+def test_compare_refuses_episodes_it_cannot_tell_apart() -> None:
+    """Two episodes with the same factors and axis values (a table without its axes metadata) would pair
+    arbitrarily, one of them silently dropped: refused instead."""
+    from cosim.study.compare import compare_studies
+
+    def row(eid: str, gap: float) -> dict[str, object]:
+        return {
+            "episode_id": eid,
+            "controller": "safe_tube",
+            "perception": "oracle",
+            "weather": "clear",
+            "seed": 0,
+            "status": "ok",
+            "min_gap_m": gap,
+            "collision": False,
+            "below_ds": False,
+        }
+
+    rows = [row("a", 10.0), row("b", 20.0)]
+    with pytest.raises(ValueError, match="1 episodes share their factors and axis values"):
+        compare_studies(rows, rows, [])

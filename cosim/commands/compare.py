@@ -108,7 +108,10 @@ def compare_command(args: argparse.Namespace) -> int:
             f"{args.before} and {args.after} have different axes ({', '.join(axes[0]) or 'none'} vs "
             f"{', '.join(axes[1]) or 'none'}): their episodes do not pair up"
         )
-    res = compare_studies(rows[0], rows[1], sorted(axes[0]))
+    try:
+        res = compare_studies(rows[0], rows[1], sorted(axes[0]))
+    except ValueError as exc:
+        return _error(str(exc))
     if res["paired_episodes"] == 0:
         # with --controllers there is no AFTER folder (it read "DIR and None"): the two sides are the labels
         return _error(

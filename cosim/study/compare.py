@@ -119,8 +119,17 @@ def compare_studies(
     by `pair_key` over the studies' `axes`."""
     from cosim.study.report import _cell_key, _episodes
 
-    before = {pair_key(e, axes): e for e in _episodes(before_rows)}
-    after = {pair_key(e, axes): e for e in _episodes(after_rows)}
+    sides = []
+    for name, rows in (("before", before_rows), ("after", after_rows)):
+        eps = _episodes(rows)
+        keyed = {pair_key(e, axes): e for e in eps}
+        if len(keyed) < len(eps):  # e.g. a table without its axes metadata: pairs would be silently dropped
+            raise ValueError(
+                f"{name}: {len(eps) - len(keyed)} episodes share their factors and axis values with another "
+                f"(axes: {', '.join(axes) or 'none recorded'}): they cannot be paired"
+            )
+        sides.append(keyed)
+    before, after = sides
     shared = sorted(set(before) & set(after))
     ok = [i for i in shared if before[i].get("status") == "ok" and after[i].get("status") == "ok"]
     cells: dict[tuple[str, str, str], list[tuple[dict[str, Any], dict[str, Any]]]] = {}
@@ -166,7 +175,10 @@ def controller_pairs(rows: Sequence[Mapping[str, Any]], axes: Sequence[str]) -> 
             [{**r, "controller": label} for r in rows if str(r.get("controller")) == c]
             for c in (order[0], other)
         ]
-        cells += compare_studies(side[0], side[1], axes)["cells"]
+        try:
+            cells += compare_studies(side[0], side[1], axes)["cells"]
+        except ValueError:  # episodes that cannot be told apart (cannot happen with a study's own table)
+            continue
     return cells
 
 
