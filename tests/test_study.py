@@ -418,6 +418,9 @@ def test_study_on_the_local_pool_and_on_ray_give_equal_results(tmp_path: Path) -
     assert (tmp_path / "local" / "figures" / "heatmap_min_gap.png").is_file()
     # the two controllers, paired at the same points: every episode of one against its twin of the other
     assert "## Controllers compared at the same points" in text
+    assert "| interval coverage [95 % CI] (guarantee 0.9) |" in text  # per axis value, too
+    by_axis = json.loads((tmp_path / "local" / "summary.json").read_text())["by_axis"]
+    assert all(0.0 <= r["interval_coverage"] <= 1.0 and r["ood_alarm_rate_mean"] is None for r in by_axis)
     assert "| conformal_tube -> nominal | oracle | clear | 4 |" in text
     paired = json.loads((tmp_path / "local" / "summary.json").read_text())["paired_controllers"]
     assert [c["episodes"] for c in paired] == [4]

@@ -128,6 +128,15 @@ def summarize(rows: Sequence[Mapping[str, Any]], meta: Mapping[str, Any]) -> dic
                     "below_ds_ci95": list(clopper_pearson(b, n)),
                     "min_gap_m_median": _median([e["min_gap_m"] for e in es]),
                 }
+                # how the guarantee fares along the axis (a weather intensity, a gap...): the interval coverage
+                # pooled over its steps with the episode-clustered interval, and the OOD monitor's alarm rate
+                withsteps = [e for e in es if e["coverage_steps"] > 0]
+                cr = clustered_rate(
+                    [e["interval_covered"] for e in withsteps], [e["coverage_steps"] for e in withsteps]
+                )
+                entry["interval_coverage"] = None if math.isnan(cr.estimate) else cr.estimate
+                entry["interval_coverage_ci95"] = [cr.lo, cr.hi]
+                entry["ood_alarm_rate_mean"] = _mean([e.get("ood_alarm_rate") for e in es])
                 for t in TRAFFIC_SUMMARY:
                     entry[t] = _mean([e.get(t) for e in es])
                 by_axis.append(entry)
@@ -373,11 +382,13 @@ def write_report(
         ]
     if summary["by_axis"]:
         traffic = any(r.get("traffic_mean_speed_mps") is not None for r in summary["by_axis"])
+        ood = any(r.get("ood_alarm_rate_mean") is not None for r in summary["by_axis"])
         lines += [
             "",
             "## Safety per axis value",
             "",
-            "Episodes pooled over the other axes and factors; Clopper-Pearson 95 % intervals."
+            "Episodes pooled over the other axes and factors; Clopper-Pearson 95 % intervals; interval coverage "
+            "pooled over the steps with the episode-clustered 95 % interval."
             + (
                 " Traffic: mean speed of all vehicles, flow across the median start position (all lanes), string "
                 "gain = speed std of an ego over its ego leader's (median / max over such pairs; < 1: disturbances "
@@ -387,9 +398,12 @@ def write_report(
             ),
             "",
             "| axis | value | controller | episodes | collision rate [95 % CI] | min gap < d_s [95 % CI] | median min gap (m) "
+            f"| interval coverage [95 % CI] (guarantee {1 - summary['report_alpha']:g}) "
+            + ("| OOD alarm rate (mean) " if ood else "")
             + ("| mean speed (m/s) | flow (veh/h) | string gain median | string gain max " if traffic else "")
             + "|",
-            "| --- | ---: | --- | ---: | --- | --- | ---: "
+            "| --- | ---: | --- | ---: | --- | --- | ---: | --- "
+            + ("| ---: " if ood else "")
             + ("| ---: | ---: | ---: | ---: " if traffic else "")
             + "|",
         ]
@@ -401,6 +415,11 @@ def write_report(
                 f"{r['below_ds'] / n if n else 0:.3f} [{r['below_ds_ci95'][0]:.3f}, {r['below_ds_ci95'][1]:.3f}] | "
                 f"{_fmt(r['min_gap_m_median'])} "
             )
+            cov = r.get("interval_coverage")
+            lo, hi = r.get("interval_coverage_ci95") or (0.0, 1.0)
+            row += "| - " if cov is None else f"| {cov:.3f} [{lo:.3f}, {hi:.3f}] "
+            if ood:
+                row += f"| {_fmt(r.get('ood_alarm_rate_mean'), '.3f')} "
             if traffic:
                 row += (
                     f"| {_fmt(r['traffic_mean_speed_mps'])} | {_fmt(r['traffic_flow_vph'], '.0f')} | "
