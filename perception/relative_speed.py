@@ -94,7 +94,8 @@ class BoxSettings:
         checks = (
             ("lead_accel_min_mps2", self.lead_accel_min_mps2 <= 0.0, "must be <= 0"),
             ("lead_accel_max_mps2", self.lead_accel_max_mps2 >= 0.0, "must be >= 0"),
-            ("window_s", self.window_s > 0.0, "must be > 0"),
+            # a window of seconds averages over the lead's own manoeuvres (and its calibration was fitted for 0.5 s)
+            ("window_s", 0.0 < self.window_s <= 5.0, "must be in (0, 5] s"),
             ("lead_speed_max_mps", self.lead_speed_max_mps > 0.0, "must be > 0"),
             ("close_range_m", self.close_range_m >= 0.0, "must be >= 0"),
             ("hold_max_s", self.hold_max_s >= 0.0, "must be >= 0"),

@@ -100,8 +100,10 @@ def test_window_slope_and_travel_reference() -> None:
 def test_settings_are_validated() -> None:
     with pytest.raises(ValueError, match="lead_accel_min_mps2 must be <= 0"):
         BoxSettings(lead_accel_min_mps2=1.0)
-    with pytest.raises(ValueError, match="window_s must be > 0"):
+    with pytest.raises(ValueError, match=r"window_s must be in \(0, 5\] s"):
         BoxSettings(window_s=0.0)
+    with pytest.raises(ValueError, match=r"window_s must be in \(0, 5\] s and finite \(got 60.0\)"):
+        BoxSettings(window_s=60.0)  # it had no upper limit
     with pytest.raises(ValueError, match="unknown perception box 'nope'"):
         make_provider("noisy", n_egos=1, step_s=0.1, seed=0, box="nope")
     with pytest.raises(ValueError, match="perception.box_settings"):
