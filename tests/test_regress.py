@@ -170,5 +170,14 @@ def test_case_selection_updates_its_own_references_and_keeps_its_runs(
     assert main(["regress", str(p), "--case", own, "--keep", str(keep), "--no-progress"]) == 1
     out = capsys.readouterr().out
     assert f"rerun {own}: cosim run {keep / own.replace('/', '__') / 'scenario.toml'}" in out
+    # the whole suite still names a reference case the suite no longer has (only a selection ignores the others)
+    stale = json.loads(ref_path.read_text())
+    stale["gone/safe_tube/oracle/seed0"] = dict(stale[acc])
+    ref_path.write_text(json.dumps(stale))
+    capsys.readouterr()
+    assert main(["regress", str(p), "--case", "*/sumo_acc/*", "--no-progress"]) == 0
+    capsys.readouterr()
+    assert main(["regress", str(p), "--no-progress"]) == 1
+    assert "not in the suite any more: run --update" in capsys.readouterr().out
     assert main(["regress", str(p), "--case", "nothing*"]) == 2
     assert "--case 'nothing*' matches no case" in capsys.readouterr().err

@@ -56,16 +56,10 @@ def _error(msg: str) -> int:
     return EXIT_BAD_INPUT
 
 
-def _table(folder: Path) -> Path:
-    from cosim.study.results import RESULTS_FILE
-
-    return folder if folder.name == RESULTS_FILE and folder.is_file() else folder / RESULTS_FILE
-
-
 def compare_command(args: argparse.Namespace) -> int:
     from cosim.errors import InputError, check_out_dir
-    from cosim.study.compare import compare_studies, format_comparison
-    from cosim.study.results import read_table
+    from cosim.study.compare import compare_controllers, compare_studies, format_comparison
+    from cosim.study.results import read_table, table_path
 
     if args.out is not None:
         try:
@@ -81,7 +75,7 @@ def compare_command(args: argparse.Namespace) -> int:
     folders = [args.before] if args.after is None else [args.before, args.after]
     rows, axes = [], []
     for folder in folders:
-        path = _table(folder)
+        path = table_path(folder)
         if not path.is_file():
             return _error(f"{path}: no such file (is {folder} a study folder?)")
         try:
@@ -99,17 +93,18 @@ def compare_command(args: argparse.Namespace) -> int:
                 return _error(
                     f"--controllers {c}: not in {args.before} (its controllers: {', '.join(present)})"
                 )
-        pair = f"{a} -> {b}"  # one cell label for both sides, so the two controllers' episodes pair up
-        rows = [[{**r, "controller": pair} for r in rows[0] if r.get("controller") == c] for c in (a, b)]
-        axes.append(axes[0])
         labels = [f"{args.before} ({a})", f"{args.before} ({b})"]
-    if sorted(axes[0]) != sorted(axes[1]):
+    elif sorted(axes[0]) != sorted(axes[1]):
         return _error(
             f"{args.before} and {args.after} have different axes ({', '.join(axes[0]) or 'none'} vs "
             f"{', '.join(axes[1]) or 'none'}): their episodes do not pair up"
         )
     try:
-        res = compare_studies(rows[0], rows[1], sorted(axes[0]))
+        res = (
+            compare_studies(rows[0], rows[1], sorted(axes[0]))
+            if args.controllers is None
+            else compare_controllers(rows[0], args.controllers[0], args.controllers[1], sorted(axes[0]))
+        )
     except ValueError as exc:
         return _error(str(exc))
     if res["paired_episodes"] == 0:

@@ -90,8 +90,9 @@ def regress_command(args: argparse.Namespace) -> int:
                 "cases' references in it: run --update without --case first"
             )
         stored = None if args.update and not args.case else read_reference(whole.reference_path)
-        # a selection is compared with (and updates) its own cases' references only
-        reference = None if stored is None else {c.id: stored[c.id] for c in suite.cases if c.id in stored}
+        reference = stored
+        if stored is not None and args.case:  # a selection is compared with its own cases' references only
+            reference = {c.id: stored[c.id] for c in suite.cases if c.id in stored}
     except (SuiteError, InputError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

@@ -28,11 +28,10 @@ def register(subparsers: Any) -> None:
 
 def report_command(args: argparse.Namespace) -> int:
     from cosim.study.report import rebuild
-    from cosim.study.results import RESULTS_FILE
+    from cosim.study.results import table_path
 
-    if args.dir.name == RESULTS_FILE and args.dir.is_file():  # the table itself: its study folder
-        args.dir = args.dir.parent
-    path = args.dir / RESULTS_FILE
+    path = table_path(args.dir)
+    args.dir = path.parent  # the table itself was given: its study folder
     if not path.is_file():
         from cosim.study import STUDY_FILE
 

@@ -93,33 +93,37 @@ def _error(msg: str) -> int:
     return EXIT_BAD_INPUT
 
 
+def _option_error(args: argparse.Namespace) -> str | None:
+    """What the run refuses in its options, before anything starts (`--dry-run` checks the same: a dry run that
+    passed them let the real command fail)."""
+    from cosim.study.executors import check_local_workers, default_workers
+
+    workers = args.workers if args.workers is not None else default_workers()
+    if args.engine == "local":  # a Ray cluster may have many more CPUs than this machine
+        bad = check_local_workers(workers)
+        if bad:
+            return bad
+    elif workers < 1:
+        return f"--workers must be >= 1 (got {workers})"
+    if args.ray_address and args.engine != "ray":
+        return "--ray-address needs --engine ray"
+    if args.out is not None:
+        if args.out.exists() and not args.out.is_dir():
+            return f"--out {args.out} is a file, not a folder"
+        try:  # a file among its parents: it was exit 1, "study stopped: [Errno 20] Not a directory"
+            check_out_dir(args.out)
+        except InputError as exc:
+            return str(exc)
+    return None
+
+
 def _dry_run(args: argparse.Namespace) -> int:
     from cosim.study.runner import describe_study
     from cosim.study.spec import StudyError, load_study
 
-    if args.out is not None and args.out.exists() and not args.out.is_dir():
-        return _error(f"--out {args.out} is a file, not a folder")
-    # the options the run would refuse (a dry run that passed them let the real command fail)
-    from cosim.study.executors import check_local_workers
-
-    bad = (
-        None
-        if args.workers is None
-        else check_local_workers(args.workers)
-        if args.engine == "local"
-        else None
-    )
-    if args.workers is not None and args.workers < 1:
-        bad = f"--workers must be >= 1 (got {args.workers})"
+    bad = _option_error(args)
     if bad:
         return _error(bad)
-    if args.ray_address and args.engine != "ray":
-        return _error("--ray-address needs --engine ray")
-    try:
-        if args.out is not None:
-            check_out_dir(args.out)
-    except InputError as exc:
-        return _error(str(exc))
     try:
         lines = describe_study(load_study(args.study), args.out)
     except StudyError as exc:
@@ -136,23 +140,10 @@ def study_command(args: argparse.Namespace) -> int:
         return _dry_run(args)
     if args.out is None:
         return _error("--out DIR is required (or --dry-run to check the study without running it)")
+    bad = _option_error(args)
+    if bad:
+        return _error(bad)
     workers = args.workers if args.workers is not None else default_workers()
-    if workers < 1:
-        return _error(f"--workers must be >= 1 (got {workers})")
-    if args.engine == "local":  # a Ray cluster may have many more CPUs than this machine
-        from cosim.study.executors import check_local_workers
-
-        bad = check_local_workers(workers)
-        if bad:
-            return _error(bad)
-    if args.ray_address and args.engine != "ray":
-        return _error("--ray-address needs --engine ray")
-    if args.out.exists() and not args.out.is_dir():
-        return _error(f"--out {args.out} is a file, not a folder")
-    try:  # a file among its parents: it was exit 1, "study stopped: [Errno 20] Not a directory"
-        check_out_dir(args.out)
-    except InputError as exc:
-        return _error(str(exc))
     pool: LocalPool | None = None
     if args.engine == "local" and not (args.out / STUDY_FILE).exists():
         # a fresh study folder: every episode is still to run, so the workers start (and import what an

@@ -63,12 +63,6 @@ def median_interval(diffs: Sequence[float], confidence: float = 0.95) -> tuple[f
     return xs[j - 1], xs[n - j]
 
 
-def _median(xs: Sequence[float]) -> float:
-    s = sorted(xs)
-    n = len(s)
-    return math.nan if n == 0 else (s[n // 2] if n % 2 else 0.5 * (s[n // 2 - 1] + s[n // 2]))
-
-
 def _coverage(e: Mapping[str, Any]) -> float | None:
     steps = float(e.get("coverage_steps") or 0.0)
     return float(e.get("interval_covered") or 0.0) / steps if steps > 0 else None
@@ -89,6 +83,8 @@ def _binary(pairs: Sequence[tuple[Mapping[str, Any], Mapping[str, Any]]], key: s
 
 
 def _paired(values: Sequence[tuple[float | None, float | None]]) -> dict[str, Any]:
+    from cosim.study.report import _median
+
     # finite only: a NaN (a hand-made or foreign table) sorted anywhere and made the median and interval noise
     diffs = [d for b, a in values if b is not None and a is not None and math.isfinite(d := a - b)]
     pos = sum(d > TIE_M for d in diffs)
@@ -159,24 +155,28 @@ def compare_studies(
     }
 
 
+def compare_controllers(
+    rows: Sequence[Mapping[str, Any]], first: str, other: str, axes: Sequence[str]
+) -> dict[str, Any]:
+    """Within one study: controller `other`'s episodes against `first`'s at the same perception, weather, seed and
+    axis values (`compare_studies` with `first` as "before"); its cells are labelled ``"first -> other"``."""
+    label = (
+        f"{first} -> {other}"  # one cell label for both sides, so that the two controllers' episodes pair up
+    )
+    side = [
+        [{**r, "controller": label} for r in rows if str(r.get("controller")) == c] for c in (first, other)
+    ]
+    return compare_studies(side[0], side[1], axes)
+
+
 def controller_pairs(rows: Sequence[Mapping[str, Any]], axes: Sequence[str]) -> list[dict[str, Any]]:
-    """Within one study: every other controller against the study's first (its rows' first controller), paired
-    at the same perception, weather, seed and axis values; the cells of `compare_studies`, each labelled
-    ``"A -> B"``. Empty with fewer than two controllers."""
-    order: list[str] = []
-    for r in rows:
-        c = str(r.get("controller"))
-        if c not in order:
-            order.append(c)
+    """Within one study: every other controller against the study's first (its rows' first controller), the
+    cells of `compare_controllers`. Empty with fewer than two controllers."""
+    order = list(dict.fromkeys(str(r.get("controller")) for r in rows))
     cells: list[dict[str, Any]] = []
     for other in order[1:]:
-        label = f"{order[0]} -> {other}"
-        side = [
-            [{**r, "controller": label} for r in rows if str(r.get("controller")) == c]
-            for c in (order[0], other)
-        ]
         try:
-            cells += compare_studies(side[0], side[1], axes)["cells"]
+            cells += compare_controllers(rows, order[0], other, axes)["cells"]
         except ValueError:  # episodes that cannot be told apart (cannot happen with a study's own table)
             continue
     return cells

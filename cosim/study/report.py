@@ -52,6 +52,12 @@ def _episodes(rows: Sequence[Mapping[str, Any]]) -> list[dict[str, Any]]:
     return list(out.values())
 
 
+def _not_run(es: Sequence[Mapping[str, Any]]) -> dict[str, int]:
+    """Episodes that failed (raised, or a worker died for good) and points the scenario refused (never run)."""
+    refused = sum(e.get("status") == "refused" for e in es)
+    return {"failed": sum(e.get("status") != "ok" for e in es) - refused, "refused": refused}
+
+
 def _cell_key(e: Mapping[str, Any]) -> tuple[str, str, str]:
     return (str(e.get("controller")), str(e.get("perception")), str(e.get("weather")))
 
@@ -74,8 +80,7 @@ def summarize(rows: Sequence[Mapping[str, Any]], meta: Mapping[str, Any]) -> dic
             "weather": key[2],
             "episodes": len(es),
             "ok": n,
-            "failed": sum(e.get("status") not in ("ok", "refused") for e in es),
-            "refused": sum(e.get("status") == "refused" for e in es),
+            **_not_run(es),
             "collisions": c,
             "collision_rate": c / n if n else None,
             "collision_ci95": list(clopper_pearson(c, n)),
@@ -153,8 +158,7 @@ def summarize(rows: Sequence[Mapping[str, Any]], meta: Mapping[str, Any]) -> dic
         "study_file": meta.get("study_file"),
         "episodes": len(eps),
         "ok": len(ok_eps),
-        "failed": sum(e.get("status") not in ("ok", "refused") for e in eps),
-        "refused": sum(e.get("status") == "refused" for e in eps),
+        **_not_run(eps),
         "rows": len(rows),
         "collisions": sum(bool(e["collision"]) for e in ok_eps),
         "below_ds": sum(bool(e["below_ds"]) for e in ok_eps),

@@ -103,6 +103,13 @@ def write_table(path: Path, rows: Sequence[Mapping[str, Any]], meta: Mapping[str
     os.replace(tmp, path)
 
 
+def table_path(folder: Path) -> Path:
+    """The results table of a study folder; the table itself when given (`cosim report` / `cosim compare` take
+    either)."""
+    folder = Path(folder)
+    return folder if folder.name == RESULTS_FILE and folder.is_file() else folder / RESULTS_FILE
+
+
 def read_table(path: Path) -> tuple[list[dict[str, Any]], dict[str, Any]]:
     """Rows and the study metadata of a results.parquet."""
     import pyarrow.parquet as pq

@@ -326,15 +326,12 @@ def describe_study(spec: StudySpec, out: Path | None = None) -> list[str]:
     depend on the results). Raises StudyError like a run would, for a point the scenario refuses. With `out`, the
     episodes already finished there (a resume preview)."""
     combos = spec.combinations()
-    factors = [
-        (name, values)
-        for name, values in (
-            ("controllers", spec.controllers),
-            ("perceptions", spec.perceptions),
-            ("weathers", spec.weathers),
-            ("seeds", tuple(str(s) for s in spec.seeds)),
-        )
-    ]
+    factors = (
+        ("controllers", spec.controllers),
+        ("perceptions", spec.perceptions),
+        ("weathers", spec.weathers),
+        ("seeds", tuple(str(s) for s in spec.seeds)),
+    )
     cells = " x ".join(f"{len(v)} {n}" for n, v in factors)
     lines = [f"{spec.name}: {spec.description}" if spec.description else spec.name]
     for n, v in factors:
@@ -370,15 +367,12 @@ def describe_study(spec: StudySpec, out: Path | None = None) -> list[str]:
         )
         episodes = [ep for ep in first if ep.refused is None]
     else:
-        episodes = list({ep.id: ep for ep in episodes_of(spec)}.values())  # points alike run once
-        per = len(make_sampler(spec.axes, spec.sampler).ask())
+        every = episodes_of(spec)
+        episodes = list({ep.id: ep for ep in every}.values())  # points alike run once
+        per = len(every) // len(combos)
         lines.append(
             f"  sampler {kind}: {len(episodes)} episodes = {len(combos)} factor combinations ({cells}) x {per} points"
-            + (
-                f" ({len(combos) * per - len(episodes)} alike, run once)"
-                if len(combos) * per > len(episodes)
-                else ""
-            )
+            + (f" ({len(every) - len(episodes)} alike, run once)" if len(every) > len(episodes) else "")
         )
     base = spec.base.get("duration_s", 30.0)
     timed = " (an axis sets the duration)" if any(a.key == "duration_s" for a in spec.axes) else ""

@@ -309,22 +309,20 @@ def run_suite(
     from contextlib import nullcontext
 
     from cosim.scenario import dump_scenario
-    from cosim.study.episode import Task
+    from cosim.study.episode import RESULT_FILE, RUNNING_FILE, Task
     from cosim.study.executors import LocalPool
 
     out: dict[str, dict[str, Any]] = {}
     holder = tempfile.TemporaryDirectory(prefix="cosim-regress-") if keep is None else nullcontext(str(keep))
     with holder as tmp:
         tasks = []
-        by_dir: dict[str, str] = {}
-        for i, case in enumerate(suite.cases):
-            d = Path(tmp) / (f"case{i:03d}" if keep is None else case_folder(case.id))
+        for case in suite.cases:
+            d = Path(tmp) / case_folder(case.id)
             d.mkdir(parents=True, exist_ok=True)
-            for stale in ("result.json", "running.json"):  # an earlier --keep run's, in the same folder
+            for stale in (RESULT_FILE, RUNNING_FILE):  # an earlier --keep run's, in the same folder
                 (d / stale).unlink(missing_ok=True)
             dump_scenario(resolved_case(case), d / "scenario.toml")
             tasks.append(Task(case.id, str(d / "scenario.toml"), str(d), render=case.render))
-            by_dir[str(d)] = case.id
         from tqdm import tqdm
 
         bar = tqdm(
