@@ -1632,6 +1632,12 @@ def _check_geometry(s: Scenario, where: str) -> None:
             )
         if c.at_s >= s.duration_s:
             raise ScenarioError(f"{where}: traffic.cut_in.at_s must be < duration_s (got {c.at_s:g})")
+    m = s.lead.manoeuvre
+    if m is not None and getattr(m, "at_s", 0.0) >= s.duration_s:  # it would never start: a silent no-op
+        raise ScenarioError(
+            f"{where}: lead.manoeuvre.at_s must be < duration_s = {s.duration_s:g}, or the manoeuvre never "
+            f"starts (got {m.at_s:g})"
+        )
     if s.traffic.lanes is not None:
         lanes = net.edges[s.route[0]].lanes
         for i, ln in enumerate(s.traffic.lanes):

@@ -150,6 +150,7 @@ def _is_suite_file(path: Path) -> bool:
 
 
 def run_command(args: argparse.Namespace) -> int:
+    from cosim.placement import plan_vehicles
     from cosim.scenario import ScenarioError, dump_scenario, load_scenario
     from cosim.study.spec import StudyError, study_base_scenario
 
@@ -194,6 +195,10 @@ def run_command(args: argparse.Namespace) -> int:
             "perception 'ensemble' needs rendered images: drop --no-render or use --perception oracle"
         )
 
+    try:  # the traffic's placement needs no SUMO: refused before a run folder is made
+        plan_vehicles(scenario)
+    except ScenarioError as exc:
+        return _error(str(exc))
     out_dir: Path = args.out if args.out is not None else Path("runs") / scenario.name
     # a resolved scenario (a run's or a study episode's scenario.toml) may be rerun in its own folder: it is
     # rewritten as it was; a hand-written file is not

@@ -208,6 +208,7 @@ class StudySpec:
 
     def episode(self, factors: Factors, point: Mapping[str, float]) -> EpisodeSpec:
         """The resolved scenario of one point; raises StudyError naming the axis when the scenario refuses it."""
+        from cosim.placement import plan_vehicles
         from cosim.scenario import ScenarioError, dump_scenario, parse_scenario
 
         data = copy.deepcopy(dict(self.base))
@@ -239,6 +240,10 @@ class StudySpec:
             )
         except ScenarioError as exc:
             raise StudyError(str(exc)) from None
+        try:  # a traffic that cannot be placed is refused here, not found by a running episode
+            plan_vehicles(s)
+        except ScenarioError as exc:
+            raise StudyError(f"{where}: {str(exc).removeprefix(f'{s.path}: ')}") from None
         if not self.render and s.perception.provider == "ensemble":
             raise StudyError(
                 f"{self.shown or self.path}: render = false cannot run perception 'ensemble' (got render = false)"
