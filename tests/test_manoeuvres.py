@@ -101,8 +101,14 @@ def test_scenario_reads_dumps_and_round_trips_a_manoeuvre(tmp_path: Path) -> Non
         ('kind = "brake"\ndecel_mps2 = 6\nperiod_s = 3', r"unknown key 'lead.manoeuvre.period_s'"),
         ('kind = "stop_and_go"\nperiod_s = 5', r"lead.manoeuvre.period_s must fit braking, dwell"),
         ('kind = "stop_and_go"\nlow_speed_mps = 30', r"lead.manoeuvre.low_speed_mps must be below"),
-        ('kind = "brake"\ndecel_mps2 = 6\nat_s = 12', r"lead.manoeuvre.at_s must be < duration_s = 12, or the"),
-        ('kind = "stop_and_go"\nat_s = 30', r"lead.manoeuvre.at_s must be < duration_s = 12, or the manoeuvre"),
+        (
+            'kind = "brake"\ndecel_mps2 = 6\nat_s = 12',
+            r"lead.manoeuvre.at_s must be < duration_s = 12, or the",
+        ),
+        (
+            'kind = "stop_and_go"\nat_s = 30',
+            r"lead.manoeuvre.at_s must be < duration_s = 12, or the manoeuvre",
+        ),
     ],
 )
 def test_bad_manoeuvres_are_refused_with_file_and_key(tmp_path: Path, table: str, message: str) -> None:

@@ -40,18 +40,27 @@ def test_plan_places_every_vehicle_apart_and_is_seeded() -> None:
 
 def test_plan_refuses_traffic_that_cannot_fit(tmp_path: Path) -> None:
     s = load_scenario(_crowded(tmp_path))
-    with pytest.raises(ScenarioError, match=r"crowded.toml: traffic.vehicles cannot place \d+ vehicles on lane"):
+    with pytest.raises(
+        ScenarioError, match=r"crowded.toml: traffic.vehicles cannot place \d+ vehicles on lane"
+    ):
         plan_vehicles(s)
 
 
-def test_run_refuses_it_before_the_run_folder_is_made(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+def test_run_refuses_it_before_the_run_folder_is_made(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     out = tmp_path / "run"
-    assert main(["run", str(_crowded(tmp_path)), "--out", str(out), "--no-render", "--perception", "oracle"]) == 2
+    assert (
+        main(["run", str(_crowded(tmp_path)), "--out", str(out), "--no-render", "--perception", "oracle"])
+        == 2
+    )
     assert "traffic.vehicles cannot place" in capsys.readouterr().err
     assert not out.exists()
 
 
-def test_study_refuses_a_point_whose_traffic_cannot_fit(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+def test_study_refuses_a_point_whose_traffic_cannot_fit(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     base = _crowded(tmp_path, vehicles=45)
     study = tmp_path / "study.toml"
     study.write_text(
