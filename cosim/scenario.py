@@ -438,7 +438,7 @@ class Scenario:
     path: Path = field(compare=False, metadata={"key": False})
     """The file it was read from (not part of equality: a dumped copy elsewhere is the same scenario)."""
     duration_s: float = S(
-        30.0, "episode length (s), run to the nearest whole step; at least one step", gt=0.0, le=24 * 3600.0
+        30.0, "episode length (s): a whole number of steps, at least one", gt=0.0, le=24 * 3600.0
     )
     step_s: float = S(0.1, "SUMO step = control period (s); a whole number of milliseconds", gt=0.0, le=1.0)
     seed: int = S(0, "SUMO's `--seed` and the background-traffic placement", ge=0, le=SEED_MAX)
@@ -822,6 +822,9 @@ def parse_scenario(data: Mapping[str, Any], path: Path, where: str | None = None
         raise top.fail("step_s", "must be a whole number of milliseconds (SUMO's clock)", step_s)
     if duration_s < step_s - 1e-12:
         raise top.fail("duration_s", f"must be at least one step, step_s = {step_s:g} s", duration_s)
+    n = duration_s / step_s
+    if abs(n - round(n)) > 1e-6 * max(1.0, n):  # 4.05 s at 0.1 s ran 40 steps (round half to even), silently
+        raise top.fail("duration_s", f"must be a whole number of steps, step_s = {step_s:g} s", duration_s)
     seed = _field(top, Scenario, "seed")
     network = top.path("network", base, _MISSING)
     assert network is not None  # required key: _MISSING raises before this
@@ -1632,12 +1635,6 @@ def _check_geometry(s: Scenario, where: str) -> None:
             )
         if c.at_s >= s.duration_s:
             raise ScenarioError(f"{where}: traffic.cut_in.at_s must be < duration_s (got {c.at_s:g})")
-    m = s.lead.manoeuvre
-    if m is not None and getattr(m, "at_s", 0.0) >= s.duration_s:  # it would never start: a silent no-op
-        raise ScenarioError(
-            f"{where}: lead.manoeuvre.at_s must be < duration_s = {s.duration_s:g}, or the manoeuvre never "
-            f"starts (got {m.at_s:g})"
-        )
     if s.traffic.lanes is not None:
         lanes = net.edges[s.route[0]].lanes
         for i, ln in enumerate(s.traffic.lanes):

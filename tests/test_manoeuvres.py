@@ -101,14 +101,6 @@ def test_scenario_reads_dumps_and_round_trips_a_manoeuvre(tmp_path: Path) -> Non
         ('kind = "brake"\ndecel_mps2 = 6\nperiod_s = 3', r"unknown key 'lead.manoeuvre.period_s'"),
         ('kind = "stop_and_go"\nperiod_s = 5', r"lead.manoeuvre.period_s must fit braking, dwell"),
         ('kind = "stop_and_go"\nlow_speed_mps = 30', r"lead.manoeuvre.low_speed_mps must be below"),
-        (
-            'kind = "brake"\ndecel_mps2 = 6\nat_s = 12',
-            r"lead.manoeuvre.at_s must be < duration_s = 12, or the",
-        ),
-        (
-            'kind = "stop_and_go"\nat_s = 30',
-            r"lead.manoeuvre.at_s must be < duration_s = 12, or the manoeuvre",
-        ),
     ],
 )
 def test_bad_manoeuvres_are_refused_with_file_and_key(tmp_path: Path, table: str, message: str) -> None:
@@ -153,3 +145,21 @@ def test_sumo_lead_brakes_at_exactly_the_manoeuvre_deceleration(tmp_path: Path, 
     a = np.diff(v) / 0.1
     assert np.allclose(a[braking[1:] & braking[:-1]], -decel, atol=1e-6)
     assert v[-1] == pytest.approx(3.0)
+
+
+def test_run_says_when_the_manoeuvre_never_starts(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    from cosim.cli import main
+
+    p = write(
+        tmp_path,
+        BASE.replace("duration_s = 12.0", "duration_s = 2.0") + '\n[lead.manoeuvre]\nkind = "brake"\n'
+        "decel_mps2 = 6\nat_s = 4\n",
+    )
+    out = tmp_path / "run"
+    assert (
+        main(["run", str(p), "--out", str(out), "--no-render", "--perception", "oracle", "--no-progress"])
+        == 0
+    )
+    assert (
+        "lead.manoeuvre.at_s = 4 is not before the end of the run (duration_s = 2)" in capsys.readouterr().err
+    )

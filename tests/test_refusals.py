@@ -60,6 +60,15 @@ def test_duration_shorter_than_one_step(tmp_path: Path) -> None:
     )
 
 
+@pytest.mark.parametrize("duration", ["4.05", "5.01", "0.15"])
+def test_duration_not_a_whole_number_of_steps(tmp_path: Path, duration: str) -> None:
+    refused(
+        tmp_path,
+        sub("duration_s = 5.0", f"duration_s = {duration}"),
+        rf"duration_s must be a whole number of steps, step_s = 0.1 s \(got {duration}\)",
+    )
+
+
 @pytest.mark.parametrize("step", ["0.1234", "0.0005", "0.33333"])
 def test_step_not_a_whole_number_of_milliseconds(tmp_path: Path, step: str) -> None:
     refused(

@@ -45,6 +45,10 @@ def _suite(tmp: Path, body: str) -> Path:
             r"case\[0\].duration_s must be a number > 0",
         ),
         (
+            f'[[case]]\nscenario = "{SUITE.parent.parent}/hard_brake.toml"\nduration_s = 4.05\n',
+            r"case\[0\].duration_s must be a whole number of steps, step_s = 0.1 s \(got 4.05\)",
+        ),
+        (
             '[tolerances]\nmin_gap_m = { abs = -1 }\n[[case]]\nscenario = "x"\n',
             r"tolerances.min_gap_m.abs must be",
         ),

@@ -195,6 +195,14 @@ def run_command(args: argparse.Namespace) -> int:
             "perception 'ensemble' needs rendered images: drop --no-render or use --perception oracle"
         )
 
+    m = scenario.lead.manoeuvre
+    if m is not None and getattr(m, "at_s", 0.0) >= scenario.duration_s:
+        # said, not refused: a copy cut short for speed (a test, a suite case) is a legitimate scenario
+        print(
+            f"note: {args.scenario}: lead.manoeuvre.at_s = {m.at_s:g} is not before the end of the run "
+            f"(duration_s = {scenario.duration_s:g}): the manoeuvre never starts",
+            file=sys.stderr,
+        )
     try:  # the traffic's placement needs no SUMO: refused before a run folder is made
         plan_vehicles(scenario)
     except ScenarioError as exc:
