@@ -198,8 +198,12 @@ def load_suite(path: str | Path) -> Suite:
                 s = load_scenario(f)
             except ScenarioError as exc:
                 raise SuiteError(f"{where}: {ck}.scenario: {exc}") from None
-            if dur is not None and abs(dur / s.step_s - round(dur / s.step_s)) > 1e-6 * max(1.0, dur / s.step_s):
-                raise fail(f"{ck}.duration_s", f"must be a whole number of steps, step_s = {s.step_s:g} s", dur)
+            if dur is not None and abs(dur / s.step_s - round(dur / s.step_s)) > 1e-6 * max(
+                1.0, dur / s.step_s
+            ):
+                raise fail(
+                    f"{ck}.duration_s", f"must be a whole number of steps, step_s = {s.step_s:g} s", dur
+                )
             for ctrl in ctrls:
                 for perc in percs:
                     if not render and (perc or s.perception.provider) == "ensemble":
