@@ -68,6 +68,10 @@ FEATURE_NAMES = (
 )
 
 
+FEATURE_CHUNK = 8
+"""Images per chunk of :func:`image_features`."""
+
+
 def image_features(left: NDArray[np.uint8], right: NDArray[np.uint8] | None = None) -> NDArray[np.float64]:
     """(B, len(FEATURE_NAMES)) statistics of the left images (B, H, W, 3) uint8 (``right`` is not needed).
 
@@ -80,6 +84,12 @@ def image_features(left: NDArray[np.uint8], right: NDArray[np.uint8] | None = No
         x = x[None]
     if x.ndim != 4 or x.shape[-1] != 3:
         raise ValueError(f"image_features: need (B, H, W, 3) images (got shape {x.shape})")
+    if len(x) > FEATURE_CHUNK:
+        # in chunks, with the same values: a whole batch's float temporaries (MBs each) cost more in fresh
+        # pages than the arithmetic (20 vs 9 ms for 50 pairs)
+        return np.concatenate(
+            [image_features(x[i : i + FEATURE_CHUNK]) for i in range(0, len(x), FEATURE_CHUNK)]
+        )
     img = x.astype(np.float32)
     luma = 0.299 * img[..., 0] + 0.587 * img[..., 1] + 0.114 * img[..., 2]
     h = luma.shape[1]

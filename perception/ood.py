@@ -57,6 +57,8 @@ IMAGE_FEATURES = 20
 BAND_ROWS = (0.0, 0.35, 0.55, 0.75, 1.0)
 """Row fractions bounding the horizontal bands of `band_features` (sky, horizon, middle, near road)."""
 IMAGE_KINDS = ("global", "bands")
+FEATURE_CHUNK = 8
+"""Pairs per chunk of the band statistics (a few hundred kB of temporaries: they stay in cache)."""
 
 
 class OODNotReadyError(RuntimeError):
@@ -124,34 +126,41 @@ def image_features(left: NDArray[np.uint8], right: NDArray[np.uint8]) -> NDArray
 def band_features(left: NDArray[np.uint8], right: NDArray[np.uint8]) -> NDArray[np.float64]:
     """(B, 10 + 6 * 4) statistics of the left images: `perception.mondrian.image_features` and, per band of
     `BAND_ROWS`, mean and spread of the grey level, mean saturation (max - min channel), mean dark channel (min
-    channel) and mean |horizontal| and |vertical| gradient (about 0.1 ms per pair)."""
-    from perception.mondrian import image_features as condition_features
-
+    channel) and mean |horizontal| and |vertical| gradient (about 0.3 ms per pair on one core)."""
     a = np.asarray(left)
     if a.dtype != np.uint8 or a.ndim != 4 or a.shape[-1] != 3:
         raise ValueError(f"band_features: need uint8 (B, H, W, 3) batches (got {a.dtype} {a.shape})")
-    x = a.astype(np.float32) * (1.0 / 255.0)
-    g = x.mean(axis=-1)
-    hi, lo = x.max(axis=-1), x.min(axis=-1)
-    gx = np.abs(np.diff(g, axis=2))
-    gy = np.abs(np.diff(g, axis=1))
+    if len(a) <= FEATURE_CHUNK:
+        return _band_features(a)
+    # in chunks: a whole batch's float temporaries (MBs each) cost more in fresh pages than the arithmetic
+    return np.concatenate([_band_features(a[i : i + FEATURE_CHUNK]) for i in range(0, len(a), FEATURE_CHUNK)])
+
+
+def _band_features(a: NDArray[np.uint8]) -> NDArray[np.float64]:
+    from perception.mondrian import image_features as condition_features
+
+    c0, c1, c2 = a[..., 0], a[..., 1], a[..., 2]
+    # the channel reductions by hand: numpy's reductions over a trailing axis of length 3 are slow
+    g = (c0.astype(np.float32) + c1 + c2) * np.float32(1.0 / (3.0 * 255.0))
+    sat = np.maximum(np.maximum(c0, c1), c2) - (lo := np.minimum(np.minimum(c0, c1), c2))
     h = g.shape[1]
+    # per-row means (float64), then per band the mean over its rows: every row has the same width
+    rows = {
+        "g": g.mean(axis=2, dtype=np.float64),
+        "g2": np.square(g, dtype=np.float64).mean(axis=2),  # float64: E[g^2] - E[g]^2 cancels in a flat band
+        "sat": sat.mean(axis=2, dtype=np.float64) / 255.0,
+        "lo": lo.mean(axis=2, dtype=np.float64) / 255.0,
+        "gx": np.abs(np.diff(g, axis=2)).mean(axis=2, dtype=np.float64),
+        "gy": np.abs(np.diff(g, axis=1)).mean(axis=2, dtype=np.float64),
+    }
     out = [condition_features(a)]
-    rows = [round(f * h) for f in BAND_ROWS]
-    for r0, r1 in zip(rows[:-1], rows[1:]):
-        out.append(
-            np.stack(
-                [
-                    g[:, r0:r1].mean(axis=(1, 2)),
-                    g[:, r0:r1].std(axis=(1, 2)),
-                    (hi - lo)[:, r0:r1].mean(axis=(1, 2)),
-                    lo[:, r0:r1].mean(axis=(1, 2)),
-                    gx[:, r0:r1].mean(axis=(1, 2)),
-                    gy[:, r0 : min(r1, h - 1)].mean(axis=(1, 2)),
-                ],
-                axis=1,
-            )
-        )
+    edges = [round(f * h) for f in BAND_ROWS]
+    for r0, r1 in zip(edges[:-1], edges[1:]):
+        mean = rows["g"][:, r0:r1].mean(axis=1)
+        spread = np.sqrt(np.maximum(rows["g2"][:, r0:r1].mean(axis=1) - mean * mean, 0.0))
+        band = [mean, spread] + [rows[k][:, r0:r1].mean(axis=1) for k in ("sat", "lo", "gx")]
+        band.append(rows["gy"][:, r0 : min(r1, h - 1)].mean(axis=1))
+        out.append(np.stack(band, axis=1))
     return np.concatenate(out, axis=1).astype(np.float64)
 
 

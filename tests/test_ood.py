@@ -203,14 +203,73 @@ def test_band_features_and_the_image_kind_setting() -> None:
         OODSettings(image_kind="fancy")
 
 
-def test_format_2_monitor_still_loads_with_its_defaults() -> None:
-    """The paper model's monitor was saved before the per-group option: it loads as a global, pooled one."""
-    from perception.ensemble.io import SHIPPED_DIR
+def test_band_features_match_a_direct_computation_and_do_not_depend_on_the_batch() -> None:
+    """The band statistics are computed from per-row sums in chunks (for speed): the same numbers, to float32
+    rounding, as the plain per-band formulas, and the same for a pair alone as inside any batch."""
+    from perception.mondrian import image_features as condition_features
+    from perception.ood import BAND_ROWS, FEATURE_CHUNK, band_features
 
-    mon = load_monitor(SHIPPED_DIR)
-    assert mon is not None
+    rng = np.random.default_rng(5)
+    img = rng.integers(0, 256, size=(2 * FEATURE_CHUNK + 3, 64, 128, 3), dtype=np.uint8)
+    img[3] = 17  # a flat image: no spread, no gradient
+    f = band_features(img, img)
+    x = img.astype(np.float64) / 255.0
+    g, hi, lo = x.mean(axis=-1), x.max(axis=-1), x.min(axis=-1)
+    rows = [round(r * 64) for r in BAND_ROWS]
+    ref = [condition_features(img)]
+    for r0, r1 in zip(rows[:-1], rows[1:]):
+        band = g[:, r0:r1]
+        ref.append(
+            np.stack(
+                [
+                    band.mean(axis=(1, 2)),
+                    band.std(axis=(1, 2)),
+                    (hi - lo)[:, r0:r1].mean(axis=(1, 2)),
+                    lo[:, r0:r1].mean(axis=(1, 2)),
+                    np.abs(np.diff(band, axis=2)).mean(axis=(1, 2)),
+                    np.abs(np.diff(g, axis=1))[:, r0 : min(r1, 63)].mean(axis=(1, 2)),
+                ],
+                axis=1,
+            )
+        )
+    np.testing.assert_allclose(f, np.concatenate(ref, axis=1), rtol=0, atol=2e-6)
+    alone = np.concatenate([band_features(img[i : i + 1], img[i : i + 1]) for i in range(len(img))])
+    np.testing.assert_array_equal(f, alone)
+    np.testing.assert_array_equal(
+        condition_features(img), np.concatenate([condition_features(img[i : i + 1]) for i in range(len(img))])
+    )
+
+
+def test_format_2_monitor_still_loads_with_its_defaults() -> None:
+    """The paper model's first monitor (tests/data) was saved before the image-kind and per-group options: it
+    loads as a global, pooled one."""
+    mon = OODMonitor.load(Path(__file__).parent / "data" / "ood_monitor_format2.npz")
     assert mon.settings.image_kind == "global" and mon.settings.image_groups is False
     assert mon.image_dim == IMAGE_FEATURES
+
+
+@pytest.mark.slow
+def test_paper_monitor_sees_a_hazy_sun_and_stays_quiet_in_clear_weather() -> None:
+    """The paper model's stored monitor (band statistics, one pooled density): quiet on fresh clear scenes of its
+    own families, alarms on the hazy sun (glare 0.0), which its first, global-statistics monitor missed on every
+    frame (docs/ood.md) while the intervals covered 0.40 of the frames."""
+    from cosim.dataset import generate_scenes
+    from cosim.render import WeatherSpec
+    from perception.ensemble import load_ensemble
+    from perception.ensemble.io import SHIPPED_DIR
+    from perception.ensemble.serving import ServedEnsemble
+
+    mon = load_monitor(SHIPPED_DIR)
+    assert mon is not None and mon.settings.image_kind == "bands" and not mon.settings.image_groups
+    served = ServedEnsemble.from_ensemble(load_ensemble(SHIPPED_DIR))
+    scenes = generate_scenes(240, seed=565656)
+    rates = {}
+    for name, w in (("clear", None), ("hazy_sun", WeatherSpec("glare", 0.0))):
+        left, right = scenes.render(weather=w)
+        _, _, z = served.run(left, right)
+        rates[name] = float(mon.alarm(z, mon.image_features(left, right)).mean())
+    assert rates["clear"] <= 0.02, rates
+    assert rates["hazy_sun"] >= 0.9, rates
 
 
 @pytest.mark.slow
