@@ -698,15 +698,26 @@ class EnsembleProvider:
             return np.asarray(mu, np.float64), np.asarray(var, np.float64), None
         mu, var = mixture(mus, vars_)
         if self.mondrian is not None:
-            c = np.array(
-                [self.mondrian._scales[g] for g in self.mondrian.groups(left, right)], dtype=np.float64
-            )
+            c = np.array([self.mondrian._scales[g] for g in self._groups(left, right)], dtype=np.float64)
             var = np.asarray(var) * c**2
         if self.presence is not None:
             from perception.presence import apply_presence
 
             mu = apply_presence(mu, self.presence.is_free(z, mus, vars_), self.range_m)
         return mu, var, z
+
+    def _groups(self, left: NDArray[np.uint8], right: NDArray[np.uint8]) -> NDArray[np.str_]:
+        """The Mondrian condition groups of the frames. A monitor reading band statistics already holds the
+        classifier's statistics (their first columns, bit for bit): computed once per step, for both."""
+        from perception.mondrian import FEATURE_NAMES
+
+        mon = self.ood_monitor
+        if mon is None or mon.settings.image_kind != "bands":
+            return self.mondrian.groups(left, right)
+        feats = self._streamed_features
+        if feats is None or len(feats) != len(left):
+            feats = self._streamed_features = mon.image_features(left, right)
+        return self.mondrian.classifier.predict(feats[:, : len(FEATURE_NAMES)])
 
     def perceive(
         self,
@@ -736,6 +747,7 @@ class EnsembleProvider:
             self.errors += 1
             if self.first_error is None:
                 self.first_error = f"{type(exc).__name__}: {exc}"
+        self._streamed_features = None  # this step's (a failed step's too): never read by the next one
         out = []
         for i, odo in enumerate(odometry):
             m, v = float(mu[i]), float(var[i])
