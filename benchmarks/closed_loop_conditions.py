@@ -63,6 +63,8 @@ def main(argv: list[str] | None = None) -> int:
     args = p.parse_args(argv)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
+    if "/" in args.model or Path(args.model).is_dir():  # a weights folder: the copies live elsewhere
+        args.model = str(Path(args.model).resolve())
     runs = [r for r in RUNS if not args.only or r[0] in args.only.split(",")]
 
     def one(run: tuple[str, str, str | None, float | None]) -> dict:
@@ -79,7 +81,10 @@ def main(argv: list[str] | None = None) -> int:
     with ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
         results = list(pool.map(one, runs))
     write_json(out / "summary.json", results)
-    return 0
+    failed = [r["name"] for r in results if r["returncode"] != 0]
+    if failed:  # every run refused used to end in exit 0
+        print(f"failed: {', '.join(failed)}", file=sys.stderr)
+    return 1 if failed else 0
 
 
 if __name__ == "__main__":
