@@ -4,8 +4,8 @@ validation needs before anything is loaded: the camera it was trained for and it
 Everything here reads model_card.json and the .npy header only: no torch, so scenario validation and
 ``cosim --help`` stay fast. ``load_ensemble(model_dir(name))`` loads the weights.
 
-    >>> MODELS.names()[0], model_dir("paper").name
-    ('paper', 'weights')
+    >>> MODELS.names()[0], model_dir("paper").name, MODELS.default
+    ('paper', 'weights', 'all_conditions')
 """
 
 from __future__ import annotations
@@ -27,14 +27,15 @@ MODELS: Registry[Path] = Registry("ensemble model")
 MODELS.register(
     "paper",
     WEIGHTS_ROOT / "weights",
-    summary="the paper's clear-weather ensemble (MobileNetV2, MobileNetV3, EfficientNet paths)",
-    default=True,
+    summary="the paper's clear-weather ensemble (MobileNetV2, MobileNetV3, EfficientNet paths), trained on the "
+    "paper's clear highway and ring only: for reproducing the paper, and as the out-of-distribution case",
 )
 MODELS.register(
     "all_conditions",
     WEIGHTS_ROOT / "weights" / "all_conditions",
-    summary="domain-randomised ensemble (clear / rain / night / rain at night, curves, grids, varied leads) with "
-    "a Mondrian (condition-group) calibration; not yet the default: see its model card",
+    summary="the default: domain-randomised ensemble (clear / rain / night / rain at night, curves, grids, varied "
+    "leads) with a Mondrian (condition-group) calibration; see its model card",
+    default=True,
 )
 
 

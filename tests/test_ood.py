@@ -148,7 +148,7 @@ def test_shipped_monitor_on_rendered_frames() -> None:
     ):
         left, right = scenes.render(weather=w)
         _, _, z = served.run(left, right)
-        rates[name] = float(mon.alarm(z, image_features(left, right)).mean())
+        rates[name] = float(mon.alarm(z, mon.image_features(left, right)).mean())
     assert rates["clear"] <= 0.02, rates
     assert rates["night"] >= 0.95 and rates["rain"] >= 0.95, rates
 

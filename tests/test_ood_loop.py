@@ -104,8 +104,9 @@ def test_paper_model_alarms_at_night_and_falls_back() -> None:
 
 def _flickering_monitor_run(controller: str, steps: int):
     """basic_follow under a flickering monitor (fault injection): alarms on [0, 4 s) and [7 s, 10 s), quiet
-    between (3 s: longer than hold_s) and from 10 s on."""
-    s = load_scenario(SCENARIOS / "basic_follow.toml")
+    between (3 s: longer than hold_s) and from 10 s on; the paper model's estimates, with which the hand-back
+    conditions below were measured."""
+    s = _paper_model(load_scenario(SCENARIOS / "basic_follow.toml"))
     s = dataclasses.replace(
         s,
         duration_s=steps * s.step_s,

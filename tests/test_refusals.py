@@ -124,8 +124,8 @@ def test_alpha_whose_quantile_is_infinite_for_the_scores(tmp_path: Path) -> None
     refused(
         tmp_path,
         BASE + ctrl,
-        r"controller.alpha has an infinite conformal quantile with the 10000 calibration "
-        r"scores of the ensemble 'paper'.*\(got 1e-06\)",
+        r"controller.alpha has an infinite conformal quantile with the 8000 calibration "
+        r"scores of the ensemble 'all_conditions'.*\(got 1e-06\)",
     )
     refused(
         tmp_path,
@@ -150,7 +150,7 @@ def test_camera_the_model_was_not_trained_for(tmp_path: Path) -> None:
     refused(
         tmp_path,
         cam,
-        r"camera.width_px differs from the camera the ensemble 'paper' was trained for "
+        r"camera.width_px differs from the camera the ensemble 'all_conditions' was trained for "
         r"\(width_px = 128\).*\(got 64\)",
     )
     p = tmp_path / "ok.toml"
