@@ -42,6 +42,17 @@ def plan_vehicles(scenario: Scenario, *, sumo_acc: bool = False) -> VehiclePlan:
     return _Planner(scenario, sumo_acc).plan()
 
 
+def cutter_speed(scenario: Scenario) -> float:
+    """Speed of the cut-in vehicle (m/s): ``traffic.cut_in.speed_mps``, else its target ego's start speed."""
+    c = scenario.traffic.cut_in
+    if c is None:
+        raise ValueError(f"{scenario.path}: the scenario has no traffic.cut_in")
+    if c.speed_mps is not None:
+        return c.speed_mps
+    target = c.ego or scenario.ego_ids[0]
+    return next(e.speed_mps for e in scenario.egos if e.id == target)
+
+
 class _Planner:
     def __init__(self, scenario: Scenario, sumo_acc: bool) -> None:
         self.scenario = scenario
@@ -68,17 +79,9 @@ class _Planner:
         if c is not None:
             target = c.ego or self.ego_ids[0]
             front = placed[target][0] + c.ahead_m + VEHICLE_LENGTH_M
-            out.append(PlannedVehicle(c.vehicle, "cutter_t", front, c.from_lane, self._cutter_speed()))
+            out.append(PlannedVehicle(c.vehicle, "cutter_t", front, c.from_lane, cutter_speed(s)))
         out += self._equip(self._plan_traffic(out))
         return VehiclePlan(out, self.ego_ids)
-
-    def _cutter_speed(self) -> float:
-        c = self.scenario.traffic.cut_in
-        assert c is not None
-        if c.speed_mps is not None:
-            return c.speed_mps
-        target = c.ego or self.ego_ids[0]
-        return next(e.speed_mps for e in self.scenario.egos if e.id == target)
 
     def _equip(self, traffic: list[PlannedVehicle]) -> list[PlannedVehicle]:
         """traffic.equipped_fraction: that share of the background vehicles (cars only) become egos ``eq<k>``

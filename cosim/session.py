@@ -26,7 +26,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 from xml.sax.saxutils import quoteattr
 
-from cosim.placement import PlannedVehicle, plan_vehicles
+from cosim.placement import PlannedVehicle, cutter_speed, plan_vehicles
 from cosim.scenario import (
     TRUCK_HEIGHT_M,
     TRUCK_LENGTH_M,
@@ -395,20 +395,12 @@ class SumoSession:
         c = s.traffic.cut_in
         if c is not None:
             ts.vehicle.setLaneChangeMode(c.vehicle, 0)
-            ts.vehicle.setSpeed(c.vehicle, self._cutter_speed())
+            ts.vehicle.setSpeed(c.vehicle, cutter_speed(s))
         if s.traffic.lane_change == "off":
             for v in self._vehicles:
                 if v.type.startswith("bg_"):
                     ts.vehicle.setLaneChangeMode(v.id, 0)
         self._collect_collisions()
-
-    def _cutter_speed(self) -> float:
-        c = self.scenario.traffic.cut_in
-        assert c is not None
-        if c.speed_mps is not None:
-            return c.speed_mps
-        target = c.ego or self.ego_ids[0]
-        return next(e.speed_mps for e in self.scenario.egos if e.id == target)
 
     def _plan_vehicles(self) -> list[PlannedVehicle]:
         plan = plan_vehicles(self.scenario, sumo_acc=self.sumo_acc)

@@ -69,7 +69,8 @@ FEATURE_NAMES = (
 
 
 FEATURE_CHUNK = 8
-"""Images per chunk of :func:`image_features`."""
+"""Images per chunk of :func:`image_features` and of `perception.ood.band_features` (a few hundred kB of float
+temporaries per chunk: they stay in cache, where a whole batch's MB-sized ones cost fresh pages)."""
 
 
 def image_features(left: NDArray[np.uint8], right: NDArray[np.uint8] | None = None) -> NDArray[np.float64]:

@@ -48,6 +48,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from perception.mondrian import FEATURE_CHUNK  # one chunk size for every image statistic
+
 OOD_FILE = "ood_monitor.npz"
 """File name of a model's calibrated monitor, in its weights directory."""
 FORMAT_VERSION = 3
@@ -57,8 +59,6 @@ IMAGE_FEATURES = 20
 BAND_ROWS = (0.0, 0.35, 0.55, 0.75, 1.0)
 """Row fractions bounding the horizontal bands of `band_features` (sky, horizon, middle, near road)."""
 IMAGE_KINDS = ("global", "bands")
-FEATURE_CHUNK = 8
-"""Pairs per chunk of the band statistics (a few hundred kB of temporaries: they stay in cache)."""
 
 
 class OODNotReadyError(RuntimeError):

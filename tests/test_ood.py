@@ -4,6 +4,7 @@ save/load, image features, and the shipped model's monitor on rendered frames.""
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -248,6 +249,24 @@ def test_format_2_monitor_still_loads_with_its_defaults() -> None:
     assert mon.image_dim == IMAGE_FEATURES
 
 
+def _stored_monitor_alarm_rates(
+    folder: Path, scenes: Any, weathers: dict[str, Any]
+) -> tuple[OODMonitor, dict]:
+    """A model's stored monitor and its alarm rate on the scenes rendered in each weather (None: their own)."""
+    from perception.ensemble import load_ensemble
+    from perception.ensemble.serving import ServedEnsemble
+
+    mon = load_monitor(folder)
+    assert mon is not None, f"no {OOD_FILE} in {folder}"
+    served = ServedEnsemble.from_ensemble(load_ensemble(folder))
+    rates = {}
+    for name, w in weathers.items():
+        left, right = scenes.render(weather=w)
+        _, _, z = served.run(left, right)
+        rates[name] = float(mon.alarm(z, mon.image_features(left, right)).mean())
+    return mon, rates
+
+
 @pytest.mark.slow
 def test_paper_monitor_sees_a_hazy_sun_and_stays_quiet_in_clear_weather() -> None:
     """The paper model's stored monitor (band statistics, one pooled density): quiet on fresh clear scenes of its
@@ -255,19 +274,12 @@ def test_paper_monitor_sees_a_hazy_sun_and_stays_quiet_in_clear_weather() -> Non
     frame (docs/ood.md) while the intervals covered 0.40 of the frames."""
     from cosim.dataset import generate_scenes
     from cosim.render import WeatherSpec
-    from perception.ensemble import load_ensemble
     from perception.ensemble.io import SHIPPED_DIR
-    from perception.ensemble.serving import ServedEnsemble
 
-    mon = load_monitor(SHIPPED_DIR)
-    assert mon is not None and mon.settings.image_kind == "bands" and not mon.settings.image_groups
-    served = ServedEnsemble.from_ensemble(load_ensemble(SHIPPED_DIR))
-    scenes = generate_scenes(240, seed=565656)
-    rates = {}
-    for name, w in (("clear", None), ("hazy_sun", WeatherSpec("glare", 0.0))):
-        left, right = scenes.render(weather=w)
-        _, _, z = served.run(left, right)
-        rates[name] = float(mon.alarm(z, mon.image_features(left, right)).mean())
+    mon, rates = _stored_monitor_alarm_rates(
+        SHIPPED_DIR, generate_scenes(240, seed=565656), {"clear": None, "hazy_sun": WeatherSpec("glare", 0.0)}
+    )
+    assert mon.settings.image_kind == "bands" and not mon.settings.image_groups
     assert rates["clear"] <= 0.02, rates
     assert rates["hazy_sun"] >= 0.9, rates
 
@@ -278,19 +290,13 @@ def test_all_conditions_monitor_sees_fog_and_stays_quiet_in_distribution() -> No
     its own families in their own weather, alarms on fog (outside every training family; issue 9: >= 90 %)."""
     from cosim.dataset import ALL_CONDITIONS, generate_scenes
     from cosim.render import WeatherSpec
-    from perception.ensemble import load_ensemble
-    from perception.ensemble.serving import ServedEnsemble
     from perception.models import model_dir
 
-    folder = model_dir("all_conditions")
-    mon = load_monitor(folder)
-    assert mon is not None and mon.settings.image_groups and mon.settings.image_kind == "bands"
-    served = ServedEnsemble.from_ensemble(load_ensemble(folder))
-    scenes = generate_scenes(240, seed=434343, settings=ALL_CONDITIONS)
-    rates = {}
-    for name, w in (("own", None), ("fog", WeatherSpec("fog", 0.5))):
-        left, right = scenes.render(weather=w)
-        _, _, z = served.run(left, right)
-        rates[name] = float(mon.alarm(z, mon.image_features(left, right)).mean())
+    mon, rates = _stored_monitor_alarm_rates(
+        model_dir("all_conditions"),
+        generate_scenes(240, seed=434343, settings=ALL_CONDITIONS),
+        {"own": None, "fog": WeatherSpec("fog", 0.5)},
+    )
+    assert mon.settings.image_groups and mon.settings.image_kind == "bands"
     assert rates["own"] <= 0.02, rates
     assert rates["fog"] >= 0.9, rates
