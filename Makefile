@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test lint typecheck bench clean
+.PHONY: demo test lint typecheck bench bytecode clean
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PY) -m venv $(VENV)
@@ -12,7 +12,13 @@ $(STAMP): pyproject.toml
 	$(BIN)/pip install -q -e ".[dev,cluster]"
 	touch $(STAMP)
 
-demo: $(STAMP)
+# Bytecode for the project's own modules (pip compiles only the installed packages): where the environment sets
+# PYTHONDONTWRITEBYTECODE, every process would compile them again (about 0.1 s per process; a study starts one per
+# worker). Up-to-date files are skipped, so this costs about 0.1 s.
+bytecode: $(STAMP)
+	$(BIN)/python -m compileall -q cosim control perception
+
+demo: $(STAMP) bytecode
 	$(BIN)/cosim run sumo_scenarios/paper_experiment.toml --controller safe_tube --out runs/demo
 
 lint: $(STAMP)
@@ -22,7 +28,7 @@ lint: $(STAMP)
 typecheck: $(STAMP)
 	$(BIN)/mypy
 
-test: $(STAMP) lint typecheck
+test: $(STAMP) bytecode lint typecheck
 	$(BIN)/python -m pytest tests
 
 bench: $(STAMP)

@@ -145,7 +145,7 @@ def run_study(
     is read); it is closed here. Otherwise one is made from `engine`, `workers` and `address` when the first
     unfinished episode is found.
     """
-    from cosim.study.executors import make_executor
+    from cosim.study.executors import default_workers, make_executor
 
     t0 = time.perf_counter()
     out = Path(out)
@@ -204,12 +204,20 @@ def run_study(
             if tasks:
                 if executor is None:  # started only when something is left to run
                     executor = make_executor(engine, workers, address)
-                if report and not prewarmed:
+                # the report's imports run on a core no worker needs: at once when the local workers leave one
+                # free (or run elsewhere), otherwise once fewer episodes are left than workers (the tail)
+                spare = engine != "local" or workers < default_workers()
+                if report and not prewarmed and (spare or len(tasks) < workers):
                     _prewarm_report_imports()
                     prewarmed = True
+                left = len(tasks)
 
                 def on_done(task: Task, result: dict[str, Any], progress_bar: _Progress = bar) -> None:
-                    nonlocal ran, failed
+                    nonlocal ran, failed, left, prewarmed
+                    left -= 1
+                    if report and not prewarmed and left < workers:
+                        _prewarm_report_imports()
+                        prewarmed = True
                     results[task.episode_id] = result
                     d = Path(task.out_dir)
                     if not (d / RESULT_FILE).exists():  # a worker that died for good writes nothing itself
