@@ -1,5 +1,7 @@
 """Closed-loop checks of issue 9 for one ensemble: interval coverage at 0.9 in rain 0.3, night 0.5, on a curve
-and a junction grid; collisions in hard_brake_rain and paper_experiment_rain / _night. One process per run.
+and a junction grid; collisions in hard_brake_rain and paper_experiment_rain / _night; free road (the lead moved
+300 m ahead, out of range) on the highway, the curve and the grid in clear weather, rain 0.3 and night 0.5: the
+share of steps that read free road (metric ``free_road_read``, target >= 0.99). One process per run.
 
     OMP_NUM_THREADS=1 .venv/bin/python benchmarks/closed_loop_conditions.py --model all_conditions --out runs/cl
 
@@ -22,7 +24,7 @@ sys.path.insert(0, str(ROOT))
 from perception.jsonio import read_json, write_json  # noqa: E402
 
 SCEN = ROOT / "sumo_scenarios"
-# (run name, scenario file, weather kind or None, intensity or None)
+# (run name, scenario file, weather kind or None, intensity or None); "free_" runs move the lead out of range
 RUNS = (
     ("rain_0.3", "paper_experiment_rain.toml", "rain", 0.3),
     ("night_0.5", "paper_experiment_night.toml", "night", 0.5),
@@ -31,12 +33,33 @@ RUNS = (
     ("hard_brake_rain", "hard_brake_rain.toml", None, None),
     ("paper_experiment_rain", "paper_experiment_rain.toml", None, None),
     ("paper_experiment_night", "paper_experiment_night.toml", None, None),
+    ("free_highway", "basic_follow.toml", "clear", 0.0),
+    ("free_highway_rain_0.3", "basic_follow.toml", "rain", 0.3),
+    ("free_highway_night_0.5", "basic_follow.toml", "night", 0.5),
+    ("free_curve", "curve_follow.toml", "clear", 0.0),
+    ("free_curve_rain_0.3", "curve_follow.toml", "rain", 0.3),
+    ("free_curve_night_0.5", "curve_follow.toml", "night", 0.5),
+    ("free_grid", "grid_follow.toml", "clear", 0.0),
 )
+FREE_GAP_M = 300.0
+"""Free-road runs: the ego starts this far behind the lead (both at the same speed), beyond any model's range."""
 
 
-def scenario_copy(src: Path, dest: Path, model: str, kind: str | None, intensity: float | None) -> Path:
-    """The scenario with the model set (and the weather changed), paths made absolute."""
+def scenario_copy(
+    src: Path, dest: Path, model: str, kind: str | None, intensity: float | None, free: bool = False
+) -> Path:
+    """The scenario with the model set (and the weather changed), paths made absolute; ``free``: the one ego
+    starts `FREE_GAP_M` behind the lead, the lead 60 m further along its route than in the file."""
     text = src.read_text()
+    if free:
+        text = re.sub(r"^gap_m = [0-9.]+", f"gap_m = {FREE_GAP_M}", text, count=1, flags=re.M)
+        text = re.sub(
+            r"^start_position_m = ([0-9.]+)",
+            lambda m: f"start_position_m = {max(float(m.group(1)), 0.0) + FREE_GAP_M + 60.0}",
+            text,
+            count=1,
+            flags=re.M,
+        )
     text = re.sub(
         r'^network = "(.*)"', lambda m: f'network = "{(src.parent / m.group(1)).resolve()}"', text, flags=re.M
     )
@@ -69,12 +92,17 @@ def main(argv: list[str] | None = None) -> int:
 
     def one(run: tuple[str, str, str | None, float | None]) -> dict:
         name, fname, kind, inten = run
-        scen = scenario_copy(SCEN / fname, out / f"{name}.toml", args.model, kind, inten)
+        free = name.startswith("free_")
+        scen = scenario_copy(SCEN / fname, out / f"{name}.toml", args.model, kind, inten, free)
         cmd = [sys.executable, "-m", "cosim.cli", "run", str(scen), "--out", str(out / name), "--no-progress"]
         res = subprocess.run(cmd, capture_output=True, text=True, check=False)
         metrics_file = out / name / "metrics.json"
         metrics = read_json(metrics_file) if metrics_file.is_file() else {}
         line = (res.stdout.strip().splitlines() or [res.stderr.strip()[-300:]])[0]
+        if free and metrics:
+            line += (
+                f" | free road read {metrics.get('free_road_read')} of {metrics.get('free_road_steps')} steps"
+            )
         print(f"{name}: {line}", flush=True)
         return {"name": name, "returncode": res.returncode, "summary": line, "metrics": metrics}
 

@@ -24,6 +24,7 @@ from numpy.typing import NDArray
 from cosim.errors import check_out_dir, is_user_error
 from cosim.study.results import shown_path
 from perception.jsonio import write_json
+from perception.presence import FREE_ROAD_TOLERANCE_M
 
 LEVELS = (0.8, 0.9, 0.95)
 TARGET_BINS_M = ((2.0, 20.0), (20.0, 40.0), (40.0, 60.0))
@@ -127,9 +128,9 @@ def _bin_mae(mu: NDArray[np.float64], d: NDArray[np.float64]) -> dict[str, float
     return out
 
 
-FREE_TOLERANCE_M = 5.0
+FREE_TOLERANCE_M = FREE_ROAD_TOLERANCE_M
 """Issue 9: free road reads as free road when the estimate is >= range_m - this; a lead closer than range_m -
-this that reads so is a missed lead."""
+this that reads so is a missed lead (`perception.presence.FREE_ROAD_TOLERANCE_M`)."""
 
 
 def condition_metrics(

@@ -30,6 +30,7 @@ from cosim.providers import (
     invalid_estimate,
     make_provider,
 )
+from perception.presence import FREE_ROAD_TOLERANCE_M
 
 REPORT_ALPHA = 0.1
 """Miscoverage of the reported conformal interval and box (trace, metrics, figure, video): the 90 % interval."""
@@ -193,6 +194,10 @@ class StepRecord:
     """The controller's d_s (m; NaN for a controller without one): for the open-loop check of the plan."""
     time_gap_s: float = math.nan
     """The controller's time gap T_s (s; NaN without one)."""
+    free_road: bool | None = None
+    """No lead within the provider's range and perception trusted: whether the estimate read free road (at or
+    beyond ``range_m - perception.presence.FREE_ROAD_TOLERANCE_M``); None on the other steps. False is a phantom
+    lead: the controller then slows for a vehicle that is not there."""
 
 
 def _finite_or_none(x: Any) -> float | None:
@@ -556,13 +561,14 @@ class CoSimLoop:
             closing = float(t.ego_speed_mps) - float(t.lead_speed_mps) if d is not None else 0.0
             if d is not None and closing > 0:
                 self._min_ttc[i] = min(self._min_ttc[i], d / closing)
+            in_range = d is not None and d <= range_m
             records.append(
                 StepRecord(
                     step=self.k,
                     time_s=time_s,
                     ego_id=e,
                     truth=t,
-                    lead_in_range=d is not None and d <= range_m,
+                    lead_in_range=in_range,
                     estimate=est,
                     interval=(est.mu_m - q * est.sigma_m, est.mu_m + q * est.sigma_m),
                     box_half=q * est.r + est.margin,
@@ -586,6 +592,9 @@ class CoSimLoop:
                     fault=est.fault,
                     stop_distance_m=self._limits[i][0],
                     time_gap_s=self._limits[i][1],
+                    free_road=None
+                    if in_range or est.fault or not math.isfinite(est.mu_m)
+                    else bool(est.mu_m >= range_m - FREE_ROAD_TOLERANCE_M),
                 )
             )
         self._truths = new_truths

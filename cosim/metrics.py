@@ -104,6 +104,20 @@ _ALL = (
         _R,
     ),
     Metric(
+        "free_road_read",
+        "fraction",
+        "of the steps with no lead within the perception's range (and no perception fault): the share whose "
+        "headway estimate read free road, >= range_m - 5 m (issue 9's criterion; below it is a phantom lead)",
+        _R,
+    ),
+    Metric("free_road_steps", "count", "steps with no lead within range and no fault (free_road_read's)", _R),
+    Metric(
+        "free_road_min_estimate_m",
+        "m",
+        "smallest headway estimate over those steps (the closest phantom lead when below range_m - 5 m)",
+        _R,
+    ),
+    Metric(
         "fault_steps",
         "count",
         "steps whose perception was not trusted (trace column `fault`: estimator error, invalid estimate, "

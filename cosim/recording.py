@@ -684,6 +684,8 @@ def episode_metrics(
         egos_per_step[r.step] = egos_per_step.get(r.step, 0) + 1
     # OOD: only steps whose frame was scored count (no monitor: the rate is null, never a silent 0)
     scored = [r for r in records if _finite(r.ood_score)]
+    # free road: steps with no lead within range (None elsewhere: a record made before the field reads None)
+    free = [r for r in records if getattr(r, "free_road", None) is not None]
     takeover = {e: [r.takeover_request for r in rs] for e, rs in by_ego.items()}
     return {
         "collision": bool(collision),
@@ -697,6 +699,9 @@ def episode_metrics(
         "interval_coverage": float(np.mean(covered)) if covered else None,
         "box_coverage": float(np.mean(boxed)) if boxed else None,
         "coverage_steps": len(in_range),
+        "free_road_read": float(np.mean([bool(r.free_road) for r in free])) if free else None,
+        "free_road_steps": len(free),
+        "free_road_min_estimate_m": min(float(r.estimate.mu_m) for r in free) if free else None,
         "min_safety_lower_bound": min(bounds) if bounds else None,
         "contingency_steps": sum(r.status not in NON_CONTINGENCY_STATUSES for r in records),
         "standstill_steps": sum(r.status == "standstill" for r in records),

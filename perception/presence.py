@@ -53,6 +53,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 __all__ = [
+    "FREE_ROAD_TOLERANCE_M",
     "PRESENCE_FILE",
     "PresenceSettings",
     "PresenceNotReadyError",
@@ -63,6 +64,9 @@ __all__ = [
     "clopper_pearson_upper",
 ]
 
+FREE_ROAD_TOLERANCE_M = 5.0
+"""An estimate at or beyond ``range_m`` - this (m) reads free road (issue 9's criterion); a lead closer than that
+read so is a missed lead. Used by the presence decision, `cosim.condition_eval` and the loop's metrics."""
 PRESENCE_FILE = "lead_presence.npz"
 """File name of a model's calibrated lead-presence decision, in its weights directory."""
 FORMAT_VERSION = 1
@@ -78,7 +82,7 @@ class PresenceSettings:
 
     miss_rate: float = 0.001
     """Target P(a lead within range is reported as free road), certified by the split-conformal threshold."""
-    far_tolerance_m: float = 5.0
+    far_tolerance_m: float = FREE_ROAD_TOLERANCE_M
     """Leads farther than ``range_m - far_tolerance_m`` are neither fitted as leads nor counted as missed:
     reporting ``range_m`` for them is within the free-road reading tolerance (issue 9: >= range_m - 5 m)."""
     close_range_m: float = 40.0

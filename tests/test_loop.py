@@ -277,3 +277,47 @@ def test_ensemble_camera_mismatch_warns(tiny_ensemble_dir: Path) -> None:
         provider = make_provider("ensemble", n_egos=1, step_s=s.step_s, seed=s.seed, model=tiny_ensemble_dir)
         with pytest.warns(UserWarning, match="hfov_deg"):
             build_loop(s, sim, provider=provider)
+
+
+def _free_road_scenario(tmp_path: Path):
+    # basic_follow with the lead 300 m ahead at the ego's speed: it never comes within the 70 m range
+    text = (SCENARIOS / "basic_follow.toml").read_text()
+    text = text.replace("networks/", f"{SCENARIOS}/networks/").replace(
+        "duration_s = 20.0", "duration_s = 4.0"
+    )
+    text = text.replace("gap_m = 25.0", "gap_m = 300.0").replace(
+        "start_position_m = 150.0", "start_position_m = 360.0"
+    )
+    (tmp_path / "free.toml").write_text(text)
+    return load_scenario(tmp_path / "free.toml").with_overrides(perception="oracle")
+
+
+def test_free_road_steps_and_phantom_leads_are_measured(tmp_path: Path) -> None:
+    from cosim.recording import run_metrics
+
+    s = _free_road_scenario(tmp_path)
+    ep = run_scenario(s, settings=LoopSettings(render=False))
+    assert all(not r.lead_in_range and r.free_road is True for r in ep.records)
+    m = run_metrics(ep.records, step_s=s.step_s, v_set_mps=None, wall_s=1.0, collision=None)
+    assert m["free_road_read"] == 1.0 and m["free_road_steps"] == s.steps
+    assert m["free_road_min_estimate_m"] >= 65.0
+
+    # fault injection: a phantom lead at 40 m on every other step reads as no free road there
+    with SumoSession(s) as sim:
+        loop = build_loop(s, sim, settings=LoopSettings(render=False))
+        real = loop.provider.perceive
+
+        def phantom(*args: object, **kw: object):
+            out = real(*args, **kw)
+            return [dataclasses.replace(p, mu_m=40.0) for p in out] if loop.k % 2 == 0 else out
+
+        loop.provider.perceive = phantom  # type: ignore[method-assign]
+        records = loop.run()
+    m = run_metrics(records, step_s=s.step_s, v_set_mps=None, wall_s=1.0, collision=None)
+    assert m["free_road_read"] == pytest.approx(0.5, abs=0.01)
+    assert m["free_road_min_estimate_m"] == 40.0
+    # with the lead in range the field stays None and the metric is null
+    ep = run_scenario(_scenario("basic_follow", perception="oracle"), settings=LoopSettings(render=False))
+    assert all(r.free_road is None for r in ep.records)
+    m = run_metrics(ep.records, step_s=0.1, v_set_mps=None, wall_s=1.0, collision=None)
+    assert m["free_road_read"] is None and m["free_road_steps"] == 0
