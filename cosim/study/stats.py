@@ -18,6 +18,8 @@ from dataclasses import dataclass
 
 _TINY = 1e-300
 _EPS = 1e-16
+LARGE_DF = 1e6
+"""From this many degrees of freedom on, `t_quantile` uses its large-df expansion."""
 
 
 def _beta_cf(a: float, b: float, x: float) -> float:
@@ -115,6 +117,19 @@ def t_quantile(df: float, p: float) -> float:
         raise ValueError(f"t_quantile needs df > 0 and 0 < p < 1 (got df={df}, p={p})")
     if p == 0.5:
         return 0.0
+    if df >= LARGE_DF:
+        # the incomplete beta with b = df / 2 this large loses digits (1e-4 relative at df = 1e12): Cornish-Fisher
+        # around the normal quantile instead, its error O(z^9 / df^4) (< 1e-14 relative here)
+        from statistics import NormalDist
+
+        z, g = NormalDist().inv_cdf(p), 1.0 / df
+        z2 = z * z
+        return z * (
+            1.0
+            + g * (z2 + 1.0) / 4.0
+            + g * g * ((5.0 * z2 + 16.0) * z2 + 3.0) / 96.0
+            + g**3 * (((3.0 * z2 + 19.0) * z2 + 17.0) * z2 - 15.0) / 384.0
+        )
     tail = 2.0 * min(p, 1.0 - p)
     if tail > 0.5:
         # a small t (x near 1): y = 1 - x from its own equation I_y(1/2, df/2) = 1 - tail (1 - 2p exact here),

@@ -48,6 +48,10 @@ def test_t_quantile_matches_scipy() -> None:
         for p in (0.0005, 0.025, 0.1, 0.4, 0.6, 0.9, 0.95, 0.975, 0.995, 0.9995):
             assert t_quantile(df, p) == pytest.approx(float(special.stdtrit(df, p)), rel=1e-10), (df, p)
         assert t_quantile(df, 0.5) == 0.0
+    # huge df (the large-df expansion): the incomplete beta lost 1e-4 relative at df = 1e12
+    for df in (1e6, 1e8, 1e12, 1e300):
+        for p in (1e-12, 0.025, 0.3, 0.7, 0.975, 1 - 1e-12):
+            assert t_quantile(df, p) == pytest.approx(float(special.stdtrit(df, p)), rel=1e-13), (df, p)
     with pytest.raises(ValueError, match="t_quantile needs"):
         t_quantile(3, 1.0)
 
