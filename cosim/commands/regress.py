@@ -7,6 +7,7 @@ tolerance (a table: case, metric, reference, now) or a case that failed to run; 
 from __future__ import annotations
 
 import argparse
+import shlex
 import sys
 import time
 from pathlib import Path
@@ -123,7 +124,9 @@ def regress_command(args: argparse.Namespace) -> int:
             from cosim.study.suite import case_folder
 
             for case in sorted({d.case for d in diffs} & {c.id for c in suite.cases}):
-                print(f"  rerun {case}: cosim run {args.keep / case_folder(case) / 'scenario.toml'}")
+                print(
+                    f"  rerun {case}: cosim run {shlex.quote(str(args.keep / case_folder(case) / 'scenario.toml'))}"
+                )
         return 1
     print(f"{suite.name}: {len(now)} cases within tolerance in {wall:.0f} s")
     return 0

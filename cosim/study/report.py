@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import json
 import math
+import shlex
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
@@ -509,7 +510,8 @@ def write_report(
             f"| `{w['episode_id']}` | {w['controller']} | {w['perception']} | {w['weather']} | {w['seed']} | "
             + (axes_cells + " | " if axes_cells else "")
             + f"{_fmt(w['collision'])} | {_fmt(w['min_gap_m'])} | "
-            f"`cosim run {out}/{w['scenario_file']} --out runs/{w['episode_id']}` |"
+            # quoted: a study folder named with a space (or any shell character) must still paste as one argument
+            f"`cosim run {shlex.quote(str(out / str(w['scenario_file'])))} --out runs/{w['episode_id']}` |"
         )
     if summary["errors"]:
         lines += ["", "## Episodes that failed to run or were refused", ""]

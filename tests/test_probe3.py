@@ -1,0 +1,97 @@
+"""Held-out VALID inputs, round three (issues 7 and 9): studies, suites and the free-road metrics as a safety
+engineer writes them from sumo_scenarios/README.md must run and give right, self-consistent outputs. Each test is
+one probe that failed before its fix (/work/notes/s9/probe3_log.md has every probe tried)."""
+
+from __future__ import annotations
+
+import json
+import re
+import shlex
+from pathlib import Path
+
+import pytest
+
+from cosim.cli import main
+
+ROOT = Path(__file__).resolve().parent.parent
+NET = ROOT / "sumo_scenarios" / "networks" / "highway.net.xml"
+
+BASE = f"""
+name = "p3"
+duration_s = 2.0
+seed = 1
+network = "{NET}"
+
+[[ego]]
+gap_m = 30.0
+speed_mps = 15.0
+
+[lead]
+start_position_m = 150.0
+speed_mps = 15.0
+
+[lead.manoeuvre]
+kind = "brake"
+at_s = 0.5
+decel_mps2 = 4.0
+to_speed_mps = 8.0
+
+[perception]
+provider = "oracle"
+"""
+
+
+def test_the_reports_rerun_command_pastes_as_one_argument_for_a_folder_with_a_space(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """`cosim study ... --out "my study"`: the report's rerun command read `cosim run my study/episodes/...`, which
+    the shell splits in two (`unrecognized arguments`); it is quoted now and reruns the episode to the same metrics."""
+    folder = tmp_path / "my studies"
+    folder.mkdir()
+    (folder / "base scenario.toml").write_text(BASE)
+    study = folder / "gap study.toml"
+    study.write_text(
+        'scenario = "base scenario.toml"\nrender = false\ncontrollers = ["nominal"]\n'
+        '[axes]\n"ego[0].gap_m" = [25.0, 30.0]\n'
+    )
+    out = tmp_path / "my run"
+    assert main(["study", str(study), "--out", str(out), "--workers", "1", "--no-progress"]) == 0
+    commands = re.findall(r"`(cosim run [^`]+)`", (out / "report.md").read_text())
+    assert len(commands) == 2
+    argv = shlex.split(commands[0])
+    assert argv[:2] == ["cosim", "run"] and argv[3] == "--out" and len(argv) == 5
+    scenario = Path(argv[2])
+    assert scenario.is_file() and scenario.parent.parent.parent == out
+    rerun = tmp_path / "rerun"
+    capsys.readouterr()
+    assert main(["run", str(scenario), "--out", str(rerun), "--no-progress"]) == 0
+    ran = json.loads((rerun / "metrics.json").read_text())
+    result = json.loads((scenario.parent / "result.json").read_text())["metrics"]
+    assert ran["min_gap_m"] == pytest.approx(result["min_gap_m"], rel=1e-12)
+    assert ran["free_road_steps"] == result["free_road_steps"] == 0 and ran["free_road_read"] is None
+    # a folder without shell characters reads as before (the committed reports do not change)
+    assert shlex.quote("runs/braking/episodes/x/scenario.toml") == "runs/braking/episodes/x/scenario.toml"
+
+
+def test_regress_keep_prints_a_rerun_line_that_pastes_as_one_argument(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """`cosim regress SUITE --keep "kept runs"`: the `rerun CASE: cosim run ...` line was not quoted either."""
+    (tmp_path / "base.toml").write_text(BASE)
+    suite = tmp_path / "suite.toml"
+    suite.write_text(
+        '[tolerances]\nmin_gap_m = { abs = 0.01 }\n[[case]]\nscenario = "base.toml"\ncontrollers = ["nominal"]\n'
+        "render = false\n"
+    )
+    assert main(["regress", str(suite), "--update", "--no-progress"]) == 0
+    ref_path = tmp_path / "suite.reference.json"
+    ref = json.loads(ref_path.read_text())
+    (case,) = ref
+    ref[case]["min_gap_m"] += 0.5
+    ref_path.write_text(json.dumps(ref))
+    keep = tmp_path / "kept runs"
+    capsys.readouterr()
+    assert main(["regress", str(suite), "--keep", str(keep), "--no-progress"]) == 1
+    line = next(x for x in capsys.readouterr().out.splitlines() if x.strip().startswith(f"rerun {case}:"))
+    argv = shlex.split(line.split(":", 1)[1])
+    assert argv[:2] == ["cosim", "run"] and len(argv) == 3 and Path(argv[2]).is_file()
