@@ -95,3 +95,58 @@ def test_regress_keep_prints_a_rerun_line_that_pastes_as_one_argument(
     line = next(x for x in capsys.readouterr().out.splitlines() if x.strip().startswith(f"rerun {case}:"))
     argv = shlex.split(line.split(":", 1)[1])
     assert argv[:2] == ["cosim", "run"] and len(argv) == 3 and Path(argv[2]).is_file()
+
+
+@pytest.mark.parametrize(
+    ("box", "perceptions", "key", "message"),
+    [
+        (
+            "windowed",
+            '["noisy", "ensemble"]',
+            "perception.lag_s",
+            r"the windowed box .* lag_s applies to box",
+        ),
+        (
+            "two_frame",
+            '["noisy"]',
+            "perception.box_settings.window_s",
+            r"two_frame box .* reads no box_settings",
+        ),
+        ("two_frame_lead", '["noisy"]', "perception.box_settings.window_s", r"perception.lag_s apart"),
+        (
+            "two_frame",
+            '["oracle"]',
+            "perception.lag_s",
+            r"only the noisy and ensemble perceptions have a state box",
+        ),
+        (
+            "windowed",
+            '["oracle", "ensemble"]',
+            "perception.noisy.base_scale_m",
+            r"only the noisy perception reads",
+        ),
+    ],
+)
+def test_a_perception_axis_no_provider_reads_is_refused(
+    tmp_path: Path, box: str, perceptions: str, key: str, message: str
+) -> None:
+    """An axis on `perception.lag_s` with the default windowed box ran: two episodes per value, metrics identical
+    to the last bit (the box fits over box_settings.window_s; lag_s is read by the two-frame boxes only)."""
+    from cosim.study.spec import StudyError, load_study
+
+    (tmp_path / "base.toml").write_text(
+        BASE.replace('provider = "oracle"', f'provider = "noisy"\nbox = "{box}"')
+    )
+    study = tmp_path / "s.toml"
+    study.write_text(f'scenario = "base.toml"\nperceptions = {perceptions}\n[axes]\n"{key}" = [0.5, 1.0]\n')
+    with pytest.raises(
+        StudyError, match=rf's.toml: axes."{re.escape(key)}" changes nothing in this study: .*{message}'
+    ):
+        load_study(study)
+    # where a provider reads it, the axis stands
+    ok = "two_frame_lead" if key == "perception.lag_s" else "windowed"
+    (tmp_path / "base.toml").write_text(
+        BASE.replace('provider = "oracle"', f'provider = "noisy"\nbox = "{ok}"')
+    )
+    study.write_text(f'scenario = "base.toml"\nperceptions = ["noisy"]\n[axes]\n"{key}" = [0.5, 1.0]\n')
+    assert len(load_study(study).axes) == 1

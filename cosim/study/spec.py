@@ -502,6 +502,10 @@ def parse_study(data: Mapping[str, Any], path: Path, where: str | None = None) -
                 "taken by fixed_alpha_tube)",
                 a.key,
             )
+        idle = _perception_axis_idle(a.key, perceptions, str(base_s.perception.box))
+        if idle:
+            # the episodes would differ in a setting no provider reads: identical results under distinct ids
+            raise fail(f'axes."{a.key}"', f"changes nothing in this study: {idle}", a.key)
         try:
             _segments(a.key)
             if a.values is not None:
@@ -525,6 +529,35 @@ def parse_study(data: Mapping[str, Any], path: Path, where: str | None = None) -
         for v in probes[1:]:
             spec.episode(first, {a.key: v})  # the ends of the range: a StudyError names the axis and value
     return spec
+
+
+BOXED_PROVIDERS = (
+    "noisy",
+    "ensemble",
+)  # the providers whose state box reads lag_s / box_settings (oracle: none)
+
+
+def _perception_axis_idle(key: str, perceptions: Sequence[str], box: str) -> str:
+    """Why an axis on `perception.lag_s`, `perception.box_settings.*` or `perception.noisy.*` changes no episode of
+    the study ("" when it does): the windowed box (the default) never reads lag_s, the paper's two_frame box reads
+    no box_settings, two_frame_lead takes its window from lag_s, the oracle has no box at all, and only the noisy
+    provider has an error model."""
+    if key.startswith("perception.noisy.") and "noisy" not in perceptions:
+        return f"only the noisy perception reads [perception.noisy] (perceptions: {', '.join(perceptions)})"
+    if key != "perception.lag_s" and not key.startswith("perception.box_settings."):
+        return ""
+    if not any(p in BOXED_PROVIDERS for p in perceptions):
+        return f"only the noisy and ensemble perceptions have a state box (perceptions: {', '.join(perceptions)})"
+    if key == "perception.lag_s" and box == "windowed":
+        return (
+            "the windowed box (perception.box, the default) fits the relative speed over "
+            "perception.box_settings.window_s; lag_s applies to box = 'two_frame' or 'two_frame_lead'"
+        )
+    if key != "perception.lag_s" and box == "two_frame":
+        return "the paper's two_frame box (perception.box) reads no box_settings"
+    if key == "perception.box_settings.window_s" and box == "two_frame_lead":
+        return "box = 'two_frame_lead' takes its two frames perception.lag_s apart (window_s is not read)"
+    return ""
 
 
 def _parse_sampler(raw: Any, fail: Any, where: str) -> SamplerSpec:
