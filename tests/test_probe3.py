@@ -150,3 +150,42 @@ def test_a_perception_axis_no_provider_reads_is_refused(
     )
     study.write_text(f'scenario = "base.toml"\nperceptions = ["noisy"]\n[axes]\n"{key}" = [0.5, 1.0]\n')
     assert len(load_study(study).axes) == 1
+
+
+def test_a_robustness_on_a_per_ego_metric_pools_the_egos(tmp_path: Path) -> None:
+    """`robustness = "ssm_min_ttc_s"` (SUMO's SSM TTC, a suggested robustness) read inf for every episode: the
+    SSM values are per ego only, never pooled, so the cross-entropy search ran blind. It is the egos' lowest now."""
+    from cosim.scenario import load_scenario
+    from cosim.study.episode import episode_metrics
+    from cosim.study.results import robustness
+
+    two = BASE.replace("[lead]", "[[ego]]\ngap_m = 20.0\nspeed_mps = 15.0\n\n[lead]")
+    (tmp_path / "two.toml").write_text(two)
+    m = episode_metrics(load_scenario(tmp_path / "two.toml"), render=False)
+    assert "ssm_min_ttc_s" not in m  # the shape that hid it: per ego only
+    per_ego = [e["ssm_min_ttc_s"] for e in m["egos"].values()]
+    assert len(per_ego) == 2 and all(v is not None for v in per_ego)
+    assert robustness(m, 10.0, "ssm_min_ttc_s") == min(per_ego)
+    assert robustness(m, 10.0, "ssm_min_ttc_s - d_s") == pytest.approx(min(per_ego) - 10.0)
+    assert robustness(m, 10.0, "min_gap_m") == m["min_gap_m"]  # a pooled metric reads as before
+
+
+def test_cosim_report_rebuilds_a_search_report_whose_robustness_is_all_inf_unchanged(tmp_path: Path) -> None:
+    """A cross-entropy search whose episodes never close on the lead (min_ttc_s inf everywhere): the live report
+    showed min robustness `inf`, `cosim report` (from sampler.json, where inf is null) showed `-`."""
+    never_closing = re.sub(
+        r"(?s)\[lead\].*?(?=\[perception\])", "[lead]\nstart_position_m = 150.0\nspeed_mps = 25.0\n\n", BASE
+    )
+    (tmp_path / "base.toml").write_text(never_closing)
+    study = tmp_path / "s.toml"
+    study.write_text(
+        'scenario = "base.toml"\nrender = false\ncontrollers = ["nominal"]\n'
+        '[sampler]\nkind = "cross_entropy"\nsamples = 2\nbatch = 2\nrobustness = "min_ttc_s"\n'
+        '[axes]\n"ego[0].gap_m" = { low = 20.0, high = 40.0 }\n'
+    )
+    out = tmp_path / "out"
+    assert main(["study", str(study), "--out", str(out), "--workers", "1", "--no-progress"]) == 0
+    live = (out / "report.md").read_text()
+    assert "## Falsification" in live
+    assert main(["report", str(out)]) == 0
+    assert (out / "report.md").read_text() == live

@@ -316,9 +316,12 @@ def write_report(
     sampler: Mapping[str, Any] | None = None,
 ) -> dict[str, Any]:
     """summary.json, report.md and figures/ in `out`; returns the summary."""
-    from perception.jsonio import write_json
+    from perception.jsonio import to_json_value, write_json
 
     out = Path(out)
+    if sampler:
+        # as sampler.json keeps it (non-finite as null), so that `cosim report DIR` rebuilds the same report
+        sampler = to_json_value(sampler)
     summary = summarize(rows, meta)
     if sampler:
         summary["sampler"] = dict(sampler)

@@ -30,7 +30,14 @@ def robustness(metrics: Mapping[str, Any] | None, d_s_m: float, spec: str) -> fl
     if metrics.get("collision"):
         return -math.inf
     name, _, tail = spec.partition(" - ")
-    v = metrics.get(name.strip())
+    name = name.strip()
+    v = metrics.get(name)
+    if name not in metrics:
+        # a per-ego metric only (SUMO's SSM values: ssm_min_ttc_s, ...): pooled over the egos as the worst, the
+        # lowest (read as absent, every episode scored inf and the search ran blind)
+        per_ego = [m.get(name) for m in (metrics.get("egos") or {}).values()]
+        finite = [float(x) for x in per_ego if x is not None]
+        v = min(finite) if finite else None
     if v is None:
         return math.inf  # e.g. never closing on anything: nothing to falsify
     return float(v) - (d_s_m if tail.strip() == "d_s" else 0.0)
