@@ -189,3 +189,26 @@ def test_cosim_report_rebuilds_a_search_report_whose_robustness_is_all_inf_uncha
     assert "## Falsification" in live
     assert main(["report", str(out)]) == 0
     assert (out / "report.md").read_text() == live
+
+
+def test_unquoted_dotted_axis_keys_read_as_the_dotted_keys(tmp_path: Path) -> None:
+    """`[axes]` with `lead.manoeuvre.decel_mps2 = [4.0, 8.0]` (valid TOML: nested tables) or an
+    `[axes.lead.manoeuvre]` table was refused as `axes."lead" range takes low, high and (grid) levels only`."""
+    from cosim.study.spec import StudyError, load_study
+
+    (tmp_path / "base.toml").write_text(BASE)
+    study = tmp_path / "s.toml"
+    study.write_text(
+        'scenario = "base.toml"\nrender = false\n[sampler]\nkind = "random"\nsamples = 2\n'
+        '[axes]\n"ego[0].gap_m" = [20.0, 30.0]\nlead.speed_mps = [14.0, 16.0]\n'
+        "[axes.lead.manoeuvre]\ndecel_mps2 = { low = 3.0, high = 6.0 }\n"
+    )
+    spec = load_study(study)
+    assert [a.key for a in spec.axes] == ["ego[0].gap_m", "lead.speed_mps", "lead.manoeuvre.decel_mps2"]
+    assert spec.axes[2].low == 3.0 and spec.axes[2].high == 6.0
+    # a table with a range key stays a range, and its typo is named under the whole dotted key
+    study.write_text('scenario = "base.toml"\n[axes]\nlead.manoeuvre.decel_mps2 = { low = 3.0, hgh = 6.0 }\n')
+    with pytest.raises(
+        StudyError, match=r'axes."lead.manoeuvre.decel_mps2" range takes low, high .*\(got .hgh.\)'
+    ):
+        load_study(study)

@@ -465,7 +465,7 @@ def parse_study(data: Mapping[str, Any], path: Path, where: str | None = None) -
     axes_raw = data.get("axes", {})
     if not isinstance(axes_raw, Mapping):
         raise fail("axes", "must be a table of dotted scenario keys", axes_raw)
-    axes = tuple(_parse_axis(k, v, sampler.kind, fail) for k, v in axes_raw.items())
+    axes = tuple(_parse_axis(k, v, sampler.kind, fail) for k, v in _flat_axes(axes_raw))
     if sampler.kind in ("random", "sobol", "cross_entropy") and not axes:
         raise fail("axes", f"needs at least one axis for sampler.kind = {sampler.kind!r}", {})
     spec = StudySpec(
@@ -638,6 +638,23 @@ def robustness_metrics() -> list[str]:
         if "run" in m.producers and m.kind == "metric" and m.unit not in ("text", "mapping", "bool")
     ]
     return [k for k in first if k in numeric] + sorted(set(numeric) - set(first)) + list(TRAFFIC_KEYS)
+
+
+RANGE_KEYS = ("low", "high", "levels")
+
+
+def _flat_axes(raw: Mapping[str, Any], prefix: str = "") -> list[tuple[str, Any]]:
+    """The [axes] entries under their dotted keys. TOML reads an unquoted dotted key (`lead.manoeuvre.decel_mps2 =
+    [4, 8]`, or a `[axes.lead.manoeuvre]` table) as nested tables: a table with none of the range keys is such a
+    nesting level (read as "axes.lead range takes low, high ... (got 'manoeuvre')" before), one with any is a range."""
+    out: list[tuple[str, Any]] = []
+    for k, v in raw.items():
+        key = f"{prefix}.{k}" if prefix else str(k)
+        if isinstance(v, Mapping) and v and not any(r in v for r in RANGE_KEYS):
+            out.extend(_flat_axes(v, key))
+        else:
+            out.append((key, v))
+    return out
 
 
 def _parse_axis(key: str, raw: Any, kind: str, fail: Any) -> Axis:
