@@ -212,3 +212,22 @@ def test_unquoted_dotted_axis_keys_read_as_the_dotted_keys(tmp_path: Path) -> No
         StudyError, match=r'axes."lead.manoeuvre.decel_mps2" range takes low, high .*\(got .hgh.\)'
     ):
         load_study(study)
+
+
+def test_unquoted_dotted_tolerance_names_read_as_the_dotted_names(tmp_path: Path) -> None:
+    """`[tolerances]` with `egos.ego1.min_gap_m = { abs = 0.05 }` unquoted (TOML: nested tables) was refused as
+    `tolerances.egos must be a table { abs = ..., rel = ... }`."""
+    from cosim.study.suite import SuiteError, load_suite
+
+    (tmp_path / "base.toml").write_text(BASE)
+    suite = tmp_path / "suite.toml"
+    head = "[tolerances]\nmin_gap_m = { abs = 0.01 }\negos.ego1.min_gap_m = { abs = 0.05, rel = 0.001 }\n"
+    case = '[[case]]\nscenario = "base.toml"\ncontrollers = ["nominal"]\nrender = false\n'
+    suite.write_text(head + case)
+    tol = load_suite(suite).tolerances
+    assert (tol["egos.ego1.min_gap_m"].abs, tol["egos.ego1.min_gap_m"].rel) == (0.05, 0.001)
+    assert tol["min_gap_m"].abs == 0.01
+    # a misspelt part is still named (a table with abs or rel is a tolerance)
+    suite.write_text("[tolerances]\negos.ego1.min_gap_m = { abs = 0.05, rell = 0.1 }\n" + case)
+    with pytest.raises(SuiteError, match=r"tolerances.egos.ego1.min_gap_m must be a table"):
+        load_suite(suite)

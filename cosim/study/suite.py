@@ -97,6 +97,20 @@ def is_timing(metric: str) -> bool:
     return metric in TIMING_METRICS or metric.endswith(TIMING_SUFFIXES)
 
 
+def _flat_tolerances(raw: Mapping[str, Any], prefix: str = "") -> list[tuple[str, Any]]:
+    """[tolerances] under dotted metric names: TOML reads an unquoted `egos.ego1.min_gap_m = { abs = 0.05 }` as
+    nested tables, so a table with neither abs nor rel is a level of the name (it was refused as a bad
+    tolerance of `egos`); one with either is a tolerance."""
+    out: list[tuple[str, Any]] = []
+    for k, v in raw.items():
+        name = f"{prefix}.{k}" if prefix else str(k)
+        if isinstance(v, Mapping) and v and not ({"abs", "rel"} & set(v)):
+            out.extend(_flat_tolerances(v, name))
+        else:
+            out.append((name, v))
+    return out
+
+
 def load_suite(path: str | Path) -> Suite:
     where = str(path)
     p = Path(path)
@@ -127,7 +141,7 @@ def load_suite(path: str | Path) -> Suite:
     if not isinstance(tol_raw, Mapping):
         raise fail("tolerances", "must be a table", tol_raw)
     tolerances: dict[str, Tolerance] = {"default": Tolerance(1e-6, 1e-6)}
-    for metric, t in tol_raw.items():
+    for metric, t in _flat_tolerances(tol_raw):
         key = f"tolerances.{metric}"
         if not isinstance(t, Mapping) or set(t) - {"abs", "rel"} or not t:
             raise fail(key, "must be a table { abs = ..., rel = ... }", t)
