@@ -579,3 +579,69 @@ def test_the_worst_episodes_name_the_study_robustness() -> None:
     assert _robustness_text({"sampler": {"robustness": "min_gap_m - d_s"}}) == "min gap - d_s"
     assert _robustness_text({}) == "min gap - d_s"
     assert _robustness_text({"sampler": {"robustness": "min_ttc_s"}}) == "`min_ttc_s`"
+
+
+INERT = """controllers = ["fixed_alpha_tube", "safe_tube"]
+perceptions = ["oracle"]
+weathers = ["clear", "rain"]
+seeds = [0]
+[sampler]
+kind = "grid"
+[axes]
+"weather.intensity" = [0.2, 0.6]
+"controller.alpha" = [0.05, 0.1]
+"""
+
+
+def test_axes_a_factor_does_not_read_give_one_episode_not_repeats(tmp_path: Path) -> None:
+    # clear weather has no intensity, safe_tube no alpha: points differing only there are the same deterministic
+    # run, so they must be one episode (one row, the axis null), not independent repeats in the rates
+    from cosim.study.runner import episodes_of
+
+    spec = load_study(_study(tmp_path, INERT))
+    eps = list({e.id: e for e in episodes_of(spec)}.values())  # a study runs each id once
+    assert len(episodes_of(spec)) == 16
+    by: dict[tuple[str, str], list] = {}
+    for e in eps:
+        by.setdefault((e.factors.controller, e.factors.weather), []).append(e)
+    assert {k: len(v) for k, v in by.items()} == {
+        ("fixed_alpha_tube", "clear"): 2,
+        ("fixed_alpha_tube", "rain"): 4,
+        ("safe_tube", "clear"): 1,
+        ("safe_tube", "rain"): 2,
+    }
+    assert all("weather.intensity" not in e.point for e in by[("fixed_alpha_tube", "clear")])
+    assert all("controller.alpha" not in e.point for e in by[("safe_tube", "rain")])
+    assert len(eps) == 9
+    # the rain episodes still read the axis
+    assert {e.point["weather.intensity"] for e in by[("safe_tube", "rain")]} == {0.2, 0.6}
+    assert spec.inert_axes(by[("safe_tube", "clear")][0].factors) == {"weather.intensity", "controller.alpha"}
+
+
+def test_a_controller_without_the_axis_pairs_with_each_value_the_other_ran() -> None:
+    from cosim.study.compare import controller_pairs
+
+    def row(ctrl: str, eid: str, alpha: float | None, gap: float) -> dict:
+        return {
+            "episode_id": eid,
+            "ego_id": "ego0",
+            "controller": ctrl,
+            "perception": "oracle",
+            "weather": "clear",
+            "seed": 0,
+            "controller.alpha": alpha,
+            "weather.intensity": None,
+            "status": "ok",
+            "collision": False,
+            "below_ds": False,
+            "min_gap_m": gap,
+            "interval_covered": 10.0,
+            "box_covered": 10.0,
+            "coverage_steps": 10.0,
+        }
+
+    rows = [row("fixed_alpha_tube", "a", 0.05, 12.0), row("fixed_alpha_tube", "b", 0.1, 11.0)]
+    rows.append(row("safe_tube", "c", None, 20.0))  # one run stands for both alpha values
+    cells = controller_pairs(rows, ["controller.alpha", "weather.intensity"])
+    assert len(cells) == 1 and cells[0]["episodes"] == 2
+    assert cells[0]["min_gap_m"]["higher"] == 2

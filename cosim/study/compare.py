@@ -16,6 +16,7 @@ binomial sums); tests/statistical checks the intervals' coverage and the p-value
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections.abc import Mapping, Sequence
 from typing import Any
@@ -166,7 +167,29 @@ def compare_controllers(
     side = [
         [{**r, "controller": label} for r in rows if str(r.get("controller")) == c] for c in (first, other)
     ]
-    return compare_studies(side[0], side[1], axes)
+    return compare_studies(_fill_inert(side[0], side[1], axes), _fill_inert(side[1], side[0], axes), axes)
+
+
+def _fill_inert(
+    rows: Sequence[Mapping[str, Any]], others: Sequence[Mapping[str, Any]], axes: Sequence[str]
+) -> list:
+    """An axis a controller does not read is null in its rows (`StudySpec.inert_axes`: one run stands for every
+    value): that row pairs with the other controller's episode at each value it ran there."""
+    out: list[dict[str, Any]] = []
+    same = ("perception", "weather", "seed")
+    for r in rows:
+        mates = [o for o in others if all(o.get(k) == r.get(k) for k in same)]
+        filled = {a: sorted({o[a] for o in mates if o.get(a) is not None}) for a in axes if r.get(a) is None}
+        nulls = [a for a, v in filled.items() if v]  # null on both sides: it pairs as null
+        values = [filled[a] for a in nulls]
+        if not nulls:
+            out.append(dict(r))
+            continue
+        for combo in itertools.product(*values):
+            # one record per standing-in (the pairing pools an episode's egos by id)
+            tag = ",".join(f"{a}={v:g}" for a, v in zip(nulls, combo))
+            out.append({**r, **dict(zip(nulls, combo)), "episode_id": f"{r.get('episode_id')}@{tag}"})
+    return out
 
 
 def controller_pairs(rows: Sequence[Mapping[str, Any]], axes: Sequence[str]) -> list[dict[str, Any]]:

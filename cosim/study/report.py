@@ -276,8 +276,8 @@ def _figures(out: Path, rows: Sequence[Mapping[str, Any]], meta: Mapping[str, An
                             e["min_gap_m"]
                             for e in eps
                             if e["controller"] == c
-                            and e[ax1] == x
-                            and e[ax2] == y
+                            and e.get(ax1) == x
+                            and e.get(ax2) == y
                             and e["min_gap_m"] is not None
                         ]
                         if gaps:

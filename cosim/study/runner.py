@@ -151,6 +151,7 @@ def run_study(
     out = Path(out)
     checked = False  # the folder is claimed (study.json) once the first batch's points are known to be valid
     combos = spec.combinations()
+    axis_keys = [a.key for a in spec.axes]
     samplers = {c: make_sampler(spec.axes, spec.sampler) for c in combos}
     budget = spec.sampler.samples if spec.sampler.kind == "cross_entropy" else None
     order: list[EpisodeSpec] = []
@@ -196,7 +197,7 @@ def run_study(
                     d.mkdir(parents=True, exist_ok=True)
                     if not (d / "scenario.toml").exists():
                         _write_text_atomic(d / "scenario.toml", ep.scenario_toml)
-                    write_json(d / "episode.json", _episode_row(ep))
+                    write_json(d / "episode.json", _episode_row(ep, axis_keys))
                     tasks.append(Task(ep.id, str(d / "scenario.toml"), str(d), render=spec.render))
             if bar is None:
                 total = budget * len(combos) if budget is not None else len(order)
@@ -240,7 +241,9 @@ def run_study(
     rows = [
         row
         for ep in order
-        for row in episode_rows(_episode_row(ep), results.get(ep.id), robustness_spec=spec.sampler.robustness)
+        for row in episode_rows(
+            _episode_row(ep, axis_keys), results.get(ep.id), robustness_spec=spec.sampler.robustness
+        )
     ]
     sampler_info = {c.key(): s.summary() for c, s in samplers.items() if s.summary()}
     refused = sum(ep.refused is not None for ep in order)
@@ -307,8 +310,13 @@ def _episode_or_refused(spec: StudySpec, c: Factors, point: dict[str, float]) ->
         return spec.refused_episode(c, point, str(exc))
 
 
-def _episode_row(ep: EpisodeSpec) -> dict[str, Any]:
+def _episode_row(ep: EpisodeSpec, axes: Sequence[str] = ()) -> dict[str, Any]:
+    """The episode's row; an axis its factors do not read (`StudySpec.inert_axes`) is there, as null."""
     row = ep.row()
+    missing = [a for a in axes if a not in row]
+    if missing:
+        order = ["episode_id", *axes]
+        row = {k: row.get(k) for k in order} | {k: v for k, v in row.items() if k not in order}
     row["scenario_file"] = f"episodes/{ep.id}/scenario.toml" if ep.refused is None else None
     row["d_s_m"] = ep.d_s_m
     return row

@@ -206,11 +206,30 @@ class StudySpec:
             refused=error,
         )
 
+    def inert_axes(self, factors: Factors) -> frozenset[str]:
+        """The axes this factor combination does not read: the weather intensity in clear weather (no effect),
+        `controller.alpha` for a controller without one, a perception setting its provider has no use for. Their
+        values are left out of its episodes, so points that differ only there are one episode (one run, one row, the
+        axis null): counted once per cell, not as independent repeats of the same deterministic run."""
+        from cosim.scenario import PerceptionSpec, _takes_alpha
+
+        keys = {a.key for a in self.axes}
+        out = set()
+        if factors.weather == "clear":
+            out.add("weather.intensity")
+        if not _takes_alpha(factors.controller):
+            out.add("controller.alpha")
+        box = str(dict(self.base.get("perception") or {}).get("box", PerceptionSpec.box))
+        out |= {k for k in keys if _perception_axis_idle(k, [factors.perception], box)}
+        return frozenset(out & keys)
+
     def episode(self, factors: Factors, point: Mapping[str, float]) -> EpisodeSpec:
         """The resolved scenario of one point; raises StudyError naming the axis when the scenario refuses it."""
         from cosim.placement import plan_vehicles
         from cosim.scenario import ScenarioError, dump_scenario, parse_scenario
 
+        inert = self.inert_axes(factors)
+        point = {k: v for k, v in point.items() if k not in inert}
         data = copy.deepcopy(dict(self.base))
         ints = {a.key for a in self.axes if a.integer}
         for key, v in point.items():
