@@ -359,7 +359,9 @@ class PerceptionSpec:
     )
     lag_s: float = S(
         1.0,
-        "frames this far apart (the nearest whole number of steps) give the relative-speed interval (Prop. 2) (s)",
+        "frames this far apart (the nearest whole number of steps) give the relative-speed interval (Prop. 2) (s); "
+        "read by box = `two_frame` and `two_frame_lead` only (with the `windowed` box a value other than the "
+        "default is refused)",
         gt=0.0,
         le=10.0,
     )
@@ -389,7 +391,10 @@ class PerceptionSpec:
     )
     box_settings: dict[str, Any] = field(
         default_factory=dict,
-        metadata={"doc": "`[perception.box_settings]`: `perception.relative_speed.BoxSettings` fields"},
+        metadata={
+            "doc": "`[perception.box_settings]`: `perception.relative_speed.BoxSettings` fields (refused with box = "
+            "`two_frame`, which reads none; `window_s` refused with `two_frame_lead`, whose window is lag_s)"
+        },
     )
     """Every field of the lead-aware box's settings (the file's values over the defaults)."""
 
@@ -1411,6 +1416,28 @@ def _parse_perception(t: _Table, base: Path, where: str) -> PerceptionSpec:
     if box_cls is not None and dataclasses.is_dataclass(box_cls):
         box_settings = _filled(
             _construct(where, "perception.box_settings", box_cls, _dataclass_overrides(box_t, box_cls))
+        )
+    # a setting the chosen box never reads ran silently as a no-op (found by probe3): refused unless it holds its
+    # default (the shipped paper experiments spell out lag_s = 1.0)
+    if box == "windowed" and "lag_s" in t.data and lag_s != PerceptionSpec.lag_s:
+        raise t.fail(
+            "lag_s",
+            "is read only by box = 'two_frame' or 'two_frame_lead' (perception.box is 'windowed', the default: it "
+            "fits the relative speed over perception.box_settings.window_s; set box = 'two_frame_lead' for frames "
+            "lag_s apart, what an ensemble without a relative-speed calibration falls back to)",
+            lag_s,
+        )
+    if box == "two_frame" and box_t.data:
+        raise t.fail(
+            "box_settings",
+            "is not read by the paper's box = 'two_frame' (it takes only perception.lag_s)",
+            dict(box_t.data),
+        )
+    if box == "two_frame_lead" and "window_s" in box_t.data:
+        raise t.fail(
+            "box_settings.window_s",
+            "is not read by box = 'two_frame_lead' (its two frames are perception.lag_s apart)",
+            box_t.data["window_s"],
         )
     return PerceptionSpec(
         provider=provider,

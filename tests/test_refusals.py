@@ -79,10 +79,32 @@ def test_step_not_a_whole_number_of_milliseconds(tmp_path: Path, step: str) -> N
 def test_lag_below_one_step(tmp_path: Path) -> None:
     refused(
         tmp_path,
-        BASE + "\n[perception]\nlag_s = 0.05\n",
+        BASE + '\n[perception]\nbox = "two_frame_lead"\nlag_s = 0.05\n',
         r"perception.lag_s must be at least one step, "
         r"step_s = 0.1 s \(got 0.05\)",
     )
+
+
+@pytest.mark.parametrize(
+    ("table", "message"),
+    [
+        (
+            "lag_s = 0.5",
+            r"perception.lag_s is read only by box = 'two_frame' or 'two_frame_lead'.*\(got 0.5\)",
+        ),
+        (
+            'box = "two_frame"\n[perception.box_settings]\nwindow_s = 0.3',
+            r"perception.box_settings is not read",
+        ),
+        (
+            'box = "two_frame_lead"\n[perception.box_settings]\nwindow_s = 0.3',
+            r"perception.box_settings.window_s is not read by box = 'two_frame_lead' \(.*\) \(got 0.3\)",
+        ),
+    ],
+)
+def test_a_box_setting_the_box_never_reads_is_refused(tmp_path: Path, table: str, message: str) -> None:
+    # these ran as silent no-ops (the same metrics whatever the value)
+    refused(tmp_path, BASE + "\n[perception]\n" + table + "\n", message)
 
 
 @pytest.mark.parametrize("vid", ["ego,0", "ego 0", "a|b", "x;y", "q'", "<e>", ""])
