@@ -360,8 +360,8 @@ class PerceptionSpec:
     lag_s: float = S(
         1.0,
         "frames this far apart (the nearest whole number of steps) give the relative-speed interval (Prop. 2) (s); "
-        "read by box = `two_frame` and `two_frame_lead` only (with the `windowed` box a value other than the "
-        "default is refused)",
+        "read by box = `two_frame` and `two_frame_lead` only (`cosim run` notes a value other than the default with "
+        "the `windowed` box, which does not read it)",
         gt=0.0,
         le=10.0,
     )
@@ -1417,16 +1417,7 @@ def _parse_perception(t: _Table, base: Path, where: str) -> PerceptionSpec:
         box_settings = _filled(
             _construct(where, "perception.box_settings", box_cls, _dataclass_overrides(box_t, box_cls))
         )
-    # a setting the chosen box never reads ran silently as a no-op (found by probe3): refused unless it holds its
-    # default (the shipped paper experiments spell out lag_s = 1.0)
-    if box == "windowed" and "lag_s" in t.data and lag_s != PerceptionSpec.lag_s:
-        raise t.fail(
-            "lag_s",
-            "is read only by box = 'two_frame' or 'two_frame_lead' (perception.box is 'windowed', the default: it "
-            "fits the relative speed over perception.box_settings.window_s; set box = 'two_frame_lead' for frames "
-            "lag_s apart, what an ensemble without a relative-speed calibration falls back to)",
-            lag_s,
-        )
+    # box settings for another box than the one the file chose ran silently as no-ops (found by probe3)
     if box == "two_frame" and box_t.data:
         raise t.fail(
             "box_settings",

@@ -89,10 +89,6 @@ def test_lag_below_one_step(tmp_path: Path) -> None:
     ("table", "message"),
     [
         (
-            "lag_s = 0.5",
-            r"perception.lag_s is read only by box = 'two_frame' or 'two_frame_lead'.*\(got 0.5\)",
-        ),
-        (
             'box = "two_frame"\n[perception.box_settings]\nwindow_s = 0.3',
             r"perception.box_settings is not read",
         ),
@@ -274,3 +270,21 @@ def test_help_and_refusals_do_not_import_torch(tmp_path: Path, argv: list[str]) 
         [sys.executable, "-c", code, *args], capture_output=True, text=True, cwd=ROOT, timeout=120
     )
     assert out.stdout.split()[-2:] == ["NO_TORCH", "2" if "{bad}" in argv else "0"], out.stdout + out.stderr
+
+
+def test_lag_with_the_windowed_box_runs_with_a_note(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # the windowed box (the default) does not read lag_s: said on stderr, not refused (a file written for the
+    # paper's box still runs; an ensemble without a dv calibration falls back to a box that reads it)
+    from cosim.cli import main
+
+    p = tmp_path / "r.toml"
+    p.write_text(
+        sub("duration_s = 5.0", "duration_s = 1.0") + '\n[perception]\nprovider = "oracle"\nlag_s = 0.5\n'
+    )
+    assert main(["run", str(p), "--out", str(tmp_path / "o"), "--no-progress", "--no-render"]) == 0
+    assert "perception.lag_s = 0.5 is not read by the windowed box" in capsys.readouterr().err
+    p.write_text(p.read_text().replace("lag_s = 0.5", 'lag_s = 0.5\nbox = "two_frame_lead"'))
+    assert main(["run", str(p), "--out", str(tmp_path / "o2"), "--no-progress", "--no-render"]) == 0
+    assert "is not read" not in capsys.readouterr().err

@@ -203,6 +203,17 @@ def run_command(args: argparse.Namespace) -> int:
             f"(duration_s = {scenario.duration_s:g}): the manoeuvre never starts",
             file=sys.stderr,
         )
+    from cosim.scenario import PerceptionSpec
+
+    if scenario.perception.box == "windowed" and scenario.perception.lag_s != PerceptionSpec.lag_s:
+        # said, not refused: the value is read where an ensemble without a relative-speed calibration falls back
+        # to two_frame_lead, and a file written for the paper's box should still run
+        print(
+            f"note: {args.scenario}: perception.lag_s = {scenario.perception.lag_s:g} is not read by the windowed "
+            "box (perception.box, the default: it fits the relative speed over perception.box_settings.window_s); "
+            "set box = 'two_frame_lead' (or the paper's 'two_frame') for frames lag_s apart",
+            file=sys.stderr,
+        )
     try:  # the traffic's placement needs no SUMO: refused before a run folder is made
         plan_vehicles(scenario)
     except ScenarioError as exc:
