@@ -1,6 +1,6 @@
 """Held-out VALID inputs, round three (issues 7 and 9): studies, suites and the free-road metrics as a safety
 engineer writes them from sumo_scenarios/README.md must run and give right, self-consistent outputs. Each test is
-one probe that failed before its fix (/work/notes/s9/probe3_log.md has every probe tried)."""
+one probe that failed before its fix (the probe's log of every input tried is in the closing note of its stop)."""
 
 from __future__ import annotations
 

@@ -176,9 +176,11 @@ def _fill_inert(
     """An axis a controller does not read is null in its rows (`StudySpec.inert_axes`: one run stands for every
     value): that row pairs with the other controller's episode at each value it ran there."""
     out: list[dict[str, Any]] = []
-    same = ("perception", "weather", "seed")
+    cells: dict[tuple[Any, ...], list[Mapping[str, Any]]] = {}
+    for o in others:  # the same perception, weather and seed (the controller is the other side's)
+        cells.setdefault(pair_key(o, ())[1:], []).append(o)
     for r in rows:
-        mates = [o for o in others if all(o.get(k) == r.get(k) for k in same)]
+        mates = cells.get(pair_key(r, ())[1:], [])
         filled = {a: sorted({o[a] for o in mates if o.get(a) is not None}) for a in axes if r.get(a) is None}
         nulls = [a for a, v in filled.items() if v]  # null on both sides: it pairs as null
         values = [filled[a] for a in nulls]

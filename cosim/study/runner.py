@@ -160,6 +160,16 @@ def run_study(
     ran = failed = 0
     prewarmed = False
     bar: _Progress | None = None
+    spare = engine != "local" or workers < default_workers()
+
+    def prewarm_when_free(left: int) -> None:
+        # the report's imports run on a core no worker needs: at once when the local workers leave one free (or
+        # run elsewhere), otherwise once fewer episodes are left than workers (the tail)
+        nonlocal prewarmed
+        if report and not prewarmed and (spare or left < workers):
+            _prewarm_report_imports()
+            prewarmed = True
+
     try:
         while True:
             batch: list[tuple[Factors, list[dict[str, float]], list[EpisodeSpec]]] = []
@@ -205,20 +215,13 @@ def run_study(
             if tasks:
                 if executor is None:  # started only when something is left to run
                     executor = make_executor(engine, workers, address)
-                # the report's imports run on a core no worker needs: at once when the local workers leave one
-                # free (or run elsewhere), otherwise once fewer episodes are left than workers (the tail)
-                spare = engine != "local" or workers < default_workers()
-                if report and not prewarmed and (spare or len(tasks) < workers):
-                    _prewarm_report_imports()
-                    prewarmed = True
                 left = len(tasks)
+                prewarm_when_free(left)
 
                 def on_done(task: Task, result: dict[str, Any], progress_bar: _Progress = bar) -> None:
-                    nonlocal ran, failed, left, prewarmed
+                    nonlocal ran, failed, left
                     left -= 1
-                    if report and not prewarmed and left < workers:
-                        _prewarm_report_imports()
-                        prewarmed = True
+                    prewarm_when_free(left)
                     results[task.episode_id] = result
                     d = Path(task.out_dir)
                     if not (d / RESULT_FILE).exists():  # a worker that died for good writes nothing itself
@@ -311,12 +314,7 @@ def _episode_or_refused(spec: StudySpec, c: Factors, point: dict[str, float]) ->
 
 
 def _episode_row(ep: EpisodeSpec, axes: Sequence[str] = ()) -> dict[str, Any]:
-    """The episode's row; an axis its factors do not read (`StudySpec.inert_axes`) is there, as null."""
-    row = ep.row()
-    missing = [a for a in axes if a not in row]
-    if missing:
-        order = ["episode_id", *axes]
-        row = {k: row.get(k) for k in order} | {k: v for k, v in row.items() if k not in order}
+    row = ep.row(axes)
     row["scenario_file"] = f"episodes/{ep.id}/scenario.toml" if ep.refused is None else None
     row["d_s_m"] = ep.d_s_m
     return row

@@ -129,10 +129,12 @@ class EpisodeSpec:
     """cross_entropy: the scenario's error for a point it refuses (a combination of axis values each valid
     alone); recorded as a row with status ``refused``, never run."""
 
-    def row(self) -> dict[str, Any]:
+    def row(self, axes: Sequence[str] = ()) -> dict[str, Any]:
+        """Its table row; with the study's ``axes``, every axis in their order (null where the point has none:
+        an axis its factors do not read, `StudySpec.inert_axes`)."""
         f = self.factors
         out: dict[str, Any] = {"episode_id": self.id}
-        out.update(self.point)
+        out.update({a: self.point.get(a) for a in axes} if axes else self.point)
         out.update(controller=f.controller, perception=f.perception, weather=f.weather, seed=f.seed)
         return out
 
