@@ -684,8 +684,8 @@ def episode_metrics(
         egos_per_step[r.step] = egos_per_step.get(r.step, 0) + 1
     # OOD: only steps whose frame was scored count (no monitor: the rate is null, never a silent 0)
     scored = [r for r in records if _finite(r.ood_score)]
-    # free road: steps with no lead within range (None elsewhere: a record made before the field reads None)
-    free = [r for r in records if getattr(r, "free_road", None) is not None]
+    # free road: the steps with no lead within range (StepRecord.free_road is None on the others)
+    free = [r for r in records if r.free_road is not None]
     takeover = {e: [r.takeover_request for r in rs] for e, rs in by_ego.items()}
     return {
         "collision": bool(collision),
