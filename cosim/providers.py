@@ -503,7 +503,8 @@ class EnsembleProvider:
 
     Served by default (`perception.ensemble.serving`, ``backend="auto"``) through ONNX Runtime fp32 below
     `serving.BIG_BATCH` egos and OpenVINO bf16 from there on (``"onnx"``: ONNX Runtime fp32 for all,
-    ``"openvino"``: OpenVINO bf16 for all, ``"torch"``: eager torch), one batch per step for all egos. When the model's weights directory holds a calibrated OOD monitor
+    ``"openvino"``: OpenVINO bf16 for all, ``"torch"``: eager torch; OpenVINO serves fp32 on CPUs without
+    native bf16), one batch per step for all egos. When the model's weights directory holds a calibrated OOD monitor
     (`perception.ood.OOD_FILE`) every frame gets its score and alarm (`Perception.ood_score` / `ood_alarm`);
     without one, `ood_monitor` is None and the loop reports no OOD figures (never a silent "in distribution").
     """

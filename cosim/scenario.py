@@ -372,8 +372,8 @@ class PerceptionSpec:
     )
     backend: str = S(
         "auto",
-        "ensemble inference: `auto` (ONNX Runtime fp32 below 8 egos, OpenVINO bf16 from 8 egos on), `onnx` "
-        "(ONNX Runtime fp32), `openvino` (OpenVINO bf16), all exported from the weights at first use and "
+        "ensemble inference: `auto` (ONNX Runtime fp32 below 8 egos, OpenVINO bf16 from 8 egos on; fp32 on CPUs "
+        "without native bf16), `onnx` (ONNX Runtime fp32), `openvino` (OpenVINO bf16, or fp32 likewise), all exported from the weights at first use and "
         "cached, or eager `torch`; docs/ood.md",
         choices=("auto", "onnx", "openvino", "torch"),
     )

@@ -56,6 +56,34 @@ def _suite(tmp: Path, body: str) -> Path:
             '[tolerances]\nwall_s = { abs = 1 }\n[[case]]\nscenario = "x"\n',
             r"tolerances.wall_s is a timing metric",
         ),
+        (
+            f'[[case]]\nscenario = "{SUITE.parent.parent}/*.toml"\nexclude = ["nothing.toml"]\n',
+            r"case\[0\].exclude\[0\] matches none of the files of scenario",
+        ),
+        (
+            f'[[case]]\nscenario = "{SUITE.parent.parent}/hard_brake.toml"\nexclude = ["../hard_brake.toml"]\n',
+            r"case\[0\].exclude\[0\] matches none",
+        ),
+        (
+            f'[[case]]\nscenario = "{SUITE.parent.parent}/hard_brake.toml"\nexclude = ["{SUITE.parent.parent}/hard_*.toml"]\n',
+            r"case\[0\].exclude leaves none of the files",
+        ),
+        (
+            f'[[case]]\nscenario = "{SUITE.parent.parent}/hard_brake.toml"\nbackend = "tensorrt"\n',
+            r"case\[0\].backend must be one of auto, onnx, openvino, torch \(got 'tensorrt'\)",
+        ),
+        (
+            f'[[case]]\nscenario = "{SUITE.parent.parent}/hard_brake.toml"\nper_ego = "no"\n',
+            r"case\[0\].per_ego must be true or false",
+        ),
+        (
+            f'[[case]]\nscenario = "{SUITE.parent.parent}/hard_brake.toml"\n[case.tolerances]\nmin_gap = {{ abs = 1 }}\n',
+            r"case\[0\].tolerances.min_gap names no metric",
+        ),
+        (
+            f'[[case]]\nscenario = "{SUITE.parent.parent}/hard_brake.toml"\n[case.tolerances]\ndefault = {{ abs = 1 }}\n',
+            r"case\[0\].tolerances.default names no metric",
+        ),
     ],
 )
 def test_bad_suite_files_name_the_file_and_key(tmp_path: Path, body: str, message: str) -> None:
@@ -113,6 +141,43 @@ def test_compare_uses_abs_plus_rel_tolerance_and_skips_timing() -> None:
     assert [(d.case, d.metric) for d in diffs] == [("c", "min_gap_m"), ("new", "(case)")]
     table = format_table(diffs)
     assert table.splitlines()[0].split() == ["case", "metric", "reference", "now"] and "min_gap_m" in table
+
+
+def test_a_case_entry_excludes_files_and_carries_its_own_tolerances_backend_and_breakdowns(
+    tmp_path: Path,
+) -> None:
+    """`exclude` leaves files out of an entry's glob (another entry takes them, with its own settings); a case's
+    tolerances override the suite's for its cases only; `per_ego = false` stores and compares no egos.* keys;
+    `backend` reaches the resolved scenario."""
+    from cosim.study.suite import resolved_case
+
+    scen = SUITE.parent.parent
+    p = tmp_path / "s.toml"
+    p.write_text(
+        f"[tolerances]\nmin_gap_m = {{ abs = 0.01 }}\n"
+        f'[[case]]\nscenario = "{scen}/hard_brake*.toml"\nexclude = ["{scen}/hard_brake_rain.toml"]\n'
+        f'[[case]]\nscenario = "{scen}/hard_brake_rain.toml"\nbackend = "onnx"\nper_ego = false\n'
+        "[case.tolerances]\nmin_gap_m = { abs = 0.5 }\n"
+    )
+    suite = load_suite(p)
+    by_file = {c.scenario.name: c for c in suite.cases}
+    assert set(by_file) == {"hard_brake.toml", "hard_brake_rain.toml"} and len(suite.cases) == 2
+    dry, rain = by_file["hard_brake.toml"], by_file["hard_brake_rain.toml"]
+    assert (
+        suite.tolerance("min_gap_m", dry.id).abs == 0.01 and suite.tolerance("min_gap_m", rain.id).abs == 0.5
+    )
+    assert suite.tolerance("egos.ego1.min_gap_m", rain.id).abs == 0.5  # a breakdown takes its metric's
+    assert suite.tolerance("final_gap_m", rain.id) == suite.tolerance("final_gap_m")  # the suite's otherwise
+    ref = {rain.id: {"min_gap_m": 5.0}, dry.id: {"min_gap_m": 5.0}}
+    diffs = compare(suite, ref, {rain.id: {"min_gap_m": 5.3}, dry.id: {"min_gap_m": 5.3}})
+    assert [d.case for d in diffs] == [dry.id]
+    assert (
+        resolved_case(rain).perception.backend == "onnx" and resolved_case(dry).perception.backend == "auto"
+    )
+    assert (rain.per_ego, dry.per_ego) == (False, True)
+    m = {"min_gap_m": 5.0, "egos": {"a": {"min_gap_m": 5.0}, "b": {"min_gap_m": 6.0}}}
+    assert comparable(m, per_ego=False) == {"min_gap_m": 5.0}
+    assert comparable(m)["egos.b.min_gap_m"] == 6.0
 
 
 @pytest.mark.slow

@@ -1,6 +1,7 @@
-"""The OpenVINO-served ensemble (bf16 on AMX / AVX-512 BF16, the default engine of big batches) against eager
-torch on the shipped weights: within the accuracy gate's tolerance on rendered frames, independent of the batch
-split, compiled only for the batch sizes used, and picked by the provider where configured."""
+"""The OpenVINO-served ensemble (bf16 on AMX / AVX-512 BF16, the default engine of big batches; fp32 on CPUs
+without native bf16) against eager torch on the shipped weights: within the accuracy gate's tolerance on rendered
+frames, independent of the batch split, compiled only for the batch sizes used, and picked by the provider where
+configured."""
 
 from __future__ import annotations
 
@@ -20,9 +21,14 @@ from perception.ensemble.serving import (  # noqa: E402
     ServedEnsemble,
     ServeSettings,
     backend_settings,
+    cpu_flags,
+    openvino_bf16,
     serve,
     torch_run,
 )
+
+NATIVE = "bf16" if openvino_bf16() else "fp32"
+"""What OpenVINO serves for bf16 on this CPU (the backends' big-batch precision)."""
 
 GATE_MAE_M = 0.05
 """The issue's margin: bf16 may add at most this much MAE per bin over fp32 (benchmarks/perception.py's gate)."""
@@ -60,16 +66,37 @@ def frames():
 
 @pytest.fixture(scope="module")
 def bf16(ens, cache: Path) -> ServedEnsemble:
+    """OpenVINO at the native precision: bf16 where the CPU has it, else fp32 (what a bf16 request gets)."""
     return ServedEnsemble.from_ensemble(
-        ens, ServeSettings(engine="openvino", precision="bf16", big_batch_threads=2, cache_dir=cache)
+        ens, ServeSettings(engine="openvino", precision=NATIVE, big_batch_threads=2, cache_dir=cache)
     )
+
+
+def test_bf16_is_detected_from_the_cpu_and_never_claimed_where_it_would_run_fp32(ens, cache: Path) -> None:
+    """OpenVINO's BF16 capability agrees with the CPU's flags; on a CPU without it a bf16 request warns and is
+    served, and named, as fp32 (the plugin would silently run fp32 under a bf16 name otherwise)."""
+    import perception.ensemble.serving as serving
+
+    flags = cpu_flags()
+    if flags:
+        assert openvino_bf16() == bool(flags & {"avx512_bf16", "amx_bf16"})
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(serving, "openvino_bf16", lambda: False)
+        assert backend_settings("auto").big_precision == "fp32"
+        assert backend_settings("openvino").precision == "fp32"
+        with pytest.warns(UserWarning, match="no native bf16"):
+            st = serving.native_precision(ServeSettings(engine="openvino", precision="bf16"))
+        assert (st.precision, st.big_precision) == ("fp32", "fp32")
+        mp.setattr(serving, "openvino_bf16", lambda: True)
+        assert backend_settings("auto").big_precision == "bf16"
+        assert backend_settings("openvino").precision == "bf16"
 
 
 def test_bf16_matches_eager_torch_within_the_gate(ens, bf16: ServedEnsemble, frames) -> None:
     left, right, d = frames
     mus_t, vars_t, z_t = torch_run(ens, left, right)
     mus_b, vars_b, z_b = bf16.run(left, right)
-    assert isinstance(bf16._small, OpenVinoEngine) and bf16.backend == "openvino bf16"
+    assert isinstance(bf16._small, OpenVinoEngine) and bf16.backend == f"openvino {NATIVE}"
     # bf16 (8 significant bits) moves each frame's headway by a fraction of a percent, not its error: every
     # path's MAE and the mixture's stay within the gate's margin of eager fp32 (the gate itself: 1,500 scenes)
     rel = np.abs(mus_b - mus_t) / d[:, None]
@@ -120,27 +147,27 @@ def test_bf16_is_independent_of_the_batch_split_and_compiles_the_sizes_used(
     assert bf16._big_one.streams == 1 and bf16._big_one.batch_sizes == [4, 10]  # type: ignore[union-attr]
 
 
-def test_auto_serves_small_batches_with_onnx_runtime_and_big_ones_with_openvino_bf16(
+def test_auto_serves_small_batches_with_onnx_runtime_and_big_ones_with_openvino(
     ens, cache: Path, frames, bf16: ServedEnsemble
 ) -> None:
     left, right, _ = frames
     auto = serve(ens, "auto", ServeSettings(cache_dir=cache))
     assert isinstance(auto, ServedEnsemble)
-    assert auto.backend == f"onnx fp32 < {BIG_BATCH} pairs <= openvino bf16"
+    assert auto.backend == f"onnx fp32 < {BIG_BATCH} pairs <= openvino {NATIVE}"
     assert not isinstance(auto._small, OpenVinoEngine) and isinstance(auto._big_one, OpenVinoEngine)
     mu_t = torch_run(ens, left, right)[0]
     # below BIG_BATCH pairs: ONNX Runtime fp32, the eager outputs to float rounding (single-ego runs unchanged)
     small = auto.run(left[: BIG_BATCH - 1], right[: BIG_BATCH - 1])[0]
     assert np.max(np.abs(small - mu_t[: BIG_BATCH - 1])) < 1e-3
-    # from BIG_BATCH on: the bf16 model (not fp32 exactly, within the gate)
+    # from BIG_BATCH on: the bf16 model (not fp32 exactly, within the gate) where the CPU has bf16
     big = auto.run(left, right)[0]
-    assert np.max(np.abs(big - mu_t)) > 1e-3
+    assert (np.max(np.abs(big - mu_t)) > 1e-3) == (NATIVE == "bf16")
     np.testing.assert_allclose(big, bf16.run(left, right)[0], atol=1e-4)
     onnx = serve(ens, "onnx", ServeSettings(cache_dir=cache))
     assert isinstance(onnx, ServedEnsemble) and onnx.backend == "onnx fp32" and onnx.chunk_pairs == 5
     assert np.max(np.abs(onnx.run(left, right)[0] - mu_t)) < 1e-3
     ov = serve(ens, "openvino", ServeSettings(cache_dir=cache))
-    assert isinstance(ov, ServedEnsemble) and ov.backend == "openvino bf16"
+    assert isinstance(ov, ServedEnsemble) and ov.backend == f"openvino {NATIVE}"
 
 
 def test_the_provider_picks_the_configured_engine(cache: Path, frames, monkeypatch) -> None:
@@ -155,7 +182,7 @@ def test_the_provider_picks_the_configured_engine(cache: Path, frames, monkeypat
     assert est._big_one.batch_sizes == [4, 10]  # warmed at construction: a step's chunk sizes
     got = p.perceive(left, right, odo, views)
     mu_bf16, _ = ServedEnsemble.from_ensemble(
-        p.ensemble, ServeSettings(engine="openvino", precision="bf16", cache_dir=cache)
+        p.ensemble, ServeSettings(engine="openvino", precision=NATIVE, cache_dir=cache)
     ).estimate(left, right)
     np.testing.assert_allclose([e.mu_m for e in got], mu_bf16, atol=1e-4)
     one = EnsembleProvider(n_egos=1, step_s=0.1)  # one ego: ONNX Runtime fp32, no OpenVINO call

@@ -12,6 +12,10 @@ A suite file (TOML)::
     perceptions = ["default"]
     seeds = []                         # empty: the scenario's seed
     duration_s = 8.0                   # optional: cut the scenario short (kept fast enough for make test)
+    backend = "onnx"                   # optional: perception.backend for the ensemble cases (see below)
+    exclude = ["../platoon50.toml"]    # optional: files (or globs) the scenario glob leaves out
+    tolerances = { min_gap_m = { abs = 0.2 } }   # optional: this entry's cases' own, over the suite's
+    per_ego = false                    # optional: compare only the aggregate metrics, not egos.<id>.* (true)
 
 References live beside it in ``<stem>.reference.json``: case id -> metric -> value. Timing metrics (wall times,
 real-time factor, medians of milliseconds or microseconds) are never compared. A metric that is null in both is
@@ -21,6 +25,7 @@ equal; null in one only is a difference.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import glob
 import json
 import math
@@ -37,7 +42,18 @@ else:  # pragma: no cover - python 3.10 ships no tomllib
     import tomli as tomllib
 
 SUITE_KEYS = ("name", "description", "tolerances", "case")
-CASE_KEYS = ("scenario", "controllers", "perceptions", "seeds", "duration_s", "render")
+CASE_KEYS = (
+    "scenario",
+    "controllers",
+    "perceptions",
+    "seeds",
+    "duration_s",
+    "render",
+    "backend",
+    "exclude",
+    "tolerances",
+    "per_ego",
+)
 TIMING_SUFFIXES = ("_ms", "_us", "_ms_median", "_us_median", "wall_s")
 TIMING_METRICS = frozenset({"wall_s", "total_wall_s", "realtime_factor", "episode_wall_s"})
 NOT_COMPARED = frozenset({"error", "render", "scenario"})
@@ -72,6 +88,12 @@ class Case:
     seed: int | None
     duration_s: float | None
     render: bool
+    backend: str | None = None
+    """perception.backend for the case (None: the scenario's)."""
+    tolerances: Mapping[str, Tolerance] = dataclasses.field(default_factory=dict)
+    """The case's own tolerances, over the suite's (a chaotic case, e.g. a long string of equipped cars)."""
+    per_ego: bool = True
+    """Whether the per-ego breakdowns (``egos.<id>.<metric>``) are compared and stored, or only the aggregates."""
 
 
 @dataclass(frozen=True)
@@ -85,12 +107,20 @@ class Suite:
     def reference_path(self) -> Path:
         return self.path.with_name(f"{self.path.stem}.reference.json")
 
-    def tolerance(self, metric: str) -> Tolerance:
-        """The metric's tolerance; a per-ego breakdown ``egos.<id>.<metric>`` takes its metric's unless the suite
-        names the breakdown itself."""
-        if metric in self.tolerances:
-            return self.tolerances[metric]
-        return self.tolerances.get(_metric_of(metric)) or self.tolerances["default"]
+    def tolerance(self, metric: str, case: str | None = None) -> Tolerance:
+        """The metric's tolerance in `case` (its id; None: the suite's own): the case's tolerances first, then
+        the suite's; a per-ego breakdown ``egos.<id>.<metric>`` takes its metric's unless the breakdown itself
+        is named."""
+        own = self._by_id.get(case) if case is not None else None
+        for table in (own.tolerances if own is not None else {}, self.tolerances):
+            for name in (metric, _metric_of(metric)):
+                if name in table:
+                    return table[name]
+        return self.tolerances["default"]
+
+    @functools.cached_property
+    def _by_id(self) -> dict[str, Case]:
+        return {c.id: c for c in self.cases}
 
 
 def is_timing(metric: str) -> bool:
@@ -137,34 +167,44 @@ def load_suite(path: str | Path) -> Suite:
     name = data.get("name", p.stem)
     if not isinstance(name, str):
         raise fail("name", "must be a string", name)
-    tol_raw = data.get("tolerances", {})
-    if not isinstance(tol_raw, Mapping):
-        raise fail("tolerances", "must be a table", tol_raw)
-    tolerances: dict[str, Tolerance] = {"default": Tolerance(1e-6, 1e-6)}
-    for metric, t in _flat_tolerances(tol_raw):
-        key = f"tolerances.{metric}"
-        if not isinstance(t, Mapping) or set(t) - {"abs", "rel"} or not t:
-            raise fail(key, "must be a table { abs = ..., rel = ... }", t)
-        vals = {}
-        for part in ("abs", "rel"):
-            v = t.get(part, 0.0)
-            if isinstance(v, bool) or not isinstance(v, int | float) or not 0 <= v < math.inf:
-                raise fail(f"{key}.{part}", "must be a number >= 0", v)
-            vals[part] = float(v)
-        if is_timing(metric):
-            raise fail(key, "is a timing metric: timing metrics are never compared", metric)
-        if metric != "default" and not _is_known_metric(metric):
-            # a misspelt name would silently leave the metric it meant at the default tolerance
-            raise fail(
-                key, "names no metric of `cosim run` (docs/metrics.md; per ego: egos.<id>.<metric>)", metric
-            )
-        tolerances[metric] = Tolerance(vals["abs"], vals["rel"])
+
+    def read_tolerances(raw: Any, where_key: str, default_ok: bool = True) -> dict[str, Tolerance]:
+        if not isinstance(raw, Mapping):
+            raise fail(where_key, "must be a table", raw)
+        out: dict[str, Tolerance] = {}
+        for metric, t in _flat_tolerances(raw):
+            key = f"{where_key}.{metric}"
+            if not isinstance(t, Mapping) or set(t) - {"abs", "rel"} or not t:
+                raise fail(key, "must be a table { abs = ..., rel = ... }", t)
+            vals = {}
+            for part in ("abs", "rel"):
+                v = t.get(part, 0.0)
+                if isinstance(v, bool) or not isinstance(v, int | float) or not 0 <= v < math.inf:
+                    raise fail(f"{key}.{part}", "must be a number >= 0", v)
+                vals[part] = float(v)
+            if is_timing(metric):
+                raise fail(key, "is a timing metric: timing metrics are never compared", metric)
+            if not (metric == "default" and default_ok) and not _is_known_metric(metric):
+                # a misspelt name would silently leave the metric it meant at the default tolerance
+                raise fail(
+                    key,
+                    "names no metric of `cosim run` (docs/metrics.md; per ego: egos.<id>.<metric>)",
+                    metric,
+                )
+            out[metric] = Tolerance(vals["abs"], vals["rel"])
+        return out
+
+    tolerances: dict[str, Tolerance] = {
+        "default": Tolerance(1e-6, 1e-6),
+        **read_tolerances(data.get("tolerances", {}), "tolerances"),
+    }
     cases_raw = data.get("case")
     if not isinstance(cases_raw, list) or not cases_raw:
         raise fail("case", "must be one or more [[case]] tables", cases_raw)
     from cosim.scenario import ScenarioError, controllers, load_scenario, providers
 
     CONTROLLERS, PROVIDERS = controllers().names(), providers().names()
+    BACKENDS = _backends()
 
     cases: dict[str, Case] = {}
     where_case: dict[str, str] = {}
@@ -182,6 +222,23 @@ def load_suite(path: str | Path) -> Suite:
         files = sorted(Path(f).resolve() for f in glob.glob(full))
         if not files:
             raise fail(f"{ck}.scenario", "matches no file", pattern)
+        exclude = c.get("exclude", [])
+        if not isinstance(exclude, list) or not all(isinstance(x, str) for x in exclude):
+            raise fail(f"{ck}.exclude", "must be a list of scenario files or globs (strings)", exclude)
+        for j, x in enumerate(exclude):
+            gone = {
+                Path(f).resolve() for f in glob.glob(str(Path(x) if Path(x).is_absolute() else p.parent / x))
+            }
+            if not gone & set(files):
+                # a stale name would silently put the case it meant to leave out back in the suite
+                raise fail(f"{ck}.exclude[{j}]", f"matches none of the files of scenario {pattern!r}", x)
+            files = [f for f in files if f not in gone]
+        if not files:
+            raise fail(f"{ck}.exclude", f"leaves none of the files of scenario {pattern!r}", exclude)
+        case_tol = read_tolerances(c.get("tolerances", {}), f"{ck}.tolerances", default_ok=False)
+        per_ego = c.get("per_ego", True)
+        if not isinstance(per_ego, bool):
+            raise fail(f"{ck}.per_ego", "must be true or false", per_ego)
 
         def names(
             key: str, choices: Sequence[str], ck: str = ck, c: Mapping[str, Any] = c
@@ -207,6 +264,9 @@ def load_suite(path: str | Path) -> Suite:
         render = c.get("render", True)
         if not isinstance(render, bool):
             raise fail(f"{ck}.render", "must be true or false", render)
+        backend = c.get("backend")
+        if backend is not None and backend not in BACKENDS:
+            raise fail(f"{ck}.backend", f"must be one of {', '.join(BACKENDS)}", backend)
         for f in files:
             try:
                 s = load_scenario(f)
@@ -232,10 +292,21 @@ def load_suite(path: str | Path) -> Suite:
                             f"{f.stem}/{ctrl or s.controller.name}/{perc or s.perception.provider}/"
                             f"seed{seed if seed is not None else s.seed}"
                         )
-                        case = Case(cid, f, ctrl, perc, seed, float(dur) if dur is not None else None, render)
+                        case = Case(
+                            cid,
+                            f,
+                            ctrl,
+                            perc,
+                            seed,
+                            float(dur) if dur is not None else None,
+                            render,
+                            backend,
+                            case_tol,
+                            per_ego,
+                        )
                         if cid in cases:
                             prev = cases[cid]
-                            if (prev.scenario, prev.duration_s, prev.render) == (f, case.duration_s, render):
+                            if dataclasses.replace(prev, controller=ctrl, perception=perc, seed=seed) == case:
                                 continue  # two globs that meet, or "default" naming a listed one: one case
                             # another file with the same stem, or the same one cut or rendered otherwise: one
                             # of them would silently replace the other's reference
@@ -249,6 +320,14 @@ def load_suite(path: str | Path) -> Suite:
                         cases[cid] = case
                         where_case[cid] = ck
     return Suite(name=name, path=p, tolerances=tolerances, cases=tuple(cases.values()))
+
+
+def _backends() -> tuple[str, ...]:
+    """The values of a scenario's perception.backend (its schema's choices)."""
+    from cosim.scenario import PerceptionSpec
+
+    f = next(f for f in dataclasses.fields(PerceptionSpec) if f.name == "backend")
+    return tuple(f.metadata["choices"])
 
 
 def _metric_of(name: str) -> str:
@@ -273,11 +352,14 @@ def resolved_case(case: Case) -> Any:
     )
     if case.duration_s is not None and case.duration_s < s.duration_s:
         s = dataclasses.replace(s, duration_s=case.duration_s)
+    if case.backend is not None:
+        s = dataclasses.replace(s, perception=dataclasses.replace(s.perception, backend=case.backend))
     return s
 
 
-def comparable(metrics: Mapping[str, Any]) -> dict[str, Any]:
-    """The metrics a suite compares: scalar, non-timing (per-ego breakdowns flattened as egos.<id>.<metric>)."""
+def comparable(metrics: Mapping[str, Any], per_ego: bool = True) -> dict[str, Any]:
+    """The metrics a suite compares: scalar, non-timing (per-ego breakdowns flattened as egos.<id>.<metric>,
+    unless not `per_ego`)."""
     out: dict[str, Any] = {}
 
     def add(prefix: str, m: Mapping[str, Any]) -> None:
@@ -289,7 +371,7 @@ def comparable(metrics: Mapping[str, Any]) -> dict[str, Any]:
 
     add("", metrics)
     egos = metrics.get("egos") or {}
-    if len(egos) > 1:
+    if len(egos) > 1 and per_ego:
         for e, m in egos.items():
             add(f"egos.{e}.", m)
     return out
@@ -349,9 +431,13 @@ def run_suite(
             total=len(tasks), desc="cases", unit="case", file=sys.stderr, disable=not progress, leave=False
         )
 
+        per_ego = {c.id: c.per_ego for c in suite.cases}
+
         def on_done(task: Task, result: dict[str, Any]) -> None:
             m = result.get("metrics")
-            out[task.episode_id] = comparable(m) if m else {"error": result.get("error") or "failed"}
+            out[task.episode_id] = (
+                comparable(m, per_ego[task.episode_id]) if m else {"error": result.get("error") or "failed"}
+            )
             bar.update(1)
 
         pool = LocalPool(max(1, min(workers, len(tasks))))
@@ -389,7 +475,7 @@ def compare(
                 # a metric added or removed by a code change is a difference only where it holds a value
                 if (r if metric in ref else n) is None:
                     continue
-            if not suite.tolerance(metric).ok(r, n):
+            if not suite.tolerance(metric, case).ok(r, n):
                 diffs.append(Difference(case, metric, r, n))
     for case in reference:
         if case not in now:

@@ -11,8 +11,9 @@ embeddings z (what `perception.ood` reads).
 
 Engines and precision (`BACKENDS`): the default ``auto`` serves batches below `BIG_BATCH` pairs (one ego, a
 few) with ONNX Runtime in fp32 (the eager outputs to float rounding) and big batches (dozens of egos in one step)
-with OpenVINO in bf16 on this CPU's AMX units (`OPENVINO_BIG_BATCH`), which passes the accuracy gate of issue 9
-and costs about 1.5-2x less CPU per pair than ONNX Runtime fp32 there; ``onnx`` is ONNX Runtime fp32 at every
+with OpenVINO in bf16 on CPUs with AMX or AVX-512 BF16 (`OPENVINO_BIG_BATCH`; in fp32 on others,
+`openvino_bf16`), which passes the accuracy gate of issue 9 and costs about 1.5-2x less CPU per pair than ONNX
+Runtime fp32 there (fp32 OpenVINO: about 1.4x less, measured on an AVX2-only AMD EPYC); ``onnx`` is ONNX Runtime fp32 at every
 batch size (int8 per path where it holds, see `PRECISIONS`), ``openvino`` OpenVINO bf16 at every batch size.
 OpenVINO compiles one static-shape model per batch size used (its dynamic-shape path cost 20 ms per call at
 batch 1), lazily, one infer request per thread.
@@ -24,6 +25,7 @@ checked at load (a corrupt cache entry is exported again, never trusted).
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 import os
@@ -275,7 +277,7 @@ def cache_key(ens: DeepEnsemble, precision: str, calibration_digest: str = "") -
 
         meta += (
             f"|ort{onnxruntime.__version__}|cal{calibration_digest}|int8v{INT8_VERSION}"
-            f"|tol{INT8_PATH_TOLERANCE_M}|pct{INT8_PERCENTILE}"
+            f"|tol{INT8_PATH_TOLERANCE_M}|pct{INT8_PERCENTILE}|rr{int(int8_reduce_range())}"
         )
     return hashlib.sha256(meta.encode()).hexdigest()[:24]
 
@@ -444,6 +446,7 @@ def quantize_int8(
             per_channel=True,
             activation_type=QuantType.QUInt8,
             weight_type=QuantType.QInt8,
+            reduce_range=int8_reduce_range(),
             calibrate_method=CalibrationMethod.Percentile,
             nodes_to_quantize=sorted(chosen),
             # a path's own Q/DQ pair on the shared input (then the float paths are rewired to the float input)
@@ -648,6 +651,46 @@ class OpenVinoEngine:
             return [np.array(req.get_tensor(name).data, copy=True) for name in ("mu", "var", "z")]
 
 
+@functools.cache
+def cpu_flags() -> frozenset[str]:
+    """The CPU's feature flags (Linux /proc/cpuinfo; empty where it cannot be read)."""
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("flags"):
+                return frozenset(line.split(":", 1)[1].split())
+    except OSError:  # pragma: no cover - not Linux
+        pass
+    return frozenset()
+
+
+VNNI_FLAGS = frozenset({"avx512_vnni", "avx_vnni", "amx_int8"})
+
+
+def int8_reduce_range() -> bool:
+    """Whether int8 weights are quantised to 7 bits (`quantize_static(reduce_range=True)`): on x86 CPUs without
+    VNNI, ONNX Runtime's uint8 x int8 convolutions add pairs of products in saturating 16-bit lanes
+    (onnxruntime's quantisation docs advise reduce_range there). Measured on an AMD EPYC with AVX2 only: 8-bit
+    weights moved the MobileNetV2 path's headway by 0.31 m (2-20 m) from fp32, 7-bit ones kept it within
+    `INT8_PATH_TOLERANCE_M`. With VNNI (or where the flags cannot be read) the weights keep 8 bits."""
+    flags = cpu_flags()
+    return bool(flags) and not (flags & VNNI_FLAGS)
+
+
+@functools.cache
+def openvino_bf16() -> bool:
+    """Whether OpenVINO's CPU plugin runs bf16 natively here (AMX or AVX-512 BF16: ``BF16`` among its
+    optimisation capabilities). Elsewhere (e.g. AVX2-only CPUs) it ignores a bf16 hint and runs fp32, so the
+    backends that would use bf16 use fp32 and say so (`backend_settings`, `ServedEnsemble.backend`)."""
+    if not openvino_available():
+        return False
+    import openvino as ov
+
+    try:
+        return "BF16" in ov.Core().get_property("CPU", "OPTIMIZATION_CAPABILITIES")
+    except Exception:  # noqa: BLE001 - a plugin that cannot say: assume no bf16 (fp32 is always right)
+        return False
+
+
 def openvino_available() -> bool:
     """Whether the openvino package imports (it is a dependency; a broken install falls back to ONNX Runtime)."""
     try:
@@ -687,7 +730,7 @@ class ServedEnsemble:
     ) -> None:
         """`onnx_path`: the export served below `BIG_BATCH` pairs; `big_batch_path`: the one served from there
         on (None: the same file)."""
-        self.settings = st = settings or ServeSettings()
+        self.settings = st = native_precision(settings or ServeSettings())
         self.onnx_path = Path(onnx_path)
         self.big_batch_path = Path(big_batch_path) if big_batch_path is not None else self.onnx_path
         self.spec = spec
@@ -922,11 +965,32 @@ class ServedEnsemble:
         return np.abs(mu - np.asarray(headway_m, dtype=np.float64)) / np.sqrt(var)
 
 
+def native_precision(st: ServeSettings) -> ServeSettings:
+    """`st`, with fp32 wherever it asks for bf16 on a CPU without native bf16 (`openvino_bf16`), and a warning:
+    OpenVINO would run fp32 there anyway, and the served model's name (`ServedEnsemble.backend`) says what
+    runs."""
+    import dataclasses
+
+    if "bf16" not in (st.precision, st.big_batch_precision) or openvino_bf16():
+        return st
+    warnings.warn(
+        "this CPU has no native bf16 (OpenVINO's CPU plugin lists no BF16 capability): bf16 is served as fp32",
+        stacklevel=3,
+    )
+    return dataclasses.replace(
+        st,
+        precision="fp32" if st.precision == "bf16" else st.precision,
+        big_batch_precision="fp32" if st.big_batch_precision == "bf16" else st.big_batch_precision,
+    )
+
+
 def backend_settings(backend: str, settings: ServeSettings | None = None) -> ServeSettings:
     """`settings` (threads, chunks, cache) with the engines and precisions of a served backend name:
     ``auto`` = ONNX Runtime fp32 below `BIG_BATCH` pairs and `OPENVINO_BIG_BATCH` from there on (ONNX Runtime
     fp32 with a warning when openvino does not import); ``onnx`` = ONNX Runtime at `settings.precision` for
-    every batch; ``openvino`` = OpenVINO bf16 for every batch."""
+    every batch; ``openvino`` = OpenVINO bf16 for every batch. On a CPU without native bf16 (`openvino_bf16`)
+    OpenVINO serves fp32 instead: measured on an AMD EPYC with AVX2 only, OpenVINO fp32 in 10-pair chunks
+    costs 1.6 CPU ms per pair against ONNX Runtime's 2.3, so big batches stay on OpenVINO."""
     import dataclasses
 
     st = settings or ServeSettings()
@@ -944,13 +1008,17 @@ def backend_settings(backend: str, settings: ServeSettings | None = None) -> Ser
             engine="onnx",
             precision="fp32",
             big_batch_engine=big_engine,
-            big_batch_precision=big_precision,
+            big_batch_precision=big_precision if openvino_bf16() else "fp32",
         )
     if backend == "onnx":
         return dataclasses.replace(st, engine="onnx", big_batch_engine=None, big_batch_precision=None)
     if backend == "openvino":
         return dataclasses.replace(
-            st, engine="openvino", precision="bf16", big_batch_engine=None, big_batch_precision=None
+            st,
+            engine="openvino",
+            precision="bf16" if openvino_bf16() else "fp32",
+            big_batch_engine=None,
+            big_batch_precision=None,
         )
     raise ValueError(
         f"unknown served backend {backend!r} (valid: {', '.join(b for b in BACKENDS if b != 'torch')})"
