@@ -226,6 +226,7 @@ def test_a_refused_study_leaves_no_worker_behind(tmp_path: Path) -> None:
     # abort terminates the started workers (it does not wait for their imports to finish)
     pool = LocalPool(2)
     pool.prestart()
+    pool._started()  # the prestart's thread has started them
     procs = list(pool._pool._processes.values())  # the executor's own handles (no public ones)
     assert len(procs) == 2
     pool.abort()

@@ -68,14 +68,27 @@ EPISODE_MODULES = (
 )
 
 
-def _exit_with_parent(parent_pid: int, poll_s: float = 0.5) -> None:
+def _exit_with_parent(poll_s: float = 0.5) -> None:
     """Exit this worker when the study process that started it is gone (kill -9 of the study's pid alone): a
     ProcessPoolExecutor worker holds its own end of the task queue, never sees it close, and would wait forever,
-    as an orphan holding its SUMO and its models. Its episode in flight is lost, as the study's kill loses it."""
+    as an orphan holding its SUMO and its models. Its episode in flight is lost, as the study's kill loses it.
+
+    The study is watched through multiprocessing's parent sentinel (a pipe whose other end only the study
+    holds: it reads end-of-file when the study dies), not through the parent pid: a fork server's worker is
+    the server's child, and the server itself lives on as long as any worker does."""
+    import multiprocessing as mp
     import threading
+    from multiprocessing.connection import wait
+
+    parent = mp.parent_process()
+    sentinel = getattr(parent, "sentinel", None)
+    parent_pid = os.getppid()
 
     def watch() -> None:
-        while True:
+        if sentinel is not None:
+            wait([sentinel])
+            os._exit(1)
+        while True:  # pragma: no cover - no sentinel (not started by multiprocessing): the parent pid
             time.sleep(poll_s)
             if os.getppid() != parent_pid:
                 os._exit(1)
@@ -88,7 +101,7 @@ def start_worker() -> None:
     import importlib
 
     init_worker()
-    _exit_with_parent(os.getppid())
+    _exit_with_parent()
     for name in EPISODE_MODULES:
         try:
             importlib.import_module(name)

@@ -15,7 +15,15 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any, Protocol
 
-from cosim.study.episode import RESULT_FILE, RUNNING_FILE, Task, run_task, start_worker, worker_ready
+from cosim.study.episode import (
+    EPISODE_MODULES,
+    RESULT_FILE,
+    RUNNING_FILE,
+    Task,
+    run_task,
+    start_worker,
+    worker_ready,
+)
 
 OnDone = Callable[[Task, dict[str, Any]], None]
 ENGINES = ("local", "ray")
@@ -74,6 +82,25 @@ def _written_result(task: Task) -> dict[str, Any] | None:
         return None
 
 
+def _worker_context() -> Any:
+    """The workers' start method: a fork server where the platform has one, else spawn.
+
+    The fork server is one fresh, single-threaded process that imports what an episode needs
+    (`EPISODE_MODULES`: libsumo, the loop, the renderer, ...; about 0.45 s of CPU) once, while this process
+    reads the study, and then forks each worker from that state: the workers start with the imports done,
+    instead of each repeating them (two workers on two cores competed with this process for the cores while
+    they did). A forked worker inherits no thread and no simulation: the server never runs one. Spawn
+    everywhere else (and where the server cannot start)."""
+    import multiprocessing as mp
+
+    if "forkserver" not in mp.get_all_start_methods():  # pragma: no cover - not on Linux / macOS
+        return mp.get_context("spawn")
+    ctx = mp.get_context("forkserver")
+    # the preload applies when the server starts (once per process; later calls change nothing)
+    ctx.set_forkserver_preload(list(EPISODE_MODULES))
+    return ctx
+
+
 class LocalPool:
     """A `spawn` process pool of `workers` processes; rebuilt when a worker dies, its tasks retried."""
 
@@ -83,28 +110,45 @@ class LocalPool:
         self.workers = workers
         self.max_attempts = max_attempts
         self._pool: Any = None
+        self._starting: Any = None  # a prestart's thread, until run / close / abort wait for it
+        self._idle = True  # no task in flight: the last `run` returned (or none ran)
 
     def _start(self) -> Any:
-        import multiprocessing as mp
         from concurrent.futures import ProcessPoolExecutor
 
-        os.environ.setdefault("OMP_NUM_THREADS", "1")  # inherited by the spawned workers before torch loads
-        return ProcessPoolExecutor(self.workers, mp_context=mp.get_context("spawn"), initializer=start_worker)
+        os.environ.setdefault("OMP_NUM_THREADS", "1")  # inherited by the workers before torch loads
+        return ProcessPoolExecutor(self.workers, mp_context=_worker_context(), initializer=start_worker)
 
     def prestart(self) -> None:
-        """Start the worker processes now (they import what an episode needs), before any task is known: the
-        caller goes on preparing the study meanwhile. A spawn pool starts one process per submit that finds no
-        idle worker, so one no-op task per worker starts them all."""
-        if self._pool is None:
-            self._pool = self._start()
-            for _ in range(self.workers):
-                self._pool.submit(worker_ready)
+        """Start the worker processes now, before any task is known: the caller goes on preparing the study
+        meanwhile. The pool starts one process per submit that finds no idle worker, so one no-op task per
+        worker starts them all; on a thread, because the first fork waits for the fork server's imports."""
+        import threading
+
+        if self._pool is None and self._starting is None:
+
+            def start() -> None:
+                pool = self._start()
+                for _ in range(self.workers):
+                    pool.submit(worker_ready)
+                self._pool = pool
+
+            self._starting = threading.Thread(target=start, name="pool-prestart", daemon=True)
+            self._starting.start()
+
+    def _started(self) -> None:
+        """Wait for a `prestart` in progress (its pool is then `_pool`)."""
+        if self._starting is not None:
+            self._starting.join()
+            self._starting = None
 
     def run(self, tasks: Sequence[Task], on_done: OnDone) -> None:
         from concurrent.futures import FIRST_COMPLETED, wait
         from concurrent.futures.process import BrokenProcessPool
         from dataclasses import replace
 
+        self._started()
+        self._idle = False
         todo = list(tasks)
         while todo:
             if self._pool is None:
@@ -147,16 +191,25 @@ class LocalPool:
                     (Path(t.out_dir) / RUNNING_FILE).unlink(missing_ok=True)
                 self._pool.shutdown(wait=False, cancel_futures=True)
                 self._pool = None
+        self._idle = True
 
     def close(self, wait: bool = True) -> None:
         """Stop the workers; `wait=False` returns at once (they exit while the caller writes the report; the
-        interpreter joins them at exit)."""
+        interpreter joins them at exit). After a `run` that returned, every worker is idle, its results
+        written: `wait=False` then stops them with SIGTERM instead of the pool's shutdown handshake, which
+        added about 0.25 s to the study's exit."""
+        self._started()
         if self._pool is not None:
+            idle = not wait and self._idle
+            procs = list(getattr(self._pool, "_processes", {}).values()) if idle else []
             self._pool.shutdown(wait=wait, cancel_futures=True)
+            for proc in procs:
+                proc.terminate()
             self._pool = None
 
     def abort(self) -> None:
         """Stop the workers at once, whatever they are doing (a study that never ran: nothing to lose)."""
+        self._started()
         if self._pool is not None:
             # the processes are the executor's own (no public handle); terminating them only breaks this pool
             procs = list(getattr(self._pool, "_processes", {}).values())

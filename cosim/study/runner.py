@@ -160,11 +160,13 @@ def run_study(
     ran = failed = 0
     prewarmed = False
     bar: _Progress | None = None
-    spare = engine != "local" or workers < default_workers()
+    # a prestarted pool's workers are still starting (the fork server imports the episode's modules): this
+    # process waits for them meanwhile, with a core to spare
+    spare = engine != "local" or workers < default_workers() or executor is not None
 
     def prewarm_when_free(left: int) -> None:
-        # the report's imports run on a core no worker needs: at once when the local workers leave one free (or
-        # run elsewhere), otherwise once fewer episodes are left than workers (the tail)
+        # the report's imports run on a core no worker needs: at once when the local workers leave one free, run
+        # elsewhere or are still starting, otherwise once fewer episodes are left than workers (the tail)
         nonlocal prewarmed
         if report and not prewarmed and (spare or left < workers):
             _prewarm_report_imports()
