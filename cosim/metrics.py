@@ -148,6 +148,14 @@ _ALL = (
     Metric("perception", "text", "perception provider", _R, "context"),
     Metric("weather", "text", "weather kind", _R, "context"),
     Metric("render", "bool", "images were rendered", _R, "context"),
+    Metric(
+        "inference",
+        "text",
+        "what ran the ensemble, e.g. `onnx fp32 < 8 pairs <= openvino bf16` (bf16 only on CPUs with it: the same "
+        "scenario's numbers differ between such CPUs; never compared by `cosim regress`); null without an ensemble",
+        _R,
+        "context",
+    ),
     Metric("report_alpha", "fraction", "miscoverage of the reported interval and box", _R, "context"),
     Metric("q_report", "1", "conformal quantile q(report_alpha) of the estimator's scores", _R, "context"),
     Metric(

@@ -367,6 +367,7 @@ def episode_extra(
         "seed": scenario.seed,
         "egos_n": len(loop.ego_ids) if loop is not None else 0,
         "render": render,
+        "inference": inference_backend(loop),
         "report_alpha": loop.settings.report_alpha if loop is not None else None,
         "q_report": loop.q_report if loop is not None else None,
         "end_reason": getattr(loop, "end_reason", None) if loop is not None and completed else None,
@@ -376,6 +377,16 @@ def episode_extra(
         "error": error,
         "total_wall_s": time.perf_counter() - t_start,
     }
+
+
+def inference_backend(loop: Any) -> str | None:
+    """What ran the ensemble (`ServedEnsemble.backend`, or ``torch`` eager); None without one."""
+    provider = getattr(loop, "provider", None)
+    est = getattr(provider, "estimator", None)
+    if est is None or getattr(provider, "ensemble", None) is None:  # the ensemble provider only
+        return None
+    backend = getattr(est, "backend", None)
+    return backend if isinstance(backend, str) else "torch"
 
 
 def perception_errors(loop: Any) -> dict[str, Any] | None:

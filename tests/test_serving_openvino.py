@@ -223,3 +223,24 @@ def test_auto_falls_back_to_onnx_runtime_when_openvino_does_not_import(monkeypat
         st = backend_settings("auto", ServeSettings(threads=1))
     assert (st.engine, st.big_engine, st.big_precision, st.chunk) == ("onnx", "onnx", "fp32", 5)
     assert dataclasses.replace(st, chunk_pairs=7).chunk == 7
+
+
+def test_the_run_names_what_served_the_ensemble(cache: Path, monkeypatch) -> None:
+    """metrics.json's `inference` (context, never compared by a suite): the served engines and precisions, with
+    bf16 only where this CPU has it; eager torch named as such; None without an ensemble."""
+    from types import SimpleNamespace
+
+    from cosim.providers import OracleProvider
+    from cosim.runfolder import inference_backend
+    from cosim.study.suite import comparable
+
+    monkeypatch.setenv("CONFORMAL_ACC_CACHE", str(cache))
+    auto = EnsembleProvider(n_egos=1, step_s=0.1)
+    assert (
+        inference_backend(SimpleNamespace(provider=auto))
+        == f"onnx fp32 < {BIG_BATCH} pairs <= openvino {NATIVE}"
+    )
+    eager = EnsembleProvider(n_egos=1, step_s=0.1, backend="torch")
+    assert inference_backend(SimpleNamespace(provider=eager)) == "torch"
+    assert inference_backend(SimpleNamespace(provider=OracleProvider())) is None
+    assert "inference" not in comparable({"inference": "onnx fp32", "min_gap_m": 3.0})

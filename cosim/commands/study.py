@@ -60,7 +60,7 @@ def register(subparsers: Any) -> None:
         "--engine",
         choices=ENGINES,
         default="local",
-        help="local: a spawn process pool on this machine (default); ray: Ray tasks (a local Ray instance, or "
+        help="local: a process pool on this machine (default); ray: Ray tasks (a local Ray instance, or "
         "the cluster at --ray-address)",
     )
     p.add_argument(

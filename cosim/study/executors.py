@@ -1,4 +1,4 @@
-"""Executors: run episode tasks in parallel behind one interface (a local spawn pool, or Ray).
+"""Executors: run episode tasks in parallel behind one interface (a local process pool, or Ray).
 
 ``executor.run(tasks, on_done)`` runs every task and calls ``on_done(task, result)`` in the calling process as each
 ends, in completion order. Workers are separate processes (libsumo runs one simulation per process), each with one
@@ -102,7 +102,8 @@ def _worker_context() -> Any:
 
 
 class LocalPool:
-    """A `spawn` process pool of `workers` processes; rebuilt when a worker dies, its tasks retried."""
+    """A process pool of `workers` processes (`_worker_context`); rebuilt when a worker dies, its tasks
+    retried."""
 
     def __init__(self, workers: int, max_attempts: int = MAX_ATTEMPTS) -> None:
         if workers < 1:

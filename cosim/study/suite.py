@@ -56,7 +56,8 @@ CASE_KEYS = (
 )
 TIMING_SUFFIXES = ("_ms", "_us", "_ms_median", "_us_median", "wall_s")
 TIMING_METRICS = frozenset({"wall_s", "total_wall_s", "realtime_factor", "episode_wall_s"})
-NOT_COMPARED = frozenset({"error", "render", "scenario"})
+NOT_COMPARED = frozenset({"error", "render", "scenario", "inference"})
+"""Context, not results: `inference` names the engine and precision, which depend on the CPU (bf16 or fp32)."""
 
 
 class SuiteError(ValueError):
