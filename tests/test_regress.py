@@ -58,11 +58,7 @@ def _suite(tmp: Path, body: str) -> Path:
         ),
         (
             f'[[case]]\nscenario = "{SUITE.parent.parent}/*.toml"\nexclude = ["nothing.toml"]\n',
-            r"case\[0\].exclude\[0\] matches none of the files of scenario",
-        ),
-        (
-            f'[[case]]\nscenario = "{SUITE.parent.parent}/hard_brake.toml"\nexclude = ["../hard_brake.toml"]\n',
-            r"case\[0\].exclude\[0\] matches none",
+            r"case\[0\].exclude\[0\] matches no file \(got 'nothing.toml'\)",
         ),
         (
             f'[[case]]\nscenario = "{SUITE.parent.parent}/hard_brake.toml"\nexclude = ["{SUITE.parent.parent}/hard_*.toml"]\n',
@@ -192,10 +188,10 @@ def test_shipped_suite_passes_and_a_moved_reference_fails(
     ref = read_reference(suite.reference_path)
     case = next(c for c in suite.cases if c.id.startswith("hard_brake/sumo_acc/"))
     p = tmp_path / "one.toml"
-    p.write_text(
-        SUITE.read_text()
-        .replace('scenario = "../*.toml"', f'scenario = "{case.scenario}"')
-        .replace('controllers = ["default", "sumo_acc"]', 'controllers = ["sumo_acc"]')
+    text = SUITE.read_text()
+    p.write_text(  # the shipped tolerances, one case
+        text[: text.index("[[case]]")]
+        + f'[[case]]\nscenario = "{case.scenario}"\ncontrollers = ["sumo_acc"]\nduration_s = {case.duration_s}\n'
     )
     moved = dict(ref[case.id])
     moved["min_gap_m"] = moved["min_gap_m"] * 1.5 + 5.0

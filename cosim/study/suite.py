@@ -230,9 +230,9 @@ def load_suite(path: str | Path) -> Suite:
             gone = {
                 Path(f).resolve() for f in glob.glob(str(Path(x) if Path(x).is_absolute() else p.parent / x))
             }
-            if not gone & set(files):
-                # a stale name would silently put the case it meant to leave out back in the suite
-                raise fail(f"{ck}.exclude[{j}]", f"matches none of the files of scenario {pattern!r}", x)
+            if not gone:
+                # a misspelt or stale name would silently put the case it meant to leave out back in the suite
+                raise fail(f"{ck}.exclude[{j}]", "matches no file", x)
             files = [f for f in files if f not in gone]
         if not files:
             raise fail(f"{ck}.exclude", f"leaves none of the files of scenario {pattern!r}", exclude)
