@@ -13,7 +13,6 @@ on stderr and returns 2, without a traceback.
 from __future__ import annotations
 
 import argparse
-import gc
 import importlib
 import os
 import signal
@@ -21,7 +20,7 @@ import sys
 import threading
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
-from typing import Any
+from typing import Any, NoReturn
 
 # The loop manages its own threads (the renderer plus one-intra-op-thread inference workers); OpenMP pools on top
 # oversubscribe the cores: the scale-50 check read 0.99-1.01x real time with OMP_NUM_THREADS=1 and 0.78x without
@@ -76,18 +75,36 @@ def main(argv: Sequence[str] | None = None) -> int:
     """The `cosim` command; returns its exit code."""
     if argv is None:  # the console script: the process ends with this command
         try:
-            return _main(sys.argv[1:])
+            code = _main(sys.argv[1:])
         except BrokenPipeError:
             # the reader of stdout left (`cosim scenarios | head`): no traceback; what the command wrote to files is
-            # complete. stdout goes to /dev/null so that the interpreter's own flush at exit does not fail again.
+            # complete. stdout goes to /dev/null so that the final flush does not fail again.
             devnull = os.open(os.devnull, os.O_WRONLY)
             os.dup2(devnull, sys.stdout.fileno())
-            return EXIT_BROKEN_PIPE
-        finally:
-            # the interpreter's final garbage collections walk every object of matplotlib, scipy, pyarrow...
-            # (about 0.15 s after a study); frozen objects are skipped, and nothing is left to collect
-            gc.freeze()
+            code = EXIT_BROKEN_PIPE
+        _exit(code)
     return _main(list(argv))
+
+
+def _exit(code: int) -> NoReturn:
+    """End the process as a normal exit does, without the interpreter's teardown of every module: non-daemon
+    threads are joined (thread and process pools shut down), the atexit handlers run and the standard streams
+    are flushed, then `os._exit`. The teardown cost 0.7 s after torch was imported (`cosim run` with the
+    ensemble) and 0.1 s after matplotlib (measured 2026-12-17), for nothing: each command has closed its files
+    by the time it returns. An exception out of the command exits the normal way (its traceback printed)."""
+    import atexit
+
+    shutdown = getattr(threading, "_shutdown", None)
+    if shutdown is None:  # pragma: no cover - an interpreter without it: the normal exit
+        sys.exit(code)
+    shutdown()
+    atexit._run_exitfuncs()
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except (OSError, ValueError):  # closed, or its reader left
+            pass
+    os._exit(code)
 
 
 def _main(argv: list[str]) -> int:

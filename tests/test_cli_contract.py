@@ -160,3 +160,28 @@ def test_calibration_commands_refuse_a_missing_model(
     assert main_of(["--model", str(tmp_path / "no_model"), "--no-save"]) == 2
     err = capsys.readouterr().err
     assert err.startswith("error: ") and "no_model" in err and "Traceback" not in err
+
+
+def test_the_console_exit_keeps_what_a_normal_exit_guarantees(tmp_path: Path) -> None:
+    """`cosim`'s fast exit (no module teardown) still joins non-daemon threads, runs the atexit handlers, flushes
+    the standard streams and returns the command's code."""
+    import subprocess
+    import sys
+
+    code = f"""
+import atexit, sys, threading, time
+from pathlib import Path
+from cosim.cli import _exit
+out = Path({str(tmp_path)!r})
+def late():
+    time.sleep(0.3)
+    (out / "thread.txt").write_text("done")
+threading.Thread(target=late).start()
+atexit.register(lambda: (out / "atexit.txt").write_text("ran"))
+sys.stdout.write("buffered, no newline")
+_exit(3)
+"""
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert p.returncode == 3, p.stderr
+    assert p.stdout == "buffered, no newline"
+    assert (tmp_path / "thread.txt").read_text() == "done" and (tmp_path / "atexit.txt").read_text() == "ran"
