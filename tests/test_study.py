@@ -646,3 +646,21 @@ def test_a_controller_without_the_axis_pairs_with_each_value_the_other_ran() -> 
     cells = controller_pairs(rows, ["controller.alpha", "weather.intensity"])
     assert len(cells) == 1 and cells[0]["episodes"] == 2
     assert cells[0]["min_gap_m"]["higher"] == 2
+
+
+def test_a_pool_made_later_gets_the_environment_of_then(monkeypatch) -> None:
+    """The workers fork from a fork server started with the first pool: each pool still hands its workers the
+    environment of the moment it was made (as spawned workers had), not the server's."""
+    import os
+
+    from cosim.study.executors import LocalPool
+
+    for value in ("first", "second"):
+        monkeypatch.setenv("CONFORMAL_ACC_TEST_ENV", value)
+        pool = LocalPool(1)
+        pool.prestart()
+        pool._started()
+        try:
+            assert pool._pool.submit(os.getenv, "CONFORMAL_ACC_TEST_ENV").result(timeout=120) == value
+        finally:
+            pool.close()

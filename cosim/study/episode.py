@@ -96,10 +96,15 @@ def _exit_with_parent(poll_s: float = 0.5) -> None:
     threading.Thread(target=watch, name="exit-with-parent", daemon=True).start()
 
 
-def start_worker() -> None:
-    """A local pool worker's initializer: `init_worker`, a watch on the parent, then the episode's imports."""
+def start_worker(environ: dict[str, str] | None = None) -> None:
+    """A local pool worker's initializer: the pool's environment (`environ`: the study process's when it made
+    the pool; a forked worker would otherwise inherit the fork server's, from when the server started),
+    `init_worker`, a watch on the parent, then the episode's imports."""
     import importlib
 
+    if environ is not None:
+        os.environ.clear()
+        os.environ.update(environ)
     init_worker()
     _exit_with_parent()
     for name in EPISODE_MODULES:

@@ -118,7 +118,10 @@ class LocalPool:
         from concurrent.futures import ProcessPoolExecutor
 
         os.environ.setdefault("OMP_NUM_THREADS", "1")  # inherited by the workers before torch loads
-        return ProcessPoolExecutor(self.workers, mp_context=_worker_context(), initializer=start_worker)
+        # the environment as it is now: a fork server started earlier in this process holds an older one
+        return ProcessPoolExecutor(
+            self.workers, mp_context=_worker_context(), initializer=start_worker, initargs=(dict(os.environ),)
+        )
 
     def prestart(self) -> None:
         """Start the worker processes now, before any task is known: the caller goes on preparing the study
