@@ -153,15 +153,19 @@ def _band_features(a: NDArray[np.uint8]) -> NDArray[np.float64]:
         "gx": np.abs(np.diff(g, axis=2)).mean(axis=2, dtype=np.float64),
         "gy": np.abs(np.diff(g, axis=1)).mean(axis=2, dtype=np.float64),
     }
-    out = [condition_features(a)]
-    edges = [round(f * h) for f in BAND_ROWS]
-    for r0, r1 in zip(edges[:-1], edges[1:]):
-        mean = rows["g"][:, r0:r1].mean(axis=1)
-        spread = np.sqrt(np.maximum(rows["g2"][:, r0:r1].mean(axis=1) - mean * mean, 0.0))
-        band = [mean, spread] + [rows[k][:, r0:r1].mean(axis=1) for k in ("sat", "lo", "gx")]
-        band.append(rows["gy"][:, r0 : min(r1, h - 1)].mean(axis=1))
-        out.append(np.stack(band, axis=1))
-    return np.concatenate(out, axis=1).astype(np.float64)
+    edges = np.array([round(f * h) for f in BAND_ROWS])
+    starts = edges[:-1]
+
+    def per_band(x: NDArray[np.float64], stops: NDArray[np.int64]) -> NDArray[np.float64]:
+        # the mean of each band's rows, all bands in one reduction (one call per statistic, not per band)
+        return np.add.reduceat(x, starts, axis=1) / (stops - starts)
+
+    mean = per_band(rows["g"], edges[1:])
+    spread = np.sqrt(np.maximum(per_band(rows["g2"], edges[1:]) - mean * mean, 0.0))
+    stats = [mean, spread] + [per_band(rows[k], edges[1:]) for k in ("sat", "lo", "gx")]
+    stats.append(per_band(rows["gy"], np.minimum(edges[1:], h - 1)))  # vertical differences: one row fewer
+    bands = np.stack(stats, axis=2).reshape(len(a), -1)  # band by band, its six statistics in order
+    return np.concatenate([condition_features(a), bands], axis=1).astype(np.float64)
 
 
 def image_dim(kind: str) -> int:
