@@ -78,7 +78,7 @@ def _suite(tmp: Path, body: str) -> Path:
         ),
         (
             f'[[case]]\nscenario = "{SUITE.parent.parent}/hard_brake.toml"\n[case.tolerances]\ndefault = {{ abs = 1 }}\n',
-            r"case\[0\].tolerances.default names no metric",
+            r"case\[0\].tolerances.default is the suite.s own",
         ),
     ],
 )

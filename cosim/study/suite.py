@@ -125,7 +125,18 @@ class Suite:
 
 
 def is_timing(metric: str) -> bool:
-    return metric in TIMING_METRICS or metric.endswith(TIMING_SUFFIXES)
+    return (
+        metric in TIMING_METRICS
+        or metric.endswith(TIMING_SUFFIXES)
+        or _metric_of(metric) in _timing_metrics()  # e.g. control_us_p99: no timing suffix
+    )
+
+
+@functools.cache
+def _timing_metrics() -> frozenset[str]:
+    from cosim.metrics import METRICS
+
+    return frozenset(m.name for m in METRICS.values() if m.kind == "timing")
 
 
 def _flat_tolerances(raw: Mapping[str, Any], prefix: str = "") -> list[tuple[str, Any]]:
@@ -185,12 +196,24 @@ def load_suite(path: str | Path) -> Suite:
                 vals[part] = float(v)
             if is_timing(metric):
                 raise fail(key, "is a timing metric: timing metrics are never compared", metric)
+            if metric == "default" and not default_ok:
+                raise fail(
+                    key,
+                    "is the suite's own ([tolerances] default): an entry's tolerances name metrics",
+                    t,
+                )
             if not (metric == "default" and default_ok) and not _is_known_metric(metric):
                 # a misspelt name would silently leave the metric it meant at the default tolerance
                 raise fail(
                     key,
                     "names no metric of `cosim run` (docs/metrics.md; per ego: egos.<id>.<metric>)",
                     metric,
+                )
+            never = _never_compared(metric)
+            if never:
+                # accepted before: `egos = { abs = 0.1 }` (read as "every per-ego metric") loosened nothing
+                raise fail(
+                    key, f"is never compared by a suite ({never}): a tolerance on it would do nothing", metric
                 )
             out[metric] = Tolerance(vals["abs"], vals["rel"])
         return out
@@ -342,6 +365,19 @@ def _is_known_metric(metric: str) -> bool:
 
     name = _metric_of(metric)
     return name in METRICS or name in TRAFFIC_KEYS
+
+
+def _never_compared(metric: str) -> str | None:
+    """Why a known metric name is never compared by a suite (a tolerance on it is a no-op), else None."""
+    from cosim.metrics import METRICS
+
+    name = _metric_of(metric)
+    m = METRICS.get(name)
+    if name in NOT_COMPARED:
+        return "context, not a result"
+    if m is not None and m.unit == "mapping":
+        return "a mapping; per ego: egos.<id>.<metric>" if name == "egos" else "a mapping, not a number"
+    return None
 
 
 def resolved_case(case: Case) -> Any:

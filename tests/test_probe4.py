@@ -1,0 +1,49 @@
+"""probe4: held-out suite files and studies on the fork-server pool (bugs found, each with its test)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from cosim.study.suite import SuiteError, load_suite
+
+ROOT = Path(__file__).resolve().parent.parent
+BASIC = ROOT / "sumo_scenarios" / "basic_follow.toml"
+
+
+def _suite(tmp: Path, body: str) -> Path:
+    p = tmp / "s.toml"
+    p.write_text(f'[[case]]\nscenario = "{BASIC}"\nperceptions = ["oracle"]\nduration_s = 2.0\n{body}')
+    return p
+
+
+@pytest.mark.parametrize(
+    "name",
+    [
+        "egos",  # the per-ego mapping: flattened to egos.<id>.<metric>, never compared itself
+        "collision_info",  # a mapping
+        "left_network",
+        "perception_errors",
+        "inference",  # context, never compared by a suite
+        "render",
+        "error",
+        "control_us_p99",  # a timing metric (cosim.metrics kind), though no timing suffix
+    ],
+)
+def test_tolerance_on_a_key_never_compared_is_refused(tmp_path: Path, name: str) -> None:
+    # accepted before: `egos = { abs = 0.1 }` read as "every per-ego metric" loosened nothing, silently
+    for where in ("[tolerances]", "[case.tolerances]"):
+        body = f"{where}\n{name} = {{ abs = 0.1 }}\n"
+        p = _suite(tmp_path, body) if where != "[tolerances]" else tmp_path / "t.toml"
+        if where == "[tolerances]":
+            p.write_text(f'{body}[[case]]\nscenario = "{BASIC}"\nperceptions = ["oracle"]\n')
+        with pytest.raises(SuiteError, match=rf"{p.name}: (case\[0\]\.)?tolerances\.{name} "):
+            load_suite(p)
+
+
+def test_an_entrys_default_tolerance_is_refused_as_the_suites_own(tmp_path: Path) -> None:
+    # it read "case[0].tolerances.default names no metric of `cosim run`"
+    p = _suite(tmp_path, "[case.tolerances]\ndefault = { abs = 0.1 }\n")
+    with pytest.raises(SuiteError, match=r"s.toml: case\[0\]\.tolerances\.default is the suite's own"):
+        load_suite(p)
