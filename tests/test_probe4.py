@@ -47,3 +47,39 @@ def test_an_entrys_default_tolerance_is_refused_as_the_suites_own(tmp_path: Path
     p = _suite(tmp_path, "[case.tolerances]\ndefault = { abs = 0.1 }\n")
     with pytest.raises(SuiteError, match=r"s.toml: case\[0\]\.tolerances\.default is the suite's own"):
         load_suite(p)
+
+
+PLATOON = ROOT / "sumo_scenarios" / "platoon.toml"
+
+
+@pytest.mark.parametrize(
+    ("scenario", "extra", "name", "message"),
+    [
+        # per_ego = false stores and compares no egos.<id>.* breakdown: the tolerance could never apply
+        (PLATOON, "per_ego = false\n", "egos.ego1.min_gap_m", r"per_ego = false"),
+        # a misspelt ego id: the breakdown it meant stayed at the suite's tolerance
+        (PLATOON, "", "egos.ego_1.min_gap_m", r"no ego 'ego_1'.*ego0, ego1, ego2"),
+        # one ego: a suite stores no per-ego breakdown for it (the aggregates are that ego's)
+        (BASIC, "", "egos.ego0.min_gap_m", r"no ego 'ego0'"),
+    ],
+)
+def test_an_entrys_per_ego_tolerance_that_could_never_apply_is_refused(
+    tmp_path: Path, scenario: Path, extra: str, name: str, message: str
+) -> None:
+    p = tmp_path / "s.toml"
+    p.write_text(
+        f'[[case]]\nscenario = "{scenario}"\nperceptions = ["oracle"]\n{extra}[case.tolerances]\n'
+        f"{name} = {{ abs = 0.1 }}\n"
+    )
+    with pytest.raises(SuiteError, match=rf"s.toml: case\[0\]\.tolerances\.{name} .*{message}"):
+        load_suite(p)
+
+
+def test_an_entrys_per_ego_tolerance_on_its_egos_is_kept(tmp_path: Path) -> None:
+    p = tmp_path / "s.toml"
+    p.write_text(
+        f'[[case]]\nscenario = "{PLATOON}"\nperceptions = ["oracle"]\n[case.tolerances]\n'
+        "egos.ego2.min_gap_m = { abs = 0.1 }\n"
+    )
+    (case,) = load_suite(p).cases
+    assert case.tolerances["egos.ego2.min_gap_m"].abs == 0.1

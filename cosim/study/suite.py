@@ -291,11 +291,14 @@ def load_suite(path: str | Path) -> Suite:
         backend = c.get("backend")
         if backend is not None and backend not in BACKENDS:
             raise fail(f"{ck}.backend", f"must be one of {', '.join(BACKENDS)}", backend)
+        ego_ids: list[str] = []  # the egos whose per-ego breakdowns this entry stores (scenarios of 2+ egos)
         for f in files:
             try:
                 s = load_scenario(f)
             except ScenarioError as exc:
                 raise SuiteError(f"{where}: {ck}.scenario: {exc}") from None
+            if len(s.egos) > 1:
+                ego_ids.extend(e.id for e in s.egos if e.id not in ego_ids)
             if dur is not None and abs(dur / s.step_s - round(dur / s.step_s)) > 1e-6 * max(
                 1.0, dur / s.step_s
             ):
@@ -343,6 +346,25 @@ def load_suite(path: str | Path) -> Suite:
                             )
                         cases[cid] = case
                         where_case[cid] = ck
+        for metric in case_tol:
+            # a per-ego tolerance that no case of the entry stores would silently do nothing
+            if not metric.startswith("egos.") or metric == _metric_of(metric):
+                continue
+            ego = metric[len("egos.") : -len(_metric_of(metric)) - 1]
+            if not per_ego:
+                raise fail(
+                    f"{ck}.tolerances.{metric}",
+                    "is a per-ego breakdown, and this entry has per_ego = false (only the aggregates are compared)",
+                    metric,
+                )
+            if ego not in ego_ids:
+                egos = ", ".join(ego_ids[:8]) + (", ..." if len(ego_ids) > 8 else "")
+                raise fail(
+                    f"{ck}.tolerances.{metric}",
+                    f"names no ego '{ego}' of this entry's scenarios with several egos (per-ego breakdowns are "
+                    f"stored for those only: {egos or 'none here'})",
+                    metric,
+                )
     return Suite(name=name, path=p, tolerances=tolerances, cases=tuple(cases.values()))
 
 
