@@ -83,3 +83,14 @@ def test_an_entrys_per_ego_tolerance_on_its_egos_is_kept(tmp_path: Path) -> None
     )
     (case,) = load_suite(p).cases
     assert case.tolerances["egos.ego2.min_gap_m"].abs == 0.1
+
+
+@pytest.mark.parametrize("where", ["[tolerances]", "[case.tolerances]"])
+def test_one_tolerance_written_quoted_and_dotted_is_refused(tmp_path: Path, where: str) -> None:
+    # TOML reads the two spellings as different keys; the later silently replaced the earlier
+    both = '"egos.ego1.min_gap_m" = { abs = 0.1 }\negos.ego1.min_gap_m = { abs = 0.5 }\n'
+    case = f'[[case]]\nscenario = "{PLATOON}"\nperceptions = ["oracle"]\n'
+    p = tmp_path / "s.toml"
+    p.write_text(f"{where}\n{both}{case}" if where == "[tolerances]" else f"{case}{where}\n{both}")
+    with pytest.raises(SuiteError, match=r"s.toml: (case\[0\]\.)?tolerances\.egos\.ego1\.min_gap_m .*twice"):
+        load_suite(p)

@@ -186,6 +186,8 @@ def load_suite(path: str | Path) -> Suite:
         out: dict[str, Tolerance] = {}
         for metric, t in _flat_tolerances(raw):
             key = f"{where_key}.{metric}"
+            if metric in out:  # TOML reads "a.b" and a.b as two keys; the later silently replaced the earlier
+                raise fail(key, "is given twice (quoted and as dotted keys)", t)
             if not isinstance(t, Mapping) or set(t) - {"abs", "rel"} or not t:
                 raise fail(key, "must be a table { abs = ..., rel = ... }", t)
             vals = {}
