@@ -125,7 +125,18 @@ class Suite:
 
 
 def is_timing(metric: str) -> bool:
-    return metric in TIMING_METRICS or metric.endswith(TIMING_SUFFIXES)
+    return (
+        metric in TIMING_METRICS
+        or metric.endswith(TIMING_SUFFIXES)
+        or _metric_of(metric) in _timing_metrics()  # e.g. control_us_p99: no timing suffix
+    )
+
+
+@functools.cache
+def _timing_metrics() -> frozenset[str]:
+    from cosim.metrics import METRICS
+
+    return frozenset(m.name for m in METRICS.values() if m.kind == "timing")
 
 
 def _flat_tolerances(raw: Mapping[str, Any], prefix: str = "") -> list[tuple[str, Any]]:
@@ -175,6 +186,8 @@ def load_suite(path: str | Path) -> Suite:
         out: dict[str, Tolerance] = {}
         for metric, t in _flat_tolerances(raw):
             key = f"{where_key}.{metric}"
+            if metric in out:  # TOML reads "a.b" and a.b as two keys; the later silently replaced the earlier
+                raise fail(key, "is given twice (quoted and as dotted keys)", t)
             if not isinstance(t, Mapping) or set(t) - {"abs", "rel"} or not t:
                 raise fail(key, "must be a table { abs = ..., rel = ... }", t)
             vals = {}
@@ -185,12 +198,24 @@ def load_suite(path: str | Path) -> Suite:
                 vals[part] = float(v)
             if is_timing(metric):
                 raise fail(key, "is a timing metric: timing metrics are never compared", metric)
+            if metric == "default" and not default_ok:
+                raise fail(
+                    key,
+                    "is the suite's own ([tolerances] default): an entry's tolerances name metrics",
+                    t,
+                )
             if not (metric == "default" and default_ok) and not _is_known_metric(metric):
                 # a misspelt name would silently leave the metric it meant at the default tolerance
                 raise fail(
                     key,
                     "names no metric of `cosim run` (docs/metrics.md; per ego: egos.<id>.<metric>)",
                     metric,
+                )
+            never = _never_compared(metric)
+            if never:
+                # accepted before: `egos = { abs = 0.1 }` (read as "every per-ego metric") loosened nothing
+                raise fail(
+                    key, f"is never compared by a suite ({never}): a tolerance on it would do nothing", metric
                 )
             out[metric] = Tolerance(vals["abs"], vals["rel"])
         return out
@@ -268,11 +293,14 @@ def load_suite(path: str | Path) -> Suite:
         backend = c.get("backend")
         if backend is not None and backend not in BACKENDS:
             raise fail(f"{ck}.backend", f"must be one of {', '.join(BACKENDS)}", backend)
+        ego_ids: list[str] = []  # the egos whose per-ego breakdowns this entry stores (scenarios of 2+ egos)
         for f in files:
             try:
                 s = load_scenario(f)
             except ScenarioError as exc:
                 raise SuiteError(f"{where}: {ck}.scenario: {exc}") from None
+            if len(s.egos) > 1:
+                ego_ids.extend(e.id for e in s.egos if e.id not in ego_ids)
             if dur is not None and abs(dur / s.step_s - round(dur / s.step_s)) > 1e-6 * max(
                 1.0, dur / s.step_s
             ):
@@ -320,6 +348,25 @@ def load_suite(path: str | Path) -> Suite:
                             )
                         cases[cid] = case
                         where_case[cid] = ck
+        for metric in case_tol:
+            # a per-ego tolerance that no case of the entry stores would silently do nothing
+            if not metric.startswith("egos.") or metric == _metric_of(metric):
+                continue
+            ego = metric[len("egos.") : -len(_metric_of(metric)) - 1]
+            if not per_ego:
+                raise fail(
+                    f"{ck}.tolerances.{metric}",
+                    "is a per-ego breakdown, and this entry has per_ego = false (only the aggregates are compared)",
+                    metric,
+                )
+            if ego not in ego_ids:
+                egos = ", ".join(ego_ids[:8]) + (", ..." if len(ego_ids) > 8 else "")
+                raise fail(
+                    f"{ck}.tolerances.{metric}",
+                    f"names no ego '{ego}' of this entry's scenarios with several egos (per-ego breakdowns are "
+                    f"stored for those only: {egos or 'none here'})",
+                    metric,
+                )
     return Suite(name=name, path=p, tolerances=tolerances, cases=tuple(cases.values()))
 
 
@@ -342,6 +389,19 @@ def _is_known_metric(metric: str) -> bool:
 
     name = _metric_of(metric)
     return name in METRICS or name in TRAFFIC_KEYS
+
+
+def _never_compared(metric: str) -> str | None:
+    """Why a known metric name is never compared by a suite (a tolerance on it is a no-op), else None."""
+    from cosim.metrics import METRICS
+
+    name = _metric_of(metric)
+    m = METRICS.get(name)
+    if name in NOT_COMPARED:
+        return "context, not a result"
+    if m is not None and m.unit == "mapping":
+        return "a mapping; per ego: egos.<id>.<metric>" if name == "egos" else "a mapping, not a number"
+    return None
 
 
 def resolved_case(case: Case) -> Any:
