@@ -124,14 +124,18 @@ def test_a_case_id_collision_is_refused_not_silently_dropped(tmp_path: Path) -> 
     # two files with one stem: the second case vanished (one reference for two scenarios)
     p = _suite(tmp_path, '[[case]]\nscenario = "a/x.toml"\n[[case]]\nscenario = "b/x.toml"\n')
     with pytest.raises(
-        SuiteError, match=r"case\[1\].scenario gives case id 'x/safe_tube/oracle/seed3' again"
+        SuiteError,
+        match=r"case\[1\].scenario gives case id 'x/safe_tube/oracle/seed3' again.*differing: scenario\)",
     ):
         load_suite(p)
     # the same file cut to two durations: the second one was dropped
     p = _suite(
         tmp_path, '[[case]]\nscenario = "a/x.toml"\n[[case]]\nscenario = "a/x.toml"\nduration_s = 2.0\n'
     )
-    with pytest.raises(SuiteError, match=r"case\[1\].scenario gives case id .* differently from case\[0\]"):
+    with pytest.raises(
+        SuiteError,
+        match=r"case\[1\].scenario gives case id .* differently from case\[0\].*differing: duration_s\)",
+    ):
         load_suite(p)
     # two globs that meet, and "default" naming a listed controller, are one case, as before
     p = _suite(

@@ -109,16 +109,20 @@ def regress_command(args: argparse.Namespace) -> int:
             return 1
         merged = {**(stored or {}), **now}  # with --case: the other cases' references stay as they were
         write_reference(suite.reference_path, merged)
-        what = f"{len(now)} cases" if not args.case else f"{len(now)} of {len(whole.cases)} cases (--case)"
+        what = _cases(len(now)) if not args.case else f"{len(now)} of {_cases(len(whole.cases))} (--case)"
         print(f"{suite.name}: {what} in {wall:.0f} s; references written to {suite.reference_path}")
         return 0
     assert reference is not None
     diffs = compare(suite, reference, now)
     if diffs:
-        cases = len({d.case for d in diffs})
+        # stale reference cases (no longer in the suite) are listed in the table, not counted among the cases run
+        cases = len({d.case for d in diffs} & set(now))
+        stale = len({d.case for d in diffs} - set(now))
         print(format_table(diffs))
         print(
-            f"{suite.name}: {cases} of {len(now)} cases out of tolerance ({len(diffs)} metrics) in {wall:.0f} s"
+            f"{suite.name}: {cases} of {_cases(len(now))} out of tolerance ({len(diffs)} metrics"
+            + (f"; {stale} reference case{'s' if stale != 1 else ''} not in the suite" if stale else "")
+            + f") in {wall:.0f} s"
         )
         if args.keep is not None:
             from cosim.study.suite import case_folder
@@ -128,5 +132,9 @@ def regress_command(args: argparse.Namespace) -> int:
                     f"  rerun {case}: cosim run {shlex.quote(str(args.keep / case_folder(case) / 'scenario.toml'))}"
                 )
         return 1
-    print(f"{suite.name}: {len(now)} cases within tolerance in {wall:.0f} s")
+    print(f"{suite.name}: {_cases(len(now))} within tolerance in {wall:.0f} s")
     return 0
+
+
+def _cases(n: int) -> str:
+    return f"{n} case" if n == 1 else f"{n} cases"

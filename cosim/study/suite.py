@@ -339,11 +339,17 @@ def load_suite(path: str | Path) -> Suite:
                                 continue  # two globs that meet, or "default" naming a listed one: one case
                             # another file with the same stem, or the same one cut or rendered otherwise: one
                             # of them would silently replace the other's reference
+                            differ = ", ".join(
+                                f.name
+                                for f in dataclasses.fields(Case)
+                                if f.name not in ("id", "controller", "perception", "seed")
+                                and getattr(prev, f.name) != getattr(case, f.name)
+                            )
                             raise fail(
                                 f"{ck}.scenario",
                                 f"gives case id {cid!r} again, differently from {where_case[cid]} "
-                                f"({cases[cid].scenario}): case ids (<scenario stem>/<controller>/<perception>/"
-                                "seed<N>) must be unique",
+                                f"({cases[cid].scenario}; differing: {differ}): case ids (<scenario stem>/"
+                                "<controller>/<perception>/seed<N>) must be unique",
                                 pattern,
                             )
                         cases[cid] = case
