@@ -116,8 +116,8 @@ def regress_command(args: argparse.Namespace) -> int:
     diffs = compare(suite, reference, now)
     if diffs:
         # stale reference cases (no longer in the suite) are listed in the table, not counted among the cases run
-        cases = len({d.case for d in diffs} & set(now))
-        stale = len({d.case for d in diffs} - set(now))
+        differing = {d.case for d in diffs}
+        cases, stale = len(differing & set(now)), len(differing - set(now))
         print(format_table(diffs))
         print(
             f"{suite.name}: {cases} of {_cases(len(now))} out of tolerance ({len(diffs)} metrics"
@@ -127,7 +127,7 @@ def regress_command(args: argparse.Namespace) -> int:
         if args.keep is not None:
             from cosim.study.suite import case_folder
 
-            for case in sorted({d.case for d in diffs} & {c.id for c in suite.cases}):
+            for case in sorted(differing & set(suite.by_id)):
                 print(
                     f"  rerun {case}: cosim run {shlex.quote(str(args.keep / case_folder(case) / 'scenario.toml'))}"
                 )

@@ -204,19 +204,22 @@ class LocalPool:
         added about 0.25 s to the study's exit."""
         self._started()
         if self._pool is not None:
-            idle = not wait and self._idle
-            procs = list(getattr(self._pool, "_processes", {}).values()) if idle else []
+            procs = self._processes() if not wait and self._idle else []
             self._pool.shutdown(wait=wait, cancel_futures=True)
             for proc in procs:
                 proc.terminate()
             self._pool = None
 
+    def _processes(self) -> list[Any]:
+        """The pool's worker processes: the executor's own (it has no public handle); terminating them only
+        breaks this pool."""
+        return list(getattr(self._pool, "_processes", {}).values())
+
     def abort(self) -> None:
         """Stop the workers at once, whatever they are doing (a study that never ran: nothing to lose)."""
         self._started()
         if self._pool is not None:
-            # the processes are the executor's own (no public handle); terminating them only breaks this pool
-            procs = list(getattr(self._pool, "_processes", {}).values())
+            procs = self._processes()
             for proc in procs:
                 proc.terminate()
             self._pool.shutdown(wait=False, cancel_futures=True)

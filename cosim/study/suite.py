@@ -112,7 +112,7 @@ class Suite:
         """The metric's tolerance in `case` (its id; None: the suite's own): the case's tolerances first, then
         the suite's; a per-ego breakdown ``egos.<id>.<metric>`` takes its metric's unless the breakdown itself
         is named."""
-        own = self._by_id.get(case) if case is not None else None
+        own = self.by_id.get(case) if case is not None else None
         for table in (own.tolerances if own is not None else {}, self.tolerances):
             for name in (metric, _metric_of(metric)):
                 if name in table:
@@ -120,7 +120,8 @@ class Suite:
         return self.tolerances["default"]
 
     @functools.cached_property
-    def _by_id(self) -> dict[str, Case]:
+    def by_id(self) -> dict[str, Case]:
+        """The cases by id."""
         return {c.id: c for c in self.cases}
 
 
@@ -498,12 +499,12 @@ def run_suite(
             total=len(tasks), desc="cases", unit="case", file=sys.stderr, disable=not progress, leave=False
         )
 
-        per_ego = {c.id: c.per_ego for c in suite.cases}
-
         def on_done(task: Task, result: dict[str, Any]) -> None:
             m = result.get("metrics")
             out[task.episode_id] = (
-                comparable(m, per_ego[task.episode_id]) if m else {"error": result.get("error") or "failed"}
+                comparable(m, suite.by_id[task.episode_id].per_ego)
+                if m
+                else {"error": result.get("error") or "failed"}
             )
             bar.update(1)
 
