@@ -88,21 +88,42 @@ def _dashes(line: NDArray[np.float64], style: MarkingStyle) -> list[NDArray[np.f
     period = style.dash_m + style.gap_m
     starts = np.arange(0.5 * style.gap_m, total - 1e-6, period)
     ends = np.minimum(starts + style.dash_m, total)
-    quads = []
     half = 0.5 * style.width_m
-    for s0, s1 in zip(starts, ends):
-        # A dash may bend around a vertex: sample its ends and any vertices inside it, then build a thin strip.
-        inner = arc[(arc > s0) & (arc < s1)]
-        s = np.concatenate([[s0], inner, [s1]])
-        pts = np.stack([np.interp(s, arc, line[:, 0]), np.interp(s, arc, line[:, 1])], axis=1)
-        if len(pts) < 2 or s1 - s0 < 1e-3:
+    # Most dashes lie on one straight piece of the line (no shape point inside): those are one quad each,
+    # built for all of them at once with the same float operations as `_offset` on their two end points
+    # (bit for bit: a network's geometry is built at the first episode of every study worker).
+    inner = np.searchsorted(arc, ends, side="left") - np.searchsorted(arc, starts, side="right")
+    x0, y0 = np.interp(starts, arc, line[:, 0]), np.interp(starts, arc, line[:, 1])
+    x1, y1 = np.interp(ends, arc, line[:, 0]), np.interp(ends, arc, line[:, 1])
+    ux, uy = x1 - x0, y1 - y0
+    norm = np.hypot(ux, uy)
+    with np.errstate(invalid="ignore", divide="ignore"):  # zero-length dashes are skipped below
+        ux, uy = ux / norm, uy / norm
+    # left normal (-uy, ux); vertices right0, right1, left1, left0
+    quads_2pt = np.stack(
+        [
+            np.stack([x0 + -half * -uy, y0 + -half * ux], axis=1),
+            np.stack([x1 + -half * -uy, y1 + -half * ux], axis=1),
+            np.stack([x1 + half * -uy, y1 + half * ux], axis=1),
+            np.stack([x0 + half * -uy, y0 + half * ux], axis=1),
+        ],
+        axis=1,
+    )[:, None]
+    quads: list[NDArray[np.float64]] = []
+    for k, (s0, s1) in enumerate(zip(starts.tolist(), ends.tolist())):
+        if s1 - s0 < 1e-3:
             continue
-        if len(pts) > 2:
-            # A dash across a shape point that is (nearly) straight stays one quad: one polygon to fill.
-            chord = pts[-1] - pts[0]
-            normal = np.array([-chord[1], chord[0]]) / max(float(np.hypot(*chord)), 1e-9)
-            if np.max(np.abs((pts[1:-1] - pts[0]) @ normal)) < 0.02:
-                pts = pts[[0, -1]]
+        if inner[k] == 0:
+            quads.append(quads_2pt[k])
+            continue
+        # A dash may bend around a vertex: sample its ends and any vertices inside it, then build a thin strip.
+        s = np.concatenate([[s0], arc[(arc > s0) & (arc < s1)], [s1]])
+        pts = np.stack([np.interp(s, arc, line[:, 0]), np.interp(s, arc, line[:, 1])], axis=1)
+        # A dash across a shape point that is (nearly) straight stays one quad: one polygon to fill.
+        chord = pts[-1] - pts[0]
+        normal = np.array([-chord[1], chord[0]]) / max(float(np.hypot(*chord)), 1e-9)
+        if np.max(np.abs((pts[1:-1] - pts[0]) @ normal)) < 0.02:
+            pts = pts[[0, -1]]
         quads.append(_strip_quads(_offset(pts, half), _offset(pts, -half)))
     return quads
 

@@ -16,8 +16,6 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from perception.jsonio import write_json
-
 RESULT_FILE = "result.json"
 RUNNING_FILE = "running.json"
 
@@ -65,6 +63,12 @@ EPISODE_MODULES = (
     "cosim.study.traffic",
     "cosim.controllers",
     "cosim.providers",
+    # imported lazily by the first episode otherwise (about 0.05 s of it): a scripted lead, the numpy.ma that
+    # np.median pulls in, SUMO's XML readers
+    "cosim.manoeuvres",
+    "numpy.ma",
+    "xml.parsers.expat",
+    "perception.relative_speed",
 )
 
 
@@ -168,6 +172,8 @@ def episode_metrics(scenario: Any, *, render: bool = True) -> dict[str, Any]:
 
 def run_task(task: Task) -> dict[str, Any]:
     """Worker entry point: run the episode, write result.json atomically, return the result."""
+    from perception.jsonio import write_json  # here: `cosim study` imports this module before numpy
+
     init_worker()
     out = Path(task.out_dir)
     out.mkdir(parents=True, exist_ok=True)

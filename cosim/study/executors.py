@@ -130,6 +130,14 @@ class LocalPool:
         import threading
 
         if self._pool is None and self._starting is None:
+            ctx = _worker_context()
+            if ctx.get_start_method() == "forkserver":
+                # the server process now, not when the thread gets the GIL: its imports are the long pole of
+                # a study's start (about 0.45 s), so they begin a few ms into the command (measured: 0.2 s
+                # earlier than from the thread)
+                import multiprocessing.forkserver
+
+                multiprocessing.forkserver.ensure_running()
 
             def start() -> None:
                 pool = self._start()

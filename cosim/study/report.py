@@ -220,10 +220,9 @@ def _fmt(v: Any, spec: str = ".2f") -> str:
 
 
 def _figures(out: Path, rows: Sequence[Mapping[str, Any]], meta: Mapping[str, Any]) -> dict[str, str]:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    # the object API, not pyplot: no GUI backend machinery to import (0.26 s less CPU, which a 2-worker study
+    # pays while its workers run) and no global figure registry to close
+    from matplotlib.figure import Figure
 
     figdir = out / FIGURES
     figdir.mkdir(exist_ok=True)
@@ -234,7 +233,8 @@ def _figures(out: Path, rows: Sequence[Mapping[str, Any]], meta: Mapping[str, An
         ("min_gap_m", "min gap (m)", "min_gap_cdf.png"),
         ("min_ttc_s", "min time to collision (s)", "min_ttc_cdf.png"),
     ):
-        fig, ax = plt.subplots(figsize=(6, 3.6))
+        fig = Figure(figsize=(6, 3.6))
+        ax = fig.subplots()
         drawn = False
         for c in controllers:
             xs, ys = ecdf([e[key] for e in eps if e["controller"] == c and e[key] is not None])
@@ -254,7 +254,6 @@ def _figures(out: Path, rows: Sequence[Mapping[str, Any]], meta: Mapping[str, An
         # serial after a study's last episode)
         fig.subplots_adjust(left=0.1, right=0.98, bottom=0.14, top=0.97)
         fig.savefig(figdir / fname, dpi=110)
-        plt.close(fig)
         made[key] = f"{FIGURES}/{fname}"
     axes = list(meta.get("axes", []))
     if len(axes) >= 2 and eps:
@@ -264,7 +263,8 @@ def _figures(out: Path, rows: Sequence[Mapping[str, Any]], meta: Mapping[str, An
         if 1 < len(v1) <= 40 and 1 < len(v2) <= 40:
             import numpy as np
 
-            fig, axs = plt.subplots(1, len(controllers), figsize=(4.2 * len(controllers), 3.6), squeeze=False)
+            fig = Figure(figsize=(4.2 * len(controllers), 3.6))
+            axs = fig.subplots(1, len(controllers), squeeze=False)
             top = max(
                 (e["min_gap_m"] for e in eps if e["min_gap_m"] is not None), default=1.0
             )  # one colour scale
@@ -296,7 +296,6 @@ def _figures(out: Path, rows: Sequence[Mapping[str, Any]], meta: Mapping[str, An
                 fig.colorbar(im, ax=ax, label="mean min gap (m)")
             fig.subplots_adjust(left=0.5 / fig.get_figwidth(), right=0.97, bottom=0.15, top=0.92, wspace=0.45)
             fig.savefig(figdir / "heatmap_min_gap.png", dpi=110)
-            plt.close(fig)
             made["heatmap"] = f"{FIGURES}/heatmap_min_gap.png"
     return made
 

@@ -277,10 +277,8 @@ def _prewarm_report_imports() -> None:
 
     def work() -> None:
         try:
-            import matplotlib
-
-            matplotlib.use("Agg")
-            import matplotlib.pyplot  # noqa: F401
+            import matplotlib.backends.backend_agg  # noqa: F401 - what `Figure.savefig` draws PNGs with
+            import matplotlib.figure  # noqa: F401
             import pyarrow.parquet  # noqa: F401
         except Exception:  # noqa: BLE001 - a failed prewarm only means the report imports them itself
             pass
