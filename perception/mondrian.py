@@ -4,7 +4,7 @@ group is read from the image itself, never told by the simulator.
 Pieces, each usable alone:
 
 - :func:`image_features`: a few cheap statistics of a stereo pair (brightness of sky and road, contrast, edge
-  energy, colour of the sky, fine-grain noise), numpy only, about 10 us per pair.
+  energy, colour of the sky, fine-grain noise), numpy only, about 90 us per pair (8-image chunks, one core).
 - :class:`ConditionClassifier`: a softmax regression on those features, trained on the training split with the
   generator's weather labels; at inference it sees only the pixels. Groups are its predicted classes.
 - :class:`MondrianCalibration`: sorted nonconformity scores per group (Vovk's Mondrian conformal predictor:
@@ -91,8 +91,19 @@ def image_features(left: NDArray[np.uint8], right: NDArray[np.uint8] | None = No
         return np.concatenate(
             [image_features(x[i : i + FEATURE_CHUNK]) for i in range(0, len(x), FEATURE_CHUNK)]
         )
-    img = x.astype(np.float32)
-    luma = 0.299 * img[..., 0] + 0.587 * img[..., 1] + 0.114 * img[..., 2]
+    return condition_features_of_planes(channel_planes(x))
+
+
+def channel_planes(x: NDArray[np.uint8]) -> NDArray[np.uint8]:
+    """(3, B, H, W) contiguous copies of the channels of (B, H, W, 3) images: arithmetic on a strided channel view
+    runs without SIMD, so the statistics read planes (the same values in the same order: the same bits)."""
+    return np.ascontiguousarray(np.moveaxis(x, -1, 0))
+
+
+def condition_features_of_planes(planes: NDArray[np.uint8]) -> NDArray[np.float64]:
+    """:func:`image_features` of images given as `channel_planes`."""
+    red, green, blue = (planes[c].astype(np.float32) for c in range(3))
+    luma = 0.299 * red + 0.587 * green + 0.114 * blue
     h = luma.shape[1]
     top, bottom = slice(0, int(0.4 * h)), slice(int(0.6 * h), h)
     sky, road = luma[:, top], luma[:, bottom]
@@ -105,11 +116,11 @@ def image_features(left: NDArray[np.uint8], right: NDArray[np.uint8] | None = No
             luma.std(axis=(1, 2)),
             (luma < 40.0).mean(axis=(1, 2)),
             (luma > 200.0).mean(axis=(1, 2)),
-            (img[:, top, :, 2] - img[:, top, :, 0]).mean(axis=(1, 2)),
+            (blue[:, top] - red[:, top]).mean(axis=(1, 2)),
             gx.mean(axis=(1, 2)),
             d2.mean(axis=(1, 2)),
             sky.std(axis=(1, 2)),
-            np.maximum(img[..., 0] - 0.5 * (img[..., 1] + img[..., 2]) - 60.0, 0.0).mean(axis=(1, 2)),
+            np.maximum(red - 0.5 * (green + blue) - 60.0, 0.0).mean(axis=(1, 2)),
         ],
         axis=1,
     )

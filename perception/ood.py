@@ -137,9 +137,10 @@ def band_features(left: NDArray[np.uint8], right: NDArray[np.uint8]) -> NDArray[
 
 
 def _band_features(a: NDArray[np.uint8]) -> NDArray[np.float64]:
-    from perception.mondrian import image_features as condition_features
+    from perception.mondrian import channel_planes, condition_features_of_planes
 
-    c0, c1, c2 = a[..., 0], a[..., 1], a[..., 2]
+    planes = channel_planes(a)  # contiguous channels, shared with the classifier's statistics
+    c0, c1, c2 = planes[0], planes[1], planes[2]
     # the channel reductions by hand: numpy's reductions over a trailing axis of length 3 are slow
     g = (c0.astype(np.float32) + c1 + c2) * np.float32(1.0 / (3.0 * 255.0))
     sat = np.maximum(np.maximum(c0, c1), c2) - (lo := np.minimum(np.minimum(c0, c1), c2))
@@ -165,7 +166,7 @@ def _band_features(a: NDArray[np.uint8]) -> NDArray[np.float64]:
     stats = [mean, spread] + [per_band(rows[k], edges[1:]) for k in ("sat", "lo", "gx")]
     stats.append(per_band(rows["gy"], np.minimum(edges[1:], h - 1)))  # vertical differences: one row fewer
     bands = np.stack(stats, axis=2).reshape(len(a), -1)  # band by band, its six statistics in order
-    return np.concatenate([condition_features(a), bands], axis=1).astype(np.float64)
+    return np.concatenate([condition_features_of_planes(planes), bands], axis=1).astype(np.float64)
 
 
 def image_dim(kind: str) -> int:
