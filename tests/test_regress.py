@@ -49,6 +49,15 @@ def _suite(tmp: Path, body: str) -> Path:
             r"case\[0\].duration_s must be a whole number of steps, step_s = 0.1 s \(got 4.05\)",
         ),
         (
+            f'[[case]]\nscenario = "{SUITE.parent.parent}/hard_brake.toml"\nduration_s = 600.0\n',
+            r"case\[0\].duration_s is longer than the scenario's duration_s \(\d+ s, hard_brake.toml\): it only cuts "
+            r"a scenario short \(got 600.0\)",
+        ),
+        (
+            f'[[case]]\nscenario = "{SUITE.parent.parent}/*.toml"\nduration_s = 600.0\n',
+            r"case\[0\].duration_s is longer than every scenario's duration_s",
+        ),
+        (
             '[tolerances]\nmin_gap_m = { abs = -1 }\n[[case]]\nscenario = "x"\n',
             r"tolerances.min_gap_m.abs must be",
         ),

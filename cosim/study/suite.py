@@ -295,6 +295,10 @@ def load_suite(path: str | Path) -> Suite:
         if backend is not None and backend not in BACKENDS:
             raise fail(f"{ck}.backend", f"must be one of {', '.join(BACKENDS)}", backend)
         ego_ids: list[str] = []  # the egos whose per-ego breakdowns this entry stores (scenarios of 2+ egos)
+        longest: tuple[float, str] = (
+            0.0,
+            "",
+        )  # the entry's longest scenario: a duration_s beyond it cuts nothing
         for f in files:
             try:
                 s = load_scenario(f)
@@ -302,6 +306,7 @@ def load_suite(path: str | Path) -> Suite:
                 raise SuiteError(f"{where}: {ck}.scenario: {exc}") from None
             if len(s.egos) > 1:
                 ego_ids.extend(e.id for e in s.egos if e.id not in ego_ids)
+            longest = max(longest, (s.duration_s, f.name))
             if dur is not None and abs(dur / s.step_s - round(dur / s.step_s)) > 1e-6 * max(
                 1.0, dur / s.step_s
             ):
@@ -355,6 +360,14 @@ def load_suite(path: str | Path) -> Suite:
                             )
                         cases[cid] = case
                         where_case[cid] = ck
+        if dur is not None and files and dur > longest[0]:
+            # it only cuts scenarios short: longer than every scenario of the entry, it would silently change nothing
+            raise fail(
+                f"{ck}.duration_s",
+                f"is longer than {'the' if len(files) == 1 else 'every'} scenario's duration_s "
+                f"({longest[0]:g} s, {longest[1]}): it only cuts a scenario short",
+                dur,
+            )
         for metric in case_tol:
             # a per-ego tolerance that no case of the entry stores would silently do nothing
             if not metric.startswith("egos.") or metric == _metric_of(metric):
