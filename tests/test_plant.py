@@ -40,3 +40,22 @@ def test_propagate_tube_recursion_and_containment():
             assert np.all(np.abs(x - xs[i + 1]) <= rs[i + 1] + 1e-9)
     with pytest.raises(ValueError, match="shape"):
         propagate_tube([1.0, 2.0], [0, 0, 0], [0.0], 1.0)
+
+
+def test_propagate_tube_is_the_matrix_recursion_bit_for_bit():
+    """The scalar recursion equals x+ = A x + B a, r+ = |A| r in the matrix form exactly (not to a tolerance):
+    the MPC's and the recorded tube must not move when the implementation gets faster."""
+    rng = np.random.default_rng(11)
+    for k in range(400):
+        xbar0 = rng.normal(size=3) * [20.0, 3.0, 10.0] + [30.0, 0.0, 15.0]
+        r0 = np.abs(rng.normal(size=3))
+        accels = rng.normal(size=25) * 2.0
+        steps = 0.1 if k % 2 else [0.05] + [0.2] * 24  # uniform and safe_tube's short first step
+        xs, rs = propagate_tube(xbar0, r0, accels, steps)
+        x, r = xbar0.copy(), r0.copy()
+        for i, h in enumerate([steps] * 25 if isinstance(steps, float) else steps):
+            A, B = kinematic_matrices(h)
+            x = A @ x + B * accels[i]
+            r = np.abs(A) @ r
+            np.testing.assert_array_equal(xs[i + 1], x)
+            np.testing.assert_array_equal(rs[i + 1], r)
