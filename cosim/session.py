@@ -20,7 +20,7 @@ import os
 import shutil
 import tempfile
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import cached_property
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -231,6 +231,10 @@ class SumoSession:
         self._collided: set[str] = set()
         self._dims: dict[str, tuple[float, float, float]] = {}
         self._context_range: dict[str, float] = {}
+        self._poses: dict[str, Any] = {}
+        """Each vehicle's pose at `_poses_at` (SUMO's clock): a vehicle in the context of many egos (a platoon)
+        is built once per step, not once per ego."""
+        self._poses_at = math.nan
         self._cut_in_done = False
         self.cut_in_landed: bool | None = None if scenario.traffic.cut_in is None else False
         """After the cut-in time: whether the cutter became the target ego's leader."""
@@ -592,23 +596,30 @@ class SumoSession:
         pos_k, ang_k = ts.constants.VAR_POSITION, ts.constants.VAR_ANGLE
         ego_pose = None
         others: list[VehiclePose] = []
+        now = ts.simulation.getTime()
+        if now != self._poses_at:
+            self._poses, self._poses_at = {}, now
+        poses = self._poses
         for vid, val in ctx.items():
-            try:
-                length, width, height = self._dimensions(vid)
-            except ts.TraCIException:
-                continue  # removed since the last step (the context still lists it): not on the road any more
-            yaw = math.radians(90.0 - val[ang_k])
-            fx, fy = val[pos_k]
-            pose = VehiclePose(
-                vid=vid,
-                x=fx - 0.5 * length * math.cos(yaw),
-                y=fy - 0.5 * length * math.sin(yaw),
-                yaw_rad=yaw,
-                length_m=length,
-                width_m=width,
-                height_m=height,
-                is_lead=vid == lead,
-            )
+            pose = poses.get(vid)
+            if pose is None:
+                try:
+                    length, width, height = self._dimensions(vid)
+                except ts.TraCIException:
+                    continue  # removed since the last step (the context still lists it): not on the road any more
+                yaw = math.radians(90.0 - val[ang_k])
+                fx, fy = val[pos_k]
+                pose = poses[vid] = VehiclePose(
+                    vid=vid,
+                    x=fx - 0.5 * length * math.cos(yaw),
+                    y=fy - 0.5 * length * math.sin(yaw),
+                    yaw_rad=yaw,
+                    length_m=length,
+                    width_m=width,
+                    height_m=height,
+                )
+            if vid == lead:
+                pose = replace(pose, is_lead=True)
             if vid == ego_id:
                 ego_pose = pose
             else:

@@ -180,6 +180,33 @@ def test_three_egos_in_one_lane() -> None:
         assert sim.ssm("ego2")["min_ttc_s"] == math.inf  # ego2 falls back: nothing closes in
 
 
+def test_scene_poses_are_shared_per_step_with_each_egos_own_lead() -> None:
+    """A vehicle in several egos' scenes is built once per step (the cache): the same pose for every ego, the lead
+    flag only on that ego's own leader, new poses after a step."""
+    s = scenario("platoon")
+    with SumoSession(s) as sim:
+        for _ in range(3):
+            for e in sim.ego_ids:
+                sim.apply_acceleration(e, 0.5)
+            sim.step()
+            scenes = {e: sim.scene(e, 200.0) for e in sim.ego_ids}
+            leads = {e: [o.vid for o in scenes[e][1] if o.is_lead] for e in sim.ego_ids}
+            assert leads == {"ego0": ["lead"], "ego1": ["ego0"], "ego2": ["ego1"]}
+            poses = {
+                e: {o.vid: dataclasses.replace(o, is_lead=False) for o in scenes[e][1]} for e in sim.ego_ids
+            }
+            for e in sim.ego_ids:
+                poses[e][e] = scenes[e][0]
+            for vid in ("lead", "ego0", "ego1", "ego2"):
+                seen = [poses[e][vid] for e in sim.ego_ids if vid in poses[e]]
+                assert len(seen) >= 2 and all(p == seen[0] for p in seen)
+                fx, fy = libsumo.vehicle.getPosition(vid)
+                yaw = seen[0].yaw_rad
+                assert (seen[0].x, seen[0].y) == pytest.approx(
+                    (fx - 0.5 * seen[0].length_m * math.cos(yaw), fy - 0.5 * seen[0].length_m * math.sin(yaw))
+                )
+
+
 def test_scene_poses_follow_the_conventions() -> None:
     with SumoSession(scenario("ring_stop_and_go")) as sim:
         for _ in range(5):
