@@ -29,6 +29,10 @@ LEAD_STYLES = ("training", "unseen")
 
 _SHIFT = 4  # fixed-point bits of the vertex coordinates handed to cv2 (1/16 px)
 _ONE = float(1 << _SHIFT)
+# A quad's four "in front of the clip plane" flags read as the bytes of one uint32 (little-endian: vertex 0 lowest)
+_ALL_IN = np.uint32(0x01010101)
+_CLIP_03 = np.uint32(0x00010100)  # vertices 1, 2 in front: the 0-3 edge is behind
+_CLIP_12 = np.uint32(0x01000001)  # vertices 0, 3 in front: the 1-2 edge is behind
 
 LEAD_RGB = (58.0, 74.0, 110.0)
 """The lead's body colour in training conditions (slate blue; red tail lights stand out on it)."""
@@ -265,27 +269,40 @@ class StereoRenderer:
         runs of consecutive quads of one strip are merged into one polygon: far fewer edges for cv2 to fill.
         """
         ox, oy, hx, hy = frame
-        zx = (polys - np.array([ox, oy])) @ np.array([[hx, hy], [hy, -hx]])
-        z, x = zx[..., 0], zx[..., 1]
+        # into the rig frame (depth z along the heading, x to the right): the products and sums of the rotation
+        # written out (the same bits as the matrix product, fewer numpy calls: this runs per ego per frame)
+        d = polys - np.array([ox, oy])
+        dx, dy = d[..., 0], d[..., 1]
+        z = dx * hx + dy * hy
+        x = dx * hy - dy * hx
         zc = self._ground_clip_z
         inside = z > zc
-        full = inside.all(axis=1)
-        partial = inside.any(axis=1) & ~full & (z.max(axis=1) > self._ground_min_z)
-        if polys.shape[1] == 4 and partial.any():
+        k = polys.shape[1]
+        if k == 4:
+            # one code per quad from its four flags (bytes of a uint32): all in, none in, or a clip pattern
+            code = np.ascontiguousarray(inside).view("<u4").ravel()
+            full = code == _ALL_IN
+            cand = np.flatnonzero((code != 0) & ~full)
+        else:
+            full = inside.all(axis=1)
+            cand = np.flatnonzero(inside.any(axis=1) & ~full)
+        partial_idx = cand[z[cand].max(axis=1) > self._ground_min_z] if len(cand) else cand
+        if k == 4 and len(partial_idx):
             # Strip quads crossing the clip plane with one edge (0-3 or 1-2) behind it stay quads when clipped:
             # slide the two hidden vertices along their long edges to the plane, vectorised.
-            for back, front, pattern in (
-                ((0, 3), (1, 2), (False, True, True, False)),
-                ((1, 2), (0, 3), (True, False, False, True)),
-            ):
-                m = partial & np.all(inside == np.array(pattern), axis=1)
-                if m.any():
+            pcode = code[partial_idx]
+            keep = np.ones(len(partial_idx), dtype=bool)
+            for back, front, pattern in (((0, 3), (1, 2), _CLIP_03), ((1, 2), (0, 3), _CLIP_12)):
+                hit = pcode == pattern
+                if hit.any():
+                    m = partial_idx[hit]
                     for b, f_ in zip(back, front):
                         t = (zc * 1.0000001 - z[m, b]) / (z[m, f_] - z[m, b])
                         x[m, b] += t * (x[m, f_] - x[m, b])
                         z[m, b] = zc * 1.0000001
-                    full |= m
-                    partial &= ~m
+                    full[m] = True
+                    keep &= ~hit
+            partial_idx = partial_idx[keep]
         if layers is None:
             layers = np.zeros(len(polys), dtype=np.int64)
         groups: list[tuple[int, Any, Any]] = []
@@ -293,13 +310,14 @@ class StereoRenderer:
         nf = len(pos)
         if nf:
             inv = self._f / z[pos]
-            uv = np.empty((nf, polys.shape[1], 3))
-            uv[..., 0] = self._cx + (x[pos] + self._half_b) * inv
-            uv[..., 1] = uv[..., 0] - 2.0 * self._half_b * inv
-            uv[..., 2] = self._cy + self._mh * inv
-            q = np.rint(uv * _ONE).astype(np.int32)
-            pl = np.ascontiguousarray(q[..., [0, 2]])
-            pr = np.ascontiguousarray(q[..., [1, 2]])
+            u_left = self._cx + (x[pos] + self._half_b) * inv
+            u_right = u_left - 2.0 * self._half_b * inv
+            v = np.rint((self._cy + self._mh * inv) * _ONE)
+            pl = np.empty((nf, k, 2), dtype=np.int32)
+            pr = np.empty((nf, k, 2), dtype=np.int32)
+            pl[..., 0] = np.rint(u_left * _ONE)
+            pr[..., 0] = np.rint(u_right * _ONE)
+            pl[..., 1] = pr[..., 1] = v
             lay = layers[pos]
             if strips is None:
                 for layer in np.unique(lay).tolist():
@@ -308,24 +326,25 @@ class StereoRenderer:
             else:
                 sid = strips[pos]
                 breaks = np.flatnonzero((np.diff(pos) != 1) | (np.diff(sid) != 0)) + 1
-                bounds = [0, *breaks.tolist(), nf]
-                lay_l = lay.tolist()
-                singles: dict[int, list[int]] = {}
+                starts = np.concatenate([[0], breaks])
+                ends = np.concatenate([breaks, [nf]])
+                one = ends - starts == 1
+                # single quads (dashes) gathered per layer, in the order their layers first appear
+                s_idx = starts[one]
+                s_lay = lay[s_idx]
+                for layer in dict.fromkeys(s_lay.tolist()):
+                    sel = s_idx[s_lay == layer]
+                    groups.append((layer, pl[sel], pr[sel]))
                 runs: dict[int, tuple[list[NDArray[np.int32]], list[NDArray[np.int32]]]] = {}
-                for a, b in zip(bounds[:-1], bounds[1:]):
-                    if b - a == 1:
-                        singles.setdefault(lay_l[a], []).append(a)
-                    else:
-                        # Quad vertices are right_i, right_i+1, left_i+1, left_i: walk up the right side,
-                        # back down the left side.
-                        rl, rr = runs.setdefault(lay_l[a], ([], []))
-                        rl.append(np.concatenate([pl[a:b, 0], pl[b - 1, 1:3], pl[a:b, 3][::-1]]))
-                        rr.append(np.concatenate([pr[a:b, 0], pr[b - 1, 1:3], pr[a:b, 3][::-1]]))
-                for layer, idx in singles.items():
-                    groups.append((layer, pl[idx], pr[idx]))
+                for a, b in zip(starts[~one].tolist(), ends[~one].tolist()):
+                    # Quad vertices are right_i, right_i+1, left_i+1, left_i: walk up the right side,
+                    # back down the left side.
+                    rl, rr = runs.setdefault(int(lay[a]), ([], []))
+                    rl.append(np.concatenate([pl[a:b, 0], pl[b - 1, 1:3], pl[a:b, 3][::-1]]))
+                    rr.append(np.concatenate([pr[a:b, 0], pr[b - 1, 1:3], pr[a:b, 3][::-1]]))
                 for layer, (rl, rr) in runs.items():
                     groups.append((layer, rl, rr))
-        for i in np.flatnonzero(partial).tolist():
+        for i in partial_idx.tolist():
             clipped = _clip_near(np.stack([x[i], np.full(len(x[i]), self._mh), z[i]], axis=1), zc)
             if len(clipped) >= 3:
                 cl, cr = self._to_pixels(clipped)
