@@ -44,7 +44,7 @@ def propagate_tube(
         raise ValueError(f"xbar0 and r0 must have shape (3,), got {x.shape} and {r.shape}")
     steps = _steps(dt, a.size)
     # x+ = A x + B a and r+ = |A| r written out on Python floats: the same products and sums in the same order
-    # as the matrix form (bit for bit, tested against it), 8x faster than 3x3 numpy products per step; the loop
+    # as the matrix form (bit for bit where numpy uses no fused multiply-add; tested), 8x faster than 3x3 numpy products per step; the loop
     # propagates every ego's planned tube each step (the MPC and the recorded tube clearance)
     d, dv, v = (float(t) for t in x)
     rd, rdv, rv = (float(t) for t in r)

@@ -42,9 +42,11 @@ def test_propagate_tube_recursion_and_containment():
         propagate_tube([1.0, 2.0], [0, 0, 0], [0.0], 1.0)
 
 
-def test_propagate_tube_is_the_matrix_recursion_bit_for_bit():
-    """The scalar recursion equals x+ = A x + B a, r+ = |A| r in the matrix form exactly (not to a tolerance):
-    the MPC's and the recorded tube must not move when the implementation gets faster."""
+def test_propagate_tube_is_the_matrix_recursion():
+    """The scalar recursion is x+ = A x + B a, r+ = |A| r in the matrix form, to the last bits: the same products
+    and sums (bit for bit where numpy's 3 x 3 products use no fused multiply-add, as on the AVX2 CPU where this
+    was written; an FMA kernel rounds once per product-sum, hence the 1e-13 m here), so the MPC's and the
+    recorded tube do not move when the implementation gets faster."""
     rng = np.random.default_rng(11)
     for k in range(400):
         xbar0 = rng.normal(size=3) * [20.0, 3.0, 10.0] + [30.0, 0.0, 15.0]
@@ -57,5 +59,5 @@ def test_propagate_tube_is_the_matrix_recursion_bit_for_bit():
             A, B = kinematic_matrices(h)
             x = A @ x + B * accels[i]
             r = np.abs(A) @ r
-            np.testing.assert_array_equal(xs[i + 1], x)
-            np.testing.assert_array_equal(rs[i + 1], r)
+            np.testing.assert_allclose(xs[i + 1], x, rtol=0.0, atol=1e-13)
+            np.testing.assert_allclose(rs[i + 1], r, rtol=0.0, atol=1e-13)
