@@ -43,9 +43,9 @@ def propagate_tube(
     if x.shape != (3,) or r.shape != (3,):
         raise ValueError(f"xbar0 and r0 must have shape (3,), got {x.shape} and {r.shape}")
     steps = _steps(dt, a.size)
-    # x+ = A x + B a and r+ = |A| r written out on Python floats: the same products and sums in the same order
-    # as the matrix form (bit for bit where numpy uses no fused multiply-add; tested), 8x faster than 3x3 numpy products per step; the loop
-    # propagates every ego's planned tube each step (the MPC and the recorded tube clearance)
+    # x+ = A x + B a and r+ = |A| r written out on Python floats: the same products and sums in the same order as
+    # the matrix form (bit for bit where numpy uses no fused multiply-add; tested), 8x faster than 3x3 numpy
+    # products per step; the loop propagates every ego's planned tube each step (the MPC, the recorded clearance)
     d, dv, v = (float(t) for t in x)
     rd, rdv, rv = (float(t) for t in r)
     xs_l = [(d, dv, v)]
