@@ -22,7 +22,8 @@ def register(subparsers: Any) -> None:
         "With --controllers A B and one folder: the episodes of controller A against those of B at the same\n"
         "perception, weather, seed and axis values, within one study (A is 'before').\n\n"
         "exit codes: 0 compared; 2 a folder without results.parquet, different axes, no episode finished in\n"
-        "both, or --controllers naming one controller twice or one the study lacks.",
+        "both, --controllers naming one controller twice or one the study lacks, or --out\n"
+        "naming a file of a study folder (its results.parquet, report.md, ...: write the table beside them).",
         epilog="examples:\n"
         "  cosim study sumo_scenarios/studies/braking_lead.toml --out runs/before\n"
         "  # ... change the code or the controller settings, then:\n"
@@ -56,6 +57,29 @@ def _error(msg: str) -> int:
     return EXIT_BAD_INPUT
 
 
+_STUDY_OWNED = ("study.json", "results.parquet", "summary.json", "sampler.json", "report.md")
+"""What `cosim study` writes at the top of its folder (beside `episodes/` and `figures/`)."""
+
+
+def _study_file(out: Path) -> str | None:
+    """Why --out would overwrite a file of a study folder (its results, an episode's record), or None: the
+    comparison may sit beside them (`runs/after/compare.md`), never in their place."""
+    from cosim.study import STUDY_FILE
+    from cosim.study.results import RESULTS_FILE
+
+    path = out.resolve()
+    for folder in path.parents:
+        if (folder / STUDY_FILE).is_file() or (folder / RESULTS_FILE).is_file():
+            rel = path.relative_to(folder).parts
+            if rel[0] in ("episodes", "figures") or (len(rel) == 1 and rel[0] in _STUDY_OWNED):
+                return (
+                    f"--out {out}: a file of the study folder {folder} ({'/'.join(rel)}), which the comparison "
+                    f"would overwrite: give another name (e.g. {folder / 'compare.md'})"
+                )
+            return None
+    return None
+
+
 def compare_command(args: argparse.Namespace) -> int:
     from cosim.errors import InputError, check_out_dir
     from cosim.study.compare import compare_controllers, compare_studies, format_comparison
@@ -68,15 +92,33 @@ def compare_command(args: argparse.Namespace) -> int:
             return _error(str(exc))
         if args.out.is_dir():
             return _error(f"--out {args.out} is a folder: give a file name")
+        owned = _study_file(args.out)
+        if owned is not None:
+            return _error(owned)
     if (args.after is None) == (args.controllers is None):
         return _error("give two study folders, or one with --controllers A B")
     if args.controllers is not None and args.controllers[0] == args.controllers[1]:  # paired with itself
         return _error(f"--controllers names {args.controllers[0]} twice: give two different controllers")
     folders = [args.before] if args.after is None else [args.before, args.after]
+    if len(folders) == 2 and table_path(folders[0]).resolve() == table_path(folders[1]).resolve():
+        # compared, as a self-check: but every pair ties with itself, a table of no change (p = 1) that could read
+        # as evidence when the second folder was a slip
+        print(
+            f"note: {args.before} and {args.after} are the same study folder: every episode pairs with itself "
+            "(no change by construction)",
+            file=sys.stderr,
+        )
     rows, axes = [], []
     for folder in folders:
         path = table_path(folder)
         if not path.is_file():
+            from cosim.study import STUDY_FILE
+
+            if (path.parent / STUDY_FILE).is_file():  # as `cosim report` says it
+                return _error(
+                    f"{path}: no such file yet ({path.parent} holds a study that has not finished: run its "
+                    "`cosim study` command again to finish it; the table is written at the end)"
+                )
             return _error(f"{path}: no such file (is {folder} a study folder?)")
         try:
             table, meta = read_table(path)

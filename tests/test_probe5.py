@@ -1,0 +1,93 @@
+"""probe5: held-out inputs for `cosim compare`, `cosim report` and the study samplers (bugs found, each with its
+test). The study folders are written directly (a results table and study.json), so nothing here runs SUMO."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from cosim.cli import main
+from cosim.study.results import RESULTS_FILE, write_table
+
+AXIS = "ego[0].gap_m"
+
+
+def _folder(
+    tmp: Path, name: str, *, fingerprint: str = "f00d", gaps: tuple[float, ...] = (30.0, 60.0)
+) -> Path:
+    """A finished study folder: study.json and results.parquet of one controller over one axis."""
+    d = tmp / name
+    d.mkdir()
+    rows = [
+        {
+            "episode_id": f"{name}{i}",
+            AXIS: g,
+            "controller": "safe_tube",
+            "perception": "oracle",
+            "weather": "clear",
+            "seed": 0,
+            "ego_id": "ego0",
+            "status": "ok",
+            "error": None,
+            "scenario_file": f"episodes/{name}{i}/scenario.toml",
+            "d_s_m": 10.0,
+            "collision": False,
+            "min_gap_m": g / 2,
+            "min_ttc_s": 5.0,
+            "below_ds": False,
+            "robustness": g / 2 - 10.0,
+            "coverage_steps": 30.0,
+            "interval_covered": 30.0,
+            "box_covered": 30.0,
+        }
+        for i, g in enumerate(gaps)
+    ]
+    meta = {"name": "p", "axes": [AXIS], "sampler": {"kind": "grid"}, "fingerprint": fingerprint}
+    write_table(d / RESULTS_FILE, rows, meta)
+    (d / "study.json").write_text(
+        json.dumps({"name": "p", "fingerprint": fingerprint, "study_file": "p.toml"})
+    )
+    return d
+
+
+@pytest.mark.parametrize("target", ["results.parquet", "study.json", "episodes/x/result.json"])
+def test_compare_out_onto_a_file_of_a_study_folder_is_refused(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], target: str
+) -> None:
+    # `cosim compare A B --out A/results.parquet` wrote the markdown table over A's results: the study was lost
+    a, b = _folder(tmp_path, "a"), _folder(tmp_path, "b")
+    out = a / target
+    out.parent.mkdir(parents=True, exist_ok=True)
+    if not out.exists():
+        out.write_text("{}")
+    before = out.read_bytes()
+    assert main(["compare", str(a), str(b), "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert f"--out {out}" in err and "study folder" in err
+    assert out.read_bytes() == before
+    # a new file beside the study's own (the README's `runs/after/compare.md`) is still fine
+    assert main(["compare", str(a), str(b), "--out", str(a / "compare.md")]) == 0
+    assert (a / "compare.md").read_text().startswith("Comparison:")
+
+
+def test_compare_a_folder_with_itself_says_so(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    # it printed a table of zero changes with p = 1 everywhere and nothing else: "no change" from a slip. Still
+    # compared (test_study.py uses it as a self-check), with a note on stderr
+    a = _folder(tmp_path, "a")
+    for other in (a, a / RESULTS_FILE, tmp_path / "." / "a"):
+        assert main(["compare", str(a), str(other)]) == 0
+        captured = capsys.readouterr()
+        assert "the same study folder" in captured.err and "(0 / 0, p 1)" in captured.out
+
+
+def test_compare_an_unfinished_study_says_it_has_not_finished(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # it asked "is P a study folder?" of a study folder whose table is written at the end (as `cosim report` says)
+    a, p = _folder(tmp_path, "a"), _folder(tmp_path, "p")
+    (p / RESULTS_FILE).unlink()
+    assert main(["compare", str(a), str(p)]) == 2
+    err = capsys.readouterr().err
+    assert "has not finished" in err and str(p / RESULTS_FILE) in err
