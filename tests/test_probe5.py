@@ -91,3 +91,36 @@ def test_compare_an_unfinished_study_says_it_has_not_finished(
     assert main(["compare", str(a), str(p)]) == 2
     err = capsys.readouterr().err
     assert "has not finished" in err and str(p / RESULTS_FILE) in err
+
+
+def test_report_refuses_the_table_of_another_study(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # a results.parquet copied from another study rebuilt that study's report in this folder without a word
+    a = _folder(tmp_path, "a", fingerprint="aaaa")
+    other = _folder(tmp_path, "o", fingerprint="bbbb")
+    (a / RESULTS_FILE).write_bytes((other / RESULTS_FILE).read_bytes())
+    assert main(["report", str(a)]) == 2
+    err = capsys.readouterr().err
+    assert str(a / RESULTS_FILE) in err and "bbbb" in err and "aaaa" in err
+    assert not (a / "report.md").exists()
+    # its own table rebuilds
+    assert main(["report", str(other)]) == 0
+
+
+def test_report_names_a_corrupt_sampler_json(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    # it read "a/results.parquet: cannot rebuild the report (JSONDecodeError: ...)": the wrong file
+    a = _folder(tmp_path, "a")
+    (a / "sampler.json").write_text("{bad")
+    assert main(["report", str(a)]) == 2
+    err = capsys.readouterr().err
+    assert f"error: {a / 'sampler.json'}: " in err and "results.parquet" not in err
+
+
+def test_report_names_the_path_it_cannot_write(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    # figures/ a file (or not writable): it read "a/results.parquet: cannot rebuild the report (FileExistsError...)"
+    a = _folder(tmp_path, "a")
+    (a / "figures").write_text("not a folder")
+    assert main(["report", str(a)]) == 2
+    err = capsys.readouterr().err
+    assert f"error: {a / 'figures'}: " in err and "cannot write" in err

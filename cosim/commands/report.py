@@ -14,7 +14,8 @@ def register(subparsers: Any) -> None:
         help="rebuild a study's report (report.md, summary.json, figures) from its results.parquet",
         description="Rebuild DIR/report.md, DIR/summary.json and DIR/figures/ from DIR/results.parquet (and\n"
         "DIR/sampler.json for a cross-entropy study). Nothing is run.\n\n"
-        "exit codes: 0 written; 2 DIR holds no results.parquet or it cannot be read.",
+        "exit codes: 0 written; 2 DIR holds no results.parquet, it cannot be read or is another study's\n"
+        "(study.json), sampler.json is damaged, or a report file cannot be written (the file is named).",
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     p.add_argument(
@@ -27,6 +28,7 @@ def register(subparsers: Any) -> None:
 
 
 def report_command(args: argparse.Namespace) -> int:
+    from cosim.errors import InputError
     from cosim.study.report import rebuild
     from cosim.study.results import table_path
 
@@ -46,6 +48,9 @@ def report_command(args: argparse.Namespace) -> int:
         return 2
     try:
         summary = rebuild(args.dir)
+    except InputError as exc:  # the file at fault, named
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
     except (OSError, ValueError, KeyError) as exc:
         print(f"error: {path}: cannot rebuild the report ({type(exc).__name__}: {exc})", file=sys.stderr)
         return 2

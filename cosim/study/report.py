@@ -526,10 +526,68 @@ def write_report(
 
 
 def rebuild(out: Path) -> dict[str, Any]:
-    """`cosim report DIR`: summary.json, report.md and figures again from results.parquet (and sampler.json)."""
-    from cosim.study.results import RESULTS_FILE, read_table
+    """`cosim report DIR`: summary.json, report.md and figures again from results.parquet (and sampler.json).
 
-    rows, meta = read_table(Path(out) / RESULTS_FILE)
-    sampler_path = Path(out) / "sampler.json"
-    sampler = json.loads(sampler_path.read_text()) if sampler_path.exists() else None
-    return write_report(Path(out), rows, meta, sampler)
+    Raises `cosim.errors.InputError` naming the file at fault: a table that cannot be read or belongs to another
+    study than the folder's study.json, a sampler.json that is not a search summary, a report file that cannot be
+    written."""
+    from cosim.errors import InputError
+    from cosim.study import STUDY_FILE
+    from cosim.study.results import META_KEY, RESULTS_FILE, read_table
+
+    out = Path(out)
+    table = out / RESULTS_FILE
+    try:
+        rows, meta = read_table(table)
+    except Exception as exc:  # noqa: BLE001 - pyarrow's errors for a torn or foreign file
+        raise InputError(f"{table}: not a readable results table ({type(exc).__name__}: {exc})") from exc
+    if not meta:
+        raise InputError(f"{table}: not a study's results table (no {META_KEY.decode()} metadata)")
+    _check_same_study(out / STUDY_FILE, table, meta)
+    sampler_path = out / "sampler.json"
+    sampler = None
+    if sampler_path.exists():
+        try:
+            sampler = json.loads(sampler_path.read_text())
+        except (OSError, ValueError) as exc:
+            raise InputError(
+                f"{sampler_path}: not readable JSON ({type(exc).__name__}: {exc}); it is the cross-entropy search's "
+                "summary, written with the table: rerun the study's `cosim study` command in a fresh folder"
+            ) from exc
+        kind = (meta.get("sampler") or {}).get("kind")
+        if not isinstance(sampler, dict) or kind != "cross_entropy":
+            raise InputError(
+                f"{sampler_path}: "
+                + (
+                    "not a cross-entropy search's summary (a JSON object per factor cell)"
+                    if not isinstance(sampler, dict)
+                    else f"a cross-entropy search's summary, but {table} is of a study with sampler {kind!r}"
+                )
+            )
+    try:
+        return write_report(out, rows, meta, sampler)
+    except OSError as exc:  # figures/ a file or not writable, a full disk: the file it could not write
+        where = exc.filename if exc.filename is not None else out
+        raise InputError(f"{where}: cannot write the report there ({exc.strerror or exc})") from exc
+
+
+def _check_same_study(study_json: Path, table: Path, meta: Mapping[str, Any]) -> None:
+    """A table copied in from another study would rebuild that study's report here: refused (InputError)."""
+    from cosim.errors import InputError
+
+    if not study_json.is_file() or not meta.get("fingerprint"):
+        return  # a table given alone, or written before tables recorded their fingerprint
+    try:
+        theirs = json.loads(study_json.read_text())
+    except (OSError, ValueError):
+        return
+    if (
+        isinstance(theirs, dict)
+        and theirs.get("fingerprint")
+        and theirs["fingerprint"] != meta["fingerprint"]
+    ):
+        raise InputError(
+            f"{table}: the table of study {meta.get('name')!r} (fingerprint {meta['fingerprint']}), but "
+            f"{study_json.parent} holds study {theirs.get('name')!r} (fingerprint {theirs['fingerprint']}, "
+            f"{study_json}): its report would describe another study; give that table's own folder"
+        )
