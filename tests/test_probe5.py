@@ -4,12 +4,15 @@ test). The study folders are written directly (a results table and study.json), 
 from __future__ import annotations
 
 import json
+from collections import Counter
 from pathlib import Path
 
 import pytest
 
 from cosim.cli import main
 from cosim.study.results import RESULTS_FILE, write_table
+from cosim.study.samplers import make_sampler
+from cosim.study.spec import Axis, SamplerSpec
 
 AXIS = "ego[0].gap_m"
 
@@ -124,3 +127,20 @@ def test_report_names_the_path_it_cannot_write(tmp_path: Path, capsys: pytest.Ca
     assert main(["report", str(a)]) == 2
     err = capsys.readouterr().err
     assert f"error: {a / 'figures'}: " in err and "cannot write" in err
+
+
+@pytest.mark.parametrize("kind", ["random", "sobol"])
+def test_an_integer_range_is_sampled_uniformly_over_its_integers(kind: str) -> None:
+    # { low = 0, high = 2 } drew 0 and 2 a quarter of the time each and 1 half of it: the rounding of a uniform
+    # draw on [0, 2] gives the ends half the width of the values inside
+    axis = Axis("traffic.vehicles", low=0.0, high=2.0, integer=True)
+    points = make_sampler([axis], SamplerSpec(kind=kind, samples=3000)).ask()
+    counts = Counter(p["traffic.vehicles"] for p in points)
+    assert sorted(counts) == [0.0, 1.0, 2.0]
+    assert all(abs(c / 3000 - 1 / 3) < 0.03 for c in counts.values()), counts
+    # a float range is untouched: uniform on [low, high)
+    flt = Axis("ego[0].gap_m", low=30.0, high=60.0)
+    assert all(
+        30.0 <= p["ego[0].gap_m"] < 60.0
+        for p in make_sampler([flt], SamplerSpec(kind=kind, samples=64)).ask()
+    )

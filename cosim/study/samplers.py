@@ -184,8 +184,10 @@ class CrossEntropySampler:
                 entry["probabilities"] = {f"{v:g}": float(p) for v, p in zip(a.values, probs)}
             else:
                 assert a.low is not None and a.high is not None
-                span = a.high - a.low
-                entry["mean"] = a.low + float(self.mean[j]) * span
+                span, low = a.high - a.low, a.low
+                if a.integer:  # the unit interval is cut into high - low + 1 equal shares, one per integer
+                    span, low = span + 1.0, low - 0.5
+                entry["mean"] = low + float(self.mean[j]) * span
                 entry["sd"] = float(self.sd[j]) * span if math.isfinite(self.sd[j]) else None
             if fails:
                 vals = [a.from_unit(float(u[j])) for u in fails]

@@ -79,6 +79,11 @@ class Axis:
         if self.values is not None:
             return self.values[min(int(u * len(self.values)), len(self.values) - 1)]
         assert self.low is not None and self.high is not None
+        if self.integer:
+            # each integer of [low, high] an equal share of [0, 1): rounding a uniform draw on [low, high] gave the
+            # two ends half the share of the values between them
+            n = int(round(self.high - self.low)) + 1
+            return float(int(round(self.low)) + min(int(u * n), n - 1))
         return self.cast(self.low + u * (self.high - self.low))
 
     def cast(self, v: float) -> float:
