@@ -126,7 +126,7 @@ def test_report_names_the_path_it_cannot_write(tmp_path: Path, capsys: pytest.Ca
     (a / "figures").write_text("not a folder")
     assert main(["report", str(a)]) == 2
     err = capsys.readouterr().err
-    assert f"error: {a / 'figures'}: " in err and "cannot write" in err
+    assert f"error: {a / 'figures'}: exists and is not a folder" in err
 
 
 @pytest.mark.parametrize("kind", ["random", "sobol"])

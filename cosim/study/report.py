@@ -564,6 +564,9 @@ def rebuild(out: Path) -> dict[str, Any]:
                     else f"a cross-entropy search's summary, but {table} is of a study with sampler {kind!r}"
                 )
             )
+    figures = out / FIGURES
+    if figures.exists() and not figures.is_dir():
+        raise InputError(f"{figures}: exists and is not a folder (the report's figures are written there)")
     try:
         return write_report(out, rows, meta, sampler)
     except OSError as exc:  # figures/ a file or not writable, a full disk: the file it could not write
