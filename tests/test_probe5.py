@@ -144,3 +144,25 @@ def test_an_integer_range_is_sampled_uniformly_over_its_integers(kind: str) -> N
         30.0 <= p["ego[0].gap_m"] < 60.0
         for p in make_sampler([flt], SamplerSpec(kind=kind, samples=64)).ask()
     )
+
+
+ROOT = Path(__file__).resolve().parent.parent
+PENETRATION = ROOT / "sumo_scenarios" / "studies" / "penetration_base.toml"
+
+
+@pytest.mark.parametrize(("fraction", "noted"), [(0.01, True), (0.1, False), (0.0, False)])
+def test_cosim_run_notes_an_equipped_fraction_that_equips_no_car(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], fraction: float, noted: bool
+) -> None:
+    # 1 % of 20 cars rounds to none: the run controlled ego0 alone and said nothing (the study's metrics then
+    # read as a penetration of 1 % that never happened)
+    text = PENETRATION.read_text().replace('"../networks/', f'"{PENETRATION.parent.parent}/networks/')
+    text = text.replace("duration_s = 30.0", "duration_s = 0.5").replace("vehicles = 150", "vehicles = 20")
+    text = text.replace("equipped_fraction = 0.1", f"equipped_fraction = {fraction}")
+    p = tmp_path / "pen.toml"
+    p.write_text(text)
+    assert main(["run", str(p), "--out", str(tmp_path / "r"), "--no-progress", "--no-render"]) == 0
+    err = capsys.readouterr().err
+    assert ("rounds to no equipped car" in err) is noted, err
+    egos = json.loads((tmp_path / "r" / "metrics.json").read_text())["egos"]
+    assert len(egos) == {0.01: 1, 0.1: 3, 0.0: 1}[fraction]
