@@ -166,3 +166,20 @@ def test_cosim_run_notes_an_equipped_fraction_that_equips_no_car(
     assert ("rounds to no equipped car" in err) is noted, err
     egos = json.loads((tmp_path / "r" / "metrics.json").read_text())["egos"]
     assert len(egos) == {0.01: 1, 0.1: 3, 0.0: 1}[fraction]
+
+
+def test_compare_refuses_a_parquet_file_that_is_no_study_table(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # two foreign parquet files: a KeyError traceback ('episode_id'), exit 1
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    for name in ("x", "y"):
+        (tmp_path / name).mkdir()
+        pq.write_table(pa.table({"a": [1, 2]}), tmp_path / name / RESULTS_FILE)
+    assert main(["compare", str(tmp_path / "x"), str(tmp_path / "y")]) == 2
+    assert main(["compare", str(tmp_path / "x"), "--controllers", "a", "b"]) == 2
+    err = capsys.readouterr().err
+    assert f"{tmp_path / 'x' / RESULTS_FILE}: not a study's results table" in err
+    assert "Traceback" not in err

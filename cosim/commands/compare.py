@@ -124,6 +124,9 @@ def compare_command(args: argparse.Namespace) -> int:
             table, meta = read_table(path)
         except Exception as exc:  # noqa: BLE001 - pyarrow's errors for a torn or foreign file
             return _error(f"{path}: not a readable results table ({type(exc).__name__}: {exc})")
+        if not meta or any("episode_id" not in r for r in table):
+            # a parquet file of some other tool: its rows pair by nothing (a KeyError traceback before)
+            return _error(f"{path}: not a study's results table (no cosim.study metadata or episode ids)")
         rows.append(table)
         axes.append(list(meta.get("axes") or []))
     labels = [str(f) for f in folders]
