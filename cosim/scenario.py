@@ -331,7 +331,9 @@ class TrafficSpec:
     min_speed_mps: float = S(0.0, "minimum speed (m/s)", ge=0.0, le=V_MAX)
     equipped_fraction: float = S(
         0.0,
-        "share of the background vehicles that are equipped egos (camera + the scenario's controller)",
+        "share of the background vehicles that are equipped egos (camera + the scenario's controller); the count "
+        "is rounded and taken from the cars only (trucks stay background: with truck_fraction > 0 a share above "
+        "the cars' is capped at every car)",
         ge=0.0,
         le=1.0,
     )
