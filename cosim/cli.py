@@ -26,6 +26,11 @@ from typing import Any, NoReturn
 # oversubscribe the cores: the scale-50 check read 0.99-1.01x real time with OMP_NUM_THREADS=1 and 0.78x without
 # (alternating, same window). Set before any subcommand imports torch or numpy; an explicit setting wins.
 os.environ.setdefault("OMP_NUM_THREADS", "1")
+# Every figure the tool makes goes to a file through Agg (the study report through matplotlib's object API, the
+# others after matplotlib.use("Agg")), so a backend named by the environment is never used; but an unusable one
+# (MPLBACKEND=bogus, a desktop's or a notebook's name) made `import matplotlib` raise: a traceback after a whole
+# study had run, and no report.
+os.environ["MPLBACKEND"] = "agg"
 
 from cosim.errors import EXIT_BAD_INPUT, EXIT_INTERRUPTED, is_user_error  # noqa: E402
 

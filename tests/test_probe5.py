@@ -183,3 +183,24 @@ def test_compare_refuses_a_parquet_file_that_is_no_study_table(
     err = capsys.readouterr().err
     assert f"{tmp_path / 'x' / RESULTS_FILE}: not a study's results table" in err
     assert "Traceback" not in err
+
+
+def test_report_ignores_an_unusable_mplbackend_from_the_environment(tmp_path: Path) -> None:
+    # every figure goes to a file through Agg, but MPLBACKEND=bogus made `import matplotlib` raise: `cosim report`
+    # read "results.parquet: cannot rebuild the report (ValueError: Key backend ...)" and `cosim study` ended with
+    # a traceback after its last episode, no report written
+    import os
+    import subprocess
+    import sys
+
+    a = _folder(tmp_path, "a")
+    env = {**os.environ, "MPLBACKEND": "bogus"}
+    res = subprocess.run(
+        [str(Path(sys.executable).parent / "cosim"), "report", str(a)],
+        env=env,
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert res.returncode == 0, res.stderr
+    assert (a / "figures" / "min_gap_cdf.png").is_file()
