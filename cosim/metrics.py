@@ -144,6 +144,33 @@ _ALL = (
         "context",
     ),
     Metric("egos", "mapping", "the same metrics per ego id", _R, "context"),
+    # ------------------------------------------ run: traffic scale (cosim.study.traffic; study episodes alike)
+    Metric(
+        "traffic_mean_speed_mps",
+        "m/s",
+        "mean over steps of the mean speed of every vehicle (only with background traffic)",
+        _R,
+    ),
+    Metric(
+        "traffic_flow_vph",
+        "1/h",
+        "vehicles crossing the median start position per hour, all lanes (only with background traffic)",
+        _R,
+    ),
+    Metric("traffic_flow_vph_per_lane", "1/h", "traffic_flow_vph over the lanes of the start edge", _R),
+    Metric(
+        "string_pairs",
+        "count",
+        "egos that followed another ego on >= 90 % of their steps (only with several egos)",
+        _R,
+    ),
+    Metric(
+        "string_gain_median",
+        "x",
+        "median over those pairs of the follower's speed spread over its leader's (< 1: disturbances shrink)",
+        _R,
+    ),
+    Metric("string_gain_max", "x", "the largest such ratio (string stability's worst pair)", _R),
     Metric("egos_n", "count", "equipped egos", _R, "context"),
     Metric("perception", "text", "perception provider", _R, "context"),
     Metric("weather", "text", "weather kind", _R, "context"),

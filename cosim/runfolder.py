@@ -232,6 +232,11 @@ def execute(
     error: str | None = None
     wall_s = 0.0
     ssm: dict[str, dict[str, Any]] = {}
+    from cosim.study.traffic import monitor_for, traffic_extra
+
+    traffic = monitor_for(
+        scenario
+    )  # with background traffic: mean speed and flow, as a study episode has them
     try:
         with SumoSession(scenario, output_dir=out_dir, fcd=fcd) as sim:
             loop = build_loop(scenario, sim, settings=LoopSettings(render=render))
@@ -263,6 +268,8 @@ def execute(
                         recs = loop.step()
                         records.extend(recs)
                         trace.add(recs)
+                        if traffic is not None:
+                            traffic.sample(sim.vehicle_states())
                         if videos and loop.last_frames is not None:
                             left, right = loop.last_frames
                             for i, r in enumerate(recs):
@@ -309,7 +316,10 @@ def execute(
         wall_s=wall_s,
         collision=collision,
         per_ego_extra=ssm,
-        extra=episode_extra(scenario, loop, render=render, completed=completed, error=error, t_start=t_start),
+        extra={
+            **episode_extra(scenario, loop, render=render, completed=completed, error=error, t_start=t_start),
+            **traffic_extra(traffic, records, len(loop.ego_ids) if loop is not None else 0),
+        },
     )
     try:
         paths = write_run(

@@ -75,3 +75,30 @@ def test_cosim_run_with_many_egos_writes_one_summary_figure(tmp_path: Path) -> N
     assert main(["run", str(p), "--out", str(tmp_path / "o"), "--no-render", "--no-progress"]) == 0
     pngs = sorted(f.name for f in (tmp_path / "o").glob("*.png"))
     assert pngs == ["egos.png", "fig8.png"], pngs  # 7 egos: ego 0's panels and one figure of them all
+
+
+def test_cosim_run_writes_the_traffic_metrics_of_the_study_episode(tmp_path: Path) -> None:
+    """A study episode rerun alone with `cosim run` gives the same metrics, the traffic-scale ones included (they
+    were computed only inside study episodes, so a rerun's metrics.json lacked them)."""
+    import json
+
+    from cosim.cli import main
+    from cosim.study.episode import episode_metrics
+    from cosim.study.traffic import TRAFFIC_KEYS
+
+    text = (
+        BASE.read_text()
+        .replace("duration_s = 30.0", "duration_s = 2.0")
+        .replace("vehicles = 150", "vehicles = 24")
+        .replace("equipped_fraction = 0.1", "equipped_fraction = 0.25")
+        .replace('network = "../networks/', f'network = "{ROOT}/sumo_scenarios/networks/')
+    )
+    p = tmp_path / "traffic.toml"
+    p.write_text(text)
+    assert main(["run", str(p), "--out", str(tmp_path / "o"), "--no-render", "--no-progress"]) == 0
+    run = json.loads((tmp_path / "o" / "metrics.json").read_text())
+    episode = episode_metrics(load_scenario(p), render=False)
+    assert all(k in run for k in TRAFFIC_KEYS) and run["string_pairs"] >= 1
+    assert run["traffic_mean_speed_mps"] > 5.0
+    assert {k: run[k] for k in TRAFFIC_KEYS} == {k: episode[k] for k in TRAFFIC_KEYS}
+    assert run["min_gap_m"] == episode["min_gap_m"]

@@ -133,13 +133,11 @@ def episode_metrics(scenario: Any, *, render: bool = True) -> dict[str, Any]:
     records: list[Any] = []
     ssm: dict[str, dict[str, Any]] = {}
     from cosim.runfolder import episode_extra
-    from cosim.study.traffic import TrafficMonitor, string_stability
+    from cosim.study.traffic import monitor_for, traffic_extra
 
-    traffic: TrafficMonitor | None = None
     with SumoSession(scenario) as sim:
         loop = build_loop(scenario, sim, settings=LoopSettings(render=render))
-        if scenario.traffic.vehicles > 0:
-            traffic = TrafficMonitor(scenario.net.edges[scenario.route[0]].lanes, scenario.step_s)
+        traffic = monitor_for(scenario)
         t0 = time.perf_counter()
         while not loop.done:
             records.extend(loop.step())
@@ -163,9 +161,8 @@ def episode_metrics(scenario: Any, *, render: bool = True) -> dict[str, Any]:
             **episode_extra(
                 scenario, loop, render=render, completed=bool(loop.done), error=None, t_start=t_start
             ),
-            # beyond `cosim run`'s metrics.json: traffic-scale metrics (None without background traffic)
-            **(traffic.metrics() if traffic is not None else {}),
-            **(string_stability(records) if len(loop.ego_ids) > 1 else {}),
+            # traffic-scale metrics (with background traffic) and string stability (several egos), as `cosim run`
+            **traffic_extra(traffic, records, len(loop.ego_ids)),
         },
     )
 

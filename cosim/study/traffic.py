@@ -15,6 +15,22 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 
+def monitor_for(scenario: Any) -> TrafficMonitor | None:
+    """The traffic monitor of a scenario with background traffic (sampled each step), else None."""
+    if scenario.traffic.vehicles <= 0:
+        return None
+    return TrafficMonitor(scenario.net.edges[scenario.route[0]].lanes, scenario.step_s)
+
+
+def traffic_extra(monitor: TrafficMonitor | None, records: Sequence[Any], n_egos: int) -> dict[str, Any]:
+    """What an episode adds to the metrics of its records: the traffic metrics with background traffic, string
+    stability with several egos (`cosim run` and a study episode alike, so a rerun gives the same metrics)."""
+    return {
+        **(monitor.metrics() if monitor is not None else {}),
+        **(string_stability(records) if n_egos > 1 else {}),
+    }
+
+
 class TrafficMonitor:
     def __init__(self, lanes: int, step_s: float) -> None:
         self.lanes = max(1, lanes)
