@@ -204,3 +204,29 @@ def test_report_ignores_an_unusable_mplbackend_from_the_environment(tmp_path: Pa
     )
     assert res.returncode == 0, res.stderr
     assert (a / "figures" / "min_gap_cdf.png").is_file()
+
+
+def test_a_rebuilt_report_without_a_heatmap_removes_the_stale_one(tmp_path: Path) -> None:
+    """A heatmap left in figures/ by an earlier report of the folder is removed when the rebuilt report draws
+    none (one axis): it showed data no longer in the folder."""
+    from cosim.study.report import _figures
+
+    rows = [
+        {
+            "episode_id": f"e{i}",
+            "status": "ok",
+            "controller": "safe_tube",
+            "ego[0].gap_m": g,
+            "min_gap_m": g / 3,
+            "min_ttc_s": 5.0,
+            "d_s_m": 10.0,
+            "collision": False,
+        }
+        for i, g in enumerate((30.0, 45.0, 60.0))
+    ]
+    (tmp_path / "figures").mkdir()
+    stale = tmp_path / "figures" / "heatmap_min_gap.png"
+    stale.write_bytes(b"old")
+    made = _figures(tmp_path, rows, {"axes": ["ego[0].gap_m"]})
+    assert "heatmap" not in made and not stale.exists()
+    assert (tmp_path / "figures" / "min_gap_cdf.png").is_file()

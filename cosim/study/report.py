@@ -297,6 +297,9 @@ def _figures(out: Path, rows: Sequence[Mapping[str, Any]], meta: Mapping[str, An
             fig.subplots_adjust(left=0.5 / fig.get_figwidth(), right=0.97, bottom=0.15, top=0.92, wspace=0.45)
             fig.savefig(figdir / "heatmap_min_gap.png", dpi=110)
             made["heatmap"] = f"{FIGURES}/heatmap_min_gap.png"
+    if "heatmap" not in made:
+        # a heatmap of an earlier report of this folder no longer belongs to it (its data are gone)
+        (figdir / "heatmap_min_gap.png").unlink(missing_ok=True)
     return made
 
 
