@@ -90,7 +90,7 @@ class _Planner:
         if f <= 0.0 or not traffic:
             return traffic
         cars = [i for i, v in enumerate(traffic) if v.type == "bg_car"]
-        n = min(len(cars), int(round(f * len(traffic))))
+        n = min(len(cars), equipped_count(f, len(traffic)))
         rng = np.random.default_rng([self.scenario.seed, 1])  # its own stream: the placement stays the same
         chosen = sorted(
             (cars[int(i)] for i in rng.choice(len(cars), size=n, replace=False)),
@@ -239,3 +239,8 @@ def _random(
 def _dist(x: float, y: float, loop: float | None) -> float:
     d = abs(x - y)
     return d if loop is None else min(d, loop - d)
+
+
+def equipped_count(fraction: float, vehicles: int) -> int:
+    """How many background vehicles ``traffic.equipped_fraction`` equips at most (rounded; capped at the cars)."""
+    return int(round(fraction * vehicles))

@@ -234,9 +234,8 @@ def execute(
     ssm: dict[str, dict[str, Any]] = {}
     from cosim.study.traffic import monitor_for, traffic_extra
 
-    traffic = monitor_for(
-        scenario
-    )  # with background traffic: mean speed and flow, as a study episode has them
+    # with background traffic: mean speed and flow, as a study episode has them
+    traffic = monitor_for(scenario)
     try:
         with SumoSession(scenario, output_dir=out_dir, fcd=fcd) as sim:
             loop = build_loop(scenario, sim, settings=LoopSettings(render=render))

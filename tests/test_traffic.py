@@ -98,6 +98,9 @@ def test_cosim_run_writes_the_traffic_metrics_of_the_study_episode(tmp_path: Pat
     assert main(["run", str(p), "--out", str(tmp_path / "o"), "--no-render", "--no-progress"]) == 0
     run = json.loads((tmp_path / "o" / "metrics.json").read_text())
     episode = episode_metrics(load_scenario(p), render=False)
+    from cosim.metrics import METRICS
+
+    assert set(TRAFFIC_KEYS) <= set(METRICS)  # one vocabulary: suites and docs/metrics.md know them
     assert all(k in run for k in TRAFFIC_KEYS) and run["string_pairs"] >= 1
     assert run["traffic_mean_speed_mps"] > 5.0
     assert {k: run[k] for k in TRAFFIC_KEYS} == {k: episode[k] for k in TRAFFIC_KEYS}

@@ -83,7 +83,7 @@ def _study_file(out: Path) -> str | None:
 def compare_command(args: argparse.Namespace) -> int:
     from cosim.errors import InputError, check_out_dir
     from cosim.study.compare import compare_controllers, compare_studies, format_comparison
-    from cosim.study.results import read_table, table_path
+    from cosim.study.results import read_study_table, table_path
 
     if args.out is not None:
         try:
@@ -110,23 +110,10 @@ def compare_command(args: argparse.Namespace) -> int:
         )
     rows, axes = [], []
     for folder in folders:
-        path = table_path(folder)
-        if not path.is_file():
-            from cosim.study import STUDY_FILE
-
-            if (path.parent / STUDY_FILE).is_file():  # as `cosim report` says it
-                return _error(
-                    f"{path}: no such file yet ({path.parent} holds a study that has not finished: run its "
-                    "`cosim study` command again to finish it; the table is written at the end)"
-                )
-            return _error(f"{path}: no such file (is {folder} a study folder?)")
         try:
-            table, meta = read_table(path)
-        except Exception as exc:  # noqa: BLE001 - pyarrow's errors for a torn or foreign file
-            return _error(f"{path}: not a readable results table ({type(exc).__name__}: {exc})")
-        if not meta or any("episode_id" not in r for r in table):
-            # a parquet file of some other tool: its rows pair by nothing (a KeyError traceback before)
-            return _error(f"{path}: not a study's results table (no cosim.study metadata or episode ids)")
+            table, meta = read_study_table(table_path(folder))
+        except InputError as exc:
+            return _error(str(exc))
         rows.append(table)
         axes.append(list(meta.get("axes") or []))
     labels = [str(f) for f in folders]

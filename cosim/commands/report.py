@@ -34,18 +34,6 @@ def report_command(args: argparse.Namespace) -> int:
 
     path = table_path(args.dir)
     args.dir = path.parent  # the table itself was given: its study folder
-    if not path.is_file():
-        from cosim.study import STUDY_FILE
-
-        if (args.dir / STUDY_FILE).is_file():  # a study that is running, or was stopped before its table
-            print(
-                f"error: {path}: no such file yet ({args.dir} holds a study that has not finished: run its "
-                "`cosim study` command again to finish it; the table and report are written at the end)",
-                file=sys.stderr,
-            )
-            return 2
-        print(f"error: {path}: no such file (is {args.dir} a study folder?)", file=sys.stderr)
-        return 2
     try:
         summary = rebuild(args.dir)
     except InputError as exc:  # the file at fault, named

@@ -203,8 +203,10 @@ def run_command(args: argparse.Namespace) -> int:
             f"(duration_s = {scenario.duration_s:g}): the manoeuvre never starts",
             file=sys.stderr,
         )
+    from cosim.placement import equipped_count
+
     t = scenario.traffic
-    if 0.0 < t.equipped_fraction and round(t.equipped_fraction * t.vehicles) == 0:
+    if 0.0 < t.equipped_fraction and equipped_count(t.equipped_fraction, t.vehicles) == 0:
         # said, not refused: a share that equips cars in a study's bigger traffic axis values equips none here
         print(
             f"note: {args.scenario}: traffic.equipped_fraction = {t.equipped_fraction:g} of traffic.vehicles = "

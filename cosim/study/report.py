@@ -536,16 +536,11 @@ def rebuild(out: Path) -> dict[str, Any]:
     written."""
     from cosim.errors import InputError
     from cosim.study import STUDY_FILE
-    from cosim.study.results import META_KEY, RESULTS_FILE, read_table
+    from cosim.study.results import RESULTS_FILE, read_study_table
 
     out = Path(out)
     table = out / RESULTS_FILE
-    try:
-        rows, meta = read_table(table)
-    except Exception as exc:  # noqa: BLE001 - pyarrow's errors for a torn or foreign file
-        raise InputError(f"{table}: not a readable results table ({type(exc).__name__}: {exc})") from exc
-    if not meta:
-        raise InputError(f"{table}: not a study's results table (no {META_KEY.decode()} metadata)")
+    rows, meta = read_study_table(table)
     _check_same_study(out / STUDY_FILE, table, meta)
     sampler_path = out / "sampler.json"
     sampler = None

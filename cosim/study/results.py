@@ -127,6 +127,32 @@ def read_table(path: Path) -> tuple[list[dict[str, Any]], dict[str, Any]]:
     return table.to_pylist(), meta
 
 
+def read_study_table(path: Path) -> tuple[list[dict[str, Any]], dict[str, Any]]:
+    """`read_table` of a study folder's results.parquet (`path`, from `table_path`) for the commands that read one
+    (`cosim report`, `cosim compare`): raises `cosim.errors.InputError` naming the file when it is missing (a
+    study that has not finished, or no study folder), unreadable, or not a study's table."""
+    from cosim.errors import InputError
+    from cosim.study import STUDY_FILE
+
+    if not path.is_file():
+        if (path.parent / STUDY_FILE).is_file():  # a study that is running, or was stopped before its table
+            raise InputError(
+                f"{path}: no such file yet ({path.parent} holds a study that has not finished: run its "
+                "`cosim study` command again to finish it; the table and report are written at the end)"
+            )
+        raise InputError(f"{path}: no such file (is {path.parent} a study folder?)")
+    try:
+        rows, meta = read_table(path)
+    except Exception as exc:  # noqa: BLE001 - pyarrow's errors for a torn or foreign file
+        raise InputError(f"{path}: not a readable results table ({type(exc).__name__}: {exc})") from exc
+    if not meta or any("episode_id" not in r for r in rows):
+        # a parquet file of some other tool: its rows pair and pool by nothing
+        raise InputError(
+            f"{path}: not a study's results table (no {META_KEY.decode()} metadata or episode ids)"
+        )
+    return rows, meta
+
+
 def shown_path(path: Any) -> Any:
     """A path as study outputs record it: relative to the working directory when under it (no machine paths in
     results and reports that get committed), else as given."""

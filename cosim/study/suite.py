@@ -295,10 +295,8 @@ def load_suite(path: str | Path) -> Suite:
         if backend is not None and backend not in BACKENDS:
             raise fail(f"{ck}.backend", f"must be one of {', '.join(BACKENDS)}", backend)
         ego_ids: list[str] = []  # the egos whose per-ego breakdowns this entry stores (scenarios of 2+ egos)
-        longest: tuple[float, str] = (
-            0.0,
-            "",
-        )  # the entry's longest scenario: a duration_s beyond it cuts nothing
+        # the entry's longest scenario (duration, file): a duration_s beyond it cuts nothing
+        longest: tuple[float, str] = (0.0, "")
         for f in files:
             try:
                 s = load_scenario(f)
@@ -404,11 +402,9 @@ def _metric_of(name: str) -> str:
 
 
 def _is_known_metric(metric: str) -> bool:
-    from cosim.metrics import METRICS
-    from cosim.study.traffic import TRAFFIC_KEYS
+    from cosim.metrics import METRICS  # the traffic-scale keys of cosim.study.traffic included
 
-    name = _metric_of(metric)
-    return name in METRICS or name in TRAFFIC_KEYS
+    return _metric_of(metric) in METRICS
 
 
 def _never_compared(metric: str) -> str | None:
