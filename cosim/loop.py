@@ -372,20 +372,30 @@ class CoSimLoop:
         left: NDArray[np.uint8] | None = None
         right: NDArray[np.uint8] | None = None
         ms: list[float] = []
-        start = 0
-        for i, e in enumerate(self.ego_ids):
-            ego, others = self.session.scene(e, self.settings.scene_range_m)
-            t0 = time.perf_counter()  # render time per stereo pair only (the scene query is SUMO's)
+        # egos are rendered a chunk at a time (`StereoRenderer.render_many`: the road's numpy work shared), the
+        # provider's streaming chunk when it streams, else all of them at once
+        step = chunk if prefetch is not None else max(n, 1)
+        for start in range(0, n, step):
+            ids = self.ego_ids[start : start + step]
+            scenes = [self.session.scene(e, self.settings.scene_range_m) for e in ids]
+            t0 = (
+                time.perf_counter()
+            )  # render time only (the scene query is SUMO's), shared out per stereo pair
             # per-ego seed so weather noise differs between egos but stays reproducible
-            left_i, right_i = self.renderer.render(ego, others, self.seed * 64 + i, self.k)
+            seeds = [self.seed * 64 + i for i in range(start, start + len(ids))]
+            many = getattr(self.renderer, "render_many", None)
+            if many is not None:
+                pairs = many([sc[0] for sc in scenes], [sc[1] for sc in scenes], seeds, self.k)
+            else:  # a renderer with `render` only (e.g. a test's fault injector)
+                pairs = [self.renderer.render(sc[0], sc[1], sd, self.k) for sc, sd in zip(scenes, seeds)]
             if left is None or right is None:
-                left = np.empty((n, *left_i.shape), dtype=left_i.dtype)
-                right = np.empty((n, *right_i.shape), dtype=right_i.dtype)
-            left[i], right[i] = left_i, right_i
-            ms.append((time.perf_counter() - t0) * 1e3)
-            if prefetch is not None and (i + 1 - start >= chunk or i == n - 1):
-                prefetch(left, right, start, i + 1)
-                start = i + 1
+                left = np.empty((n, *pairs[0][0].shape), dtype=pairs[0][0].dtype)
+                right = np.empty((n, *pairs[0][1].shape), dtype=pairs[0][1].dtype)
+            for j, (left_j, right_j) in enumerate(pairs):
+                left[start + j], right[start + j] = left_j, right_j
+            ms.extend([(time.perf_counter() - t0) * 1e3 / len(ids)] * len(ids))
+            if prefetch is not None:
+                prefetch(left, right, start, start + len(ids))
         if left is None or right is None:  # no egos
             return None, None, ms
         self.last_frames = (left, right)

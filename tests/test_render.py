@@ -374,6 +374,65 @@ def test_render_batch_matches_single_renders() -> None:
         r.render_batch(egos, others[:1])
 
 
+@pytest.mark.parametrize("net", ["grid_b150", "curve_r200", "highway"])
+def test_render_many_is_pixel_for_pixel_each_egos_own_render(net: str) -> None:
+    # the batched road (egos x chunks culling, one projection for all egos' pieces, runs split at ego
+    # boundaries) against one ego at a time, which takes the one-frame path: egos spread over the network,
+    # on junctions, off the road, facing every way, some seeing nothing
+    road = RoadGeometry.from_net_file(NETWORKS / f"{net}.net.xml")
+    lo, hi = road.surface_quads.reshape(-1, 2).min(axis=0), road.surface_quads.reshape(-1, 2).max(axis=0)
+    rng = np.random.default_rng(7)
+    centres = road.surface_quads.mean(axis=1)
+    egos, others = [], []
+    for i in range(24):
+        # mostly on a road piece (random heading), a few anywhere in the network's box
+        at = centres[rng.integers(len(centres))] if i % 4 else lo + rng.random(2) * (hi - lo)
+        yaw = float(rng.uniform(-math.pi, math.pi))
+        egos.append(VehiclePose(f"ego{i}", float(at[0]), float(at[1]), yaw))
+        ahead = at + rng.uniform(8.0, 60.0) * np.array([math.cos(yaw), math.sin(yaw)])
+        others.append(
+            [VehiclePose("lead", float(ahead[0]), float(ahead[1]), yaw, is_lead=True)] if i % 3 else []
+        )
+    for weather in (WeatherSpec("clear"), WeatherSpec("rain_night", 0.6)):
+        r = StereoRenderer(CAM, road, weather)
+        seeds = list(range(3, 3 + len(egos)))
+        many = r.render_many(egos, others, seeds, frame=4)
+        assert len(many) == len(egos)
+        for ego, near, seed, (left, right) in zip(egos, others, seeds, many):
+            one = r.render(ego, near, seed=seed, frame=4)
+            np.testing.assert_array_equal(left, one[0])
+            np.testing.assert_array_equal(right, one[1])
+    assert r.render_many([], [], []) == []
+    with pytest.raises(ValueError, match="2 egos, 1 vehicle lists, 2 seeds"):
+        r.render_many(egos[:2], others[:1], [0, 1])
+    with pytest.raises(ValueError, match="seed must be a non-negative integer"):
+        r.render_many(egos[:2], others[:2], [0, -1])
+
+
+def test_batched_ground_projection_keeps_each_egos_runs_its_own() -> None:
+    # two egos 20 m apart on one strip, surface only: the second ego's first quad follows the first ego's last
+    # one in the batch, on the same strip; merged, one run would span both egos
+    road = RoadGeometry.straight(length_m=400.0, n_lanes=1, origin=(-50.0, 1.75))
+    r = StereoRenderer(CAM, road, WeatherSpec("clear"))
+    quads, strips = road.surface_quads, np.asarray(road.surface_strips, dtype=np.int64)
+    frames = np.array([[2.4, 0.0, 1.0, 0.0], [22.4, 0.0, 1.0, 0.0]])
+    rows = [
+        np.flatnonzero((quads[:, :, 0].min(axis=1) > f[0]) & (quads[:, :, 0].max(axis=1) < f[0] + 80.0))
+        for f in frames
+    ]
+    assert strips[rows[0][-1]] == strips[rows[1][0]]
+    polys = np.concatenate([quads[i] for i in rows])
+    egos = np.repeat(np.arange(2), [len(i) for i in rows])
+    many = r._project_ground_many(polys, frames, egos, np.concatenate([strips[i] for i in rows]))
+    for e, idx in enumerate(rows):
+        one = r._project_ground(quads[idx], tuple(frames[e]), strips[idx])
+        assert len(many[e]) == len(one)
+        for (la, ga, gb), (lb, oa, ob) in zip(many[e], one):
+            assert la == lb
+            for x, y in ((ga, oa), (gb, ob)):
+                assert len(x) == len(y) and all(np.array_equal(p, q) for p, q in zip(x, y))
+
+
 def test_road_geometry_validation_names_the_input() -> None:
     with pytest.raises(ValueError, match=r"edges\[0\]\[1\]"):
         RoadGeometry.from_lanes([[np.zeros((2, 2)) + [[0, 0], [10, 0]], np.zeros((2, 3))]])

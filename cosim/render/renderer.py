@@ -226,31 +226,50 @@ class StereoRenderer:
         self._rgb_cache: dict[str, tuple[float, float, float]] = {}
 
     # ----------------------------------------------------------------------------------------------- road
+    def _in_frustum(
+        self, cx: Any, cy: Any, radii: Any, ox: Any, oy: Any, hx: Any, hy: Any
+    ) -> NDArray[np.bool_]:
+        """Whether bounding circles (centre cx, cy, radius) may intersect the view frustum of the frames (origin
+        ox, oy, heading hx, hy) between near and far: elementwise, broadcast (one frame, or one per row, or
+        egos x circles)."""
+        dx = cx - ox
+        dy = cy - oy
+        z = dx * hx + dy * hy
+        x = dx * hy - dy * hx
+        zr = z + radii
+        keep: NDArray[np.bool_] = (
+            (zr > self._near)
+            & (z - radii < self._far)
+            & (np.abs(x) - radii < zr * self._tan_half + self._half_b)
+        )
+        return keep
+
     def _cull(
         self, centres: NDArray[np.float64], radii: NDArray[np.float64], frame: tuple[float, ...]
     ) -> NDArray[np.intp]:
         """Indices of the bounding circles that may intersect the view frustum (between near and far)."""
         ox, oy, hx, hy = frame
-        dx = centres[:, 0] - ox
-        dy = centres[:, 1] - oy
-        z = dx * hx + dy * hy
-        x = dx * hy - dy * hx
-        zr = z + radii
-        keep = (
-            (zr > self._near)
-            & (z - radii < self._far)
-            & (np.abs(x) - radii < zr * self._tan_half + self._half_b)
-        )
-        return np.flatnonzero(keep)
+        return np.flatnonzero(self._in_frustum(centres[:, 0], centres[:, 1], radii, ox, oy, hx, hy))
 
-    def _cull_layer(self, layer: _Layer, frame: tuple[float, ...]) -> NDArray[np.intp]:
-        """Visible pieces of a road layer: cull chunks of consecutive pieces first, then the pieces in them."""
-        chunks = self._cull(layer.chunk_centres, layer.chunk_radii, frame)
-        if len(chunks) == 0:
-            return chunks
-        idx = (chunks[:, None] * _CHUNK + np.arange(_CHUNK)).ravel()
-        idx = idx[idx < len(layer.centres)]
-        return idx[self._cull(layer.centres[idx], layer.radii[idx], frame)]
+    def _cull_layer_many(
+        self, layer: _Layer, frames: NDArray[np.float64]
+    ) -> tuple[NDArray[np.intp], NDArray[np.intp]]:
+        """Visible pieces of a road layer for each of the frames (E, 4): (ego, piece) index pairs, ego by ego and
+        pieces ascending. Chunks of consecutive pieces are culled first (egos x chunks at once), then the
+        pieces in the chunks kept (all egos' at once)."""
+        f = frames.T[:, :, None]  # (4, E, 1): each frame against every chunk
+        cc = layer.chunk_centres
+        ce, ci = np.nonzero(self._in_frustum(cc[:, 0], cc[:, 1], layer.chunk_radii, f[0], f[1], f[2], f[3]))
+        if len(ce) == 0:
+            return ce, ci
+        idx = (ci[:, None] * _CHUNK + np.arange(_CHUNK)).ravel()
+        ego = np.repeat(ce, _CHUNK)
+        ok = idx < len(layer.centres)
+        idx, ego = idx[ok], ego[ok]
+        fr = frames[ego].T
+        c = layer.centres[idx]
+        vis = self._in_frustum(c[:, 0], c[:, 1], layer.radii[idx], fr[0], fr[1], fr[2], fr[3])
+        return ego[vis], idx[vis]
 
     def _project_ground(
         self,
@@ -259,7 +278,22 @@ class StereoRenderer:
         strips: NDArray[np.int64] | None = None,
         layers: NDArray[np.int64] | None = None,
     ) -> list[tuple[int, Any, Any]]:
-        """Ground polygons (n, k, 2) -> fixed-point pixel contour groups ``(layer, left, right)``.
+        """`_project_ground_many` for one frame."""
+        frames = np.array([frame], dtype=np.float64)
+        return self._project_ground_many(polys, frames, np.zeros(len(polys), dtype=np.intp), strips, layers)[
+            0
+        ]
+
+    def _project_ground_many(
+        self,
+        polys: NDArray[np.float64],
+        frames: NDArray[np.float64],
+        egos: NDArray[np.intp],
+        strips: NDArray[np.int64] | None = None,
+        layers: NDArray[np.int64] | None = None,
+    ) -> list[list[tuple[int, Any, Any]]]:
+        """Ground polygons (n, k, 2), polygon i seen from frame ``egos[i]`` of ``frames`` (E, 4) (the rows of one
+        ego contiguous, egos ascending) -> per ego, fixed-point pixel contour groups ``(layer, left, right)``.
 
         Each group is an (m, k', 2) int32 array or a list of (k_i, 2) arrays: m contours for one cv2.fillPoly
         call. ``layers`` (n,) tags each polygon (surface 0, markings 1: projected together, filled apart).
@@ -267,11 +301,20 @@ class StereoRenderer:
         that, whatever the column), so polygons wholly nearer are culled and the rest are clipped at a plane just
         inside that depth: the cut falls below the image and the result is exact. With ``strips`` (quads only),
         runs of consecutive quads of one strip are merged into one polygon: far fewer edges for cv2 to fill.
+        Every ego's numbers are those of its own projection (the same elementwise operations); the egos share
+        the numpy calls, which dominate the cost of one ego's few hundred polygons.
         """
-        ox, oy, hx, hy = frame
+        n_egos = len(frames)
+        groups: list[list[tuple[int, Any, Any]]] = [[] for _ in range(n_egos)]
         # into the rig frame (depth z along the heading, x to the right): the products and sums of the rotation
-        # written out (the same bits as the matrix product, fewer numpy calls: this runs per ego per frame)
-        d = polys - np.array([ox, oy])
+        # written out (the same bits as the matrix product, fewer numpy calls)
+        if n_egos == 1:
+            ox, oy, hx, hy = frames[0].tolist()
+            d = polys - np.array([ox, oy])
+        else:
+            fr = frames[egos]
+            d = polys - fr[:, None, :2]
+            hx, hy = fr[:, 2:3], fr[:, 3:4]
         dx, dy = d[..., 0], d[..., 1]
         z = dx * hx + dy * hy
         x = dx * hy - dy * hx
@@ -305,7 +348,6 @@ class StereoRenderer:
             partial_idx = partial_idx[keep]
         if layers is None:
             layers = np.zeros(len(polys), dtype=np.int64)
-        groups: list[tuple[int, Any, Any]] = []
         pos = np.flatnonzero(full)
         nf = len(pos)
         if nf:
@@ -319,36 +361,58 @@ class StereoRenderer:
             pr[..., 0] = np.rint(u_right * _ONE)
             pl[..., 1] = pr[..., 1] = v
             lay = layers[pos]
+            eg = egos[pos]
             if strips is None:
-                for layer in np.unique(lay).tolist():
-                    sel = lay == layer
-                    groups.append((layer, pl[sel], pr[sel]))
+                for e in np.unique(eg).tolist():
+                    in_e = eg == e
+                    for layer in np.unique(lay[in_e]).tolist():
+                        sel = in_e & (lay == layer)
+                        groups[e].append((layer, pl[sel], pr[sel]))
             else:
                 sid = strips[pos]
-                breaks = np.flatnonzero((np.diff(pos) != 1) | (np.diff(sid) != 0)) + 1
+                brk = (np.diff(pos) != 1) | (np.diff(sid) != 0)
+                if n_egos > 1:
+                    brk |= np.diff(eg) != 0  # one ego's runs end where the next ego's rows begin
+                breaks = np.flatnonzero(brk) + 1
                 starts = np.concatenate([[0], breaks])
                 ends = np.concatenate([breaks, [nf]])
                 one = ends - starts == 1
-                # single quads (dashes) gathered per layer, in the order their layers first appear
+                # single quads (dashes) gathered per ego and layer, in the order their layers first appear
                 s_idx = starts[one]
                 s_lay = lay[s_idx]
-                for layer in dict.fromkeys(s_lay.tolist()):
-                    sel = s_idx[s_lay == layer]
-                    groups.append((layer, pl[sel], pr[sel]))
-                runs: dict[int, tuple[list[NDArray[np.int32]], list[NDArray[np.int32]]]] = {}
-                for a, b in zip(starts[~one].tolist(), ends[~one].tolist()):
+                s_bounds = (
+                    np.searchsorted(eg[s_idx], np.arange(n_egos + 1)).tolist()
+                    if n_egos > 1
+                    else [0, len(s_idx)]
+                )
+                for e in range(n_egos):
+                    a, b = s_bounds[e], s_bounds[e + 1]
+                    if a == b:
+                        continue
+                    e_idx, e_lay = s_idx[a:b], s_lay[a:b]
+                    for layer in dict.fromkeys(e_lay.tolist()):
+                        sel = e_idx[e_lay == layer]
+                        groups[e].append((layer, pl[sel], pr[sel]))
+                runs: list[dict[int, tuple[list[NDArray[np.int32]], list[NDArray[np.int32]]]]] = [
+                    {} for _ in range(n_egos)
+                ]
+                r_a = starts[~one]
+                for a, b, e, layer in zip(
+                    r_a.tolist(), ends[~one].tolist(), eg[r_a].tolist(), lay[r_a].tolist()
+                ):
                     # Quad vertices are right_i, right_i+1, left_i+1, left_i: walk up the right side,
                     # back down the left side.
-                    rl, rr = runs.setdefault(int(lay[a]), ([], []))
+                    rl, rr = runs[e].setdefault(layer, ([], []))
                     rl.append(np.concatenate([pl[a:b, 0], pl[b - 1, 1:3], pl[a:b, 3][::-1]]))
                     rr.append(np.concatenate([pr[a:b, 0], pr[b - 1, 1:3], pr[a:b, 3][::-1]]))
-                for layer, (rl, rr) in runs.items():
-                    groups.append((layer, rl, rr))
+                for e in range(n_egos):
+                    for layer, (rl, rr) in runs[e].items():
+                        groups[e].append((layer, rl, rr))
         for i in partial_idx.tolist():
             clipped = _clip_near(np.stack([x[i], np.full(len(x[i]), self._mh), z[i]], axis=1), zc)
             if len(clipped) >= 3:
                 cl, cr = self._to_pixels(clipped)
-                groups.append((int(layers[i]), [cl], [cr]))
+                groups[int(egos[i])].append((int(layers[i]), [cl], [cr]))
         return groups
 
     def _to_pixels(
@@ -378,23 +442,48 @@ class StereoRenderer:
                 cv2.fillPoly(imgs[0], cast("Sequence[NDArray[np.int32]]", gl), rgb, line_type, _SHIFT)
                 cv2.fillPoly(imgs[1], cast("Sequence[NDArray[np.int32]]", gr), rgb, line_type, _SHIFT)
 
-    def _draw_road(self, imgs: tuple[NDArray[np.uint8], NDArray[np.uint8]], frame: tuple[float, ...]) -> None:
-        # Surface (layer 0) and markings (layer 1) are projected in one pass, then filled in order.
-        idx_s = self._cull_layer(self._surf_layer, frame)
-        idx_m = self._cull_layer(self._mark_layer, frame)
-        groups: list[tuple[int, Any, Any]] = []
+    def _road_many(
+        self, frames: NDArray[np.float64]
+    ) -> tuple[list[list[tuple[int, Any, Any]]], list[list[int]]]:
+        """Per frame (E, 4): the projected surface and marking groups, and the junctions in view."""
+        n_egos = len(frames)
+        es, idx_s = self._cull_layer_many(self._surf_layer, frames)
+        em, idx_m = self._cull_layer_many(self._mark_layer, frames)
+        groups: list[list[tuple[int, Any, Any]]] = [[] for _ in range(n_egos)]
         if len(idx_s) or len(idx_m):
-            polys = np.concatenate([self._surf[idx_s], self._mark[idx_m]])
-            strips = np.concatenate([self._surf_ids[idx_s], self._mark_ids[idx_m] + self._mark_id_offset])
-            layers = np.repeat(np.array([0, 1]), [len(idx_s), len(idx_m)])
-            groups = self._project_ground(polys, frame, strips, layers)
+            # each ego's rows: its surface pieces, then its marking pieces (a stable sort by ego)
+            ego = np.concatenate([es, em])
+            order = np.argsort(ego, kind="stable") if n_egos > 1 else slice(None)
+            polys = np.concatenate([self._surf[idx_s], self._mark[idx_m]])[order]
+            strips = np.concatenate([self._surf_ids[idx_s], self._mark_ids[idx_m] + self._mark_id_offset])[
+                order
+            ]
+            layers = np.repeat(np.array([0, 1]), [len(idx_s), len(idx_m)])[order]
+            groups = self._project_ground_many(polys, frames, ego[order], strips, layers)
+        junctions: list[list[int]] = [[] for _ in range(n_egos)]
+        if self._junc:
+            f = frames.T[:, :, None]
+            jc = self._junc_c
+            for e, j in zip(
+                *(a.tolist() for a in np.nonzero(self._in_frustum(jc[:, 0], jc[:, 1], self._junc_r, *f)))
+            ):
+                junctions[e].append(j)
+        return groups, junctions
+
+    def _draw_road(
+        self,
+        imgs: tuple[NDArray[np.uint8], NDArray[np.uint8]],
+        frame: tuple[float, ...],
+        groups: list[tuple[int, Any, Any]],
+        junctions: list[int],
+    ) -> None:
+        """Fill one ego's road (`_road_many`'s groups and junctions for its frame): surface, junctions, markings."""
         self._fill_groups(imgs, groups, 0, self._road_rgb, cv2.LINE_8)
         # Junction shapes may overlap lane ends: each gets its own fill (fillPoly is even-odd across contours).
-        if self._junc:
-            for j in self._cull(self._junc_c, self._junc_r, frame):
-                self._fill_groups(
-                    imgs, self._project_ground(self._junc[j][None], frame), 0, self._road_rgb, cv2.LINE_8
-                )
+        for j in junctions:
+            self._fill_groups(
+                imgs, self._project_ground(self._junc[j][None], frame), 0, self._road_rgb, cv2.LINE_8
+            )
         # Anti-aliased: distant markings are thinner than a pixel and would flicker otherwise.
         self._fill_groups(imgs, groups, 1, self._marking_rgb, self._edge_line_type)
 
@@ -568,22 +657,48 @@ class StereoRenderer:
         self, ego: VehiclePose, others: Sequence[VehiclePose], seed: int = 0, frame: int = 0
     ) -> tuple[NDArray[np.uint8], NDArray[np.uint8]]:
         """The left and right RGB images (H, W, 3) uint8 of the ego's cameras; deterministic given (seed, frame)."""
-        if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
-            raise ValueError(f"seed must be a non-negative integer (got {seed!r})")
+        return self.render_many([ego], [others], [seed], frame)[0]
+
+    def render_many(
+        self,
+        egos: Sequence[VehiclePose],
+        others: Sequence[Sequence[VehiclePose]],
+        seeds: Sequence[int],
+        frame: int = 0,
+    ) -> list[tuple[NDArray[np.uint8], NDArray[np.uint8]]]:
+        """`render` of several egos at one frame: ``others[i]`` around ``egos[i]``, with random stream
+        ``seeds[i]``. Each pair is pixel for pixel the one `render` gives; the road's culling and projection
+        run for all egos in shared numpy calls (the cost of a few egos' worth of calls, not one set per ego)."""
+        if len(others) != len(egos) or len(seeds) != len(egos):
+            raise ValueError(
+                f"render_many: {len(egos)} egos, {len(others)} vehicle lists, {len(seeds)} seeds"
+            )
+        for seed in seeds:
+            if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+                raise ValueError(f"seed must be a non-negative integer (got {seed!r})")
         if isinstance(frame, bool) or not isinstance(frame, (int, np.integer)) or frame < 0:
             raise ValueError(f"frame must be a non-negative integer (got {frame!r})")
-        hx, hy = math.cos(ego.yaw_rad), math.sin(ego.yaw_rad)
-        reach = 0.5 * ego.length_m + self.camera.mount_forward_m
-        view = (ego.x + reach * hx, ego.y + reach * hy, hx, hy)
+        if not egos:
+            return []
+        fm = self.camera.mount_forward_m
+        views = []
+        for ego in egos:
+            hx, hy = math.cos(ego.yaw_rad), math.sin(ego.yaw_rad)
+            reach = 0.5 * ego.length_m + fm
+            views.append((ego.x + reach * hx, ego.y + reach * hy, hx, hy))
+        road, junctions = self._road_many(np.array(views, dtype=np.float64))
         bg = self.effect.background
-        imgs = (bg[0].copy(), bg[1].copy())
-        self._draw_road(imgs, view)
-        self.effect.after_road(imgs[0], 0)
-        self.effect.after_road(imgs[1], 1)
-        lights = self._draw_vehicles(imgs, ego, others, view)
-        left = self.effect.post(imgs[0], int(seed), int(frame), 0, lights[0])
-        right = self.effect.post(imgs[1], int(seed), int(frame), 1, lights[1])
-        return left, right
+        out = []
+        for i, ego in enumerate(egos):
+            imgs = (bg[0].copy(), bg[1].copy())
+            self._draw_road(imgs, views[i], road[i], junctions[i])
+            self.effect.after_road(imgs[0], 0)
+            self.effect.after_road(imgs[1], 1)
+            lights = self._draw_vehicles(imgs, ego, others[i], views[i])
+            left = self.effect.post(imgs[0], int(seeds[i]), int(frame), 0, lights[0])
+            right = self.effect.post(imgs[1], int(seeds[i]), int(frame), 1, lights[1])
+            out.append((left, right))
+        return out
 
     def render_batch(
         self,
@@ -601,6 +716,8 @@ class StereoRenderer:
         h, w = self.camera.height_px, self.camera.width_px
         left = np.empty((len(egos), h, w, 3), dtype=np.uint8)
         right = np.empty_like(left)
-        for i, (ego, near) in enumerate(zip(egos, others)):
-            left[i], right[i] = self.render(ego, near, seed=seed + i, frame=frame)
+        for i, (li, ri) in enumerate(
+            self.render_many(egos, others, [seed + i for i in range(len(egos))], frame)
+        ):
+            left[i], right[i] = li, ri
         return left, right
