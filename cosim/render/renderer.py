@@ -253,12 +253,21 @@ class StereoRenderer:
 
     def _cull_layer_many(
         self, layer: _Layer, frames: NDArray[np.float64]
-    ) -> tuple[NDArray[np.intp], NDArray[np.intp]]:
+    ) -> tuple[NDArray[np.intp] | None, NDArray[np.intp]]:
         """Visible pieces of a road layer for each of the frames (E, 4): (ego, piece) index pairs, ego by ego and
-        pieces ascending. Chunks of consecutive pieces are culled first (egos x chunks at once), then the
-        pieces in the chunks kept (all egos' at once)."""
-        f = frames.T[:, :, None]  # (4, E, 1): each frame against every chunk
+        pieces ascending (ego None for one frame: all its own). Chunks of consecutive pieces are culled first
+        (egos x chunks at once), then the pieces in the chunks kept (all egos' at once)."""
         cc = layer.chunk_centres
+        if len(frames) == 1:  # one ego: scalar frame, no ego bookkeeping (the cost of `render` alone)
+            ox, oy, hx, hy = frames[0].tolist()
+            chunks = np.flatnonzero(self._in_frustum(cc[:, 0], cc[:, 1], layer.chunk_radii, ox, oy, hx, hy))
+            if len(chunks) == 0:
+                return None, chunks
+            idx = (chunks[:, None] * _CHUNK + np.arange(_CHUNK)).ravel()
+            idx = idx[idx < len(layer.centres)]
+            c = layer.centres[idx]
+            return None, idx[self._in_frustum(c[:, 0], c[:, 1], layer.radii[idx], ox, oy, hx, hy)]
+        f = frames.T[:, :, None]  # (4, E, 1): each frame against every chunk
         ce, ci = np.nonzero(self._in_frustum(cc[:, 0], cc[:, 1], layer.chunk_radii, f[0], f[1], f[2], f[3]))
         if len(ce) == 0:
             return ce, ci
@@ -288,12 +297,12 @@ class StereoRenderer:
         self,
         polys: NDArray[np.float64],
         frames: NDArray[np.float64],
-        egos: NDArray[np.intp],
+        egos: NDArray[np.intp] | None,
         strips: NDArray[np.int64] | None = None,
         layers: NDArray[np.int64] | None = None,
     ) -> list[list[tuple[int, Any, Any]]]:
         """Ground polygons (n, k, 2), polygon i seen from frame ``egos[i]`` of ``frames`` (E, 4) (the rows of one
-        ego contiguous, egos ascending) -> per ego, fixed-point pixel contour groups ``(layer, left, right)``.
+        ego contiguous, egos ascending; None: one frame, every row its own) -> per ego, fixed-point pixel contour groups ``(layer, left, right)``.
 
         Each group is an (m, k', 2) int32 array or a list of (k_i, 2) arrays: m contours for one cv2.fillPoly
         call. ``layers`` (n,) tags each polygon (surface 0, markings 1: projected together, filled apart).
@@ -308,7 +317,7 @@ class StereoRenderer:
         groups: list[list[tuple[int, Any, Any]]] = [[] for _ in range(n_egos)]
         # into the rig frame (depth z along the heading, x to the right): the products and sums of the rotation
         # written out (the same bits as the matrix product, fewer numpy calls)
-        if n_egos == 1:
+        if egos is None:
             ox, oy, hx, hy = frames[0].tolist()
             d = polys - np.array([ox, oy])
         else:
@@ -361,17 +370,17 @@ class StereoRenderer:
             pr[..., 0] = np.rint(u_right * _ONE)
             pl[..., 1] = pr[..., 1] = v
             lay = layers[pos]
-            eg = egos[pos]
+            eg = egos[pos] if egos is not None else None
             if strips is None:
-                for e in np.unique(eg).tolist():
-                    in_e = eg == e
+                for e in np.unique(eg).tolist() if eg is not None else [0]:
+                    in_e = eg == e if eg is not None else np.ones(nf, dtype=bool)
                     for layer in np.unique(lay[in_e]).tolist():
                         sel = in_e & (lay == layer)
                         groups[e].append((layer, pl[sel], pr[sel]))
             else:
                 sid = strips[pos]
                 brk = (np.diff(pos) != 1) | (np.diff(sid) != 0)
-                if n_egos > 1:
+                if eg is not None:
                     brk |= np.diff(eg) != 0  # one ego's runs end where the next ego's rows begin
                 breaks = np.flatnonzero(brk) + 1
                 starts = np.concatenate([[0], breaks])
@@ -382,7 +391,7 @@ class StereoRenderer:
                 s_lay = lay[s_idx]
                 s_bounds = (
                     np.searchsorted(eg[s_idx], np.arange(n_egos + 1)).tolist()
-                    if n_egos > 1
+                    if eg is not None
                     else [0, len(s_idx)]
                 )
                 for e in range(n_egos):
@@ -397,9 +406,8 @@ class StereoRenderer:
                     {} for _ in range(n_egos)
                 ]
                 r_a = starts[~one]
-                for a, b, e, layer in zip(
-                    r_a.tolist(), ends[~one].tolist(), eg[r_a].tolist(), lay[r_a].tolist()
-                ):
+                r_e = eg[r_a].tolist() if eg is not None else [0] * len(r_a)
+                for a, b, e, layer in zip(r_a.tolist(), ends[~one].tolist(), r_e, lay[r_a].tolist()):
                     # Quad vertices are right_i, right_i+1, left_i+1, left_i: walk up the right side,
                     # back down the left side.
                     rl, rr = runs[e].setdefault(layer, ([], []))
@@ -412,7 +420,7 @@ class StereoRenderer:
             clipped = _clip_near(np.stack([x[i], np.full(len(x[i]), self._mh), z[i]], axis=1), zc)
             if len(clipped) >= 3:
                 cl, cr = self._to_pixels(clipped)
-                groups[int(egos[i])].append((int(layers[i]), [cl], [cr]))
+                groups[int(egos[i]) if egos is not None else 0].append((int(layers[i]), [cl], [cr]))
         return groups
 
     def _to_pixels(
@@ -451,23 +459,26 @@ class StereoRenderer:
         em, idx_m = self._cull_layer_many(self._mark_layer, frames)
         groups: list[list[tuple[int, Any, Any]]] = [[] for _ in range(n_egos)]
         if len(idx_s) or len(idx_m):
-            # each ego's rows: its surface pieces, then its marking pieces (a stable sort by ego)
-            ego = np.concatenate([es, em])
-            order = np.argsort(ego, kind="stable") if n_egos > 1 else slice(None)
-            polys = np.concatenate([self._surf[idx_s], self._mark[idx_m]])[order]
-            strips = np.concatenate([self._surf_ids[idx_s], self._mark_ids[idx_m] + self._mark_id_offset])[
-                order
-            ]
-            layers = np.repeat(np.array([0, 1]), [len(idx_s), len(idx_m)])[order]
-            groups = self._project_ground_many(polys, frames, ego[order], strips, layers)
+            polys = np.concatenate([self._surf[idx_s], self._mark[idx_m]])
+            strips = np.concatenate([self._surf_ids[idx_s], self._mark_ids[idx_m] + self._mark_id_offset])
+            layers = np.repeat(np.array([0, 1]), [len(idx_s), len(idx_m)])
+            ego = None
+            if es is not None and em is not None:
+                # each ego's rows: its surface pieces, then its marking pieces (a stable sort by ego)
+                ego = np.concatenate([es, em])
+                order = np.argsort(ego, kind="stable")
+                polys, strips, layers, ego = polys[order], strips[order], layers[order], ego[order]
+            groups = self._project_ground_many(polys, frames, ego, strips, layers)
         junctions: list[list[int]] = [[] for _ in range(n_egos)]
         if self._junc:
-            f = frames.T[:, :, None]
-            jc = self._junc_c
-            for e, j in zip(
-                *(a.tolist() for a in np.nonzero(self._in_frustum(jc[:, 0], jc[:, 1], self._junc_r, *f)))
-            ):
-                junctions[e].append(j)
+            if n_egos == 1:
+                junctions[0] = self._cull(self._junc_c, self._junc_r, tuple(frames[0].tolist())).tolist()
+            else:
+                f = frames.T[:, :, None]
+                jc = self._junc_c
+                vis = np.nonzero(self._in_frustum(jc[:, 0], jc[:, 1], self._junc_r, f[0], f[1], f[2], f[3]))
+                for e, j in zip(vis[0].tolist(), vis[1].tolist()):
+                    junctions[e].append(j)
         return groups, junctions
 
     def _draw_road(
