@@ -13,6 +13,7 @@ from __future__ import annotations
 import math
 import zlib
 from collections.abc import Sequence
+from dataclasses import dataclass
 from typing import Any, cast
 
 import cv2
@@ -157,6 +158,29 @@ def _clip_near(poly: NDArray[np.float64], near: float) -> list[tuple[float, floa
             t = (near - z0) / (z1 - z0)
             out.append((x0 + t * (x1 - x0), y0 + t * (y1 - y0), near))
     return out
+
+
+@dataclass
+class _Vehicles:
+    """The vehicles some egos see, as `StereoRenderer._vehicles_many` prepares them for filling: ego e's are rows
+    ``bounds[e]:bounds[e + 1]``, far to near."""
+
+    bounds: list[int]
+    colours: list[Any]
+    """Per row, the colours of its 5 faces, window and lights (RGB floats in [0, 255])."""
+    draw_fast: list[bool]
+    """In front of the near plane and on screen: filled from the projected polygons."""
+    in_front: list[bool]
+    polys: tuple[NDArray[np.int32], NDArray[np.int32]]
+    """Per camera, (n, 8, 4, 2) fixed-point polygons: faces 0-4, window, two lights."""
+    sees: list[list[list[bool]]]
+    """Per camera, per row, which of the 5 faces the camera sees."""
+    spots: list[Any] | None
+    """Per camera, per row, the two tail-light spots (u, v, half-width) px; None without lit tail lights."""
+    X: NDArray[np.float64]
+    Y: NDArray[np.float64]
+    Z: NDArray[np.float64]
+    """Rig coordinates of the template points (n, 20): for vehicles reaching behind the near plane."""
 
 
 class StereoRenderer:
@@ -518,12 +542,37 @@ class StereoRenderer:
         frame: tuple[float, ...],
     ) -> tuple[list[tuple[float, float, float]], list[tuple[float, float, float]]]:
         """Draw every vehicle in view, far to near; returns the tail-light spots (u, v, r) per camera."""
-        lights: tuple[list[tuple[float, float, float]], list[tuple[float, float, float]]] = ([], [])
-        poses = [p for p in others if p.vid != ego.vid]
+        return self._fill_vehicles(imgs, self._vehicles_many([ego], [others], [frame]), 0)
+
+    def _vehicles_many(
+        self,
+        egos: Sequence[VehiclePose],
+        others: Sequence[Sequence[VehiclePose]],
+        frames: Sequence[tuple[float, ...]],
+    ) -> _Vehicles | None:
+        """What `_fill_vehicles` draws for each ego: the vehicles in its view, far to near, projected for both
+        cameras, with their visible faces, colours and tail-light spots. All egos' vehicles in shared numpy calls
+        (the same elementwise operations as one ego's alone); None when no ego sees any."""
+        poses: list[VehiclePose] = []
+        owner: list[int] = []
+        for e, (ego, near) in enumerate(zip(egos, others)):
+            for p in near:
+                if p.vid != ego.vid:
+                    poses.append(p)
+                    owner.append(e)
         if not poses:
-            return lights
-        ox, oy, hx, hy = frame
+            return None
         a = np.array([(p.x, p.y, p.yaw_rad, p.length_m, p.width_m, p.height_m) for p in poses])
+        many = len(frames) > 1
+        ox: Any
+        oy: Any
+        hx: Any
+        hy: Any
+        if many:  # each row seen from its own ego's frame
+            fr = np.array(frames, dtype=np.float64)[owner]
+            ox, oy, hx, hy = fr[:, 0], fr[:, 1], fr[:, 2], fr[:, 3]
+        else:
+            ox, oy, hx, hy = frames[0]
         dx = a[:, 0] - ox
         dy = a[:, 1] - oy
         zc = dx * hx + dy * hy
@@ -537,9 +586,20 @@ class StereoRenderer:
         )
         sel = np.flatnonzero(keep)
         if len(sel) == 0:
-            return lights
-        # Painter's order: farthest first.
-        sel = sel[np.argsort(-np.hypot(zc[sel], xc[sel]), kind="stable")]
+            return None
+        # Painter's order: farthest first (each ego's vehicles together, egos ascending: a stable sort).
+        dist = -np.hypot(zc[sel], xc[sel])
+        if many:
+            own = np.asarray(owner)[sel]
+            order = np.lexsort((dist, own))
+            sel = sel[order]
+            ox, oy, hx, hy = ox[sel], oy[sel], hx[sel], hy[sel]
+            ox2, oy2, hx2, hy2 = ox[:, None], oy[:, None], hx[:, None], hy[:, None]
+            bounds = np.searchsorted(own[order], np.arange(len(frames) + 1)).tolist()
+        else:
+            sel = sel[np.argsort(dist, kind="stable")]
+            ox2, oy2, hx2, hy2 = ox, oy, hx, hy
+            bounds = [0, len(sel)]
         a = a[sel]
         vis_poses = [poses[i] for i in sel]
         n = len(sel)
@@ -549,10 +609,10 @@ class StereoRenderer:
         lx = tmpl[..., 0] * a[:, 3:4]
         ly = tmpl[..., 1] * a[:, 4:5]
         lz = tmpl[..., 2] * a[:, 5:6]
-        wx = a[:, 0:1] + lx * c[:, None] - ly * s[:, None] - ox
-        wy = a[:, 1:2] + lx * s[:, None] + ly * c[:, None] - oy
-        Z = wx * hx + wy * hy
-        X = wx * hy - wy * hx
+        wx = a[:, 0:1] + lx * c[:, None] - ly * s[:, None] - ox2
+        wy = a[:, 1:2] + lx * s[:, None] + ly * c[:, None] - oy2
+        Z = wx * hx2 + wy * hy2
+        X = wx * hy2 - wy * hx2
         Y = self._mh - lz
         in_front = (Z > self._near).all(axis=1)
         inv = self._f / np.maximum(Z, self._near)
@@ -599,20 +659,16 @@ class StereoRenderer:
         rgb = self.effect.vehicle_colours(rgb, zc[sel], xc[sel])
         if self.effect.lit_tail_lights:
             rgb[:, 6] = light_base
-        colours = np.clip(rgb, 0, 255).tolist()
         # Off-screen in both cameras (all vertices beyond one image edge): nothing to draw.
         w16, h16 = (self.camera.width_px + 1) * _ONE, (self.camera.height_px + 1) * _ONE
         u_all = np.concatenate([pix[0][..., 0], pix[1][..., 0]], axis=1)
         v_all = pix[0][..., 1]
         off = (u_all.max(axis=1) < -_ONE) | (u_all.min(axis=1) > w16) | (v_all.max(axis=1) < -_ONE)
         off |= v_all.min(axis=1) > h16
-        draw_fast = (in_front & ~off).tolist()
-        in_front_l = in_front.tolist()
-        aa = self._edge_line_type
         # All polygons of all vehicles gathered once per camera: (n, 8, 4, 2), faces 0-4, window, two lights.
         polys = (np.ascontiguousarray(pix[0][:, _POLY_IDX]), np.ascontiguousarray(pix[1][:, _POLY_IDX]))
-        lit = self.effect.lit_tail_lights
-        if lit:
+        spots: list[Any] | None = None
+        if self.effect.lit_tail_lights:
             # Tail-light spots (u, v, half-width) in pixels for the night glow.
             spots = []
             for side in (0, 1):
@@ -620,9 +676,31 @@ class StereoRenderer:
                 centre = q.mean(axis=2)
                 half = 0.5 * (q[..., 0].max(axis=2) - q[..., 0].min(axis=2))
                 spots.append(np.concatenate([centre, half[..., None]], axis=2).tolist())
-        for k in range(n):
+        return _Vehicles(
+            bounds=bounds,
+            colours=np.clip(rgb, 0, 255).tolist(),
+            draw_fast=(in_front & ~off).tolist(),
+            in_front=in_front.tolist(),
+            polys=polys,
+            sees=sees,
+            spots=spots,
+            X=X,
+            Y=Y,
+            Z=Z,
+        )
+
+    def _fill_vehicles(
+        self, imgs: tuple[NDArray[np.uint8], NDArray[np.uint8]], vehicles: _Vehicles | None, ego: int
+    ) -> tuple[list[tuple[float, float, float]], list[tuple[float, float, float]]]:
+        """Fill ego ``ego``'s vehicles of `_vehicles_many` into its images; returns its tail-light spots."""
+        lights: tuple[list[tuple[float, float, float]], list[tuple[float, float, float]]] = ([], [])
+        if vehicles is None:
+            return lights
+        aa = self._edge_line_type
+        colours, polys, sees, spots = vehicles.colours, vehicles.polys, vehicles.sees, vehicles.spots
+        for k in range(vehicles.bounds[ego], vehicles.bounds[ego + 1]):
             col = colours[k]
-            if draw_fast[k]:
+            if vehicles.draw_fast[k]:
                 for side in (0, 1):
                     img, p, see = imgs[side], polys[side][k], sees[side][k]
                     for fi in range(5):
@@ -632,10 +710,12 @@ class StereoRenderer:
                         cv2.fillConvexPoly(img, p[5], col[5], aa, _SHIFT)
                         cv2.fillConvexPoly(img, p[6], col[6], aa, _SHIFT)
                         cv2.fillConvexPoly(img, p[7], col[6], aa, _SHIFT)
-                        if lit:
+                        if spots is not None:
                             lights[side].extend(tuple(spot) for spot in spots[side][k])
-            elif not in_front_l[k]:
-                self._draw_clipped(imgs, X[k], Y[k], Z[k], [sees[0][k], sees[1][k]], col)
+            elif not vehicles.in_front[k]:
+                self._draw_clipped(
+                    imgs, vehicles.X[k], vehicles.Y[k], vehicles.Z[k], [sees[0][k], sees[1][k]], col
+                )
         return lights
 
     def _draw_clipped(
@@ -698,14 +778,15 @@ class StereoRenderer:
             reach = 0.5 * ego.length_m + fm
             views.append((ego.x + reach * hx, ego.y + reach * hy, hx, hy))
         road, junctions = self._road_many(np.array(views, dtype=np.float64))
+        vehicles = self._vehicles_many(egos, others, views)
         bg = self.effect.background
         out = []
-        for i, ego in enumerate(egos):
+        for i in range(len(egos)):
             imgs = (bg[0].copy(), bg[1].copy())
             self._draw_road(imgs, views[i], road[i], junctions[i])
             self.effect.after_road(imgs[0], 0)
             self.effect.after_road(imgs[1], 1)
-            lights = self._draw_vehicles(imgs, ego, others[i], views[i])
+            lights = self._fill_vehicles(imgs, vehicles, i)
             left = self.effect.post(imgs[0], int(seeds[i]), int(frame), 0, lights[0])
             right = self.effect.post(imgs[1], int(seeds[i]), int(frame), 1, lights[1])
             out.append((left, right))
