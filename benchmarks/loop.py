@@ -10,15 +10,23 @@ Run with one thread on one core for the issue's figure (target: >= 50x real time
 
 from __future__ import annotations
 
-import argparse
-import statistics
-import tempfile
-import time
-from pathlib import Path
+import os
+import sys
 
-from cosim.loop import LoopSettings, build_loop
-from cosim.scenario import load_scenario
-from cosim.session import SumoSession
+# Run as a script, Python puts benchmarks/ first on sys.path, where benchmarks/perception.py would shadow the
+# perception package that cosim imports (cosim.render reads perception.registry).
+if sys.path and os.path.abspath(sys.path[0] or ".") == os.path.dirname(os.path.abspath(__file__)):
+    del sys.path[0]
+
+import argparse  # noqa: E402
+import statistics  # noqa: E402
+import tempfile  # noqa: E402
+import time  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+from cosim.loop import LoopSettings, build_loop  # noqa: E402
+from cosim.scenario import load_scenario  # noqa: E402
+from cosim.session import SumoSession  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 DEFAULT = ROOT / "sumo_scenarios" / "basic_follow.toml"

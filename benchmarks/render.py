@@ -7,13 +7,22 @@ polygon on its own through ``cosim.render.camera``. The mean absolute difference
 peer's image is printed as a cross-check that they draw the same scene.
 
     OMP_NUM_THREADS=1 .venv/bin/python benchmarks/render.py [--pairs 400] [--save-frames docs/frames]
+
+Traffic scale: the same egos of a 50-car platoon rendered one at a time (`render`) and a chunk of egos at a time
+(`render_many`, the loop's way with many egos: the road and vehicle geometry of the chunk in shared numpy calls),
+interleaved in the same run; the frames are identical (checked).
 """
 
 from __future__ import annotations
 
 import os
+import sys
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")  # before numpy: measure one core
+# Run as a script, Python puts benchmarks/ first on sys.path, where benchmarks/perception.py would shadow the
+# perception package that cosim imports (cosim.render reads perception.registry).
+if sys.path and os.path.abspath(sys.path[0] or ".") == os.path.dirname(os.path.abspath(__file__)):
+    del sys.path[0]
 
 import argparse
 import math
@@ -64,6 +73,50 @@ def highway_scene(frame: int) -> tuple[VehiclePose, list[VehiclePose]]:
         pos = x + dx + (speed - 25.0) * t
         others.append(VehiclePose(vid, pos, LANE_Y[lane], 0.0, *size))
     return ego, others
+
+
+def platoon_scenes(n: int, frame: int) -> list[tuple[VehiclePose, list[VehiclePose]]]:
+    """``n`` egos 35 m apart in the middle lane behind a lead, moving per frame: each ego's scene is every
+    other vehicle within 250 m (what `SumoSession.scene` hands the loop)."""
+    x0 = 200.0 + 18.0 * 0.1 * frame
+    cars = [VehiclePose(f"ego{i}", x0 + 35.0 * (n - 1 - i), LANE_Y[1], 0.0) for i in range(n)]
+    lead = VehiclePose("lead", x0 + 35.0 * n, LANE_Y[1], 0.0, is_lead=True)
+    out = []
+    for i, ego in enumerate(cars):
+        ahead = cars[i - 1] if i else lead
+        near = [
+            VehiclePose(p.vid, p.x, p.y, p.yaw_rad, is_lead=p.vid == ahead.vid)
+            for p in [*cars, lead]
+            if p.vid != ego.vid and abs(p.x - ego.x) <= 250.0
+        ]
+        out.append((ego, near))
+    return out
+
+
+def time_platoon(r: StereoRenderer, n: int, chunk: int, reps: int) -> tuple[float, float]:
+    """ms per stereo pair (medians over ``reps`` frames) of ``n`` platoon egos one at a time and ``chunk`` at a
+    time, interleaved; raises if any frame differs."""
+    one, many = [], []
+    for k in range(reps + 2):
+        scenes = platoon_scenes(n, k)
+        t0 = time.perf_counter()
+        singles = [r.render(e, o, seed=i, frame=k) for i, (e, o) in enumerate(scenes)]
+        t1 = time.perf_counter()
+        batched = []
+        for c in range(0, n, chunk):
+            part = scenes[c : c + chunk]
+            batched += r.render_many(
+                [e for e, _ in part], [o for _, o in part], list(range(c, c + len(part))), k
+            )
+        t2 = time.perf_counter()
+        if any(
+            not np.array_equal(a[0], b[0]) or not np.array_equal(a[1], b[1]) for a, b in zip(singles, batched)
+        ):
+            raise AssertionError("render_many drew other frames than render")
+        if k >= 2:  # warm-up frames
+            one.append((t1 - t0) * 1e3 / n)
+            many.append((t2 - t1) * 1e3 / n)
+    return float(np.median(one)), float(np.median(many))
 
 
 def ring_scene(frame: int) -> tuple[VehiclePose, list[VehiclePose]]:
@@ -277,6 +330,13 @@ def main(argv: Sequence[str] | None = None) -> None:
         b = peer.render(ego, others)[0].astype(float)
         print(f"cross-check, clear left image: mean |renderer - {name}| = {np.abs(a - b).mean():.2f} / 255")
     print("target: <= 1 ms per clear pair on one core")
+    for kind in ("clear", "night"):
+        r = StereoRenderer(camera, highway, WeatherSpec(kind, 0.7))
+        t_one, t_many = time_platoon(r, 50, 10, max(args.pairs // 50, 8))
+        print(
+            f"50-ego platoon, {kind}: {t_one:.3f} ms per pair one ego at a time, {t_many:.3f} in chunks of 10 "
+            f"(render_many): {t_one / t_many:.2f}x"
+        )
     if args.save_frames is not None:
         for p in save_frames(args.save_frames, highway, camera):
             print(f"wrote {p}")
