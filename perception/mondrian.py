@@ -68,9 +68,11 @@ FEATURE_NAMES = (
 )
 
 
-FEATURE_CHUNK = 8
+FEATURE_CHUNK = 10
 """Images per chunk of :func:`image_features` and of `perception.ood.band_features` (a few hundred kB of float
-temporaries per chunk: they stay in cache, where a whole batch's MB-sized ones cost fresh pages)."""
+temporaries per chunk: they stay in cache, where a whole batch's MB-sized ones cost fresh pages). 10, the loop's
+streaming chunk of egos: its statistics in one call, not 8 + 2 (10 pairs 3.16 -> 2.46 ms, 50 pairs 13.5 -> 12.3
+ms, interleaved on an AMD EPYC VM, 2026-12-17; the values are the same bits for any chunk size)."""
 
 
 def image_features(left: NDArray[np.uint8], right: NDArray[np.uint8] | None = None) -> NDArray[np.float64]:
