@@ -105,7 +105,12 @@ def channel_planes(x: NDArray[np.uint8]) -> NDArray[np.uint8]:
 def condition_features_of_planes(planes: NDArray[np.uint8]) -> NDArray[np.float64]:
     """:func:`image_features` of images given as `channel_planes`."""
     red, green, blue = (planes[c].astype(np.float32) for c in range(3))
-    luma = 0.299 * red + 0.587 * green + 0.114 * blue
+    # in place where a temporary would be made and dropped: the same float32 operations in the same order
+    luma = red * np.float32(0.299)
+    tmp = green * np.float32(0.587)
+    luma += tmp
+    np.multiply(blue, np.float32(0.114), out=tmp)
+    luma += tmp
     h = luma.shape[1]
     top, bottom = slice(0, int(0.4 * h)), slice(int(0.6 * h), h)
     sky, road = luma[:, top], luma[:, bottom]
@@ -122,11 +127,23 @@ def condition_features_of_planes(planes: NDArray[np.uint8]) -> NDArray[np.float6
             gx.mean(axis=(1, 2)),
             d2.mean(axis=(1, 2)),
             sky.std(axis=(1, 2)),
-            np.maximum(red - 0.5 * (green + blue) - 60.0, 0.0).mean(axis=(1, 2)),
+            _red_excess(red, green, blue, tmp).mean(axis=(1, 2)),
         ],
         axis=1,
     )
     return feats.astype(np.float64)
+
+
+def _red_excess(
+    red: NDArray[np.float32], green: NDArray[np.float32], blue: NDArray[np.float32], out: NDArray[np.float32]
+) -> NDArray[np.float32]:
+    """max(red - (green + blue) / 2 - 60, 0), written into ``out`` (what np.maximum(red - 0.5 * (green + blue)
+    - 60.0, 0.0) gives, bit for bit)."""
+    np.add(green, blue, out=out)
+    out *= np.float32(0.5)
+    np.subtract(red, out, out=out)
+    out -= np.float32(60.0)
+    return np.maximum(out, np.float32(0.0), out=out)
 
 
 @dataclass
