@@ -1740,7 +1740,14 @@ def dump_scenario(s: Scenario, path: str | Path | None = None) -> str:
     _toml_table("camera", _as_dict(s.camera), lines)
     perception = _as_dict(s.perception)
     perception["noisy"] = dict(s.perception.noisy)
-    perception["box_settings"] = dict(s.perception.box_settings)
+    # only the box settings the chosen box reads: the loader refuses the others (the paper's two_frame reads
+    # none, two_frame_lead no window_s), and a dump must load again
+    box_settings = dict(s.perception.box_settings)
+    if s.perception.box == "two_frame_lead":
+        box_settings.pop("window_s", None)
+    perception["box_settings"] = box_settings
+    if s.perception.box == "two_frame":
+        del perception["box_settings"]
     _toml_table("perception", perception, lines)
     controller = _as_dict(s.controller)
     controller["settings"] = {k: NONE_STR if v is None else v for k, v in s.controller.settings.items()}

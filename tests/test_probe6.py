@@ -1,0 +1,60 @@
+"""probe6: held-out scenarios of the shipped families, run end to end and their outputs cross-checked (bugs found,
+each with its test; small and fast: a few seconds of simulated time at most)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from cosim.scenario import dump_scenario, load_scenario
+
+ROOT = Path(__file__).resolve().parent.parent
+HIGHWAY = ROOT / "sumo_scenarios" / "networks" / "highway.net.xml"
+
+
+def _scenario(tmp: Path, name: str, body: str) -> Path:
+    p = tmp / f"{name}.toml"
+    p.write_text(
+        f'name = "{name}"\nduration_s = 2.0\nnetwork = "{HIGHWAY}"\n'
+        "[[ego]]\ngap_m = 30.0\nspeed_mps = 14.0\n"
+        "[lead]\nstart_position_m = 200.0\nspeed_mps = 14.0\n" + body,
+        encoding="utf-8",
+    )
+    return p
+
+
+@pytest.mark.parametrize("box", ["two_frame", "two_frame_lead", "windowed"])
+def test_the_resolved_scenario_of_every_box_loads_again(tmp_path: Path, box: str) -> None:
+    # the run folder's scenario.toml (and every study episode's) must rerun with `cosim run`: with the paper's
+    # box = "two_frame" it carried the [perception.box_settings] that the loader refuses for that box
+    s = load_scenario(_scenario(tmp_path, "b", f'[perception]\nprovider = "noisy"\nbox = "{box}"\n'))
+    dumped = tmp_path / "scenario.toml"
+    dump_scenario(s, dumped)
+    again = load_scenario(dumped)
+    assert again.perception == s.perception
+
+
+def test_a_study_over_a_two_frame_base_runs_its_episodes(tmp_path: Path) -> None:
+    # each worker loads its episode's scenario.toml: every episode of such a study failed with a ScenarioError
+    import json
+
+    from cosim.cli import main
+
+    _scenario(
+        tmp_path,
+        "base",
+        '[lead.manoeuvre]\nkind = "brake"\ndecel_mps2 = 3.0\nat_s = 0.5\nto_speed_mps = 10.0\n'
+        '[perception]\nprovider = "noisy"\nbox = "two_frame"\nlag_s = 0.5\n',
+    )
+    study = tmp_path / "st.toml"
+    study.write_text(
+        'scenario = "base.toml"\ncontrollers = ["conformal_tube"]\nrender = false\n'
+        '[axes]\n"lead.manoeuvre.decel_mps2" = [2.0, 4.0]\n',
+        encoding="utf-8",
+    )
+    out = tmp_path / "out"
+    assert main(["study", str(study), "--out", str(out), "--workers", "1", "--no-progress"]) == 0
+    results = [json.loads(p.read_text()) for p in sorted(out.glob("episodes/*/result.json"))]
+    assert len(results) == 2
+    assert all(r["status"] == "ok" for r in results), [r.get("error") for r in results]
