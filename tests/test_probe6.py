@@ -58,3 +58,21 @@ def test_a_study_over_a_two_frame_base_runs_its_episodes(tmp_path: Path) -> None
     results = [json.loads(p.read_text()) for p in sorted(out.glob("episodes/*/result.json"))]
     assert len(results) == 2
     assert all(r["status"] == "ok" for r in results), [r.get("error") for r in results]
+
+
+def _run(tmp: Path, scenario: Path, *extra: str) -> Path:
+    from cosim.cli import main
+
+    out = tmp / f"run_{scenario.stem}"
+    assert main(["run", str(scenario), "--out", str(out), "--no-progress", *extra]) == 0
+    return out
+
+
+def test_trace_parquet_holds_no_fault_as_null_as_it_does_every_missing_value(tmp_path: Path) -> None:
+    # the CSV's empty cell was written to trace.parquet as "" (lead_id, equally empty, as null): a reader
+    # selecting `fault IS NOT NULL` got every step as a faulted one
+    import pyarrow.parquet as pq
+
+    out = _run(tmp_path, _scenario(tmp_path, "f", '[perception]\nprovider = "oracle"\n'), "--no-render")
+    fault = pq.read_table(out / "trace.parquet").column("fault")
+    assert fault.null_count == len(fault) > 0
