@@ -76,3 +76,30 @@ def test_trace_parquet_holds_no_fault_as_null_as_it_does_every_missing_value(tmp
     out = _run(tmp_path, _scenario(tmp_path, "f", '[perception]\nprovider = "oracle"\n'), "--no-render")
     fault = pq.read_table(out / "trace.parquet").column("fault")
     assert fault.null_count == len(fault) > 0
+
+
+def test_the_rerun_command_of_a_study_without_rendering_reruns_without_rendering(tmp_path: Path) -> None:
+    # report.md's rerun line ran the episode with rendering: its metrics.json said render = true where the
+    # episode's said false (and an oracle / noisy rerun paid for images nobody reads)
+    import json
+    import re
+    import shlex
+
+    from cosim.cli import main
+
+    _scenario(tmp_path, "base", '[perception]\nprovider = "oracle"\n')
+    study = tmp_path / "st.toml"
+    study.write_text(
+        'scenario = "base.toml"\nrender = false\n[axes]\n"ego[0].gap_m" = [25.0]\n', encoding="utf-8"
+    )
+    out = tmp_path / "out"
+    assert main(["study", str(study), "--out", str(out), "--workers", "1", "--no-progress"]) == 0
+    cmd = re.findall(r"`cosim run ([^`]+)`", (out / "report.md").read_text())
+    assert len(cmd) == 1
+    args = shlex.split(cmd[0])
+    assert "--no-render" in args
+    args[args.index("--out") + 1] = str(tmp_path / "rerun")
+    assert main(["run", *args, "--no-progress"]) == 0
+    (episode,) = [json.loads(p.read_text()) for p in out.glob("episodes/*/result.json")]
+    rerun = json.loads((tmp_path / "rerun" / "metrics.json").read_text())
+    assert rerun["render"] is episode["metrics"]["render"] is False

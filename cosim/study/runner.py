@@ -297,6 +297,7 @@ def study_meta(spec: StudySpec) -> dict[str, Any]:
         "sampler": spec.sampler.__dict__,
         "fingerprint": spec.fingerprint(),
         "report_alpha": 0.1,
+        "render": spec.render,  # the rerun command of report.md's worst episodes says --no-render when false
     }
 
 
