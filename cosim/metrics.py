@@ -40,7 +40,14 @@ _K: tuple[Producer, ...] = ("kinematic",)
 
 _ALL = (
     # ------------------------------------------------------------------------------------------- safety, both
-    Metric("collision", "bool", "an ego touched its lead (SUMO's collision record; kinematic: gap <= 0)", _B),
+    Metric(
+        "collision",
+        "bool",
+        "an ego was in a collision, with its lead or any other vehicle (SUMO's collision record: a cutter alongside "
+        "it, a car from behind; `collision_info` names the contacts, so min_gap_m may stay above 0; kinematic: gap "
+        "<= 0)",
+        _B,
+    ),
     Metric("min_gap_m", "m", "smallest true bumper-to-bumper gap to the lead over the episode", _B),
     Metric("final_gap_m", "m", "true gap at the last step", _B),
     Metric("steps", "count", "control steps run", _B),

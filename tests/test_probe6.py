@@ -103,3 +103,25 @@ def test_the_rerun_command_of_a_study_without_rendering_reruns_without_rendering
     (episode,) = [json.loads(p.read_text()) for p in out.glob("episodes/*/result.json")]
     rerun = json.loads((tmp_path / "rerun" / "metrics.json").read_text())
     assert rerun["render"] is episode["metrics"]["render"] is False
+
+
+def test_a_cutter_alongside_is_a_collision_of_the_ego_without_a_gap_to_its_lead_of_0(tmp_path: Path) -> None:
+    # docs/metrics.md said `collision` is "an ego touched its lead": a cut-in forced while the cutter is alongside
+    # the ego side-swipes it, the run ends on that collision, and the gap to the lead never came near 0
+    import json
+
+    from cosim.metrics import METRICS
+
+    body = (
+        '[perception]\nprovider = "oracle"\n[traffic]\nlane_change_duration_s = 1.0\n'
+        "[traffic.cut_in]\nat_s = 1.0\nfrom_lane = 1\nahead_m = 2.0\nspeed_mps = 10.0\n"
+    )
+    out = _run(tmp_path, _scenario(tmp_path, "c", body), "--no-render")
+    m = json.loads((out / "metrics.json").read_text())
+    assert m["collision"] is True and m["end_reason"] == "collision"
+    assert m["min_gap_m"] > 10.0
+    assert {c["victim"] for c in m["collision_info"]["contacts"]} | {
+        c["collider"] for c in m["collision_info"]["contacts"]
+    } >= {"cutter"}
+    doc = METRICS["collision"].description
+    assert "touched its lead" not in doc and "any other vehicle" in doc
