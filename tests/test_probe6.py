@@ -125,3 +125,18 @@ def test_a_cutter_alongside_is_a_collision_of_the_ego_without_a_gap_to_its_lead_
     } >= {"cutter"}
     doc = METRICS["collision"].description
     assert "touched its lead" not in doc and "any other vehicle" in doc
+
+
+def test_the_scenario_readme_lists_every_shipped_scenario_and_network() -> None:
+    # the README's "table of shipped scenarios" left out five of them (curve_follow, grid_follow, emergency_stop,
+    # emergency_stop_moderate, steady_following) and the networks table the curve and the grid
+    from cosim.scenario import shipped_scenarios
+
+    text = (ROOT / "sumo_scenarios" / "README.md").read_text()
+    missing = [p.name for p in shipped_scenarios() if f"| `{p.name}` |" not in text]
+    missing += [
+        p.name
+        for p in (ROOT / "sumo_scenarios" / "networks").glob("*.net.xml")
+        if f"| `{p.name}` |" not in text
+    ]
+    assert not missing
