@@ -197,7 +197,7 @@ class SumoSession:
     folder or /dev/null (`RUN_FILES`): the routes it ran (``scenario.rou.xml``), SSM and collision output, the
     trajectories of the vehicles driven from outside (``replay.fcd.xml``, or every vehicle in ``fcd.xml`` with
     ``fcd=True``) and ``run.sumocfg``, which ``sumo -c`` / ``sumo-gui -c`` run standalone: the externally driven
-    vehicles (egos, scripted lead, cutter) replayed as recorded by SUMO's fcd-replay device, the others driven by
+    vehicles (egos, the dedicated lead, cutter) replayed as recorded by SUMO's fcd-replay device, the others driven by
     SUMO as in the run (``replay.rou.xml``, same seed).
     """
 
@@ -321,8 +321,9 @@ class SumoSession:
 
     @property
     def replayed_ids(self) -> list[str]:
-        """Vehicles the co-simulation drives from outside (egos, scripted lead, cutter): the replay plays them
-        back from their recorded trajectories; SUMO drives every other vehicle itself."""
+        """Vehicles the co-simulation drives from outside (egos, the dedicated lead: scripted, or a krauss / eidm
+        driver whose lane changes the run turned off, cutter): the replay plays them back from their recorded
+        trajectories; SUMO drives every other vehicle itself."""
         ids = list(self.ego_ids)
         if self.lead_id is not None:
             ids.append(self.lead_id)
@@ -360,7 +361,7 @@ class SumoSession:
         lines = [
             '<?xml version="1.0" encoding="UTF-8"?>',
             f"<!-- cosim run {quoteattr(s.name)[1:-1]}: replays the recorded run; run it with `sumo -c "
-            f"{RUN_FILES['sumocfg']}` or open it in sumo-gui. The egos, the scripted lead and a cutter follow "
+            f"{RUN_FILES['sumocfg']}` or open it in sumo-gui. The egos, the lead and a cutter follow "
             "their recorded trajectories (fcd-replay); SUMO drives the other vehicles as in the run. -->",
             "<configuration>",
         ]

@@ -140,3 +140,17 @@ def test_the_scenario_readme_lists_every_shipped_scenario_and_network() -> None:
         if f"| `{p.name}` |" not in text
     ]
     assert not missing
+
+
+def test_the_replay_of_a_krauss_lead_plays_it_back_as_the_docs_say(tmp_path: Path) -> None:
+    # the docs named only a *scripted* lead among the replayed vehicles; a krauss / eidm lead is replayed too
+    # (in replay.fcd.xml, not in replay.rou.xml), which is what keeps the egos' lead as it was in the run
+    body = '[perception]\nprovider = "oracle"\n'
+    p = _scenario(tmp_path, "k", body)
+    p.write_text(p.read_text().replace("[lead]\n", '[lead]\nbehaviour = "krauss"\n'), encoding="utf-8")
+    out = _run(tmp_path, p, "--no-render")
+    assert 'id="lead"' in (out / "replay.fcd.xml").read_text()
+    assert 'id="lead"' not in (out / "replay.rou.xml").read_text()
+    arch = (ROOT / "docs" / "ARCHITECTURE.md").read_text()
+    assert "egos, a scripted lead, a cutter" not in arch
+    assert "The egos, the scripted lead" not in (out / "run.sumocfg").read_text()
