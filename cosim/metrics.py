@@ -141,8 +141,21 @@ _ALL = (
     ),
     Metric("perception_batch_ms_median", "ms", "median perception time of one step's batch", _R, "timing"),
     Metric("render_ms_median", "ms", "median render time of one stereo pair", _R, "timing"),
-    Metric("ssm_min_ttc_s", "s", "SUMO's SSM device: minimum TTC (per ego)", _R),
-    Metric("ssm_max_drac_mps2", "m/s^2", "SUMO's SSM device: maximum DRAC (per ego)", _R),
+    Metric(
+        "ssm_min_ttc_s",
+        "s",
+        "SUMO's SSM device: minimum TTC (per ego) over every encounter of the ego within 100 m, as follower or as "
+        "leader: a car closing on it from behind counts, so it can lie below min_ttc_s (the ego's own, to its lead; "
+        "null there when the ego never closed); ssm.xml logs only the conflicts below SUMO's thresholds (TTC < 3 s, "
+        "DRAC > 3 m/s^2)",
+        _R,
+    ),
+    Metric(
+        "ssm_max_drac_mps2",
+        "m/s^2",
+        "SUMO's SSM device: maximum DRAC (per ego), over the same encounters as ssm_min_ttc_s",
+        _R,
+    ),
     Metric(
         "collision_info",
         "mapping",

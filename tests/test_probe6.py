@@ -154,3 +154,24 @@ def test_the_replay_of_a_krauss_lead_plays_it_back_as_the_docs_say(tmp_path: Pat
     arch = (ROOT / "docs" / "ARCHITECTURE.md").read_text()
     assert "egos, a scripted lead, a cutter" not in arch
     assert "The egos, the scripted lead" not in (out / "run.sumocfg").read_text()
+
+
+def test_ssm_min_ttc_counts_a_car_closing_from_behind_as_its_doc_says(tmp_path: Path) -> None:
+    # ego0 never closes on its lead (min_ttc_s null), yet SUMO's SSM device gives it the TTC of ego1 closing on it
+    # from behind: docs/metrics.md called it "minimum TTC (per ego)", read beside min_ttc_s as the ego's own
+    import json
+
+    from cosim.metrics import METRICS
+
+    p = tmp_path / "t.toml"
+    p.write_text(
+        f'duration_s = 2.0\nnetwork = "{HIGHWAY}"\n'
+        "[[ego]]\ngap_m = 40.0\nspeed_mps = 15.0\n[[ego]]\ngap_m = 30.0\nspeed_mps = 22.0\n"
+        "[lead]\nstart_position_m = 200.0\nspeed_mps = 15.0\nprofile = [[0.0, 15.0], [2.0, 15.0]]\n"
+        '[perception]\nprovider = "oracle"\n[controller.settings]\nv_set_mps = 15.0\n',
+        encoding="utf-8",
+    )
+    m = json.loads((_run(tmp_path, p, "--no-render") / "metrics.json").read_text())
+    front, back = m["egos"]["ego0"], m["egos"]["ego1"]
+    assert front["min_ttc_s"] is None and front["ssm_min_ttc_s"] == pytest.approx(back["ssm_min_ttc_s"])
+    assert "from behind" in METRICS["ssm_min_ttc_s"].description
