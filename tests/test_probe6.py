@@ -175,3 +175,26 @@ def test_ssm_min_ttc_counts_a_car_closing_from_behind_as_its_doc_says(tmp_path: 
     front, back = m["egos"]["ego0"], m["egos"]["ego1"]
     assert front["min_ttc_s"] is None and front["ssm_min_ttc_s"] == pytest.approx(back["ssm_min_ttc_s"])
     assert "from behind" in METRICS["ssm_min_ttc_s"].description
+
+
+def test_the_rerun_line_of_a_regress_case_without_rendering_says_no_render(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # as the study report's: the out-of-tolerance table's rerun line ran a render = false case with rendering
+    import json
+
+    from cosim.cli import main
+
+    _scenario(tmp_path, "r", '[perception]\nprovider = "noisy"\n')
+    suite = tmp_path / "s.toml"
+    suite.write_text('[[case]]\nscenario = "r.toml"\nrender = false\n', encoding="utf-8")
+    assert main(["regress", str(suite), "--update", "--no-progress"]) == 0
+    ref_path = tmp_path / "s.reference.json"
+    ref = json.loads(ref_path.read_text())
+    (case,) = ref
+    ref[case]["min_gap_m"] += 1.0
+    ref_path.write_text(json.dumps(ref), encoding="utf-8")
+    capsys.readouterr()
+    assert main(["regress", str(suite), "--keep", str(tmp_path / "keep"), "--no-progress"]) == 1
+    (line,) = [x for x in capsys.readouterr().out.splitlines() if x.strip().startswith("rerun")]
+    assert line.endswith("--no-render")

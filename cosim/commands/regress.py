@@ -128,8 +128,11 @@ def regress_command(args: argparse.Namespace) -> int:
             from cosim.study.suite import case_folder
 
             for case in sorted(differing & set(suite.by_id)):
+                # a case with render = false ran without images: so does its rerun (the same metrics)
+                no_render = "" if suite.by_id[case].render else " --no-render"
                 print(
                     f"  rerun {case}: cosim run {shlex.quote(str(args.keep / case_folder(case) / 'scenario.toml'))}"
+                    + no_render
                 )
         return 1
     print(f"{suite.name}: {_cases(len(now))} within tolerance in {wall:.0f} s")
