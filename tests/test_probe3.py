@@ -59,7 +59,8 @@ def test_the_reports_rerun_command_pastes_as_one_argument_for_a_folder_with_a_sp
     commands = re.findall(r"`(cosim run [^`]+)`", (out / "report.md").read_text())
     assert len(commands) == 2
     argv = shlex.split(commands[0])
-    assert argv[:2] == ["cosim", "run"] and argv[3] == "--out" and len(argv) == 5
+    # the study has render = false: the rerun says --no-render too (probe6)
+    assert argv[:2] == ["cosim", "run"] and argv[3] == "--out" and argv[5:] == ["--no-render"]
     scenario = Path(argv[2])
     assert scenario.is_file() and scenario.parent.parent.parent == out
     rerun = tmp_path / "rerun"
@@ -94,7 +95,8 @@ def test_regress_keep_prints_a_rerun_line_that_pastes_as_one_argument(
     assert main(["regress", str(suite), "--keep", str(keep), "--no-progress"]) == 1
     line = next(x for x in capsys.readouterr().out.splitlines() if x.strip().startswith(f"rerun {case}:"))
     argv = shlex.split(line.split(":", 1)[1])
-    assert argv[:2] == ["cosim", "run"] and len(argv) == 3 and Path(argv[2]).is_file()
+    # the case has render = false: the rerun says --no-render too (probe6)
+    assert argv[:2] == ["cosim", "run"] and argv[3:] == ["--no-render"] and Path(argv[2]).is_file()
 
 
 @pytest.mark.parametrize(
