@@ -40,7 +40,14 @@ _K: tuple[Producer, ...] = ("kinematic",)
 
 _ALL = (
     # ------------------------------------------------------------------------------------------- safety, both
-    Metric("collision", "bool", "an ego touched its lead (SUMO's collision record; kinematic: gap <= 0)", _B),
+    Metric(
+        "collision",
+        "bool",
+        "an ego was in a collision, with its lead or any other vehicle (SUMO's collision record: a cutter alongside "
+        "it, a car from behind; `collision_info` names the contacts, so min_gap_m may stay above 0; kinematic: gap "
+        "<= 0)",
+        _B,
+    ),
     Metric("min_gap_m", "m", "smallest true bumper-to-bumper gap to the lead over the episode", _B),
     Metric("final_gap_m", "m", "true gap at the last step", _B),
     Metric("steps", "count", "control steps run", _B),
@@ -134,8 +141,21 @@ _ALL = (
     ),
     Metric("perception_batch_ms_median", "ms", "median perception time of one step's batch", _R, "timing"),
     Metric("render_ms_median", "ms", "median render time of one stereo pair", _R, "timing"),
-    Metric("ssm_min_ttc_s", "s", "SUMO's SSM device: minimum TTC (per ego)", _R),
-    Metric("ssm_max_drac_mps2", "m/s^2", "SUMO's SSM device: maximum DRAC (per ego)", _R),
+    Metric(
+        "ssm_min_ttc_s",
+        "s",
+        "SUMO's SSM device: minimum TTC (per ego) over every encounter of the ego within 100 m, as follower or as "
+        "leader: a car closing on it from behind counts, so it can lie below min_ttc_s (the ego's own, to its lead; "
+        "null there when the ego never closed); ssm.xml logs only the conflicts below SUMO's thresholds (TTC < 3 s, "
+        "DRAC > 3 m/s^2)",
+        _R,
+    ),
+    Metric(
+        "ssm_max_drac_mps2",
+        "m/s^2",
+        "SUMO's SSM device: maximum DRAC (per ego), over the same encounters as ssm_min_ttc_s",
+        _R,
+    ),
     Metric(
         "collision_info",
         "mapping",
