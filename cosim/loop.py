@@ -666,6 +666,8 @@ def build_loop(
             lag_s=p.lag_s,
             model=p.model,
             noisy=p.noisy,
+            # the boxes reconstruct the ego's travel by SUMO's own position update (ballistic with reaction times)
+            integration=getattr(session, "integration", "euler"),
             box=getattr(p, "box", "windowed"),
             box_settings=getattr(p, "box_settings", None),
             backend=getattr(p, "backend", "auto"),

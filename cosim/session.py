@@ -308,11 +308,18 @@ class SumoSession:
                 cmd += ["--device.fcd.probability", "0"]
         return cmd + list(extra_args)
 
+    @property
+    def integration(self) -> str:
+        """How SUMO advances positions in this run: ``"ballistic"`` (x += v dt + a dt^2 / 2) with drivers'
+        reaction times (`traffic.reaction_time_s` > 0: SUMO requires it with action steps), else ``"euler"``
+        (SUMO's default, x += v_new dt). The perception boxes' odometry must use the same rule."""
+        return "ballistic" if self.scenario.traffic.reaction_time_s > 0 else "euler"
+
     def _behaviour_args(self) -> list[str]:
         """Options that change how vehicles move (shared by the live run and the standalone replay)."""
         s = self.scenario
         args: list[str] = []
-        if s.traffic.reaction_time_s > 0:
+        if self.integration == "ballistic":
             # SUMO requires ballistic position updates with action steps (it would switch silently otherwise)
             args += ["--step-method.ballistic", "true"]
         if s.traffic.lane_change_duration_s > 0:

@@ -408,3 +408,31 @@ def test_extra_routes_file_adds_vehicles(tmp_path: Path) -> None:
     )
     with SumoSession(dataclasses.replace(scenario("basic_follow"), routes=rou)):
         assert "extra0" in libsumo.vehicle.getIDList()
+
+
+def test_the_perception_boxes_advance_the_ego_as_sumo_does() -> None:
+    # with drivers' reaction times SUMO moves every vehicle ballistically (x += v dt + a dt^2 / 2): the boxes'
+    # odometry must reconstruct the ego's travel by the same rule (it assumed Euler, SUMO's default, everywhere)
+    from cosim.loop import build_loop
+
+    s = load_scenario(SCEN / "ring_stop_and_go.toml").with_overrides(perception="noisy")
+    s = dataclasses.replace(s, duration_s=4.0)
+    assert s.traffic.reaction_time_s > 0
+    with SumoSession(s) as sim:
+        assert sim.integration == "ballistic"
+        loop = build_loop(s, sim)
+        box = loop.provider._boxes[0]  # type: ignore[attr-defined]
+        assert (getattr(box, "integration", None) or box.window.integration) == "ballistic"
+        ego = loop.ego_ids[0]
+        errs = {"ballistic": [], "euler": []}
+        while not loop.done:
+            d0, v0 = libsumo.vehicle.getDistance(ego), libsumo.vehicle.getSpeed(ego)
+            loop.step()
+            d1, v1 = libsumo.vehicle.getDistance(ego), libsumo.vehicle.getSpeed(ego)
+            if v1 > 0.5 and v0 > 0.5:  # driving (stops cut the ballistic step short)
+                errs["ballistic"].append(abs(d1 - d0 - 0.5 * (v0 + v1) * s.step_s))
+                errs["euler"].append(abs(d1 - d0 - v1 * s.step_s))
+    assert max(errs["ballistic"]) < 1e-6 < max(errs["euler"])
+    plain = load_scenario(SCEN / "basic_follow.toml")
+    assert plain.traffic.reaction_time_s == 0
+    assert SumoSession(plain).integration == "euler"
