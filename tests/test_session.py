@@ -435,4 +435,5 @@ def test_the_perception_boxes_advance_the_ego_as_sumo_does() -> None:
     assert max(errs["ballistic"]) < 1e-6 < max(errs["euler"])
     plain = load_scenario(SCEN / "basic_follow.toml")
     assert plain.traffic.reaction_time_s == 0
-    assert SumoSession(plain).integration == "euler"
+    with SumoSession(dataclasses.replace(plain, duration_s=0.5)) as sim:
+        assert sim.integration == "euler"
