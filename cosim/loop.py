@@ -372,21 +372,20 @@ class CoSimLoop:
         left: NDArray[np.uint8] | None = None
         right: NDArray[np.uint8] | None = None
         ms: list[float] = []
-        # egos are rendered a chunk at a time (`StereoRenderer.render_many`: the road's numpy work shared), the
-        # provider's streaming chunk when it streams, else all of them at once
+        # egos are rendered a chunk at a time (`StereoRenderer.render_many`: the road and vehicle numpy work
+        # shared), the provider's streaming chunk when it streams, else all of them at once
         step = chunk if prefetch is not None else max(n, 1)
+        many = getattr(self.renderer, "render_many", None)  # None: a renderer with `render` only (a test's)
         for start in range(0, n, step):
             ids = self.ego_ids[start : start + step]
             scenes = [self.session.scene(e, self.settings.scene_range_m) for e in ids]
-            t0 = (
-                time.perf_counter()
-            )  # render time only (the scene query is SUMO's), shared out per stereo pair
+            # render time only (the scene query is SUMO's), shared out per stereo pair
+            t0 = time.perf_counter()
             # per-ego seed so weather noise differs between egos but stays reproducible
             seeds = [self.seed * 64 + i for i in range(start, start + len(ids))]
-            many = getattr(self.renderer, "render_many", None)
             if many is not None:
                 pairs = many([sc[0] for sc in scenes], [sc[1] for sc in scenes], seeds, self.k)
-            else:  # a renderer with `render` only (e.g. a test's fault injector)
+            else:
                 pairs = [self.renderer.render(sc[0], sc[1], sd, self.k) for sc, sd in zip(scenes, seeds)]
             if left is None or right is None:
                 left = np.empty((n, *pairs[0][0].shape), dtype=pairs[0][0].dtype)

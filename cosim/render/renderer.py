@@ -312,10 +312,7 @@ class StereoRenderer:
         layers: NDArray[np.int64] | None = None,
     ) -> list[tuple[int, Any, Any]]:
         """`_project_ground_many` for one frame."""
-        frames = np.array([frame], dtype=np.float64)
-        return self._project_ground_many(polys, frames, np.zeros(len(polys), dtype=np.intp), strips, layers)[
-            0
-        ]
+        return self._project_ground_many(polys, np.array([frame], dtype=np.float64), None, strips, layers)[0]
 
     def _project_ground_many(
         self,
@@ -534,16 +531,6 @@ class StereoRenderer:
             self._rgb_cache[pose.vid] = rgb
         return np.array(rgb)
 
-    def _draw_vehicles(
-        self,
-        imgs: tuple[NDArray[np.uint8], NDArray[np.uint8]],
-        ego: VehiclePose,
-        others: Sequence[VehiclePose],
-        frame: tuple[float, ...],
-    ) -> tuple[list[tuple[float, float, float]], list[tuple[float, float, float]]]:
-        """Draw every vehicle in view, far to near; returns the tail-light spots (u, v, r) per camera."""
-        return self._fill_vehicles(imgs, self._vehicles_many([ego], [others], [frame]), 0)
-
     def _vehicles_many(
         self,
         egos: Sequence[VehiclePose],
@@ -758,8 +745,9 @@ class StereoRenderer:
         frame: int = 0,
     ) -> list[tuple[NDArray[np.uint8], NDArray[np.uint8]]]:
         """`render` of several egos at one frame: ``others[i]`` around ``egos[i]``, with random stream
-        ``seeds[i]``. Each pair is pixel for pixel the one `render` gives; the road's culling and projection
-        run for all egos in shared numpy calls (the cost of a few egos' worth of calls, not one set per ego)."""
+        ``seeds[i]``. Each pair is pixel for pixel the one `render` gives; the culling and projection of the road
+        and the vehicles run for all egos in shared numpy calls (the cost of a few egos' worth of calls, not one
+        set per ego)."""
         if len(others) != len(egos) or len(seeds) != len(egos):
             raise ValueError(
                 f"render_many: {len(egos)} egos, {len(others)} vehicle lists, {len(seeds)} seeds"
@@ -808,8 +796,7 @@ class StereoRenderer:
         h, w = self.camera.height_px, self.camera.width_px
         left = np.empty((len(egos), h, w, 3), dtype=np.uint8)
         right = np.empty_like(left)
-        for i, (li, ri) in enumerate(
-            self.render_many(egos, others, [seed + i for i in range(len(egos))], frame)
-        ):
+        pairs = self.render_many(egos, others, [seed + i for i in range(len(egos))], frame)
+        for i, (li, ri) in enumerate(pairs):
             left[i], right[i] = li, ri
         return left, right
