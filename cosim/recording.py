@@ -244,8 +244,8 @@ def _values(r: StepRecord) -> tuple[Any, ...]:
         _num(r.ood_score),
         bool(r.takeover_request),
         bool(getattr(r, "driver", False)),
-        r.fault
-        or None,  # no fault: missing (empty in the CSV, null in Parquet), as every other missing value
+        # no fault: missing (empty in the CSV, null in Parquet), as every other missing value
+        r.fault or None,
         _num(r.timings.render_ms),
         _num(r.timings.perception_ms),
         _num(r.timings.control_us),

@@ -1400,6 +1400,14 @@ def _parse_camera(t: _Table, where: str) -> CameraSpec:
     return _construct(where, "camera", CameraSpec, kw)
 
 
+_BOX_SETTINGS_UNREAD: dict[str, tuple[tuple[str, ...] | None, str]] = {
+    "two_frame": (None, "the paper's box = 'two_frame' (it takes only perception.lag_s)"),
+    "two_frame_lead": (("window_s",), "box = 'two_frame_lead' (its two frames are perception.lag_s apart)"),
+}
+"""perception.box -> (the `[perception.box_settings]` keys it does not read, None: none of them; why): refused by
+the loader, left out by `dump_scenario`."""
+
+
 def _parse_perception(t: _Table, base: Path, where: str) -> PerceptionSpec:
     t.check_unknown(_keys(PerceptionSpec))
     provider = _field(t, PerceptionSpec, "provider", providers().default)
@@ -1420,18 +1428,12 @@ def _parse_perception(t: _Table, base: Path, where: str) -> PerceptionSpec:
             _construct(where, "perception.box_settings", box_cls, _dataclass_overrides(box_t, box_cls))
         )
     # box settings for another box than the one the file chose ran silently as no-ops (found by probe3)
-    if box == "two_frame" and box_t.data:
-        raise t.fail(
-            "box_settings",
-            "is not read by the paper's box = 'two_frame' (it takes only perception.lag_s)",
-            dict(box_t.data),
-        )
-    if box == "two_frame_lead" and "window_s" in box_t.data:
-        raise t.fail(
-            "box_settings.window_s",
-            "is not read by box = 'two_frame_lead' (its two frames are perception.lag_s apart)",
-            box_t.data["window_s"],
-        )
+    unread, why = _BOX_SETTINGS_UNREAD.get(box, ((), ""))
+    if unread is None and box_t.data:
+        raise t.fail("box_settings", f"is not read by {why}", dict(box_t.data))
+    for k in unread or ():
+        if k in box_t.data:
+            raise t.fail(f"box_settings.{k}", f"is not read by {why}", box_t.data[k])
     return PerceptionSpec(
         provider=provider,
         lag_s=lag_s,
@@ -1740,14 +1742,12 @@ def dump_scenario(s: Scenario, path: str | Path | None = None) -> str:
     _toml_table("camera", _as_dict(s.camera), lines)
     perception = _as_dict(s.perception)
     perception["noisy"] = dict(s.perception.noisy)
-    # only the box settings the chosen box reads: the loader refuses the others (the paper's two_frame reads
-    # none, two_frame_lead no window_s), and a dump must load again
-    box_settings = dict(s.perception.box_settings)
-    if s.perception.box == "two_frame_lead":
-        box_settings.pop("window_s", None)
-    perception["box_settings"] = box_settings
-    if s.perception.box == "two_frame":
-        del perception["box_settings"]
+    # only the box settings the chosen box reads: the loader refuses the others, and a dump must load again
+    unread, _ = _BOX_SETTINGS_UNREAD.get(s.perception.box, ((), ""))
+    if unread is None:
+        perception.pop("box_settings", None)
+    else:
+        perception["box_settings"] = {k: v for k, v in s.perception.box_settings.items() if k not in unread}
     _toml_table("perception", perception, lines)
     controller = _as_dict(s.controller)
     controller["settings"] = {k: NONE_STR if v is None else v for k, v in s.controller.settings.items()}

@@ -516,9 +516,10 @@ def write_report(
             + (axes_cells + " | " if axes_cells else "")
             + f"{_fmt(w['collision'])} | {_fmt(w['min_gap_m'])} | "
             # quoted: a study folder named with a space (or any shell character) must still paste as one argument
-            f"`cosim run {shlex.quote(str(out / str(w['scenario_file'])))} --out runs/{w['episode_id']}"
             # a study with render = false ran the episode without images: so does its rerun (same metrics)
-             + (" --no-render" if meta.get("render") is False else "") + "` |"
+            f"`cosim run {shlex.quote(str(out / str(w['scenario_file'])))} --out runs/{w['episode_id']}"
+            + (" --no-render" if meta.get("render") is False else "")
+            + "` |"
         )
     if summary["errors"]:
         lines += ["", "## Episodes that failed to run or were refused", ""]
