@@ -165,13 +165,34 @@ class SafeTubeSettings(MPCSettings):
             )
 
 
-def _shortfalls(v_lead: float, bl: float, times: tuple[float, ...]) -> list[float]:
-    """The braking lead's shortfall e(t_k) = min(bl t^2 / 2, v t - v^2 / (2 bl)) against the constant-speed lead
-    of eq. (2) at the knot times (`control.plant.lead_stop_shortfall`, inlined: it runs every step). Taken at the
-    box centre's lead speed: e grows with the speed and the tube's lower corner has the lead at or below it, so
-    for every qhat >= 0 this bounds the shortfall of every lead speed in the box (docs/controller.md)."""
-    v = v_lead if v_lead > 0.0 else 0.0
-    return [0.5 * bl * t * t if v >= bl * t else v * t - 0.5 * v * v / bl for t in times]
+def _lead_terms(
+    v_lead: float, rdv: float, q_t: float, bl: float, times: tuple[float, ...]
+) -> tuple[list[float], list[float]]:
+    """How the nominal tube's headway rows at ``times`` depart from eq. (2)'s constant-speed lead: per node, the
+    change of the row's right-hand side (m) and of its qhat coefficient (m per unit of qhat).
+
+    The lead at the box's lower corner drives at u(q) = v_lead - q rdv (v_lead: the box centre's lead speed), brakes
+    at -bl from now on and stops; it does not reverse. Its travel T(u) = u t - e(u, t) (e:
+    `control.plant.lead_stop_shortfall`) is convex and non-decreasing in u, so the tangent at u_t = max(0,
+    v_lead - q_t rdv) bounds it from below for every q (and by 0 for u < 0): a row linear in qhat, exact at q_t
+    (the floor, where plans sit) and, wherever u_t >= bl t, exact for every q (the lead still brakes at t: the
+    slope is t, eq. (2)'s). Where the lower corner's lead would stand or reverse, the row has it stand; eq. (2)'s
+    slope t there modelled a lead driving backwards (a stop without end behind a slow phantom: docs/controller.md).
+    Inlined arithmetic: it runs every step."""
+    u = v_lead - q_t * rdv
+    if u < 0.0:
+        u = 0.0
+    dh: list[float] = []
+    dq: list[float] = []
+    for t in times:
+        if u >= bl * t:  # still braking at t: T is linear in u here, the row is eq. (2)'s less |b| t^2 / 2
+            dh.append(-0.5 * bl * t * t)
+            dq.append(0.0)
+        else:  # T(u) = u^2 / (2 bl), slope u / bl
+            s = u / bl
+            dh.append(0.5 * u * u / bl + s * (v_lead - u) - v_lead * t)
+            dq.append(rdv * (s - t))
+    return dh, dq
 
 
 class SafeTubeMPC:
@@ -235,8 +256,8 @@ class SafeTubeMPC:
         self.steps_s = (tc,) + (dt,) * N
         """Durations of the planned steps, s: the control period, then N steps of dt."""
         K = N + 1  # steps per branch; nodes 0..K
-        self._knot_times = tuple(tc + k * dt for k in range(1, N + 1))
-        """t_k of nodes 2..K, s: where the nominal tube's headway rows are tightened by the braking lead."""
+        self._node_times = (tc,) + tuple(tc + k * dt for k in range(1, N + 1))
+        """t_k of nodes 1..K, s: where the nominal tube's headway rows are tightened by the braking lead."""
         Phi, Gam, absPow = prediction_matrices(self.steps_s)
         # Variable layout: z = [a_0..a_N, qhat, s_brake, s_up, g_2..g_K, s_q].
         iq = K
@@ -768,7 +789,7 @@ class SafeTubeMPC:
         if hot is None:
             hot = self._hot = self._hot_state()
         (v, v_x, v_r, ds, v_min, v_max, tc, jt, cb, ca, a_min, lead_brake, be, q_t, cap, q_lo, has_floor,
-         q_floor, K, backup_tc2, cap_alpha, floor_alpha, scores, n_scores1, dt, steps, beta, knot_t) = hot  # fmt: skip
+         q_floor, K, backup_tc2, cap_alpha, floor_alpha, scores, n_scores1, dt, steps, beta, node_t) = hot  # fmt: skip
         try:
             if len(xbar0) != 3 or len(r0) != 3:  # type: ignore[arg-type]
                 raise ValueError
@@ -836,7 +857,7 @@ class SafeTubeMPC:
         # The backup row's numbers (`_backup_row` derives them).
         bl = -brake
         v_lc = v0 + dv0
-        short = _shortfalls(v_lc, bl, knot_t)
+        lead_h, lead_q = _lead_terms(v_lc, rdv, q_t, bl, node_t)
         v_t = v_lc - q_t * rdv
         if v_t < 0.0:
             v_t = 0.0
@@ -870,13 +891,13 @@ class SafeTubeMPC:
         if lo <= hi and q_lo <= q_hi:
             if start == 0:
                 z = self._comfort(
-                    self._qp0, lo, lo_c, lo_v, hi, hi_j, hi_v, q_hi, rv, bl, coef_a, coef_q, rhs, short
-                )
+                    self._qp0, lo, lo_c, lo_v, hi, hi_j, hi_v, q_hi, rv, coef_a, coef_q, rhs, lead_h, lead_q
+                )  # fmt: skip
                 it, solves, decided = self._it, 1, 0
             if z is None and start <= 1:
                 z = self._comfort(
-                    self._qp1, lo, lo_c, lo_v, hi, hi_j, hi_v, q_hi, rv, bl, coef_a, coef_q, rhs, short
-                )
+                    self._qp1, lo, lo_c, lo_v, hi, hi_j, hi_v, q_hi, rv, coef_a, coef_q, rhs, lead_h, lead_q
+                )  # fmt: skip
                 it, solves, decided = it + self._it, solves + 1, 1
         # Which QP to try first next step (any certified one gives the same optimum, so this only saves time):
         # where a larger QP had to decide, start there for a while (doubling), then try the smaller one again.
@@ -899,7 +920,7 @@ class SafeTubeMPC:
             self._last_z = z
         if z is None:  # the full QP: a slack is needed, or the comfortable QP has no (certified) optimum
             self._decided_by = 2
-            self._write_full(coef_a, coef_q, rhs, short, bl, q_hi)
+            self._write_full(coef_a, coef_q, rhs, lead_h, lead_q, q_hi)
             zx = self._active_set_solve() if self.active_set_tries > 0 else None
             if zx is not None:
                 zf = zx.tolist()
@@ -992,16 +1013,16 @@ class SafeTubeMPC:
 
     def _comfort(
         self, qp: tuple[Any, ...], lo: float, lo_c: float, lo_v: float, hi: float, hi_j: float, hi_v: float,
-        q_hi: float, rv: float, bl: float, coef_a: float, coef_q: float, rhs: float, short: list[float],
+        q_hi: float, rv: float, coef_a: float, coef_q: float, rhs: float, lead_h: list[float], lead_q: list[float],
     ) -> list[float] | None:  # fmt: skip
         """Solve one comfortable QP (`_init_comfort_qps`) with this step's numbers (the state is in ``self._v``);
         its solution [a_0..a_N, (g_2..g_K,) qhat] when certified optimal for the full QP, else None."""
-        (mdot, out, mem, G, c, h, xl, xu, solver, res_x, res_zbl, res_zbu, info, m, n, rb, gap_rows, h_node1,
-         K, ca, w_slack, w_floor, has_floor, v) = qp  # fmt: skip
+        (mdot, out, mem, G, c, h, xl, xu, solver, res_x, res_zbl, res_zbu, info, m, n, rb, gap_rows, K,
+         ca, w_slack, w_floor, has_floor, v) = qp  # fmt: skip
         mdot(v, out)  # G's qhat column, c, h (and, for the small QP, the time-gap rows' right-hand sides)
-        out[m + n] -= h_node1 * bl  # h[0], node 1: the lead may have braked for T_c already
-        for j, e in enumerate(short, m + n + 1):  # nodes 2..K: the braking lead's shortfall
-            out[j] -= e
+        for j, (dh, dq) in enumerate(zip(lead_h, lead_q)):  # headway rows k = 1..K: the braking lead
+            out[j] += dq
+            out[m + n + j] += dh
         if rb >= 0:  # the backup row is in this QP
             mem[rb] = coef_a  # G[rb, 0]
             out[rb] = coef_q  # G[rb, qhat]
@@ -1056,7 +1077,7 @@ class SafeTubeMPC:
             res = solver.result
             qps.append(
                 (q["M"].dot, q["out"], q["mem"], q["G"], q["c"], q["h"], q["xl"], q["xu"], solver, res.x, res.z_bl,
-                 res.z_bu, res.info, q["m"], q["n"], q["rb"], q["gap_rows"], 0.5 * tc * tc, self._N + 1,
+                 res.z_bu, res.info, q["m"], q["n"], q["rb"], q["gap_rows"], self._N + 1,
                  s.comfort_accel_max_mps2, s.slack_weight, s.floor_weight, self.floor_quantile is not None,
                  self._v)
             )  # fmt: skip
@@ -1089,7 +1110,7 @@ class SafeTubeMPC:
             s.dt_s,
             self.steps_s,
             s.backup_brake_mps2,
-            self._knot_times,
+            self._node_times,
         )
 
     def _full_numbers(
@@ -1105,7 +1126,7 @@ class SafeTubeMPC:
         self._backup_row(d0, dv0, v0, rd, rdv, brake)
 
     def _write_full(
-        self, coef_a: float, coef_q: float, rhs: float, short: list[float], bl: float, q_hi: float
+        self, coef_a: float, coef_q: float, rhs: float, lead_h: list[float], lead_q: list[float], q_hi: float
     ) -> None:
         """The full QP's per-step numbers for the state already in ``self._v`` (`_full_numbers`, with the backup
         row's numbers that `solve` has computed: the same expressions as `_backup_row`), into the active-set
@@ -1116,13 +1137,12 @@ class SafeTubeMPC:
         np.dot(self._Mc_neg, v, out=self._negc)
         np.dot(self._Mh, v, out=h)
         col[rb] = coef_q
+        for k, (dh, dq) in enumerate(zip(lead_h, lead_q)):  # headway rows k = 1..K: the braking lead
+            col[3 * k] += dq
+            h[3 * k] += dh
         self._J_qrow[:] = col
         J[nz + rb, 0] = J[0, nz + rb] = coef_a
         h[rb] = rhs
-        tc = self.settings.control_period_s
-        h[0] -= 0.5 * bl * tc * tc
-        for k, e in enumerate(short, 1):
-            h[3 * k] -= e
         self._xu[iq] = q_hi
         self._base[self._iq_base] = q_hi
 
@@ -1168,10 +1188,10 @@ class SafeTubeMPC:
             - v0 * tc
             - ((v_lo + v_hi) * v0 - v_lo * v_hi) / (2.0 * be)
         )
-        # node 1 (t = T_c): the lead may have braked for T_c already; nodes 2..K: its shortfall e(t_k)
-        self._h[0] -= 0.5 * bl * tc * tc
-        for k, e in enumerate(_shortfalls(v_lc, bl, self._knot_times), 1):
-            self._h[3 * k] -= e
+        # the headway rows k = 1..K: the braking lead (`_lead_terms`)
+        for k, (dh, dq) in enumerate(zip(*_lead_terms(v_lc, rdv, q_t, bl, self._node_times))):
+            self._h[3 * k] += dh
+            G[3 * k, self._iq] += dq
 
     def _run(self) -> tuple[Any, int]:
         solver = self._solver

@@ -104,20 +104,25 @@ def ref_problem(s: SafeTubeSettings, x0, r0, a_prev, q_hi, scores, nominal=None)
         J += s.gap_weight * np.sum(g) + 0.1 * s.gap_weight * np.sum(g * g)
         return J - s.rho * q + s.floor_weight * sq
 
-    # The braking lead's shortfall against eq. (2)'s constant-speed lead at each node (by fine time stepping),
-    # at the box centre's lead speed; node 1: the full |b| T_c^2 / 2 (the backup's row at T_c).
-    v_c = max(0.0, v0 + dv0)
-    short = [0.5 * -s.lead_brake_mps2 * tc * tc] + [
-        v_c * t - lead_travel(v_c, s.lead_brake_mps2, t) for t in times[1:]
-    ]
+    # The lead at the box's lower corner, v + dv - q sigma', brakes at lead_brake from now on and stops (it does
+    # not reverse). Its travel to t (by fine time stepping) is convex in its speed: the rows take the tangent at
+    # the floor's lower corner u_t (slope min(u_t / |b|, t)), a lower bound for every q, in place of eq. (2)'s
+    # constant-speed lead (v + dv) t - q sigma' t.
+    v_lc = v0 + dv0
+    b = -s.lead_brake_mps2
+    u_t = max(0.0, v_lc - max(0.0, floor) * rdv)
+    slopes = [min(u_t / b, t) for t in times]
+    travel0 = [lead_travel(u_t, s.lead_brake_mps2, t) + sl * (v_lc - u_t) for t, sl in zip(times, slopes)]
 
     def g(z):
         a, q, sb, su, gs, sq = split(z)
         rows = []
         xn = states(a, x0 if nominal is None else nominal)
         for k, (d, _, v) in enumerate(states(a)):
-            e = short[k]
-            rows.append(s.stop_distance_m + q * (rd + times[k] * rdv) - (d - e))
+            lead = (
+                travel0[k] - q * slopes[k] * rdv
+            )  # replaces the constant-speed lead's v_lc t - q rdv t in d
+            rows.append(s.stop_distance_m + q * rd - (d - v_lc * times[k] + lead))
             rows.append(v + q * rv - s.v_max_mps)
             rows.append(s.v_min_mps - v + q * rv)
             if k >= 1:
@@ -320,6 +325,27 @@ def test_standstill_behind_a_stopped_lead_is_its_own_status():
     # the paper's controller reports the stopped case as a contingency (unchanged)
     paper = ConformalTubeMPC(MPCSettings(), HALF_NORMAL).solve([8.0, 0.0, 0.0], [0.05, 0.1, 0.0], 0.0)
     assert paper.status is PlanStatus.CONTINGENCY_QHAT_NEGATIVE
+
+
+def test_at_rest_behind_a_slow_box_the_ego_starts_when_a_standing_lead_leaves_room():
+    """A lead cannot reverse. At rest behind a slow, wide box (its lower corner at the floor would drive
+    backwards: v + dv - q(alpha_floor) sigma' < 0), with at least 5 m beyond d_s to a lead standing at the box's
+    near corner, the ego starts, at the floor. Eq. (2)'s constant-speed lower corner held such an ego at a = 0 for
+    ever (the junction-grid phantom of docs/controller.md: [41.44, 4.04, 0] +- [14.82, 3.17, 0])."""
+    s = SafeTubeSettings()
+    mpc = SafeTubeMPC(s, HALF_NORMAL)
+    floor = conformal_floor(s, HALF_NORMAL)
+    rng = np.random.default_rng(8)
+    states = [([41.44, 4.04, 0.0], [14.82, 3.17, 0.0])]
+    for _ in range(60):
+        rd, rdv = rng.uniform(0.3, 15.0), rng.uniform(0.3, 4.0)
+        x0 = [s.stop_distance_m + floor * rd + rng.uniform(5.0, 30.0), rng.uniform(-0.5, floor * rdv), 0.0]
+        states.append((x0, [rd, rdv, 0.0]))
+    for x0, r0 in states:
+        assert x0[1] - floor * r0[1] < 0.0
+        plan = mpc.solve(x0, r0, a_prev=0.0)
+        assert plan.status is PlanStatus.SOLVED and plan.floor_active, (x0, r0, plan.detail)
+        assert plan.command > 0.0 and max(plan.accel) > 1.0, (x0, r0, plan.accel)
 
 
 def test_lead_accel_keyword_only_tightens():
@@ -551,7 +577,7 @@ def _walk(rng, n):
         (8, {}, 31, 0),
         (2, {"alpha_floor": None}, 31, 0),
         (2, {"horizon_steps": 3, "dt_s": 0.6}, 31, 0),
-        (2, {}, 41, 20),  # a walk through degenerate vertices: sets reduced to their independent rows decide
+        (2, {}, 38, 20),  # a walk through degenerate vertices: sets reduced to their independent rows decide
     ],
     ids=["2_tries", "8_tries", "no_floor", "3_steps", "degenerate"],
 )
@@ -589,7 +615,9 @@ def test_the_active_set_solve_decides_only_with_the_full_qps_optimum(tries, kw, 
         allowance = 1e-9 * (1.0 + abs(cost(zp))) + max(s.floor_weight, s.slack_weight) * piqp_excess
         assert cost(z) <= cost(zp) + allowance
         np.testing.assert_allclose(z[:K], zp[:K], atol=2e-3)  # PIQP's own accuracy (weights up to 1e5)
-        assert z[iq] == pytest.approx(zp[iq], abs=1e-4)
+        # qhat to PIQP's accuracy in a: a headway row's qhat coefficient can be as small as sigma + sigma' u_t / |b|
+        # (a slow lower corner), so a's 1e-3 moves qhat by up to a few 1e-4
+        assert z[iq] == pytest.approx(zp[iq], abs=1e-3)
         if zp[iq] < 0.0:
             negative += 1
             assert plan.status in (PlanStatus.CONTINGENCY_QHAT_NEGATIVE, PlanStatus.STANDSTILL)
