@@ -454,12 +454,19 @@ def _claim_time_gap(r: StepRecord) -> float:
 
 
 def _claim_steps(
-    rs: Sequence[StepRecord], step_s: float
+    rs: Sequence[StepRecord], step_s: float, integration: str = "euler"
 ) -> tuple[NDArray[np.float64], NDArray[np.float64], list[int]]:
     """What both open-loop checks replay against: the ego's speeds v, its realised travel x since the first record
-    (SUMO's Euler update: x += v_next dt), and the records whose plan solved with d_s and the headway known."""
+    (by SUMO's position update, `SumoSession.integration`: Euler x += v_next dt, ballistic x += (v + v_next) dt / 2),
+    and the records whose plan solved with d_s and the headway known."""
     v = np.array([float(r.truth.ego_speed_mps) for r in rs])
-    x = np.concatenate([[0.0], np.cumsum(v[1:] * step_s)])
+    if integration == "euler":
+        steps = v[1:] * step_s
+    elif integration == "ballistic":
+        steps = 0.5 * (v[:-1] + v[1:]) * step_s
+    else:
+        raise ValueError(f"integration must be 'ballistic' or 'euler', got {integration!r}")
+    x = np.concatenate([[0.0], np.cumsum(steps)])
     ks = [
         k
         for k, r in enumerate(rs)
@@ -478,12 +485,14 @@ def _same_lead(r: StepRecord, future: Sequence[StepRecord]) -> bool:
     return all(getattr(f.truth, "lead_id", None) == lead and _finite(f.truth.headway_m) for f in future)
 
 
-def _open_loop_claims(rs: Sequence[StepRecord], step_s: float) -> tuple[list[bool], list[float]]:
+def _open_loop_claims(
+    rs: Sequence[StepRecord], step_s: float, integration: str = "euler"
+) -> tuple[list[bool], list[float]]:
     """The open-loop check of one ego's records (see the module docstring): (held per checked step, bounds)."""
     held: list[bool] = []
     bounds: list[float] = []
     n = len(rs)
-    v, x, ks = _claim_steps(rs, step_s)
+    v, x, ks = _claim_steps(rs, step_s, integration)
     for k in ks:
         r = rs[k]
         plan = r.plan
@@ -513,12 +522,14 @@ def _open_loop_claims(rs: Sequence[StepRecord], step_s: float) -> tuple[list[boo
     return held, bounds
 
 
-def _backup_claims(rs: Sequence[StepRecord], step_s: float) -> tuple[list[bool], list[float]]:
+def _backup_claims(
+    rs: Sequence[StepRecord], step_s: float, integration: str = "euler"
+) -> tuple[list[bool], list[float]]:
     """The open-loop check of safe_tube's backup (see the module docstring): (held per checked step, bounds)."""
     held: list[bool] = []
     bounds: list[float] = []
     n = len(rs)
-    v, x, ks = _claim_steps(rs, step_s)
+    v, x, ks = _claim_steps(rs, step_s, integration)
     for k in ks:
         r = rs[k]
         plan = r.plan
@@ -589,7 +600,7 @@ def _lead_changing(rs: Sequence[StepRecord], step_s: float) -> list[bool | None]
 
 
 def _separating_metrics(
-    records: Sequence[StepRecord], by_ego: Mapping[str, list[StepRecord]], step_s: float
+    records: Sequence[StepRecord], by_ego: Mapping[str, list[StepRecord]], step_s: float, integration: str
 ) -> dict[str, Any]:
     """The metrics of issue 8, item 7 (see the module docstring)."""
     late = [r for r in records if r.time_s >= START_S - 1e-9 and _finite(r.truth.headway_m)]
@@ -604,10 +615,10 @@ def _separating_metrics(
     backup_bounds: list[float] = []
     for rs in by_ego.values():
         live_stop = max(live_stop, _live_lane_stop_max_s(rs, step_s))
-        h, b = _open_loop_claims(rs, step_s)
+        h, b = _open_loop_claims(rs, step_s, integration)
         held += h
         claim_bounds += b
-        h, b = _backup_claims(rs, step_s)
+        h, b = _backup_claims(rs, step_s, integration)
         backup_held += h
         backup_bounds += b
         a = np.array([r.applied_mps2 for r in rs])
@@ -657,8 +668,11 @@ def episode_metrics(
     v_set_mps: float | None,
     wall_s: float,
     collision: bool,
+    integration: str = "euler",
 ) -> dict[str, Any]:
-    """The metrics of one ego's (or all egos' pooled) records; see the module docstring for definitions."""
+    """The metrics of one ego's (or all egos' pooled) records; see the module docstring for definitions.
+    `integration`: SUMO's position update in the run (`cosim.session.SumoSession.integration`), by which the
+    open-loop claim checks reconstruct the ego's travel."""
     steps = len({r.step for r in records})
     gaps = [float(r.truth.headway_m) for r in records if _finite(r.truth.headway_m)]
     # a faulted step (estimator error, invalid estimate, frozen / blank frame) has no interval to cover with
@@ -713,7 +727,7 @@ def episode_metrics(
         "perception_batch_ms_median": _median(list(per_step.values())),
         "control_us_median": _median([r.timings.control_us for r in records if r.plan is not None]),
         "render_ms_median": _median(render),
-        **_separating_metrics(records, by_ego, step_s),
+        **_separating_metrics(records, by_ego, step_s, integration),
         "ood_alarm_rate": float(np.mean([r.ood_alarm for r in scored])) if scored else None,
         "ood_score_median": _median([float(r.ood_score) for r in scored]),
         "takeover_steps": sum(r.takeover_request for r in records),
@@ -737,17 +751,31 @@ def run_metrics(
     collision: Mapping[str, Any] | None,
     extra: Mapping[str, Any] | None = None,
     per_ego_extra: Mapping[str, Mapping[str, Any]] | None = None,
+    integration: str = "euler",
 ) -> dict[str, Any]:
-    """Pooled metrics over egos plus an `egos` breakdown; JSON-safe (no NaN/inf: null)."""
+    """Pooled metrics over egos plus an `egos` breakdown; JSON-safe (no NaN/inf: null). `integration`: SUMO's
+    position update in the run (`episode_metrics`)."""
     collided = set(collision["egos"]) if collision else set()
     out = episode_metrics(
-        records, step_s=step_s, v_set_mps=v_set_mps, wall_s=wall_s, collision=bool(collided)
+        records,
+        step_s=step_s,
+        v_set_mps=v_set_mps,
+        wall_s=wall_s,
+        collision=bool(collided),
+        integration=integration,
     )
     out["collision_info"] = dict(collision) if collision else None
     egos: dict[str, Any] = {}
     for ego in dict.fromkeys(r.ego_id for r in records):
         rs = [r for r in records if r.ego_id == ego]
-        m = episode_metrics(rs, step_s=step_s, v_set_mps=v_set_mps, wall_s=wall_s, collision=ego in collided)
+        m = episode_metrics(
+            rs,
+            step_s=step_s,
+            v_set_mps=v_set_mps,
+            wall_s=wall_s,
+            collision=ego in collided,
+            integration=integration,
+        )
         m.update((per_ego_extra or {}).get(ego, {}))
         egos[ego] = m
     out["egos"] = egos

@@ -315,6 +315,7 @@ def execute(
         wall_s=wall_s,
         collision=collision,
         per_ego_extra=ssm,
+        integration=getattr(loop.session, "integration", "euler") if loop is not None else "euler",
         extra={
             **episode_extra(scenario, loop, render=render, completed=completed, error=error, t_start=t_start),
             **traffic_extra(traffic, records, len(loop.ego_ids) if loop is not None else 0),

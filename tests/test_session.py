@@ -437,3 +437,32 @@ def test_the_perception_boxes_advance_the_ego_as_sumo_does() -> None:
     assert plain.traffic.reaction_time_s == 0
     with SumoSession(dataclasses.replace(plain, duration_s=0.5)) as sim:
         assert sim.integration == "euler"
+
+
+def test_the_open_loop_claim_checks_replay_the_ego_as_sumo_moved_it() -> None:
+    # the plan-claim and backup-claim metrics reconstruct the lead's path from the true headway plus the ego's
+    # realised travel: with reaction times that travel is ballistic, as SUMO moves the ego (they assumed Euler)
+    from cosim.loop import build_loop
+    from cosim.recording import _claim_steps
+
+    s = load_scenario(SCEN / "ring_stop_and_go.toml").with_overrides(perception="oracle")
+    s = dataclasses.replace(s, duration_s=4.0)
+    with SumoSession(s) as sim:
+        loop = build_loop(s, sim)
+        ego = loop.ego_ids[0]
+        records, odo = [], []
+        while not loop.done:
+            d = libsumo.vehicle.getDistance(ego)  # where the ego is at the record's time (before the step)
+            recs = [r for r in loop.step() if r.ego_id == ego]
+            records += recs
+            odo += [d] * len(recs)
+        integration = sim.integration
+    assert integration == "ballistic" and len(records) > 30
+    v = np.array([r.truth.ego_speed_mps for r in records])
+    moving = np.flatnonzero((v[1:] > 0.5) & (v[:-1] > 0.5))  # stops cut a ballistic step short
+    travel = np.diff(np.array(odo))[moving]
+    errs = {}
+    for rule in ("ballistic", "euler"):
+        x = _claim_steps(records, s.step_s, rule)[1]
+        errs[rule] = float(np.max(np.abs(np.diff(x)[moving] - travel)))
+    assert errs["ballistic"] < 1e-6 < errs["euler"], errs

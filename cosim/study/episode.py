@@ -157,6 +157,7 @@ def episode_metrics(scenario: Any, *, render: bool = True) -> dict[str, Any]:
         wall_s=wall_s,
         collision=loop.collision,
         per_ego_extra=ssm,
+        integration=sim.integration,
         extra={
             **episode_extra(
                 scenario, loop, render=render, completed=bool(loop.done), error=None, t_start=t_start
