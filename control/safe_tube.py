@@ -7,10 +7,11 @@ One QP, set up once and updated every step:
   (``comfort_brake_mps2`` <= a_0 <= ``comfort_accel_max_mps2``) and the jerk limit |a_0 - a_prev| <= j T_c; the
   lower limits are soft (slack at ``slack_weight`` per m/s^2), so a_0 brakes harder or faster only when no
   comfortable first move leaves a safe tube.
-- **Nominal plan** a_1..a_N (dt each): the paper's tube and cost, the tube's headway rows tightened by the
-  shortfall of a lead that brakes at ``lead_brake_mps2`` from now on and stops (against eq. (2)'s lead at
-  constant speed; data, so still the same QP): the plan as planned keeps d_s whenever the box holds at qhat and
-  the lead brakes no harder, so Prop. 5's bound is the bound of that claim. The same comfort limits, plus a
+- **Nominal plan** a_1..a_N (dt each): the paper's tube and cost, the tube's headway rows about a lead at the
+  box's lower corner that brakes at ``lead_brake_mps2`` from now on and stops, and never reverses (in place of
+  eq. (2)'s lead at constant speed; its travel bounded by a tangent, `_lead_terms`: data, so still the same QP):
+  the plan as planned keeps d_s whenever the box holds at qhat and the lead brakes no harder, so Prop. 5's bound
+  is the bound of that claim. The same comfort limits, plus a
   constant-time-gap policy: the point estimate should keep d >= d_s + T_s v
   (``time_gap_s``), a soft row per node whose violation costs ``gap_weight`` per m. Soft, because a gap shorter
   than the policy (a cut-in, the start) is a reason to open it comfortably, not an emergency. The cost and these
@@ -200,8 +201,8 @@ class SafeTubeMPC:
 
     Decisions z = [a_0, a_1..a_N, qhat, s_brake, s_up, g_2..g_{N+1}, s_q]. Nodes k = 0..N+1 at t = 0, T_c,
     T_c + dt, ... Rows: nominal tube rows (headway d >= d_s, v_max, v_min, each with qhat's margin) at
-    k = 1..N+1, the headway rows tightened by the braking lead's shortfall e(t_k); one backup row; time-gap rows on
-    the point estimate d_k - T_s v_k >= d_s - g_k; a_i + s_brake >= comfort_brake (i = 0..N);
+    k = 1..N+1, the headway rows about the braking lead at the box's lower corner (`_lead_terms`); one backup
+    row; time-gap rows on the point estimate d_k - T_s v_k >= d_s - g_k; a_i + s_brake >= comfort_brake (i = 0..N);
     a_0 - a_prev >= -j T_c - s_brake; a_0 - a_prev <= j T_c + s_up; qhat + s_q >= q(alpha_floor).
 
     Example:
