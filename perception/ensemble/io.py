@@ -1,19 +1,24 @@
 """Save and load a DeepEnsemble: state dicts (torch.save, loaded with weights_only=True), calibration scores
-(.npy, no pickle) and model_card.json, which holds the architecture and the sha256 of every file."""
+(.npy, no pickle) and model_card.json, which holds the architecture and the sha256 of every file.
+
+torch is imported inside `save_ensemble` / `load_ensemble` only: the card and checksum functions serve a start
+whose ONNX export is cached (`perception.ensemble.manifest`), which never imports torch."""
 
 from __future__ import annotations
 
 import hashlib
 import json
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-import torch
 
-from perception.ensemble.models import DeepEnsemble, EnsembleSpec
-from perception.ensemble.prune import densify_state_dict, sparsify_state_dict
 from perception.jsonio import write_json
+
+if TYPE_CHECKING:
+    import torch
+
+    from perception.ensemble.models import DeepEnsemble
 
 CARD_JSON = "model_card.json"
 SCORES_FILE = "calibration_scores.npy"
@@ -52,6 +57,10 @@ def save_ensemble(
     ``dense_heads`` (one head state dict per path, before pruning) go to dense_heads.pt: pruning only touches
     the heads, so they and the saved backbones rebuild the dense ensemble (``load_ensemble(variant="dense")``).
     """
+    import torch
+
+    from perception.ensemble.prune import sparsify_state_dict
+
     if ensemble.folded:
         raise ValueError("save_ensemble: this ensemble has folded BatchNorm layers; save the unfolded one")
     out = Path(out_dir)
@@ -127,6 +136,11 @@ def load_ensemble(
     pass False to fine-tune the loaded ensemble. ``variant="dense"`` swaps in the heads from before pruning
     (dense_heads.pt); its calibration scores are then those of the pruned ensemble: recalibrate it.
     """
+    import torch
+
+    from perception.ensemble.models import DeepEnsemble, EnsembleSpec
+    from perception.ensemble.prune import densify_state_dict
+
     if variant not in ("pruned", "dense"):
         raise ValueError(f"load_ensemble: variant must be 'pruned' or 'dense' (got {variant!r})")
     d = SHIPPED_DIR if path is None else Path(path)
