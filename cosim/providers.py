@@ -524,11 +524,8 @@ class EnsembleProvider:
         box_settings: Mapping[str, Any] | None = None,
         backend: str = "auto",
     ) -> None:
-        import torch
-
-        from perception.ensemble import load_ensemble
         from perception.ensemble.io import SHIPPED_DIR
-        from perception.ensemble.serving import ServeSettings, serve
+        from perception.ensemble.serving import ServeSettings, serve_saved
         from perception.mondrian import wrap_if_mondrian
         from perception.ood import load_monitor
         from perception.presence import load_presence
@@ -536,10 +533,13 @@ class EnsembleProvider:
         # One thread: a batch of a few stereo pairs gains nothing from more, and on a loaded machine OpenMP
         # spin-waiting made two threads 10-20x slower (measured); studies parallelise over processes instead.
         # The served model uses 2 non-spinning intra-op threads only from serving.BIG_BATCH egos on.
-        torch.set_num_threads(torch_threads)
-        self.ensemble = load_ensemble(model)
+        # A served backend whose exports are cached starts without torch (serving.serve_saved).
+        self.model = model
+        self.torch_threads = torch_threads
+        saved = serve_saved(model, backend, ServeSettings(threads=torch_threads), torch_threads=torch_threads)
+        self._ensemble = saved.ensemble
         self.backend = backend
-        self.estimator = serve(self.ensemble, backend, ServeSettings(threads=torch_threads))
+        self.estimator = saved.estimator
         # A model with a Mondrian calibration (mondrian.json) scales each frame's sigma by its condition group
         # (applied in `_infer` after the served pass, so the OOD monitor still sees the embeddings).
         mondrian = wrap_if_mondrian(self.estimator, model)
@@ -595,6 +595,24 @@ class EnsembleProvider:
         """Steps at which the estimator raised (each a fault step for every ego)."""
         self.first_error: str | None = None
         """The first such error, for the run's metrics."""
+
+    @property
+    def torch_free(self) -> bool:
+        """Whether this provider started without loading the torch ensemble (its exports' manifest matched)."""
+        return self._ensemble is None
+
+    @property
+    def ensemble(self) -> Any:
+        """The torch `DeepEnsemble` of the model, loaded (with torch) at first use when the served model started
+        without it: the loop never reads it; benchmarks and tests compare against it."""
+        if self._ensemble is None:
+            import torch
+
+            from perception.ensemble import load_ensemble
+
+            torch.set_num_threads(self.torch_threads)
+            self._ensemble = load_ensemble(self.model)
+        return self._ensemble
 
     def camera_mismatch(self, camera: Mapping[str, Any]) -> dict[str, tuple[Any, Any]]:
         """Camera fields where the rendering spec differs from the one the ensemble was trained on:
@@ -685,13 +703,13 @@ class EnsembleProvider:
         Any other estimator put in `estimator` (a wrapper, a test's fault injector) is called through the
         HeadwayEstimator protocol; it has no embeddings, so its frames are not scored and get no presence
         decision. With a presence decision, frames it calls free road report ``range_m``."""
-        from perception.ensemble.models import mixture
         from perception.ensemble.serving import ServedEnsemble, torch_run
+        from perception.ensemble.spec import mixture
 
         if isinstance(self.estimator, ServedEnsemble):
             mus, vars_, z = self.estimator.join(self.estimator.gather(self._jobs(left, right)))
-        elif self.estimator is self.ensemble and (self.ood_monitor is not None or self.presence is not None):
-            mus, vars_, z = torch_run(self.ensemble, left, right)
+        elif self.estimator is self._ensemble and (self.ood_monitor is not None or self.presence is not None):
+            mus, vars_, z = torch_run(self._ensemble, left, right)
         else:
             m = self.mondrian
             est = m if m is not None and m.base is self.estimator else self.estimator

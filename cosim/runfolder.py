@@ -392,7 +392,8 @@ def inference_backend(loop: Any) -> str | None:
     """What ran the ensemble (`ServedEnsemble.backend`, or ``torch`` eager); None without one."""
     provider = getattr(loop, "provider", None)
     est = getattr(provider, "estimator", None)
-    if est is None or getattr(provider, "ensemble", None) is None:  # the ensemble provider only
+    # the ensemble provider only (by its name: its `ensemble` property would load torch on a torch-free start)
+    if est is None or getattr(provider, "name", None) != "ensemble":
         return None
     backend = getattr(est, "backend", None)
     return backend if isinstance(backend, str) else "torch"

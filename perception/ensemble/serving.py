@@ -35,14 +35,18 @@ import warnings
 from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-import torch
 from numpy.typing import NDArray
-from torch import nn
 
-from perception.ensemble.models import DeepEnsemble, EnsembleSpec, mixture
+from perception.ensemble.manifest import export_is_valid
+from perception.ensemble.spec import EnsembleSpec, mixture
+
+if TYPE_CHECKING:
+    import torch
+
+    from perception.ensemble.models import DeepEnsemble
 
 BACKENDS = ("auto", "onnx", "openvino", "torch")
 """Inference backends: ``auto`` (the default: ONNX Runtime fp32 below `BIG_BATCH` pairs, OpenVINO bf16 from
@@ -187,38 +191,64 @@ def default_cache_dir() -> Path:
     return Path(env) if env else Path.home() / ".cache" / "conformal-acc"
 
 
-class _Graph(nn.Module):
-    """uint8 NHWC pair -> per-path (mu (B, m) m, var (B, m) m^2, z (B, sum embed)): what gets exported."""
+def cache_root(cache_dir: Path | None = None) -> Path:
+    """The folder exports (and their manifests) live in, created: `cache_dir`, else `default_cache_dir`, else
+    a folder in the temporary directory when that one cannot be created (a container, a CI runner without a
+    writable home: the export still works, cached per machine boot). A given `cache_dir` that cannot be made
+    raises OSError."""
+    root = Path(cache_dir) if cache_dir is not None else default_cache_dir()
+    try:
+        root.mkdir(parents=True, exist_ok=True)
+    except OSError:
+        if cache_dir is not None:
+            raise
+        root = Path(tempfile.gettempdir()) / "conformal-acc"
+        root.mkdir(parents=True, exist_ok=True)
+    return root
 
-    def __init__(self, ens: DeepEnsemble) -> None:
-        super().__init__()
-        self.ens = ens
-        s = ens.spec
-        self.offset = 255.0 * s.pixel_mean
-        self.scale = 1.0 / (255.0 * s.pixel_std)
-        self.range_m = s.range_m
 
-    def forward(
-        self, left: torch.Tensor, right: torch.Tensor
-    ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
-        lt = (left.permute(0, 3, 1, 2).float() - self.offset) * self.scale
-        rt = (right.permute(0, 3, 1, 2).float() - self.offset) * self.scale
-        mus, vars_, zs = [], [], []
-        for path in self.ens.path_modules:
-            z = path.embedding(lt, rt)
-            mu, var = path.head(z)
-            mus.append(mu)
-            vars_.append(var)
-            zs.append(z)
-        r = self.range_m
-        return torch.stack(mus, dim=1) * r, torch.stack(vars_, dim=1) * (r * r), torch.cat(zs, dim=1)
+@functools.cache
+def _graph_class() -> Any:
+    """The exported module's class, defined at first use: torch is imported only when something is exported."""
+    import torch
+    from torch import nn
+
+    class _Graph(nn.Module):
+        """uint8 NHWC pair -> per-path (mu (B, m) m, var (B, m) m^2, z (B, sum embed)): what gets exported."""
+
+        def __init__(self, ens: DeepEnsemble) -> None:
+            super().__init__()
+            self.ens = ens
+            s = ens.spec
+            self.offset = 255.0 * s.pixel_mean
+            self.scale = 1.0 / (255.0 * s.pixel_std)
+            self.range_m = s.range_m
+
+        def forward(
+            self, left: torch.Tensor, right: torch.Tensor
+        ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+            lt = (left.permute(0, 3, 1, 2).float() - self.offset) * self.scale
+            rt = (right.permute(0, 3, 1, 2).float() - self.offset) * self.scale
+            mus, vars_, zs = [], [], []
+            for path in self.ens.path_modules:
+                z = path.embedding(lt, rt)
+                mu, var = path.head(z)
+                mus.append(mu)
+                vars_.append(var)
+                zs.append(z)
+            r = self.range_m
+            return torch.stack(mus, dim=1) * r, torch.stack(vars_, dim=1) * (r * r), torch.cat(zs, dim=1)
+
+    return _Graph
 
 
 def export_onnx(ens: DeepEnsemble, path: Path) -> None:
     """Export the ensemble (eval mode, folded or not) with a dynamic batch axis (opset 17, TorchScript exporter:
     the dynamo exporter of torch 2.x failed on these graphs when it was tried)."""
+    import torch
+
     h, w = ens.spec.image_hw
-    g = _Graph(ens).eval()
+    g = _graph_class()(ens).eval()
     x = torch.zeros(2, h, w, 3, dtype=torch.uint8)
     batch = {0: "batch"}
     with torch.no_grad(), warnings.catch_warnings():
@@ -246,6 +276,7 @@ def _sha256(path: Path) -> str:
 
 def weights_digest(ens: DeepEnsemble) -> str:
     """Digest of the ensemble's parameters and spec (identifies an export without trusting file names)."""
+    # ens is a torch module: torch is loaded already (no import here)
     h = hashlib.sha256(json.dumps(ens.spec.to_dict(), sort_keys=True).encode())
     h.update(b"folded" if ens.folded else b"unfolded")
     for k, v in ens.state_dict().items():
@@ -270,6 +301,7 @@ CalibrationFrames = tuple[Any, ...]
 
 def cache_key(ens: DeepEnsemble, precision: str, calibration_digest: str = "") -> str:
     import onnx
+    import torch
 
     meta = f"{weights_digest(ens)}|{precision}|opset{OPSET}|torch{torch.__version__}|onnx{onnx.__version__}"
     if precision != "fp32":
@@ -518,15 +550,7 @@ def cached_export(
         raise ValueError(
             f"precision {precision!r} needs calibration_frames (rendered in-distribution frames)"
         )
-    root = Path(cache_dir) if cache_dir is not None else default_cache_dir()
-    try:
-        root.mkdir(parents=True, exist_ok=True)
-    except OSError:
-        if cache_dir is not None:
-            raise
-        # no writable home (a container, a CI runner): the export still works, cached per machine boot
-        root = Path(tempfile.gettempdir()) / "conformal-acc"
-        root.mkdir(parents=True, exist_ok=True)
+    root = cache_root(cache_dir)
     if calibration_frames is not None and len(calibration_frames) not in (2, 3):
         raise ValueError(
             f"calibration_frames must be (left, right) or (left, right, headway_m) (got {len(calibration_frames)})"
@@ -535,7 +559,7 @@ def cached_export(
     key = cache_key(ens, precision, cal_digest)
     target = root / f"ensemble_{precision}_{key}.onnx"
     sidecar = target.with_suffix(".sha256")
-    if target.is_file() and sidecar.is_file() and sidecar.read_text().strip() == _sha256(target):
+    if export_is_valid(target):
         return target
     fp32 = cached_export(ens, "fp32", cache_dir) if precision != "fp32" else None
     with tempfile.TemporaryDirectory(dir=root) as tmp:
@@ -782,9 +806,8 @@ class ServedEnsemble:
         computes the served model's own (the conformal guarantee is for the model that is served)."""
         settings = settings or ServeSettings()
 
-        # OpenVINO reads the fp32 export and lowers its precision itself; int8 is an export of its own
         def export(engine: str, precision: str) -> Path:
-            p = precision if engine == "onnx" else "fp32"
+            p = export_precision(engine, precision)
             return cached_export(ens, p, settings.cache_dir, calibration_frames if p != "fp32" else None)
 
         path = export(settings.engine, settings.precision)
@@ -965,6 +988,12 @@ class ServedEnsemble:
         return np.abs(mu - np.asarray(headway_m, dtype=np.float64)) / np.sqrt(var)
 
 
+def export_precision(engine: str, precision: str) -> str:
+    """The ONNX export an engine serves a precision from: OpenVINO reads the fp32 export and lowers its
+    precision itself; ONNX Runtime's int8 is an export of its own."""
+    return precision if engine == "onnx" else "fp32"
+
+
 def native_precision(st: ServeSettings) -> ServeSettings:
     """`st`, with fp32 wherever it asks for bf16 on a CPU without native bf16 (`openvino_bf16`), and a warning:
     OpenVINO would run fp32 there anyway, and the served model's name (`ServedEnsemble.backend`) says what
@@ -1036,11 +1065,92 @@ def serve(
     raise ValueError(f"unknown inference backend {backend!r} (valid: {', '.join(BACKENDS)})")
 
 
+@dataclass(frozen=True)
+class SavedModel:
+    """What `serve_saved` started: the estimator, and the torch ensemble when this start loaded it."""
+
+    estimator: Any
+    """A `ServedEnsemble`, or the `DeepEnsemble` itself for backend ``torch``."""
+    ensemble: DeepEnsemble | None
+    """The loaded torch ensemble; None when the served model started from the export manifest (torch is then not
+    imported: `perception.ensemble.manifest`)."""
+
+
+def serve_saved(
+    model_dir: str | Path | None = None,
+    backend: str = "auto",
+    settings: ServeSettings | None = None,
+    torch_threads: int | None = None,
+) -> SavedModel:
+    """The estimator of the ensemble saved in `model_dir` (None: the shipped weights) for a backend name (one of
+    `BACKENDS`): ``serve(load_ensemble(model_dir), backend, settings)``, except that when the export manifest of
+    the folder (`perception.ensemble.manifest`) matches its files, the package versions and valid cached
+    exports, the served model starts from them without importing torch or torchvision (the same exports, spec
+    and calibration scores: the same outputs bit for bit). Otherwise torch loads the folder (`torch_threads`:
+    torch's intra-op threads, set before loading) and the manifest is written for the next start."""
+    from perception.ensemble import manifest
+    from perception.ensemble.io import SHIPPED_DIR
+
+    d = SHIPPED_DIR if model_dir is None else Path(model_dir)
+    st = None
+    if backend != "torch":
+        st = backend_settings(backend, settings)  # also refuses an unknown backend name
+        needed = {
+            export_precision(st.engine, st.precision),
+            export_precision(st.big_engine, st.big_precision),
+        }
+        root = cache_root(st.cache_dir)
+        hit = manifest.find_exports(root, d, needed, OPSET)
+        if hit is not None:
+            try:
+                served = ServedEnsemble(
+                    hit.exports[export_precision(st.engine, st.precision)],
+                    hit.spec,
+                    hit.calibration_scores,
+                    st,
+                    hit.exports[export_precision(st.big_engine, st.big_precision)],
+                )
+                return SavedModel(served, None)
+            except Exception:  # noqa: BLE001 - an export the runtime cannot open: any doubt takes the torch path
+                pass
+    elif backend not in BACKENDS:  # pragma: no cover - "torch" is in BACKENDS
+        raise ValueError(f"unknown inference backend {backend!r} (valid: {', '.join(BACKENDS)})")
+    import torch
+
+    from perception.ensemble.io import load_ensemble
+
+    if torch_threads is not None:
+        torch.set_num_threads(torch_threads)
+    try:
+        before: manifest.WeightsSnapshot | None = manifest.snapshot(d)
+    except Exception:  # noqa: BLE001 - unreadable: load_ensemble says what is wrong with the folder
+        before = None
+    ens = load_ensemble(d)
+    if st is None:
+        return SavedModel(ens, ens)
+    served = ServedEnsemble.from_ensemble(ens, st)
+    if needed <= set(manifest.RECORDED_PRECISIONS) and before is not None:
+        try:
+            after = manifest.snapshot(d)
+        except Exception:  # noqa: BLE001 - the folder changed under this start: record nothing
+            after = None
+        if after == before:  # the files this start loaded, unchanged while it exported
+            exports = {export_precision(st.engine, st.precision): served.onnx_path.name}
+            exports[export_precision(st.big_engine, st.big_precision)] = served.big_batch_path.name
+            doc = manifest.ExportManifest(
+                before, manifest.package_versions(), OPSET, ens.spec.to_dict(), exports
+            )
+            manifest.write_manifest(root, doc)
+    return SavedModel(served, ens)
+
+
 def torch_run(
     ens: DeepEnsemble, left_u8: NDArray[np.uint8], right_u8: NDArray[np.uint8], batch_size: int = 256
 ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float32]]:
     """Eager counterpart of `ServedEnsemble.run`: per-path (mu, var) in metres / m^2 and the embeddings z,
     from one pass of each path (the head reads the z it returns)."""
+    import torch
+
     mus, vars_, zs = [], [], []
     r = ens.spec.range_m
     with torch.inference_mode():

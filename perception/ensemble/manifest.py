@@ -1,0 +1,202 @@
+"""The export manifest: what a start needs to serve a saved ensemble from its cached ONNX export, without torch.
+
+Importing torch and torchvision, loading the state dicts and hashing them (`serving.weights_digest`) costs 5-15 s
+of a start whose export is already cached; the served model itself needs only the export, the `EnsembleSpec` and
+the calibration scores. When `serving.serve_saved` has loaded a weights folder and exported it (or found its
+export), it writes a manifest beside the exports (``manifest_<folder digest>.json`` in the export cache) holding:
+
+- the sha256 of model_card.json and of every file the card lists (the state dicts, calibration_scores.npy, ...),
+  exactly the bytes that load read: any changed file is a miss;
+- the versions of the packages that shape the export (`VERSIONED_PACKAGES`, read with importlib.metadata, so
+  nothing is imported) and the ONNX opset: an upgrade is a miss;
+- the spec (what `ServedEnsemble` reads of the torch model: input size, normalisation, range, camera, paths) and
+  the export file of each precision.
+
+A later start that finds the manifest, every digest equal and each export matching its own sha256 sidecar serves
+from it (`find_exports`); the calibration scores are read from calibration_scores.npy, whose digest was just
+checked. A missing, unreadable, corrupt or mismatching manifest is a miss (the start loads torch, as it did
+before, and writes a new one): it is never trusted and never an error. Only fp32 exports are recorded (an int8
+export depends on calibration frames that a weights folder does not hold).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import tempfile
+from dataclasses import dataclass
+from importlib import metadata
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from perception.ensemble.io import CARD_JSON, SCORES_FILE, sha256_file
+from perception.ensemble.spec import EnsembleSpec
+
+MANIFEST_FORMAT = 1
+"""Version of the manifest's layout (part of its check: another version is a miss)."""
+VERSIONED_PACKAGES = ("torch", "torchvision", "onnx")
+"""Packages whose versions shape an export: torch and onnx enter `serving.cache_key`, torchvision builds the
+backbones that are exported."""
+RECORDED_PRECISIONS = ("fp32",)
+"""Export precisions a manifest records (int8 exports depend on calibration frames, not on the folder)."""
+
+
+@dataclass(frozen=True)
+class WeightsSnapshot:
+    """The digests of what loading a weights folder reads: model_card.json and every file its card lists."""
+
+    model_dir: str
+    """The folder, resolved (a manifest names one folder)."""
+    card_sha256: str
+    """sha256 of model_card.json's bytes."""
+    files: dict[str, str]
+    """sha256 of each file model_card.json lists, by file name, as computed from the files (not the card's own
+    entries: a file that no longer matches its card entry is a different snapshot, and the load path reports it)."""
+
+
+def snapshot(model_dir: str | Path) -> WeightsSnapshot:
+    """The folder's `WeightsSnapshot` (OSError / ValueError / KeyError / TypeError when the card or a listed file
+    cannot be read)."""
+    d = Path(model_dir).resolve()
+    card_path = d / CARD_JSON
+    raw = card_path.read_bytes()
+    card = json.loads(raw)
+    files = {str(name): sha256_file(d / str(name)) for name in card["files"]}
+    return WeightsSnapshot(str(d), hashlib.sha256(raw).hexdigest(), files)
+
+
+def package_versions() -> dict[str, str]:
+    """Installed versions of `VERSIONED_PACKAGES` (importlib.metadata: nothing is imported); "" when missing."""
+    out = {}
+    for name in VERSIONED_PACKAGES:
+        try:
+            out[name] = metadata.version(name)
+        except metadata.PackageNotFoundError:
+            out[name] = ""
+    return out
+
+
+@dataclass(frozen=True)
+class ExportManifest:
+    """A manifest's content (see the module docstring)."""
+
+    weights: WeightsSnapshot
+    """The files the exports were made from."""
+    versions: dict[str, str]
+    """`package_versions` when the exports were made or found."""
+    opset: int
+    """The exports' ONNX opset (`serving.OPSET`)."""
+    spec: dict[str, Any]
+    """`EnsembleSpec.to_dict` of the loaded ensemble."""
+    exports: dict[str, str]
+    """Export file name in the cache folder, by precision (`RECORDED_PRECISIONS`)."""
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "format": MANIFEST_FORMAT,
+            "model_dir": self.weights.model_dir,
+            "card_sha256": self.weights.card_sha256,
+            "files": dict(self.weights.files),
+            "versions": dict(self.versions),
+            "opset": self.opset,
+            "spec": self.spec,
+            "exports": dict(self.exports),
+        }
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> ExportManifest:
+        """ValueError / KeyError / TypeError for anything not written by `to_dict`."""
+        if d["format"] != MANIFEST_FORMAT:
+            raise ValueError(f"manifest format {d['format']!r} is not {MANIFEST_FORMAT}")
+        weights = WeightsSnapshot(
+            str(d["model_dir"]), str(d["card_sha256"]), {str(k): str(v) for k, v in d["files"].items()}
+        )
+        exports = {str(k): str(v) for k, v in d["exports"].items()}
+        if any(Path(v).name != v for v in exports.values()):
+            raise ValueError("manifest export entries must be file names in the cache folder")
+        return cls(
+            weights,
+            {str(k): str(v) for k, v in d["versions"].items()},
+            int(d["opset"]),
+            dict(d["spec"]),
+            exports,
+        )
+
+
+def manifest_path(root: Path, model_dir: str | Path) -> Path:
+    """Where the manifest of a weights folder lives in the export cache `root` (one per resolved folder)."""
+    key = hashlib.sha256(str(Path(model_dir).resolve()).encode()).hexdigest()[:16]
+    return Path(root) / f"manifest_{key}.json"
+
+
+def export_is_valid(path: Path) -> bool:
+    """Whether an export exists and matches the sha256 in its sidecar (``.sha256``, written after the export)."""
+    sidecar = path.with_suffix(".sha256")
+    try:
+        return path.is_file() and sidecar.is_file() and sidecar.read_text().strip() == sha256_file(path)
+    except OSError:
+        return False
+
+
+def write_manifest(root: Path, manifest: ExportManifest) -> Path | None:
+    """Write the manifest atomically (a temporary file in `root`, then os.replace: concurrent starts, e.g. a
+    study's workers, never read a half-written one); None, silently, when it cannot be written (a read-only
+    cache: every start then takes the torch path, as before)."""
+    target = manifest_path(root, manifest.weights.model_dir)
+    try:
+        fd, tmp = tempfile.mkstemp(dir=root, prefix=target.stem, suffix=".tmp")
+        try:
+            with os.fdopen(fd, "w", encoding="utf-8") as fh:
+                json.dump(manifest.to_dict(), fh, sort_keys=True)
+                fh.write("\n")
+            os.replace(tmp, target)
+        except BaseException:
+            Path(tmp).unlink(missing_ok=True)
+            raise
+    except OSError:
+        return None
+    return target
+
+
+@dataclass(frozen=True)
+class CachedModel:
+    """A manifest hit: what `ServedEnsemble` needs, read without torch."""
+
+    spec: EnsembleSpec
+    calibration_scores: NDArray[np.float64]
+    """Sorted, as `DeepEnsemble` holds them."""
+    exports: dict[str, Path]
+    """The valid export of each requested precision."""
+
+
+def find_exports(root: Path, model_dir: str | Path, precisions: set[str], opset: int) -> CachedModel | None:
+    """The cached exports of these precisions for the weights folder, or None (a miss) unless the manifest in
+    `root` exists, reads, and matches the folder's files, the installed package versions and `opset`, and each
+    export matches its sidecar. Never raises: any doubt is a miss."""
+    try:
+        if not precisions or not precisions <= set(RECORDED_PRECISIONS):
+            return None
+        d = Path(model_dir).resolve()
+        path = manifest_path(root, d)
+        if not path.is_file():
+            return None
+        m = ExportManifest.from_dict(json.loads(path.read_text(encoding="utf-8")))
+        if m.weights.model_dir != str(d) or m.opset != opset or m.versions != package_versions():
+            return None
+        if not precisions <= set(m.exports):
+            return None
+        exports = {p: Path(root) / m.exports[p] for p in sorted(precisions)}
+        if not all(export_is_valid(e) for e in exports.values()):
+            return None
+        if snapshot(d) != m.weights:
+            return None
+        spec = EnsembleSpec.from_dict(m.spec)
+        # the same read and sort as load_ensemble + DeepEnsemble (bit for bit the scores the torch start holds)
+        scores = np.sort(np.asarray(np.load(d / SCORES_FILE, allow_pickle=False), dtype=np.float64))
+        return CachedModel(spec, scores, exports)
+    except Exception:  # noqa: BLE001 - a manifest is a shortcut: whatever is wrong with it, take the torch path
+        return None
