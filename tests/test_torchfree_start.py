@@ -1,0 +1,261 @@
+"""A served ensemble whose exports are cached starts without torch (perception.ensemble.manifest): in fresh
+processes with a temporary export cache, the first start exports (torch loaded), the second imports neither
+torch nor torchvision and gives the same estimates bit for bit; a changed weights file, a corrupt manifest,
+other package versions or a corrupt export are misses, and a miss takes the torch path, which writes the
+manifest again."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+
+from perception.ensemble import manifest
+from perception.ensemble.io import CARD_JSON, SCORES_FILE, sha256_file
+from perception.ensemble.serving import OPSET
+from perception.models import model_dir
+
+ROOT = Path(__file__).resolve().parent.parent
+
+START = r"""
+import json, sys
+from pathlib import Path
+
+import numpy as np
+
+from cosim.providers import EnsembleProvider
+from perception.ensemble.serving import BIG_BATCH
+
+model, out = Path(sys.argv[1]), Path(sys.argv[2])
+p = EnsembleProvider(n_egos=BIG_BATCH, step_s=0.1, model=model)
+flags = {"torch": "torch" in sys.modules, "torchvision": "torchvision" in sys.modules, "torch_free": p.torch_free}
+from cosim.render import CameraSpec, RoadGeometry, StereoRenderer, VehiclePose, WeatherSpec
+
+road = RoadGeometry.straight(400.0, 3, 3.5, (0.0, 0.0))
+lefts, rights = [], []
+for kind in ("clear", "night", "rain"):
+    r = StereoRenderer(CameraSpec(), road, WeatherSpec(kind=kind, intensity=0.6))
+    for k, d in enumerate((4.0, 12.0, 30.0, 90.0)):  # 90 m: beyond the range, free road
+        lead = VehiclePose("lead", 50.0 + 4.8 + d, 1.75, 0.0, is_lead=True)
+        lp, rp = r.render(VehiclePose("ego", 50.0, 1.75, 0.0), [lead], seed=k, frame=k)
+        lefts.append(lp)
+        rights.append(rp)
+left, right = np.stack(lefts), np.stack(rights)
+res = {
+    "scores": p.calibration_scores,  # Mondrian-scaled pooled scores of this model
+    "raw_scores": p.estimator.calibration_scores,
+    "dv_scores": np.asarray(p.dv_calibration_scores),
+}
+# below BIG_BATCH pairs (ONNX Runtime) and a big batch (the big-batch engine)
+for name, n in (("small", 3), ("big", BIG_BATCH)):
+    mu, var, z = p._infer(left[:n], right[:n])
+    res[f"{name}_mu"], res[f"{name}_var"], res[f"{name}_z"] = mu, var, z
+    res[f"{name}_ood"] = p.ood_monitor.score(z, p.ood_monitor.image_features(left[:n], right[:n]))
+flags["torch_after_inference"] = "torch" in sys.modules
+flags["spec"] = p.estimator.spec.to_dict()
+flags["backend"] = p.estimator.backend
+np.savez(out.with_suffix(".npz"), **res)
+out.with_suffix(".json").write_text(json.dumps(flags))
+"""
+
+
+@dataclass
+class Start:
+    """What one `cosim`-like start in a fresh process reported."""
+
+    flags: dict[str, Any]
+    arrays: dict[str, np.ndarray]
+
+
+def _start(model: Path, cache: Path, out: Path) -> Start:
+    env = dict(os.environ, CONFORMAL_ACC_CACHE=str(cache), OMP_NUM_THREADS="1")
+    proc = subprocess.run(
+        [sys.executable, "-c", START, str(model), str(out)],
+        cwd=ROOT,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    with np.load(out.with_suffix(".npz")) as f:
+        arrays = {k: f[k] for k in f.files}
+    return Start(json.loads(out.with_suffix(".json").read_text()), arrays)
+
+
+def _assert_same(a: Start, b: Start) -> None:
+    assert a.arrays.keys() == b.arrays.keys()
+    for k in a.arrays:
+        np.testing.assert_array_equal(a.arrays[k], b.arrays[k], err_msg=k)
+    assert a.flags["spec"] == b.flags["spec"]
+    assert a.flags["backend"] == b.flags["backend"]
+
+
+@dataclass
+class Started:
+    """A model folder copy, its export cache after two starts, and what the starts reported."""
+
+    cache: Path
+    model: Path
+    cold: Start
+    warm: Start
+
+
+@pytest.fixture(scope="module")
+def started(tmp_path_factory: pytest.TempPathFactory) -> Started:
+    base = tmp_path_factory.mktemp("torchfree")
+    model = base / "model"
+    shutil.copytree(model_dir("all_conditions"), model)
+    cache = base / "cache"
+    cold = _start(model, cache, base / "cold")
+    warm = _start(model, cache, base / "warm")
+    return Started(cache, model, cold, warm)
+
+
+def _hit(cache: Path, model: Path) -> manifest.CachedModel | None:
+    return manifest.find_exports(cache, model, {"fp32"}, OPSET)
+
+
+def _clone(s: Started, dest: Path) -> Path:
+    """A copy of the started model folder with its own valid manifest (the first one, moved to the copy)."""
+    shutil.copytree(s.model, dest)
+    doc = json.loads(manifest.manifest_path(s.cache, s.model).read_text())
+    doc["model_dir"] = str(dest.resolve())
+    manifest.manifest_path(s.cache, dest).write_text(json.dumps(doc))
+    assert _hit(s.cache, dest) is not None
+    return dest
+
+
+def _restamp(model: Path) -> None:
+    """Stamp the folder's lead-presence and relative-speed files with its new weights checksum (what their
+    calibration commands write after a retraining), so the folder loads."""
+    from perception.ensemble.relative_speed_calibration import DV_CALIBRATION_JSON, ensemble_checksum
+    from perception.presence import PRESENCE_FILE, LeadPresence
+
+    checksum = ensemble_checksum(model)
+    LeadPresence.load(model / PRESENCE_FILE).save(model / PRESENCE_FILE, checksum)
+    dv = json.loads((model / DV_CALIBRATION_JSON).read_text())
+    dv["ensemble_sha256"] = checksum
+    (model / DV_CALIBRATION_JSON).write_text(json.dumps(dv))
+
+
+def test_first_start_exports_with_torch_second_starts_without(started: Started) -> None:
+    cold, warm = started.cold.flags, started.warm.flags
+    assert cold["torch"] and not cold["torch_free"]
+    assert not warm["torch"] and not warm["torchvision"] and warm["torch_free"]
+    assert not warm["torch_after_inference"]  # the loop's inference does not import it either
+    assert list(started.cache.glob("manifest_*.json")) == [
+        manifest.manifest_path(started.cache, started.model)
+    ]
+
+
+def test_torch_free_start_gives_the_torch_start_numbers_bit_for_bit(started: Started) -> None:
+    _assert_same(started.cold, started.warm)
+    a = started.warm.arrays
+    # the model reads the frames (not a constant), Mondrian groups and OOD scores are there
+    assert np.ptp(a["big_mu"]) > 5.0 and np.all(np.isfinite(a["big_ood"])) and a["scores"].size > 100
+
+
+def test_a_changed_weights_file_is_a_miss_and_the_torch_start_records_it_again(
+    started: Started, tmp_path: Path
+) -> None:
+    model = _clone(started, tmp_path / "recalibrated")
+    # a recalibrated model: new scores, and the card's checksum of the file updated as training writes it
+    scores = np.load(model / SCORES_FILE) * 1.01
+    np.save(model / SCORES_FILE, scores, allow_pickle=False)
+    card = json.loads((model / CARD_JSON).read_text())
+    card["files"][SCORES_FILE] = sha256_file(model / SCORES_FILE)
+    (model / CARD_JSON).write_text(json.dumps(card, indent=2))
+    _restamp(model)
+    assert _hit(started.cache, model) is None
+    s = _start(model, started.cache, tmp_path / "after_change")
+    assert s.flags["torch"] and not s.flags["torch_free"]
+    np.testing.assert_array_equal(s.arrays["raw_scores"], np.sort(scores))
+    hit = _hit(started.cache, model)
+    assert hit is not None
+    np.testing.assert_array_equal(hit.calibration_scores, np.sort(scores))
+
+
+def test_a_corrupt_weights_byte_is_a_miss_and_the_torch_path_reports_it(
+    started: Started, tmp_path: Path
+) -> None:
+    from perception.ensemble import WeightsError
+    from perception.ensemble.serving import serve_saved
+
+    model = _clone(started, tmp_path / "corrupt")
+    raw = bytearray((model / SCORES_FILE).read_bytes())
+    raw[-3] ^= 0x01  # one byte of the data, the header intact
+    (model / SCORES_FILE).write_bytes(bytes(raw))
+    assert _hit(started.cache, model) is None
+    with pytest.raises(WeightsError, match="calibration_scores.npy: sha256 .* corrupt"):
+        serve_saved(model, "onnx")
+
+
+@pytest.mark.parametrize(
+    "damage",
+    ["truncated", "not_json", "a_list", "other_format", "other_versions", "other_opset", "other_folder"],
+)
+def test_a_corrupt_or_mismatching_manifest_is_a_miss(started: Started, tmp_path: Path, damage: str) -> None:
+    model = _clone(started, tmp_path / "m")
+    path = manifest.manifest_path(started.cache, model)
+    text = path.read_text()
+    doc = json.loads(text)
+    if damage == "truncated":
+        path.write_text(text[: len(text) // 2])
+    elif damage == "not_json":
+        path.write_bytes(b"\xff\x00 not json")
+    elif damage == "a_list":
+        path.write_text("[]")
+    else:
+        if damage == "other_format":
+            doc["format"] = manifest.MANIFEST_FORMAT + 1
+        elif damage == "other_versions":
+            doc["versions"]["torch"] = "0.0.1"
+        elif damage == "other_opset":
+            doc["opset"] = OPSET - 1
+        else:
+            doc["model_dir"] = str(started.model.resolve())
+        path.write_text(json.dumps(doc))
+    assert _hit(started.cache, model) is None
+
+
+def test_a_corrupt_export_is_a_miss(started: Started, tmp_path: Path) -> None:
+    model = _clone(started, tmp_path / "m")
+    doc = json.loads(manifest.manifest_path(started.cache, model).read_text())
+    export = started.cache / doc["exports"]["fp32"]
+    side = export.with_suffix(".sha256")
+    good = side.read_text()
+    try:
+        side.write_text("0" * 64 + "\n")
+        assert _hit(started.cache, model) is None
+    finally:
+        side.write_text(good)
+    assert _hit(started.cache, model) is not None
+
+
+def test_a_start_after_a_corrupt_manifest_takes_the_torch_path_and_writes_a_good_one(
+    started: Started, tmp_path: Path
+) -> None:
+    model = _clone(started, tmp_path / "m")
+    manifest.manifest_path(started.cache, model).write_text("{ corrupt")
+    s = _start(model, started.cache, tmp_path / "after_corrupt")
+    assert s.flags["torch"] and not s.flags["torch_free"]
+    _assert_same(started.warm, s)
+    assert _hit(started.cache, model) is not None
+
+
+def test_manifests_record_fp32_only_and_unknown_backends_are_refused(started: Started) -> None:
+    from perception.ensemble.serving import serve_saved
+
+    assert manifest.find_exports(started.cache, started.model, {"int8"}, OPSET) is None
+    assert manifest.find_exports(started.cache, started.model, set(), OPSET) is None
+    with pytest.raises(ValueError, match="unknown served backend 'tensorrt'"):
+        serve_saved(started.model, "tensorrt")
