@@ -507,6 +507,8 @@ class EnsembleProvider:
     native bf16), one batch per step for all egos. When the model's weights directory holds a calibrated OOD monitor
     (`perception.ood.OOD_FILE`) every frame gets its score and alarm (`Perception.ood_score` / `ood_alarm`);
     without one, `ood_monitor` is None and the loop reports no OOD figures (never a silent "in distribution").
+    A served backend whose exports are cached starts without importing torch (`serving.serve_saved`,
+    `torch_free`); `ensemble` then loads the torch model only when something reads it.
     """
 
     name = "ensemble"

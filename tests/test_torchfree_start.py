@@ -124,14 +124,17 @@ def _hit(cache: Path, model: Path) -> manifest.CachedModel | None:
     return manifest.find_exports(cache, model, {"fp32"}, OPSET)
 
 
-def _clone(s: Started, dest: Path) -> Path:
-    """A copy of the started model folder with its own valid manifest (the first one, moved to the copy)."""
-    shutil.copytree(s.model, dest)
-    doc = json.loads(manifest.manifest_path(s.cache, s.model).read_text())
-    doc["model_dir"] = str(dest.resolve())
-    manifest.manifest_path(s.cache, dest).write_text(json.dumps(doc))
-    assert _hit(s.cache, dest) is not None
-    return dest
+def _manifest(cache: Path, model: Path) -> Path:
+    return manifest.manifest_path(cache, manifest.card_digest(model))
+
+
+def _own(s: Started, dest: Path) -> tuple[Path, Path]:
+    """Copies of the started model folder and of its export cache (the test may damage either): a hit."""
+    model, cache = dest / "model", dest / "cache"
+    shutil.copytree(s.model, model)
+    shutil.copytree(s.cache, cache)
+    assert _hit(cache, model) is not None
+    return model, cache
 
 
 def _restamp(model: Path) -> None:
@@ -152,9 +155,7 @@ def test_first_start_exports_with_torch_second_starts_without(started: Started) 
     assert cold["torch"] and not cold["torch_free"]
     assert not warm["torch"] and not warm["torchvision"] and warm["torch_free"]
     assert not warm["torch_after_inference"]  # the loop's inference does not import it either
-    assert list(started.cache.glob("manifest_*.json")) == [
-        manifest.manifest_path(started.cache, started.model)
-    ]
+    assert list(started.cache.glob("manifest_*.json")) == [_manifest(started.cache, started.model)]
 
 
 def test_torch_free_start_gives_the_torch_start_numbers_bit_for_bit(started: Started) -> None:
@@ -167,7 +168,7 @@ def test_torch_free_start_gives_the_torch_start_numbers_bit_for_bit(started: Sta
 def test_a_changed_weights_file_is_a_miss_and_the_torch_start_records_it_again(
     started: Started, tmp_path: Path
 ) -> None:
-    model = _clone(started, tmp_path / "recalibrated")
+    model, cache = _own(started, tmp_path)
     # a recalibrated model: new scores, and the card's checksum of the file updated as training writes it
     scores = np.load(model / SCORES_FILE) * 1.01
     np.save(model / SCORES_FILE, scores, allow_pickle=False)
@@ -175,11 +176,11 @@ def test_a_changed_weights_file_is_a_miss_and_the_torch_start_records_it_again(
     card["files"][SCORES_FILE] = sha256_file(model / SCORES_FILE)
     (model / CARD_JSON).write_text(json.dumps(card, indent=2))
     _restamp(model)
-    assert _hit(started.cache, model) is None
-    s = _start(model, started.cache, tmp_path / "after_change")
+    assert _hit(cache, model) is None
+    s = _start(model, cache, tmp_path / "after_change")
     assert s.flags["torch"] and not s.flags["torch_free"]
     np.testing.assert_array_equal(s.arrays["raw_scores"], np.sort(scores))
-    hit = _hit(started.cache, model)
+    hit = _hit(cache, model)
     assert hit is not None
     np.testing.assert_array_equal(hit.calibration_scores, np.sort(scores))
 
@@ -188,24 +189,33 @@ def test_a_corrupt_weights_byte_is_a_miss_and_the_torch_path_reports_it(
     started: Started, tmp_path: Path
 ) -> None:
     from perception.ensemble import WeightsError
-    from perception.ensemble.serving import serve_saved
+    from perception.ensemble.serving import ServeSettings, serve_saved
 
-    model = _clone(started, tmp_path / "corrupt")
+    model, cache = _own(started, tmp_path)
     raw = bytearray((model / SCORES_FILE).read_bytes())
     raw[-3] ^= 0x01  # one byte of the data, the header intact
     (model / SCORES_FILE).write_bytes(bytes(raw))
-    assert _hit(started.cache, model) is None
+    assert _hit(cache, model) is None
     with pytest.raises(WeightsError, match="calibration_scores.npy: sha256 .* corrupt"):
-        serve_saved(model, "onnx")
+        serve_saved(model, "onnx", ServeSettings(cache_dir=cache))
 
 
 @pytest.mark.parametrize(
     "damage",
-    ["truncated", "not_json", "a_list", "other_format", "other_versions", "other_opset", "other_folder"],
+    [
+        "truncated",
+        "not_json",
+        "a_list",
+        "other_format",
+        "other_versions",
+        "other_opset",
+        "other_file",
+        "no_export",
+    ],
 )
 def test_a_corrupt_or_mismatching_manifest_is_a_miss(started: Started, tmp_path: Path, damage: str) -> None:
-    model = _clone(started, tmp_path / "m")
-    path = manifest.manifest_path(started.cache, model)
+    model, cache = _own(started, tmp_path)
+    path = _manifest(cache, model)
     text = path.read_text()
     doc = json.loads(text)
     if damage == "truncated":
@@ -221,35 +231,45 @@ def test_a_corrupt_or_mismatching_manifest_is_a_miss(started: Started, tmp_path:
             doc["versions"]["torch"] = "0.0.1"
         elif damage == "other_opset":
             doc["opset"] = OPSET - 1
+        elif damage == "other_file":
+            doc["files"][SCORES_FILE] = "0" * 64
         else:
-            doc["model_dir"] = str(started.model.resolve())
+            doc["exports"] = {}
         path.write_text(json.dumps(doc))
-    assert _hit(started.cache, model) is None
+    assert _hit(cache, model) is None
 
 
 def test_a_corrupt_export_is_a_miss(started: Started, tmp_path: Path) -> None:
-    model = _clone(started, tmp_path / "m")
-    doc = json.loads(manifest.manifest_path(started.cache, model).read_text())
-    export = started.cache / doc["exports"]["fp32"]
+    model, cache = _own(started, tmp_path)
+    export = cache / json.loads(_manifest(cache, model).read_text())["exports"]["fp32"]
     side = export.with_suffix(".sha256")
     good = side.read_text()
-    try:
-        side.write_text("0" * 64 + "\n")
-        assert _hit(started.cache, model) is None
-    finally:
-        side.write_text(good)
-    assert _hit(started.cache, model) is not None
+    side.write_text("0" * 64 + "\n")
+    assert _hit(cache, model) is None
+    side.write_text(good)
+    assert _hit(cache, model) is not None
+    export.write_bytes(export.read_bytes()[:-1])
+    assert _hit(cache, model) is None
 
 
 def test_a_start_after_a_corrupt_manifest_takes_the_torch_path_and_writes_a_good_one(
     started: Started, tmp_path: Path
 ) -> None:
-    model = _clone(started, tmp_path / "m")
-    manifest.manifest_path(started.cache, model).write_text("{ corrupt")
-    s = _start(model, started.cache, tmp_path / "after_corrupt")
+    model, cache = _own(started, tmp_path)
+    _manifest(cache, model).write_text("{ corrupt")
+    s = _start(model, cache, tmp_path / "after_corrupt")
     assert s.flags["torch"] and not s.flags["torch_free"]
     _assert_same(started.warm, s)
-    assert _hit(started.cache, model) is not None
+    assert _hit(cache, model) is not None
+
+
+def test_the_manifest_is_keyed_by_content_not_by_the_folder(started: Started, tmp_path: Path) -> None:
+    """A copy of the folder elsewhere (another clone of the project) starts torch-free from the same manifest."""
+    copy = tmp_path / "elsewhere"
+    shutil.copytree(started.model, copy)
+    hit = _hit(started.cache, copy)
+    assert hit is not None
+    np.testing.assert_array_equal(hit.calibration_scores, started.warm.arrays["raw_scores"])
 
 
 def test_manifests_record_fp32_only_and_unknown_backends_are_refused(started: Started) -> None:

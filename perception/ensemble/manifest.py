@@ -3,7 +3,8 @@
 Importing torch and torchvision, loading the state dicts and hashing them (`serving.weights_digest`) costs 5-15 s
 of a start whose export is already cached; the served model itself needs only the export, the `EnsembleSpec` and
 the calibration scores. When `serving.serve_saved` has loaded a weights folder and exported it (or found its
-export), it writes a manifest beside the exports (``manifest_<folder digest>.json`` in the export cache) holding:
+export), it writes a manifest beside the exports (``manifest_<model_card.json digest>.json`` in the export cache:
+a copy of the folder or another clone of the project finds it too) holding:
 
 - the sha256 of model_card.json and of every file the card lists (the state dicts, calibration_scores.npy, ...),
   exactly the bytes that load read: any changed file is a miss;
@@ -47,10 +48,9 @@ RECORDED_PRECISIONS = ("fp32",)
 
 @dataclass(frozen=True)
 class WeightsSnapshot:
-    """The digests of what loading a weights folder reads: model_card.json and every file its card lists."""
+    """The digests of what loading a weights folder reads: model_card.json and every file its card lists (the
+    folder's place is not part of it: identical bytes load the identical ensemble)."""
 
-    model_dir: str
-    """The folder, resolved (a manifest names one folder)."""
     card_sha256: str
     """sha256 of model_card.json's bytes."""
     files: dict[str, str]
@@ -61,12 +61,11 @@ class WeightsSnapshot:
 def snapshot(model_dir: str | Path) -> WeightsSnapshot:
     """The folder's `WeightsSnapshot` (OSError / ValueError / KeyError / TypeError when the card or a listed file
     cannot be read)."""
-    d = Path(model_dir).resolve()
-    card_path = d / CARD_JSON
-    raw = card_path.read_bytes()
+    d = Path(model_dir)
+    raw = (d / CARD_JSON).read_bytes()
     card = json.loads(raw)
     files = {str(name): sha256_file(d / str(name)) for name in card["files"]}
-    return WeightsSnapshot(str(d), hashlib.sha256(raw).hexdigest(), files)
+    return WeightsSnapshot(hashlib.sha256(raw).hexdigest(), files)
 
 
 def package_versions() -> dict[str, str]:
@@ -86,6 +85,8 @@ class ExportManifest:
 
     weights: WeightsSnapshot
     """The files the exports were made from."""
+    made_from: str
+    """The folder they were read from (for a reader of the cache; not checked)."""
     versions: dict[str, str]
     """`package_versions` when the exports were made or found."""
     opset: int
@@ -98,7 +99,7 @@ class ExportManifest:
     def to_dict(self) -> dict[str, Any]:
         return {
             "format": MANIFEST_FORMAT,
-            "model_dir": self.weights.model_dir,
+            "made_from": self.made_from,
             "card_sha256": self.weights.card_sha256,
             "files": dict(self.weights.files),
             "versions": dict(self.versions),
@@ -112,25 +113,22 @@ class ExportManifest:
         """ValueError / KeyError / TypeError for anything not written by `to_dict`."""
         if d["format"] != MANIFEST_FORMAT:
             raise ValueError(f"manifest format {d['format']!r} is not {MANIFEST_FORMAT}")
-        weights = WeightsSnapshot(
-            str(d["model_dir"]), str(d["card_sha256"]), {str(k): str(v) for k, v in d["files"].items()}
-        )
+        weights = WeightsSnapshot(str(d["card_sha256"]), {str(k): str(v) for k, v in d["files"].items()})
         exports = {str(k): str(v) for k, v in d["exports"].items()}
         if any(Path(v).name != v for v in exports.values()):
             raise ValueError("manifest export entries must be file names in the cache folder")
-        return cls(
-            weights,
-            {str(k): str(v) for k, v in d["versions"].items()},
-            int(d["opset"]),
-            dict(d["spec"]),
-            exports,
-        )
+        versions = {str(k): str(v) for k, v in d["versions"].items()}
+        return cls(weights, str(d["made_from"]), versions, int(d["opset"]), dict(d["spec"]), exports)
 
 
-def manifest_path(root: Path, model_dir: str | Path) -> Path:
-    """Where the manifest of a weights folder lives in the export cache `root` (one per resolved folder)."""
-    key = hashlib.sha256(str(Path(model_dir).resolve()).encode()).hexdigest()[:16]
-    return Path(root) / f"manifest_{key}.json"
+def manifest_path(root: Path, card_sha256: str) -> Path:
+    """Where the manifest of the weights whose model_card.json has this sha256 lives in the export cache `root`."""
+    return Path(root) / f"manifest_{card_sha256[:24]}.json"
+
+
+def card_digest(model_dir: str | Path) -> str:
+    """sha256 of the folder's model_card.json (OSError when it cannot be read)."""
+    return sha256_file(Path(model_dir) / CARD_JSON)
 
 
 def export_is_valid(path: Path) -> bool:
@@ -146,7 +144,7 @@ def write_manifest(root: Path, manifest: ExportManifest) -> Path | None:
     """Write the manifest atomically (a temporary file in `root`, then os.replace: concurrent starts, e.g. a
     study's workers, never read a half-written one); None, silently, when it cannot be written (a read-only
     cache: every start then takes the torch path, as before)."""
-    target = manifest_path(root, manifest.weights.model_dir)
+    target = manifest_path(root, manifest.weights.card_sha256)
     try:
         fd, tmp = tempfile.mkstemp(dir=root, prefix=target.stem, suffix=".tmp")
         try:
@@ -180,12 +178,12 @@ def find_exports(root: Path, model_dir: str | Path, precisions: set[str], opset:
     try:
         if not precisions or not precisions <= set(RECORDED_PRECISIONS):
             return None
-        d = Path(model_dir).resolve()
-        path = manifest_path(root, d)
+        d = Path(model_dir)
+        path = manifest_path(root, card_digest(d))
         if not path.is_file():
             return None
         m = ExportManifest.from_dict(json.loads(path.read_text(encoding="utf-8")))
-        if m.weights.model_dir != str(d) or m.opset != opset or m.versions != package_versions():
+        if m.opset != opset or m.versions != package_versions():
             return None
         if not precisions <= set(m.exports):
             return None

@@ -20,7 +20,9 @@ batch 1), lazily, one infer request per thread.
 
 Exports are cached (``$CONFORMAL_ACC_CACHE`` or ``~/.cache/conformal-acc``) under a key made of the weights'
 model-card digest, the precision and the exporter versions, written atomically with a sha256 sidecar that is
-checked at load (a corrupt cache entry is exported again, never trusted).
+checked at load (a corrupt cache entry is exported again, never trusted). `serve_saved` starts a weights
+folder's served model from its export manifest (`perception.ensemble.manifest`) without importing torch when
+nothing changed since a start that did; torch is imported only inside the functions that export or run eagerly.
 """
 
 from __future__ import annotations
@@ -1113,21 +1115,20 @@ def serve_saved(
                 return SavedModel(served, None)
             except Exception:  # noqa: BLE001 - an export the runtime cannot open: any doubt takes the torch path
                 pass
-    elif backend not in BACKENDS:  # pragma: no cover - "torch" is in BACKENDS
-        raise ValueError(f"unknown inference backend {backend!r} (valid: {', '.join(BACKENDS)})")
     import torch
 
     from perception.ensemble.io import load_ensemble
 
     if torch_threads is not None:
         torch.set_num_threads(torch_threads)
+    if st is None:
+        ens = load_ensemble(d)
+        return SavedModel(ens, ens)
     try:
         before: manifest.WeightsSnapshot | None = manifest.snapshot(d)
     except Exception:  # noqa: BLE001 - unreadable: load_ensemble says what is wrong with the folder
         before = None
     ens = load_ensemble(d)
-    if st is None:
-        return SavedModel(ens, ens)
     served = ServedEnsemble.from_ensemble(ens, st)
     if needed <= set(manifest.RECORDED_PRECISIONS) and before is not None:
         try:
@@ -1138,7 +1139,7 @@ def serve_saved(
             exports = {export_precision(st.engine, st.precision): served.onnx_path.name}
             exports[export_precision(st.big_engine, st.big_precision)] = served.big_batch_path.name
             doc = manifest.ExportManifest(
-                before, manifest.package_versions(), OPSET, ens.spec.to_dict(), exports
+                before, str(d.resolve()), manifest.package_versions(), OPSET, ens.spec.to_dict(), exports
             )
             manifest.write_manifest(root, doc)
     return SavedModel(served, ens)
