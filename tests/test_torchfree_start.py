@@ -279,3 +279,23 @@ def test_manifests_record_fp32_only_and_unknown_backends_are_refused(started: St
     assert manifest.find_exports(started.cache, started.model, set(), OPSET) is None
     with pytest.raises(ValueError, match="unknown served backend 'tensorrt'"):
         serve_saved(started.model, "tensorrt")
+
+
+def test_the_served_path_modules_import_without_torch() -> None:
+    """The modules a torch-free start reads import neither torch nor torchvision; the package's names still load
+    (torch-free ones without torch) and models.py re-exports the spec's classes."""
+    code = (
+        "import sys\n"
+        "import cosim.providers, perception.ensemble, perception.ensemble.serving, perception.ensemble.manifest\n"
+        "import perception.mondrian, perception.ood, perception.presence\n"
+        "import perception.ensemble.relative_speed_calibration\n"
+        "from perception.ensemble import EnsembleSpec, WeightsError, mixture, read_card, verify_checksums\n"
+        "assert 'torch' not in sys.modules and 'torchvision' not in sys.modules, 'torch imported'\n"
+        "from perception.ensemble import DeepEnsemble, load_ensemble, train_ensemble, fit_ensemble\n"
+        "from perception.ensemble.models import EnsembleSpec as E2, mixture as m2\n"
+        "assert E2 is EnsembleSpec and m2 is mixture and train_ensemble is fit_ensemble\n"
+        "import perception.ensemble as pe\n"
+        "assert pe.models.DeepEnsemble is DeepEnsemble and 'torchvision' in sys.modules\n"
+    )
+    proc = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr[-3000:]

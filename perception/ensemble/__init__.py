@@ -63,7 +63,13 @@ _MODULE_OF = {name: mod for mod, names in _WHERE.items() for name in names}
 _ALIASES = {"train_ensemble": "fit_ensemble"}  # the name docs/ARCHITECTURE.md and the brief use
 
 
+_SUBMODULES = ("io", "manifest", "models", "prune", "relative_speed_calibration", "serving", "spec", "train")
+"""Submodules reachable as attributes after ``import perception.ensemble`` alone, as before the lazy loading."""
+
+
 def __getattr__(name: str) -> Any:
+    if name in _SUBMODULES:
+        return importlib.import_module(f"perception.ensemble.{name}")
     target = _ALIASES.get(name, name)
     mod = _MODULE_OF.get(target)
     if mod is None:
