@@ -199,7 +199,12 @@ def schema_table() -> str:
         out += _rows("lead.manoeuvre.", MANOEUVRES.get(k), suffix=f" ({k})")  # type: ignore[arg-type]
     out.append("| `[traffic]` | | background vehicles, placed from the seed before SUMO starts |")
     out += _rows("traffic.", sc.TrafficSpec, skip=("cut_in",))
-    out.append("| `[traffic.cut_in]` | | a car held at `speed_mps` is forced into the ego's lane at `at_s` |")
+    out.append(
+        "| `[traffic.cut_in]` | | a car held at `speed_mps` is forced into the ego's lane at `at_s`, room or not: "
+        "SUMO executes the change without its gap checks (lane-change mode 0), so the cutter lands wherever "
+        "`ahead_m` and the speeds have put it by then, however small the gap (choose them for the cut-in you want "
+        "to test) |"
+    )
     out += _rows("traffic.cut_in.", sc.CutInSpec)
     out.append(
         "| `[weather]` | | `kind`: " + "; ".join(f"`{k}` {EFFECTS.entry(k).summary}" for k in EFFECTS) + " |"
