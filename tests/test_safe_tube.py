@@ -669,3 +669,81 @@ def test_the_active_set_certificate_rejects_another_states_active_set():
     assert mpc._by_active_set and again.status is q.status
     np.testing.assert_allclose(again.accel, q.accel, atol=2e-3)
     assert again.qhat == pytest.approx(q.qhat, abs=1e-4)
+
+
+# ---- the braking lead's headway rows, as each of the three QPs writes them ---------------------------------------
+
+
+def _stop_travel(u, b, t):
+    """A lead at u (standing if u <= 0) braking at -b from now on and then standing: its travel to t, m."""
+    u = max(u, 0.0)
+    return u * t - 0.5 * b * t * t if u >= b * t else 0.5 * u * u / b
+
+
+@pytest.mark.parametrize(
+    "kw",
+    [
+        {},
+        {"alpha_floor": None},
+        {"horizon_steps": 1},
+        {"horizon_steps": 3, "dt_s": 0.6},
+        {"lead_brake_mps2": -5.0},
+    ],
+    ids=["default", "no_floor", "1_step", "3_steps_dt", "lead_brake"],
+)
+def test_the_three_qps_write_the_same_braking_lead_rows(kw):
+    """The headway rows k = 1..K about the braking lead (`_lead_terms`), read from the QP that decided the step
+    (the small or the comfortable QP's G and h, the full QP's active-set numbers) and from `qp_data`, equal rows
+    rebuilt here: the tangent of the lead's stopping travel (slope by a central difference) at the lower corner
+    at q_t = max(0, q(alpha_floor)) (0 without a floor), for the harder of lead_brake and lead_accel_lo, also
+    for a lead estimate below zero and sigma' = 0. Each row's lead is a lower bound of the standing-not-reversing
+    lead's travel for every q and exact at q_t."""
+    s = SafeTubeSettings(**kw)
+    mpc = SafeTubeMPC(s, SCORES)
+    K, iq, nz = s.horizon_steps + 1, mpc._iq, mpc._nz
+    times = np.cumsum([s.control_period_s] + [s.dt_s] * s.horizon_steps)
+    q_t = 0.0 if s.alpha_floor is None else max(0.0, conformal_floor(s))
+    rng = np.random.default_rng(31)
+    decided = {0: 0, 1: 0, 2: 0}
+    for i in range(240):
+        x0, r0, a_prev = random_state(rng)
+        if i % 5 == 1:
+            x0[1] = -x0[2] - rng.uniform(0.0, 3.0)  # the lead's estimate v + dv below zero
+        if i % 7 == 2:
+            r0[1] = 0.0
+        lo = -9.5 if i % 4 == 0 else (-1.0 if i % 4 == 1 else None)  # harder / softer than lead_brake
+        if i % 2:
+            mpc._level = 0
+        plan = mpc.solve(x0, r0, a_prev, lead_accel_lo_mps2=lo)
+        if mpc._last is None or mpc._decided_by < 0 or plan.status is PlanStatus.INVALID_INPUT:
+            continue
+        by = mpc._decided_by
+        if by in (0, 1):
+            qp = mpc._qp0 if by == 0 else mpc._qp1
+            G, h = qp[3], qp[5]
+            got = [(G[j, :K].copy(), G[j, -1], h[j]) for j in range(K)]
+        else:
+            got = [(mpc._G[3 * j, :K].copy(), mpc._J_qcol[3 * j], mpc._h[3 * j]) for j in range(K)]
+        data = mpc.qp_data()
+        decided[by] += 1
+        b = -min(s.lead_brake_mps2, s.lead_brake_mps2 if lo is None else lo)
+        d0, dv0, v0 = x0
+        rd, rdv, _ = r0
+        v_lc = v0 + dv0
+        u_t = max(0.0, v_lc - q_t * rdv)
+        for j, t in enumerate(times):
+            eps = 1e-6
+            slope = (_stop_travel(u_t + eps, b, t) - _stop_travel(u_t - eps, b, t)) / (2 * eps)
+            lead0 = _stop_travel(u_t, b, t) + slope * (v_lc - u_t)  # lead(q) = lead0 - q slope rdv
+            # d_s - (d0 - q rd + lead(q) - ego travel) <= 0, ego travel = v0 t + (a's terms in G)
+            q_ref, h_ref = rd + slope * rdv, d0 - s.stop_distance_m - v0 * t + lead0
+            np.testing.assert_allclose(got[j][0], data["G"][3 * j, :K], atol=1e-12)  # the same a coefficients
+            assert got[j][1] == pytest.approx(q_ref, abs=1e-5), (by, i, j)
+            assert got[j][2] == pytest.approx(h_ref, abs=1e-5), (by, i, j)
+            assert data["G"][3 * j, iq] == pytest.approx(q_ref, abs=1e-5), (i, j)
+            assert data["h_u"][3 * j] == pytest.approx(h_ref, abs=1e-5), (i, j)
+            for q in (-1.0, 0.0, q_t, 0.5 * q_t, 2.0 * q_t + 0.3, 6.0):
+                assert lead0 - q * slope * rdv <= _stop_travel(v_lc - q * rdv, b, t) + 1e-6
+            assert lead0 - q_t * slope * rdv == pytest.approx(_stop_travel(v_lc - q_t * rdv, b, t), abs=1e-6)
+        assert data["G"].shape == (mpc._m, nz)
+    assert min(decided.values()) >= 5, decided
