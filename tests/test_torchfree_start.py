@@ -299,3 +299,45 @@ def test_the_served_path_modules_import_without_torch() -> None:
     )
     proc = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stderr[-3000:]
+
+
+_FIND = r"""
+import sys
+from pathlib import Path
+
+import perception.ensemble.manifest as manifest
+from perception.ensemble.serving import OPSET
+
+assert Path(manifest.__file__).resolve().is_relative_to(Path.cwd().resolve()), manifest.__file__
+hit = manifest.find_exports(Path(sys.argv[1]), Path(sys.argv[2]), {"fp32"}, OPSET)
+print("hit" if hit is not None else "miss")
+"""
+
+
+@pytest.mark.parametrize("edited", [None, "prune.py", "models.py", "serving.py"])
+def test_an_edit_to_the_code_that_builds_the_export_is_a_miss(
+    started: Started, tmp_path: Path, edited: str | None
+) -> None:
+    """The exported network comes from the folder's files *and* the code that loads and exports them
+    (io.load_ensemble, the architectures in models, prune's densify, fold_batchnorm, serving's graph): another
+    version of that code (a checkout, an upgrade of the project) is a miss, as a changed weights file is; the same
+    code in another place (a copy of the project) is a hit."""
+    model, cache = _own(started, tmp_path)
+    tree = tmp_path / "project"
+    shutil.copytree(
+        ROOT / "perception", tree / "perception", ignore=shutil.ignore_patterns("weights", "__pycache__")
+    )
+    if edited is not None:
+        with open(tree / "perception" / "ensemble" / edited, "a", encoding="utf-8") as fh:
+            fh.write("\n# another version of this module\n")
+    env = dict(os.environ, PYTHONPATH=str(tree))
+    proc = subprocess.run(
+        [sys.executable, "-c", _FIND, str(cache), str(model)],
+        cwd=tree,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    assert proc.stdout.strip() == ("hit" if edited is None else "miss")
