@@ -10,6 +10,9 @@ a copy of the folder or another clone of the project finds it too) holding:
   exactly the bytes that load read: any changed file is a miss;
 - the versions of the packages that shape the export (`VERSIONED_PACKAGES`, read with importlib.metadata, so
   nothing is imported) and the ONNX opset: an upgrade is a miss;
+- the sha256 of this package's modules that turn those files into the export (`EXPORT_SOURCES`: the load, the
+  architectures, densify / fold, the exported graph): another version of the project's code is a miss, as a torch
+  start would build (and, where its state dict differs, export) the network anew;
 - the spec (what `ServedEnsemble` reads of the torch model: input size, normalisation, range, camera, paths) and
   the export file of each precision.
 
@@ -37,11 +40,13 @@ from numpy.typing import NDArray
 from perception.ensemble.io import CARD_JSON, SCORES_FILE, sha256_file
 from perception.ensemble.spec import EnsembleSpec
 
-MANIFEST_FORMAT = 1
+MANIFEST_FORMAT = 2
 """Version of the manifest's layout (part of its check: another version is a miss)."""
 VERSIONED_PACKAGES = ("torch", "torchvision", "onnx")
 """Packages whose versions shape an export: torch and onnx enter `serving.cache_key`, torchvision builds the
 backbones that are exported."""
+EXPORT_SOURCES = ("io.py", "models.py", "prune.py", "serving.py", "spec.py")
+"""Modules of perception.ensemble that load a weights folder and export it (`source_digest`)."""
 RECORDED_PRECISIONS = ("fp32",)
 """Export precisions a manifest records (int8 exports depend on calibration frames, not on the folder)."""
 
@@ -79,6 +84,16 @@ def package_versions() -> dict[str, str]:
     return out
 
 
+def source_digest() -> str:
+    """sha256 over `EXPORT_SOURCES`' bytes (by content, not by place: a copy of the project is the same code;
+    OSError when one cannot be read)."""
+    h = hashlib.sha256()
+    here = Path(__file__).resolve().parent
+    for name in EXPORT_SOURCES:
+        h.update(name.encode() + b"\0" + (here / name).read_bytes() + b"\0")
+    return h.hexdigest()
+
+
 @dataclass(frozen=True)
 class ExportManifest:
     """A manifest's content (see the module docstring)."""
@@ -95,6 +110,8 @@ class ExportManifest:
     """`EnsembleSpec.to_dict` of the loaded ensemble."""
     exports: dict[str, str]
     """Export file name in the cache folder, by precision (`RECORDED_PRECISIONS`)."""
+    sources: str
+    """`source_digest` of the code that loaded and exported them."""
 
     def to_dict(self) -> dict[str, Any]:
         return {
@@ -106,6 +123,7 @@ class ExportManifest:
             "opset": self.opset,
             "spec": self.spec,
             "exports": dict(self.exports),
+            "sources": self.sources,
         }
 
     @classmethod
@@ -118,7 +136,15 @@ class ExportManifest:
         if any(Path(v).name != v for v in exports.values()):
             raise ValueError("manifest export entries must be file names in the cache folder")
         versions = {str(k): str(v) for k, v in d["versions"].items()}
-        return cls(weights, str(d["made_from"]), versions, int(d["opset"]), dict(d["spec"]), exports)
+        return cls(
+            weights,
+            str(d["made_from"]),
+            versions,
+            int(d["opset"]),
+            dict(d["spec"]),
+            exports,
+            str(d["sources"]),
+        )
 
 
 def manifest_path(root: Path, card_sha256: str) -> Path:
@@ -173,7 +199,8 @@ class CachedModel:
 
 def find_exports(root: Path, model_dir: str | Path, precisions: set[str], opset: int) -> CachedModel | None:
     """The cached exports of these precisions for the weights folder, or None (a miss) unless the manifest in
-    `root` exists, reads, and matches the folder's files, the installed package versions and `opset`, and each
+    `root` exists, reads, and matches the folder's files, the installed package versions, `opset` and the code
+    (`source_digest`), and each
     export matches its sidecar. Never raises: any doubt is a miss."""
     try:
         if not precisions or not precisions <= set(RECORDED_PRECISIONS):
@@ -183,7 +210,7 @@ def find_exports(root: Path, model_dir: str | Path, precisions: set[str], opset:
         if not path.is_file():
             return None
         m = ExportManifest.from_dict(json.loads(path.read_text(encoding="utf-8")))
-        if m.opset != opset or m.versions != package_versions():
+        if m.opset != opset or m.versions != package_versions() or m.sources != source_digest():
             return None
         if not precisions <= set(m.exports):
             return None

@@ -1126,6 +1126,7 @@ def serve_saved(
         return SavedModel(ens, ens)
     try:
         before: manifest.WeightsSnapshot | None = manifest.snapshot(d)
+        sources = manifest.source_digest()  # before the load imports and runs the torch modules
     except Exception:  # noqa: BLE001 - unreadable: load_ensemble says what is wrong with the folder
         before = None
     ens = load_ensemble(d)
@@ -1139,7 +1140,13 @@ def serve_saved(
             exports = {export_precision(st.engine, st.precision): served.onnx_path.name}
             exports[export_precision(st.big_engine, st.big_precision)] = served.big_batch_path.name
             doc = manifest.ExportManifest(
-                before, str(d.resolve()), manifest.package_versions(), OPSET, ens.spec.to_dict(), exports
+                before,
+                str(d.resolve()),
+                manifest.package_versions(),
+                OPSET,
+                ens.spec.to_dict(),
+                exports,
+                sources,
             )
             manifest.write_manifest(root, doc)
     return SavedModel(served, ens)
