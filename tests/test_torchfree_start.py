@@ -125,7 +125,7 @@ def _hit(cache: Path, model: Path) -> manifest.CachedModel | None:
 
 
 def _manifest(cache: Path, model: Path) -> Path:
-    return manifest.manifest_path(cache, manifest.card_digest(model))
+    return manifest.manifest_path(cache, manifest.card_digest(model), manifest.source_digest())
 
 
 def _own(s: Started, dest: Path) -> tuple[Path, Path]:
@@ -311,6 +311,7 @@ from perception.ensemble.serving import OPSET
 assert Path(manifest.__file__).resolve().is_relative_to(Path.cwd().resolve()), manifest.__file__
 hit = manifest.find_exports(Path(sys.argv[1]), Path(sys.argv[2]), {"fp32"}, OPSET)
 print("hit" if hit is not None else "miss")
+print(manifest.manifest_path(Path(sys.argv[1]), manifest.card_digest(sys.argv[2]), manifest.source_digest()).name)
 """
 
 
@@ -321,7 +322,8 @@ def test_an_edit_to_the_code_that_builds_the_export_is_a_miss(
     """The exported network comes from the folder's files *and* the code that loads and exports them
     (io.load_ensemble, the architectures in models, prune's densify, fold_batchnorm, serving's graph): another
     version of that code (a checkout, an upgrade of the project) is a miss, as a changed weights file is; the same
-    code in another place (a copy of the project) is a hit."""
+    code in another place (a copy of the project) is a hit. Each version of the code has a manifest of its own
+    (two checkouts sharing a cache do not overwrite each other's and both start torch-free)."""
     model, cache = _own(started, tmp_path)
     tree = tmp_path / "project"
     shutil.copytree(
@@ -340,4 +342,6 @@ def test_an_edit_to_the_code_that_builds_the_export_is_a_miss(
         timeout=300,
     )
     assert proc.returncode == 0, proc.stderr[-3000:]
-    assert proc.stdout.strip() == ("hit" if edited is None else "miss")
+    found, name = proc.stdout.split()
+    assert found == ("hit" if edited is None else "miss")
+    assert (name == _manifest(cache, model).name) is (edited is None)

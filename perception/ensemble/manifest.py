@@ -3,8 +3,9 @@
 Importing torch and torchvision, loading the state dicts and hashing them (`serving.weights_digest`) costs 5-15 s
 of a start whose export is already cached; the served model itself needs only the export, the `EnsembleSpec` and
 the calibration scores. When `serving.serve_saved` has loaded a weights folder and exported it (or found its
-export), it writes a manifest beside the exports (``manifest_<model_card.json digest>.json`` in the export cache:
-a copy of the folder or another clone of the project finds it too) holding:
+export), it writes a manifest beside the exports (``manifest_<model_card.json digest>_<code digest>.json`` in the
+export cache: a copy of the folder or another clone of the same code finds it too; checkouts of other code keep
+their own instead of overwriting each other's) holding:
 
 - the sha256 of model_card.json and of every file the card lists (the state dicts, calibration_scores.npy, ...),
   exactly the bytes that load read: any changed file is a miss;
@@ -147,9 +148,10 @@ class ExportManifest:
         )
 
 
-def manifest_path(root: Path, card_sha256: str) -> Path:
-    """Where the manifest of the weights whose model_card.json has this sha256 lives in the export cache `root`."""
-    return Path(root) / f"manifest_{card_sha256[:24]}.json"
+def manifest_path(root: Path, card_sha256: str, sources_sha256: str) -> Path:
+    """Where the manifest of the weights whose model_card.json has this sha256, exported by the code of this
+    `source_digest`, lives in the export cache `root`."""
+    return Path(root) / f"manifest_{card_sha256[:24]}_{sources_sha256[:12]}.json"
 
 
 def card_digest(model_dir: str | Path) -> str:
@@ -170,7 +172,7 @@ def write_manifest(root: Path, manifest: ExportManifest) -> Path | None:
     """Write the manifest atomically (a temporary file in `root`, then os.replace: concurrent starts, e.g. a
     study's workers, never read a half-written one); None, silently, when it cannot be written (a read-only
     cache: every start then takes the torch path, as before)."""
-    target = manifest_path(root, manifest.weights.card_sha256)
+    target = manifest_path(root, manifest.weights.card_sha256, manifest.sources)
     try:
         fd, tmp = tempfile.mkstemp(dir=root, prefix=target.stem, suffix=".tmp")
         try:
@@ -206,7 +208,7 @@ def find_exports(root: Path, model_dir: str | Path, precisions: set[str], opset:
         if not precisions or not precisions <= set(RECORDED_PRECISIONS):
             return None
         d = Path(model_dir)
-        path = manifest_path(root, card_digest(d))
+        path = manifest_path(root, card_digest(d), source_digest())
         if not path.is_file():
             return None
         m = ExportManifest.from_dict(json.loads(path.read_text(encoding="utf-8")))
