@@ -202,8 +202,7 @@ class CachedModel:
 def find_exports(root: Path, model_dir: str | Path, precisions: set[str], opset: int) -> CachedModel | None:
     """The cached exports of these precisions for the weights folder, or None (a miss) unless the manifest in
     `root` exists, reads, and matches the folder's files, the installed package versions, `opset` and the code
-    (`source_digest`), and each
-    export matches its sidecar. Never raises: any doubt is a miss."""
+    (`source_digest`), and each export matches its sidecar. Never raises: any doubt is a miss."""
     try:
         if not precisions or not precisions <= set(RECORDED_PRECISIONS):
             return None
