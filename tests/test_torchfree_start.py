@@ -345,3 +345,25 @@ def test_an_edit_to_the_code_that_builds_the_export_is_a_miss(
     found, name = proc.stdout.split()
     assert found == ("hit" if edited is None else "miss")
     assert (name == _manifest(cache, model).name) is (edited is None)
+
+
+def test_the_manifest_is_as_readable_as_the_exports(tmp_path: Path) -> None:
+    """The manifest gets the permissions of any file the process writes (the exports and their sidecars: the
+    umask's), not a private temporary file's 0600: a cache warmed by one user (a CI image, a shared machine's
+    cache folder) starts torch-free for the others too."""
+    doc = manifest.ExportManifest(
+        manifest.WeightsSnapshot("0" * 64, {SCORES_FILE: "1" * 64}),
+        str(tmp_path),
+        manifest.package_versions(),
+        OPSET,
+        {},
+        {"fp32": "ensemble_fp32_x.onnx"},
+        manifest.source_digest(),
+    )
+    written = manifest.write_manifest(tmp_path, doc)
+    assert written is not None and written == manifest.manifest_path(tmp_path, "0" * 64, doc.sources)
+    reference = tmp_path / "reference.sha256"
+    reference.write_text("x\n")  # as cached_export writes a sidecar
+    assert written.stat().st_mode & 0o777 == reference.stat().st_mode & 0o777
+    assert manifest.ExportManifest.from_dict(json.loads(written.read_text())) == doc
+    assert [p.name for p in tmp_path.iterdir() if p.suffix == ".tmp"] == []
