@@ -29,7 +29,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
-import tempfile
+import secrets
 from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
@@ -173,15 +173,17 @@ def write_manifest(root: Path, manifest: ExportManifest) -> Path | None:
     study's workers, never read a half-written one); None, silently, when it cannot be written (a read-only
     cache: every start then takes the torch path, as before)."""
     target = manifest_path(root, manifest.weights.card_sha256, manifest.sources)
+    # a unique name opened with "x", not mkstemp: the file gets the umask's permissions, as the exports and their
+    # sidecars do (mkstemp's 0600 would make a cache warmed by one user a miss for every other)
+    tmp = target.with_name(f"{target.stem}.{os.getpid()}.{secrets.token_hex(4)}.tmp")
     try:
-        fd, tmp = tempfile.mkstemp(dir=root, prefix=target.stem, suffix=".tmp")
         try:
-            with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            with open(tmp, "x", encoding="utf-8") as fh:
                 json.dump(manifest.to_dict(), fh, sort_keys=True)
                 fh.write("\n")
             os.replace(tmp, target)
         except BaseException:
-            Path(tmp).unlink(missing_ok=True)
+            tmp.unlink(missing_ok=True)
             raise
     except OSError:
         return None
