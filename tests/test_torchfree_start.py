@@ -125,7 +125,7 @@ def _hit(cache: Path, model: Path) -> manifest.CachedModel | None:
 
 
 def _manifest(cache: Path, model: Path) -> Path:
-    return manifest.manifest_path(cache, manifest.card_digest(model))
+    return manifest.manifest_path(cache, manifest.card_digest(model), manifest.source_digest())
 
 
 def _own(s: Started, dest: Path) -> tuple[Path, Path]:
@@ -299,3 +299,71 @@ def test_the_served_path_modules_import_without_torch() -> None:
     )
     proc = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stderr[-3000:]
+
+
+_FIND = r"""
+import sys
+from pathlib import Path
+
+import perception.ensemble.manifest as manifest
+from perception.ensemble.serving import OPSET
+
+assert Path(manifest.__file__).resolve().is_relative_to(Path.cwd().resolve()), manifest.__file__
+hit = manifest.find_exports(Path(sys.argv[1]), Path(sys.argv[2]), {"fp32"}, OPSET)
+print("hit" if hit is not None else "miss")
+print(manifest.manifest_path(Path(sys.argv[1]), manifest.card_digest(sys.argv[2]), manifest.source_digest()).name)
+"""
+
+
+@pytest.mark.parametrize("edited", [None, "prune.py", "models.py", "serving.py"])
+def test_an_edit_to_the_code_that_builds_the_export_is_a_miss(
+    started: Started, tmp_path: Path, edited: str | None
+) -> None:
+    """The exported network comes from the folder's files *and* the code that loads and exports them
+    (io.load_ensemble, the architectures in models, prune's densify, fold_batchnorm, serving's graph): another
+    version of that code (a checkout, an upgrade of the project) is a miss, as a changed weights file is; the same
+    code in another place (a copy of the project) is a hit. Each version of the code has a manifest of its own
+    (two checkouts sharing a cache do not overwrite each other's and both start torch-free)."""
+    model, cache = _own(started, tmp_path)
+    tree = tmp_path / "project"
+    shutil.copytree(
+        ROOT / "perception", tree / "perception", ignore=shutil.ignore_patterns("weights", "__pycache__")
+    )
+    if edited is not None:
+        with open(tree / "perception" / "ensemble" / edited, "a", encoding="utf-8") as fh:
+            fh.write("\n# another version of this module\n")
+    env = dict(os.environ, PYTHONPATH=str(tree))
+    proc = subprocess.run(
+        [sys.executable, "-c", _FIND, str(cache), str(model)],
+        cwd=tree,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    found, name = proc.stdout.split()
+    assert found == ("hit" if edited is None else "miss")
+    assert (name == _manifest(cache, model).name) is (edited is None)
+
+
+def test_the_manifest_is_as_readable_as_the_exports(tmp_path: Path) -> None:
+    """The manifest gets the permissions of any file the process writes (the exports and their sidecars: the
+    umask's), not a private temporary file's 0600: a cache warmed by one user (a CI image, a shared machine's
+    cache folder) starts torch-free for the others too."""
+    doc = manifest.ExportManifest(
+        manifest.WeightsSnapshot("0" * 64, {SCORES_FILE: "1" * 64}),
+        str(tmp_path),
+        manifest.package_versions(),
+        OPSET,
+        {},
+        {"fp32": "ensemble_fp32_x.onnx"},
+        manifest.source_digest(),
+    )
+    written = manifest.write_manifest(tmp_path, doc)
+    assert written is not None and written == manifest.manifest_path(tmp_path, "0" * 64, doc.sources)
+    reference = tmp_path / "reference.sha256"
+    reference.write_text("x\n")  # as cached_export writes a sidecar
+    assert written.stat().st_mode & 0o777 == reference.stat().st_mode & 0o777
+    assert manifest.ExportManifest.from_dict(json.loads(written.read_text())) == doc
+    assert [p.name for p in tmp_path.iterdir() if p.suffix == ".tmp"] == []

@@ -3,13 +3,17 @@
 Importing torch and torchvision, loading the state dicts and hashing them (`serving.weights_digest`) costs 5-15 s
 of a start whose export is already cached; the served model itself needs only the export, the `EnsembleSpec` and
 the calibration scores. When `serving.serve_saved` has loaded a weights folder and exported it (or found its
-export), it writes a manifest beside the exports (``manifest_<model_card.json digest>.json`` in the export cache:
-a copy of the folder or another clone of the project finds it too) holding:
+export), it writes a manifest beside the exports (``manifest_<model_card.json digest>_<code digest>.json`` in the
+export cache: a copy of the folder or another clone of the same code finds it too; checkouts of other code keep
+their own instead of overwriting each other's) holding:
 
 - the sha256 of model_card.json and of every file the card lists (the state dicts, calibration_scores.npy, ...),
   exactly the bytes that load read: any changed file is a miss;
 - the versions of the packages that shape the export (`VERSIONED_PACKAGES`, read with importlib.metadata, so
   nothing is imported) and the ONNX opset: an upgrade is a miss;
+- the sha256 of this package's modules that turn those files into the export (`EXPORT_SOURCES`: the load, the
+  architectures, densify / fold, the exported graph): another version of the project's code is a miss, as a torch
+  start would build (and, where its state dict differs, export) the network anew;
 - the spec (what `ServedEnsemble` reads of the torch model: input size, normalisation, range, camera, paths) and
   the export file of each precision.
 
@@ -25,7 +29,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
-import tempfile
+import secrets
 from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
@@ -37,11 +41,13 @@ from numpy.typing import NDArray
 from perception.ensemble.io import CARD_JSON, SCORES_FILE, sha256_file
 from perception.ensemble.spec import EnsembleSpec
 
-MANIFEST_FORMAT = 1
+MANIFEST_FORMAT = 2
 """Version of the manifest's layout (part of its check: another version is a miss)."""
 VERSIONED_PACKAGES = ("torch", "torchvision", "onnx")
 """Packages whose versions shape an export: torch and onnx enter `serving.cache_key`, torchvision builds the
 backbones that are exported."""
+EXPORT_SOURCES = ("io.py", "models.py", "prune.py", "serving.py", "spec.py")
+"""Modules of perception.ensemble that load a weights folder and export it (`source_digest`)."""
 RECORDED_PRECISIONS = ("fp32",)
 """Export precisions a manifest records (int8 exports depend on calibration frames, not on the folder)."""
 
@@ -79,6 +85,16 @@ def package_versions() -> dict[str, str]:
     return out
 
 
+def source_digest() -> str:
+    """sha256 over `EXPORT_SOURCES`' bytes (by content, not by place: a copy of the project is the same code;
+    OSError when one cannot be read)."""
+    h = hashlib.sha256()
+    here = Path(__file__).resolve().parent
+    for name in EXPORT_SOURCES:
+        h.update(name.encode() + b"\0" + (here / name).read_bytes() + b"\0")
+    return h.hexdigest()
+
+
 @dataclass(frozen=True)
 class ExportManifest:
     """A manifest's content (see the module docstring)."""
@@ -95,6 +111,8 @@ class ExportManifest:
     """`EnsembleSpec.to_dict` of the loaded ensemble."""
     exports: dict[str, str]
     """Export file name in the cache folder, by precision (`RECORDED_PRECISIONS`)."""
+    sources: str
+    """`source_digest` of the code that loaded and exported them."""
 
     def to_dict(self) -> dict[str, Any]:
         return {
@@ -106,6 +124,7 @@ class ExportManifest:
             "opset": self.opset,
             "spec": self.spec,
             "exports": dict(self.exports),
+            "sources": self.sources,
         }
 
     @classmethod
@@ -118,12 +137,21 @@ class ExportManifest:
         if any(Path(v).name != v for v in exports.values()):
             raise ValueError("manifest export entries must be file names in the cache folder")
         versions = {str(k): str(v) for k, v in d["versions"].items()}
-        return cls(weights, str(d["made_from"]), versions, int(d["opset"]), dict(d["spec"]), exports)
+        return cls(
+            weights,
+            str(d["made_from"]),
+            versions,
+            int(d["opset"]),
+            dict(d["spec"]),
+            exports,
+            str(d["sources"]),
+        )
 
 
-def manifest_path(root: Path, card_sha256: str) -> Path:
-    """Where the manifest of the weights whose model_card.json has this sha256 lives in the export cache `root`."""
-    return Path(root) / f"manifest_{card_sha256[:24]}.json"
+def manifest_path(root: Path, card_sha256: str, sources_sha256: str) -> Path:
+    """Where the manifest of the weights whose model_card.json has this sha256, exported by the code of this
+    `source_digest`, lives in the export cache `root`."""
+    return Path(root) / f"manifest_{card_sha256[:24]}_{sources_sha256[:12]}.json"
 
 
 def card_digest(model_dir: str | Path) -> str:
@@ -144,16 +172,18 @@ def write_manifest(root: Path, manifest: ExportManifest) -> Path | None:
     """Write the manifest atomically (a temporary file in `root`, then os.replace: concurrent starts, e.g. a
     study's workers, never read a half-written one); None, silently, when it cannot be written (a read-only
     cache: every start then takes the torch path, as before)."""
-    target = manifest_path(root, manifest.weights.card_sha256)
+    target = manifest_path(root, manifest.weights.card_sha256, manifest.sources)
+    # a unique name opened with "x", not mkstemp: the file gets the umask's permissions, as the exports and their
+    # sidecars do (mkstemp's 0600 would make a cache warmed by one user a miss for every other)
+    tmp = target.with_name(f"{target.stem}.{os.getpid()}.{secrets.token_hex(4)}.tmp")
     try:
-        fd, tmp = tempfile.mkstemp(dir=root, prefix=target.stem, suffix=".tmp")
         try:
-            with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            with open(tmp, "x", encoding="utf-8") as fh:
                 json.dump(manifest.to_dict(), fh, sort_keys=True)
                 fh.write("\n")
             os.replace(tmp, target)
         except BaseException:
-            Path(tmp).unlink(missing_ok=True)
+            tmp.unlink(missing_ok=True)
             raise
     except OSError:
         return None
@@ -173,17 +203,17 @@ class CachedModel:
 
 def find_exports(root: Path, model_dir: str | Path, precisions: set[str], opset: int) -> CachedModel | None:
     """The cached exports of these precisions for the weights folder, or None (a miss) unless the manifest in
-    `root` exists, reads, and matches the folder's files, the installed package versions and `opset`, and each
-    export matches its sidecar. Never raises: any doubt is a miss."""
+    `root` exists, reads, and matches the folder's files, the installed package versions, `opset` and the code
+    (`source_digest`), and each export matches its sidecar. Never raises: any doubt is a miss."""
     try:
         if not precisions or not precisions <= set(RECORDED_PRECISIONS):
             return None
         d = Path(model_dir)
-        path = manifest_path(root, card_digest(d))
+        path = manifest_path(root, card_digest(d), source_digest())
         if not path.is_file():
             return None
         m = ExportManifest.from_dict(json.loads(path.read_text(encoding="utf-8")))
-        if m.opset != opset or m.versions != package_versions():
+        if m.opset != opset or m.versions != package_versions() or m.sources != source_digest():
             return None
         if not precisions <= set(m.exports):
             return None
