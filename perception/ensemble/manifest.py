@@ -209,11 +209,12 @@ def find_exports(root: Path, model_dir: str | Path, precisions: set[str], opset:
         if not precisions or not precisions <= set(RECORDED_PRECISIONS):
             return None
         d = Path(model_dir)
-        path = manifest_path(root, card_digest(d), source_digest())
+        sources = source_digest()
+        path = manifest_path(root, card_digest(d), sources)
         if not path.is_file():
             return None
         m = ExportManifest.from_dict(json.loads(path.read_text(encoding="utf-8")))
-        if m.opset != opset or m.versions != package_versions() or m.sources != source_digest():
+        if m.opset != opset or m.versions != package_versions() or m.sources != sources:
             return None
         if not precisions <= set(m.exports):
             return None

@@ -42,6 +42,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import NDArray
 
+from perception.ensemble.io import sha256_file
 from perception.ensemble.manifest import export_is_valid
 from perception.ensemble.spec import EnsembleSpec, mixture
 
@@ -266,14 +267,6 @@ def export_onnx(ens: DeepEnsemble, path: Path) -> None:
             opset_version=OPSET,
             dynamo=False,
         )
-
-
-def _sha256(path: Path) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as fh:
-        for chunk in iter(lambda: fh.read(1 << 20), b""):
-            h.update(chunk)
-    return h.hexdigest()
 
 
 def weights_digest(ens: DeepEnsemble) -> str:
@@ -571,7 +564,7 @@ def cached_export(
             quantize_int8(fp32, out, calibration_frames[0], calibration_frames[1], headway_m=labels)
         else:
             export_onnx(ens, out)
-        digest = _sha256(out)
+        digest = sha256_file(out)
         os.replace(out, target)
     tmp_side = sidecar.with_suffix(f".tmp{os.getpid()}")
     tmp_side.write_text(digest + "\n")
@@ -1097,20 +1090,15 @@ def serve_saved(
     st = None
     if backend != "torch":
         st = backend_settings(backend, settings)  # also refuses an unknown backend name
-        needed = {
-            export_precision(st.engine, st.precision),
-            export_precision(st.big_engine, st.big_precision),
-        }
+        small = export_precision(st.engine, st.precision)
+        big = export_precision(st.big_engine, st.big_precision)
+        needed = {small, big}
         root = cache_root(st.cache_dir)
         hit = manifest.find_exports(root, d, needed, OPSET)
         if hit is not None:
             try:
                 served = ServedEnsemble(
-                    hit.exports[export_precision(st.engine, st.precision)],
-                    hit.spec,
-                    hit.calibration_scores,
-                    st,
-                    hit.exports[export_precision(st.big_engine, st.big_precision)],
+                    hit.exports[small], hit.spec, hit.calibration_scores, st, hit.exports[big]
                 )
                 return SavedModel(served, None)
             except Exception:  # noqa: BLE001 - an export the runtime cannot open: any doubt takes the torch path
@@ -1137,8 +1125,7 @@ def serve_saved(
         except Exception:  # noqa: BLE001 - the folder changed under this start: record nothing
             after = None
         if after == before:  # the files this start loaded, unchanged while it exported
-            exports = {export_precision(st.engine, st.precision): served.onnx_path.name}
-            exports[export_precision(st.big_engine, st.big_precision)] = served.big_batch_path.name
+            exports = {small: served.onnx_path.name, big: served.big_batch_path.name}
             doc = manifest.ExportManifest(
                 before,
                 str(d.resolve()),
